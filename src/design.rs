@@ -1,0 +1,106 @@
+//! The physical parameters of one pulley design and the solver's switches.
+//!
+//! This is what the spec loader gives and what the solvers and the search take. Lengths in mm,
+//! angles in radians, `dc` in mm per degree (the paper's unit, ALGORITHM.md).
+
+use crate::geom::Point2;
+use serde::{Deserialize, Serialize};
+
+/// The geometry the solver needs: joint, pins and the predefined Arc BC.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Design {
+    /// Joint range Θ (radians).
+    pub range: f64,
+    /// r1: radius of the joint pulley (Pulley 2).
+    pub r1: f64,
+    /// Guide pin F on the incoming side (Fx < 0).
+    pub f: Point2,
+    /// Guide pin E on the outgoing side (Ey < 0).
+    pub e: Point2,
+    /// |OC|: radius of Arc BC at C.
+    pub l_oc: f64,
+    /// Radius change of Arc BC in mm per degree of β.
+    pub dc: f64,
+}
+
+impl Design {
+    /// Arc BC radius at polar angle `beta` (radians): r(β) = l_OC + dc·β_deg.
+    pub fn arc_radius(&self, beta: f64) -> f64 {
+        self.l_oc + self.dc * beta.to_degrees()
+    }
+
+    /// Radius at B, r(90°).
+    pub fn radius_b(&self) -> f64 {
+        self.arc_radius(std::f64::consts::FRAC_PI_2)
+    }
+
+    /// Largest radius of Arc BC (the pins must stay outside it).
+    pub fn arc_max_radius(&self) -> f64 {
+        self.l_oc.max(self.radius_b())
+    }
+}
+
+/// Which profile synthesis to run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Method {
+    /// The step-by-step method of the reference paper (ALGORITHM.md).
+    Paper,
+}
+
+/// The point that stands before B for the convexity bound of step 1.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FirstConvexityPoint {
+    /// Arc BC point two discretisation steps before B (reproduces the paper).
+    Arc2,
+    /// The geometric neighbour of B on Arc BC.
+    Arc1,
+    /// No convexity bound at step 1.
+    None,
+}
+
+/// What to do when equation 12 has no root.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Unsolvable {
+    /// Use the lower bound b_l (reproduces the paper).
+    Clamp,
+    /// Mark the set unsatisfied with reason `unsolvable`.
+    Fail,
+}
+
+/// Solver switches.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SolverOptions {
+    pub method: Method,
+    /// N: number of steps over the joint range and of segments of Arc BC.
+    pub steps: usize,
+    pub first_convexity_point: FirstConvexityPoint,
+    pub unsolvable: Unsolvable,
+}
+
+impl Default for SolverOptions {
+    fn default() -> Self {
+        SolverOptions {
+            method: Method::Paper,
+            steps: 450,
+            first_convexity_point: FirstConvexityPoint::Arc2,
+            unsolvable: Unsolvable::Clamp,
+        }
+    }
+}
+
+impl Design {
+    /// The paper's optimum (Fx −45, Fy 2, Ex 36, Ey −20, l_OC 36, dc −0.09, r1 13, Θ 90°).
+    pub fn paper_optimum() -> Self {
+        Design {
+            range: std::f64::consts::FRAC_PI_2,
+            r1: 13.0,
+            f: Point2::new(-45.0, 2.0),
+            e: Point2::new(36.0, -20.0),
+            l_oc: 36.0,
+            dc: -0.09,
+        }
+    }
+}

@@ -1,0 +1,14 @@
+//! pulleygen: noncircular pulleys for motion decoupling in cable-driven serial robots.
+//!
+//! The pipeline: YAML spec (`spec`) → profile solver (`profile`) → exports (`export`).
+//!
+//! Units: millimetres and degrees in files and on the command line; millimetres and radians
+//! inside. The spec loader converts degrees to radians once; exporters convert back.
+
+pub mod design;
+pub mod geom;
+pub mod profile;
+
+pub use design::{Design, FirstConvexityPoint, Method, SolverOptions, Unsolvable};
+pub use geom::{Point2, Vec2};
+pub use profile::{Profile, Summary};

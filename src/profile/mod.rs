@@ -1,0 +1,160 @@
+//! Profile synthesis: `Design` + `SolverOptions` → `Profile` (pure, no I/O).
+//!
+//! The paper's method (`paper`) synthesises Arc AB step by step against the predefined Arc BC
+//! (`arc_bc`), one equation per function in `eq`. A set of parameters is *satisfied* when every
+//! step finds a contact point inside its bounds; the running length error is reported either way.
+//!
+//! Every step of the paper's own optimum sits on a bound: the window b_l … upper is only
+//! O(y·Δθ²) wide, so the profile is fixed by F, B and E, and the reported error is the real
+//! length error of that profile rather than a quantity the method drives to zero.
+
+pub mod arc_bc;
+pub mod eq;
+pub mod paper;
+
+pub use arc_bc::ArcBc;
+
+use crate::design::{Design, Method, SolverOptions};
+use crate::geom::Point2;
+use serde::Serialize;
+
+/// Which bound held y_n, if any.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Bound {
+    Lower,
+    Upper,
+}
+
+/// Why a set is unsatisfied.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FailureReason {
+    /// b_l > min(b_u, l_OPcp): no admissible contact point.
+    Bounds,
+    /// Equation 12 has no root and `unsolvable: fail` was chosen.
+    Unsolvable,
+}
+
+impl FailureReason {
+    /// The constraint in words, for messages.
+    pub fn describe(self) -> &'static str {
+        match self {
+            FailureReason::Bounds => {
+                "bounds: lower bound b_l (cable reaches P_n) is above min(b_u convexity, l_OPcp)"
+            }
+            FailureReason::Unsolvable => "unsolvable: equation 12 has no root",
+        }
+    }
+}
+
+/// The step and constraint at which a set became unsatisfied.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct Failure {
+    pub step: usize,
+    pub reason: FailureReason,
+}
+
+/// One step n of the synthesis (fixed frame unless said).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Step {
+    pub n: usize,
+    /// y_n: the new F-side contact P_n = (0, y_n).
+    pub y: f64,
+    /// e_n (eq. 20), > 0 means the cable got longer.
+    pub e_n: f64,
+    /// Running error e_t(n) (eq. 21).
+    pub e_t: f64,
+    pub bound: Option<Bound>,
+    /// Lower bound b_l.
+    pub b_l: f64,
+    /// Convexity bound b_u (∞ when there is no point before the last one).
+    #[serde(serialize_with = "finite_or_null")]
+    pub b_u: f64,
+    /// l_OPcp (∞ when the ray misses line F P_{n−1}).
+    #[serde(serialize_with = "finite_or_null")]
+    pub l_opcp: f64,
+    /// Index j of the E-side contact Q_n on Arc BC.
+    pub q_index: usize,
+}
+
+fn finite_or_null<S: serde::Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
+    if v.is_finite() {
+        s.serialize_f64(*v)
+    } else {
+        s.serialize_none()
+    }
+}
+
+/// The error figures of a run (ALGORITHM.md "Error figures"), over the steps computed.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct ErrorFigures {
+    /// Signed value of largest magnitude among all e_n and every running e_t(n).
+    pub e_peak: f64,
+    /// Signed value of largest magnitude among all e_n and the final e_t.
+    pub e_max_eq21: f64,
+    /// e_t after the last computed step.
+    pub e_final: f64,
+}
+
+/// What a run gives without its per-step record: enough for the search.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Summary {
+    pub failure: Option<Failure>,
+    pub errors: ErrorFigures,
+    /// Number of steps computed (N when satisfied).
+    pub steps_done: usize,
+}
+
+impl Summary {
+    pub fn satisfied(&self) -> bool {
+        self.failure.is_none()
+    }
+}
+
+/// A synthesised profile with its step record.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Profile {
+    pub design: Design,
+    pub options: SolverOptions,
+    pub arc_bc: ArcBc,
+    /// P_1^(o) … P_n^(o), body frame (N points when satisfied; A = the last one).
+    pub arc_ab: Vec<Point2>,
+    pub steps: Vec<Step>,
+    pub summary: Summary,
+}
+
+impl Profile {
+    pub fn satisfied(&self) -> bool {
+        self.summary.satisfied()
+    }
+
+    /// Steps held by each bound: (lower, upper, free).
+    pub fn bound_counts(&self) -> (usize, usize, usize) {
+        let count = |b: Option<Bound>| self.steps.iter().filter(|s| s.bound == b).count();
+        (
+            count(Some(Bound::Lower)),
+            count(Some(Bound::Upper)),
+            count(None),
+        )
+    }
+
+    /// Step angle Δθ (radians).
+    pub fn step_angle(&self) -> f64 {
+        self.design.range / self.options.steps as f64
+    }
+}
+
+/// Synthesises the profile with the method the options name.
+pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
+    match options.method {
+        Method::Paper => paper::solve(design, options),
+    }
+}
+
+/// Runs the method without keeping the step record (used by the search).
+pub fn evaluate(design: &Design, options: &SolverOptions) -> Summary {
+    match options.method {
+        Method::Paper => paper::evaluate(design, options),
+    }
+}

@@ -1,0 +1,326 @@
+//! The reference paper's step-by-step synthesis, exactly as ALGORITHM.md states it.
+//!
+//! Takes a `Design` and `SolverOptions`; gives a `Profile` (`solve`) or just its `Summary`
+//! (`evaluate`, no allocation per step, for the search). Each step n rotates the pulley
+//! clockwise by Δθ, finds the E-side contact on Arc BC, bounds and solves the new F-side contact
+//! P_n on the +y axis (equation 12) and books the length error (equations 20–21).
+
+use super::{ArcBc, Bound, ErrorFigures, Failure, FailureReason, Profile, Step, Summary, eq};
+use crate::design::{Design, FirstConvexityPoint, SolverOptions, Unsolvable};
+use crate::geom::{Point2, Rotation, dist, signed_angle, y_intercept};
+
+/// Runs the method and keeps every step and the body-frame Arc AB.
+pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
+    let arc_bc = ArcBc::new(design, options.steps);
+    let mut record = Record::default();
+    let summary = run(design, options, &arc_bc, &mut record);
+    Profile {
+        design: *design,
+        options: *options,
+        arc_bc,
+        arc_ab: record.arc_ab,
+        steps: record.steps,
+        summary,
+    }
+}
+
+/// Runs the method and keeps only the summary.
+pub fn evaluate(design: &Design, options: &SolverOptions) -> Summary {
+    let arc_bc = ArcBc::new(design, options.steps);
+    run(design, options, &arc_bc, &mut ())
+}
+
+/// Receives each finished step and its new body-frame profile point.
+trait Sink {
+    fn push(&mut self, step: Step, body_point: Point2);
+}
+
+impl Sink for () {
+    fn push(&mut self, _: Step, _: Point2) {}
+}
+
+#[derive(Default)]
+struct Record {
+    steps: Vec<Step>,
+    arc_ab: Vec<Point2>,
+}
+
+impl Sink for Record {
+    fn push(&mut self, step: Step, body_point: Point2) {
+        self.steps.push(step);
+        self.arc_ab.push(body_point);
+    }
+}
+
+/// Running e_peak / e_max_eq21 bookkeeping.
+#[derive(Default)]
+struct ErrorTracker {
+    e_t: f64,
+    peak: f64,
+    max_step: f64,
+}
+
+impl ErrorTracker {
+    fn add(&mut self, e_n: f64) {
+        self.e_t += e_n;
+        self.max_step = larger_magnitude(self.max_step, e_n);
+        self.peak = larger_magnitude(larger_magnitude(self.peak, e_n), self.e_t);
+    }
+
+    fn figures(&self) -> ErrorFigures {
+        ErrorFigures {
+            e_peak: self.peak,
+            e_max_eq21: larger_magnitude(self.max_step, self.e_t),
+            e_final: self.e_t,
+        }
+    }
+}
+
+/// The signed value of larger magnitude; the first wins a tie.
+fn larger_magnitude(a: f64, b: f64) -> f64 {
+    if b.abs() > a.abs() { b } else { a }
+}
+
+/// The E-side contact: index j on Arc BC and the point in the fixed frame.
+#[derive(Clone, Copy)]
+struct EContact {
+    j: usize,
+    q: Point2,
+}
+
+/// Right-hand tangent point seen from E on Arc BC rotated by `rot` (step 1 of ALGORITHM.md).
+/// Starts at `from` and walks towards B while the signed angle against E→O strictly falls;
+/// the index moves monotonically, so this finds the global minimum of the full scan.
+fn e_contact(arc: &ArcBc, e: Point2, rot: &Rotation, from: usize) -> EContact {
+    let to_o = Point2::origin() - e;
+    let angle = |j: usize| signed_angle(to_o, rot.apply(arc.points[j]) - e);
+    let mut j = from;
+    let mut best = angle(j);
+    while j < arc.last() {
+        let next = angle(j + 1);
+        if next >= best {
+            break;
+        }
+        j += 1;
+        best = next;
+    }
+    EContact {
+        j,
+        q: rot.apply(arc.points[j]),
+    }
+}
+
+/// The last two body-frame profile points (F side); `before` is absent with `none`.
+#[derive(Clone, Copy)]
+struct FTail {
+    before: Option<Point2>,
+    last: Point2,
+}
+
+fn initial_tail(arc: &ArcBc, choice: FirstConvexityPoint) -> FTail {
+    let n = arc.last();
+    let before = match choice {
+        FirstConvexityPoint::Arc2 => Some(arc.points[n.saturating_sub(2)]),
+        FirstConvexityPoint::Arc1 => Some(arc.points[n - 1]),
+        FirstConvexityPoint::None => None,
+    };
+    FTail {
+        before,
+        last: arc.b(),
+    }
+}
+
+/// The bounds of step 4 (eq. 15–19).
+struct Bounds {
+    b_l: f64,
+    b_u: f64,
+    l_opcp: f64,
+}
+
+impl Bounds {
+    fn upper(&self) -> f64 {
+        self.b_u.min(self.l_opcp)
+    }
+}
+
+fn bounds(f: Point2, p1: Point2, p2: Option<Point2>, y_prev: f64, dtheta: f64) -> Bounds {
+    let b_u = p2
+        .and_then(|p2| y_intercept(p1, p2))
+        .unwrap_or(f64::INFINITY);
+    let b_l = y_intercept(f, p1).unwrap_or(f64::INFINITY);
+    Bounds {
+        b_l,
+        b_u,
+        l_opcp: eq::l_opcp(f, y_prev, dtheta),
+    }
+}
+
+/// The step loop (ALGORITHM.md "One step n").
+fn run(design: &Design, options: &SolverOptions, arc: &ArcBc, sink: &mut impl Sink) -> Summary {
+    let n_steps = options.steps;
+    let dtheta = design.range / n_steps as f64;
+    let dl_i1 = design.r1 * dtheta;
+    let (f, e) = (design.f, design.e);
+    let mut contact = EContact { j: 0, q: arc.c() };
+    let mut tail = initial_tail(arc, options.first_convexity_point);
+    let mut y_prev = arc.b().y;
+    let mut errors = ErrorTracker::default();
+    for n in 1..=n_steps {
+        let angle = n as f64 * dtheta;
+        let rot = Rotation::cw(angle);
+        // E side, eq. 10–11.
+        let next = e_contact(arc, e, &rot, contact.j);
+        let dl_d = arc.cumulative[next.j] - arc.cumulative[contact.j];
+        let dl_i3 = dist(next.q, e) - dist(contact.q, e);
+        contact = next;
+        // F side, bounds (eq. 15–19).
+        let p_prev = Point2::new(0.0, y_prev);
+        let p1 = rot.apply(tail.last);
+        let p2 = tail.before.map(|p| rot.apply(p));
+        let b = bounds(f, p1, p2, y_prev, dtheta);
+        let fail = |reason| Summary {
+            failure: Some(Failure { step: n, reason }),
+            errors: errors.figures(),
+            steps_done: n - 1,
+        };
+        if !(b.b_l <= b.upper()) {
+            return fail(FailureReason::Bounds);
+        }
+        // Equation 12, upper root; clamp or fail when there is none.
+        let target = dist(f, p_prev) - dl_i1 - dl_i3 + dl_d;
+        let (y, bound) = match (eq::ellipse_axis_root(f, p1, target), options.unsolvable) {
+            (Some(y), _) if y > b.upper() => (b.upper(), Some(Bound::Upper)),
+            (Some(y), _) if y < b.b_l => (b.b_l, Some(Bound::Lower)),
+            (Some(y), _) => (y, None),
+            (None, Unsolvable::Clamp) => (b.b_l, Some(Bound::Lower)),
+            (None, Unsolvable::Fail) => return fail(FailureReason::Unsolvable),
+        };
+        // Eq. 7 and 20–21.
+        let p_n = Point2::new(0.0, y);
+        let dl_i2 = dist(f, p_n) + dist(p_n, p1) - dist(f, p_prev);
+        let e_n = dl_i1 + dl_i2 + dl_i3 - dl_d;
+        errors.add(e_n);
+        // Eq. 14: back to the body frame.
+        let body = Rotation::ccw(angle).apply(p_n);
+        sink.push(
+            Step {
+                n,
+                y,
+                e_n,
+                e_t: errors.e_t,
+                bound,
+                b_l: b.b_l,
+                b_u: b.b_u,
+                l_opcp: b.l_opcp,
+                q_index: contact.j,
+            },
+            body,
+        );
+        tail = FTail {
+            before: Some(tail.last),
+            last: body,
+        };
+        y_prev = y;
+    }
+    Summary {
+        failure: None,
+        errors: errors.figures(),
+        steps_done: n_steps,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::tests::assert_near;
+
+    fn options(steps: usize) -> SolverOptions {
+        SolverOptions {
+            steps,
+            ..SolverOptions::default()
+        }
+    }
+
+    /// ALGORITHM.md reference table.
+    #[test]
+    fn paper_optimum_reference_table() {
+        for (n, e_peak, y1, yn) in [
+            (90, 0.136879149, 27.618545429, 14.894764556),
+            (450, 0.113497387, 27.843898558, 14.895395845),
+        ] {
+            let p = solve(&Design::paper_optimum(), &options(n));
+            assert!(p.satisfied(), "N = {n}: {:?}", p.summary.failure);
+            assert_near!(p.summary.errors.e_peak, e_peak, 1e-6);
+            assert_near!(p.steps[0].y, y1, 1e-6);
+            assert_near!(p.steps[n - 1].y, yn, 1e-6);
+            assert_eq!(p.arc_ab.len(), n);
+        }
+    }
+
+    #[test]
+    fn steep_radius_law_fails_by_bounds_at_step_1() {
+        let design = Design {
+            dc: -0.2,
+            ..Design::paper_optimum()
+        };
+        let s = evaluate(&design, &options(90));
+        assert_eq!(
+            s.failure,
+            Some(Failure {
+                step: 1,
+                reason: FailureReason::Bounds
+            })
+        );
+    }
+
+    #[test]
+    fn circle_arc_bc() {
+        let design = Design {
+            dc: 0.0,
+            ..Design::paper_optimum()
+        };
+        let s = evaluate(&design, &options(90));
+        assert!(s.satisfied());
+        assert_near!(s.errors.e_peak, -2.819, 1e-3);
+    }
+
+    #[test]
+    fn evaluate_agrees_with_solve() {
+        let p = solve(&Design::paper_optimum(), &options(90));
+        let s = evaluate(&Design::paper_optimum(), &options(90));
+        assert_eq!(p.summary, s);
+        assert_near!(p.steps.last().expect("steps").e_t, s.errors.e_final, 0.0);
+    }
+
+    /// The incremental tangent search finds the same index as a full scan of the arc.
+    #[test]
+    fn incremental_e_contact_matches_full_scan() {
+        for (ex, ey, l_oc, dc) in [
+            (36.0, -20.0, 36.0, -0.09),
+            (40.0, -10.0, 40.0, -0.15),
+            (20.0, -40.0, 20.0, 0.0),
+            (30.0, -30.0, 34.0, -0.05),
+        ] {
+            let design = Design {
+                e: Point2::new(ex, ey),
+                l_oc,
+                dc,
+                ..Design::paper_optimum()
+            };
+            let p = solve(&design, &options(90));
+            let to_o = Point2::origin() - design.e;
+            for step in &p.steps {
+                let rot = Rotation::cw(step.n as f64 * p.step_angle());
+                let angles: Vec<f64> = p
+                    .arc_bc
+                    .points
+                    .iter()
+                    .map(|&r| signed_angle(to_o, rot.apply(r) - design.e))
+                    .collect();
+                let min = angles.iter().cloned().fold(f64::INFINITY, f64::min);
+                let full = angles.iter().position(|&a| a == min).expect("non-empty");
+                assert_eq!(step.q_index, full, "step {} of {design:?}", step.n);
+            }
+        }
+    }
+}
