@@ -48,6 +48,15 @@ pub enum Method {
     Paper,
 }
 
+impl Method {
+    /// The name used in spec files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Paper => "paper",
+        }
+    }
+}
+
 /// The point that stands before B for the convexity bound of step 1.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -102,5 +111,68 @@ impl Design {
             l_oc: 36.0,
             dc: -0.09,
         }
+    }
+}
+
+/// Manufacturing parameters of the part (the spec's `part:` section), mm.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct PartParams {
+    /// Cable diameter.
+    pub cable_diameter: f64,
+    /// Smallest radius the cable may be bent around.
+    pub cable_min_bend_radius: f64,
+    /// Clearance: pins beyond the cable radius; groove width beyond the cable diameter.
+    pub clearance: f64,
+    /// Groove width (axial), ≥ cable diameter + clearance.
+    pub groove_width: f64,
+    /// Flange height beyond the profile (radial).
+    pub flange_height: f64,
+    /// Flange thickness (axial).
+    pub flange_thickness: f64,
+    /// Shaft diameter the bore is made for.
+    pub bore_diameter: f64,
+    /// Added to the bore diameter for the fit.
+    pub bore_fit_clearance: f64,
+    /// Depth of a D-flat on the bore, measured from the bore circle; `None` = round bore.
+    pub bore_d_flat: Option<f64>,
+    /// GT2 (2 mm pitch) timing hub: number of teeth.
+    pub hub_teeth: u32,
+    /// Hub width (axial).
+    pub hub_width: f64,
+    /// Added to the belt tooth width when cutting the hub's grooves.
+    pub hub_tooth_allowance: f64,
+    /// Radial set-screw hole through the hub (diameter, e.g. 3 for M3); `None` = no hole.
+    pub set_screw_diameter: Option<f64>,
+    /// Largest distance of an exported polyline from the true curve.
+    pub chord_tolerance: f64,
+    /// Laser kerf (width of the cut); contours are offset by half of it. 0 = none.
+    pub kerf: f64,
+}
+
+impl Default for PartParams {
+    fn default() -> Self {
+        PartParams {
+            cable_diameter: 1.0,
+            cable_min_bend_radius: 2.0,
+            clearance: 0.3,
+            groove_width: 1.5,
+            flange_height: 3.0,
+            flange_thickness: 2.0,
+            bore_diameter: 5.0,
+            bore_fit_clearance: 0.1,
+            bore_d_flat: Some(0.5),
+            hub_teeth: 20,
+            hub_width: 7.0,
+            hub_tooth_allowance: 0.2,
+            set_screw_diameter: Some(3.0),
+            chord_tolerance: 0.005,
+            kerf: 0.0,
+        }
+    }
+}
+
+impl PartParams {
+    pub fn cable_radius(&self) -> f64 {
+        0.5 * self.cable_diameter
     }
 }

@@ -6,8 +6,10 @@
 //! inside. The spec loader converts degrees to radians once; exporters convert back.
 
 pub mod design;
+pub mod export;
 pub mod geom;
 pub mod profile;
+pub mod spec;
 
 pub use design::{Design, FirstConvexityPoint, Method, SolverOptions, Unsolvable};
 pub use geom::{Point2, Vec2};

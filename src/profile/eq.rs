@@ -41,7 +41,8 @@ pub fn ellipse_axis_root(f: Point2, p: Point2, t: f64) -> Option<f64> {
     let mut y = (-qb + disc.sqrt()) / (2.0 * qa);
     for _ in 0..3 {
         let g = cable_via_axis(f, p, y) - t;
-        let slope = (y - f.y) / dist(f, Point2::new(0.0, y)) + (y - p.y) / dist(p, Point2::new(0.0, y));
+        let slope =
+            (y - f.y) / dist(f, Point2::new(0.0, y)) + (y - p.y) / dist(p, Point2::new(0.0, y));
         // Near the minimum the slope vanishes and the quadratic root is already the best answer.
         if slope.abs() < 1e-9 {
             break;

@@ -10,6 +10,7 @@
 
 pub mod arc_bc;
 pub mod eq;
+pub mod outline;
 pub mod paper;
 
 pub use arc_bc::ArcBc;

@@ -1,0 +1,34 @@
+//! The commands of the binary: each turns validated input into files and printed summaries.
+//! The only place that prints.
+
+mod build;
+mod check;
+
+use crate::cli::{Cli, Command};
+use std::process::ExitCode;
+
+/// How a command that ran to its end went.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Outcome {
+    /// Everything succeeded.
+    Success,
+    /// The design is unsatisfied or failed validation (exit 1).
+    DesignFailed,
+}
+
+impl From<Outcome> for ExitCode {
+    fn from(o: Outcome) -> Self {
+        match o {
+            Outcome::Success => ExitCode::SUCCESS,
+            Outcome::DesignFailed => ExitCode::from(1),
+        }
+    }
+}
+
+/// Runs the parsed command line.
+pub fn run(cli: Cli) -> anyhow::Result<Outcome> {
+    match cli.command {
+        Command::Check { spec, json } => check::run(&spec, json),
+        Command::Build { spec, output } => build::run(&spec, &output),
+    }
+}

@@ -1,0 +1,34 @@
+//! Serialisers of finished results: each takes validated data and a writer, no geometry here.
+//!
+//! `write_atomic` puts a file in place only once it is complete (temporary file + rename), so
+//! a killed process leaves the old file or none.
+
+pub mod report;
+
+use std::io::{self, BufWriter, Write};
+use std::path::Path;
+
+/// Writes `bytes` to `path` through a temporary file in the same folder and a rename.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let mut tmp = tempfile::Builder::new()
+        .prefix(".pulleygen-")
+        .suffix(".tmp")
+        .tempfile_in(dir)?;
+    {
+        let mut w = BufWriter::new(tmp.as_file_mut());
+        w.write_all(bytes)?;
+        w.flush()?;
+    }
+    tmp.as_file().sync_all()?;
+    tmp.persist(path).map_err(|e| e.error)?;
+    Ok(())
+}
+
+/// −0 becomes 0, so that outputs do not depend on the sign of a rounded zero.
+pub fn norm_zero(v: f64) -> f64 {
+    if v == 0.0 { 0.0 } else { v }
+}

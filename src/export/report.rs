@@ -1,0 +1,162 @@
+//! report.json: the spec echo, the solver's outcome and step record, the derived figures.
+//!
+//! Takes a `Spec` and its `Profile`; gives JSON (lengths in mm, angles in degrees). Keys are
+//! stable; numbers are printed by serde_json (shortest round-trip form) with −0 normalised.
+
+use super::norm_zero;
+use crate::design::{FirstConvexityPoint, Method, Unsolvable};
+use crate::geom::Point2;
+use crate::profile::{Bound, Failure, Profile};
+use crate::spec::Spec;
+use serde::Serialize;
+use std::io::{self, Write};
+
+/// Figures derived from a run that `check` prints and the report stores.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Figures {
+    /// r1·Θ: cable change on Pulley 2 without compensation.
+    pub uncompensated_change: f64,
+    /// Predicted upper-joint coupling angle (degrees): e_peak / upper_pulley_radius.
+    pub coupling_angle_deg: f64,
+    /// Coupling angle a circular pulley would leave (degrees): r1·Θ / upper_pulley_radius.
+    pub uncompensated_coupling_angle_deg: f64,
+    pub steps_on_lower_bound: usize,
+    pub steps_on_upper_bound: usize,
+    pub steps_free: usize,
+}
+
+impl Figures {
+    pub fn new(spec: &Spec, profile: &Profile) -> Self {
+        let (lower, upper, free) = profile.bound_counts();
+        let change = spec.design.r1 * spec.design.range;
+        Figures {
+            uncompensated_change: change,
+            coupling_angle_deg: (profile.summary.errors.e_peak / spec.upper_pulley_radius)
+                .to_degrees(),
+            uncompensated_coupling_angle_deg: (change / spec.upper_pulley_radius).to_degrees(),
+            steps_on_lower_bound: lower,
+            steps_on_upper_bound: upper,
+            steps_free: free,
+        }
+    }
+}
+
+/// The spec as the solver saw it, in file units.
+#[derive(Serialize)]
+struct SpecEcho {
+    name: String,
+    range_deg: f64,
+    pulley_radius: f64,
+    upper_pulley_radius: f64,
+    f: [f64; 2],
+    e: [f64; 2],
+    l_oc: f64,
+    dc: f64,
+    method: Method,
+    steps: usize,
+    first_convexity_point: FirstConvexityPoint,
+    unsolvable: Unsolvable,
+}
+
+#[derive(Serialize)]
+struct StepOut {
+    n: usize,
+    angle_deg: f64,
+    y: f64,
+    e_n: f64,
+    e_t: f64,
+    bound: Option<Bound>,
+    b_l: f64,
+    b_u: Option<f64>,
+    l_opcp: Option<f64>,
+    q_index: usize,
+}
+
+#[derive(Serialize)]
+struct ReportOut<'a, V: Serialize> {
+    pulleygen_version: &'static str,
+    spec: SpecEcho,
+    status: &'static str,
+    failure: Option<Failure>,
+    e_peak: f64,
+    e_max_eq21: f64,
+    e_final: f64,
+    figures: Figures,
+    steps: Vec<StepOut>,
+    arc_ab: Vec<[f64; 2]>,
+    arc_bc: Vec<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    validation: Option<&'a V>,
+}
+
+fn xy(p: &Point2) -> [f64; 2] {
+    [norm_zero(p.x), norm_zero(p.y)]
+}
+
+fn finite(v: f64) -> Option<f64> {
+    v.is_finite().then_some(norm_zero(v))
+}
+
+/// Status word of a profile.
+pub fn status_word(profile: &Profile) -> &'static str {
+    if profile.satisfied() {
+        "satisfied"
+    } else {
+        "unsatisfied"
+    }
+}
+
+/// Writes the report; `validation` (any serialisable findings) is stored when given.
+pub fn write<V: Serialize>(
+    spec: &Spec,
+    profile: &Profile,
+    validation: Option<&V>,
+    w: impl Write,
+) -> io::Result<()> {
+    let d = &spec.design;
+    let dtheta = profile.step_angle();
+    let errors = profile.summary.errors;
+    let out = ReportOut {
+        pulleygen_version: env!("CARGO_PKG_VERSION"),
+        spec: SpecEcho {
+            name: spec.name.clone(),
+            range_deg: d.range.to_degrees(),
+            pulley_radius: d.r1,
+            upper_pulley_radius: spec.upper_pulley_radius,
+            f: xy(&d.f),
+            e: xy(&d.e),
+            l_oc: d.l_oc,
+            dc: d.dc,
+            method: spec.solver.method,
+            steps: spec.solver.steps,
+            first_convexity_point: spec.solver.first_convexity_point,
+            unsolvable: spec.solver.unsolvable,
+        },
+        status: status_word(profile),
+        failure: profile.summary.failure,
+        e_peak: norm_zero(errors.e_peak),
+        e_max_eq21: norm_zero(errors.e_max_eq21),
+        e_final: norm_zero(errors.e_final),
+        figures: Figures::new(spec, profile),
+        steps: profile
+            .steps
+            .iter()
+            .map(|s| StepOut {
+                n: s.n,
+                angle_deg: norm_zero((s.n as f64 * dtheta).to_degrees()),
+                y: norm_zero(s.y),
+                e_n: norm_zero(s.e_n),
+                e_t: norm_zero(s.e_t),
+                bound: s.bound,
+                b_l: norm_zero(s.b_l),
+                b_u: finite(s.b_u),
+                l_opcp: finite(s.l_opcp),
+                q_index: s.q_index,
+            })
+            .collect(),
+        arc_ab: profile.arc_ab.iter().map(xy).collect(),
+        arc_bc: profile.arc_bc.points.iter().map(xy).collect(),
+        validation,
+    };
+    serde_json::to_writer_pretty(w, &out).map_err(io::Error::other)
+}

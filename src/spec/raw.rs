@@ -1,0 +1,151 @@
+//! The serde mirror of the spec file (format version 1): every value keeps its YAML location.
+//!
+//! Nothing here is checked beyond its type; `spec::validate` turns a `RawSpec` into a `Spec`.
+
+use crate::design::{FirstConvexityPoint, Method, Unsolvable};
+use serde::Deserialize;
+use serde_saphyr::Spanned;
+
+/// A scalar with its location.
+pub type Num = Spanned<f64>;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawSpec {
+    pub pulleygen: Spanned<i64>,
+    pub name: Spanned<String>,
+    pub joint: RawJoint,
+    pub pins: RawPins,
+    pub arc_bc: RawArcBc,
+    pub solver: RawSolver,
+    #[serde(default)]
+    pub part: Option<RawPart>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawJoint {
+    pub range_deg: Num,
+    pub pulley_radius: Num,
+    #[serde(default)]
+    pub upper_pulley_radius: Option<Num>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPins {
+    pub f: Spanned<[f64; 2]>,
+    pub e: Spanned<RawPinE>,
+}
+
+/// Pin E: `[x, y]`, or `{y: …}` with x = arc_bc.l_oc.
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+pub enum RawPinE {
+    Xy([f64; 2]),
+    BelowC(RawPinEBelowC),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPinEBelowC {
+    pub y: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawArcBc {
+    pub l_oc: Num,
+    pub dc: Num,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawSolver {
+    pub method: Spanned<Method>,
+    pub steps: Spanned<i64>,
+    #[serde(default)]
+    pub first_convexity_point: Option<Spanned<FirstConvexityPoint>>,
+    #[serde(default)]
+    pub unsolvable: Option<Spanned<Unsolvable>>,
+}
+
+/// `part:` — every key optional, defaults in `PartParams::default()`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPart {
+    #[serde(default)]
+    pub cable: Option<RawCable>,
+    #[serde(default)]
+    pub clearance: Option<Num>,
+    #[serde(default)]
+    pub groove: Option<RawGroove>,
+    #[serde(default)]
+    pub flange: Option<RawFlange>,
+    #[serde(default)]
+    pub bore: Option<RawBore>,
+    #[serde(default)]
+    pub hub: Option<RawHub>,
+    #[serde(default)]
+    pub export: Option<RawExport>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawCable {
+    #[serde(default)]
+    pub diameter: Option<Num>,
+    #[serde(default)]
+    pub min_bend_radius: Option<Num>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawGroove {
+    #[serde(default)]
+    pub width: Option<Num>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawFlange {
+    #[serde(default)]
+    pub height: Option<Num>,
+    #[serde(default)]
+    pub thickness: Option<Num>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawBore {
+    #[serde(default)]
+    pub diameter: Option<Num>,
+    #[serde(default)]
+    pub fit_clearance: Option<Num>,
+    /// Depth of the D-flat; `null` or 0 = round bore.
+    #[serde(default)]
+    pub d_flat: Option<Spanned<Option<f64>>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawHub {
+    #[serde(default)]
+    pub teeth: Option<Spanned<i64>>,
+    #[serde(default)]
+    pub width: Option<Num>,
+    #[serde(default)]
+    pub tooth_allowance: Option<Num>,
+    /// Set-screw hole diameter (3 = M3); `null` = none.
+    #[serde(default)]
+    pub set_screw: Option<Spanned<Option<f64>>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawExport {
+    #[serde(default)]
+    pub chord_tolerance: Option<Num>,
+    #[serde(default)]
+    pub kerf: Option<Num>,
+}
