@@ -141,6 +141,14 @@ impl Bounds {
     fn upper(&self) -> f64 {
         self.b_u.min(self.l_opcp)
     }
+
+    /// b_l ≤ min(b_u, l_OPcp); a NaN bound is never admissible.
+    fn admissible(&self) -> bool {
+        matches!(
+            self.b_l.partial_cmp(&self.upper()),
+            Some(std::cmp::Ordering::Less | std::cmp::Ordering::Equal)
+        )
+    }
 }
 
 fn bounds(f: Point2, p1: Point2, p2: Option<Point2>, y_prev: f64, dtheta: f64) -> Bounds {
@@ -183,7 +191,7 @@ fn run(design: &Design, options: &SolverOptions, arc: &ArcBc, sink: &mut impl Si
             errors: errors.figures(),
             steps_done: n - 1,
         };
-        if !(b.b_l <= b.upper()) {
+        if !b.admissible() {
             return fail(FailureReason::Bounds);
         }
         // Equation 12, upper root; clamp or fail when there is none.

@@ -432,7 +432,7 @@ fn optional_num(
     let Some(v) = v else { return default };
     match v.value {
         None => None,
-        Some(x) if x == 0.0 => None,
+        Some(0.0) => None,
         Some(x) => {
             if !(x.is_finite() && x > 0.0 && x <= 100.0) {
                 c.report(
@@ -456,7 +456,7 @@ pub fn gt2_root_diameter(teeth: u32) -> f64 {
 pub const MIN_HUB_WALL: f64 = 1.0;
 
 fn check_part_consistency(raw: &RawPart, p: &PartParams, c: &mut Checker) {
-    let loc_of = |v: Option<&Num>| v.map(|v| v.referenced.clone());
+    let loc_of = |v: Option<&Num>| v.map(|v| v.referenced);
     let groove_loc = loc_of(raw.groove.as_ref().and_then(|g| g.width.as_ref()));
     if p.groove_width < p.cable_diameter + p.clearance {
         c.report_at(
@@ -489,7 +489,7 @@ fn check_part_consistency(raw: &RawPart, p: &PartParams, c: &mut Checker) {
                 .bore
                 .as_ref()
                 .and_then(|b| b.d_flat.as_ref())
-                .map(|v| v.referenced.clone());
+                .map(|v| v.referenced);
             c.report_at(
                 "part.bore.d_flat",
                 loc.as_ref(),
@@ -504,7 +504,7 @@ fn check_part_consistency(raw: &RawPart, p: &PartParams, c: &mut Checker) {
                 .hub
                 .as_ref()
                 .and_then(|h| h.set_screw.as_ref())
-                .map(|v| v.referenced.clone());
+                .map(|v| v.referenced);
             c.report_at(
                 "part.hub.set_screw",
                 loc.as_ref(),
