@@ -51,7 +51,10 @@ fn unsatisfied_exits_1_and_names_step_and_constraint() {
 fn build_writes_the_report_atomically_named_by_the_spec() {
     let dir = tempfile::tempdir().expect("tmp");
     let cfg = root().join("configs/optimal-n90.yaml");
-    let o = run_in(dir.path(), &["build", cfg.to_str().expect("utf8"), "-o", "o"]);
+    let o = run_in(
+        dir.path(),
+        &["build", cfg.to_str().expect("utf8"), "-o", "o"],
+    );
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let report = dir.path().join("o/optimal-n90/report.json");
     let v: serde_json::Value =
@@ -65,53 +68,64 @@ fn build_writes_the_report_atomically_named_by_the_spec() {
     assert!(left.is_empty(), "{left:?}");
 }
 
-/// (description, spec text, strings the error must contain)
-fn bad_specs() -> Vec<(&'static str, String, Vec<&'static str>)> {
-    vec![
-        ("version", optimal_with("pulleygen: 1", "pulleygen: 2"), vec!["pulleygen = 2", "line 3 column 12", "expected 1"]),
-        ("unknown key", optimal_with("  dc: -0.09", "  dc: -0.09\n  dcc: 1"), vec!["arc_bc.dcc", "unknown field `dcc`", "line 15"]),
-        ("duplicate key", optimal_with("  dc: -0.09", "  dc: -0.09\n  dc: 1"), vec!["duplicate mapping key", "dc", "line 15 column 3"]),
-        ("missing key", optimal_with("  dc: -0.09", ""), vec!["arc_bc", "missing field `dc`"]),
-        ("wrong type", optimal_with("  dc: -0.09", "  dc: steep"), vec!["arc_bc.dc", "line 14 column 7", "invalid floating point"]),
-        ("nan", optimal_with("  dc: -0.09", "  dc: .nan"), vec!["arc_bc.dc = NaN", "line 14 column 7"]),
-        ("infinity", optimal_with("l_oc: 36 ", "l_oc: .inf "), vec!["arc_bc.l_oc = inf", "line 13"]),
-        ("steps 1", optimal_with("steps: 450", "steps: 1"), vec!["solver.steps = 1", "2..=100000"]),
-        ("steps huge", optimal_with("steps: 450", "steps: 10000000000"), vec!["solver.steps = 10000000000"]),
-        ("range 0", optimal_with("range_deg: 90", "range_deg: 0"), vec!["joint.range_deg = 0", "(0, 180]"]),
-        ("range 181", optimal_with("range_deg: 90", "range_deg: 181"), vec!["joint.range_deg = 181"]),
-        ("negative radius", optimal_with("pulley_radius: 13", "pulley_radius: -13"), vec!["joint.pulley_radius = -13"]),
-        ("radius law turns negative", optimal_with("dc: -0.09", "dc: -0.5"), vec!["arc_bc.dc = -0.5", "r(90°)", "positive"]),
-        ("pin F inside", optimal_with("f: [-45, 2]", "f: [-20, 2]"), vec!["pins.f", "outside the pulley", "line 10 column 6"]),
-        ("pin E inside", optimal_with("e: [36, -20]", "e: [10, -20]"), vec!["pins.e", "outside the pulley"]),
-        ("pin F on the wrong side", optimal_with("f: [-45, 2]", "f: [45, 2]"), vec!["pins.f", "Fx < 0"]),
-        ("pin with three numbers", optimal_with("f: [-45, 2]", "f: [-45, 2, 3]"), vec!["pins.f", "invalid length 3"]),
-        ("name with slash", optimal_with("name: optimal", "name: a/b"), vec!["name = \"a/b\"", "[A-Za-z0-9._-]"]),
-        ("name with dots", optimal_with("name: optimal", "name: .."), vec!["name = \"..\""]),
-        ("unknown method", optimal_with("method: paper", "method: magic"), vec!["solver.method", "unknown variant `magic`"]),
-        ("unknown switch", optimal_with("unsolvable: clamp", "unsolvable: maybe"), vec!["solver.unsolvable", "maybe"]),
-        ("tab indentation", optimal_with("  l_oc: 36", "\tl_oc: 36"), vec!["line 13"]),
-        ("broken yaml", optimal_with("f: [-45, 2]", "f: [-45, 2"), vec!["line"]),
-        ("groove narrower than cable", optimal_with("  unsolvable: clamp", "  unsolvable: clamp\npart:\n  cable: {diameter: 2}\n  groove: {width: 1.5}"), vec!["part.groove.width = 1.5", "line 22 column 19"]),
-        ("bore larger than hub", optimal_with("  unsolvable: clamp", "  unsolvable: clamp\npart:\n  bore: {diameter: 12}"), vec!["part.bore.diameter = 12", "root diameter"]),
-        ("empty", String::new(), vec!["empty"]),
-    ]
+/// Expectations of a corpus file: its `# expect: …` lines, or those of `NAME.expect`.
+fn expectations(path: &std::path::Path) -> Vec<String> {
+    let sidecar = path.with_extension("expect");
+    let text = std::fs::read_to_string(if sidecar.exists() { &sidecar } else { path })
+        .expect("readable corpus file");
+    text.lines()
+        .filter_map(|l| l.strip_prefix("# expect: "))
+        .map(str::to_string)
+        .collect()
 }
 
+/// Every spec under tests/bad/ exits 2 for `check` and `build`, naming the file, the key path
+/// and location where it has them, and `build` writes nothing.
 #[test]
-fn bad_specs_exit_2_naming_file_key_and_location_and_write_nothing() {
+fn bad_spec_corpus_exits_2_naming_file_key_and_location_and_writes_nothing() {
+    let corpus = root().join("tests/bad");
+    let mut specs: Vec<_> = std::fs::read_dir(&corpus)
+        .expect("tests/bad")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
+        .collect();
+    specs.sort();
+    assert!(specs.len() >= 40, "only {} bad specs", specs.len());
     let dir = tempfile::tempdir().expect("tmp");
-    for (what, text, needles) in bad_specs() {
-        let spec = dir.path().join("bad.yaml");
-        std::fs::write(&spec, &text).expect("write");
-        for cmd in ["check", "build"] {
-            let o = run_in(dir.path(), &[cmd, "bad.yaml", "-o", "out"][..if cmd == "check" { 2 } else { 4 }]);
+    for spec in specs {
+        let needles = expectations(&spec);
+        assert!(
+            !needles.is_empty(),
+            "{} has no # expect: line",
+            spec.display()
+        );
+        let name = spec
+            .file_name()
+            .expect("name")
+            .to_string_lossy()
+            .into_owned();
+        let arg = spec.to_str().expect("utf8");
+        for args in [vec!["check", arg], vec!["build", arg, "-o", "out"]] {
+            let o = run_in(dir.path(), &args);
             let err = stderr(&o);
-            assert_eq!(o.status.code(), Some(2), "{what} ({cmd}): {err}");
-            assert!(err.contains("bad.yaml"), "{what} ({cmd}) does not name the file: {err}");
+            assert_eq!(o.status.code(), Some(2), "{name} ({}): {err}", args[0]);
+            assert!(
+                err.contains(&name),
+                "{name} ({}) does not name the file: {err}",
+                args[0]
+            );
             for n in &needles {
-                assert!(err.contains(n), "{what} ({cmd}): {n:?} missing in: {err}");
+                assert!(
+                    err.contains(n.as_str()),
+                    "{name} ({}): {n:?} missing in: {err}",
+                    args[0]
+                );
             }
-            assert!(!dir.path().join("out").exists(), "{what}: build wrote output");
+            assert!(o.stdout.is_empty(), "{name}: printed to stdout");
+            assert!(
+                !dir.path().join("out").exists(),
+                "{name}: build wrote output"
+            );
         }
     }
 }
@@ -125,14 +139,22 @@ fn binary_and_missing_files_are_refused() {
     assert!(stderr(&o).contains("bin.yaml: not UTF-8"), "{}", stderr(&o));
     let o = run_in(dir.path(), &["check", "missing.yaml"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("missing.yaml: cannot read"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("missing.yaml: cannot read"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]
 fn every_config_loads() {
     for entry in std::fs::read_dir(root().join("configs")).expect("configs") {
         let path = entry.expect("entry").path();
-        let name = path.file_name().expect("name").to_string_lossy().into_owned();
+        let name = path
+            .file_name()
+            .expect("name")
+            .to_string_lossy()
+            .into_owned();
         if !name.ends_with(".yaml") || name.contains("search") {
             continue;
         }

@@ -67,7 +67,10 @@ pub fn parse(text: &str, file: &Path) -> Result<Spec, SpecError> {
 
 /// Deserialises YAML strictly into `T`, with the key path and location of any error.
 pub fn parse_yaml<T: DeserializeOwned>(text: &str, file: &Path) -> Result<T, SpecError> {
-    if text.trim().is_empty() {
+    let blank = text
+        .lines()
+        .all(|l| l.trim().is_empty() || l.trim_start().starts_with('#'));
+    if blank {
         return Err(SpecError::Syntax {
             file: file.to_path_buf(),
             path: String::new(),
@@ -471,7 +474,12 @@ fn check_part_consistency(raw: &RawPart, p: &PartParams, c: &mut Checker) {
     }
     let root = gt2_root_diameter(p.hub_teeth);
     let bore = p.bore_diameter + p.bore_fit_clearance;
-    if bore + 2.0 * MIN_HUB_WALL > root {
+    let teeth_given_ok = raw
+        .hub
+        .as_ref()
+        .and_then(|h| h.teeth.as_ref())
+        .is_none_or(|t| (10..=200).contains(&t.value));
+    if teeth_given_ok && bore + 2.0 * MIN_HUB_WALL > root {
         let bore_loc = loc_of(raw.bore.as_ref().and_then(|b| b.diameter.as_ref()));
         c.report_at(
             "part.bore.diameter",
