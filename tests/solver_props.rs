@@ -1,0 +1,70 @@
+//! Property tests over random valid designs: the solver never panics, satisfied results are
+//! finite, and a failure always names a step inside the run.
+
+use proptest::prelude::*;
+use pulleygen::{Design, FirstConvexityPoint, Point2, SolverOptions, Unsolvable, profile};
+
+fn design() -> impl Strategy<Value = Design> {
+    (
+        (-120.0..-30.0f64, -15.0..20.0f64),
+        (5.0..60.0f64, -50.0..-3.0f64),
+        (10.0..50.0f64, -0.3..0.15f64),
+        (1.0..30.0f64, 5.0..180.0f64),
+    )
+        .prop_map(|((fx, fy), (ex, ey), (l_oc, dc), (r1, range_deg))| Design {
+            range: range_deg.to_radians(),
+            r1,
+            f: Point2::new(fx, fy),
+            e: Point2::new(ex, ey),
+            l_oc,
+            dc,
+        })
+        .prop_filter("valid spec: positive radius law, pins outside", |d| {
+            d.radius_b() > 0.0
+                && d.f.coords.norm() > d.arc_max_radius()
+                && d.e.coords.norm() > d.arc_max_radius()
+        })
+}
+
+fn options() -> impl Strategy<Value = SolverOptions> {
+    (
+        2usize..600,
+        prop_oneof![
+            Just(FirstConvexityPoint::Arc2),
+            Just(FirstConvexityPoint::Arc1),
+            Just(FirstConvexityPoint::None)
+        ],
+        prop_oneof![Just(Unsolvable::Clamp), Just(Unsolvable::Fail)],
+    )
+        .prop_map(|(steps, first_convexity_point, unsolvable)| SolverOptions {
+            steps,
+            first_convexity_point,
+            unsolvable,
+            ..SolverOptions::default()
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+
+    #[test]
+    fn solver_never_panics_and_satisfied_results_are_finite(d in design(), o in options()) {
+        let p = profile::solve(&d, &o);
+        let e = p.summary.errors;
+        match p.summary.failure {
+            None => {
+                prop_assert_eq!(p.steps.len(), o.steps);
+                prop_assert_eq!(p.arc_ab.len(), o.steps);
+                prop_assert!(e.e_peak.is_finite() && e.e_max_eq21.is_finite() && e.e_final.is_finite());
+                prop_assert!(p.arc_ab.iter().all(|q| q.x.is_finite() && q.y.is_finite()));
+                prop_assert!(p.steps.iter().all(|s| s.y.is_finite() && s.e_t.is_finite()));
+                prop_assert!(e.e_peak.abs() >= e.e_final.abs());
+            }
+            Some(f) => {
+                prop_assert!(f.step >= 1 && f.step <= o.steps);
+                prop_assert_eq!(p.steps.len(), f.step - 1);
+            }
+        }
+        prop_assert_eq!(profile::evaluate(&d, &o), p.summary);
+    }
+}
