@@ -6,6 +6,7 @@
 //! inside. The spec loader converts degrees to radians once; exporters convert back.
 
 pub mod design;
+pub mod diff;
 pub mod export;
 pub mod geom;
 pub mod profile;

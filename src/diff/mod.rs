@@ -1,0 +1,95 @@
+//! Geometry diff of two output files of one kind (report JSON, STL, DXF, SVG).
+//!
+//! Takes two paths and a tolerance (mm); gives a `Diff`: the largest geometric distance found
+//! and every difference beyond the tolerance, in words. Files are parsed and compared as
+//! geometry, never byte for byte, so that golden files survive platform rounding.
+
+mod dxf;
+mod json;
+mod polyline;
+mod stl;
+mod svg;
+
+use std::path::{Path, PathBuf};
+
+/// The file kinds `compare` understands, by extension.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    Report,
+    Stl,
+    Dxf,
+    Svg,
+}
+
+impl Kind {
+    /// The kind of `path` from its extension.
+    pub fn of(path: &Path) -> Option<Kind> {
+        match path.extension()?.to_str()?.to_ascii_lowercase().as_str() {
+            "json" => Some(Kind::Report),
+            "stl" => Some(Kind::Stl),
+            "dxf" => Some(Kind::Dxf),
+            "svg" => Some(Kind::Svg),
+            _ => None,
+        }
+    }
+}
+
+/// The outcome of a comparison.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Diff {
+    /// Largest distance (mm) or number difference found, whether within tolerance or not.
+    pub largest: f64,
+    /// Differences beyond the tolerance, each in words.
+    pub differences: Vec<String>,
+}
+
+impl Diff {
+    /// True when nothing differs beyond the tolerance.
+    pub fn within_tolerance(&self) -> bool {
+        self.differences.is_empty()
+    }
+
+    fn note(&mut self, what: String) {
+        self.differences.push(what);
+    }
+
+    fn distance(&mut self, d: f64) {
+        if d > self.largest || d.is_nan() {
+            self.largest = d;
+        }
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum DiffError {
+    #[error("{0}: cannot read: {1}")]
+    Read(PathBuf, #[source] std::io::Error),
+    #[error("{0}: not a valid {1} file: {2}")]
+    Parse(PathBuf, &'static str, String),
+    #[error("{a} and {b} are not files of one known kind (.json, .stl, .dxf, .svg)")]
+    Kinds { a: PathBuf, b: PathBuf },
+}
+
+/// Compares `a` and `b` with tolerance `tol` (mm, or absolute for report numbers).
+pub fn compare(a: &Path, b: &Path, tol: f64) -> Result<Diff, DiffError> {
+    let kinds = (Kind::of(a), Kind::of(b));
+    let kind = match kinds {
+        (Some(x), Some(y)) if x == y => x,
+        _ => {
+            return Err(DiffError::Kinds {
+                a: a.to_path_buf(),
+                b: b.to_path_buf(),
+            });
+        }
+    };
+    match kind {
+        Kind::Report => json::compare(a, b, tol),
+        Kind::Stl => stl::compare(a, b, tol),
+        Kind::Dxf => dxf::compare(a, b, tol),
+        Kind::Svg => svg::compare(a, b, tol),
+    }
+}
+
+fn read(path: &Path) -> Result<Vec<u8>, DiffError> {
+    std::fs::read(path).map_err(|e| DiffError::Read(path.to_path_buf(), e))
+}
