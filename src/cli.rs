@@ -31,4 +31,14 @@ pub enum Command {
         #[arg(short, long, default_value = "out")]
         output: PathBuf,
     },
+    /// Compare two files of one kind (.json report, .stl, .dxf, .svg) by geometry.
+    ///
+    /// Exit 0 when they agree within the tolerance, 1 with what differs.
+    Diff {
+        a: PathBuf,
+        b: PathBuf,
+        /// Largest allowed distance in mm (absolute difference for report numbers).
+        #[arg(long, default_value_t = 1e-6)]
+        tol: f64,
+    },
 }

@@ -25,6 +25,6 @@ pub fn run(path: &Path, output: &Path) -> anyhow::Result<Outcome> {
     Ok(if profile.satisfied() {
         Outcome::Success
     } else {
-        Outcome::DesignFailed
+        Outcome::Failure
     })
 }

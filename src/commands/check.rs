@@ -20,7 +20,7 @@ pub fn run(path: &Path, json: bool) -> anyhow::Result<Outcome> {
     Ok(if profile.satisfied() {
         Outcome::Success
     } else {
-        Outcome::DesignFailed
+        Outcome::Failure
     })
 }
 

@@ -3,6 +3,7 @@
 
 mod build;
 mod check;
+mod diff;
 
 use crate::cli::{Cli, Command};
 use std::process::ExitCode;
@@ -12,15 +13,15 @@ use std::process::ExitCode;
 pub enum Outcome {
     /// Everything succeeded.
     Success,
-    /// The design is unsatisfied or failed validation (exit 1).
-    DesignFailed,
+    /// The design is unsatisfied or invalid, or compared files differ (exit 1).
+    Failure,
 }
 
 impl From<Outcome> for ExitCode {
     fn from(o: Outcome) -> Self {
         match o {
             Outcome::Success => ExitCode::SUCCESS,
-            Outcome::DesignFailed => ExitCode::from(1),
+            Outcome::Failure => ExitCode::from(1),
         }
     }
 }
@@ -30,5 +31,6 @@ pub fn run(cli: Cli) -> anyhow::Result<Outcome> {
     match cli.command {
         Command::Check { spec, json } => check::run(&spec, json),
         Command::Build { spec, output } => build::run(&spec, &output),
+        Command::Diff { a, b, tol } => diff::run(&a, &b, tol),
     }
 }
