@@ -9,8 +9,11 @@ pub mod design;
 pub mod diff;
 pub mod export;
 pub mod geom;
+pub mod part;
 pub mod profile;
+pub mod search;
 pub mod spec;
+pub mod validate;
 
 pub use design::{Design, FirstConvexityPoint, Method, SolverOptions, Unsolvable};
 pub use geom::{Point2, Vec2};

@@ -1,0 +1,230 @@
+//! Does the cable touch only its own parts? At every angle of the rotation check the F-side
+//! contact must be a point of Arc AB and the E-side contact a point of Arc BC (B belongs to both
+//! parts, C and A to their arcs). The method's error figures assume exactly this.
+//!
+//! Consecutive angles with the same fault make one finding (first angle, last angle, count).
+
+use super::rotation::{Lay, Pin, Sweep};
+use super::{Check, Finding, Location, Severity};
+use crate::profile::outline::{Part, Polyline};
+
+pub(crate) struct ContactCheck {
+    pub findings: Vec<Finding>,
+    /// Checked angles with a fault.
+    pub violations: usize,
+}
+
+/// A fault at one angle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Fault {
+    /// The pin's side of the cable touches a vertex of another part.
+    Touches {
+        pin: Pin,
+        part: Part,
+        vertex: usize,
+    },
+    PinInside(Pin),
+    Straight,
+}
+
+impl Fault {
+    /// Faults of the same kind at neighbouring angles are one finding.
+    fn same_kind(&self, other: &Fault) -> bool {
+        match (self, other) {
+            (
+                Fault::Touches { pin, part, .. },
+                Fault::Touches {
+                    pin: p2, part: q2, ..
+                },
+            ) => pin == p2 && part == q2,
+            (a, b) => a == b,
+        }
+    }
+
+    fn describe(&self) -> String {
+        match self {
+            Fault::Touches { pin, part, .. } => {
+                let own = match pin {
+                    Pin::F => Part::ArcAb,
+                    Pin::E => Part::ArcBc,
+                };
+                format!(
+                    "the cable on the {} side touches {} instead of {}",
+                    pin.name(),
+                    part.name(),
+                    own.name()
+                )
+            }
+            Fault::PinInside(pin) => format!("pin {} is inside the pulley", pin.name()),
+            Fault::Straight => {
+                "the cable runs straight from F to E without touching the pulley".to_string()
+            }
+        }
+    }
+}
+
+fn faults(poly: &Polyline, lay: Lay) -> Vec<Fault> {
+    match lay {
+        Lay::Wrapped { f, e } => {
+            let mut out = Vec::new();
+            // From the F contact the cable wraps back over the edge arriving there; from the E
+            // contact it came over the edge leaving it. That edge's part is the one touched.
+            if !poly.vertex_in(f, Part::ArcAb) {
+                out.push(Fault::Touches {
+                    pin: Pin::F,
+                    part: poly.parts_at(f).0,
+                    vertex: f,
+                });
+            }
+            if !poly.vertex_in(e, Part::ArcBc) {
+                out.push(Fault::Touches {
+                    pin: Pin::E,
+                    part: poly.parts_at(e).1,
+                    vertex: e,
+                });
+            }
+            out
+        }
+        Lay::Straight => vec![Fault::Straight],
+        Lay::PinInside(pin) => vec![Fault::PinInside(pin)],
+    }
+}
+
+/// An open run of one fault over consecutive angles.
+struct Run {
+    fault: Fault,
+    first: f64,
+    last: f64,
+    count: usize,
+    /// Index of the last sample in the run.
+    at: usize,
+}
+
+pub(crate) fn check(poly: &Polyline, sweep: &Sweep) -> ContactCheck {
+    let mut done: Vec<Run> = Vec::new();
+    let mut open: Vec<Run> = Vec::new();
+    let mut violations = 0;
+    for (i, sample) in sweep.samples.iter().enumerate() {
+        let here = faults(poly, sample.lay);
+        violations += usize::from(!here.is_empty());
+        // Runs that do not go on at this angle are finished.
+        let (going, ended): (Vec<Run>, Vec<Run>) = open
+            .into_iter()
+            .partition(|run| run.at + 1 == i && here.iter().any(|f| f.same_kind(&run.fault)));
+        done.extend(ended);
+        open = going;
+        for fault in here {
+            match open.iter_mut().find(|r| r.fault.same_kind(&fault)) {
+                Some(run) => {
+                    run.last = sample.angle;
+                    run.count += 1;
+                    run.at = i;
+                }
+                None => open.push(Run {
+                    fault,
+                    first: sample.angle,
+                    last: sample.angle,
+                    count: 1,
+                    at: i,
+                }),
+            }
+        }
+    }
+    done.extend(open);
+    done.sort_by(|a, b| a.first.total_cmp(&b.first));
+    let findings = done.iter().map(|run| finding(poly, run)).collect();
+    ContactCheck {
+        findings,
+        violations,
+    }
+}
+
+fn finding(poly: &Polyline, run: &Run) -> Finding {
+    let span = if run.count == 1 {
+        format!("at {:.3}°", run.first.to_degrees())
+    } else {
+        format!(
+            "from {:.3}° to {:.3}° ({} checked angles)",
+            run.first.to_degrees(),
+            run.last.to_degrees(),
+            run.count
+        )
+    };
+    let mut location = Location::at_angle(run.first);
+    if let Fault::Touches { part, vertex, .. } = run.fault {
+        location = Location {
+            angle: Some(run.first),
+            ..Location::at_vertex(vertex, part, poly.vertices[vertex])
+        };
+    }
+    Finding {
+        check: Check::Contact,
+        severity: Severity::Error,
+        message: format!("{} {span}", run.fault.describe()),
+        location,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::design::{Design, SolverOptions};
+    use crate::geom::Point2;
+    use crate::profile::{self, outline};
+    use crate::validate::rotation::sweep;
+    use crate::validate::tests::hand_made;
+
+    #[test]
+    fn paper_optimum_touches_only_its_arcs() {
+        let p = profile::solve(
+            &Design::paper_optimum(),
+            &SolverOptions {
+                steps: 90,
+                ..SolverOptions::default()
+            },
+        );
+        let poly = outline::close(&p).polyline(0.005);
+        let c = check(&poly, &sweep(&poly, &p, 10));
+        assert_eq!(c.violations, 0);
+        assert!(c.findings.is_empty());
+    }
+
+    /// A hand-made pulley whose Arc AB ends early at A (120°) and whose Arc BC is a circle
+    /// too far from E, turned through 143°: the E side runs onto Arc AB, the F side onto Line DA.
+    #[test]
+    fn foreign_parts_are_reported_by_side_and_angle() {
+        let mut p = profile::solve(
+            &Design::paper_optimum(),
+            &SolverOptions {
+                steps: 90,
+                ..SolverOptions::default()
+            },
+        );
+        p.design.range = 2.5;
+        let on_circle = |deg: f64| {
+            let a = deg.to_radians();
+            Point2::new(30.0 * a.cos(), 30.0 * a.sin())
+        };
+        let poly = hand_made(vec![on_circle(105.0), on_circle(120.0)]).polyline(0.005);
+        let c = check(&poly, &sweep(&poly, &p, 10));
+        assert!(c.violations > 0);
+        let find = |text: &str| {
+            c.findings
+                .iter()
+                .find(|f| f.message.contains(text))
+                .unwrap_or_else(|| panic!("no '{text}' in {:#?}", c.findings))
+        };
+        let e_side = find("E side touches Arc AB");
+        let f_side = find("F side touches Line DA");
+        for f in [e_side, f_side] {
+            assert_eq!(f.severity, Severity::Error);
+            assert!(f.message.contains("checked angles"), "{}", f.message);
+        }
+        // On the circle E's tangent passes B at 75.7°; the polygon's contact leaves B once E is
+        // in line with the chord B → P (82.7°). F reaches D when in line with A → D (97.6°).
+        let deg = |f: &Finding| f.location.angle.expect("angle").to_degrees();
+        assert!((deg(e_side) - 82.7).abs() < 0.5, "{}", deg(e_side));
+        assert!((deg(f_side) - 97.5).abs() < 0.5, "{}", deg(f_side));
+        assert_eq!(f_side.location.vertex, Some(poly.start_of(Part::ArcCd)));
+    }
+}

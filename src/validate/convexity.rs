@@ -1,0 +1,278 @@
+//! Is the closed polygon as exported simple and convex?
+//!
+//! A closed polygon whose every turn is to the left and whose turns add up to one full turn is
+//! convex and simple. So the check measures the turning angle at every vertex; only when that
+//! test fails does it search for self-intersections edge against edge (O(n²), which a failing
+//! outline can afford), so that a concave but simple outline is told apart from a crossing one.
+
+use super::{Check, Finding, Location, Severity};
+use crate::geom::{Point2, cross};
+use crate::profile::outline::Polyline;
+use std::f64::consts::{PI, TAU};
+
+/// A turn to the right by less than this (radians) counts as straight: the solver's convexity
+/// bound makes three Arc AB points collinear, up to rounding of ~1e-13.
+pub const TURN_TOLERANCE: f64 = 1e-9;
+
+/// Edges shorter than this (mm) are degenerate.
+pub const MIN_EDGE: f64 = 1e-9;
+
+/// At most this many intersecting edge pairs are listed one by one.
+const MAX_LISTED_CROSSINGS: usize = 20;
+
+pub(crate) struct ShapeCheck {
+    pub findings: Vec<Finding>,
+    pub convex: bool,
+    /// Smallest and largest turning angle (radians).
+    pub min_turn: f64,
+    pub max_turn: f64,
+}
+
+/// Signed turning angle at each vertex (> 0 left), in (−π, π].
+fn turns(poly: &Polyline) -> Vec<f64> {
+    (0..poly.len())
+        .map(|i| {
+            let v = &poly.vertices;
+            let a = v[i] - v[poly.prev(i)];
+            let b = v[poly.next(i)] - v[i];
+            cross(a, b).atan2(a.dot(&b))
+        })
+        .collect()
+}
+
+pub(crate) fn check(poly: &Polyline) -> ShapeCheck {
+    let mut findings = Vec::new();
+    if poly.len() < 3 {
+        findings.push(finding(
+            Severity::Error,
+            format!("the outline has {} vertices; a polygon needs 3", poly.len()),
+            Location::default(),
+        ));
+        return ShapeCheck {
+            findings,
+            convex: false,
+            min_turn: 0.0,
+            max_turn: 0.0,
+        };
+    }
+    let mut convex = true;
+    for i in 0..poly.len() {
+        let length = (poly.vertices[poly.next(i)] - poly.vertices[i]).norm();
+        if !(length >= MIN_EDGE) {
+            convex = false;
+            findings.push(finding(
+                Severity::Error,
+                format!(
+                    "edge {i} → {} has zero length ({length:.1e} mm)",
+                    poly.next(i)
+                ),
+                vertex_location(poly, i),
+            ));
+        }
+    }
+    let turns = turns(poly);
+    convex &= concave_runs(poly, &turns, &mut findings);
+    let total: f64 = turns.iter().sum();
+    if (total - TAU).abs() > 1e-6 {
+        convex = false;
+        findings.push(finding(
+            Severity::Error,
+            format!(
+                "the turns add up to {:.3}° instead of 360°: the outline is not one \
+                 counter-clockwise loop",
+                total.to_degrees()
+            ),
+            Location::default(),
+        ));
+    }
+    if !convex {
+        crossings(poly, &mut findings);
+    }
+    let min_turn = turns.iter().cloned().fold(f64::INFINITY, f64::min);
+    let max_turn = turns.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    ShapeCheck {
+        findings,
+        convex,
+        min_turn,
+        max_turn,
+    }
+}
+
+/// One finding per run of consecutive right turns or reversals; true when there is none.
+fn concave_runs(poly: &Polyline, turns: &[f64], findings: &mut Vec<Finding>) -> bool {
+    let bad = |t: f64| t < -TURN_TOLERANCE || t > PI - TURN_TOLERANCE;
+    let mut ok = true;
+    let mut i = 0;
+    while i < turns.len() {
+        if !bad(turns[i]) {
+            i += 1;
+            continue;
+        }
+        ok = false;
+        let first = i;
+        while i < turns.len() && bad(turns[i]) {
+            i += 1;
+        }
+        let last = i - 1;
+        let worst = (first..=last)
+            .min_by(|&a, &b| turns[a].total_cmp(&turns[b]))
+            .unwrap_or(first);
+        let what = if turns[worst] > 0.0 {
+            "reverses (a spike)".to_string()
+        } else {
+            format!("turns right by {:.4}°: concave", -turns[worst].to_degrees())
+        };
+        let span = if first == last {
+            String::new()
+        } else {
+            format!(" ({} vertices {first}…{last} turn right)", last - first + 1)
+        };
+        findings.push(finding(
+            Severity::Error,
+            format!(
+                "the outline {what} at vertex {worst} of {}{span}",
+                poly.part_of_vertex(worst).name()
+            ),
+            vertex_location(poly, worst),
+        ));
+    }
+    ok
+}
+
+/// Reports every pair of non-adjacent edges that touch or cross.
+fn crossings(poly: &Polyline, findings: &mut Vec<Finding>) {
+    let n = poly.len();
+    let v = &poly.vertices;
+    let mut pairs = Vec::new();
+    for i in 0..n {
+        let (a, b) = (v[i], v[poly.next(i)]);
+        for j in i + 2..n {
+            if (j + 1) % n == i {
+                continue;
+            }
+            if segments_meet(a, b, v[j], v[poly.next(j)]) {
+                pairs.push((i, j));
+            }
+        }
+    }
+    for &(i, j) in pairs.iter().take(MAX_LISTED_CROSSINGS) {
+        findings.push(finding(
+            Severity::Error,
+            format!(
+                "the outline intersects itself: edge {i} ({}) meets edge {j} ({})",
+                poly.edge_parts[i].name(),
+                poly.edge_parts[j].name()
+            ),
+            vertex_location(poly, i),
+        ));
+    }
+    if pairs.len() > MAX_LISTED_CROSSINGS {
+        findings.push(finding(
+            Severity::Error,
+            format!(
+                "{} more intersecting edge pairs are not listed",
+                pairs.len() - MAX_LISTED_CROSSINGS
+            ),
+            Location::default(),
+        ));
+    }
+}
+
+/// Whether the closed segments [a, b] and [c, d] share a point.
+fn segments_meet(a: Point2, b: Point2, c: Point2, d: Point2) -> bool {
+    let boxes_overlap = a.x.min(b.x) <= c.x.max(d.x)
+        && c.x.min(d.x) <= a.x.max(b.x)
+        && a.y.min(b.y) <= c.y.max(d.y)
+        && c.y.min(d.y) <= a.y.max(b.y);
+    if !boxes_overlap {
+        return false;
+    }
+    let side = |p: Point2, q: Point2, r: Point2| cross(q - p, r - p);
+    let (d1, d2) = (side(a, b, c), side(a, b, d));
+    let (d3, d4) = (side(c, d, a), side(c, d, b));
+    // With overlapping boxes, collinear touching counts as meeting.
+    d1 * d2 <= 0.0 && d3 * d4 <= 0.0
+}
+
+fn vertex_location(poly: &Polyline, i: usize) -> Location {
+    Location::at_vertex(i, poly.part_of_vertex(i), poly.vertices[i])
+}
+
+fn finding(severity: Severity, message: String, location: Location) -> Finding {
+    Finding {
+        check: Check::Convexity,
+        severity,
+        message,
+        location,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::design::{Design, SolverOptions};
+    use crate::profile::outline::{self, Part};
+    use crate::profile::{self};
+    use crate::validate::tests::hand_made;
+
+    #[test]
+    fn paper_optimum_is_convex() {
+        for steps in [90, 450] {
+            let p = profile::solve(
+                &Design::paper_optimum(),
+                &SolverOptions {
+                    steps,
+                    ..SolverOptions::default()
+                },
+            );
+            let poly = outline::close(&p).polyline(0.005);
+            let shape = check(&poly);
+            assert!(shape.convex, "N = {steps}: {:#?}", shape.findings);
+            assert!(shape.findings.is_empty());
+            assert!(shape.min_turn > -TURN_TOLERANCE);
+        }
+    }
+
+    #[test]
+    fn dent_in_arc_ab_is_flagged_at_its_vertex() {
+        // Arc AB from B = (0, 30) to A = (−20, 0) with a dent at (−10, 10).
+        let arc_ab = vec![
+            Point2::new(-10.0, 25.0),
+            Point2::new(-10.0, 10.0),
+            Point2::new(-20.0, 5.0),
+            Point2::new(-20.0, 0.0),
+        ];
+        let poly = hand_made(arc_ab).polyline(0.005);
+        let dent = poly.start_of(Part::ArcAb) + 2;
+        assert_eq!(poly.vertices[dent], Point2::new(-10.0, 10.0));
+        let shape = check(&poly);
+        assert!(!shape.convex);
+        assert_eq!(shape.findings.len(), 1, "{:#?}", shape.findings);
+        let f = &shape.findings[0];
+        assert_eq!(f.severity, Severity::Error);
+        assert_eq!(f.location.vertex, Some(dent));
+        assert_eq!(f.location.part, Some(Part::ArcAb));
+        assert!(f.message.contains("concave"), "{}", f.message);
+    }
+
+    #[test]
+    fn bow_tie_is_not_simple() {
+        // Arc AB crosses over Arc BC's chord region and back: the loop intersects itself.
+        let arc_ab = vec![
+            Point2::new(25.0, 35.0),
+            Point2::new(20.0, -10.0),
+            Point2::new(-20.0, 0.0),
+        ];
+        let poly = hand_made(arc_ab).polyline(0.005);
+        let shape = check(&poly);
+        assert!(!shape.convex);
+        assert!(
+            shape
+                .findings
+                .iter()
+                .any(|f| f.message.contains("intersects itself")),
+            "{:#?}",
+            shape.findings
+        );
+    }
+}

@@ -1,0 +1,396 @@
+//! Checks on a finished profile and its closed outline: `Profile` + `Outline` + `Limits` →
+//! `Validation` (data, not `Err`).
+//!
+//! Every check reports all its findings, each with a severity, a message and a location. An
+//! outline without error findings is simple and convex, carries the cable only on Arc AB and
+//! Arc BC, clears the pins and bends the cable no tighter than allowed, so every exporter
+//! succeeds on it. The checks:
+//! - `solver`: the method found a contact point at every step;
+//! - `convexity` (`convexity.rs`): the closed polygon as exported is simple and convex;
+//! - `rotation` (`rotation.rs`): the independent length check, which rotates that polygon and
+//!   lays the real cable at every sub-step, against the method's running e_t;
+//! - `contact` (`contact.rs`): at every checked angle the cable touches only Arc AB on the F
+//!   side and Arc BC on the E side;
+//! - `pin_clearance` (`clearance.rs`): the pins stay clear of the turning part;
+//! - `curvature` (`curvature.rs`): the smallest radius of curvature the cable is bent around.
+
+mod clearance;
+mod contact;
+mod convexity;
+mod curvature;
+pub mod hull;
+pub mod rotation;
+
+pub use clearance::PinClearance;
+pub use curvature::Curvature;
+pub use rotation::{CablePath, CurvePoint, Pin, RotationCheck, cable_path};
+
+use crate::geom::Point2;
+use crate::profile::Profile;
+use crate::profile::outline::{Outline, Part};
+use serde::{Serialize, Serializer};
+
+/// How bad a finding is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Severity {
+    Info,
+    Warning,
+    Error,
+}
+
+/// Which check made a finding.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Check {
+    Solver,
+    Convexity,
+    Rotation,
+    Contact,
+    PinClearance,
+    Curvature,
+}
+
+impl Check {
+    pub fn name(self) -> &'static str {
+        match self {
+            Check::Solver => "solver",
+            Check::Convexity => "convexity",
+            Check::Rotation => "rotation",
+            Check::Contact => "contact",
+            Check::PinClearance => "pin_clearance",
+            Check::Curvature => "curvature",
+        }
+    }
+}
+
+/// Where a finding is; every field is optional.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct Location {
+    /// Solver step n.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub step: Option<usize>,
+    /// Joint angle (radians; degrees in JSON).
+    #[serde(
+        rename = "angle_deg",
+        skip_serializing_if = "Option::is_none",
+        serialize_with = "opt_degrees"
+    )]
+    pub angle: Option<f64>,
+    /// Index of the vertex in the exported polygon (0 = C, counter-clockwise).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub vertex: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub part: Option<Part>,
+    /// Body-frame point (mm).
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "opt_point")]
+    pub point: Option<Point2>,
+}
+
+impl Location {
+    pub fn at_step(step: usize) -> Self {
+        Location {
+            step: Some(step),
+            ..Location::default()
+        }
+    }
+
+    pub fn at_angle(angle: f64) -> Self {
+        Location {
+            angle: Some(angle),
+            ..Location::default()
+        }
+    }
+
+    pub fn at_vertex(vertex: usize, part: Part, point: Point2) -> Self {
+        Location {
+            vertex: Some(vertex),
+            part: Some(part),
+            point: Some(point),
+            ..Location::default()
+        }
+    }
+
+    /// The location in words for messages and drawings ("step 12, 2.400°, Arc AB vertex 102").
+    pub fn describe(&self) -> String {
+        let mut words = Vec::new();
+        if let Some(n) = self.step {
+            words.push(format!("step {n}"));
+        }
+        if let Some(a) = self.angle {
+            words.push(format!("{:.3}°", norm_zero(a.to_degrees())));
+        }
+        match (self.part, self.vertex) {
+            (Some(part), Some(v)) => words.push(format!("{} vertex {v}", part.name())),
+            (Some(part), None) => words.push(part.name().to_string()),
+            (None, Some(v)) => words.push(format!("vertex {v}")),
+            (None, None) => {}
+        }
+        if let Some(p) = self.point {
+            words.push(format!("({:.3}, {:.3})", norm_zero(p.x), norm_zero(p.y)));
+        }
+        words.join(", ")
+    }
+}
+
+/// One finding of one check.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Finding {
+    pub check: Check,
+    pub severity: Severity,
+    pub message: String,
+    pub location: Location,
+}
+
+/// What the checks are measured against (mm).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Limits {
+    /// Half the cable diameter.
+    pub cable_radius: f64,
+    /// Required gap between the pin's cable and the part, beyond the cable radius.
+    pub clearance: f64,
+    /// The cable's smallest allowed bend radius.
+    pub min_bend_radius: f64,
+    /// Sagitta tolerance of true arcs in the exported polygon (as the DXF exporter gets it).
+    pub chord_tolerance: f64,
+    /// Rotation-check angles per solver step (at least 10: the check's step is ≤ Δθ/10).
+    pub substeps: usize,
+    /// Arc length on each side of a vertex over which the radius of curvature is measured.
+    pub curvature_span: f64,
+}
+
+impl Limits {
+    /// The limits of a cable of `cable_radius`, with the default tolerances.
+    pub fn new(cable_radius: f64, clearance: f64, min_bend_radius: f64) -> Self {
+        Limits {
+            cable_radius,
+            clearance,
+            min_bend_radius,
+            chord_tolerance: 0.005,
+            substeps: 10,
+            curvature_span: 1.0,
+        }
+    }
+}
+
+impl Default for Limits {
+    /// A 1 mm cable bent no tighter than 2 mm, 0.3 mm clearance.
+    fn default() -> Self {
+        Limits::new(0.5, 0.3, 2.0)
+    }
+}
+
+/// The numbers behind the findings, for reports and drawings.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Figures {
+    /// Vertices of the exported polygon.
+    pub vertices: usize,
+    pub chord_tolerance: f64,
+    /// Simple and convex.
+    pub convex: bool,
+    /// Smallest and largest turning angle at a vertex (degrees; > 0 turns left).
+    pub min_turn_deg: f64,
+    pub max_turn_deg: f64,
+    pub pins: Vec<PinClearance>,
+    /// Smallest radius of curvature per cable part (Arc BC, Arc AB and across B).
+    pub curvature: Vec<Curvature>,
+    /// Checked angles at which the cable touched something other than its own parts.
+    pub contact_violations: usize,
+}
+
+/// Everything the validator found.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Validation {
+    pub limits: Limits,
+    /// Sorted by severity (errors first), then check, then location order.
+    pub findings: Vec<Finding>,
+    pub rotation: RotationCheck,
+    pub figures: Figures,
+}
+
+impl Validation {
+    /// No error findings: every exporter succeeds.
+    pub fn passed(&self) -> bool {
+        self.count(Severity::Error) == 0
+    }
+
+    pub fn count(&self, severity: Severity) -> usize {
+        self.findings
+            .iter()
+            .filter(|f| f.severity == severity)
+            .count()
+    }
+
+    /// The findings of at least `severity`.
+    pub fn at_least(&self, severity: Severity) -> impl Iterator<Item = &Finding> {
+        self.findings.iter().filter(move |f| f.severity >= severity)
+    }
+}
+
+/// Runs every check on `profile` and its closed `outline`.
+pub fn run(profile: &Profile, outline: &Outline, limits: &Limits) -> Validation {
+    let poly = outline.polyline(limits.chord_tolerance);
+    let mut findings = solver_findings(profile);
+    let shape = convexity::check(&poly);
+    findings.extend(shape.findings);
+    let sweep = rotation::sweep(&poly, profile, limits.substeps.max(10));
+    let rotation = sweep.check(profile);
+    findings.extend(rotation::findings(&rotation, profile.steps.len()));
+    let contact = contact::check(&poly, &sweep);
+    findings.extend(contact.findings);
+    let pins = clearance::check(&poly, profile, limits);
+    findings.extend(pins.iter().map(PinClearance::finding));
+    let curvature = curvature::check(&poly, limits);
+    findings.extend(curvature.findings);
+    // A stable sort keeps each check's own order within a severity.
+    findings.sort_by(|a, b| b.severity.cmp(&a.severity).then(a.check.cmp(&b.check)));
+    Validation {
+        limits: *limits,
+        findings,
+        rotation,
+        figures: Figures {
+            vertices: poly.len(),
+            chord_tolerance: limits.chord_tolerance,
+            convex: shape.convex,
+            min_turn_deg: shape.min_turn.to_degrees(),
+            max_turn_deg: shape.max_turn.to_degrees(),
+            pins,
+            curvature: curvature.per_part,
+            contact_violations: contact.violations,
+        },
+    }
+}
+
+fn solver_findings(profile: &Profile) -> Vec<Finding> {
+    match profile.summary.failure {
+        Some(failure) => vec![Finding {
+            check: Check::Solver,
+            severity: Severity::Error,
+            message: format!(
+                "the set is unsatisfied at step {}: {}; Arc AB stops after {} of {} points",
+                failure.step,
+                failure.reason.describe(),
+                profile.arc_ab.len(),
+                profile.options.steps
+            ),
+            location: Location::at_step(failure.step),
+        }],
+        None => Vec::new(),
+    }
+}
+
+/// −0 becomes 0 (for messages).
+fn norm_zero(v: f64) -> f64 {
+    if v == 0.0 { 0.0 } else { v }
+}
+
+fn as_degrees<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_f64(norm_zero(v.to_degrees()))
+}
+
+fn opt_degrees<S: Serializer>(v: &Option<f64>, s: S) -> Result<S::Ok, S::Error> {
+    match v {
+        Some(v) => as_degrees(v, s),
+        None => s.serialize_none(),
+    }
+}
+
+fn opt_point<S: Serializer>(v: &Option<Point2>, s: S) -> Result<S::Ok, S::Error> {
+    match v {
+        Some(p) => [norm_zero(p.x), norm_zero(p.y)].serialize(s),
+        None => s.serialize_none(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::design::{Design, SolverOptions};
+    use crate::profile::outline::{CircularArc, Piece, Shape};
+    use crate::profile::{self, outline};
+
+    /// A hand-made outline: quarter-circle Arc BC of radius 30, Arc AB given, Line DA, Arc CD.
+    pub(crate) fn hand_made(arc_ab: Vec<Point2>) -> Outline {
+        let arc_bc: Vec<Point2> = (0..=30)
+            .map(|k| {
+                let a = k as f64 * std::f64::consts::FRAC_PI_2 / 30.0;
+                Point2::new(30.0 * a.cos(), 30.0 * a.sin())
+            })
+            .map(|p| {
+                if p.x.abs() < 1e-12 {
+                    Point2::new(0.0, p.y)
+                } else {
+                    p
+                }
+            })
+            .collect();
+        let (b, c) = (arc_bc[30], arc_bc[0]);
+        let a = arc_ab[arc_ab.len() - 1];
+        let d = Point2::new(0.0, -30.0);
+        Outline {
+            pieces: [
+                Piece {
+                    part: Part::ArcBc,
+                    shape: Shape::Polyline(arc_bc),
+                },
+                Piece {
+                    part: Part::ArcAb,
+                    shape: Shape::Polyline(std::iter::once(b).chain(arc_ab).collect()),
+                },
+                Piece {
+                    part: Part::LineDa,
+                    shape: Shape::Line { start: a, end: d },
+                },
+                Piece {
+                    part: Part::ArcCd,
+                    shape: Shape::Arc(CircularArc::ccw(Point2::origin(), d, c)),
+                },
+            ],
+        }
+    }
+
+    fn paper(steps: usize) -> Profile {
+        profile::solve(
+            &Design::paper_optimum(),
+            &SolverOptions {
+                steps,
+                ..SolverOptions::default()
+            },
+        )
+    }
+
+    #[test]
+    fn paper_optimum_passes() {
+        for steps in [90, 450] {
+            let p = paper(steps);
+            let v = run(&p, &outline::close(&p), &Limits::default());
+            let errors: Vec<_> = v.at_least(Severity::Warning).collect();
+            assert!(errors.is_empty(), "N = {steps}: {errors:#?}");
+            assert!(v.figures.convex);
+            assert_eq!(v.figures.contact_violations, 0);
+        }
+    }
+
+    #[test]
+    fn unsatisfied_set_is_an_error() {
+        let design = Design {
+            dc: -0.2,
+            ..Design::paper_optimum()
+        };
+        let p = profile::solve(&design, &SolverOptions::default());
+        let v = run(&p, &outline::close(&p), &Limits::default());
+        assert!(!v.passed());
+        assert_eq!(v.findings[0].check, Check::Solver);
+        assert_eq!(v.findings[0].location.step, Some(1));
+    }
+
+    #[test]
+    fn serialises_with_degrees() {
+        let p = paper(90);
+        let v = run(&p, &outline::close(&p), &Limits::default());
+        let json = serde_json::to_value(&v).expect("serialisable");
+        let last = &json["rotation"]["curve"][900];
+        assert!((last["angle_deg"].as_f64().expect("number") - 90.0).abs() < 1e-9);
+        assert!(json["findings"][0]["check"].is_string());
+    }
+}

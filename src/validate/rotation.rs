@@ -1,0 +1,415 @@
+//! The independent rotation check (ALGORITHM.md "Independent check of a finished profile").
+//!
+//! Takes the exported polygon and the design; rotates the pulley clockwise over the joint range
+//! in `substeps` sub-steps per solver step and, at each angle, lays the real cable: the tangent
+//! from F to the convex hull, the hull chain between the two tangent points over the top, the
+//! tangent to E. Its length plus r1·θ, less the same at θ = 0, is the true length error; at the
+//! step angles it must equal the method's running e_t.
+//!
+//! The hull is built once in the body frame and the pins are rotated the other way; the tangent
+//! points are walked on from the previous angle and the chain length comes from prefix sums, so
+//! the sweep costs O(angles + vertices).
+
+use super::hull::Hull;
+use super::{Check, Finding, Location, Severity, as_degrees};
+use crate::design::Design;
+use crate::geom::{Point2, Rotation, cross, dist};
+use crate::profile::Profile;
+use crate::profile::outline::Polyline;
+use serde::Serialize;
+
+/// One pin of the cable route.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Pin {
+    /// The incoming side, before Arc AB.
+    F,
+    /// The outgoing side, after Arc BC.
+    E,
+}
+
+impl Pin {
+    pub fn name(self) -> &'static str {
+        match self {
+            Pin::F => "F",
+            Pin::E => "E",
+        }
+    }
+}
+
+/// The true length error at one angle.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct CurvePoint {
+    /// Joint angle θ (radians; degrees in JSON).
+    #[serde(rename = "angle_deg", serialize_with = "as_degrees")]
+    pub angle: f64,
+    /// Cable length + r1·θ, less its value at θ = 0 (mm; > 0 is longer).
+    pub error: f64,
+}
+
+/// What the rotation check found (the curve and its figures).
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct RotationCheck {
+    /// Sub-steps per solver step (the check's angle step is Δθ / substeps).
+    pub substeps: usize,
+    /// The true length error at every checked angle, θ = 0 first.
+    pub curve: Vec<CurvePoint>,
+    /// The signed point of largest magnitude over the whole curve.
+    pub peak: CurvePoint,
+    /// The same over the solver's step angles only.
+    pub peak_at_steps: CurvePoint,
+    /// Largest |true error − e_t(n)| over the computed steps n.
+    pub max_disagreement: f64,
+    /// The step where it occurs (0 when no step was computed).
+    pub max_disagreement_step: usize,
+    /// The method's own e_peak, for comparison.
+    pub method_e_peak: f64,
+}
+
+/// The cable at one angle, for drawings: world frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CablePath {
+    pub angle: f64,
+    /// Polygon vertex where the cable from F meets the pulley.
+    pub f_contact: usize,
+    /// Polygon vertex where the cable leaves towards E.
+    pub e_contact: usize,
+    /// The touched vertices from the F contact to the E contact, rotated to the world frame.
+    pub wrap: Vec<Point2>,
+    /// Free spans + wrapped chain (mm), without r1·θ.
+    pub length: f64,
+}
+
+/// How the cable lies at one angle; contacts are polygon vertex indices.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Lay {
+    Wrapped {
+        f: usize,
+        e: usize,
+    },
+    /// The straight line F → E misses the pulley.
+    Straight,
+    /// The pin is inside the pulley's hull: no cable path.
+    PinInside(Pin),
+}
+
+/// One checked angle.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Sample {
+    pub angle: f64,
+    pub lay: Lay,
+    /// Cable length without r1·θ (mm); the straight F–E distance when there is no path.
+    pub length: f64,
+}
+
+/// The full sweep: every sample and the hull it was laid on.
+pub(crate) struct Sweep {
+    pub samples: Vec<Sample>,
+    pub substeps: usize,
+}
+
+/// Hull positions of the two tangent points, kept from one angle to the next.
+#[derive(Clone, Copy, Default)]
+struct Cursor {
+    f: usize,
+    e: usize,
+}
+
+/// Lays the cable from `f` over the hull to `e` (both in the body frame).
+fn lay(hull: &Hull, f: Point2, e: Point2, cursor: &mut Cursor) -> (Lay, f64) {
+    let straight = dist(f, e);
+    let Some(tf) = hull.tangent_from(f, cursor.f) else {
+        return (Lay::PinInside(Pin::F), straight);
+    };
+    let Some(te) = hull.tangent_to(e, cursor.e) else {
+        return (Lay::PinInside(Pin::E), straight);
+    };
+    *cursor = Cursor { f: tf, e: te };
+    // The cable is routed over the top (the pulley on its right); it wraps unless the straight
+    // line F → E already has the whole pulley on its right.
+    if cross(e - f, hull.points[tf] - f) <= 0.0 {
+        return (Lay::Straight, straight);
+    }
+    let length = dist(f, hull.points[tf]) + hull.chain(te, tf) + dist(hull.points[te], e);
+    let lay = Lay::Wrapped {
+        f: hull.source[tf],
+        e: hull.source[te],
+    };
+    (lay, length)
+}
+
+/// The angles of the check: `substeps` per solver step over [0, Θ]; step angles are computed
+/// exactly as the solver does (n·Δθ) so that the comparison is not blurred by rounding.
+fn angles(profile: &Profile, substeps: usize) -> impl Iterator<Item = f64> {
+    let steps = profile.options.steps.max(1);
+    let dtheta = profile.design.range / steps as f64;
+    (0..=steps * substeps).map(move |i| {
+        if i % substeps == 0 {
+            (i / substeps) as f64 * dtheta
+        } else {
+            i as f64 * dtheta / substeps as f64
+        }
+    })
+}
+
+/// Rotates the polygon over the joint range and lays the cable at every angle.
+pub(crate) fn sweep(poly: &Polyline, profile: &Profile, substeps: usize) -> Sweep {
+    let substeps = substeps.max(1);
+    let hull = Hull::new(&poly.vertices);
+    let design = &profile.design;
+    let mut cursor = Cursor::default();
+    let mut samples = Vec::with_capacity(profile.options.steps * substeps + 1);
+    for (i, angle) in angles(profile, substeps).enumerate() {
+        let rot = Rotation::ccw(angle);
+        let (f, e) = (rot.apply(design.f), rot.apply(design.e));
+        if i == 0 {
+            // Start the walk from the nearest hull vertices; any start gives the same tangent.
+            cursor = Cursor {
+                f: nearest(&hull, f),
+                e: nearest(&hull, e),
+            };
+        }
+        let (lay, length) = lay(&hull, f, e, &mut cursor);
+        samples.push(Sample { angle, lay, length });
+    }
+    Sweep { samples, substeps }
+}
+
+fn nearest(hull: &Hull, x: Point2) -> usize {
+    (0..hull.len())
+        .min_by(|&a, &b| dist(hull.points[a], x).total_cmp(&dist(hull.points[b], x)))
+        .unwrap_or(0)
+}
+
+impl Sweep {
+    /// The error curve and its comparison with the method's running e_t.
+    pub fn check(&self, profile: &Profile) -> RotationCheck {
+        let r1 = profile.design.r1;
+        let base = self.samples.first().map_or(0.0, |s| s.length);
+        let curve: Vec<CurvePoint> = self
+            .samples
+            .iter()
+            .map(|s| CurvePoint {
+                angle: s.angle,
+                error: s.length + r1 * s.angle - base,
+            })
+            .collect();
+        let larger =
+            |a: CurvePoint, b: &CurvePoint| if b.error.abs() > a.error.abs() { *b } else { a };
+        let peak = curve.iter().fold(CurvePoint::default(), larger);
+        let peak_at_steps = curve
+            .iter()
+            .step_by(self.substeps)
+            .fold(CurvePoint::default(), larger);
+        let (mut max_disagreement, mut max_disagreement_step) = (0.0, 0);
+        for step in &profile.steps {
+            let Some(point) = curve.get(step.n * self.substeps) else {
+                continue;
+            };
+            let d = (point.error - step.e_t).abs();
+            if !(d <= max_disagreement) {
+                max_disagreement = d;
+                max_disagreement_step = step.n;
+            }
+        }
+        RotationCheck {
+            substeps: self.substeps,
+            curve,
+            peak,
+            peak_at_steps,
+            max_disagreement,
+            max_disagreement_step,
+            method_e_peak: profile.summary.errors.e_peak,
+        }
+    }
+}
+
+/// Above this the method's bookkeeping does not describe the profile it produced (mm).
+pub const AGREEMENT_TOLERANCE: f64 = 1e-6;
+
+/// Findings of the rotation check: the figures as info, a disagreement as a warning.
+pub(crate) fn findings(check: &RotationCheck, steps_done: usize) -> Vec<Finding> {
+    let mut out = vec![Finding {
+        check: Check::Rotation,
+        severity: Severity::Info,
+        message: format!(
+            "true length error peaks at {:+.6} mm at {:.3}° ({} angles, {} per step); at the step \
+             angles {:+.6} mm; the method's e_peak is {:+.6} mm",
+            check.peak.error,
+            check.peak.angle.to_degrees(),
+            check.curve.len(),
+            check.substeps,
+            check.peak_at_steps.error,
+            check.method_e_peak,
+        ),
+        location: Location::at_angle(check.peak.angle),
+    }];
+    if steps_done > 0 {
+        let agree = check.max_disagreement <= AGREEMENT_TOLERANCE;
+        out.push(Finding {
+            check: Check::Rotation,
+            severity: if agree {
+                Severity::Info
+            } else {
+                Severity::Warning
+            },
+            message: if agree {
+                format!(
+                    "the method's running e_t agrees with the true length change within {:.1e} mm \
+                     at all {steps_done} step angles",
+                    check.max_disagreement
+                )
+            } else {
+                format!(
+                    "the method's running e_t differs from the true length change by {:.6} mm at \
+                     step {} (more than {:.0e} mm): its error figures do not describe this profile",
+                    check.max_disagreement, check.max_disagreement_step, AGREEMENT_TOLERANCE
+                )
+            },
+            location: Location::at_step(check.max_disagreement_step),
+        });
+    }
+    out
+}
+
+/// The cable at `angle`, computed from scratch (for drawings; the check uses `sweep`).
+/// `None` when a pin is inside the pulley or the cable does not touch it.
+pub fn cable_path(poly: &Polyline, design: &Design, angle: f64) -> Option<CablePath> {
+    let hull = Hull::new(&poly.vertices);
+    let rot = Rotation::ccw(angle);
+    let (f, e) = (rot.apply(design.f), rot.apply(design.e));
+    let mut cursor = Cursor {
+        f: nearest(&hull, f),
+        e: nearest(&hull, e),
+    };
+    let (lay, length) = lay(&hull, f, e, &mut cursor);
+    let Lay::Wrapped {
+        f: f_contact,
+        e: e_contact,
+    } = lay
+    else {
+        return None;
+    };
+    let to_world = Rotation::cw(angle);
+    let mut wrap: Vec<Point2> = hull
+        .walk(cursor.e, cursor.f)
+        .into_iter()
+        .map(|k| to_world.apply(hull.points[k]))
+        .collect();
+    wrap.reverse();
+    Some(CablePath {
+        angle,
+        f_contact,
+        e_contact,
+        wrap,
+        length,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::design::SolverOptions;
+    use crate::geom::tests::assert_near;
+    use crate::profile::{self, outline};
+
+    fn paper(steps: usize) -> Profile {
+        profile::solve(
+            &Design::paper_optimum(),
+            &SolverOptions {
+                steps,
+                ..SolverOptions::default()
+            },
+        )
+    }
+
+    /// ALGORITHM.md: for the paper optimum the true error equals the running e_t at the step
+    /// angles (to ~1e-10 mm) and has no larger excursion between steps.
+    #[test]
+    fn paper_optimum_agrees_with_the_running_error() {
+        for steps in [90, 450] {
+            let p = paper(steps);
+            let poly = outline::close(&p).polyline(0.005);
+            let check = sweep(&poly, &p, 10).check(&p);
+            assert_eq!(check.curve.len(), steps * 10 + 1);
+            assert!(
+                check.max_disagreement <= 1e-8,
+                "N = {steps}: {:.3e} mm at step {}",
+                check.max_disagreement,
+                check.max_disagreement_step
+            );
+            assert_near!(check.peak_at_steps.error, p.summary.errors.e_peak, 1e-8);
+            assert!(check.peak.error.abs() <= check.peak_at_steps.error.abs() + 1e-6);
+            assert_near!(check.curve[0].error, 0.0, 0.0);
+        }
+    }
+
+    #[test]
+    fn cable_touches_b_and_c_at_rest() {
+        let p = paper(90);
+        let poly = outline::close(&p).polyline(0.005);
+        let path = cable_path(&poly, &p.design, 0.0).expect("wraps");
+        assert_eq!(path.e_contact, 0);
+        // B itself, or P_1 when it lies exactly on line F B (a collinear tie).
+        assert!(
+            path.f_contact == 90 || path.f_contact == 91,
+            "{}",
+            path.f_contact
+        );
+        assert_near!(path.wrap[path.wrap.len() - 1].x, 36.0, 1e-12);
+        let at_end = cable_path(&poly, &p.design, p.design.range).expect("wraps");
+        // The last step's contact is A, on the +y axis after 90°.
+        assert_eq!(at_end.f_contact, 180);
+        assert_near!(at_end.wrap[0].x, 0.0, 1e-9);
+        assert_near!(at_end.wrap[0].y, p.steps[89].y, 1e-9);
+    }
+
+    /// A pulley that looks the same after the rotation leaves the cable as it was: only r1·θ
+    /// remains. A regular 720-gon turned by whole vertex pitches is exactly such a pulley.
+    #[test]
+    fn symmetric_pulley_leaves_only_the_joint_pulley() {
+        let design = Design::paper_optimum();
+        let n = 720;
+        let pitch = std::f64::consts::TAU / n as f64;
+        let polygon: Vec<Point2> = (0..n)
+            .map(|k| {
+                let a = k as f64 * pitch;
+                Point2::new(30.0 * a.cos(), 30.0 * a.sin())
+            })
+            .collect();
+        let hull = Hull::new(&polygon);
+        assert_eq!(hull.len(), n);
+        let mut cursor = Cursor::default();
+        let (lay0, l0) = lay(&hull, design.f, design.e, &mut cursor);
+        assert!(matches!(lay0, Lay::Wrapped { .. }));
+        for k in [1, 7, 90, 180] {
+            let rot = Rotation::ccw(k as f64 * pitch);
+            let (_, l) = lay(&hull, rot.apply(design.f), rot.apply(design.e), &mut cursor);
+            assert_near!(l, l0, 1e-9);
+        }
+    }
+
+    #[test]
+    fn pin_inside_and_straight_cable_are_told() {
+        let square = [
+            Point2::new(-1.0, -1.0),
+            Point2::new(1.0, -1.0),
+            Point2::new(1.0, 1.0),
+            Point2::new(-1.0, 1.0),
+        ];
+        let hull = Hull::new(&square);
+        let mut cursor = Cursor::default();
+        let inside = lay(
+            &hull,
+            Point2::new(0.5, 0.0),
+            Point2::new(5.0, -5.0),
+            &mut cursor,
+        );
+        assert_eq!(inside.0, Lay::PinInside(Pin::F));
+        // F and E both above the square: the cable, routed over the top, runs straight.
+        let (f, e) = (Point2::new(-5.0, 3.0), Point2::new(5.0, 3.0));
+        let straight = lay(&hull, f, e, &mut cursor);
+        assert_eq!(straight.0, Lay::Straight);
+        assert_near!(straight.1, 10.0, 1e-12);
+    }
+}
