@@ -253,7 +253,11 @@ mod tests {
     fn arc_bc_reads_its_analytic_radius() {
         let poly = paper(450);
         let c = check(&poly, &Limits::default());
-        let bc = c.per_part.iter().find(|c| c.region == Region::ArcBc).expect("Arc BC");
+        let bc = c
+            .per_part
+            .iter()
+            .find(|c| c.region == Region::ArcBc)
+            .expect("Arc BC");
         // The spiral is tightest near B; the region stops h before it. The stencil's two sides
         // differ by up to one edge (0.1 mm), which costs ~0.1 mm × dρ/ds (0.18) / 3.
         let beta = bc.vertex as f64 * 90.0 / 450.0;
@@ -283,7 +287,11 @@ mod tests {
             ..Limits::default()
         };
         let c = check(&poly, &limits);
-        let at_b = c.per_part.iter().find(|c| c.region == Region::AcrossB).expect("B");
+        let at_b = c
+            .per_part
+            .iter()
+            .find(|c| c.region == Region::AcrossB)
+            .expect("B");
         assert_eq!(at_b.span, 4.0);
         assert_eq!(at_b.vertex, b);
         assert_eq!(at_b.max_turn_vertex, b);
@@ -292,15 +300,27 @@ mod tests {
         let expected = law_of_sines(poly.vertices[b - 3], poly.vertices[b], poly.vertices[b + 3]);
         assert_near!(at_b.min_radius, expected, 1e-9);
         // ≈ h / (2 sin(α/2)) with α the turn between those chords (225° − 175.5°).
-        assert_near!(at_b.min_radius, 4.5 / (2.0 * 24.75f64.to_radians().sin()), 0.3);
-        let f = c.findings.iter().find(|f| f.message.contains("junction")).expect("B finding");
+        assert_near!(
+            at_b.min_radius,
+            4.5 / (2.0 * 24.75f64.to_radians().sin()),
+            0.3
+        );
+        let f = c
+            .findings
+            .iter()
+            .find(|f| f.message.contains("junction"))
+            .expect("B finding");
         assert_eq!(f.severity, Severity::Info);
         let strict = Limits {
             min_bend_radius: 10.0,
             ..limits
         };
         let c = check(&poly, &strict);
-        let f = c.findings.iter().find(|f| f.message.contains("junction")).expect("B finding");
+        let f = c
+            .findings
+            .iter()
+            .find(|f| f.message.contains("junction"))
+            .expect("B finding");
         assert_eq!(f.severity, Severity::Error);
         assert_eq!(f.location.vertex, Some(b));
         assert!(f.message.contains("below the cable's minimum bend radius"));
