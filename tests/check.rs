@@ -68,6 +68,41 @@ fn build_writes_the_report_atomically_named_by_the_spec() {
     assert!(left.is_empty(), "{left:?}");
 }
 
+#[test]
+fn build_replaces_only_its_own_files_and_is_byte_identical() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let cfg = root().join("configs/optimal.yaml");
+    let cfg = cfg.to_str().expect("utf8");
+    let folder = dir.path().join("o/optimal");
+    std::fs::create_dir_all(&folder).expect("mkdir");
+    std::fs::write(folder.join("notes.txt"), "mine").expect("write");
+    assert_eq!(
+        run_in(dir.path(), &["build", cfg, "-o", "o"]).status.code(),
+        Some(0)
+    );
+    let first: Vec<_> = files_under(&folder)
+        .into_iter()
+        .map(|f| (f.clone(), std::fs::read(folder.join(&f)).expect("read")))
+        .collect();
+    assert_eq!(
+        run_in(dir.path(), &["build", cfg, "-o", "o"]).status.code(),
+        Some(0)
+    );
+    for (f, bytes) in &first {
+        assert_eq!(
+            &std::fs::read(folder.join(f)).expect("read"),
+            bytes,
+            "{} changed",
+            f.display()
+        );
+    }
+    assert_eq!(
+        std::fs::read_to_string(folder.join("notes.txt")).expect("kept"),
+        "mine"
+    );
+    assert!(first.len() >= 2, "{first:?}");
+}
+
 /// Expectations of a corpus file: its `# expect: …` lines, or those of `NAME.expect`.
 fn expectations(path: &std::path::Path) -> Vec<String> {
     let sidecar = path.with_extension("expect");

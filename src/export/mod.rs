@@ -39,3 +39,36 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
 pub fn norm_zero(v: f64) -> f64 {
     if v == 0.0 { 0.0 } else { v }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn atomic_write_replaces_whole_file_and_leaves_no_temporary() {
+        let dir = tempfile::tempdir().expect("tmp");
+        let path = dir.path().join("a.txt");
+        write_atomic(&path, b"first, longer content").expect("write");
+        write_atomic(&path, b"second").expect("write");
+        assert_eq!(std::fs::read(&path).expect("read"), b"second");
+        let names: Vec<_> = std::fs::read_dir(dir.path())
+            .expect("dir")
+            .map(|e| e.expect("entry").file_name())
+            .collect();
+        assert_eq!(names, vec![std::ffi::OsString::from("a.txt")]);
+    }
+
+    #[test]
+    fn atomic_write_into_a_missing_folder_fails_and_creates_nothing() {
+        let dir = tempfile::tempdir().expect("tmp");
+        let path = dir.path().join("missing/a.txt");
+        assert!(write_atomic(&path, b"x").is_err());
+        assert!(!dir.path().join("missing").exists());
+    }
+
+    #[test]
+    fn negative_zero_is_normalised() {
+        assert!(norm_zero(-0.0).is_sign_positive());
+        assert_eq!(norm_zero(-1.5), -1.5);
+    }
+}
