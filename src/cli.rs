@@ -31,6 +31,14 @@ pub enum Command {
         #[arg(short, long, default_value = "out")]
         output: PathBuf,
     },
+    /// Run a staged parameter search; write its tables, plots and best spec to DIR/<name>/.
+    Optimize {
+        /// Search spec (YAML): a pulley spec plus a `search:` section.
+        spec: PathBuf,
+        /// Output folder.
+        #[arg(short, long, default_value = "out")]
+        output: PathBuf,
+    },
     /// Compare two files of one kind (.json report, .stl, .dxf, .svg) by geometry.
     ///
     /// Exit 0 when they agree within the tolerance, 1 with what differs.

@@ -4,6 +4,7 @@
 mod build;
 mod check;
 mod diff;
+mod optimize;
 
 use crate::cli::{Cli, Command};
 use std::process::ExitCode;
@@ -32,5 +33,6 @@ pub fn run(cli: Cli) -> anyhow::Result<Outcome> {
         Command::Check { spec, json } => check::run(&spec, json),
         Command::Build { spec, output } => build::run(&spec, &output),
         Command::Diff { a, b, tol } => diff::run(&a, &b, tol),
+        Command::Optimize { spec, output } => optimize::run(&spec, &output),
     }
 }

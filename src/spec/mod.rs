@@ -5,6 +5,7 @@
 //! allowed. Loading is strict: unknown, duplicate and missing keys, wrong types and non-finite
 //! numbers are refused.
 
+pub mod emit;
 mod error;
 pub mod raw;
 

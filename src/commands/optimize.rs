@@ -1,0 +1,252 @@
+//! `pulleygen optimize SEARCH [-o DIR]`: the staged search; its tables, plots, summary and the
+//! best set as a pulley spec, each written atomically into DIR/<name>/.
+
+use super::Outcome;
+use anyhow::Context;
+use indicatif::{ProgressBar, ProgressStyle};
+use pulleygen::export;
+use pulleygen::search::plot::{self, Size};
+use pulleygen::search::report::Summary;
+use pulleygen::search::{
+    self, Evaluated, Param, ParamSet, Progress, SearchResult, SearchSpec, report, table,
+};
+use pulleygen::spec::emit;
+use std::io::IsTerminal;
+use std::path::Path;
+use std::sync::Mutex;
+
+pub fn run(path: &Path, output: &Path) -> anyhow::Result<Outcome> {
+    let spec = search::spec::load(path)?;
+    let bar = Bar {
+        enabled: std::io::stderr().is_terminal(),
+        current: Mutex::new(None),
+    };
+    let result = search::run(&spec, &bar)?;
+    let files = render(&spec, &result)?;
+    let dir = output.join(&spec.base.name);
+    std::fs::create_dir_all(&dir)
+        .with_context(|| format!("cannot create the output folder {}", dir.display()))?;
+    for (name, bytes) in &files {
+        let file = dir.join(name);
+        export::write_atomic(&file, bytes)
+            .with_context(|| format!("cannot write {}", file.display()))?;
+    }
+    eprint!("{}", summary(&spec, &result));
+    eprintln!("wrote {} files to {}", files.len(), dir.display());
+    Ok(if result.best.is_some() {
+        Outcome::Success
+    } else {
+        Outcome::Failure
+    })
+}
+
+/// Every output file, rendered in memory.
+fn render(spec: &SearchSpec, r: &SearchResult) -> anyhow::Result<Vec<(String, Vec<u8>)>> {
+    let mut files = Vec::new();
+    for (i, (stage, stage_spec)) in r.stages.iter().zip(&spec.stages).enumerate() {
+        let n = i + 1;
+        files.push((format!("stage-{n}.csv"), table::stage_bytes(stage)));
+        for p in [Param::LOc, Param::Dc] {
+            let svg = plot::stage_error_against(stage, n, stage_spec.rank, p);
+            files.push((format!("stage-{n}-{}.svg", p.name()), svg.into_bytes()));
+        }
+    }
+    let mut json = Vec::new();
+    report::write(&Summary::of(spec, r), &mut json)?;
+    files.push(("summary.json".into(), json));
+    let last_steps = r.stages.last().map_or(spec.base.solver.steps, |s| s.steps);
+    if let Some(best) = &r.best {
+        let best_spec = search::spec_of(spec, &best.set, last_steps, "-best");
+        let comment = format!(
+            "Best set of the staged search {} (last stage, N = {}): {}",
+            spec.base.name,
+            last_steps,
+            figures(best)
+        );
+        files.push((
+            "best.yaml".into(),
+            emit::to_yaml(&best_spec, &comment).into_bytes(),
+        ));
+    }
+    if let Some(refined) = &r.refinement {
+        let s = search::spec_of(spec, &refined.best.set, refined.steps, "-refined");
+        let comment = format!(
+            "Nelder–Mead refinement of the staged search {} (N = {}): {}\n|{}| {:.6} mm below the grid optimum",
+            spec.base.name,
+            refined.steps,
+            figures(&refined.best),
+            refined.metric.name(),
+            refined.improvement()
+        );
+        files.push((
+            "refined.yaml".into(),
+            emit::to_yaml(&s, &comment).into_bytes(),
+        ));
+    }
+    if let Some(front) = &r.pareto {
+        let mut csv = Vec::new();
+        table::write_pareto(front, &mut csv)?;
+        files.push(("pareto.csv".into(), csv));
+        files.push((
+            "pareto-radius.svg".into(),
+            plot::pareto_against(front, Size::BoundingRadius).into_bytes(),
+        ));
+        files.push((
+            "pareto-ey.svg".into(),
+            plot::pareto_against(front, Size::AbsEy).into_bytes(),
+        ));
+    }
+    Ok(files)
+}
+
+fn figures(e: &Evaluated) -> String {
+    format!(
+        "e_peak {:+.6} mm, e_max_eq21 {:+.6} mm",
+        e.errors.e_peak, e.errors.e_max_eq21
+    )
+}
+
+fn params(s: &ParamSet) -> String {
+    let parts: Vec<String> = Param::ALL
+        .iter()
+        .map(|&p| format!("{} {}", p.name(), short(s.get(p))))
+        .collect();
+    parts.join(", ")
+}
+
+/// Up to six decimals, without trailing zeros.
+fn short(v: f64) -> String {
+    let s = format!("{:.6}", if v == 0.0 { 0.0 } else { v });
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" { "0".into() } else { s.into() }
+}
+
+/// The human summary of a search.
+fn summary(spec: &SearchSpec, r: &SearchResult) -> String {
+    let mut s = format!("{}: {} stages\n", spec.base.name, r.stages.len());
+    for (i, (st, ss)) in r.stages.iter().zip(&spec.stages).enumerate() {
+        let keep = match ss.keep {
+            search::Keep::All => "all".to_string(),
+            search::Keep::Best(k) => format!("best {k}"),
+        };
+        s += &format!(
+            "  stage {} ({}), N = {}: {} sets, {} satisfied, {} passed the filters, {} kept ({keep} by |{}|)\n",
+            i + 1,
+            st.name,
+            st.steps,
+            st.sets.len(),
+            st.satisfied,
+            st.passed,
+            st.kept.len(),
+            ss.rank.name()
+        );
+        match &st.ranges {
+            Some(ranges) => {
+                let parts: Vec<String> = Param::ALL
+                    .iter()
+                    .map(|&p| {
+                        let iv = ranges[p.index()];
+                        if iv.min == iv.max {
+                            format!("{} {}", p.name(), short(iv.min))
+                        } else {
+                            format!("{} {}..{}", p.name(), short(iv.min), short(iv.max))
+                        }
+                    })
+                    .collect();
+                s += &format!("    ranges passed on: {}\n", parts.join(", "));
+            }
+            None => s += "    kept no set\n",
+        }
+        if let Some(b) = st.best() {
+            s += &format!("    best: {}: {}\n", params(&b.set), figures(b));
+        }
+    }
+    match &r.best {
+        Some(b) => {
+            s += &format!(
+                "  best: {}\n        {} (best.yaml)\n",
+                params(&b.set),
+                figures(b)
+            )
+        }
+        None => s += "  no set survived the last stage\n",
+    }
+    if let Some(f) = &r.refinement {
+        let grid = f.metric.of(&f.grid_best.errors).abs();
+        let pct = if grid > 0.0 {
+            100.0 * f.improvement() / grid
+        } else {
+            0.0
+        };
+        s += &format!(
+            "  refined (Nelder–Mead over {}, {} starts, {} evaluations): {}\n        {}: |{}| {:.6} mm ({:.2} %) below the grid optimum (refined.yaml)\n",
+            f.free
+                .iter()
+                .map(|p| p.param.name())
+                .collect::<Vec<_>>()
+                .join(", "),
+            f.starts.len(),
+            f.evaluations(),
+            params(&f.best.set),
+            figures(&f.best),
+            f.metric.name(),
+            f.improvement(),
+            pct
+        );
+    }
+    if let Some(p) = &r.pareto {
+        s += &format!(
+            "  pareto front (stage {} sets at N = {}): {} candidates, {} satisfied, {} on the front of |e_peak|, bounding radius, |Ey| (pareto.csv)\n",
+            p.stage + 1,
+            p.steps,
+            p.candidates,
+            p.points.len(),
+            p.front.len()
+        );
+    }
+    s
+}
+
+/// A progress bar on stderr, only when stderr is a terminal.
+struct Bar {
+    enabled: bool,
+    current: Mutex<Option<ProgressBar>>,
+}
+
+impl Bar {
+    fn with(&self, f: impl FnOnce(&mut Option<ProgressBar>)) {
+        if let Ok(mut guard) = self.current.lock() {
+            f(&mut guard);
+        }
+    }
+}
+
+impl Progress for Bar {
+    fn start(&self, task: &str, total: usize) {
+        if !self.enabled {
+            return;
+        }
+        let bar = ProgressBar::new(total as u64);
+        let style = ProgressStyle::with_template("{msg:32} [{bar:40}] {pos}/{len} {elapsed}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar());
+        bar.set_style(style.progress_chars("=> "));
+        bar.set_message(task.to_string());
+        self.with(|c| *c = Some(bar));
+    }
+
+    fn advance(&self, done: usize) {
+        self.with(|c| {
+            if let Some(bar) = c {
+                bar.inc(done as u64);
+            }
+        });
+    }
+
+    fn finish(&self) {
+        self.with(|c| {
+            if let Some(bar) = c.take() {
+                bar.finish_and_clear();
+            }
+        });
+    }
+}

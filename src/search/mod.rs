@@ -1,0 +1,263 @@
+//! The staged parameter search of section 3.1 of the paper (ALGORITHM.md "The staged search"),
+//! and what goes past its grid.
+//!
+//! Takes a validated `SearchSpec` (a base pulley spec plus a list of stages, `spec`); gives a
+//! `SearchResult`: every evaluated set of every stage sorted by its parameter tuple, what each
+//! stage keeps and the ranges it passes on, the best set, a continuous refinement from the best
+//! grid points (`refine`) and a Pareto front of error against size (`pareto`). Writers of the
+//! CSV tables, summary and plots are in `table`, `report` and `plot`; the library never prints
+//! and never touches files.
+//!
+//! Every set is evaluated on its own (rayon over sets) and results are put back in grid order,
+//! so the outputs are the same bytes whatever the number of threads.
+
+pub mod grid;
+pub mod nelder_mead;
+pub mod pareto;
+pub mod plot;
+pub mod refine;
+pub mod report;
+pub mod spec;
+pub mod stage;
+pub mod table;
+
+pub use grid::{Interval, ResolvedAxis};
+pub use pareto::{ParetoFront, ParetoPoint};
+pub use refine::Refinement;
+pub use spec::{Axis, Filter, Keep, ParamBound, ParetoSpec, RefineSpec, SearchSpec, StageSpec};
+pub use stage::{Evaluated, SetFailure, SetFailureReason, StageResult};
+
+use crate::design::Design;
+use crate::geom::Point2;
+use crate::profile::ErrorFigures;
+use std::cmp::Ordering;
+
+/// A searched parameter, in the order of the CSV columns and of the sorting tuple.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Param {
+    Fx,
+    Fy,
+    Ex,
+    Ey,
+    LOc,
+    Dc,
+    R1,
+}
+
+/// Number of searched parameters.
+pub const PARAM_COUNT: usize = 7;
+
+impl Param {
+    /// All parameters in tuple order.
+    pub const ALL: [Param; PARAM_COUNT] = [
+        Param::Fx,
+        Param::Fy,
+        Param::Ex,
+        Param::Ey,
+        Param::LOc,
+        Param::Dc,
+        Param::R1,
+    ];
+
+    /// The name used in search specs and CSV headers.
+    pub fn name(self) -> &'static str {
+        match self {
+            Param::Fx => "fx",
+            Param::Fy => "fy",
+            Param::Ex => "ex",
+            Param::Ey => "ey",
+            Param::LOc => "l_oc",
+            Param::Dc => "dc",
+            Param::R1 => "r1",
+        }
+    }
+
+    /// Position in the tuple.
+    pub fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// One set of the seven parameters (mm; dc in mm per degree), in `Param::ALL` order.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParamSet(pub [f64; PARAM_COUNT]);
+
+impl ParamSet {
+    pub fn get(&self, p: Param) -> f64 {
+        self.0[p.index()]
+    }
+
+    pub fn set(&mut self, p: Param, v: f64) {
+        self.0[p.index()] = v;
+    }
+
+    /// The parameters of a design.
+    pub fn of_design(d: &Design) -> Self {
+        ParamSet([d.f.x, d.f.y, d.e.x, d.e.y, d.l_oc, d.dc, d.r1])
+    }
+
+    /// The design of these parameters over the joint range `range` (radians).
+    pub fn design(&self, range: f64) -> Design {
+        Design {
+            range,
+            r1: self.get(Param::R1),
+            f: Point2::new(self.get(Param::Fx), self.get(Param::Fy)),
+            e: Point2::new(self.get(Param::Ex), self.get(Param::Ey)),
+            l_oc: self.get(Param::LOc),
+            dc: self.get(Param::Dc),
+        }
+    }
+
+    /// Lexicographic order of the tuple (fx, fy, ex, ey, l_oc, dc, r1): the tie-breaker.
+    pub fn cmp_tuple(&self, other: &ParamSet) -> Ordering {
+        self.0
+            .iter()
+            .zip(other.0.iter())
+            .map(|(a, b)| a.total_cmp(b))
+            .find(|o| o.is_ne())
+            .unwrap_or(Ordering::Equal)
+    }
+}
+
+/// The error figure a stage ranks and filters by (ALGORITHM.md "Error figures").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Metric {
+    /// Largest |e_n| or final |e_t| (what the paper's stages 1 and 2 use).
+    #[serde(rename = "e_max_eq21")]
+    EMaxEq21,
+    /// Largest |e_n| or running |e_t| (stage 3, and the physically meaningful one).
+    #[serde(rename = "e_peak")]
+    EPeak,
+}
+
+impl Metric {
+    pub fn name(self) -> &'static str {
+        match self {
+            Metric::EMaxEq21 => "e_max_eq21",
+            Metric::EPeak => "e_peak",
+        }
+    }
+
+    /// The signed figure.
+    pub fn of(self, e: &ErrorFigures) -> f64 {
+        match self {
+            Metric::EMaxEq21 => e.e_max_eq21,
+            Metric::EPeak => e.e_peak,
+        }
+    }
+}
+
+/// Rounds a grid value to 1e−9 so that `lo + i·step` prints as written (−0 becomes 0).
+pub fn clean_value(v: f64) -> f64 {
+    let r = (v * 1e9).round() / 1e9;
+    if r == 0.0 { 0.0 } else { r }
+}
+
+/// Why a search could not run to its end.
+#[derive(Debug, thiserror::Error)]
+pub enum SearchError {
+    #[error(
+        "stage {stage} ({name}) takes its {param} range from stage {previous}, which kept no set"
+    )]
+    NothingKept {
+        stage: usize,
+        name: String,
+        param: &'static str,
+        previous: usize,
+    },
+    #[error("stage {stage} ({name}) has {sets} parameter sets, more than the limit of {limit}")]
+    TooManySets {
+        stage: usize,
+        name: String,
+        sets: u128,
+        limit: usize,
+    },
+    #[error("pareto.stage = {stage}: there are only {stages} stages")]
+    NoSuchStage { stage: usize, stages: usize },
+}
+
+/// Receives progress of the long loops (the command draws a bar; the library never prints).
+pub trait Progress: Sync {
+    /// A task of `total` units starts.
+    fn start(&self, _task: &str, _total: usize) {}
+    /// `done` more units are finished.
+    fn advance(&self, _done: usize) {}
+    /// The current task is over.
+    fn finish(&self) {}
+}
+
+/// No progress reporting.
+impl Progress for () {}
+
+/// Everything a search gives.
+#[derive(Clone, Debug)]
+pub struct SearchResult {
+    pub stages: Vec<StageResult>,
+    /// The first kept set of the last stage, with its stage index (0-based) and outcome.
+    pub best: Option<Evaluated>,
+    pub refinement: Option<Refinement>,
+    pub pareto: Option<ParetoFront>,
+}
+
+/// Runs the stages, then the refinement and the Pareto front when the spec asks for them.
+pub fn run(spec: &SearchSpec, progress: &dyn Progress) -> Result<SearchResult, SearchError> {
+    let stages = stage::run_all(spec, progress)?;
+    let best = stages.last().and_then(StageResult::best).copied();
+    let refinement = match (&spec.refine, stages.last(), spec.stages.last()) {
+        (Some(r), Some(last), Some(last_spec)) => {
+            refine::refine(spec, last_spec, last, r, progress)
+        }
+        _ => None,
+    };
+    let pareto = match &spec.pareto {
+        Some(p) => Some(pareto::front(spec, &stages, p, progress)?),
+        None => None,
+    };
+    Ok(SearchResult {
+        stages,
+        best,
+        refinement,
+        pareto,
+    })
+}
+
+/// The pulley spec of a found design: the base spec with its parameters, N and a new name.
+pub fn spec_of(spec: &SearchSpec, set: &ParamSet, steps: usize, suffix: &str) -> crate::spec::Spec {
+    let mut s = spec.base.clone();
+    let keep = 100usize.saturating_sub(suffix.len());
+    let stem: String = s.name.chars().take(keep).collect();
+    s.name = format!("{stem}{suffix}");
+    s.design = set.design(spec.base.design.range);
+    s.e_x_given = !spec.ex_follows_l_oc();
+    s.solver.steps = steps;
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn clean_value_prints_as_written() {
+        assert_eq!(clean_value(-0.15 + 6.0 * 0.01).to_string(), "-0.09");
+        assert_eq!(clean_value(34.0 + 0.5).to_string(), "34.5");
+        assert_eq!(clean_value(-1e-12).to_string(), "0");
+    }
+
+    #[test]
+    fn param_set_round_trips_a_design() {
+        let d = Design::paper_optimum();
+        assert_eq!(ParamSet::of_design(&d).design(d.range), d);
+    }
+
+    #[test]
+    fn tuple_order_is_lexicographic() {
+        let a = ParamSet([-45.0, 2.0, 36.0, -20.0, 36.0, -0.09, 13.0]);
+        let mut b = a;
+        b.set(Param::R1, 14.0);
+        assert_eq!(a.cmp_tuple(&b), Ordering::Less);
+        b.set(Param::Fx, -50.0);
+        assert_eq!(a.cmp_tuple(&b), Ordering::Greater);
+        assert_eq!(a.cmp_tuple(&a), Ordering::Equal);
+    }
+}

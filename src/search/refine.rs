@@ -1,0 +1,220 @@
+//! Continuous refinement past the grid: Nelder–Mead from the best sets of the last stage.
+//!
+//! Takes the last stage's spec and result; gives the best set found inside the last stage's
+//! ranges (the box of its grid) that satisfies the same filters, ranked by the same metric at
+//! the same N. Only parameters that the last stage actually varied are free; Ex keeps
+//! following l_oc when it did in the grid. The minimiser works in coordinates scaled to the
+//! box, starting with a simplex of one grid step, and restarts from its best point with smaller
+//! simplexes until a restart gains nothing (Nelder–Mead stalls on the kinks that the discrete
+//! E-side tangent index puts into the error).
+
+use super::grid::ResolvedAxis;
+use super::nelder_mead::{self, Options};
+use super::spec::{RefineSpec, SearchSpec, StageSpec};
+use super::stage::{self, Evaluated, StageResult};
+use super::{Metric, Param, ParamSet, Progress};
+use crate::design::SolverOptions;
+use rayon::prelude::*;
+
+/// What the refinement found.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Refinement {
+    pub metric: Metric,
+    pub steps: usize,
+    /// The parameters that were free, with their box.
+    pub free: Vec<FreeParam>,
+    /// The best grid set (the first start).
+    pub grid_best: Evaluated,
+    /// The best set found from any start.
+    pub best: Evaluated,
+    pub starts: Vec<RefineStart>,
+}
+
+impl Refinement {
+    /// |metric| of the grid optimum minus |metric| of the refined one (mm, ≥ 0).
+    pub fn improvement(&self) -> f64 {
+        self.metric.of(&self.grid_best.errors).abs() - self.metric.of(&self.best.errors).abs()
+    }
+
+    /// Objective evaluations over all starts.
+    pub fn evaluations(&self) -> usize {
+        self.starts.iter().map(|s| s.evaluations).sum()
+    }
+}
+
+/// One free parameter and its box.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FreeParam {
+    pub param: Param,
+    pub min: f64,
+    pub max: f64,
+    /// The last stage's grid step (the first simplex's edge).
+    pub step: f64,
+}
+
+/// One start of the minimiser.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RefineStart {
+    pub from: Evaluated,
+    pub to: Evaluated,
+    pub evaluations: usize,
+}
+
+/// Refines from the best `options.starts` kept sets of `last`; `None` if it kept none.
+pub fn refine(
+    spec: &SearchSpec,
+    last_spec: &StageSpec,
+    last: &StageResult,
+    options: &RefineSpec,
+    progress: &dyn Progress,
+) -> Option<Refinement> {
+    let grid_best = *last.best()?;
+    let free = free_params(last);
+    let follows = last.axes[Param::Ex.index()] == ResolvedAxis::FollowsLOc;
+    let solver = SolverOptions {
+        steps: last.steps,
+        ..spec.base.solver
+    };
+    let problem = Problem {
+        range: spec.base.design.range,
+        solver,
+        stage: last_spec,
+        free: &free,
+        follows,
+    };
+    let starts: Vec<Evaluated> = last
+        .kept
+        .iter()
+        .take(options.starts)
+        .map(|&i| last.sets[i])
+        .collect();
+    progress.start("refinement", starts.len());
+    let runs: Vec<RefineStart> = starts
+        .par_iter()
+        .map(|from| {
+            let r = problem.run(from, options.max_evaluations);
+            progress.advance(1);
+            r
+        })
+        .collect();
+    progress.finish();
+    // Best by |metric|, then by start order (starts are in rank order).
+    let best = runs
+        .iter()
+        .map(|r| r.to)
+        .min_by(|a, b| {
+            last_spec
+                .rank
+                .of(&a.errors)
+                .abs()
+                .total_cmp(&last_spec.rank.of(&b.errors).abs())
+        })
+        .unwrap_or(grid_best);
+    Some(Refinement {
+        metric: last_spec.rank,
+        steps: last.steps,
+        free,
+        grid_best,
+        best,
+        starts: runs,
+    })
+}
+
+/// The parameters the stage varied, with the box of their values.
+fn free_params(stage: &StageResult) -> Vec<FreeParam> {
+    Param::ALL
+        .iter()
+        .filter_map(|&p| match &stage.axes[p.index()] {
+            ResolvedAxis::Values {
+                values,
+                step: Some(step),
+            } if values.len() > 1 => Some(FreeParam {
+                param: p,
+                min: values[0],
+                max: values[values.len() - 1],
+                step: *step,
+            }),
+            _ => None,
+        })
+        .collect()
+}
+
+struct Problem<'a> {
+    range: f64,
+    solver: SolverOptions,
+    stage: &'a StageSpec,
+    free: &'a [FreeParam],
+    follows: bool,
+}
+
+impl Problem<'_> {
+    /// The set at scaled coordinates `u` (0 … 1 over each box) around `base`.
+    fn set_at(&self, base: &ParamSet, u: &[f64]) -> ParamSet {
+        let mut s = *base;
+        for (f, &u) in self.free.iter().zip(u) {
+            s.set(f.param, f.min + u * (f.max - f.min));
+        }
+        if self.follows {
+            s.set(Param::Ex, s.get(Param::LOc));
+        }
+        s
+    }
+
+    fn evaluate(&self, set: &ParamSet) -> (Evaluated, f64) {
+        let e = stage::evaluate_set(set, self.range, &self.solver);
+        let value = if stage::passes(&self.stage.filter, &e) && e.satisfied() {
+            self.stage.rank.of(&e.errors).abs()
+        } else {
+            f64::INFINITY
+        };
+        (e, value)
+    }
+
+    fn run(&self, from: &Evaluated, budget: usize) -> RefineStart {
+        let n = self.free.len();
+        let scale = |f: &FreeParam| (f.max - f.min).max(f64::MIN_POSITIVE);
+        let mut u: Vec<f64> = self
+            .free
+            .iter()
+            .map(|f| (from.set.get(f.param) - f.min) / scale(f))
+            .collect();
+        let (mut best, mut value) = self.evaluate(&from.set);
+        let mut evaluations = 1;
+        let mut shrink = 1.0;
+        while n > 0 && evaluations < budget {
+            let options = Options {
+                max_evaluations: budget - evaluations,
+                x_tolerance: 1e-9,
+                f_tolerance: 1e-13,
+                initial_step: self
+                    .free
+                    .iter()
+                    .map(|f| shrink * f.step / scale(f))
+                    .collect(),
+            };
+            let m = nelder_mead::minimize(
+                |x| self.evaluate(&self.set_at(&from.set, x)).1,
+                &u,
+                &vec![0.0; n],
+                &vec![1.0; n],
+                &options,
+            );
+            evaluations += m.evaluations;
+            let gain = value - m.f;
+            if m.f < value {
+                u = m.x;
+                value = m.f;
+                best = self.evaluate(&self.set_at(&from.set, &u)).0;
+            }
+            if !(gain > 1e-12) || shrink < 1e-3 {
+                break;
+            }
+            shrink *= 0.25;
+        }
+        RefineStart {
+            from: *from,
+            to: best,
+            evaluations,
+        }
+    }
+}

@@ -1,0 +1,235 @@
+//! `summary.json` of a search: per stage the sets, satisfied, kept, grid and ranges passed on;
+//! the best set; the refinement and the Pareto front. Data only; `write` serialises it.
+
+use super::grid::{Interval, ResolvedAxis};
+use super::pareto::ParetoFront;
+use super::refine::Refinement;
+use super::spec::{Keep, SearchSpec};
+use super::stage::{Evaluated, StageResult};
+use super::{Metric, PARAM_COUNT, Param, ParamSet, SearchResult};
+use serde::Serialize;
+use std::io::{self, Write};
+
+/// One value per parameter, in tuple order.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PerParam<T> {
+    pub fx: T,
+    pub fy: T,
+    pub ex: T,
+    pub ey: T,
+    pub l_oc: T,
+    pub dc: T,
+    pub r1: T,
+}
+
+impl<T: Clone> PerParam<T> {
+    pub fn from_fn(mut f: impl FnMut(Param) -> T) -> Self {
+        PerParam {
+            fx: f(Param::Fx),
+            fy: f(Param::Fy),
+            ex: f(Param::Ex),
+            ey: f(Param::Ey),
+            l_oc: f(Param::LOc),
+            dc: f(Param::Dc),
+            r1: f(Param::R1),
+        }
+    }
+}
+
+/// The values a parameter took in a stage.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum AxisSummary {
+    Values {
+        min: f64,
+        max: f64,
+        step: Option<f64>,
+        count: usize,
+    },
+    Follows {
+        follows: &'static str,
+    },
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SetSummary {
+    pub params: PerParam<f64>,
+    pub status: &'static str,
+    pub failure_step: Option<usize>,
+    pub failure_reason: Option<&'static str>,
+    pub e_max_eq21: f64,
+    pub e_peak: f64,
+    pub e_final: f64,
+}
+
+impl SetSummary {
+    pub fn of(e: &Evaluated) -> Self {
+        SetSummary {
+            params: params(&e.set),
+            status: if e.satisfied() {
+                "satisfied"
+            } else {
+                "unsatisfied"
+            },
+            failure_step: e.failure.map(|f| f.step),
+            failure_reason: e.failure.map(|f| f.reason.name()),
+            e_max_eq21: e.errors.e_max_eq21,
+            e_peak: e.errors.e_peak,
+            e_final: e.errors.e_final,
+        }
+    }
+}
+
+fn params(s: &ParamSet) -> PerParam<f64> {
+    PerParam::from_fn(|p| s.get(p))
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StageSummary {
+    pub stage: usize,
+    pub name: String,
+    pub steps: usize,
+    pub sets: usize,
+    pub satisfied: usize,
+    pub passed_filters: usize,
+    pub kept: usize,
+    pub rank: &'static str,
+    /// `all` or the K of `{best: K}`.
+    pub keep: String,
+    pub grid: PerParam<AxisSummary>,
+    /// Bounding box of the kept sets, `[min, max]` per parameter.
+    pub ranges_passed_on: Option<PerParam<[f64; 2]>>,
+    pub best: Option<SetSummary>,
+    pub csv: String,
+}
+
+impl StageSummary {
+    pub fn of(number: usize, stage: &StageResult, rank: Metric, keep: Keep) -> Self {
+        StageSummary {
+            stage: number,
+            name: stage.name.clone(),
+            steps: stage.steps,
+            sets: stage.sets.len(),
+            satisfied: stage.satisfied,
+            passed_filters: stage.passed,
+            kept: stage.kept.len(),
+            rank: rank.name(),
+            keep: match keep {
+                Keep::All => "all".into(),
+                Keep::Best(k) => format!("best {k}"),
+            },
+            grid: PerParam::from_fn(|p| axis(&stage.axes[p.index()])),
+            ranges_passed_on: stage.ranges.as_ref().map(ranges),
+            best: stage.best().map(SetSummary::of),
+            csv: format!("stage-{number}.csv"),
+        }
+    }
+}
+
+fn axis(a: &ResolvedAxis) -> AxisSummary {
+    match a {
+        ResolvedAxis::Values { values, step } => AxisSummary::Values {
+            min: values.first().copied().unwrap_or(f64::NAN),
+            max: values.last().copied().unwrap_or(f64::NAN),
+            step: *step,
+            count: values.len(),
+        },
+        ResolvedAxis::FollowsLOc => AxisSummary::Follows { follows: "l_oc" },
+    }
+}
+
+/// `[min, max]` per parameter.
+pub fn ranges(r: &[Interval; PARAM_COUNT]) -> PerParam<[f64; 2]> {
+    PerParam::from_fn(|p| [r[p.index()].min, r[p.index()].max])
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RefinementSummary {
+    pub metric: &'static str,
+    pub steps: usize,
+    pub free: Vec<&'static str>,
+    pub starts: usize,
+    pub evaluations: usize,
+    pub grid_best: SetSummary,
+    pub refined: SetSummary,
+    /// |metric| of the grid optimum minus that of the refined set (mm).
+    pub improvement_mm: f64,
+    pub improvement_percent: f64,
+}
+
+impl RefinementSummary {
+    pub fn of(r: &Refinement) -> Self {
+        let grid = r.metric.of(&r.grid_best.errors).abs();
+        RefinementSummary {
+            metric: r.metric.name(),
+            steps: r.steps,
+            free: r.free.iter().map(|f| f.param.name()).collect(),
+            starts: r.starts.len(),
+            evaluations: r.evaluations(),
+            grid_best: SetSummary::of(&r.grid_best),
+            refined: SetSummary::of(&r.best),
+            improvement_mm: r.improvement(),
+            improvement_percent: if grid > 0.0 {
+                100.0 * r.improvement() / grid
+            } else {
+                0.0
+            },
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ParetoSummary {
+    pub stage: usize,
+    pub steps: usize,
+    pub candidates: usize,
+    pub satisfied: usize,
+    pub on_front: usize,
+    pub csv: &'static str,
+}
+
+impl ParetoSummary {
+    pub fn of(f: &ParetoFront) -> Self {
+        ParetoSummary {
+            stage: f.stage + 1,
+            steps: f.steps,
+            candidates: f.candidates,
+            satisfied: f.points.len(),
+            on_front: f.front.len(),
+            csv: "pareto.csv",
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    pub name: String,
+    pub stages: Vec<StageSummary>,
+    pub best: Option<SetSummary>,
+    pub refinement: Option<RefinementSummary>,
+    pub pareto: Option<ParetoSummary>,
+}
+
+impl Summary {
+    pub fn of(spec: &SearchSpec, r: &SearchResult) -> Self {
+        Summary {
+            name: spec.base.name.clone(),
+            stages: r
+                .stages
+                .iter()
+                .zip(&spec.stages)
+                .enumerate()
+                .map(|(i, (s, ss))| StageSummary::of(i + 1, s, ss.rank, ss.keep))
+                .collect(),
+            best: r.best.as_ref().map(SetSummary::of),
+            refinement: r.refinement.as_ref().map(RefinementSummary::of),
+            pareto: r.pareto.as_ref().map(ParetoSummary::of),
+        }
+    }
+}
+
+/// Writes the summary as pretty JSON with a final newline.
+pub fn write(summary: &Summary, out: &mut impl Write) -> io::Result<()> {
+    serde_json::to_writer_pretty(&mut *out, summary)?;
+    out.write_all(b"\n")
+}

@@ -1,0 +1,758 @@
+//! The search spec: a complete pulley spec (the base design) plus a `search:` section.
+//!
+//! Takes the text of a search spec; gives a `SearchSpec` or a `SpecError` that names the key
+//! path, line and column of every problem, as the pulley spec does (`spec::parse_yaml` does
+//! the strict deserialising). A parameter that a stage's grid does not name keeps the base
+//! design's value; pin E's x follows l_oc of each set when the base gives `e: {y: …}` or the
+//! grid says `ex: l_oc`.
+//!
+//! ```yaml
+//! search:
+//!   stages:
+//!     - name: wide
+//!       steps: 90
+//!       grid:
+//!         fx: {range: [-100, -45], step: 5}   # inclusive range and step
+//!         fy: 2                               # a fixed value
+//!         ex: l_oc                            # Ex = l_oc of each set
+//!       filter:
+//!         satisfied: true                     # drop unsatisfied sets (the default)
+//!         abs_below: {e_max_eq21: 0.1}        # |e_max_eq21| < 0.1 mm
+//!         params: {ey: {min: -30}}            # Ey ≥ −30 mm
+//!       rank: e_max_eq21                      # by |metric|, ties by the parameter tuple
+//!       keep: all                             # or {best: 50}
+//!     - steps: 90
+//!       grid:
+//!         fx: {range: previous, step: 1}      # the ranges the stage before passes on
+//! ```
+
+use super::{Metric, PARAM_COUNT, Param};
+use crate::spec::raw::{RawArcBc, RawJoint, RawPart, RawPins, RawSolver, RawSpec};
+use crate::spec::{self, Location, MAX_STEPS, Problem, Spec, SpecError};
+use serde::Deserialize;
+use serde_saphyr::Spanned;
+use std::path::Path;
+
+/// Most values one parameter's grid may have.
+pub const MAX_AXIS_VALUES: usize = 100_000;
+/// Most sets one stage may evaluate (memory: about 100 bytes a set).
+pub const MAX_SETS: usize = 20_000_000;
+
+/// A validated search spec.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SearchSpec {
+    /// The base design: name, joint, pins, Arc BC, solver switches and part.
+    pub base: Spec,
+    pub stages: Vec<StageSpec>,
+    pub refine: Option<RefineSpec>,
+    pub pareto: Option<ParetoSpec>,
+}
+
+impl SearchSpec {
+    /// Whether Ex follows l_oc in the last stage (so the found design says `e: {y: …}`).
+    pub fn ex_follows_l_oc(&self) -> bool {
+        self.stages
+            .last()
+            .is_some_and(|s| s.axes[Param::Ex.index()] == Axis::FollowsLOc)
+    }
+}
+
+/// Where one parameter's values come from in a stage.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Axis {
+    /// One value.
+    Fixed(f64),
+    /// min, min + step, … up to max (inclusive).
+    Range { min: f64, max: f64, step: f64 },
+    /// The range the stage before passes on (the bounding box of what it kept), new step.
+    Previous { step: f64 },
+    /// Ex only: Ex = l_oc of each set (ALGORITHM.md: E straight below C).
+    FollowsLOc,
+}
+
+/// One stage of the search.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StageSpec {
+    pub name: String,
+    /// Solver steps N of this stage.
+    pub steps: usize,
+    /// Per parameter, in `Param::ALL` order.
+    pub axes: [Axis; PARAM_COUNT],
+    pub filter: Filter,
+    /// Sets are ranked by |rank| and then by the parameter tuple.
+    pub rank: Metric,
+    pub keep: Keep,
+}
+
+/// Which evaluated sets pass on to ranking.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Filter {
+    /// Drop unsatisfied sets.
+    pub satisfied_only: bool,
+    /// |metric| < bound, each.
+    pub abs_below: Vec<(Metric, f64)>,
+    pub params: Vec<ParamBound>,
+}
+
+/// min ≤ parameter ≤ max (either may be open).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParamBound {
+    pub param: Param,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+}
+
+impl ParamBound {
+    pub fn holds(&self, v: f64) -> bool {
+        self.min.is_none_or(|m| v >= m) && self.max.is_none_or(|m| v <= m)
+    }
+}
+
+/// What a stage keeps of the ranked sets.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Keep {
+    All,
+    Best(usize),
+}
+
+/// Continuous refinement from the best sets of the last stage.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RefineSpec {
+    /// How many of the best grid sets to start from.
+    pub starts: usize,
+    /// Objective evaluations allowed per start.
+    pub max_evaluations: usize,
+}
+
+impl Default for RefineSpec {
+    fn default() -> Self {
+        RefineSpec {
+            starts: 4,
+            max_evaluations: 600,
+        }
+    }
+}
+
+/// The Pareto front of |e_peak| against size.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ParetoSpec {
+    /// Stage (0-based) whose satisfied sets within its parameter bounds are the candidates.
+    pub stage: usize,
+    /// N at which the candidates are solved again.
+    pub steps: usize,
+}
+
+/// Reads and validates the search spec at `path`.
+pub fn load(path: &Path) -> Result<SearchSpec, SpecError> {
+    let text = spec::read_text(path)?;
+    parse(&text, path)
+}
+
+/// Validates search spec text; `file` only names it in errors.
+pub fn parse(text: &str, file: &Path) -> Result<SearchSpec, SpecError> {
+    let raw: RawSearchSpec = spec::parse_yaml(text, file)?;
+    let (base_raw, search) = raw.split();
+    // An invalid base still lets the search section be checked, so that all problems show.
+    let (base, mut problems) = match spec::from_raw(&base_raw, file) {
+        Ok(base) => (base, Vec::new()),
+        Err(SpecError::Invalid { problems, .. }) => (stand_in_base(), problems),
+        Err(other) => return Err(other),
+    };
+    let mut c = Checker::default();
+    let spec = build(&search, &base, &mut c);
+    problems.extend(c.problems);
+    if problems.is_empty() {
+        Ok(spec)
+    } else {
+        Err(SpecError::Invalid {
+            file: file.to_path_buf(),
+            problems,
+        })
+    }
+}
+
+/// Stands in for an invalid base spec while the search section is checked.
+fn stand_in_base() -> Spec {
+    Spec {
+        name: String::new(),
+        design: crate::design::Design::paper_optimum(),
+        e_x_given: false,
+        solver: Default::default(),
+        upper_pulley_radius: 15.0,
+        part: Default::default(),
+    }
+}
+
+fn build(raw: &RawSearch, base: &Spec, c: &mut Checker) -> SearchSpec {
+    if raw.stages.value.is_empty() {
+        c.report(
+            "search.stages",
+            Some(&raw.stages.referenced),
+            "[]",
+            "at least one stage",
+        );
+    }
+    let stages: Vec<StageSpec> = raw
+        .stages
+        .value
+        .iter()
+        .enumerate()
+        .map(|(i, s)| stage(i, s, base, c))
+        .collect();
+    let last_steps = stages.last().map_or(base.solver.steps, |s| s.steps);
+    SearchSpec {
+        refine: raw.refine.as_ref().map(|r| refine(r, c)),
+        pareto: raw
+            .pareto
+            .as_ref()
+            .map(|p| pareto(p, stages.len(), last_steps, c)),
+        base: base.clone(),
+        stages,
+    }
+}
+
+fn stage(i: usize, raw: &RawStage, base: &Spec, c: &mut Checker) -> StageSpec {
+    let at = format!("search.stages[{i}]");
+    let name = match &raw.name {
+        Some(n) => {
+            let ok = !n.value.trim().is_empty() && n.value.len() <= 100;
+            if !ok {
+                c.report(
+                    &format!("{at}.name"),
+                    Some(&n.referenced),
+                    format!("{:?}", n.value),
+                    "a name of 1 to 100 characters",
+                );
+            }
+            n.value.clone()
+        }
+        None => format!("stage-{}", i + 1),
+    };
+    let steps = c.steps(&format!("{at}.steps"), &raw.steps);
+    let axes = Param::ALL.map(|p| axis(i, p, raw.grid.get(p), base, c));
+    let filter = raw.filter.as_ref().map_or_else(
+        || Filter {
+            satisfied_only: true,
+            ..Filter::default()
+        },
+        |f| filter(&at, f, c),
+    );
+    let keep = match raw.keep.value {
+        RawKeep::All => Keep::All,
+        RawKeep::Best(k) => {
+            if !(1..=MAX_SETS as i64).contains(&k) {
+                c.report(
+                    &format!("{at}.keep.best"),
+                    Some(&raw.keep.referenced),
+                    k,
+                    "a positive number of sets",
+                );
+            }
+            Keep::Best(k.clamp(1, MAX_SETS as i64) as usize)
+        }
+    };
+    check_literal_size(&at, &axes, &raw.grid, c);
+    StageSpec {
+        name,
+        steps,
+        axes,
+        filter,
+        rank: raw.rank.value,
+        keep,
+    }
+}
+
+/// One parameter's axis: the grid's entry, or the base design's value.
+fn axis(
+    stage: usize,
+    p: Param,
+    raw: Option<&Spanned<RawAxis>>,
+    base: &Spec,
+    c: &mut Checker,
+) -> Axis {
+    let path = format!("search.stages[{stage}].grid.{}", p.name());
+    let Some(raw) = raw else {
+        return match p {
+            Param::Ex if !base.e_x_given => Axis::FollowsLOc,
+            _ => Axis::Fixed(super::ParamSet::of_design(&base.design).get(p)),
+        };
+    };
+    let loc = Some(&raw.referenced);
+    let axis = match &raw.value {
+        RawAxis::Fixed(v) => {
+            c.finite(&path, loc, *v);
+            Axis::Fixed(*v)
+        }
+        RawAxis::Word(RawAxisWord::LOc) => {
+            if p != Param::Ex {
+                c.report(
+                    &path,
+                    loc,
+                    "l_oc",
+                    "a number or {range: …, step: …} (only ex may follow l_oc)",
+                );
+            }
+            Axis::FollowsLOc
+        }
+        RawAxis::Grid(g) => {
+            if !(g.step.is_finite() && g.step > 0.0) {
+                c.report(&format!("{path}.step"), loc, g.step, "a positive step");
+            }
+            match g.range {
+                RawRange::Previous(_) => {
+                    if stage == 0 {
+                        c.report(
+                            &format!("{path}.range"),
+                            loc,
+                            "previous",
+                            "[min, max] (the first stage has no stage before it)",
+                        );
+                    }
+                    Axis::Previous { step: g.step }
+                }
+                RawRange::Bounds([min, max]) => range_axis(&path, loc, min, max, g.step, c),
+            }
+        }
+    };
+    check_sign(&path, loc, p, &axis, c);
+    axis
+}
+
+fn range_axis(
+    path: &str,
+    loc: Option<&serde_saphyr::Location>,
+    min: f64,
+    max: f64,
+    step: f64,
+    c: &mut Checker,
+) -> Axis {
+    let range = format!("[{min}, {max}]");
+    if !(min.is_finite() && max.is_finite()) || min > max {
+        c.report(
+            &format!("{path}.range"),
+            loc,
+            &range,
+            "[min, max] with finite min ≤ max",
+        );
+    } else if step.is_finite() && step > 0.0 {
+        let count = (max - min) / step;
+        if count >= MAX_AXIS_VALUES as f64 {
+            c.report(
+                &format!("{path}.step"),
+                loc,
+                step,
+                &format!("a step that gives at most {MAX_AXIS_VALUES} values over {range}"),
+            );
+        }
+    }
+    Axis::Range { min, max, step }
+}
+
+/// Sign rules of the method that hold for whole ranges (the rest is checked per set).
+fn check_sign(
+    path: &str,
+    loc: Option<&serde_saphyr::Location>,
+    p: Param,
+    axis: &Axis,
+    c: &mut Checker,
+) {
+    let (lo, hi) = match *axis {
+        Axis::Fixed(v) => (v, v),
+        Axis::Range { min, max, .. } => (min, max),
+        Axis::Previous { .. } | Axis::FollowsLOc => return,
+    };
+    let (ok, expected) = match p {
+        Param::Fx => (
+            hi < 0.0,
+            "Fx < 0 for every set (pin F is on the incoming side, left of O)",
+        ),
+        Param::Ey => (
+            hi < 0.0,
+            "Ey < 0 for every set (pin E is on the outgoing side, below O)",
+        ),
+        Param::LOc => (lo > 0.0, "l_oc > 0 for every set"),
+        Param::R1 => (lo > 0.0, "r1 > 0 for every set"),
+        Param::Fy | Param::Ex | Param::Dc => (true, ""),
+    };
+    if !ok && lo.is_finite() && hi.is_finite() {
+        c.report(path, loc, format!("{lo}..{hi}"), expected);
+    }
+}
+
+/// Refuses a stage whose literal grid alone is already too large.
+fn check_literal_size(at: &str, axes: &[Axis; PARAM_COUNT], grid: &RawGrid, c: &mut Checker) {
+    let mut sets: f64 = 1.0;
+    for a in axes {
+        if let Axis::Range { min, max, step } = *a {
+            if min <= max && step > 0.0 {
+                sets *= ((max - min) / step + 1e-9).floor() + 1.0;
+            }
+        }
+    }
+    if sets > MAX_SETS as f64 {
+        let loc = Param::ALL
+            .iter()
+            .find_map(|&p| grid.get(p))
+            .map(|s| &s.referenced);
+        c.report(
+            &format!("{at}.grid"),
+            loc,
+            format!("{sets:.0} sets"),
+            &format!("at most {MAX_SETS} sets per stage"),
+        );
+    }
+}
+
+fn filter(at: &str, raw: &RawFilter, c: &mut Checker) -> Filter {
+    let mut f = Filter {
+        satisfied_only: raw.satisfied.as_ref().is_none_or(|s| s.value),
+        ..Filter::default()
+    };
+    if let Some(below) = &raw.abs_below {
+        for (metric, v) in [
+            (Metric::EMaxEq21, &below.e_max_eq21),
+            (Metric::EPeak, &below.e_peak),
+        ] {
+            if let Some(v) = v {
+                let path = format!("{at}.filter.abs_below.{}", metric.name());
+                if !(v.value.is_finite() && v.value > 0.0) {
+                    c.report(
+                        &path,
+                        Some(&v.referenced),
+                        v.value,
+                        "a positive bound in mm",
+                    );
+                }
+                f.abs_below.push((metric, v.value));
+            }
+        }
+    }
+    if let Some(params) = &raw.params {
+        for p in Param::ALL {
+            let Some(b) = params.get(p) else { continue };
+            let path = format!("{at}.filter.params.{}", p.name());
+            let (min, max) = (b.value.min, b.value.max);
+            let finite = min.is_none_or(f64::is_finite) && max.is_none_or(f64::is_finite);
+            let ordered = match (min, max) {
+                (Some(lo), Some(hi)) => lo <= hi,
+                _ => true,
+            };
+            if !finite || !ordered || (min.is_none() && max.is_none()) {
+                c.report(
+                    &path,
+                    Some(&b.referenced),
+                    format!("{{min: {min:?}, max: {max:?}}}"),
+                    "{min: a, max: b} with finite a ≤ b (either may be left out, not both)",
+                );
+            }
+            f.params.push(ParamBound { param: p, min, max });
+        }
+    }
+    f
+}
+
+fn refine(raw: &RawRefine, c: &mut Checker) -> RefineSpec {
+    let d = RefineSpec::default();
+    let count =
+        |c: &mut Checker, path: &str, v: &Option<Spanned<i64>>, default: usize, max: i64| {
+            let Some(v) = v else { return default };
+            if !(1..=max).contains(&v.value) {
+                c.report(
+                    path,
+                    Some(&v.referenced),
+                    v.value,
+                    &format!("an integer in 1..={max}"),
+                );
+            }
+            v.value.clamp(1, max) as usize
+        };
+    RefineSpec {
+        starts: count(c, "search.refine.starts", &raw.starts, d.starts, 1000),
+        max_evaluations: count(
+            c,
+            "search.refine.max_evaluations",
+            &raw.max_evaluations,
+            d.max_evaluations,
+            1_000_000,
+        ),
+    }
+}
+
+fn pareto(raw: &RawPareto, stages: usize, last_steps: usize, c: &mut Checker) -> ParetoSpec {
+    let s = raw.stage.value;
+    if !(1..=stages as i64).contains(&s) {
+        c.report(
+            "search.pareto.stage",
+            Some(&raw.stage.referenced),
+            s,
+            &format!("a stage number in 1..={stages}"),
+        );
+    }
+    ParetoSpec {
+        stage: (s.clamp(1, stages.max(1) as i64) - 1) as usize,
+        steps: raw
+            .steps
+            .as_ref()
+            .map_or(last_steps, |v| c.steps("search.pareto.steps", v)),
+    }
+}
+
+/// Gathers problems; every check goes on so that all are reported at once.
+#[derive(Default)]
+struct Checker {
+    problems: Vec<Problem>,
+}
+
+impl Checker {
+    fn report(
+        &mut self,
+        path: &str,
+        loc: Option<&serde_saphyr::Location>,
+        value: impl ToString,
+        expected: &str,
+    ) {
+        self.problems.push(Problem {
+            path: path.to_string(),
+            location: loc.and_then(Location::of),
+            value: value.to_string(),
+            expected: expected.to_string(),
+        });
+    }
+
+    fn finite(&mut self, path: &str, loc: Option<&serde_saphyr::Location>, v: f64) {
+        if !v.is_finite() {
+            self.report(path, loc, v, "a finite number");
+        }
+    }
+
+    fn steps(&mut self, path: &str, v: &Spanned<i64>) -> usize {
+        if !(2..=MAX_STEPS).contains(&v.value) {
+            self.report(
+                path,
+                Some(&v.referenced),
+                v.value,
+                &format!("an integer N in 2..={MAX_STEPS}"),
+            );
+        }
+        v.value.clamp(2, MAX_STEPS) as usize
+    }
+}
+
+// ---- the serde mirror of the file -------------------------------------------------------------
+
+/// The whole file: the pulley spec's keys plus `search`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawSearchSpec {
+    pub pulleygen: Spanned<i64>,
+    pub name: Spanned<String>,
+    pub joint: RawJoint,
+    pub pins: RawPins,
+    pub arc_bc: RawArcBc,
+    pub solver: RawSolver,
+    #[serde(default)]
+    pub part: Option<RawPart>,
+    pub search: RawSearch,
+}
+
+impl RawSearchSpec {
+    /// The base pulley spec and the search section.
+    pub fn split(self) -> (RawSpec, RawSearch) {
+        (
+            RawSpec {
+                pulleygen: self.pulleygen,
+                name: self.name,
+                joint: self.joint,
+                pins: self.pins,
+                arc_bc: self.arc_bc,
+                solver: self.solver,
+                part: self.part,
+            },
+            self.search,
+        )
+    }
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawSearch {
+    pub stages: Spanned<Vec<RawStage>>,
+    #[serde(default)]
+    pub refine: Option<RawRefine>,
+    #[serde(default)]
+    pub pareto: Option<RawPareto>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawStage {
+    #[serde(default)]
+    pub name: Option<Spanned<String>>,
+    pub steps: Spanned<i64>,
+    #[serde(default)]
+    pub grid: RawGrid,
+    #[serde(default)]
+    pub filter: Option<RawFilter>,
+    pub rank: Spanned<Metric>,
+    pub keep: Spanned<RawKeep>,
+}
+
+/// One entry per parameter; a missing one keeps the base design's value.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawGrid {
+    #[serde(default)]
+    pub fx: Option<Spanned<RawAxis>>,
+    #[serde(default)]
+    pub fy: Option<Spanned<RawAxis>>,
+    #[serde(default)]
+    pub ex: Option<Spanned<RawAxis>>,
+    #[serde(default)]
+    pub ey: Option<Spanned<RawAxis>>,
+    #[serde(default)]
+    pub l_oc: Option<Spanned<RawAxis>>,
+    #[serde(default)]
+    pub dc: Option<Spanned<RawAxis>>,
+    #[serde(default)]
+    pub r1: Option<Spanned<RawAxis>>,
+}
+
+impl RawGrid {
+    pub fn get(&self, p: Param) -> Option<&Spanned<RawAxis>> {
+        match p {
+            Param::Fx => self.fx.as_ref(),
+            Param::Fy => self.fy.as_ref(),
+            Param::Ex => self.ex.as_ref(),
+            Param::Ey => self.ey.as_ref(),
+            Param::LOc => self.l_oc.as_ref(),
+            Param::Dc => self.dc.as_ref(),
+            Param::R1 => self.r1.as_ref(),
+        }
+    }
+}
+
+/// `2`, `{range: [min, max], step: s}`, `{range: previous, step: s}` or `l_oc` (ex only).
+#[derive(Debug, Deserialize)]
+#[serde(
+    untagged,
+    expecting = "a number, {range: [min, max], step: s}, {range: previous, step: s} or (for ex) l_oc"
+)]
+pub enum RawAxis {
+    Fixed(f64),
+    Grid(RawGridAxis),
+    Word(RawAxisWord),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawGridAxis {
+    pub range: RawRange,
+    pub step: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+pub enum RawRange {
+    Bounds([f64; 2]),
+    Previous(RawPrevious),
+}
+
+#[derive(Debug, Deserialize)]
+pub enum RawPrevious {
+    #[serde(rename = "previous")]
+    Previous,
+}
+
+#[derive(Debug, Deserialize)]
+pub enum RawAxisWord {
+    #[serde(rename = "l_oc")]
+    LOc,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawFilter {
+    #[serde(default)]
+    pub satisfied: Option<Spanned<bool>>,
+    #[serde(default)]
+    pub abs_below: Option<RawAbsBelow>,
+    #[serde(default)]
+    pub params: Option<RawParamBounds>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawAbsBelow {
+    #[serde(default)]
+    pub e_max_eq21: Option<spec::raw::Num>,
+    #[serde(default)]
+    pub e_peak: Option<spec::raw::Num>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawParamBounds {
+    #[serde(default)]
+    pub fx: Option<Spanned<RawBounds>>,
+    #[serde(default)]
+    pub fy: Option<Spanned<RawBounds>>,
+    #[serde(default)]
+    pub ex: Option<Spanned<RawBounds>>,
+    #[serde(default)]
+    pub ey: Option<Spanned<RawBounds>>,
+    #[serde(default)]
+    pub l_oc: Option<Spanned<RawBounds>>,
+    #[serde(default)]
+    pub dc: Option<Spanned<RawBounds>>,
+    #[serde(default)]
+    pub r1: Option<Spanned<RawBounds>>,
+}
+
+impl RawParamBounds {
+    pub fn get(&self, p: Param) -> Option<&Spanned<RawBounds>> {
+        match p {
+            Param::Fx => self.fx.as_ref(),
+            Param::Fy => self.fy.as_ref(),
+            Param::Ex => self.ex.as_ref(),
+            Param::Ey => self.ey.as_ref(),
+            Param::LOc => self.l_oc.as_ref(),
+            Param::Dc => self.dc.as_ref(),
+            Param::R1 => self.r1.as_ref(),
+        }
+    }
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawBounds {
+    #[serde(default)]
+    pub min: Option<f64>,
+    #[serde(default)]
+    pub max: Option<f64>,
+}
+
+/// `all` or `{best: K}`.
+#[derive(Debug, Deserialize)]
+pub enum RawKeep {
+    #[serde(rename = "all")]
+    All,
+    #[serde(rename = "best")]
+    Best(i64),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawRefine {
+    #[serde(default)]
+    pub starts: Option<Spanned<i64>>,
+    #[serde(default)]
+    pub max_evaluations: Option<Spanned<i64>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPareto {
+    pub stage: Spanned<i64>,
+    #[serde(default)]
+    pub steps: Option<Spanned<i64>>,
+}

@@ -1,0 +1,327 @@
+//! One stage: evaluate the full grid, filter, rank, keep, and pass ranges on.
+//!
+//! Takes the search spec and the ranges of the stage before; gives a `StageResult` with every
+//! evaluated set in tuple order. The sets are evaluated in parallel (rayon) in chunks whose
+//! results are put back in grid order, so nothing downstream depends on the thread count.
+
+use super::grid::{self, Interval, ResolvedAxis};
+use super::spec::{Filter, Keep, SearchSpec, StageSpec};
+use super::{PARAM_COUNT, Param, ParamSet, Progress, SearchError};
+use crate::design::{Design, SolverOptions};
+use crate::profile::{self, ErrorFigures, FailureReason};
+use rayon::prelude::*;
+
+/// Sets evaluated between two progress reports.
+const CHUNK: usize = 256;
+
+/// Why a set is unsatisfied.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SetFailureReason {
+    /// No admissible contact point (the solver's `bounds`).
+    Bounds,
+    /// Equation 12 has no root and `unsolvable: fail` was chosen.
+    Unsolvable,
+    /// The set breaks a frame rule before any step: a pin inside the pulley, Fx ≥ 0, Ey ≥ 0,
+    /// or an Arc BC radius that is not positive.
+    Geometry,
+}
+
+impl SetFailureReason {
+    /// The word in the CSV `failure_reason` column.
+    pub fn name(self) -> &'static str {
+        match self {
+            SetFailureReason::Bounds => "bounds",
+            SetFailureReason::Unsolvable => "unsolvable",
+            SetFailureReason::Geometry => "geometry",
+        }
+    }
+}
+
+/// The step (0 for `geometry`) and reason of an unsatisfied set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SetFailure {
+    pub step: usize,
+    pub reason: SetFailureReason,
+}
+
+/// One evaluated set; the errors cover the steps computed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Evaluated {
+    pub set: ParamSet,
+    pub errors: ErrorFigures,
+    pub failure: Option<SetFailure>,
+}
+
+impl Evaluated {
+    pub fn satisfied(&self) -> bool {
+        self.failure.is_none()
+    }
+}
+
+/// What one stage gave.
+#[derive(Clone, Debug)]
+pub struct StageResult {
+    pub name: String,
+    pub steps: usize,
+    /// The values each parameter took.
+    pub axes: [ResolvedAxis; PARAM_COUNT],
+    /// Every set, sorted by the parameter tuple.
+    pub sets: Vec<Evaluated>,
+    pub satisfied: usize,
+    /// Sets that passed every filter.
+    pub passed: usize,
+    /// Indices into `sets` of the kept sets, best first.
+    pub kept: Vec<usize>,
+    /// Bounding box of the kept sets (what a later `range: previous` uses); `None` if none.
+    pub ranges: Option<[Interval; PARAM_COUNT]>,
+}
+
+impl StageResult {
+    /// The best kept set.
+    pub fn best(&self) -> Option<&Evaluated> {
+        self.kept.first().map(|&i| &self.sets[i])
+    }
+}
+
+/// A frame rule the set breaks (the same rules as the pulley spec's), if any.
+pub fn geometry_problem(d: &Design) -> Option<&'static str> {
+    let values = [d.f.x, d.f.y, d.e.x, d.e.y, d.l_oc, d.dc, d.r1];
+    if values.iter().any(|v| !v.is_finite()) {
+        return Some("a parameter is not finite");
+    }
+    if d.l_oc <= 0.0 || d.radius_b() <= 0.0 {
+        return Some("Arc BC radius not positive");
+    }
+    if d.r1 <= 0.0 {
+        return Some("r1 not positive");
+    }
+    if d.f.x >= 0.0 || d.e.y >= 0.0 {
+        return Some("pin on the wrong side (Fx ≥ 0 or Ey ≥ 0)");
+    }
+    let r_max = d.arc_max_radius();
+    if d.f.coords.norm() <= r_max || d.e.coords.norm() <= r_max {
+        return Some("pin inside the largest Arc BC radius");
+    }
+    None
+}
+
+/// Solves one set at `options` (range from `range`).
+pub fn evaluate_set(set: &ParamSet, range: f64, options: &SolverOptions) -> Evaluated {
+    let design = set.design(range);
+    if geometry_problem(&design).is_some() {
+        return Evaluated {
+            set: *set,
+            errors: ErrorFigures::default(),
+            failure: Some(SetFailure {
+                step: 0,
+                reason: SetFailureReason::Geometry,
+            }),
+        };
+    }
+    let s = profile::evaluate(&design, options);
+    Evaluated {
+        set: *set,
+        errors: s.errors,
+        failure: s.failure.map(|f| SetFailure {
+            step: f.step,
+            reason: match f.reason {
+                FailureReason::Bounds => SetFailureReason::Bounds,
+                FailureReason::Unsolvable => SetFailureReason::Unsolvable,
+            },
+        }),
+    }
+}
+
+/// Whether a set passes a stage's filters.
+pub fn passes(filter: &Filter, e: &Evaluated) -> bool {
+    (!filter.satisfied_only || e.satisfied())
+        && filter
+            .abs_below
+            .iter()
+            .all(|(m, bound)| m.of(&e.errors).abs() < *bound)
+        && filter.params.iter().all(|b| b.holds(e.set.get(b.param)))
+}
+
+/// Evaluates `sets` in parallel; the result is in the order of `sets`.
+pub fn evaluate_all(
+    sets: &[ParamSet],
+    range: f64,
+    options: &SolverOptions,
+    progress: &dyn Progress,
+) -> Vec<Evaluated> {
+    let chunks: Vec<Vec<Evaluated>> = sets
+        .par_chunks(CHUNK)
+        .map(|chunk| {
+            let out: Vec<Evaluated> = chunk
+                .iter()
+                .map(|s| evaluate_set(s, range, options))
+                .collect();
+            progress.advance(chunk.len());
+            out
+        })
+        .collect();
+    chunks.concat()
+}
+
+/// Runs every stage in order.
+pub fn run_all(
+    spec: &SearchSpec,
+    progress: &dyn Progress,
+) -> Result<Vec<StageResult>, SearchError> {
+    let mut out: Vec<StageResult> = Vec::with_capacity(spec.stages.len());
+    for (i, stage) in spec.stages.iter().enumerate() {
+        // A previous stage that kept nothing is an error when an axis asks for its ranges.
+        let previous = out.last().and_then(|s: &StageResult| s.ranges.as_ref());
+        let result = run_one(spec, i, stage, previous, progress)?;
+        out.push(result);
+    }
+    Ok(out)
+}
+
+fn run_one(
+    spec: &SearchSpec,
+    index: usize,
+    stage: &StageSpec,
+    previous: Option<&[Interval; PARAM_COUNT]>,
+    progress: &dyn Progress,
+) -> Result<StageResult, SearchError> {
+    let axes = grid::resolve(index, &stage.name, &stage.axes, previous)?;
+    let sets = grid::sets(&axes);
+    let options = SolverOptions {
+        steps: stage.steps,
+        ..spec.base.solver
+    };
+    progress.start(
+        &format!("stage {} ({}), N = {}", index + 1, stage.name, stage.steps),
+        sets.len(),
+    );
+    let sets = evaluate_all(&sets, spec.base.design.range, &options, progress);
+    progress.finish();
+    Ok(select(stage, axes, sets))
+}
+
+/// Filters, ranks and keeps (ALGORITHM.md: ties broken by the parameter tuple).
+pub fn select(
+    stage: &StageSpec,
+    axes: [ResolvedAxis; PARAM_COUNT],
+    sets: Vec<Evaluated>,
+) -> StageResult {
+    let satisfied = sets.iter().filter(|e| e.satisfied()).count();
+    let mut ranked: Vec<usize> = (0..sets.len())
+        .filter(|&i| passes(&stage.filter, &sets[i]))
+        .collect();
+    let passed = ranked.len();
+    // Stable sort over indices in tuple order: equal |metric| keeps tuple order.
+    ranked.sort_by(|&a, &b| {
+        let ma = stage.rank.of(&sets[a].errors).abs();
+        let mb = stage.rank.of(&sets[b].errors).abs();
+        ma.total_cmp(&mb)
+    });
+    if let Keep::Best(k) = stage.keep {
+        ranked.truncate(k);
+    }
+    let ranges = bounding_box(ranked.iter().map(|&i| &sets[i].set));
+    StageResult {
+        name: stage.name.clone(),
+        steps: stage.steps,
+        axes,
+        sets,
+        satisfied,
+        passed,
+        kept: ranked,
+        ranges,
+    }
+}
+
+/// min..max of each parameter over `sets`; `None` when there is none.
+pub fn bounding_box<'a>(
+    mut sets: impl Iterator<Item = &'a ParamSet>,
+) -> Option<[Interval; PARAM_COUNT]> {
+    let first = sets.next()?;
+    let mut b = first.0.map(Interval::point);
+    for s in sets {
+        for p in Param::ALL {
+            b[p.index()] = b[p.index()].hull(s.get(p));
+        }
+    }
+    Some(b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::search::Metric;
+    use crate::search::spec::ParamBound;
+
+    fn evaluated(fx: f64, e: f64, satisfied: bool) -> Evaluated {
+        Evaluated {
+            set: ParamSet([fx, 2.0, 36.0, -20.0, 36.0, -0.09, 13.0]),
+            errors: ErrorFigures {
+                e_peak: e,
+                e_max_eq21: e,
+                e_final: e,
+            },
+            failure: (!satisfied).then_some(SetFailure {
+                step: 3,
+                reason: SetFailureReason::Bounds,
+            }),
+        }
+    }
+
+    fn stage(keep: Keep) -> StageSpec {
+        StageSpec {
+            name: "t".into(),
+            steps: 90,
+            axes: [super::super::spec::Axis::Fixed(0.0); PARAM_COUNT],
+            filter: Filter {
+                satisfied_only: true,
+                abs_below: vec![(Metric::EPeak, 0.5)],
+                params: vec![ParamBound {
+                    param: Param::Fx,
+                    min: Some(-60.0),
+                    max: None,
+                }],
+            },
+            rank: Metric::EPeak,
+            keep,
+        }
+    }
+
+    #[test]
+    fn filters_rank_with_tuple_ties_and_keeps_the_best() {
+        let sets = vec![
+            evaluated(-70.0, 0.01, true), // outside the Fx bound
+            evaluated(-60.0, -0.2, true),
+            evaluated(-55.0, 0.2, true), // ties with −60 in |e|: tuple order decides
+            evaluated(-50.0, 0.1, false),
+            evaluated(-45.0, 0.6, true), // above the error bound
+            evaluated(-40.0, 0.05, true),
+        ];
+        let axes = std::array::from_fn(|_| ResolvedAxis::FollowsLOc);
+        let r = select(&stage(Keep::Best(2)), axes, sets);
+        assert_eq!(r.satisfied, 5);
+        assert_eq!(r.passed, 3);
+        assert_eq!(r.kept, vec![5, 1]);
+        let ranges = r.ranges.expect("kept some");
+        assert_eq!(
+            ranges[Param::Fx.index()],
+            Interval {
+                min: -60.0,
+                max: -40.0
+            }
+        );
+    }
+
+    #[test]
+    fn geometry_rules() {
+        let ok = Design::paper_optimum();
+        assert_eq!(geometry_problem(&ok), None);
+        let inside = Design {
+            f: crate::geom::Point2::new(-20.0, 2.0),
+            ..ok
+        };
+        assert!(geometry_problem(&inside).is_some());
+        let shrunk = Design { dc: -0.5, ..ok };
+        assert!(geometry_problem(&shrunk).is_some());
+    }
+}

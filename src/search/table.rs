@@ -1,0 +1,151 @@
+//! CSV tables of a stage and of the Pareto front: fixed formatting, rows in tuple order.
+//!
+//! Parameters print as their grid values (`-0.09`, `34.5`); error figures with nine decimals;
+//! −0 is written as 0. Rows are rendered in parallel chunks and joined in order, so the bytes
+//! do not depend on the thread count.
+
+use super::stage::{Evaluated, StageResult};
+use super::{Param, ParamSet, ParetoFront};
+use rayon::prelude::*;
+use std::fmt::Write as _;
+use std::io::{self, Write};
+
+/// The header of a stage table.
+pub const STAGE_HEADER: &str =
+    "fx,fy,ex,ey,l_oc,dc,r1,status,failure_step,failure_reason,e_max_eq21,e_peak,e_final";
+
+/// The header of the Pareto table.
+pub const PARETO_HEADER: &str =
+    "fx,fy,ex,ey,l_oc,dc,r1,e_max_eq21,e_peak,e_final,abs_e_peak,bounding_radius,abs_ey";
+
+/// Rows rendered per parallel task.
+const ROWS_PER_TASK: usize = 2048;
+
+/// Writes the stage's table.
+pub fn write_stage(stage: &StageResult, out: &mut impl Write) -> io::Result<()> {
+    out.write_all(&stage_bytes(stage))
+}
+
+/// The stage's table as bytes.
+pub fn stage_bytes(stage: &StageResult) -> Vec<u8> {
+    let parts: Vec<String> = stage
+        .sets
+        .par_chunks(ROWS_PER_TASK)
+        .map(|rows| {
+            let mut s = String::with_capacity(rows.len() * 112);
+            for e in rows {
+                stage_row(e, &mut s);
+            }
+            s
+        })
+        .collect();
+    let mut bytes = Vec::with_capacity(parts.iter().map(String::len).sum::<usize>() + 128);
+    bytes.extend_from_slice(STAGE_HEADER.as_bytes());
+    bytes.push(b'\n');
+    for p in parts {
+        bytes.extend_from_slice(p.as_bytes());
+    }
+    bytes
+}
+
+fn stage_row(e: &Evaluated, s: &mut String) {
+    params(&e.set, s);
+    match e.failure {
+        None => s.push_str("satisfied,,,"),
+        Some(f) => {
+            let _ = write!(s, "unsatisfied,{},{},", f.step, f.reason.name());
+        }
+    }
+    fixed(e.errors.e_max_eq21, s);
+    s.push(',');
+    fixed(e.errors.e_peak, s);
+    s.push(',');
+    fixed(e.errors.e_final, s);
+    s.push('\n');
+}
+
+/// Writes the Pareto front's table (front members only, best |e_peak| first).
+pub fn write_pareto(front: &ParetoFront, out: &mut impl Write) -> io::Result<()> {
+    let mut s = String::with_capacity(front.front.len() * 128 + 128);
+    s.push_str(PARETO_HEADER);
+    s.push('\n');
+    for &i in &front.front {
+        let p = &front.points[i];
+        params(&p.set, &mut s);
+        for v in [
+            p.errors.e_max_eq21,
+            p.errors.e_peak,
+            p.errors.e_final,
+            p.errors.e_peak.abs(),
+            p.bounding_radius,
+            p.set.get(Param::Ey).abs(),
+        ] {
+            fixed(v, &mut s);
+            s.push(',');
+        }
+        s.pop();
+        s.push('\n');
+    }
+    out.write_all(s.as_bytes())
+}
+
+/// The seven parameters, each followed by a comma.
+fn params(set: &ParamSet, s: &mut String) {
+    for v in set.0 {
+        let v = if v == 0.0 { 0.0 } else { v };
+        let _ = write!(s, "{v},");
+    }
+}
+
+/// Nine decimals, −0 as 0.
+pub fn fixed(v: f64, s: &mut String) {
+    let start = s.len();
+    let _ = write!(s, "{v:.9}");
+    if s[start..].bytes().all(|b| matches!(b, b'-' | b'0' | b'.')) && s[start..].starts_with('-') {
+        s.remove(start);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::profile::ErrorFigures;
+    use crate::search::stage::{SetFailure, SetFailureReason};
+
+    #[test]
+    fn fixed_normalises_negative_zero() {
+        let mut s = String::new();
+        fixed(-1e-12, &mut s);
+        s.push(' ');
+        fixed(-0.0, &mut s);
+        s.push(' ');
+        fixed(-0.1134973871, &mut s);
+        assert_eq!(s, "0.000000000 0.000000000 -0.113497387");
+    }
+
+    #[test]
+    fn rows_have_the_columns_of_the_header() {
+        let e = Evaluated {
+            set: ParamSet([-45.0, 2.0, 36.0, -20.0, 36.0, -0.09, 13.0]),
+            errors: ErrorFigures {
+                e_peak: 0.1,
+                e_max_eq21: -0.2,
+                e_final: 0.0,
+            },
+            failure: Some(SetFailure {
+                step: 7,
+                reason: SetFailureReason::Bounds,
+            }),
+        };
+        let mut s = String::new();
+        stage_row(&e, &mut s);
+        assert_eq!(
+            s,
+            "-45,2,36,-20,36,-0.09,13,unsatisfied,7,bounds,-0.200000000,0.100000000,0.000000000\n"
+        );
+        assert_eq!(
+            s.trim_end().split(',').count(),
+            STAGE_HEADER.split(',').count()
+        );
+    }
+}

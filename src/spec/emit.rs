@@ -1,0 +1,193 @@
+//! Writes a `Spec` back as a complete pulley spec file (format version 1).
+//!
+//! Takes a validated `Spec`; gives YAML that `spec::parse` turns into the same `Spec`: every
+//! key is written, numbers in Rust's shortest round-trip form, the joint range in degrees
+//! rounded to 1e−9 when that gives back the same radians. Used for the search's `best.yaml`.
+
+use super::Spec;
+use crate::design::{FirstConvexityPoint, Unsolvable};
+use std::fmt::Write as _;
+
+/// The spec as YAML; `comment` lines (without `#`) go at the top.
+pub fn to_yaml(spec: &Spec, comment: &str) -> String {
+    let mut s = String::new();
+    for line in comment.lines() {
+        let _ = writeln!(s, "# {line}");
+    }
+    let d = &spec.design;
+    let p = &spec.part;
+    let _ = writeln!(s, "pulleygen: {}", super::FORMAT_VERSION);
+    let _ = writeln!(s, "name: \"{}\"", escape(&spec.name));
+    s.push_str("joint:\n");
+    let _ = writeln!(s, "  range_deg: {}", num(range_deg(d.range)));
+    let _ = writeln!(s, "  pulley_radius: {}", num(d.r1));
+    let _ = writeln!(
+        s,
+        "  upper_pulley_radius: {}",
+        num(spec.upper_pulley_radius)
+    );
+    s.push_str("pins:\n");
+    let _ = writeln!(s, "  f: [{}, {}]", num(d.f.x), num(d.f.y));
+    if spec.e_x_given {
+        let _ = writeln!(s, "  e: [{}, {}]", num(d.e.x), num(d.e.y));
+    } else {
+        let _ = writeln!(
+            s,
+            "  e: {{y: {}}}             # x = arc_bc.l_oc",
+            num(d.e.y)
+        );
+    }
+    s.push_str("arc_bc:\n");
+    let _ = writeln!(s, "  l_oc: {}", num(d.l_oc));
+    let _ = writeln!(s, "  dc: {}", num(d.dc));
+    s.push_str("solver:\n");
+    let _ = writeln!(s, "  method: {}", spec.solver.method.name());
+    let _ = writeln!(s, "  steps: {}", spec.solver.steps);
+    let fcp = match spec.solver.first_convexity_point {
+        FirstConvexityPoint::Arc2 => "arc2",
+        FirstConvexityPoint::Arc1 => "arc1",
+        FirstConvexityPoint::None => "none",
+    };
+    let _ = writeln!(s, "  first_convexity_point: {fcp}");
+    let unsolvable = match spec.solver.unsolvable {
+        Unsolvable::Clamp => "clamp",
+        Unsolvable::Fail => "fail",
+    };
+    let _ = writeln!(s, "  unsolvable: {unsolvable}");
+    s.push_str("part:\n");
+    let _ = writeln!(
+        s,
+        "  cable: {{diameter: {}, min_bend_radius: {}}}",
+        num(p.cable_diameter),
+        num(p.cable_min_bend_radius)
+    );
+    let _ = writeln!(s, "  clearance: {}", num(p.clearance));
+    let _ = writeln!(s, "  groove: {{width: {}}}", num(p.groove_width));
+    let _ = writeln!(
+        s,
+        "  flange: {{height: {}, thickness: {}}}",
+        num(p.flange_height),
+        num(p.flange_thickness)
+    );
+    let _ = writeln!(
+        s,
+        "  bore: {{diameter: {}, fit_clearance: {}, d_flat: {}}}",
+        num(p.bore_diameter),
+        num(p.bore_fit_clearance),
+        optional(p.bore_d_flat)
+    );
+    let _ = writeln!(
+        s,
+        "  hub: {{teeth: {}, width: {}, tooth_allowance: {}, set_screw: {}}}",
+        p.hub_teeth,
+        num(p.hub_width),
+        num(p.hub_tooth_allowance),
+        optional(p.set_screw_diameter)
+    );
+    let _ = writeln!(
+        s,
+        "  export: {{chord_tolerance: {}, kerf: {}}}",
+        num(p.chord_tolerance),
+        num(p.kerf)
+    );
+    s
+}
+
+/// Shortest form that reads back as the same f64 (−0 as 0).
+fn num(v: f64) -> String {
+    let v = if v == 0.0 { 0.0 } else { v };
+    format!("{v}")
+}
+
+fn optional(v: Option<f64>) -> String {
+    v.map_or_else(|| "null".to_string(), num)
+}
+
+/// Degrees of `range`, rounded to 1e−9 if that converts back to the same radians.
+fn range_deg(range: f64) -> f64 {
+    let deg = range.to_degrees();
+    let rounded = (deg * 1e9).round() / 1e9;
+    if rounded.to_radians() == range {
+        rounded
+    } else {
+        deg
+    }
+}
+
+fn escape(s: &str) -> String {
+    s.replace('\\', "\\\\").replace('"', "\\\"")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::design::{Design, PartParams, SolverOptions};
+    use crate::geom::Point2;
+    use std::path::Path;
+
+    fn round_trip(spec: &Spec) {
+        let text = to_yaml(spec, "a comment\nover two lines");
+        let back = crate::spec::parse(&text, Path::new("emitted.yaml"))
+            .unwrap_or_else(|e| panic!("{e}\n{text}"));
+        assert_eq!(&back, spec, "\n{text}");
+    }
+
+    #[test]
+    fn the_paper_optimum_round_trips() {
+        let text =
+            std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/configs/optimal.yaml"))
+                .expect("configs/optimal.yaml");
+        let spec = crate::spec::parse(&text, Path::new("optimal.yaml")).expect("valid");
+        round_trip(&spec);
+    }
+
+    #[test]
+    fn every_value_round_trips() {
+        let spec = Spec {
+            name: "odd.name-1".into(),
+            design: Design {
+                range: 120f64.to_radians(),
+                r1: 12.345678901234567,
+                f: Point2::new(-51.123456789, 0.1 + 0.2),
+                e: Point2::new(33.3, -17.25),
+                l_oc: 33.0 + 1.0 / 3.0,
+                dc: -0.0812345,
+            },
+            e_x_given: true,
+            solver: SolverOptions {
+                steps: 123,
+                first_convexity_point: FirstConvexityPoint::Arc1,
+                unsolvable: Unsolvable::Fail,
+                ..SolverOptions::default()
+            },
+            upper_pulley_radius: 17.5,
+            part: PartParams {
+                cable_diameter: 0.8,
+                bore_d_flat: None,
+                set_screw_diameter: None,
+                hub_teeth: 24,
+                kerf: 0.15,
+                ..PartParams::default()
+            },
+        };
+        round_trip(&spec);
+        round_trip(&Spec {
+            e_x_given: false,
+            design: Design {
+                e: Point2::new(33.0 + 1.0 / 3.0, -17.25),
+                ..spec.design
+            },
+            solver: SolverOptions {
+                first_convexity_point: FirstConvexityPoint::None,
+                ..spec.solver
+            },
+            ..spec.clone()
+        });
+    }
+
+    #[test]
+    fn range_degrees_print_cleanly() {
+        assert_eq!(range_deg(120f64.to_radians()), 120.0);
+        assert_eq!(range_deg(std::f64::consts::FRAC_PI_2), 90.0);
+    }
+}
