@@ -46,6 +46,8 @@ impl Design {
 pub enum Method {
     /// The step-by-step method of the reference paper (ALGORITHM.md).
     Paper,
+    /// Envelope synthesis: Arc AB bounded by the cable lines that cancel r1 (issue 6).
+    Envelope,
 }
 
 impl Method {
@@ -53,6 +55,7 @@ impl Method {
     pub fn name(self) -> &'static str {
         match self {
             Method::Paper => "paper",
+            Method::Envelope => "envelope",
         }
     }
 }

@@ -9,6 +9,7 @@
 //! length error of that profile rather than a quantity the method drives to zero.
 
 pub mod arc_bc;
+pub mod envelope;
 pub mod eq;
 pub mod outline;
 pub mod paper;
@@ -123,6 +124,8 @@ pub struct Profile {
     pub arc_ab: Vec<Point2>,
     pub steps: Vec<Step>,
     pub summary: Summary,
+    /// Diagnostics of the envelope method (`None` for the paper's method).
+    pub envelope: Option<envelope::Diagnostics>,
 }
 
 impl Profile {
@@ -150,6 +153,7 @@ impl Profile {
 pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
     match options.method {
         Method::Paper => paper::solve(design, options),
+        Method::Envelope => envelope::solve(design, options),
     }
 }
 
@@ -157,5 +161,6 @@ pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
 pub fn evaluate(design: &Design, options: &SolverOptions) -> Summary {
     match options.method {
         Method::Paper => paper::evaluate(design, options),
+        Method::Envelope => envelope::evaluate(design, options),
     }
 }

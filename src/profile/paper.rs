@@ -21,6 +21,7 @@ pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
         arc_ab: record.arc_ab,
         steps: record.steps,
         summary,
+        envelope: None,
     }
 }
 

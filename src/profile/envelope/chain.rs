@@ -1,0 +1,137 @@
+//! The boundary of an intersection of half-planes whose normals increase: how the envelope
+//! method turns its design lines into the polygon Arc AB.
+//!
+//! Takes body-frame lines {x : n(ψ)·x = p} (the pulley on the side n·x ≤ p) sorted by strictly
+//! increasing normal angle, spanning less than π; gives the lines that bound the intersection and
+//! the vertices between consecutive ones. The region is unbounded, so the first and the last line
+//! always bound it. A line is dropped when the corner of its two neighbours already satisfies it
+//! to within `tolerance` (mm), which also merges lines through one point (the forced lines
+//! through B) into a single vertex.
+
+use crate::geom::Point2;
+
+/// A body-frame line n(normal)·x = p.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Line {
+    /// Outward normal angle (radians).
+    pub normal: f64,
+    /// Distance from O (mm).
+    pub p: f64,
+    /// What the line stands for.
+    pub source: Source,
+}
+
+/// Where a line of Arc AB comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Source {
+    /// The tangent of Arc BC at B.
+    TangentAtB,
+    /// The line through B with the largest body-frame normal of the E-side cable.
+    ELimitAtB,
+    /// The design line of joint angle θ_j = j·Θ/N.
+    Design(usize),
+}
+
+impl Line {
+    fn value(&self, x: Point2) -> f64 {
+        let (s, c) = self.normal.sin_cos();
+        c * x.x + s * x.y - self.p
+    }
+
+    /// Intersection with `other`; `None` when they are parallel.
+    pub fn meet(&self, other: &Line) -> Option<Point2> {
+        let (s1, c1) = self.normal.sin_cos();
+        let (s2, c2) = other.normal.sin_cos();
+        let det = c1 * s2 - s1 * c2;
+        if det == 0.0 {
+            return None;
+        }
+        Some(Point2::new(
+            (self.p * s2 - other.p * s1) / det,
+            (c1 * other.p - c2 * self.p) / det,
+        ))
+    }
+
+    /// Unit direction along the line, counter-clockwise about the region.
+    pub fn direction(&self) -> crate::geom::Vec2 {
+        let (s, c) = self.normal.sin_cos();
+        crate::geom::Vec2::new(-s, c)
+    }
+}
+
+/// The bounding lines and the vertices between them (`vertices[i]` joins `lines[i]` and
+/// `lines[i + 1]`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Chain {
+    pub lines: Vec<Line>,
+    pub vertices: Vec<Point2>,
+}
+
+/// The boundary of ⋂ {n·x ≤ p} over `lines` (sorted by strictly increasing normal).
+pub fn bound(lines: &[Line], tolerance: f64) -> Chain {
+    let mut kept: Vec<Line> = Vec::with_capacity(lines.len());
+    for &line in lines {
+        while kept.len() >= 2 {
+            let (before, top) = (kept[kept.len() - 2], kept[kept.len() - 1]);
+            match before.meet(&line) {
+                Some(x) if top.value(x) <= tolerance => {
+                    kept.pop();
+                }
+                _ => break,
+            }
+        }
+        kept.push(line);
+    }
+    let vertices = kept.windows(2).filter_map(|w| w[0].meet(&w[1])).collect();
+    Chain {
+        lines: kept,
+        vertices,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::tests::assert_near;
+    use std::f64::consts::PI;
+
+    fn line(normal: f64, p: f64, j: usize) -> Line {
+        Line {
+            normal,
+            p,
+            source: Source::Design(j),
+        }
+    }
+
+    /// Tangents of a circle bound a circumscribed polygon: every line stays, every vertex is at
+    /// distance r / cos(δ/2).
+    #[test]
+    fn circle_tangents() {
+        let lines: Vec<Line> = (0..10).map(|j| line(0.1 * j as f64, 5.0, j)).collect();
+        let chain = bound(&lines, 1e-12);
+        assert_eq!(chain.lines.len(), 10);
+        for v in &chain.vertices {
+            assert_near!(v.coords.norm(), 5.0 / 0.05f64.cos(), 1e-12);
+        }
+    }
+
+    /// A line that passes outside the corner of its neighbours is dropped; lines through one
+    /// point collapse to one vertex.
+    #[test]
+    fn redundant_lines_are_dropped() {
+        let b = Point2::new(0.0, 10.0);
+        let through_b = |a: f64, j| line(a, a.sin() * b.y, j);
+        let lines = [
+            through_b(PI / 2.0, 0),
+            through_b(PI / 2.0 + 0.1, 1),
+            through_b(PI / 2.0 + 0.2, 2),
+            line(PI / 2.0 + 0.3, 50.0, 3),
+            through_b(PI / 2.0 + 0.4, 4),
+        ];
+        let chain = bound(&lines, 1e-9);
+        let kept: Vec<Source> = chain.lines.iter().map(|l| l.source).collect();
+        assert_eq!(kept, [Source::Design(0), Source::Design(4)]);
+        assert_near!(chain.vertices[0].x, 0.0, 1e-12);
+        assert_near!(chain.vertices[0].y, 10.0, 1e-12);
+    }
+}

@@ -1,0 +1,206 @@
+//! The design law of the envelope method: which F-side cable line the profile must give at each
+//! joint angle, and the length error that law leaves.
+//!
+//! Takes a `Design`; gives, at any joint angle θ, the E-side cable line (p_E), the lowest
+//! admissible F-side line (p_low, the tangent from F to Arc BC) and the design line
+//! p = max(p_E − r1, p_low) with its body-frame normal φ_b. The total length error of a convex
+//! pulley turning clockwise grows at r1 + p_F − p_E (the rate law), so along the design line it
+//! grows only where the law is *forced* (p_low > p_E − r1), at rate p_low − p_E + r1. Its integral
+//! over the joint range is E1.
+//!
+//! Should p_E − r1 exceed |F| (a line through F cannot be that far from O) the design line is
+//! held at |F| and the law is *unreachable* there; the error then falls at r1 + |F| − p_E.
+
+use super::support::{ArcPolygon, ArcSupport, Tangent, Touch};
+use crate::design::Design;
+use crate::geom::Point2;
+use crate::profile::ArcBc;
+
+/// The cable lines of the law at one joint angle (fixed frame unless said).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LawPoint {
+    pub theta: f64,
+    /// The E-side cable line; `normal` is fixed-frame.
+    pub e: Tangent,
+    /// The lowest F-side line that does not cut Arc BC; `normal` is fixed-frame.
+    pub low: Tangent,
+    /// Distance of the design line from O (mm).
+    pub p: f64,
+    /// Fixed-frame normal of the design line through F.
+    pub phi: f64,
+    /// p_low − (p_E − r1): > 0 where the law is forced.
+    pub forced_by: f64,
+    /// (p_E − r1) − |F|: > 0 where the law is unreachable.
+    pub unreachable_by: f64,
+}
+
+impl LawPoint {
+    /// Body-frame normal of the design line, φ_b = φ + θ.
+    pub fn body_normal(&self) -> f64 {
+        self.phi + self.theta
+    }
+
+    /// Body-frame normal of the E-side cable line.
+    pub fn e_body_normal(&self) -> f64 {
+        self.e.normal + self.theta
+    }
+
+    /// The error rate along the design line, r1 + p − p_E (mm per radian).
+    pub fn rate(&self) -> f64 {
+        self.forced_by.max(0.0) - self.unreachable_by.max(0.0)
+    }
+
+    /// y value at x = 0 of a fixed-frame line through F with normal `phi` and distance `p`.
+    pub fn y_intercept(p: f64, phi: f64) -> f64 {
+        p / phi.sin()
+    }
+}
+
+/// Why the law has no value at some angle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LawError {
+    /// No tangent from E: E is inside the hull of Arc BC and O.
+    PinE,
+    /// No tangent from F.
+    PinF,
+}
+
+/// The law of one design.
+#[derive(Clone, Debug)]
+pub struct Law {
+    /// The continuous Arc BC (the curvature diagnostic, ψ_B, B).
+    pub arc: ArcSupport,
+    /// Arc BC as exported (the law's tangents).
+    exported: ArcPolygon,
+    f: Point2,
+    e: Point2,
+    r1: f64,
+    f_norm: f64,
+    phi_f: f64,
+}
+
+impl Law {
+    /// The law against `arc_bc`, the Arc BC the part is cut with.
+    pub fn new(design: &Design, arc_bc: &ArcBc) -> Self {
+        Law {
+            arc: ArcSupport::new(design),
+            exported: ArcPolygon::new(&arc_bc.points),
+            f: design.f,
+            e: design.e,
+            r1: design.r1,
+            f_norm: design.f.coords.norm(),
+            // F is left of O: its polar angle is taken in (π/2, 3π/2), not across ±π.
+            phi_f: design
+                .f
+                .y
+                .atan2(design.f.x)
+                .rem_euclid(std::f64::consts::TAU),
+        }
+    }
+
+    /// The law at joint angle `theta`, against the exported Arc BC.
+    pub fn at(&self, theta: f64) -> Result<LawPoint, LawError> {
+        let e = self
+            .exported
+            .e_tangent(self.e, theta)
+            .ok_or(LawError::PinE)?;
+        let low = self
+            .exported
+            .f_tangent(self.f, theta)
+            .ok_or(LawError::PinF)?;
+        Ok(self.point(theta, e, low))
+    }
+
+    /// The law at `theta` against the continuous Arc BC (smooth in θ, for derivatives).
+    pub fn at_continuous(&self, theta: f64) -> Result<LawPoint, LawError> {
+        let e = self.arc.e_tangent(self.e, theta).ok_or(LawError::PinE)?;
+        let low = self.arc.f_tangent(self.f, theta).ok_or(LawError::PinF)?;
+        Ok(self.point(theta, e, low))
+    }
+
+    fn point(&self, theta: f64, e: Tangent, low: Tangent) -> LawPoint {
+        let target = e.p - self.r1;
+        let p = target.max(low.p).min(self.f_norm);
+        // The line through F at distance p that passes over the top: φ = φ_F − acos(p/|F|).
+        let phi = self.phi_f - (p / self.f_norm).clamp(-1.0, 1.0).acos();
+        LawPoint {
+            theta,
+            e,
+            low,
+            p,
+            phi,
+            forced_by: low.p - target,
+            unreachable_by: target - self.f_norm,
+        }
+    }
+
+    /// The lowest F-side line in the fixed frame, its y value at x = 0.
+    pub fn low_y_intercept(&self, point: &LawPoint) -> f64 {
+        LawPoint::y_intercept(point.low.p, point.low.normal)
+    }
+
+    /// Index on the discretised Arc BC (N segments) nearest to the E contact.
+    pub fn e_index(&self, point: &LawPoint, n: usize) -> usize {
+        match point.e.touch {
+            Touch::CornerC | Touch::Axis => 0,
+            Touch::CornerB => n,
+            Touch::Arc(beta) => {
+                let j = (beta / std::f64::consts::FRAC_PI_2 * n as f64).round();
+                (j.max(0.0) as usize).min(n)
+            }
+        }
+    }
+}
+
+/// Three-point Gauss–Legendre rule on [a, b] (exact for polynomials of degree 5).
+pub fn gauss3(a: f64, b: f64, f: impl Fn(f64) -> f64) -> f64 {
+    let (m, h) = (0.5 * (a + b), 0.5 * (b - a));
+    let x = h * (0.6f64).sqrt();
+    h * (5.0 * f(m - x) + 8.0 * f(m) + 5.0 * f(m + x)) / 9.0
+}
+
+/// The root of a continuous `f` between `a` and `b`, where f changes sign, by bisection.
+pub fn bisect(mut a: f64, mut b: f64, f: impl Fn(f64) -> f64) -> f64 {
+    let positive_at_a = f(a) > 0.0;
+    for _ in 0..100 {
+        let m = 0.5 * (a + b);
+        if m <= a.min(b) || m >= a.max(b) {
+            break;
+        }
+        if (f(m) > 0.0) == positive_at_a {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    0.5 * (a + b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::tests::assert_near;
+
+    #[test]
+    fn paper_optimum_is_forced_at_rest() {
+        let design = Design::paper_optimum();
+        let law = Law::new(&design, &ArcBc::new(&design, 90));
+        let at0 = law.at(0.0).expect("law");
+        // p_E = 36 (vertical line x = 36), p_E − r1 = 23, below the line F B.
+        assert_near!(at0.e.p, 36.0, 1e-12);
+        assert!(at0.forced_by > 1.0, "{at0:?}");
+        assert_near!(at0.p, at0.low.p, 0.0);
+        assert_near!(at0.rate(), at0.low.p - 23.0, 1e-12);
+        // The design line at rest passes through F and B.
+        let b = law.arc.b();
+        let (s, c) = at0.phi.sin_cos();
+        assert_near!(c * b.x + s * b.y, at0.p, 1e-9);
+    }
+
+    #[test]
+    fn gauss_rule_and_bisection() {
+        assert_near!(gauss3(0.0, 2.0, |x| x.powi(5)), 64.0 / 6.0, 1e-12);
+        assert_near!(bisect(0.0, 2.0, |x| x * x - 2.0), 2f64.sqrt(), 1e-15);
+        assert_near!(bisect(2.0, 0.0, |x| 2.0 - x * x), 2f64.sqrt(), 1e-15);
+    }
+}

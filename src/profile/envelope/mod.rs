@@ -1,0 +1,473 @@
+//! Envelope synthesis (`solver.method: envelope`): Arc AB built so that the F-side cable
+//! cancels the joint pulley's lengthening, up to a limit that can be computed.
+//!
+//! Takes a `Design` and `SolverOptions`; gives a `Profile` (`solve`) or its `Summary`
+//! (`evaluate`, for the search). Arc BC and the pins are the paper's (ALGORITHM.md); only Arc AB
+//! differs.
+//!
+//! **The law.** A convex pulley turning clockwise by θ changes the length of the cable route
+//! F → pulley → E at dL/dθ = p_F − p_E, where p_F and p_E are the distances from O of the free
+//! cable lines on the F and E sides; with the joint pulley's r1 per radian the length error grows
+//! at r1 + p_F − p_E. Exact compensation is p_F = p_E − r1. The F line cannot come closer to O
+//! than p_low, the tangent from F to Arc BC (below it the cable would cut B or Arc BC), so the
+//! design line is p = max(p_E − r1, p_low) (`law`). Where p_low wins the law is *forced* and the
+//! error grows at p_low − p_E + r1; its integral over the range, E1, cannot be avoided by any
+//! convex Arc AB while the error is still rising from zero (for a forced interval that starts at
+//! θ = 0, as on the paper's optimum, E1 is a lower bound on e_peak).
+//!
+//! **The profile.** The design lines of the joint angles θ_j = j·Θ/N (j = 0 … N), turned into
+//! the body frame, bound Arc AB as the boundary of their half-plane intersection (`chain`), so
+//! the outline is convex by construction. Lines whose body normal does not increase, or is below
+//! ψ_B (they would lie on Arc BC), are left out; the tangent of Arc BC at B and, when the E-side
+//! cable turns past ψ_B, a line through B at its largest normal (so that the E cable leaves from
+//! B, never from Arc AB) are added. `arc_ab` holds the polygon's vertices after B, in order from
+//! B towards A; **A** is the point where the last design line (θ = Θ) meets the ray from O at
+//! polar angle π/2 + Θ (on −x for Θ = 90°, where the paper's A is), or the last vertex when that
+//! lies beyond the ray already. The closure (`outline::close`) joins A to D as for the paper.
+//!
+//! **The error figures.** `steps[n].e_n` and `e_t` and the summary's `errors` are the *design*
+//! law's figures: the integral of r1 + p − p_E over each step (zero where unforced). The polygon
+//! (discretised Arc BC, N + 1 tangent lines) differs from the law by O(Δθ²); the figure to report
+//! is the independent rotation check of the as-exported outline, which the caller puts in place
+//! of `summary.errors`. `Step::y` is the y value at x = 0 of the F cable's design line, `b_l` that
+//! of the lowest admissible line (p_low); `b_u` and `l_opcp` have no meaning here and are NaN;
+//! `bound` is None; `q_index` is the Arc BC index nearest the E contact. `Profile::envelope` holds
+//! the diagnostics (forced intervals, E1, corners, curvature).
+
+mod chain;
+mod law;
+mod support;
+
+#[cfg(test)]
+mod rotation;
+#[cfg(test)]
+mod tests;
+
+pub use chain::Source;
+pub use support::Touch;
+
+use super::{ArcBc, ErrorFigures, Failure, FailureReason, Profile, Step, Summary};
+use crate::design::{Design, SolverOptions};
+use crate::geom::{Point2, dist};
+use chain::Line;
+use law::{Law, LawPoint, bisect, gauss3};
+
+/// Sub-steps per solver step at which the law is sampled: forced intervals shorter than
+/// Δθ/SUBSTEPS that fall between two samples are not seen.
+const SUBSTEPS: usize = 4;
+
+/// Vertices closer than this are one (mm).
+const MERGE_DISTANCE: f64 = 1e-9;
+
+/// A range of joint angles [start, end] (radians).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Interval {
+    pub start: f64,
+    pub end: f64,
+}
+
+/// A corner of the profile: a vertex where the outline turns by more than its neighbouring
+/// design lines do (B at the end of a forced interval, or where lines were cut away).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Corner {
+    /// Body frame (mm).
+    pub position: Point2,
+    /// Turn of the outline at the corner: the normal after less the normal before (radians).
+    pub turn: f64,
+    /// Body-frame normals of the lines before and after the corner (radians).
+    pub normals: (f64, f64),
+    /// The lines that meet there.
+    pub between: (Source, Source),
+}
+
+/// The smallest radius of curvature of the design law's envelope and where it is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Curvature {
+    /// ρ = p + d²p/dφ_b² (mm); negative where the law asks for a non-convex curve, which the
+    /// half-plane intersection then cuts away (leaving a corner).
+    pub radius: f64,
+    /// Joint angle (radians).
+    pub theta: f64,
+    /// Envelope point p·n(φ_b) + (dp/dφ_b)·n′(φ_b), body frame (mm).
+    pub position: Point2,
+}
+
+/// What the envelope method found besides the profile. Angles in radians, lengths in mm.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Diagnostics {
+    /// E1 = ∫ max(0, p_low − p_E + r1) dθ over [0, Θ].
+    pub e1: f64,
+    /// Joint angles where p_low > p_E − r1 (the F cable has to bear on B).
+    pub forced: Vec<Interval>,
+    /// Joint angles where p_E − r1 > |F| (no line through F is that far from O).
+    pub unreachable: Vec<Interval>,
+    /// Joint angles where the E cable leaves from corner C.
+    pub e_on_corner_c: Vec<Interval>,
+    /// Joint angles where the E cable leaves from corner B (then the E side turns past the
+    /// last segment of Arc BC, and a line through B keeps Arc AB out of its way).
+    pub e_on_corner_b: Vec<Interval>,
+    /// Largest body-frame normal of the E-side cable over the range, and ψ_B for comparison.
+    pub e_max_normal: f64,
+    pub psi_b: f64,
+    /// Corners of Arc AB (B included), in order from B to A.
+    pub corners: Vec<Corner>,
+    /// Smallest radius of curvature over the step angles inside the range where the law is
+    /// neither forced nor unreachable; `None` when there is no such angle.
+    pub min_curvature: Option<Curvature>,
+    /// Design lines that bound Arc AB, of the N + 1.
+    pub lines_used: usize,
+}
+
+/// Runs the method and keeps the step record, Arc AB and the diagnostics.
+pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
+    let n = options.steps.max(1);
+    let arc_bc = ArcBc::new(design, n);
+    let law = Law::new(design, &arc_bc);
+    let (summary, steps, samples) = match run(design, &law, n) {
+        Ok(run) => run,
+        Err(failed) => {
+            return Profile {
+                design: *design,
+                options: *options,
+                arc_bc,
+                arc_ab: Vec::new(),
+                steps: Vec::new(),
+                summary: failed,
+                envelope: None,
+            };
+        }
+    };
+    let profile_lines = lines(&law, &samples, n);
+    let bounded = chain::bound(&profile_lines.lines, MERGE_DISTANCE);
+    let arc_ab = arc_ab(&bounded, law.arc.b(), design.range);
+    let diagnostics = Diagnostics {
+        e1: samples.e1,
+        forced: intervals(&samples, &law, |p| p.forced_by),
+        unreachable: intervals(&samples, &law, |p| p.unreachable_by),
+        e_on_corner_c: intervals(&samples, &law, |p| on(p.e.touch, Touch::CornerC)),
+        e_on_corner_b: intervals(&samples, &law, |p| on(p.e.touch, Touch::CornerB)),
+        e_max_normal: profile_lines.e_max_normal,
+        psi_b: law.arc.psi_b(),
+        corners: corners(&bounded),
+        min_curvature: min_curvature(&law, &samples, n),
+        lines_used: bounded
+            .lines
+            .iter()
+            .filter(|l| matches!(l.source, Source::Design(_)))
+            .count(),
+    };
+    Profile {
+        design: *design,
+        options: *options,
+        arc_bc,
+        arc_ab,
+        steps,
+        summary,
+        envelope: Some(diagnostics),
+    }
+}
+
+/// Runs the design law only (no polygon): the summary with the law's error figures.
+pub fn evaluate(design: &Design, options: &SolverOptions) -> Summary {
+    let n = options.steps.max(1);
+    match run(design, &Law::new(design, &ArcBc::new(design, n)), n) {
+        Ok((summary, ..)) => summary,
+        Err(failed) => failed,
+    }
+}
+
+/// The law sampled at SUBSTEPS points per step, θ_i = i·Δθ/SUBSTEPS (step angles exactly n·Δθ).
+struct Samples {
+    points: Vec<LawPoint>,
+    /// E1 (mm).
+    e1: f64,
+}
+
+impl Samples {
+    fn at_step(&self, n: usize) -> &LawPoint {
+        &self.points[n * SUBSTEPS]
+    }
+}
+
+fn sample_angle(i: usize, dtheta: f64) -> f64 {
+    if i % SUBSTEPS == 0 {
+        (i / SUBSTEPS) as f64 * dtheta
+    } else {
+        i as f64 * dtheta / SUBSTEPS as f64
+    }
+}
+
+/// Samples the law, integrates it step by step and books the step record.
+fn run(design: &Design, law: &Law, n: usize) -> Result<(Summary, Vec<Step>, Samples), Summary> {
+    let dtheta = design.range / n as f64;
+    let mut points = Vec::with_capacity(n * SUBSTEPS + 1);
+    for i in 0..=n * SUBSTEPS {
+        match law.at(sample_angle(i, dtheta)) {
+            Ok(p) => points.push(p),
+            // Only a pin inside the hull of Arc BC and O gets here, which the spec rules out.
+            Err(_) => {
+                return Err(Summary {
+                    failure: Some(Failure {
+                        step: i.div_ceil(SUBSTEPS).max(1),
+                        reason: FailureReason::Bounds,
+                    }),
+                    errors: ErrorFigures::default(),
+                    steps_done: 0,
+                });
+            }
+        }
+    }
+    let mut errors = ErrorTracker::default();
+    let mut steps = Vec::with_capacity(n);
+    let mut e1 = 0.0;
+    for step in 1..=n {
+        let mut e_n = 0.0;
+        for i in (step - 1) * SUBSTEPS..step * SUBSTEPS {
+            let (rate, forced) = integrate(law, &points[i], &points[i + 1]);
+            e_n += rate;
+            e1 += forced;
+        }
+        errors.add(e_n);
+        let at = &points[step * SUBSTEPS];
+        steps.push(Step {
+            n: step,
+            y: LawPoint::y_intercept(at.p, at.phi),
+            e_n,
+            e_t: errors.e_t,
+            bound: None,
+            b_l: law.low_y_intercept(at),
+            b_u: f64::NAN,
+            l_opcp: f64::NAN,
+            q_index: law.e_index(at, n),
+        });
+    }
+    let summary = Summary {
+        failure: None,
+        errors: errors.figures(),
+        steps_done: n,
+    };
+    Ok((summary, steps, Samples { points, e1 }))
+}
+
+/// ∫ over [a.θ, b.θ] of the error rate and of its forced part (both mm). The integrands are
+/// smooth except where `forced_by` or `unreachable_by` change sign; those roots split the
+/// interval and each piece gets a Gauss rule.
+fn integrate(law: &Law, a: &LawPoint, b: &LawPoint) -> (f64, f64) {
+    let active = |p: &LawPoint| p.forced_by > 0.0 || p.unreachable_by > 0.0;
+    if !active(a) && !active(b) {
+        return (0.0, 0.0);
+    }
+    let at = |t: f64| law.at(t).ok();
+    let mut cuts = vec![a.theta, b.theta];
+    for kink in [|p: &LawPoint| p.forced_by, |p: &LawPoint| p.unreachable_by] {
+        if (kink(a) > 0.0) != (kink(b) > 0.0) {
+            cuts.push(bisect(a.theta, b.theta, |t| {
+                at(t).map_or(f64::NAN, |p| kink(&p))
+            }));
+        }
+    }
+    cuts.sort_by(f64::total_cmp);
+    let (mut rate, mut forced) = (0.0, 0.0);
+    for w in cuts.windows(2) {
+        rate += gauss3(w[0], w[1], |t| at(t).map_or(0.0, |p| p.rate()));
+        forced += gauss3(w[0], w[1], |t| at(t).map_or(0.0, |p| p.forced_by.max(0.0)));
+    }
+    (rate, forced)
+}
+
+/// Where `f` of the law is positive, from the samples, each end refined by bisection.
+fn intervals(samples: &Samples, law: &Law, f: impl Fn(&LawPoint) -> f64) -> Vec<Interval> {
+    let pts = &samples.points;
+    let edge = |i: usize| {
+        bisect(pts[i].theta, pts[i + 1].theta, |t| {
+            law.at(t).map_or(f64::NAN, |p| f(&p))
+        })
+    };
+    let mut out = Vec::new();
+    let mut start = None;
+    for i in 0..pts.len() {
+        let inside = f(&pts[i]) > 0.0;
+        match (inside, start) {
+            (true, None) => start = Some(if i == 0 { pts[0].theta } else { edge(i - 1) }),
+            (false, Some(s)) => {
+                out.push(Interval {
+                    start: s,
+                    end: edge(i - 1),
+                });
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    if let (Some(s), Some(last)) = (start, pts.last()) {
+        out.push(Interval {
+            start: s,
+            end: last.theta,
+        });
+    }
+    out
+}
+
+/// +1 where the contact is `corner`, −1 elsewhere (a sign for `intervals`).
+fn on(touch: Touch, corner: Touch) -> f64 {
+    if touch == corner { 1.0 } else { -1.0 }
+}
+
+/// The lines that bound Arc AB, sorted by increasing body normal.
+struct ProfileLines {
+    lines: Vec<Line>,
+    e_max_normal: f64,
+}
+
+fn lines(law: &Law, samples: &Samples, n: usize) -> ProfileLines {
+    let b = law.arc.b();
+    let through_b = |normal: f64, source| Line {
+        normal,
+        p: normal.sin() * b.y,
+        source,
+    };
+    let psi_b = law.arc.psi_b();
+    let e_max_normal = samples
+        .points
+        .iter()
+        .map(LawPoint::e_body_normal)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let mut lines = vec![through_b(psi_b, Source::TangentAtB)];
+    let mut last = psi_b;
+    for j in 0..=n {
+        let at = samples.at_step(j);
+        let normal = at.body_normal();
+        if normal > last {
+            lines.push(Line {
+                normal,
+                p: at.p,
+                source: Source::Design(j),
+            });
+            last = normal;
+        }
+    }
+    if e_max_normal > psi_b {
+        let limit = through_b(e_max_normal, Source::ELimitAtB);
+        let at = lines.partition_point(|l| l.normal < limit.normal);
+        match lines.get(at) {
+            Some(l) if l.normal == limit.normal => {
+                if limit.p < l.p {
+                    lines[at] = limit;
+                }
+            }
+            _ => lines.insert(at, limit),
+        }
+    }
+    ProfileLines {
+        lines,
+        e_max_normal,
+    }
+}
+
+/// The vertices after B, ending at A (see the module docs).
+fn arc_ab(chain: &chain::Chain, b: Point2, range: f64) -> Vec<Point2> {
+    let mut out: Vec<Point2> = Vec::with_capacity(chain.vertices.len() + 1);
+    for &v in &chain.vertices {
+        let previous = out.last().copied().unwrap_or(b);
+        if dist(previous, v) > MERGE_DISTANCE {
+            out.push(v);
+        }
+    }
+    if let Some(last_line) = chain.lines.last() {
+        let end = out.last().copied().unwrap_or(b);
+        let (s, c) = (std::f64::consts::FRAC_PI_2 + range).sin_cos();
+        let (ns, nc) = last_line.normal.sin_cos();
+        let towards = nc * c + ns * s;
+        if towards > 0.0 {
+            let a = Point2::new(c, s) * (last_line.p / towards);
+            if (a - end).dot(&last_line.direction()) > MERGE_DISTANCE {
+                out.push(a);
+            }
+        }
+    }
+    out
+}
+
+/// Vertices that join lines other than two consecutive design lines.
+fn corners(chain: &chain::Chain) -> Vec<Corner> {
+    chain
+        .lines
+        .windows(2)
+        .zip(&chain.vertices)
+        .filter(|(w, _)| !matches!((w[0].source, w[1].source), (Source::Design(i), Source::Design(j)) if j == i + 1))
+        .map(|(w, &position)| Corner {
+            position,
+            turn: w[1].normal - w[0].normal,
+            normals: (w[0].normal, w[1].normal),
+            between: (w[0].source, w[1].source),
+        })
+        .collect()
+}
+
+/// Finite-difference step of the curvature (radians).
+const CURVATURE_STEP: f64 = 1e-3;
+
+/// ρ = p + d²p/dφ_b² of the law's envelope at the inner step angles where the law is free.
+fn min_curvature(law: &Law, samples: &Samples, n: usize) -> Option<Curvature> {
+    let free = |p: &LawPoint| p.forced_by < 0.0 && p.unreachable_by < 0.0;
+    let mut best: Option<Curvature> = None;
+    for j in 1..n {
+        let theta = samples.at_step(j).theta;
+        let h = CURVATURE_STEP;
+        let (Ok(lo), Ok(mid), Ok(hi)) = (
+            law.at_continuous(theta - h),
+            law.at_continuous(theta),
+            law.at_continuous(theta + h),
+        ) else {
+            continue;
+        };
+        if !(free(&lo) && free(&mid) && free(&hi)) {
+            continue;
+        }
+        let (p, phi) = (mid.p, mid.body_normal());
+        let dp = (hi.p - lo.p) / (2.0 * h);
+        let ddp = (hi.p - 2.0 * p + lo.p) / (h * h);
+        let dphi = (hi.body_normal() - lo.body_normal()) / (2.0 * h);
+        let ddphi = (hi.body_normal() - 2.0 * phi + lo.body_normal()) / (h * h);
+        let slope = dp / dphi;
+        let radius = p + (ddp * dphi - dp * ddphi) / dphi.powi(3);
+        let (s, c) = phi.sin_cos();
+        let position = Point2::new(p * c - slope * s, p * s + slope * c);
+        if best.is_none_or(|b| radius < b.radius) {
+            best = Some(Curvature {
+                radius,
+                theta,
+                position,
+            });
+        }
+    }
+    best
+}
+
+/// Running e_peak / e_max_eq21 bookkeeping, as for the paper's method.
+#[derive(Default)]
+struct ErrorTracker {
+    e_t: f64,
+    peak: f64,
+    max_step: f64,
+}
+
+impl ErrorTracker {
+    fn add(&mut self, e_n: f64) {
+        self.e_t += e_n;
+        self.max_step = larger_magnitude(self.max_step, e_n);
+        self.peak = larger_magnitude(larger_magnitude(self.peak, e_n), self.e_t);
+    }
+
+    fn figures(&self) -> ErrorFigures {
+        ErrorFigures {
+            e_peak: self.peak,
+            e_max_eq21: larger_magnitude(self.max_step, self.e_t),
+            e_final: self.e_t,
+        }
+    }
+}
+
+fn larger_magnitude(a: f64, b: f64) -> f64 {
+    if b.abs() > a.abs() { b } else { a }
+}

@@ -1,0 +1,357 @@
+//! The support function of the continuous Arc BC and the tangent lines from a pin to it.
+//!
+//! Takes a `Design`; gives h(ψ), the distance from O of the supporting line of the convex hull of
+//! Arc BC and O with outward normal n(ψ) = (cos ψ, sin ψ) (body frame), and the tangent lines from the
+//! pins F and E to that hull turned clockwise by θ, whose distances from O are p_low and p_E.
+//!
+//! Arc BC is r(β) = l_OC − k·β with k = −dc·180/π (mm per radian), β ∈ [0, π/2]. The outward
+//! normal at R(β) makes the angle β + atan(k/r(β)) with +x, which increases with β (its
+//! derivative is 1 + k²/(r² + k²)), so each normal between ψ_C = atan(k/l_OC) and
+//! ψ_B = π/2 + atan(k/r_B) has exactly one contact point on the arc, where h = r²/√(r² + k²).
+//! Outside that range the hull's support point is one of the ends: C (l_OC·cos ψ) or
+//! B (r_B·sin ψ), whichever reaches further.
+
+use crate::design::Design;
+use crate::geom::Point2;
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+
+/// Where the supporting line with a given normal touches Arc BC.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Touch {
+    /// The corner C = R(0).
+    CornerC,
+    /// The arc's interior, at polar angle β (radians).
+    Arc(f64),
+    /// The corner B = R(π/2).
+    CornerB,
+    /// O itself: the pulley holds its axis, so no supporting line passes on the far side of O.
+    Axis,
+}
+
+/// A supporting line: outward normal angle and distance from O.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tangent {
+    /// Normal angle ψ (radians) in the frame the pin was given in.
+    pub normal: f64,
+    /// Distance of the line from O (mm), n(ψ)·pin.
+    pub p: f64,
+    /// The contact on Arc BC (body frame).
+    pub touch: Touch,
+}
+
+/// The continuous Arc BC and its support function.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ArcSupport {
+    l_oc: f64,
+    /// Radius decrease per radian of β (mm).
+    k: f64,
+    r_b: f64,
+    psi_c: f64,
+    psi_b: f64,
+}
+
+/// Newton and bisection stop here (radians).
+const ANGLE_TOLERANCE: f64 = 1e-15;
+
+impl ArcSupport {
+    pub fn new(design: &Design) -> Self {
+        let k = -design.dc.to_degrees();
+        let r_b = design.l_oc - k * FRAC_PI_2;
+        ArcSupport {
+            l_oc: design.l_oc,
+            k,
+            r_b,
+            psi_c: (k / design.l_oc).atan(),
+            psi_b: FRAC_PI_2 + (k / r_b).atan(),
+        }
+    }
+
+    /// ψ_B: outward normal of the arc at B (the tangent of Arc BC at B has this normal).
+    pub fn psi_b(&self) -> f64 {
+        self.psi_b
+    }
+
+    /// B = (0, r_B).
+    pub fn b(&self) -> Point2 {
+        Point2::new(0.0, self.r_b)
+    }
+
+    fn radius(&self, beta: f64) -> f64 {
+        self.l_oc - self.k * beta
+    }
+
+    /// The point of Arc BC at polar angle `beta`.
+    pub fn point(&self, beta: f64) -> Point2 {
+        let (s, c) = beta.sin_cos();
+        let r = self.radius(beta);
+        Point2::new(r * c, r * s)
+    }
+
+    /// β of the arc point whose outward normal is `psi` ∈ [ψ_C, ψ_B]: Newton on
+    /// β + atan(k/r(β)) = ψ, started from the linear interpolation between the ends.
+    fn beta_of_normal(&self, psi: f64) -> f64 {
+        let span = self.psi_b - self.psi_c;
+        let mut beta = FRAC_PI_2 * (psi - self.psi_c) / span;
+        for _ in 0..50 {
+            let r = self.radius(beta);
+            let f = beta + (self.k / r).atan() - psi;
+            let df = 1.0 + self.k * self.k / (r * r + self.k * self.k);
+            let next = (beta - f / df).clamp(0.0, FRAC_PI_2);
+            let done = (next - beta).abs() <= ANGLE_TOLERANCE;
+            beta = next;
+            if done {
+                break;
+            }
+        }
+        beta
+    }
+
+    /// Support h(ψ) of the hull of Arc BC and O, and where it touches.
+    pub fn support(&self, psi: f64) -> (f64, Touch) {
+        let (h, touch) = self.arc_support(psi);
+        if h >= 0.0 {
+            (h, touch)
+        } else {
+            (0.0, Touch::Axis)
+        }
+    }
+
+    /// Support of the hull of Arc BC alone.
+    fn arc_support(&self, psi: f64) -> (f64, Touch) {
+        // Normals of the arc's interior lie in [ψ_C, ψ_B] ⊂ (ψ_C − π, ψ_C + π).
+        let psi = self.psi_c + (psi - self.psi_c + PI).rem_euclid(TAU) - PI;
+        if (self.psi_c..=self.psi_b).contains(&psi) && self.psi_b > self.psi_c {
+            let beta = self.beta_of_normal(psi);
+            let r = self.radius(beta);
+            return (r * r / (r * r + self.k * self.k).sqrt(), Touch::Arc(beta));
+        }
+        let (s, c) = psi.sin_cos();
+        let (at_c, at_b) = (self.l_oc * c, self.r_b * s);
+        if at_c >= at_b {
+            (at_c, Touch::CornerC)
+        } else {
+            (at_b, Touch::CornerB)
+        }
+    }
+
+    /// The contact point (body frame) of `touch`.
+    pub fn touch_point(&self, touch: Touch) -> Point2 {
+        match touch {
+            Touch::CornerC => self.point(0.0),
+            Touch::Arc(beta) => self.point(beta),
+            Touch::CornerB => self.b(),
+            Touch::Axis => Point2::origin(),
+        }
+    }
+
+    /// The tangent line through `pin` (fixed frame) to the hull turned clockwise by `theta`,
+    /// with normal ψ in [lo, hi]: the root of g(ψ) = n(ψ)·pin − h(ψ + θ), whose signs at the two
+    /// ends differ. Newton steps (g′ = n′(ψ)·(pin − contact)) kept inside a shrinking bracket.
+    /// `None` when the ends do not bracket a root.
+    fn tangent(&self, pin: Point2, theta: f64, lo: f64, hi: f64) -> Option<Tangent> {
+        let eval = |psi: f64| {
+            let (s, c) = psi.sin_cos();
+            let (h, touch) = self.support(psi + theta);
+            // The contact turned clockwise by θ, i.e. in the pin's frame.
+            let x = crate::geom::rot_cw(self.touch_point(touch), theta);
+            let g = c * pin.x + s * pin.y - h;
+            let dg = -s * (pin.x - x.x) + c * (pin.y - x.y);
+            (g, dg, touch)
+        };
+        let (g_lo, g_hi) = (eval(lo).0, eval(hi).0);
+        if g_lo == 0.0 || g_hi == 0.0 {
+            let psi = if g_lo == 0.0 { lo } else { hi };
+            return Some(self.tangent_at(pin, theta, psi));
+        }
+        if (g_lo > 0.0) == (g_hi > 0.0) {
+            return None;
+        }
+        // Keep `a` on the side of g_lo's sign.
+        let rising = g_lo < 0.0;
+        let (mut a, mut b) = (lo, hi);
+        let mut psi = 0.5 * (a + b);
+        for _ in 0..200 {
+            let (g, dg, _) = eval(psi);
+            if g == 0.0 {
+                break;
+            }
+            if (g < 0.0) == rising {
+                a = psi;
+            } else {
+                b = psi;
+            }
+            let newton = psi - g / dg;
+            let next = if dg != 0.0 && newton > a.min(b) && newton < a.max(b) {
+                newton
+            } else {
+                0.5 * (a + b)
+            };
+            let done = (next - psi).abs() <= ANGLE_TOLERANCE || (b - a).abs() <= ANGLE_TOLERANCE;
+            psi = next;
+            if done {
+                break;
+            }
+        }
+        Some(self.tangent_at(pin, theta, psi))
+    }
+
+    fn tangent_at(&self, pin: Point2, theta: f64, psi: f64) -> Tangent {
+        let (s, c) = psi.sin_cos();
+        Tangent {
+            normal: psi,
+            p: c * pin.x + s * pin.y,
+            touch: self.support(psi + theta).1,
+        }
+    }
+
+    /// The E side: the cable line from E (fixed frame) to the arc turned by `theta`, normal in
+    /// (φ_E, φ_E + π/2]; p is p_E.
+    pub fn e_tangent(&self, e: Point2, theta: f64) -> Option<Tangent> {
+        let phi = e.y.atan2(e.x);
+        self.tangent(e, theta, phi, phi + FRAC_PI_2)
+    }
+
+    /// The F side: the lowest line through F (fixed frame) that does not cut the arc turned by
+    /// `theta`, normal in [φ_F − π/2, φ_F]; its p is p_low.
+    pub fn f_tangent(&self, f: Point2, theta: f64) -> Option<Tangent> {
+        // F is left of O: its polar angle is taken in [0, 2π), not across ±π.
+        let phi = f.y.atan2(f.x).rem_euclid(TAU);
+        self.tangent(f, theta, phi - FRAC_PI_2, phi)
+    }
+}
+
+/// The exported Arc BC (the polyline R_0 = C … R_N = B of `ArcBc`) with O, as a support body:
+/// the tangents here are those of the part as it is cut, not of the continuous arc.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArcPolygon {
+    points: Vec<Point2>,
+}
+
+impl ArcPolygon {
+    pub fn new(points: &[Point2]) -> Self {
+        ArcPolygon {
+            points: points.to_vec(),
+        }
+    }
+
+    fn touch(&self, index: Option<usize>) -> Touch {
+        let n = self.points.len().saturating_sub(1);
+        match index {
+            None => Touch::Axis,
+            Some(0) => Touch::CornerC,
+            Some(j) if j >= n => Touch::CornerB,
+            Some(j) => Touch::Arc(FRAC_PI_2 * j as f64 / n as f64),
+        }
+    }
+
+    /// The candidate (vertex index, or `None` for O) that is extreme as seen from `pin` (body
+    /// frame): the most counter-clockwise when `ccw`, else the most clockwise.
+    fn extreme(&self, pin: Point2, ccw: bool) -> (Option<usize>, Point2) {
+        let mut best = (None, Point2::origin());
+        for (j, &v) in self.points.iter().enumerate() {
+            let turn = crate::geom::cross(best.1 - pin, v - pin);
+            if (ccw && turn > 0.0) || (!ccw && turn < 0.0) {
+                best = (Some(j), v);
+            }
+        }
+        best
+    }
+
+    /// The line from `pin` (fixed frame) touching the polygon turned clockwise by `theta`, on
+    /// the side `ccw`; its normal is given within π of `near`.
+    fn tangent(&self, pin: Point2, theta: f64, ccw: bool, near: f64) -> Option<Tangent> {
+        let body_pin = crate::geom::rot_ccw(pin, theta);
+        let (index, q) = self.extreme(body_pin, ccw);
+        let d = q - body_pin;
+        let len = d.norm();
+        if len.is_nan() || len <= 0.0 {
+            return None;
+        }
+        let mut normal = crate::geom::Vec2::new(d.y, -d.x) / len;
+        if normal.dot(&body_pin.coords) < 0.0 {
+            normal = -normal;
+        }
+        let fixed = normal.y.atan2(normal.x) - theta;
+        Some(Tangent {
+            normal: near + (fixed - near + PI).rem_euclid(TAU) - PI,
+            p: normal.dot(&body_pin.coords),
+            touch: self.touch(index),
+        })
+    }
+
+    /// The E-side cable line (p_E): from E to the clockwise-most point seen from E.
+    pub fn e_tangent(&self, e: Point2, theta: f64) -> Option<Tangent> {
+        let phi = e.y.atan2(e.x);
+        self.tangent(e, theta, false, phi + FRAC_PI_2 * 0.5)
+    }
+
+    /// The lowest F line that does not cut the exported Arc BC (p_low).
+    pub fn f_tangent(&self, f: Point2, theta: f64) -> Option<Tangent> {
+        // F is left of O: its polar angle is taken in [0, 2π), not across ±π.
+        let phi = f.y.atan2(f.x).rem_euclid(TAU);
+        self.tangent(f, theta, true, phi - FRAC_PI_2 * 0.5)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::tests::assert_near;
+
+    fn arc() -> ArcSupport {
+        ArcSupport::new(&Design::paper_optimum())
+    }
+
+    /// The support agrees with a brute-force maximum over a fine sampling of the arc.
+    #[test]
+    fn support_matches_brute_force() {
+        for dc in [-0.09, 0.0, 0.05, -0.2] {
+            let design = Design {
+                dc,
+                ..Design::paper_optimum()
+            };
+            let s = ArcSupport::new(&design);
+            let pts: Vec<Point2> = (0..=20000)
+                .map(|i| s.point(FRAC_PI_2 * i as f64 / 20000.0))
+                .collect();
+            for i in 0..72 {
+                let psi = -PI + TAU * i as f64 / 72.0;
+                let (sn, cs) = psi.sin_cos();
+                let brute = pts
+                    .iter()
+                    .map(|p| cs * p.x + sn * p.y)
+                    .fold(f64::NEG_INFINITY, f64::max);
+                assert_near!(s.support(psi).0, brute.max(0.0), 1e-5);
+            }
+        }
+    }
+
+    #[test]
+    fn end_normals_of_the_paper_arc() {
+        let s = arc();
+        let k = 0.09f64.to_degrees();
+        assert_near!(s.psi_c, (k / 36.0).atan(), 1e-15);
+        assert_near!(s.psi_b(), FRAC_PI_2 + (k / 27.9).atan(), 1e-12);
+        assert_eq!(s.support(s.psi_c - 0.01).1, Touch::CornerC);
+        assert_eq!(s.support(s.psi_b() + 0.01).1, Touch::CornerB);
+        assert!(matches!(s.support(1.0).1, Touch::Arc(_)));
+    }
+
+    /// At rest the E cable of the paper's optimum runs straight down from C (Ex = l_OC), and the
+    /// lowest F line goes through B.
+    #[test]
+    fn tangents_at_rest() {
+        let d = Design::paper_optimum();
+        let s = arc();
+        let e = s.e_tangent(d.e, 0.0).expect("E tangent");
+        assert_near!(e.normal, 0.0, 1e-12);
+        assert_near!(e.p, 36.0, 1e-12);
+        assert_eq!(e.touch, Touch::CornerC);
+        let f = s.f_tangent(d.f, 0.0).expect("F tangent");
+        assert_eq!(f.touch, Touch::CornerB);
+        // Distance from O of line F B.
+        let b = s.b();
+        let fb = b - d.f;
+        assert_near!(f.p, (d.f.x * fb.y - d.f.y * fb.x).abs() / fb.norm(), 1e-12);
+    }
+}
