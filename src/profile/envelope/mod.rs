@@ -39,8 +39,6 @@ mod law;
 mod support;
 
 #[cfg(test)]
-mod rotation;
-#[cfg(test)]
 mod tests;
 
 pub use chain::Source;

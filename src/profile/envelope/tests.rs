@@ -4,7 +4,8 @@ use super::*;
 use crate::design::Method;
 use crate::geom::tests::assert_near;
 use crate::geom::{Vec2, cross};
-use crate::profile::envelope::rotation;
+use crate::profile::outline;
+use crate::validate::{self, cable_path};
 
 fn options(steps: usize) -> SolverOptions {
     SolverOptions {
@@ -21,6 +22,24 @@ fn diagnostics(p: &Profile) -> &Diagnostics {
 /// Sub-steps per solver step of the rotation checks here (ALGORITHM.md asks for ≤ Δθ/10).
 const CHECK_SUBSTEPS: usize = 10;
 
+/// The exported polygon (default chord tolerance).
+fn polygon(p: &Profile) -> outline::Polyline {
+    outline::close(p).polyline(validate::Limits::default().chord_tolerance)
+}
+
+/// The rotation check of the validator: the signed true error of largest magnitude.
+fn checked_peak(p: &Profile) -> f64 {
+    validate::rotation::sweep(&polygon(p), p, CHECK_SUBSTEPS)
+        .check(p)
+        .peak
+        .error
+}
+
+/// Distance from O of the line through `a` and `b`.
+fn line_distance(a: Point2, b: Point2) -> f64 {
+    cross(a.coords, b - a).abs() / dist(a, b)
+}
+
 /// Issue 6: forced over 0–9.56°, E1 = 0.08346 mm, e_peak 0.08395 (N = 90) and 0.08347
 /// (N = 450) by the rotation check of the exported outline.
 #[test]
@@ -34,7 +53,7 @@ fn paper_optimum_figures() {
         assert_near!(d.forced[0].start, 0.0, 0.0);
         // The end is 9.5785° (checked by brute force on a 20 000-point arc); the issue rounds it.
         assert_near!(d.forced[0].end.to_degrees(), 9.56, 0.03);
-        let checked = rotation::peak(&p, CHECK_SUBSTEPS);
+        let checked = checked_peak(&p);
         assert_near!(checked, e_peak, 1e-4);
         // The design law's own figure is E1: the error rises only while forced.
         assert_near!(p.summary.errors.e_peak, d.e1, 1e-12);
@@ -54,7 +73,7 @@ fn circular_arc_with_small_joint_pulley_is_compensated() {
     let d = diagnostics(&p);
     assert!(d.forced.is_empty(), "{:?}", d.forced);
     assert_near!(d.e1, 0.0, 0.0);
-    let checked = rotation::peak(&p, CHECK_SUBSTEPS);
+    let checked = checked_peak(&p);
     assert_near!(checked, 5e-5, 5e-5);
 }
 
@@ -96,14 +115,18 @@ fn rate_law_holds_on_the_rotation_check() {
             if p.arc_ab.is_empty() {
                 continue;
             }
-            let poly = rotation::polygon(&p);
+            let poly = polygon(&p);
             let span = p.steps.len() as f64 * p.step_angle();
+            let path = |t: f64| cable_path(&poly, &design, t).expect("the cable wraps");
             for k in 1..8 {
                 let theta = span * (k as f64 + 0.37) / 8.5;
-                let length = |t: f64| rotation::lay_at(&poly, &p, t).length + design.r1 * t;
+                let length = |t: f64| path(t).length + design.r1 * t;
                 let slope = (length(theta + h) - length(theta - h)) / (2.0 * h);
-                let lay = rotation::lay_at(&poly, &p, theta);
-                assert_near!(slope, design.r1 + lay.p_f - lay.p_e, 1e-5);
+                let at = path(theta);
+                let (first, last) = (at.wrap[0], at.wrap[at.wrap.len() - 1]);
+                let p_f = line_distance(design.f, first);
+                let p_e = line_distance(last, design.e);
+                assert_near!(slope, design.r1 + p_f - p_e, 1e-5);
             }
         }
     }
@@ -120,13 +143,14 @@ fn exported_profile_follows_the_law() {
     };
     let p = solve(&design, &options(450));
     let law = Law::new(&design, &p.arc_bc);
-    let poly = rotation::polygon(&p);
+    let poly = polygon(&p);
     for step in p.steps.iter().step_by(37) {
         let theta = step.n as f64 * p.step_angle();
-        let lay = rotation::lay_at(&poly, &p, theta);
-        let at = law.at(theta).expect("law");
-        assert_near!(lay.p_e, at.e.p, 1e-9);
-        assert_near!(lay.p_f, at.p, 1e-9);
+        let at = cable_path(&poly, &design, theta).expect("the cable wraps");
+        let (first, last) = (at.wrap[0], at.wrap[at.wrap.len() - 1]);
+        let law_at = law.at(theta).expect("law");
+        assert_near!(line_distance(last, design.e), law_at.e.p, 1e-9);
+        assert_near!(line_distance(design.f, first), law_at.p, 1e-9);
     }
 }
 
@@ -153,7 +177,7 @@ fn envelope_outlines_are_convex() {
         for n in [90, 450] {
             let p = solve(&design, &options(n));
             assert!(p.satisfied());
-            let poly = rotation::polygon(&p);
+            let poly = polygon(&p).vertices;
             let what = format!("{design:?} N = {n}");
             assert_convex(&poly, &what);
             // No part of the pulley reaches as far from O as a pin.
