@@ -9,6 +9,7 @@ pub mod design;
 pub mod diff;
 pub mod export;
 pub mod geom;
+pub mod part;
 pub mod profile;
 pub mod search;
 pub mod spec;

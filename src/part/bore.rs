@@ -1,0 +1,80 @@
+//! The shaft bore: a circle, or a circle with a D-flat.
+//!
+//! Takes the bore radius (shaft diameter plus fit clearance, halved), the optional flat depth
+//! and the direction the flat faces; gives a closed counter-clockwise `Contour` (true arcs and
+//! one straight flat).
+
+use super::contour::{Arc, Contour, Segment};
+use crate::geom::{Point2, Vec2};
+
+/// A bore about O.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Bore {
+    /// Radius of the bore circle (with the fit clearance).
+    pub radius: f64,
+    /// Depth of the D-flat measured from the circle; `None` = round bore.
+    pub flat_depth: Option<f64>,
+    /// Polar angle (radians) of the flat's outward normal (the flat faces this way).
+    pub flat_angle: f64,
+}
+
+impl Bore {
+    /// Whether the bore is a plain circle (written as a CIRCLE in the DXF).
+    pub fn is_round(&self) -> bool {
+        self.flat_depth.is_none()
+    }
+
+    /// Distance of the flat from O (the radius when there is no flat).
+    pub fn flat_distance(&self) -> f64 {
+        self.radius - self.flat_depth.unwrap_or(0.0)
+    }
+
+    /// The bore's contour, counter-clockwise.
+    pub fn contour(&self) -> Contour {
+        let Some(depth) = self.flat_depth else {
+            return Contour::circle(Point2::origin(), self.radius);
+        };
+        let d = Vec2::new(self.flat_angle.cos(), self.flat_angle.sin());
+        let t = Vec2::new(-d.y, d.x);
+        let s = self.radius - depth;
+        let half = (self.radius * self.radius - s * s).max(0.0).sqrt();
+        let first = Point2::origin() + d * s - t * half;
+        let second = Point2::origin() + d * s + t * half;
+        Contour::from_segments(&[
+            Segment::Arc(Arc::new(Point2::origin(), second, first, true)),
+            Segment::Line {
+                start: first,
+                end: second,
+            },
+        ])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::tests::assert_near;
+    use std::f64::consts::PI;
+
+    #[test]
+    fn d_flat_area() {
+        let bore = Bore {
+            radius: 2.55,
+            flat_depth: Some(0.5),
+            flat_angle: -0.5 * PI,
+        };
+        let c = bore.contour();
+        // Circle minus the circular segment cut by the flat.
+        let alpha = (2.05f64 / 2.55).acos();
+        let segment = 2.55f64.powi(2) * (alpha - alpha.sin() * alpha.cos());
+        assert_near!(c.area(), PI * 2.55 * 2.55 - segment, 1e-12);
+        // The flat lies at y = −2.05.
+        let low = c
+            .flatten(0.001)
+            .iter()
+            .map(|p| p.y)
+            .fold(f64::MAX, f64::min);
+        assert_near!(low, -2.05, 1e-12);
+        assert!(c.vertices.iter().all(|v| v.bulge.abs() <= 1.0));
+    }
+}

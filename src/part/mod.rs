@@ -1,0 +1,373 @@
+//! The manufacturable part: closed outline + `PartParams` → 2D contours, the 3D solid and the
+//! plates to cut from sheet stock.
+//!
+//! Takes the closed outline of a profile (`profile::outline`, the cable's centre line) and the
+//! part parameters; gives a `Part`: the groove bottom (the outline offset inward by the cable
+//! radius, so the cable's centre line runs on the computed profile), the flange contour (the
+//! outline offset outward by the flange height), the GT2 hub contour, the bore and the optional
+//! set-screw hole. `solid` turns it into a watertight triangle `Mesh`, `plates` into the sheets
+//! for laser cutting. No I/O here; the exporters in `export` serialise the results.
+//!
+//! Axial stack (z, mm, from 0): hub (hub width) | flange (flange thickness) | core (groove
+//! width) | flange (flange thickness). The bore runs through everything; the set-screw hole is
+//! radial through the hub wall at mid-height. The set screw, the D-flat it bears on and the
+//! middle of one hub land all face −y (towards D), away from the cable's working arcs.
+//!
+//! Curves that are true arcs (Arc CD and its offsets, round joins, the hub and the bore) stay
+//! arcs here; the solver's points (Arc BC, Arc AB) stay the polyline they are. Chord tolerance
+//! (`PartParams::chord_tolerance`) applies wherever an arc becomes chords.
+
+pub mod bore;
+pub mod contour;
+pub mod gt2;
+pub mod mesh;
+pub mod offset;
+pub mod plates;
+mod screw;
+pub mod triangulate;
+
+pub use bore::Bore;
+pub use contour::{Arc, Contour, Segment, Vertex};
+pub use gt2::Gt2;
+pub use mesh::{Mesh, solid};
+pub use plates::{Cut, Engrave, Plate, Plates, plates};
+
+use crate::design::PartParams;
+use crate::geom::Point2;
+use crate::profile::outline::{Outline, Shape};
+use thiserror::Error;
+
+/// Polar angle at which the set screw, the bore's D-flat and a hub land are centred (−y).
+pub const SET_SCREW_ANGLE: f64 = -std::f64::consts::FRAC_PI_2;
+
+/// Why a part could not be made.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum PartError {
+    #[error("offsetting a contour by {distance:.4} mm collapses it")]
+    OffsetCollapsed { distance: f64 },
+    #[error(
+        "offsetting a contour by {distance:.4} mm failed near ({:.4}, {:.4}): neighbouring segments do not meet",
+        at.x,
+        at.y
+    )]
+    OffsetFailed { at: Point2, distance: f64 },
+    #[error(
+        "the GT2 hub's {teeth} grooves (tooth allowance {allowance:.3} mm) leave no land between them"
+    )]
+    HubGroovesOverlap { teeth: u32, allowance: f64 },
+    #[error("{what} ({size:.3} mm) does not fit inside {inside} ({room:.3} mm)")]
+    DoesNotFit {
+        what: &'static str,
+        size: f64,
+        inside: &'static str,
+        room: f64,
+    },
+    #[error(
+        "the set-screw hole (diameter {diameter:.3} mm) cannot be meshed: {reason}; choose a smaller screw or more hub teeth"
+    )]
+    SetScrew { diameter: f64, reason: String },
+    #[error("triangulating the {what} failed")]
+    Triangulation { what: &'static str },
+}
+
+/// A radial set-screw hole through the hub wall.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SetScrew {
+    pub diameter: f64,
+    /// Polar angle of the hole's axis (radians).
+    pub angle: f64,
+    /// Height of the axis (mm, in the hub).
+    pub z: f64,
+}
+
+/// The layers of the axial stack, bottom to top.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LayerKind {
+    Hub,
+    Flange,
+    Core,
+}
+
+/// One layer of the stack: its kind and its z range (mm).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Layer {
+    pub kind: LayerKind,
+    pub bottom: f64,
+    pub top: f64,
+}
+
+/// The part, body frame (x, y as the profile; z along the axis), mm.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Part {
+    pub params: PartParams,
+    /// The outline the cable's centre line runs on (as closed by `profile::outline`).
+    pub pitch: Contour,
+    /// Groove bottom: `pitch` offset inward by the cable radius.
+    pub core: Contour,
+    /// Flange outline: `pitch` offset outward by the flange height.
+    pub flange: Contour,
+    pub hub: Gt2,
+    /// The hub's toothed outside contour.
+    pub hub_contour: Contour,
+    pub bore: Bore,
+    pub set_screw: Option<SetScrew>,
+}
+
+/// The outline as a contour: solver points as straight segments, Arc CD as a true arc.
+pub fn pitch_contour(outline: &Outline) -> Contour {
+    let mut vertices = Vec::new();
+    for piece in &outline.pieces {
+        match &piece.shape {
+            Shape::Polyline(points) => vertices.extend(
+                points[..points.len().saturating_sub(1)]
+                    .iter()
+                    .map(|&p| Vertex {
+                        point: p,
+                        bulge: 0.0,
+                    }),
+            ),
+            Shape::Line { start, .. } => vertices.push(Vertex {
+                point: *start,
+                bulge: 0.0,
+            }),
+            Shape::Arc(arc) => vertices.push(Vertex {
+                point: arc.start,
+                bulge: arc.bulge(),
+            }),
+        }
+    }
+    Contour { vertices }.normalised()
+}
+
+/// Builds the part of `outline` with `params`.
+pub fn build(outline: &Outline, params: &PartParams) -> Result<Part, PartError> {
+    let tol = params.chord_tolerance;
+    let pitch = pitch_contour(outline);
+    let core = offset::offset(&pitch, -params.cable_radius(), tol)?;
+    let flange = offset::offset(&pitch, params.flange_height, tol)?;
+    let hub = Gt2 {
+        teeth: params.hub_teeth,
+        allowance: params.hub_tooth_allowance,
+        land_angle: SET_SCREW_ANGLE,
+    };
+    let hub_contour = hub.contour()?;
+    let bore = Bore {
+        radius: 0.5 * (params.bore_diameter + params.bore_fit_clearance),
+        flat_depth: params.bore_d_flat,
+        flat_angle: SET_SCREW_ANGLE,
+    };
+    let nearest = |c: &Contour| {
+        c.flatten(tol)
+            .iter()
+            .map(|p| p.coords.norm())
+            .fold(f64::INFINITY, f64::min)
+    };
+    let fits = |what, size: f64, inside, room: f64| {
+        if size < room {
+            Ok(())
+        } else {
+            Err(PartError::DoesNotFit {
+                what,
+                size,
+                inside,
+                room,
+            })
+        }
+    };
+    let hub_radius = 0.5 * hub.outside_diameter();
+    fits(
+        "the bore radius",
+        bore.radius,
+        "the hub's root radius",
+        0.5 * hub.root_diameter(),
+    )?;
+    fits(
+        "the hub's outside radius",
+        hub_radius,
+        "the flange's nearest radius",
+        nearest(&flange),
+    )?;
+    fits(
+        "the bore radius",
+        bore.radius,
+        "the groove bottom's nearest radius",
+        nearest(&core),
+    )?;
+    let set_screw = params.set_screw_diameter.map(|diameter| SetScrew {
+        diameter,
+        angle: SET_SCREW_ANGLE,
+        z: 0.5 * params.hub_width,
+    });
+    if let Some(s) = set_screw {
+        fits(
+            "the set-screw diameter",
+            s.diameter,
+            "the hub width",
+            params.hub_width,
+        )?;
+    }
+    Ok(Part {
+        params: *params,
+        pitch,
+        core,
+        flange,
+        hub,
+        hub_contour,
+        bore,
+        set_screw,
+    })
+}
+
+impl Part {
+    /// The stack, bottom to top: hub, flange, core, flange.
+    pub fn layers(&self) -> [Layer; 4] {
+        let p = &self.params;
+        let z1 = p.hub_width;
+        let z2 = z1 + p.flange_thickness;
+        let z3 = z2 + p.groove_width;
+        let z4 = z3 + p.flange_thickness;
+        [
+            Layer {
+                kind: LayerKind::Hub,
+                bottom: 0.0,
+                top: z1,
+            },
+            Layer {
+                kind: LayerKind::Flange,
+                bottom: z1,
+                top: z2,
+            },
+            Layer {
+                kind: LayerKind::Core,
+                bottom: z2,
+                top: z3,
+            },
+            Layer {
+                kind: LayerKind::Flange,
+                bottom: z3,
+                top: z4,
+            },
+        ]
+    }
+
+    /// Total height of the stack.
+    pub fn height(&self) -> f64 {
+        self.layers()[3].top
+    }
+
+    /// The outside contour of a layer.
+    pub fn contour(&self, kind: LayerKind) -> &Contour {
+        match kind {
+            LayerKind::Hub => &self.hub_contour,
+            LayerKind::Flange => &self.flange,
+            LayerKind::Core => &self.core,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::design::{Design, SolverOptions};
+    use crate::geom::tests::assert_near;
+    use crate::part::contour::polygon_area;
+    use crate::profile::{self, outline};
+
+    pub(crate) fn paper_part(steps: usize, params: &PartParams) -> Part {
+        let p = profile::solve(
+            &Design::paper_optimum(),
+            &SolverOptions {
+                steps,
+                ..SolverOptions::default()
+            },
+        );
+        build(&outline::close(&p), params).expect("part")
+    }
+
+    #[test]
+    fn pitch_contour_is_the_exported_polyline() {
+        let p = profile::solve(&Design::paper_optimum(), &SolverOptions::default());
+        let outline = outline::close(&p);
+        let contour = pitch_contour(&outline);
+        let poly = outline.polyline(0.005);
+        let flat = contour.flatten(0.005);
+        assert_eq!(flat.len(), poly.len());
+        for (a, b) in flat.iter().zip(&poly.vertices) {
+            assert!((a - b).norm() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn offsets_are_at_the_right_distance() {
+        let params = PartParams::default();
+        let part = paper_part(450, &params);
+        let pitch = part.pitch.flatten(1e-4);
+        let dist_to = |q: Point2, poly: &[Point2]| {
+            (0..poly.len())
+                .map(|i| segment_distance(q, poly[i], poly[(i + 1) % poly.len()]))
+                .fold(f64::INFINITY, f64::min)
+        };
+        for (contour, want) in [(&part.core, 0.5), (&part.flange, 3.0)] {
+            let pts = contour.flatten(1e-4);
+            for q in pts.iter().step_by(7) {
+                // The flange's mitres lie up to the tolerance outside the exact offset.
+                assert_near!(dist_to(*q, &pitch), want, 0.005 + 1e-4);
+            }
+        }
+        // Areas (nothing vanishes at these distances): an offset by ±d changes the area by
+        // ±P·d + d²·(Σ tan(turn/2) at corners + Σ sweep/2 on arcs) inward (exact between lines,
+        // to O(d³/R) where a line meets Arc CD), + π d² outward.
+        let segs: Vec<Segment> = part.pitch.segments().collect();
+        let perimeter: f64 = segs
+            .iter()
+            .map(|s| match s {
+                Segment::Line { .. } => s.chord(),
+                Segment::Arc(a) => a.radius * a.sweep.abs(),
+            })
+            .sum();
+        let corners: f64 = (0..segs.len())
+            .map(|i| {
+                let turn = crate::geom::signed_angle(
+                    segs[i].end_tangent(),
+                    segs[(i + 1) % segs.len()].start_tangent(),
+                );
+                let arc = match segs[i] {
+                    Segment::Arc(a) => 0.5 * a.sweep,
+                    Segment::Line { .. } => 0.0,
+                };
+                (0.5 * turn).tan() + arc
+            })
+            .sum();
+        let a = part.pitch.area();
+        assert_near!(part.core.area(), a - perimeter * 0.5 + 0.25 * corners, 1e-3);
+        assert_near!(
+            part.flange.area(),
+            a + perimeter * 3.0 + std::f64::consts::PI * 9.0,
+            1e-3
+        );
+        // Chords of Arc CD (sagitta 1e-4) lose about ⅔·sagitta·length.
+        assert_near!(polygon_area(&pitch), a, 0.005);
+    }
+
+    fn segment_distance(q: Point2, a: Point2, b: Point2) -> f64 {
+        let ab = b - a;
+        let t = ((q - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
+        (q - (a + ab * t)).norm()
+    }
+
+    #[test]
+    fn stack_heights() {
+        let part = paper_part(90, &PartParams::default());
+        let l = part.layers();
+        assert_eq!(
+            l.map(|l| l.kind),
+            [
+                LayerKind::Hub,
+                LayerKind::Flange,
+                LayerKind::Core,
+                LayerKind::Flange
+            ]
+        );
+        assert_near!(part.height(), 7.0 + 2.0 + 1.5 + 2.0, 1e-12);
+    }
+}

@@ -1,0 +1,406 @@
+//! Offsetting a closed contour of lines and arcs by a signed distance.
+//!
+//! Takes a `Contour` and a distance (> 0: to the right of the direction of travel, i.e. outward
+//! for a counter-clockwise contour; < 0: inward) and gives the offset `Contour`. Every segment
+//! is offset exactly (a line is shifted, an arc keeps its centre and changes its radius). Where
+//! two offset segments leave a gap (a corner on the side we offset towards) the gap is closed by
+//! a round join — a true arc about the corner, which is the exact offset — or, between two lines
+//! whose turn is so small that the mitre point lies within `tolerance` of that arc, by the mitre
+//! point. Where they overlap, both are trimmed to their intersection; a segment that the trims
+//! turn inside out is dropped and its neighbours are trimmed against each other, which is how the
+//! inward offset of a convex contour loses edges shorter than the offset.
+
+use super::PartError;
+use super::contour::{Arc, Contour, Segment, Vertex, wrap_pi};
+use crate::geom::{Point2, Vec2, cross, signed_angle};
+use std::f64::consts::FRAC_PI_2;
+
+/// Turns below this (radians) count as tangent joins: both ends meet at their midpoint.
+const TANGENT_TURN: f64 = 1e-7;
+
+/// The full curve an offset segment lies on.
+#[derive(Clone, Copy, Debug)]
+enum Carrier {
+    Line { point: Point2, dir: Vec2 },
+    Circle { center: Point2, radius: f64 },
+}
+
+/// An offset segment with its untrimmed ends.
+#[derive(Clone, Copy, Debug)]
+struct Piece {
+    source: Segment,
+    carrier: Carrier,
+    start: Point2,
+    end: Point2,
+}
+
+/// How two consecutive offset segments meet.
+#[derive(Clone, Copy, Debug)]
+enum Join {
+    /// Both end (and start) at this point.
+    Point(Point2),
+    /// A round join about the original corner, from the end of the first to the start of the
+    /// second.
+    Round {
+        from: Point2,
+        to: Point2,
+        sweep: f64,
+    },
+}
+
+impl Join {
+    fn end_of_first(&self) -> Point2 {
+        match *self {
+            Join::Point(p) => p,
+            Join::Round { from, .. } => from,
+        }
+    }
+
+    fn start_of_second(&self) -> Point2 {
+        match *self {
+            Join::Point(p) => p,
+            Join::Round { to, .. } => to,
+        }
+    }
+}
+
+/// The contour offset by `distance` (mm, > 0 outward for a counter-clockwise contour); joins
+/// within `tolerance` (mm) of the exact offset.
+pub fn offset(contour: &Contour, distance: f64, tolerance: f64) -> Result<Contour, PartError> {
+    if distance == 0.0 {
+        return Ok(contour.clone());
+    }
+    let pieces = contour
+        .segments()
+        .filter(|s| s.chord() > 1e-12)
+        .map(|s| offset_segment(s, distance))
+        .collect::<Result<Vec<_>, _>>()?;
+    let n = pieces.len();
+    let mut alive: Vec<usize> = (0..n).collect();
+    while alive.len() >= 2 {
+        let m = alive.len();
+        let joins = (0..m)
+            .map(|k| {
+                let (a, b) = (alive[k], alive[(k + 1) % m]);
+                join(
+                    &pieces[a],
+                    &pieces[b],
+                    (a + 1) % n == b,
+                    distance,
+                    tolerance,
+                )
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let trimmed: Vec<(Point2, Point2)> = (0..m)
+            .map(|k| {
+                (
+                    joins[(k + m - 1) % m].start_of_second(),
+                    joins[k].end_of_first(),
+                )
+            })
+            .collect();
+        let inverted = (0..m).find(|&k| {
+            let (s, e) = trimmed[k];
+            trimmed_bulge(&pieces[alive[k]], s, e).is_none()
+        });
+        match inverted {
+            Some(k) => {
+                alive.remove(k);
+            }
+            None => return Ok(assemble(&pieces, &alive, &joins, &trimmed)),
+        }
+    }
+    Err(PartError::OffsetCollapsed { distance })
+}
+
+fn assemble(
+    pieces: &[Piece],
+    alive: &[usize],
+    joins: &[Join],
+    trimmed: &[(Point2, Point2)],
+) -> Contour {
+    let mut vertices = Vec::with_capacity(alive.len() * 2);
+    for (k, &i) in alive.iter().enumerate() {
+        let (s, e) = trimmed[k];
+        vertices.push(Vertex {
+            point: s,
+            bulge: trimmed_bulge(&pieces[i], s, e).unwrap_or(0.0),
+        });
+        if let Join::Round { from, sweep, .. } = joins[k] {
+            vertices.push(Vertex {
+                point: from,
+                bulge: (sweep / 4.0).tan(),
+            });
+        }
+    }
+    Contour { vertices }.normalised()
+}
+
+/// Right normal of a unit direction.
+fn right(dir: Vec2) -> Vec2 {
+    Vec2::new(dir.y, -dir.x)
+}
+
+fn offset_segment(s: Segment, d: f64) -> Result<Piece, PartError> {
+    match s {
+        Segment::Line { start, end } => {
+            let dir = (end - start).normalize();
+            let shift = right(dir) * d;
+            Ok(Piece {
+                source: s,
+                carrier: Carrier::Line {
+                    point: start + shift,
+                    dir,
+                },
+                start: start + shift,
+                end: end + shift,
+            })
+        }
+        Segment::Arc(arc) => {
+            // The right side of a CCW arc is away from its centre.
+            let radius = if arc.ccw() {
+                arc.radius + d
+            } else {
+                arc.radius - d
+            };
+            if radius <= 1e-9 {
+                return Err(PartError::OffsetCollapsed { distance: d });
+            }
+            let scale = radius / arc.radius;
+            Ok(Piece {
+                source: s,
+                carrier: Carrier::Circle {
+                    center: arc.center,
+                    radius,
+                },
+                start: arc.center + (arc.start - arc.center) * scale,
+                end: arc.center + (arc.end - arc.center) * scale,
+            })
+        }
+    }
+}
+
+fn join(a: &Piece, b: &Piece, adjacent: bool, d: f64, tol: f64) -> Result<Join, PartError> {
+    let turn = signed_angle(a.source.end_tangent(), b.source.start_tangent());
+    if adjacent && turn.abs() < TANGENT_TURN {
+        return Ok(Join::Point(a.end + (b.start - a.end) * 0.5));
+    }
+    if adjacent && turn * d > 0.0 {
+        let both_lines = matches!(
+            (a.carrier, b.carrier),
+            (Carrier::Line { .. }, Carrier::Line { .. })
+        );
+        // Mitre point: |d|·(sec(turn/2) − 1) beyond the round join.
+        let mitre_error = d.abs() * (1.0 / (0.5 * turn).cos() - 1.0);
+        if both_lines && turn.abs() < FRAC_PI_2 && mitre_error <= tol {
+            if let Some(p) = nearest_intersection(a.carrier, b.carrier, a.end) {
+                return Ok(Join::Point(p));
+            }
+        }
+        return Ok(Join::Round {
+            from: a.end,
+            to: b.start,
+            sweep: turn,
+        });
+    }
+    let reference = a.end + (b.start - a.end) * 0.5;
+    nearest_intersection(a.carrier, b.carrier, reference)
+        .map(Join::Point)
+        .ok_or(PartError::OffsetFailed {
+            at: a.source.end(),
+            distance: d,
+        })
+}
+
+/// Bulge of piece `p` trimmed to run from `s` to `e`; `None` when the trims turned it inside
+/// out (or to nothing).
+fn trimmed_bulge(p: &Piece, s: Point2, e: Point2) -> Option<f64> {
+    match (p.source, p.carrier) {
+        (Segment::Line { start, end }, _) => ((e - s).dot(&(end - start)) > 0.0).then_some(0.0),
+        (Segment::Arc(arc), Carrier::Circle { center, .. }) => {
+            let sweep = trimmed_sweep(&arc, center, s, e);
+            (sweep * arc.sweep > 0.0).then(|| (sweep / 4.0).tan())
+        }
+        (Segment::Arc(_), Carrier::Line { .. }) => None,
+    }
+}
+
+/// Sweep from `s` to `e` about `center`, continuing the original arc's direction (the trims
+/// move the ends by much less than a half turn).
+fn trimmed_sweep(arc: &Arc, center: Point2, s: Point2, e: Point2) -> f64 {
+    let a0 = arc.start_angle();
+    let a1 = a0 + arc.sweep;
+    let angle = |p: Point2| (p - center).y.atan2((p - center).x);
+    let s_angle = a0 + wrap_pi(angle(s) - a0);
+    let e_angle = a1 + wrap_pi(angle(e) - a1);
+    e_angle - s_angle
+}
+
+/// The intersection of the two carriers nearest to `reference`.
+fn nearest_intersection(a: Carrier, b: Carrier, reference: Point2) -> Option<Point2> {
+    let candidates = intersections(a, b);
+    candidates.into_iter().flatten().min_by(|p, q| {
+        (p - reference)
+            .norm_squared()
+            .total_cmp(&(q - reference).norm_squared())
+    })
+}
+
+fn intersections(a: Carrier, b: Carrier) -> [Option<Point2>; 2] {
+    match (a, b) {
+        (Carrier::Line { point: p, dir: u }, Carrier::Line { point: q, dir: v }) => {
+            let den = cross(u, v);
+            if den.abs() < 1e-15 {
+                return [None, None];
+            }
+            let t = cross(q - p, v) / den;
+            [Some(p + u * t), None]
+        }
+        (Carrier::Line { point, dir }, Carrier::Circle { center, radius })
+        | (Carrier::Circle { center, radius }, Carrier::Line { point, dir }) => {
+            line_circle(point, dir, center, radius)
+        }
+        (
+            Carrier::Circle {
+                center: c1,
+                radius: r1,
+            },
+            Carrier::Circle {
+                center: c2,
+                radius: r2,
+            },
+        ) => circle_circle(c1, r1, c2, r2),
+    }
+}
+
+/// Intersections of the line p + t·u (u unit) with a circle; a near miss counts as tangent.
+pub fn line_circle(p: Point2, u: Vec2, c: Point2, r: f64) -> [Option<Point2>; 2] {
+    let w = p - c;
+    let b = w.dot(&u);
+    let disc = b * b - (w.norm_squared() - r * r);
+    if disc < -1e-12 * r * r {
+        return [None, None];
+    }
+    let root = disc.max(0.0).sqrt();
+    [Some(p + u * (-b - root)), Some(p + u * (-b + root))]
+}
+
+/// Intersections of two circles; a near miss counts as tangent.
+pub fn circle_circle(c1: Point2, r1: f64, c2: Point2, r2: f64) -> [Option<Point2>; 2] {
+    let between = c2 - c1;
+    let dist = between.norm();
+    if dist < 1e-15 {
+        return [None, None];
+    }
+    let along = (dist * dist + r1 * r1 - r2 * r2) / (2.0 * dist);
+    let h2 = r1 * r1 - along * along;
+    if h2 < -1e-12 * r1 * r1 {
+        return [None, None];
+    }
+    let h = h2.max(0.0).sqrt();
+    let ex = between / dist;
+    let base = c1 + ex * along;
+    let ey = Vec2::new(-ex.y, ex.x);
+    [Some(base + ey * h), Some(base - ey * h)]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::tests::assert_near;
+    use crate::part::contour::polygon_area;
+    use std::f64::consts::PI;
+
+    fn square(side: f64) -> Contour {
+        let pts = [(0.0, 0.0), (side, 0.0), (side, side), (0.0, side)];
+        Contour {
+            vertices: pts
+                .iter()
+                .map(|&(x, y)| Vertex {
+                    point: Point2::new(x, y),
+                    bulge: 0.0,
+                })
+                .collect(),
+        }
+    }
+
+    #[test]
+    fn square_outward_is_rounded_and_exact() {
+        let out = offset(&square(10.0), 2.0, 0.001).expect("offset");
+        // Minkowski sum with a disc: side² + 4·side·d + π d².
+        assert_near!(out.area(), 100.0 + 80.0 + PI * 4.0, 1e-9);
+        assert_eq!(out.len(), 8);
+    }
+
+    #[test]
+    fn square_inward_is_trimmed() {
+        let inner = offset(&square(10.0), -2.0, 0.001).expect("offset");
+        assert_eq!(inner.len(), 4);
+        assert_near!(inner.area(), 36.0, 1e-9);
+        assert_near!(inner.vertices[0].point.x, 2.0, 1e-12);
+        assert_near!(inner.vertices[0].point.y, 2.0, 1e-12);
+    }
+
+    #[test]
+    fn circle_offsets_change_the_radius() {
+        let c = Contour::circle(Point2::new(1.0, 1.0), 5.0);
+        let out = offset(&c, 1.5, 0.001).expect("out");
+        assert_near!(out.area(), PI * 6.5 * 6.5, 1e-9);
+        let inner = offset(&c, -1.5, 0.001).expect("in");
+        assert_near!(inner.area(), PI * 3.5 * 3.5, 1e-9);
+        assert!(offset(&c, -5.0, 0.001).is_err());
+    }
+
+    #[test]
+    fn short_edges_vanish_on_inward_offsets() {
+        // A square with one corner cut by a 0.5 mm chamfer: offsetting inward by 2 mm removes it.
+        let pts = [
+            (0.0, 0.0),
+            (10.0, 0.0),
+            (10.0, 9.5),
+            (9.5, 10.0),
+            (0.0, 10.0),
+        ];
+        let c = Contour {
+            vertices: pts
+                .iter()
+                .map(|&(x, y)| Vertex {
+                    point: Point2::new(x, y),
+                    bulge: 0.0,
+                })
+                .collect(),
+        };
+        let inner = offset(&c, -2.0, 0.001).expect("offset");
+        // The chamfer's offset line x + y = 19.5 − 2√2 = 16.67 misses the 8 × 8 square.
+        assert_eq!(inner.len(), 4);
+        assert_near!(polygon_area(&inner.flatten(0.001)), 36.0, 1e-9);
+        let small = offset(&c, -0.1, 0.001).expect("offset");
+        assert_eq!(small.len(), 5);
+        let big = offset(&c, -4.9, 0.001).expect("offset");
+        // 0.2 × 0.2 square; the chamfer line x + y ≤ 19.5 − 4.9√2 = 12.57 no longer cuts it.
+        assert_near!(big.area(), 0.04, 1e-9);
+        assert_eq!(big.len(), 4);
+    }
+
+    #[test]
+    fn mitre_within_tolerance_for_small_turns() {
+        // A regular 720-gon: turns of 0.5°; offset by 3 with tolerance 0.005 uses mitres.
+        let n = 720;
+        let c = Contour {
+            vertices: (0..n)
+                .map(|k| {
+                    let a = k as f64 * 2.0 * PI / n as f64;
+                    Vertex {
+                        point: Point2::new(20.0 * a.cos(), 20.0 * a.sin()),
+                        bulge: 0.0,
+                    }
+                })
+                .collect(),
+        };
+        let out = offset(&c, 3.0, 0.005).expect("offset");
+        assert_eq!(out.len(), n);
+        // Each edge moves out by 3; its mitre vertex lies at 20 + 3 / cos(π/n) from the centre.
+        let r = out.vertices[0].point.coords.norm();
+        assert_near!(r, 20.0 + 3.0 / (PI / n as f64).cos(), 1e-9);
+    }
+}

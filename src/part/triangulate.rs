@@ -1,0 +1,276 @@
+//! Triangulating plane regions: simple polygons (ear clipping) and annuli between two nested
+//! polygons (a zip by polar angle, falling back to ear clipping through a bridge).
+//!
+//! Takes counter-clockwise polygons (mm); gives counter-clockwise triangles as index triples.
+//! Every triangulation returned has only strictly positive triangles, which together with its
+//! boundary being the input polygons means the triangles tile the region without overlap.
+
+use crate::geom::{Point2, cross};
+
+/// Twice the signed area of triangle (a, b, c).
+fn orient(a: Point2, b: Point2, c: Point2) -> f64 {
+    cross(b - a, c - a)
+}
+
+/// Triangles of the region between `outer` and `inner` (both counter-clockwise, `inner`
+/// strictly inside `outer`). Indices 0..n are `outer`, n..n+m are `inner`.
+pub fn annulus(outer: &[Point2], inner: &[Point2]) -> Option<Vec<[usize; 3]>> {
+    zip_by_angle(outer, inner).or_else(|| bridged(outer, inner))
+}
+
+/// Cumulative polar angles of a polygon about O, starting at `first` (an angle close to the
+/// first vertex's). `None` unless every step turns strictly counter-clockwise and the whole
+/// polygon winds once.
+fn unwrapped_angles(points: &[Point2], first: f64) -> Option<Vec<f64>> {
+    let n = points.len();
+    let mut angles = Vec::with_capacity(n + 1);
+    angles.push(first);
+    for i in 0..n {
+        let (a, b) = (points[i].coords, points[(i + 1) % n].coords);
+        let step = cross(a, b).atan2(a.dot(&b));
+        if step <= 0.0 || step.is_nan() {
+            return None;
+        }
+        angles.push(angles[i] + step);
+    }
+    ((angles[n] - first - std::f64::consts::TAU).abs() < 1e-6).then_some(angles)
+}
+
+/// Zips the two polygons by polar angle about O: the next triangle always uses the vertex that
+/// comes first in angle. Works when both are star-shaped about O with vertices in angle order.
+fn zip_by_angle(outer: &[Point2], inner: &[Point2]) -> Option<Vec<[usize; 3]>> {
+    let (n, m) = (outer.len(), inner.len());
+    if n < 3 || m < 3 {
+        return None;
+    }
+    let a0 = outer[0].y.atan2(outer[0].x);
+    let wrapped = |p: Point2| super::contour::wrap_pi(p.y.atan2(p.x) - a0);
+    let j0 = (0..m).min_by(|&i, &j| wrapped(inner[i]).abs().total_cmp(&wrapped(inner[j]).abs()))?;
+    let rotated: Vec<Point2> = (0..m).map(|k| inner[(j0 + k) % m]).collect();
+    let a = unwrapped_angles(outer, a0)?;
+    let b = unwrapped_angles(&rotated, a0 + wrapped(inner[j0]))?;
+    let inner_index = |k: usize| n + (j0 + k) % m;
+    let mut triangles = Vec::with_capacity(n + m);
+    let (mut i, mut j) = (0, 0);
+    while i < n || j < m {
+        let advance_outer = j == m || (i < n && a[i + 1] <= b[j + 1]);
+        if advance_outer {
+            triangles.push([i, (i + 1) % n, inner_index(j)]);
+            i += 1;
+        } else {
+            triangles.push([i % n, inner_index(j + 1), inner_index(j)]);
+            j += 1;
+        }
+    }
+    let at = |k: usize| if k < n { outer[k] } else { inner[k - n] };
+    triangles
+        .iter()
+        .all(|t| orient(at(t[0]), at(t[1]), at(t[2])) > 0.0)
+        .then_some(triangles)
+}
+
+/// Ear clipping of the annulus made simple by a bridge from the inner polygon's rightmost
+/// vertex to a vertex of the outer one it sees.
+fn bridged(outer: &[Point2], inner: &[Point2]) -> Option<Vec<[usize; 3]>> {
+    let n = outer.len();
+    let m = (0..inner.len()).max_by(|&i, &j| inner[i].x.total_cmp(&inner[j].x))?;
+    let p = visible_outer_vertex(outer, inner[m])?;
+    // outer[0..=p], inner clockwise from m back to m, outer[p..].
+    let mut order: Vec<usize> = (0..=p).collect();
+    let k = inner.len();
+    order.extend((0..=k).map(|s| n + (m + k - s % k) % k));
+    order.extend(p..n);
+    let points: Vec<Point2> = order
+        .iter()
+        .map(|&i| if i < n { outer[i] } else { inner[i - n] })
+        .collect();
+    let local = ear_clip(&points)?;
+    Some(local.iter().map(|t| t.map(|i| order[i])).collect())
+}
+
+/// A vertex of `outer` that the segment from `from` (inside) reaches without crossing `outer`
+/// (the bridge of Eberly's method: cast a ray towards +x, take the hit edge's right end, or the
+/// reflex vertex inside the triangle closest in angle to the ray).
+fn visible_outer_vertex(outer: &[Point2], from: Point2) -> Option<usize> {
+    let n = outer.len();
+    let mut best: Option<(f64, usize)> = None;
+    for i in 0..n {
+        let (a, b) = (outer[i], outer[(i + 1) % n]);
+        if (a.y > from.y) == (b.y > from.y) {
+            continue;
+        }
+        let x = a.x + (from.y - a.y) * (b.x - a.x) / (b.y - a.y);
+        if x >= from.x && best.is_none_or(|(bx, _)| x < bx) {
+            let end = if a.x > b.x { i } else { (i + 1) % n };
+            best = Some((x, end));
+        }
+    }
+    let (x, candidate) = best?;
+    let hit = Point2::new(x, from.y);
+    let tri = [from, hit, outer[candidate]];
+    let inside = |q: Point2| {
+        let s = orient(tri[0], tri[1], q).signum();
+        s == orient(tri[1], tri[2], q).signum() && s == orient(tri[2], tri[0], q).signum()
+    };
+    let mut chosen = candidate;
+    let mut best_angle = f64::INFINITY;
+    for i in 0..n {
+        let q = outer[i];
+        let reflex = orient(outer[(i + n - 1) % n], q, outer[(i + 1) % n]) <= 0.0;
+        if i != candidate && reflex && inside(q) {
+            let v = q - from;
+            let angle = v.y.atan2(v.x).abs();
+            if angle < best_angle {
+                best_angle = angle;
+                chosen = i;
+            }
+        }
+    }
+    Some(chosen)
+}
+
+/// Ear clipping of a simple counter-clockwise polygon (repeated positions allowed, as a bridge
+/// makes them). `None` when no ear can be found (the polygon is not simple).
+pub fn ear_clip(points: &[Point2]) -> Option<Vec<[usize; 3]>> {
+    let n = points.len();
+    if n < 3 {
+        return None;
+    }
+    let mut next: Vec<usize> = (0..n).map(|i| (i + 1) % n).collect();
+    let mut prev: Vec<usize> = (0..n).map(|i| (i + n - 1) % n).collect();
+    let mut triangles = Vec::with_capacity(n - 2);
+    let mut remaining = n;
+    let mut i = 0;
+    let mut misses = 0;
+    while remaining > 3 {
+        let (a, c) = (prev[i], next[i]);
+        if is_ear(points, &next, a, i, c) {
+            triangles.push([a, i, c]);
+            next[a] = c;
+            prev[c] = a;
+            remaining -= 1;
+            misses = 0;
+            i = c;
+        } else {
+            misses += 1;
+            if misses > remaining {
+                return None;
+            }
+            i = next[i];
+        }
+    }
+    let (a, c) = (prev[i], next[i]);
+    if orient(points[a], points[i], points[c]) <= 0.0 {
+        return None;
+    }
+    triangles.push([a, i, c]);
+    Some(triangles)
+}
+
+fn is_ear(points: &[Point2], next: &[usize], a: usize, b: usize, c: usize) -> bool {
+    let (pa, pb, pc) = (points[a], points[b], points[c]);
+    if orient(pa, pb, pc) <= 0.0 {
+        return false;
+    }
+    let mut k = next[c];
+    while k != a {
+        let q = points[k];
+        let same = q == pa || q == pb || q == pc;
+        if !same && orient(pa, pb, q) >= 0.0 && orient(pb, pc, q) >= 0.0 && orient(pc, pa, q) >= 0.0
+        {
+            return false;
+        }
+        k = next[k];
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::tests::assert_near;
+    use crate::part::contour::polygon_area;
+
+    fn circle(r: f64, n: usize, phase: f64) -> Vec<Point2> {
+        (0..n)
+            .map(|k| {
+                let a = phase + k as f64 * std::f64::consts::TAU / n as f64;
+                Point2::new(r * a.cos(), r * a.sin())
+            })
+            .collect()
+    }
+
+    fn area_of(tris: &[[usize; 3]], at: impl Fn(usize) -> Point2) -> f64 {
+        tris.iter()
+            .map(|t| 0.5 * orient(at(t[0]), at(t[1]), at(t[2])))
+            .sum()
+    }
+
+    #[test]
+    fn zipped_annulus_covers_the_area() {
+        let outer = circle(10.0, 37, 0.1);
+        let inner = circle(3.0, 11, 2.0);
+        let tris = zip_by_angle(&outer, &inner).expect("zip");
+        assert_eq!(tris.len(), 48);
+        let at = |k: usize| if k < 37 { outer[k] } else { inner[k - 37] };
+        assert_near!(
+            area_of(&tris, at),
+            polygon_area(&outer) - polygon_area(&inner),
+            1e-9
+        );
+    }
+
+    #[test]
+    fn bridge_handles_a_non_star_annulus() {
+        // An outer "C" shape around an inner square: not star-shaped about O.
+        let outer: Vec<Point2> = [
+            (-10.0, -10.0),
+            (10.0, -10.0),
+            (10.0, -2.0),
+            (-5.0, -2.0),
+            (-5.0, 2.0),
+            (10.0, 2.0),
+            (10.0, 10.0),
+            (-10.0, 10.0),
+        ]
+        .iter()
+        .map(|&(x, y)| Point2::new(x, y))
+        .collect();
+        let inner: Vec<Point2> = [(-8.0, -1.0), (-6.0, -1.0), (-6.0, 1.0), (-8.0, 1.0)]
+            .iter()
+            .map(|&(x, y)| Point2::new(x, y))
+            .collect();
+        assert!(zip_by_angle(&outer, &inner).is_none());
+        let tris = annulus(&outer, &inner).expect("bridged");
+        let at = |k: usize| if k < 8 { outer[k] } else { inner[k - 8] };
+        assert!(
+            tris.iter()
+                .all(|t| orient(at(t[0]), at(t[1]), at(t[2])) > 0.0)
+        );
+        assert_near!(
+            area_of(&tris, at),
+            polygon_area(&outer) - polygon_area(&inner),
+            1e-9
+        );
+    }
+
+    #[test]
+    fn ear_clipping_a_comb() {
+        let pts: Vec<Point2> = [
+            (0.0, 0.0),
+            (5.0, 0.0),
+            (5.0, 3.0),
+            (4.0, 1.0),
+            (3.0, 3.0),
+            (2.0, 1.0),
+            (1.0, 3.0),
+            (0.0, 1.0),
+        ]
+        .iter()
+        .map(|&(x, y)| Point2::new(x, y))
+        .collect();
+        let tris = ear_clip(&pts).expect("ears");
+        assert_eq!(tris.len(), pts.len() - 2);
+        assert_near!(area_of(&tris, |k| pts[k]), polygon_area(&pts), 1e-12);
+    }
+}
