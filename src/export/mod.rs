@@ -4,6 +4,7 @@
 //! a killed process leaves the old file or none.
 
 pub mod report;
+pub mod svg;
 
 use std::io::{self, BufWriter, Write};
 use std::path::Path;

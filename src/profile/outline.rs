@@ -105,11 +105,11 @@ impl CircularArc {
     /// Number of equal chords whose sagitta r·(1 − cos(φ/2)) is at most `tolerance` (mm).
     pub fn chord_count(&self, tolerance: f64) -> usize {
         let ratio = 1.0 - tolerance / self.radius;
-        if !(ratio > -1.0) || !(self.radius > 0.0) {
+        if ratio.is_nan() || ratio <= -1.0 || self.radius.is_nan() || self.radius <= 0.0 {
             return 1;
         }
         let max_angle = 2.0 * ratio.min(1.0).acos();
-        if !(max_angle > 0.0) {
+        if max_angle.is_nan() || max_angle <= 0.0 {
             // A zero tolerance: the caller asked for the impossible; cap rather than loop.
             return MAX_CHORDS;
         }

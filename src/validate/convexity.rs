@@ -58,7 +58,7 @@ pub(crate) fn check(poly: &Polyline) -> ShapeCheck {
     let mut convex = true;
     for i in 0..poly.len() {
         let length = (poly.vertices[poly.next(i)] - poly.vertices[i]).norm();
-        if !(length >= MIN_EDGE) {
+        if length.is_nan() || length < MIN_EDGE {
             convex = false;
             findings.push(finding(
                 Severity::Error,
@@ -100,7 +100,7 @@ pub(crate) fn check(poly: &Polyline) -> ShapeCheck {
 
 /// One finding per run of consecutive right turns or reversals; true when there is none.
 fn concave_runs(poly: &Polyline, turns: &[f64], findings: &mut Vec<Finding>) -> bool {
-    let bad = |t: f64| t < -TURN_TOLERANCE || t > PI - TURN_TOLERANCE;
+    let bad = |t: f64| !(-TURN_TOLERANCE..=PI - TURN_TOLERANCE).contains(&t);
     let mut ok = true;
     let mut i = 0;
     while i < turns.len() {

@@ -71,14 +71,13 @@ pub(crate) struct CurvatureCheck {
 }
 
 /// The cable's chain C … A as an open polyline parametrised by arc length.
-struct Chain<'a> {
-    points: &'a [Point2],
+struct Chain {
     /// Arc length from C to each point.
     s: Vec<f64>,
 }
 
-impl<'a> Chain<'a> {
-    fn new(points: &'a [Point2]) -> Self {
+impl Chain {
+    fn new(points: &[Point2]) -> Self {
         let mut s = Vec::with_capacity(points.len());
         let mut run = 0.0;
         for (k, &p) in points.iter().enumerate() {
@@ -87,7 +86,7 @@ impl<'a> Chain<'a> {
             }
             s.push(run);
         }
-        Chain { points, s }
+        Chain { s }
     }
 
     fn length(&self) -> f64 {
@@ -115,7 +114,7 @@ impl<'a> Chain<'a> {
 /// Circumradius of the triangle a, b, c; ∞ when it does not turn left at b.
 fn circumradius(a: Point2, b: Point2, c: Point2) -> f64 {
     let area2 = cross(b - a, c - b);
-    if !(area2 > 0.0) {
+    if area2.is_nan() || area2 <= 0.0 {
         return f64::INFINITY;
     }
     dist(a, b) * dist(b, c) * dist(c, a) / (2.0 * area2)

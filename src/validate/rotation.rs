@@ -207,7 +207,7 @@ impl Sweep {
                 continue;
             };
             let d = (point.error - step.e_t).abs();
-            if !(d <= max_disagreement) {
+            if d.is_nan() || d > max_disagreement {
                 max_disagreement = d;
                 max_disagreement_step = step.n;
             }

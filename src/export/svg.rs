@@ -1,0 +1,1243 @@
+//! drawing.svg: the annotated drawing of one design on an A3 sheet (`templates/sheet.svg`).
+//!
+//! Takes the profile, its closed outline and its validation; gives an SVG in millimetres (width
+//! and height in mm, viewBox in mm, 1 user unit = 1 mm on paper). The sheet shows:
+//! - the profile at a standard scale with its four parts told apart by colour and line style
+//!   and labelled, the points O, A, B, C, D and the pins E, F, the cable at θ = 0 and the key
+//!   dimensions (l_OC, r at B, |OA|, pin coordinates);
+//! - the cable routing at 0°, 45° and 90° of joint rotation (or 0, Θ/2, Θ), laid by the
+//!   validator's rotation check on the outline as exported;
+//! - e_n and the running e_t against the joint angle with e_peak marked (the paper's Fig. 14),
+//!   and the rotation check's true length error over it;
+//! - the parameter table, the predicted upper-joint coupling angle and the validation summary.
+//!
+//! Serialiser only: the geometry comes from `profile`, `outline` and `validate`; this module
+//! maps it to the sheet. Deterministic: every number has a fixed number of decimals, −0 is
+//! printed as 0, nothing depends on time or environment.
+
+use crate::geom::{Point2, Rotation};
+use crate::profile::Profile;
+use crate::profile::outline::{Outline, Part, Polyline, Shape};
+use crate::validate::{self, Finding, Severity, Validation};
+use ::svg::Node;
+use ::svg::node::element::{Circle, Group, Line, Path, Rectangle, Text};
+use std::io::{self, Write};
+
+/// Everything the drawing shows.
+#[derive(Clone, Copy, Debug)]
+pub struct DrawingInput<'a> {
+    /// Design name for the title block.
+    pub name: &'a str,
+    pub profile: &'a Profile,
+    pub outline: &'a Outline,
+    pub validation: &'a Validation,
+    /// Radius of the upper joint's pulley (mm) for the predicted coupling angle (15 by default).
+    pub upper_pulley_radius: f64,
+}
+
+/// The sheet template: frame, styles, arrow markers and title block with `{{…}}` fields.
+const TEMPLATE: &str = include_str!("../../templates/sheet.svg");
+
+/// Writes the drawing as SVG.
+pub fn write(drawing: &DrawingInput, mut w: impl Write) -> io::Result<()> {
+    w.write_all(render(drawing).as_bytes())
+}
+
+/// The drawing as an SVG document.
+pub fn render(drawing: &DrawingInput) -> String {
+    let poly = drawing
+        .outline
+        .polyline(drawing.validation.limits.chord_tolerance);
+    let main = main_view(drawing, &poly);
+    let content: Vec<String> = [
+        main.group,
+        routing_views(drawing, &poly),
+        error_plot(drawing),
+        parameter_table(drawing),
+        findings_panel(drawing.validation),
+    ]
+    .iter()
+    .map(|g| g.to_string())
+    .collect();
+    let status = if drawing.validation.passed() {
+        "PASSED".to_string()
+    } else {
+        format!(
+            "FAILED: {} error(s)",
+            drawing.validation.count(Severity::Error)
+        )
+    };
+    fill(
+        TEMPLATE,
+        &[
+            ("TITLE", &format!("{}: noncircular pulley", drawing.name)),
+            ("NAME", drawing.name),
+            (
+                "SUBTITLE",
+                "noncircular pulley for motion decoupling, profile and check",
+            ),
+            ("SCALE", &main.scale_label),
+            ("STATUS", &status),
+            ("VERSION", env!("CARGO_PKG_VERSION")),
+        ],
+        &content.join("\n"),
+    )
+}
+
+/// Replaces the `{{KEY}}` fields (values XML-escaped) and `{{CONTENT}}` (markup).
+fn fill(template: &str, fields: &[(&str, &str)], content: &str) -> String {
+    let mut out = template.to_string();
+    for (key, value) in fields {
+        out = out.replace(&format!("{{{{{key}}}}}"), &escape(value));
+    }
+    out.replace("{{CONTENT}}", content)
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+// ---------------------------------------------------------------------------------------------
+// Numbers and sheet mapping
+
+/// Fixed-point with `decimals`, −0 printed as 0, and a true minus sign for text.
+fn fixed(v: f64, decimals: usize) -> String {
+    let s = format!("{v:.decimals$}");
+    let zero = s
+        .trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.');
+    if zero {
+        s.trim_start_matches('-').to_string()
+    } else {
+        s.replace('-', "\u{2212}")
+    }
+}
+
+/// A signed figure: "+0.1135" / "−0.0020".
+fn signed(v: f64, decimals: usize) -> String {
+    let s = fixed(v, decimals);
+    if s.starts_with('\u{2212}') || s.chars().all(|c| c == '0' || c == '.') {
+        s
+    } else {
+        format!("+{s}")
+    }
+}
+
+/// Sheet coordinate for markup: three decimals, ASCII minus, −0 as 0.
+fn c(v: f64) -> String {
+    let s = format!("{v:.3}");
+    if s == "-0.000" {
+        "0.000".to_string()
+    } else {
+        s
+    }
+}
+
+/// Model (mm, y up) → sheet (mm, y down): sheet = origin + scale·(x, −y).
+#[derive(Clone, Copy, Debug)]
+struct View {
+    ox: f64,
+    oy: f64,
+    scale: f64,
+}
+
+impl View {
+    fn map(&self, p: Point2) -> (f64, f64) {
+        (self.ox + self.scale * p.x, self.oy - self.scale * p.y)
+    }
+
+    /// The largest scale of `scales` at which the model box fits the sheet box, centred.
+    fn fit(min: Point2, max: Point2, sheet: Rect, scales: &[f64]) -> View {
+        let (w, h) = ((max.x - min.x).max(1e-9), (max.y - min.y).max(1e-9));
+        let fits = |s: f64| s * w <= sheet.w && s * h <= sheet.h;
+        let scale = scales
+            .iter()
+            .copied()
+            .find(|&s| fits(s))
+            .unwrap_or_else(|| (sheet.w / w).min(sheet.h / h));
+        let (cx, cy) = (0.5 * (min.x + max.x), 0.5 * (min.y + max.y));
+        View {
+            ox: sheet.x + 0.5 * sheet.w - scale * cx,
+            oy: sheet.y + 0.5 * sheet.h + scale * cy,
+            scale,
+        }
+    }
+}
+
+/// A rectangle on the sheet (mm, y down).
+#[derive(Clone, Copy, Debug)]
+struct Rect {
+    x: f64,
+    y: f64,
+    w: f64,
+    h: f64,
+}
+
+/// Standard drawing scales, largest first.
+const SCALES: [f64; 9] = [10.0, 5.0, 4.0, 2.5, 2.0, 1.5, 1.0, 0.5, 0.4];
+
+fn scale_label(s: f64) -> String {
+    if s >= 1.0 {
+        format!("{}:1", fixed(s, if s.fract() == 0.0 { 0 } else { 1 }))
+    } else {
+        format!(
+            "1:{}",
+            fixed(1.0 / s, if (1.0 / s).fract() == 0.0 { 0 } else { 1 })
+        )
+    }
+}
+
+fn bounds(points: impl IntoIterator<Item = Point2>) -> (Point2, Point2) {
+    let mut min = Point2::new(f64::INFINITY, f64::INFINITY);
+    let mut max = Point2::new(f64::NEG_INFINITY, f64::NEG_INFINITY);
+    for p in points {
+        min = Point2::new(min.x.min(p.x), min.y.min(p.y));
+        max = Point2::new(max.x.max(p.x), max.y.max(p.y));
+    }
+    if !min.x.is_finite() {
+        return (Point2::origin(), Point2::origin());
+    }
+    (min, max)
+}
+
+fn pad(b: (Point2, Point2), margin: f64) -> (Point2, Point2) {
+    (
+        Point2::new(b.0.x - margin, b.0.y - margin),
+        Point2::new(b.1.x + margin, b.1.y + margin),
+    )
+}
+
+// ---------------------------------------------------------------------------------------------
+// Small SVG builders
+
+fn text(x: f64, y: f64, content: impl Into<String>) -> Text {
+    Text::new(content.into()).set("x", c(x)).set("y", c(y))
+}
+
+fn line(a: (f64, f64), b: (f64, f64), class: &str) -> Line {
+    Line::new()
+        .set("class", class)
+        .set("x1", c(a.0))
+        .set("y1", c(a.1))
+        .set("x2", c(b.0))
+        .set("y2", c(b.1))
+}
+
+fn polyline_d(points: impl IntoIterator<Item = (f64, f64)>) -> String {
+    let mut d = String::new();
+    for (k, (x, y)) in points.into_iter().enumerate() {
+        d.push_str(if k == 0 { "M" } else { " L" });
+        d.push_str(&format!("{} {}", c(x), c(y)));
+    }
+    d
+}
+
+fn path(d: String, class: &str) -> Path {
+    Path::new().set("class", class).set("d", d)
+}
+
+fn dot(p: (f64, f64), r: f64, class: &str) -> Circle {
+    Circle::new()
+        .set("class", class)
+        .set("cx", c(p.0))
+        .set("cy", c(p.1))
+        .set("r", c(r))
+}
+
+fn rect(r: Rect, class: &str) -> Rectangle {
+    Rectangle::new()
+        .set("class", class)
+        .set("x", c(r.x))
+        .set("y", c(r.y))
+        .set("width", c(r.w))
+        .set("height", c(r.h))
+}
+
+fn part_class(part: Part) -> &'static str {
+    match part {
+        Part::ArcBc => "arc-bc",
+        Part::ArcAb => "arc-ab",
+        Part::LineDa => "line-da",
+        Part::ArcCd => "arc-cd",
+    }
+}
+
+/// The outline's pieces turned clockwise by `angle`, one path per part, true arcs as SVG arcs.
+fn outline_paths(outline: &Outline, view: &View, angle: f64) -> Group {
+    let rot = Rotation::cw(angle);
+    let map = |p: Point2| view.map(rot.apply(p));
+    let mut g = Group::new();
+    for piece in &outline.pieces {
+        let d = match &piece.shape {
+            Shape::Polyline(points) => polyline_d(points.iter().map(|&p| map(p))),
+            Shape::Line { start, end } => polyline_d([map(*start), map(*end)]),
+            Shape::Arc(arc) => {
+                let (s, e) = (map(arc.start), map(arc.end));
+                // Counter-clockwise in the model is counter-clockwise on the sheet too (y is
+                // flipped), which is SVG's negative sweep direction: sweep-flag 0.
+                let large = u8::from(arc.sweep > std::f64::consts::PI);
+                format!(
+                    "M{} {} A{} {} 0 {large} 0 {} {}",
+                    c(s.0),
+                    c(s.1),
+                    c(arc.radius * view.scale),
+                    c(arc.radius * view.scale),
+                    c(e.0),
+                    c(e.1)
+                )
+            }
+        };
+        g.append(path(d, part_class(piece.part)));
+    }
+    g
+}
+
+/// The cable at `angle`: pin F, the wrapped vertices, pin E (world frame).
+fn cable_d(path: &validate::CablePath, f: Point2, e: Point2, view: &View) -> String {
+    polyline_d(
+        std::iter::once(f)
+            .chain(path.wrap.iter().copied())
+            .chain(std::iter::once(e))
+            .map(|p| view.map(p)),
+    )
+}
+
+/// A label placed beside a point, away from O: anchored so that the text grows outwards.
+fn label_away(p: (f64, f64), from: (f64, f64), gap: f64, content: &str, class: &str) -> Text {
+    let (dx, dy) = (p.0 - from.0, p.1 - from.1);
+    let n = dx.hypot(dy).max(1e-9);
+    let (ux, uy) = (dx / n, dy / n);
+    let anchor = if ux > 0.35 {
+        "start"
+    } else if ux < -0.35 {
+        "end"
+    } else {
+        "middle"
+    };
+    // Baseline shift so that labels below a point do not sit on it.
+    let y = p.1 + gap * uy + if uy > 0.35 { 2.0 } else { 0.6 };
+    text(p.0 + gap * ux, y, content)
+        .set("class", class)
+        .set("text-anchor", anchor)
+}
+
+// ---------------------------------------------------------------------------------------------
+// The profile view
+
+struct MainView {
+    group: Group,
+    scale_label: String,
+}
+
+const MAIN: Rect = Rect {
+    x: 15.0,
+    y: 22.0,
+    w: 205.0,
+    h: 160.0,
+};
+
+fn main_view(drawing: &DrawingInput, poly: &Polyline) -> MainView {
+    let design = &drawing.profile.design;
+    let corners = drawing.outline.corners();
+    let (min, max) = pad(
+        bounds(
+            poly.vertices
+                .iter()
+                .copied()
+                .chain([design.f, design.e, Point2::origin()]),
+        ),
+        6.0,
+    );
+    let view = View::fit(min, max, MAIN, &SCALES);
+    let mut g = Group::new().set("id", "profile-view");
+    g.append(
+        text(
+            MAIN.x,
+            MAIN.y - 3.0,
+            "Profile, body frame = fixed frame at θ = 0 (the pulley turns clockwise)",
+        )
+        .set("class", "h2"),
+    );
+    let o = view.map(Point2::origin());
+    // Centre lines through O.
+    let (lo, hi) = (view.map(min), view.map(max));
+    g.append(line((lo.0, o.1), (hi.0, o.1), "centre"));
+    g.append(line((o.0, hi.1), (o.0, lo.1), "centre"));
+    // The cable first, as a wide translucent band, so that the parts stay visible on it.
+    if let Some(path) = validate::cable_path(poly, design, 0.0) {
+        g.append(path_el(cable_d(&path, design.f, design.e, &view), "cable"));
+    }
+    g.append(outline_paths(drawing.outline, &view, 0.0));
+    part_labels(&mut g, drawing, poly, &view);
+    dimensions(&mut g, drawing, &view);
+    rotation_arrow(&mut g, &view);
+    // Points of the outline and O.
+    for (name, p) in [
+        ("A", corners.a),
+        ("B", corners.b),
+        ("C", corners.c),
+        ("D", corners.d),
+    ] {
+        let s = view.map(p);
+        g.append(dot(s, 0.55, "point"));
+        g.append(label_away(s, o, 2.2, name, "h2"));
+    }
+    g.append(dot(o, 0.55, "point"));
+    g.append(
+        text(o.0 - 1.2, o.1 + 4.0, "O")
+            .set("class", "h2")
+            .set("text-anchor", "end"),
+    );
+    // Pins: the name beside, the coordinates under or over the pin.
+    for (name, p) in [("F", design.f), ("E", design.e)] {
+        let s = view.map(p);
+        g.append(dot(s, 1.0, "pin"));
+        g.append(dot(s, 0.25, "point"));
+        let left = p.x < 0.0;
+        g.append(
+            text(s.0 + if left { -2.0 } else { 2.0 }, s.1 + 1.2, name)
+                .set("class", "h2")
+                .set("text-anchor", if left { "end" } else { "start" }),
+        );
+        let below = p.y < 0.0;
+        g.append(
+            text(
+                s.0,
+                s.1 + if below { 4.2 } else { -4.0 },
+                format!("({}, {})", fixed(p.x, 3), fixed(p.y, 3)),
+            )
+            .set("text-anchor", "middle"),
+        );
+    }
+    legend(
+        &mut g,
+        Rect {
+            x: MAIN.x + 2.0,
+            y: MAIN.y + MAIN.h - 16.0,
+            w: 60.0,
+            h: 15.0,
+        },
+    );
+    MainView {
+        group: g,
+        scale_label: scale_label(view.scale),
+    }
+}
+
+fn path_el(d: String, class: &str) -> Path {
+    path(d, class)
+}
+
+/// Part names at the middle of each part, outside the outline.
+fn part_labels(g: &mut Group, drawing: &DrawingInput, poly: &Polyline, view: &View) {
+    let o = view.map(Point2::origin());
+    let l_oc = drawing.profile.design.l_oc;
+    for part in Part::ALL {
+        let indices: Vec<usize> = poly.indices_of(part).collect();
+        let Some(&mid) = indices.get(indices.len() / 2) else {
+            continue;
+        };
+        let p = match part {
+            // The line's midpoint, not a vertex.
+            Part::LineDa => {
+                let (a, d) = (
+                    poly.vertices[indices[0]],
+                    poly.vertices[indices[indices.len() - 1]],
+                );
+                Point2::from((a.coords + d.coords) * 0.5)
+            }
+            _ => poly.vertices[mid],
+        };
+        let name = match part {
+            Part::ArcBc => "Arc BC (predefined)".to_string(),
+            Part::ArcAb => "Arc AB (synthesised)".to_string(),
+            Part::LineDa => "Line DA".to_string(),
+            Part::ArcCd => format!("Arc CD (R {})", fixed(l_oc, 3)),
+        };
+        let class = format!("h2 t-{}", part_class(part));
+        let s = view.map(p);
+        match part {
+            // Line DA: beside the line, inside the outline.
+            Part::LineDa => g.append(text(s.0 + 2.0, s.1 + 1.0, name).set("class", class)),
+            // The cable from F runs just outside Arc AB: label it inside, on two lines, next to
+            // the point two thirds of the way to A.
+            Part::ArcAb => {
+                let q = view.map(poly.vertices[indices[indices.len() * 2 / 3]]);
+                g.append(text(q.0 + 2.5, q.1 - 2.0, "Arc AB").set("class", class.clone()));
+                let class = format!("t-{}", part_class(part));
+                g.append(text(q.0 + 2.5, q.1 + 1.8, "(synthesised)").set("class", class));
+            }
+            _ => g.append(label_away(s, o, 3.0, &name, &class)),
+        }
+    }
+}
+
+/// A linear dimension between two sheet points, offset by `(nx, ny)` (sheet mm), text centred.
+fn dimension(g: &mut Group, a: (f64, f64), b: (f64, f64), offset: (f64, f64), label: &str) {
+    let (a2, b2) = (
+        (a.0 + offset.0, a.1 + offset.1),
+        (b.0 + offset.0, b.1 + offset.1),
+    );
+    // Extension lines from the points to just past the dimension line.
+    let len = offset.0.hypot(offset.1).max(1e-9);
+    let over = (offset.0 / len * 1.0, offset.1 / len * 1.0);
+    for (p, q) in [(a, a2), (b, b2)] {
+        if len > 0.5 {
+            g.append(line(
+                (p.0 + offset.0 / len * 0.8, p.1 + offset.1 / len * 0.8),
+                (q.0 + over.0, q.1 + over.1),
+                "dim-ext",
+            ));
+        }
+    }
+    g.append(line(a2, b2, "dim"));
+    let mid = (0.5 * (a2.0 + b2.0), 0.5 * (a2.1 + b2.1));
+    let angle = (b2.1 - a2.1).atan2(b2.0 - a2.0).to_degrees();
+    // Keep text upright: read from below or from the right.
+    let angle = if angle > 90.0 {
+        angle - 180.0
+    } else if angle < -90.0 {
+        angle + 180.0
+    } else {
+        angle
+    };
+    g.append(
+        text(mid.0, mid.1 - 0.8, label)
+            .set("class", "t-dim")
+            .set("text-anchor", "middle")
+            .set(
+                "transform",
+                format!("rotate({} {} {})", c(angle), c(mid.0), c(mid.1)),
+            ),
+    );
+}
+
+fn dimensions(g: &mut Group, drawing: &DrawingInput, view: &View) {
+    let k = drawing.outline.corners();
+    let o = view.map(Point2::origin());
+    // l_OC along +x, drawn inside Arc CD just below the axis.
+    dimension(
+        g,
+        o,
+        view.map(k.c),
+        (0.0, 7.0),
+        &format!("l_OC = {}", fixed(drawing.profile.design.l_oc, 3)),
+    );
+    // r at B along +y, inside Arc BC.
+    dimension(
+        g,
+        o,
+        view.map(k.b),
+        (7.0, 0.0),
+        &format!("r_B = {}", fixed(k.b.coords.norm(), 3)),
+    );
+    // |OA| towards A, inside Arc AB above the axis.
+    dimension(
+        g,
+        view.map(k.a),
+        o,
+        (0.0, -7.0),
+        &format!("|OA| = {}", fixed(k.a.coords.norm(), 3)),
+    );
+}
+
+/// A clockwise arrow about O in the third quadrant: the sense of the joint angle θ.
+fn rotation_arrow(g: &mut Group, view: &View) {
+    let o = view.map(Point2::origin());
+    let r = 14.0;
+    let at = |deg: f64| {
+        let a: f64 = deg.to_radians();
+        (o.0 + r * a.cos(), o.1 - r * a.sin())
+    };
+    let (from, to) = (at(250.0), at(195.0));
+    // Clockwise in the model is clockwise on the sheet: SVG sweep-flag 1.
+    let d = format!(
+        "M{} {} A{} {} 0 0 1 {} {}",
+        c(from.0),
+        c(from.1),
+        c(r),
+        c(r),
+        c(to.0),
+        c(to.1)
+    );
+    g.append(path(d, "dim").set("style", "marker-start: none"));
+    let mid = at(222.0);
+    g.append(
+        text(mid.0 - 1.0, mid.1 + 3.5, "θ")
+            .set("class", "h2 t-dim")
+            .set("text-anchor", "end"),
+    );
+}
+
+fn legend(g: &mut Group, at: Rect) {
+    let rows: [(&str, &str); 5] = [
+        ("arc-bc", "Arc BC: predefined, r = l_OC + dc·β, E side"),
+        ("arc-ab", "Arc AB: synthesised P_n, F side"),
+        ("line-da", "Line DA: closure"),
+        ("arc-cd", "Arc CD: closure, circle about O"),
+        ("cable", "cable at θ = 0 (along the contact line)"),
+    ];
+    for (k, (class, label)) in rows.iter().enumerate() {
+        let y = at.y + 3.0 * k as f64;
+        g.append(line((at.x, y - 0.8), (at.x + 8.0, y - 0.8), class));
+        g.append(text(at.x + 10.0, y, *label).set("class", "small"));
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Cable routing at three angles
+
+const ROUTING: Rect = Rect {
+    x: 15.0,
+    y: 203.0,
+    w: 205.0,
+    h: 78.0,
+};
+
+fn routing_views(drawing: &DrawingInput, poly: &Polyline) -> Group {
+    let design = &drawing.profile.design;
+    let range = design.range;
+    let angles = if (range - std::f64::consts::FRAC_PI_2).abs() < 1e-12 {
+        [0.0, std::f64::consts::FRAC_PI_4, range]
+    } else {
+        [0.0, 0.5 * range, range]
+    };
+    // One box for all three, so that they share a scale.
+    let (min, max) = pad(
+        bounds(
+            angles
+                .iter()
+                .flat_map(|&a| {
+                    let rot = Rotation::cw(a);
+                    poly.vertices.iter().map(move |&p| rot.apply(p))
+                })
+                .chain([design.f, design.e]),
+        ),
+        6.0,
+    );
+    let width = (ROUTING.w - 2.0 * 4.0) / 3.0;
+    let mut g = Group::new().set("id", "routing");
+    g.append(
+        text(
+            ROUTING.x,
+            ROUTING.y - 9.0,
+            "Cable routing (fixed frame), laid on the outline as exported",
+        )
+        .set("class", "h2"),
+    );
+    for (k, &angle) in angles.iter().enumerate() {
+        let cell = Rect {
+            x: ROUTING.x + k as f64 * (width + 4.0),
+            y: ROUTING.y,
+            w: width,
+            h: ROUTING.h - 12.0,
+        };
+        let view = View::fit(min, max, cell, &[]);
+        let mut cell_g = Group::new().set("class", "mini");
+        cell_g.append(rect(
+            Rect {
+                x: cell.x,
+                y: cell.y - 6.0,
+                w: cell.w,
+                h: cell.h + 18.0,
+            },
+            "box",
+        ));
+        cell_g.append(
+            text(
+                cell.x + 1.5,
+                cell.y - 2.2,
+                format!("θ = {}°", fixed(angle.to_degrees(), 1)),
+            )
+            .set("class", "h2"),
+        );
+        let o = view.map(Point2::origin());
+        cell_g.append(line(
+            (view.map(min).0, o.1),
+            (view.map(max).0, o.1),
+            "centre",
+        ));
+        cell_g.append(line(
+            (o.0, view.map(max).1),
+            (o.0, view.map(min).1),
+            "centre",
+        ));
+        let cable = validate::cable_path(poly, design, angle);
+        if let Some(path) = &cable {
+            cell_g.append(path_el(cable_d(path, design.f, design.e, &view), "cable"));
+        }
+        cell_g.append(outline_paths(drawing.outline, &view, angle));
+        let rot = Rotation::cw(angle);
+        for (name, p) in [
+            ("B", drawing.outline.corners().b),
+            ("C", drawing.outline.corners().c),
+        ] {
+            let s = view.map(rot.apply(p));
+            cell_g.append(dot(s, 0.35, "point"));
+            cell_g.append(label_away(s, o, 2.2, name, "small"));
+        }
+        let caption = match &cable {
+            Some(path) => {
+                for p in [path.wrap[0], path.wrap[path.wrap.len() - 1]] {
+                    cell_g.append(dot(view.map(p), 0.5, "contact"));
+                }
+                let error = drawing
+                    .validation
+                    .rotation
+                    .curve
+                    .iter()
+                    .min_by(|a, b| (a.angle - angle).abs().total_cmp(&(b.angle - angle).abs()))
+                    .map_or(String::new(), |p| {
+                        format!(", true length error {} mm", signed(p.error, 4))
+                    });
+                format!(
+                    "cable from F meets {}, leaves {} to E{error}",
+                    vertex_name(poly, path.f_contact),
+                    vertex_name(poly, path.e_contact),
+                )
+            }
+            None => "no cable path: a pin is inside the pulley".to_string(),
+        };
+        for (name, p) in [("F", design.f), ("E", design.e)] {
+            let s = view.map(p);
+            cell_g.append(dot(s, 0.6, "pin"));
+            cell_g.append(
+                text(s.0 - 1.0, s.1 - 1.2, name)
+                    .set("class", "small")
+                    .set("text-anchor", "end"),
+            );
+        }
+        for (k, l) in wrap(&caption, 62).iter().enumerate() {
+            let y = cell.y + cell.h + 5.5 + 2.4 * k as f64;
+            cell_g.append(text(cell.x + 1.5, y, l.as_str()).set("class", "tiny"));
+        }
+        g.append(cell_g);
+    }
+    g
+}
+
+/// A polygon vertex in the paper's names: the corners, R_j on Arc BC, P_n on Arc AB.
+fn vertex_name(poly: &Polyline, i: usize) -> String {
+    let (b, a, d) = (
+        poly.start_of(Part::ArcAb),
+        poly.start_of(Part::LineDa),
+        poly.start_of(Part::ArcCd),
+    );
+    match i {
+        0 => "C (Arc BC)".to_string(),
+        _ if i == b => "B".to_string(),
+        _ if i == a => "A (Arc AB)".to_string(),
+        _ if i == d => "D (Arc CD)".to_string(),
+        _ if i < b => format!("R_{i} (Arc BC)"),
+        _ if i < a => format!("P_{} (Arc AB)", i - b),
+        _ => format!("vertex {i} (Arc CD)"),
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The error plot (Fig. 14)
+
+const PLOT: Rect = Rect {
+    x: 245.0,
+    y: 24.0,
+    w: 158.0,
+    h: 100.0,
+};
+
+/// "Nice" tick step for a span: 1, 1.5, 2, 2.5, 3 or 5 × 10^k, at most about `count` ticks
+/// (1.5 gives 15° steps over a 90° range).
+fn tick_step(span: f64, count: f64) -> f64 {
+    if span.is_nan() || span <= 0.0 {
+        return 1.0;
+    }
+    let raw = span / count;
+    let mag = 10f64.powf(raw.log10().floor());
+    let norm = raw / mag;
+    let nice = [1.0, 1.5, 2.0, 2.5, 3.0, 5.0, 10.0]
+        .into_iter()
+        .find(|&n| n >= norm - 1e-9)
+        .unwrap_or(10.0);
+    nice * mag
+}
+
+/// Decimals that print every multiple of `step` exactly (0.025 → 3).
+fn decimals_for(step: f64) -> usize {
+    (0..=6)
+        .find(|&d| {
+            let scaled = step * 10f64.powi(d as i32);
+            (scaled - scaled.round()).abs() < 1e-6
+        })
+        .unwrap_or(6)
+}
+
+fn error_plot(drawing: &DrawingInput) -> Group {
+    let profile = drawing.profile;
+    let rotation = &drawing.validation.rotation;
+    let dtheta = profile.step_angle();
+    let e_t: Vec<(f64, f64)> = std::iter::once((0.0, 0.0))
+        .chain(
+            profile
+                .steps
+                .iter()
+                .map(|s| ((s.n as f64 * dtheta).to_degrees(), s.e_t)),
+        )
+        .collect();
+    let e_n: Vec<(f64, f64)> = profile
+        .steps
+        .iter()
+        .map(|s| ((s.n as f64 * dtheta).to_degrees(), s.e_n))
+        .collect();
+    let check: Vec<(f64, f64)> = rotation
+        .curve
+        .iter()
+        .map(|p| (p.angle.to_degrees(), p.error))
+        .collect();
+    let all = e_t.iter().chain(&e_n).chain(&check).map(|p| p.1);
+    let (mut y_lo, mut y_hi) = all.fold((0.0f64, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    let y_step = tick_step(y_hi - y_lo, 6.0);
+    y_lo = (y_lo / y_step).floor() * y_step;
+    y_hi = (y_hi / y_step).ceil() * y_step;
+    if y_hi - y_lo < y_step {
+        y_hi = y_lo + y_step;
+    }
+    let x_hi = profile.design.range.to_degrees();
+    let x_step = tick_step(x_hi, 6.0);
+    let map = |(x, y): (f64, f64)| {
+        (
+            PLOT.x + PLOT.w * x / x_hi.max(1e-9),
+            PLOT.y + PLOT.h * (y_hi - y) / (y_hi - y_lo),
+        )
+    };
+    let mut g = Group::new().set("id", "error-plot");
+    g.append(
+        text(
+            PLOT.x - 14.0,
+            PLOT.y - 9.0,
+            "Length error during the motion (paper Fig. 14)",
+        )
+        .set("class", "h2"),
+    );
+    // Grid and ticks.
+    let mut k = 0.0;
+    while k * x_step <= x_hi + 1e-9 {
+        let x = k * x_step;
+        let (sx, _) = map((x, 0.0));
+        g.append(line((sx, PLOT.y), (sx, PLOT.y + PLOT.h), "grid"));
+        g.append(
+            text(sx, PLOT.y + PLOT.h + 3.5, fixed(x, decimals_for(x_step)))
+                .set("class", "small")
+                .set("text-anchor", "middle"),
+        );
+        k += 1.0;
+    }
+    let y_decimals = decimals_for(y_step);
+    let mut y = y_lo;
+    while y <= y_hi + 0.5 * y_step {
+        let (_, sy) = map((0.0, y));
+        g.append(line((PLOT.x, sy), (PLOT.x + PLOT.w, sy), "grid"));
+        g.append(
+            text(PLOT.x - 1.5, sy + 0.7, fixed(y, y_decimals))
+                .set("class", "small")
+                .set("text-anchor", "end"),
+        );
+        y += y_step;
+    }
+    let (_, zero) = map((0.0, 0.0));
+    g.append(line((PLOT.x, zero), (PLOT.x + PLOT.w, zero), "thin"));
+    g.append(rect(PLOT, "box"));
+    g.append(
+        text(
+            PLOT.x + PLOT.w / 2.0,
+            PLOT.y + PLOT.h + 8.0,
+            "joint angle θ (°)",
+        )
+        .set("text-anchor", "middle"),
+    );
+    let (ly_x, ly_y) = (PLOT.x - 11.0, PLOT.y + PLOT.h / 2.0);
+    g.append(
+        text(ly_x, ly_y, "length error (mm), > 0: cable longer")
+            .set("text-anchor", "middle")
+            .set("transform", format!("rotate(-90 {} {})", c(ly_x), c(ly_y))),
+    );
+    g.append(path(polyline_d(e_n.iter().map(|&p| map(p))), "curve-en"));
+    g.append(path(polyline_d(e_t.iter().map(|&p| map(p))), "curve-et"));
+    g.append(path(
+        polyline_d(check.iter().map(|&p| map(p))),
+        "curve-check",
+    ));
+    // e_peak: the method's, marked where it occurs.
+    let e_peak = profile.summary.errors.e_peak;
+    if let Some(&(px, py)) = e_t
+        .iter()
+        .chain(&e_n)
+        .find(|p| p.1 == e_peak && e_peak != 0.0)
+    {
+        let s = map((px, py));
+        g.append(dot(s, 0.7, "peak"));
+        let right = px > 0.6 * x_hi;
+        g.append(
+            text(
+                s.0 + if right { -2.0 } else { 2.0 },
+                s.1 + if py >= 0.0 { 4.0 } else { -2.0 },
+                format!("e_peak = {} mm at {}°", signed(e_peak, 4), fixed(px, 2)),
+            )
+            .set("class", "h2")
+            .set("text-anchor", if right { "end" } else { "start" }),
+        );
+    }
+    // Legend inside the plot's upper left.
+    let rows = [
+        ("curve-et", "running e_t(n) (eq. 21)".to_string()),
+        ("curve-en", "step error e_n (eq. 20)".to_string()),
+        (
+            "curve-check",
+            format!(
+                "rotation check: true error, {} angles",
+                rotation.curve.len()
+            ),
+        ),
+    ];
+    let (lx, ly) = (PLOT.x + 3.0, PLOT.y + 4.0);
+    g.append(
+        Rectangle::new()
+            .set("x", c(lx - 1.5))
+            .set("y", c(ly - 3.0))
+            .set("width", c(70.0))
+            .set("height", c(10.5))
+            .set("fill", "#fff")
+            .set("fill-opacity", "0.85")
+            .set("stroke", "#bbb")
+            .set("stroke-width", "0.12"),
+    );
+    for (k, (class, label)) in rows.iter().enumerate() {
+        let y = ly + 3.2 * k as f64;
+        g.append(line((lx, y - 0.8), (lx + 7.0, y - 0.8), class));
+        g.append(text(lx + 9.0, y, label.as_str()).set("class", "small"));
+    }
+    g
+}
+
+// ---------------------------------------------------------------------------------------------
+// Parameter table and validation summary
+
+const TABLE: Rect = Rect {
+    x: 232.0,
+    y: 147.0,
+    w: 171.0,
+    h: 0.0,
+};
+
+fn parameter_table(drawing: &DrawingInput) -> Group {
+    let p = drawing.profile;
+    let d = &p.design;
+    let v = drawing.validation;
+    let k = drawing.outline.corners();
+    let errors = &p.summary.errors;
+    let (lower, upper, free) = p.bound_counts();
+    let status = match p.summary.failure {
+        None => "satisfied".to_string(),
+        Some(f) => format!("unsatisfied at step {} ({:?})", f.step, f.reason).to_lowercase(),
+    };
+    let uncompensated = d.r1 * d.range;
+    let coupling = (errors.e_peak / drawing.upper_pulley_radius).to_degrees();
+    let true_coupling = (v.rotation.peak.error / drawing.upper_pulley_radius).to_degrees();
+    let circular = (uncompensated / drawing.upper_pulley_radius).to_degrees();
+    let left: Vec<(String, String)> = vec![
+        (
+            "joint range Θ".into(),
+            format!("{}°", fixed(d.range.to_degrees(), 3)),
+        ),
+        (
+            "steps N (Δθ)".into(),
+            format!(
+                "{} ({}°)",
+                p.options.steps,
+                fixed(p.step_angle().to_degrees(), 4)
+            ),
+        ),
+        ("joint pulley r1".into(), format!("{} mm", fixed(d.r1, 3))),
+        (
+            "pin F (Fx, Fy)".into(),
+            format!("({}, {}) mm", fixed(d.f.x, 3), fixed(d.f.y, 3)),
+        ),
+        (
+            "pin E (Ex, Ey)".into(),
+            format!("({}, {}) mm", fixed(d.e.x, 3), fixed(d.e.y, 3)),
+        ),
+        ("l_OC".into(), format!("{} mm", fixed(d.l_oc, 3))),
+        ("dc".into(), format!("{} mm/°", fixed(d.dc, 4))),
+        (
+            "r at B".into(),
+            format!("{} mm", fixed(k.b.coords.norm(), 3)),
+        ),
+        ("|OA|".into(), format!("{} mm", fixed(k.a.coords.norm(), 3))),
+        (
+            "method".into(),
+            format!(
+                "{:?}, first point {:?}, {:?}",
+                p.options.method, p.options.first_convexity_point, p.options.unsolvable
+            )
+            .to_lowercase(),
+        ),
+    ];
+    let right: Vec<(String, String)> = vec![
+        ("status".into(), status),
+        (
+            "steps on b_l / upper / free".into(),
+            format!("{lower} / {upper} / {free}"),
+        ),
+        (
+            "e_peak (method)".into(),
+            format!("{} mm", signed(errors.e_peak, 4)),
+        ),
+        (
+            "e_max (eq. 21 figure)".into(),
+            format!("{} mm", signed(errors.e_max_eq21, 4)),
+        ),
+        (
+            "true peak (rotation check)".into(),
+            format!(
+                "{} mm at {}°",
+                signed(v.rotation.peak.error, 4),
+                fixed(v.rotation.peak.angle.to_degrees(), 2)
+            ),
+        ),
+        (
+            "check vs running e_t".into(),
+            format!("≤ {:.1e} mm", v.rotation.max_disagreement),
+        ),
+        (
+            "uncompensated r1·Θ".into(),
+            format!("{} mm", fixed(uncompensated, 3)),
+        ),
+        (
+            "upper pulley radius".into(),
+            format!("{} mm", fixed(drawing.upper_pulley_radius, 3)),
+        ),
+        (
+            "predicted coupling".into(),
+            format!(
+                "{}° (true {}°)",
+                fixed(coupling, 3),
+                fixed(true_coupling, 3)
+            ),
+        ),
+        (
+            "circular pulley coupling".into(),
+            format!("{}°", fixed(circular, 2)),
+        ),
+    ];
+    let mut g = Group::new().set("id", "parameters");
+    g.append(text(TABLE.x, TABLE.y - 4.0, "Parameters and figures").set("class", "h2"));
+    let col = TABLE.w / 2.0;
+    for (side, rows) in [(0.0, &left), (1.0, &right)] {
+        let x = TABLE.x + side * col;
+        for (k, (name, value)) in rows.iter().enumerate() {
+            let y = TABLE.y + 3.6 * k as f64 + 1.0;
+            g.append(text(x, y, name.as_str()).set("class", "small"));
+            g.append(
+                text(x + col - 3.0, y, value.as_str())
+                    .set("class", "small mono")
+                    .set("text-anchor", "end"),
+            );
+            g.append(line((x, y + 1.0), (x + col - 3.0, y + 1.0), "rule"));
+        }
+    }
+    g.append(
+        text(
+            TABLE.x,
+            TABLE.y + 3.6 * 10.0 + 2.0,
+            "coupling angle = length error / upper pulley radius; the paper measured 0.67° \
+             (noncircular) and 77.74° (circular).",
+        )
+        .set("class", "tiny"),
+    );
+    g
+}
+
+const FINDINGS: Rect = Rect {
+    x: 232.0,
+    y: 203.0,
+    w: 171.0,
+    h: 52.0,
+};
+
+/// Wraps `s` into lines of at most `width` characters, at spaces.
+fn wrap(s: &str, width: usize) -> Vec<String> {
+    let mut lines = Vec::new();
+    let mut current = String::new();
+    for word in s.split_whitespace() {
+        if !current.is_empty() && current.chars().count() + 1 + word.chars().count() > width {
+            lines.push(std::mem::take(&mut current));
+        }
+        if !current.is_empty() {
+            current.push(' ');
+        }
+        current.push_str(word);
+    }
+    if !current.is_empty() {
+        lines.push(current);
+    }
+    lines
+}
+
+fn findings_panel(v: &Validation) -> Group {
+    let mut g = Group::new().set("id", "validation");
+    let (e, w, i) = (
+        v.count(Severity::Error),
+        v.count(Severity::Warning),
+        v.count(Severity::Info),
+    );
+    let (class, verdict) = if v.passed() {
+        ("h2 t-pass", "PASSED")
+    } else {
+        ("h2 t-error", "FAILED")
+    };
+    g.append(
+        text(
+            FINDINGS.x,
+            FINDINGS.y - 4.0,
+            format!("Validation {verdict}: {e} error(s), {w} warning(s), {i} note(s)"),
+        )
+        .set("class", class),
+    );
+    let line_height = 2.5;
+    let max_lines = (FINDINGS.h / line_height).floor() as usize;
+    let mut y = FINDINGS.y;
+    let mut used = 0;
+    let mut shown = 0;
+    for finding in &v.findings {
+        let lines = finding_lines(finding);
+        if used + lines.len() > max_lines {
+            break;
+        }
+        for (k, l) in lines.iter().enumerate() {
+            let t = if k == 0 {
+                let (tag_class, tag) = match finding.severity {
+                    Severity::Error => ("tiny t-error", "ERROR"),
+                    Severity::Warning => ("tiny t-warning", "WARNING"),
+                    Severity::Info => ("tiny t-info", "note"),
+                };
+                g.append(text(FINDINGS.x, y, tag).set("class", tag_class));
+                text(FINDINGS.x + 12.0, y, l.as_str()).set("class", "tiny")
+            } else {
+                text(FINDINGS.x + 12.0, y, l.as_str()).set("class", "tiny")
+            };
+            g.append(t);
+            y += line_height;
+        }
+        used += lines.len();
+        shown += 1;
+    }
+    if shown < v.findings.len() {
+        g.append(
+            text(
+                FINDINGS.x + 12.0,
+                y,
+                format!(
+                    "… {} more finding(s) in report.json",
+                    v.findings.len() - shown
+                ),
+            )
+            .set("class", "tiny"),
+        );
+    }
+    g
+}
+
+fn finding_lines(f: &Finding) -> Vec<String> {
+    wrap(&format!("{}: {}", f.check.name(), f.message), 150)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::design::{Design, SolverOptions};
+    use crate::profile::{self, outline};
+    use crate::validate::Limits;
+
+    fn drawing_of(design: &Design, steps: usize) -> String {
+        let p = profile::solve(
+            design,
+            &SolverOptions {
+                steps,
+                ..SolverOptions::default()
+            },
+        );
+        let o = outline::close(&p);
+        let v = validate::run(&p, &o, &Limits::default());
+        let input = DrawingInput {
+            name: "optimal",
+            profile: &p,
+            outline: &o,
+            validation: &v,
+            upper_pulley_radius: 15.0,
+        };
+        let mut out = Vec::new();
+        write(&input, &mut out).expect("writes to memory");
+        String::from_utf8(out).expect("utf-8")
+    }
+
+    #[test]
+    fn numbers_are_fixed_and_signed() {
+        assert_eq!(fixed(-0.0001, 3), "0.000");
+        assert_eq!(fixed(-1.5, 3), "\u{2212}1.500");
+        assert_eq!(signed(0.11349, 4), "+0.1135");
+        assert_eq!(signed(-0.0, 4), "0.0000");
+        assert_eq!(c(-0.0004), "0.000");
+        assert_eq!(scale_label(2.0), "2:1");
+        assert_eq!(scale_label(0.5), "1:2");
+        assert_eq!(scale_label(2.5), "2.5:1");
+    }
+
+    #[test]
+    fn drawing_is_complete_and_deterministic() {
+        let a = drawing_of(&Design::paper_optimum(), 90);
+        let b = drawing_of(&Design::paper_optimum(), 90);
+        assert_eq!(a, b);
+        assert!(a.starts_with("<?xml"));
+        assert!(a.contains(r#"width="420mm" height="297mm" viewBox="0 0 420 297""#));
+        assert!(!a.contains("{{"), "unfilled template field");
+        for label in [
+            "Arc BC (predefined)",
+            "Arc AB",
+            "(synthesised)",
+            "Line DA",
+            "Arc CD (R 36.000)",
+            "l_OC = 36.000",
+            "r_B = 27.900",
+            "|OA| = 14.895",
+            "(\u{2212}45.000, 2.000)",
+            "(36.000, \u{2212}20.000)",
+            "e_peak = +0.1369 mm at 90.00°",
+            "θ = 45.0°",
+            "Validation PASSED",
+            "predicted coupling",
+        ] {
+            assert!(a.contains(label), "missing {label}");
+        }
+        // Arc CD is a true arc on the sheet.
+        assert!(
+            a.contains(" A72.000 72.000 0 0 0 "),
+            "no arc of radius 36 at 2:1"
+        );
+        assert!(!a.contains("-0.000"));
+    }
+
+    #[test]
+    fn unsatisfied_design_still_draws() {
+        let s = drawing_of(
+            &Design {
+                dc: -0.2,
+                ..Design::paper_optimum()
+            },
+            90,
+        );
+        assert!(s.contains("Validation FAILED"));
+        assert!(s.contains("unsatisfied at step 1"));
+    }
+}
