@@ -1,6 +1,7 @@
 //! Solves the paper's optimum at N = 450, validates it and writes the drawing.
 //!
-//! `cargo run --release --example draw [-- OUT.svg [N]]` (default /tmp/pulleygen-optimal.svg).
+//! `cargo run --release --example draw [-- OUT.svg [N [DC]]]` (default /tmp/pulleygen-optimal.svg,
+//! N = 450, the paper's dc = −0.09; another dc shows how a failing design is drawn).
 
 use pulleygen::export::svg::{DrawingInput, write};
 use pulleygen::profile::{self, outline};
@@ -14,15 +15,22 @@ fn main() -> std::io::Result<()> {
         .next()
         .unwrap_or_else(|| "/tmp/pulleygen-optimal.svg".to_string());
     let steps = args.next().and_then(|s| s.parse().ok()).unwrap_or(450);
+    let mut design = Design::paper_optimum();
+    if let Some(dc) = args.next().and_then(|s| s.parse().ok()) {
+        design.dc = dc;
+    }
+    let started = std::time::Instant::now();
     let p = profile::solve(
-        &Design::paper_optimum(),
+        &design,
         &SolverOptions {
             steps,
             ..SolverOptions::default()
         },
     );
     let o = outline::close(&p);
+    let solved = started.elapsed();
     let v = validate::run(&p, &o, &Limits::default());
+    let validated = started.elapsed();
     let input = DrawingInput {
         name: "optimal",
         profile: &p,
@@ -31,6 +39,14 @@ fn main() -> std::io::Result<()> {
         upper_pulley_radius: 15.0,
     };
     write(&input, BufWriter::new(std::fs::File::create(&out)?))?;
-    println!("{out}");
+    let drawn = started.elapsed();
+    println!(
+        "{out}: solve {solved:?}, +validate {:?}, +draw {:?}; rotation check: peak {:+.9} mm, \
+         |check - e_t| <= {:.2e} mm",
+        validated - solved,
+        drawn - validated,
+        v.rotation.peak.error,
+        v.rotation.max_disagreement
+    );
     Ok(())
 }

@@ -342,7 +342,6 @@ const MAIN: Rect = Rect {
 
 fn main_view(drawing: &DrawingInput, poly: &Polyline) -> MainView {
     let design = &drawing.profile.design;
-    let corners = drawing.outline.corners();
     let (min, max) = pad(
         bounds(
             poly.vertices
@@ -368,51 +367,15 @@ fn main_view(drawing: &DrawingInput, poly: &Polyline) -> MainView {
     g.append(line((lo.0, o.1), (hi.0, o.1), "centre"));
     g.append(line((o.0, hi.1), (o.0, lo.1), "centre"));
     // The cable first, as a wide translucent band, so that the parts stay visible on it.
-    if let Some(path) = validate::cable_path(poly, design, 0.0) {
-        g.append(path_el(cable_d(&path, design.f, design.e, &view), "cable"));
+    if let Some(route) = validate::cable_path(poly, design, 0.0) {
+        g.append(path(cable_d(&route, design.f, design.e, &view), "cable"));
     }
     g.append(outline_paths(drawing.outline, &view, 0.0));
     part_labels(&mut g, drawing, poly, &view);
     dimensions(&mut g, drawing, &view);
     rotation_arrow(&mut g, &view);
-    // Points of the outline and O.
-    for (name, p) in [
-        ("A", corners.a),
-        ("B", corners.b),
-        ("C", corners.c),
-        ("D", corners.d),
-    ] {
-        let s = view.map(p);
-        g.append(dot(s, 0.55, "point"));
-        g.append(label_away(s, o, 2.2, name, "h2"));
-    }
-    g.append(dot(o, 0.55, "point"));
-    g.append(
-        text(o.0 - 1.2, o.1 + 4.0, "O")
-            .set("class", "h2")
-            .set("text-anchor", "end"),
-    );
-    // Pins: the name beside, the coordinates under or over the pin.
-    for (name, p) in [("F", design.f), ("E", design.e)] {
-        let s = view.map(p);
-        g.append(dot(s, 1.0, "pin"));
-        g.append(dot(s, 0.25, "point"));
-        let left = p.x < 0.0;
-        g.append(
-            text(s.0 + if left { -2.0 } else { 2.0 }, s.1 + 1.2, name)
-                .set("class", "h2")
-                .set("text-anchor", if left { "end" } else { "start" }),
-        );
-        let below = p.y < 0.0;
-        g.append(
-            text(
-                s.0,
-                s.1 + if below { 4.2 } else { -4.0 },
-                format!("({}, {})", fixed(p.x, 3), fixed(p.y, 3)),
-            )
-            .set("text-anchor", "middle"),
-        );
-    }
+    corner_points(&mut g, drawing, &view);
+    pins(&mut g, drawing, &view);
     legend(
         &mut g,
         Rect {
@@ -428,8 +391,46 @@ fn main_view(drawing: &DrawingInput, poly: &Polyline) -> MainView {
     }
 }
 
-fn path_el(d: String, class: &str) -> Path {
-    path(d, class)
+/// A, B, C, D and O with their names.
+fn corner_points(g: &mut Group, drawing: &DrawingInput, view: &View) {
+    let corners = drawing.outline.corners();
+    let o = view.map(Point2::origin());
+    // A = B when Arc AB is empty (a set unsatisfied at step 1).
+    let same = corners.a == corners.b;
+    let named = [
+        (if same { "" } else { "A" }, corners.a),
+        (if same { "A = B" } else { "B" }, corners.b),
+        ("C", corners.c),
+        ("D", corners.d),
+    ];
+    for (name, p) in named.into_iter().filter(|(name, _)| !name.is_empty()) {
+        let s = view.map(p);
+        g.append(dot(s, 0.55, "point"));
+        g.append(label_away(s, o, 2.2, name, "h2"));
+    }
+    g.append(dot(o, 0.55, "point"));
+    let label = text(o.0 - 1.2, o.1 + 4.0, "O").set("class", "h2");
+    g.append(label.set("text-anchor", "end"));
+}
+
+/// The pins: the name beside, the coordinates under (E side) or over (F side) the pin.
+fn pins(g: &mut Group, drawing: &DrawingInput, view: &View) {
+    let design = &drawing.profile.design;
+    for (name, p) in [("F", design.f), ("E", design.e)] {
+        let s = view.map(p);
+        g.append(dot(s, 1.0, "pin"));
+        g.append(dot(s, 0.25, "point"));
+        let left = p.x < 0.0;
+        g.append(
+            text(s.0 + if left { -2.0 } else { 2.0 }, s.1 + 1.2, name)
+                .set("class", "h2")
+                .set("text-anchor", if left { "end" } else { "start" }),
+        );
+        let below = p.y < 0.0;
+        let coordinates = format!("({}, {})", fixed(p.x, 3), fixed(p.y, 3));
+        let y = s.1 + if below { 4.2 } else { -4.0 };
+        g.append(text(s.0, y, coordinates).set("text-anchor", "middle"));
+    }
 }
 
 /// Part names at the middle of each part, outside the outline.
@@ -465,6 +466,7 @@ fn part_labels(g: &mut Group, drawing: &DrawingInput, poly: &Polyline, view: &Vi
             Part::LineDa => g.append(text(s.0 + 2.0, s.1 + 1.0, name).set("class", class)),
             // The cable from F runs just outside Arc AB: label it inside, on two lines, next to
             // the point two thirds of the way to A.
+            Part::ArcAb if indices.len() < 3 => {}
             Part::ArcAb => {
                 let q = view.map(poly.vertices[indices[indices.len() * 2 / 3]]);
                 g.append(text(q.0 + 2.5, q.1 - 2.0, "Arc AB").set("class", class.clone()));
@@ -516,33 +518,39 @@ fn dimension(g: &mut Group, a: (f64, f64), b: (f64, f64), offset: (f64, f64), la
     );
 }
 
+/// The radial dimensions O → C, O → B and O → A, each offset 7 mm to the clockwise side of its
+/// direction (below O C, right of O B, above O A for the paper's layout), so that they sit
+/// inside the outline. |OA| is left out when A is within 20° of B or C (no room for it).
 fn dimensions(g: &mut Group, drawing: &DrawingInput, view: &View) {
     let k = drawing.outline.corners();
     let o = view.map(Point2::origin());
-    // l_OC along +x, drawn inside Arc CD just below the axis.
-    dimension(
+    let radial = |g: &mut Group, p: Point2, label: String| {
+        let r = p.coords.norm();
+        if r < 1e-9 {
+            return;
+        }
+        // Clockwise normal of O → p in the model, mapped to the sheet (y down).
+        let (nx, ny) = (p.y / r, -p.x / r);
+        let (a, b) = if p.x < 0.0 {
+            (view.map(p), o)
+        } else {
+            (o, view.map(p))
+        };
+        dimension(g, a, b, (7.0 * nx, -7.0 * ny), &label);
+    };
+    radial(
         g,
-        o,
-        view.map(k.c),
-        (0.0, 7.0),
-        &format!("l_OC = {}", fixed(drawing.profile.design.l_oc, 3)),
+        k.c,
+        format!("l_OC = {}", fixed(drawing.profile.design.l_oc, 3)),
     );
-    // r at B along +y, inside Arc BC.
-    dimension(
-        g,
-        o,
-        view.map(k.b),
-        (7.0, 0.0),
-        &format!("r_B = {}", fixed(k.b.coords.norm(), 3)),
-    );
-    // |OA| towards A, inside Arc AB above the axis.
-    dimension(
-        g,
-        view.map(k.a),
-        o,
-        (0.0, -7.0),
-        &format!("|OA| = {}", fixed(k.a.coords.norm(), 3)),
-    );
+    radial(g, k.b, format!("r_B = {}", fixed(k.b.coords.norm(), 3)));
+    let apart = |p: Point2, q: Point2| {
+        let cos = p.coords.dot(&q.coords) / (p.coords.norm() * q.coords.norm()).max(1e-12);
+        cos < 20f64.to_radians().cos()
+    };
+    if apart(k.a, k.b) && apart(k.a, k.c) {
+        radial(g, k.a, format!("|OA| = {}", fixed(k.a.coords.norm(), 3)));
+    }
 }
 
 /// A clockwise arrow about O in the third quadrant: the sense of the joint angle θ.
@@ -607,7 +615,7 @@ fn routing_views(drawing: &DrawingInput, poly: &Polyline) -> Group {
         [0.0, 0.5 * range, range]
     };
     // One box for all three, so that they share a scale.
-    let (min, max) = pad(
+    let model = pad(
         bounds(
             angles
                 .iter()
@@ -636,88 +644,89 @@ fn routing_views(drawing: &DrawingInput, poly: &Polyline) -> Group {
             w: width,
             h: ROUTING.h - 12.0,
         };
-        let view = View::fit(min, max, cell, &[]);
-        let mut cell_g = Group::new().set("class", "mini");
-        cell_g.append(rect(
-            Rect {
-                x: cell.x,
-                y: cell.y - 6.0,
-                w: cell.w,
-                h: cell.h + 18.0,
-            },
-            "box",
-        ));
-        cell_g.append(
-            text(
-                cell.x + 1.5,
-                cell.y - 2.2,
-                format!("θ = {}°", fixed(angle.to_degrees(), 1)),
-            )
-            .set("class", "h2"),
-        );
-        let o = view.map(Point2::origin());
-        cell_g.append(line(
-            (view.map(min).0, o.1),
-            (view.map(max).0, o.1),
-            "centre",
-        ));
-        cell_g.append(line(
-            (o.0, view.map(max).1),
-            (o.0, view.map(min).1),
-            "centre",
-        ));
-        let cable = validate::cable_path(poly, design, angle);
-        if let Some(path) = &cable {
-            cell_g.append(path_el(cable_d(path, design.f, design.e, &view), "cable"));
-        }
-        cell_g.append(outline_paths(drawing.outline, &view, angle));
-        let rot = Rotation::cw(angle);
-        for (name, p) in [
-            ("B", drawing.outline.corners().b),
-            ("C", drawing.outline.corners().c),
-        ] {
-            let s = view.map(rot.apply(p));
-            cell_g.append(dot(s, 0.35, "point"));
-            cell_g.append(label_away(s, o, 2.2, name, "small"));
-        }
-        let caption = match &cable {
-            Some(path) => {
-                for p in [path.wrap[0], path.wrap[path.wrap.len() - 1]] {
-                    cell_g.append(dot(view.map(p), 0.5, "contact"));
-                }
-                let error = drawing
-                    .validation
-                    .rotation
-                    .curve
-                    .iter()
-                    .min_by(|a, b| (a.angle - angle).abs().total_cmp(&(b.angle - angle).abs()))
-                    .map_or(String::new(), |p| {
-                        format!(", true length error {} mm", signed(p.error, 4))
-                    });
-                format!(
-                    "cable from F meets {}, leaves {} to E{error}",
-                    vertex_name(poly, path.f_contact),
-                    vertex_name(poly, path.e_contact),
-                )
-            }
-            None => "no cable path: a pin is inside the pulley".to_string(),
-        };
-        for (name, p) in [("F", design.f), ("E", design.e)] {
-            let s = view.map(p);
-            cell_g.append(dot(s, 0.6, "pin"));
-            cell_g.append(
-                text(s.0 - 1.0, s.1 - 1.2, name)
-                    .set("class", "small")
-                    .set("text-anchor", "end"),
-            );
-        }
-        for (k, l) in wrap(&caption, 62).iter().enumerate() {
-            let y = cell.y + cell.h + 5.5 + 2.4 * k as f64;
-            cell_g.append(text(cell.x + 1.5, y, l.as_str()).set("class", "tiny"));
-        }
-        g.append(cell_g);
+        g.append(routing_cell(drawing, poly, angle, cell, model));
     }
     g
+}
+
+/// One routing view: the pulley turned by `angle`, the pins and the cable with its contacts.
+fn routing_cell(
+    drawing: &DrawingInput,
+    poly: &Polyline,
+    angle: f64,
+    cell: Rect,
+    (min, max): (Point2, Point2),
+) -> Group {
+    let design = &drawing.profile.design;
+    let view = View::fit(min, max, cell, &[]);
+    let mut g = Group::new().set("class", "mini");
+    let frame = Rect {
+        x: cell.x,
+        y: cell.y - 6.0,
+        w: cell.w,
+        h: cell.h + 18.0,
+    };
+    g.append(rect(frame, "box"));
+    let title = format!("θ = {}°", fixed(angle.to_degrees(), 1));
+    g.append(text(cell.x + 1.5, cell.y - 2.2, title).set("class", "h2"));
+    let o = view.map(Point2::origin());
+    let (lo, hi) = (view.map(min), view.map(max));
+    g.append(line((lo.0, o.1), (hi.0, o.1), "centre"));
+    g.append(line((o.0, hi.1), (o.0, lo.1), "centre"));
+    let cable = validate::cable_path(poly, design, angle);
+    if let Some(route) = &cable {
+        g.append(path(cable_d(route, design.f, design.e, &view), "cable"));
+    }
+    g.append(outline_paths(drawing.outline, &view, angle));
+    let (rot, corners) = (Rotation::cw(angle), drawing.outline.corners());
+    for (name, p) in [("B", corners.b), ("C", corners.c)] {
+        let s = view.map(rot.apply(p));
+        g.append(dot(s, 0.35, "point"));
+        g.append(label_away(s, o, 2.2, name, "small"));
+    }
+    if let Some(route) = &cable {
+        for p in [route.wrap[0], route.wrap[route.wrap.len() - 1]] {
+            g.append(dot(view.map(p), 0.5, "contact"));
+        }
+    }
+    for (name, p) in [("F", design.f), ("E", design.e)] {
+        let s = view.map(p);
+        g.append(dot(s, 0.6, "pin"));
+        let label = text(s.0 - 1.0, s.1 - 1.2, name);
+        g.append(label.set("class", "small").set("text-anchor", "end"));
+    }
+    let caption = cable_caption(drawing, poly, angle, cable.as_ref());
+    for (k, l) in wrap(&caption, 62).iter().enumerate() {
+        let y = cell.y + cell.h + 5.5 + 2.4 * k as f64;
+        g.append(text(cell.x + 1.5, y, l.as_str()).set("class", "tiny"));
+    }
+    g
+}
+
+/// Where the cable touches at `angle` and the true length error there.
+fn cable_caption(
+    drawing: &DrawingInput,
+    poly: &Polyline,
+    angle: f64,
+    cable: Option<&validate::CablePath>,
+) -> String {
+    let Some(route) = cable else {
+        return "no cable path: a pin is inside the pulley or the cable misses it".to_string();
+    };
+    let error = drawing
+        .validation
+        .rotation
+        .curve
+        .iter()
+        .min_by(|a, b| (a.angle - angle).abs().total_cmp(&(b.angle - angle).abs()))
+        .map_or(String::new(), |p| {
+            format!(", true length error {} mm", signed(p.error, 4))
+        });
+    format!(
+        "cable from F meets {}, leaves {} to E{error}",
+        vertex_name(poly, route.f_contact),
+        vertex_name(poly, route.e_contact),
+    )
 }
 
 /// A polygon vertex in the paper's names: the corners, R_j on Arc BC, P_n on Arc AB.
@@ -774,131 +783,155 @@ fn decimals_for(step: f64) -> usize {
         .unwrap_or(6)
 }
 
-fn error_plot(drawing: &DrawingInput) -> Group {
-    let profile = drawing.profile;
-    let rotation = &drawing.validation.rotation;
-    let dtheta = profile.step_angle();
-    let e_t: Vec<(f64, f64)> = std::iter::once((0.0, 0.0))
-        .chain(
-            profile
-                .steps
-                .iter()
-                .map(|s| ((s.n as f64 * dtheta).to_degrees(), s.e_t)),
-        )
-        .collect();
-    let e_n: Vec<(f64, f64)> = profile
-        .steps
-        .iter()
-        .map(|s| ((s.n as f64 * dtheta).to_degrees(), s.e_n))
-        .collect();
-    let check: Vec<(f64, f64)> = rotation
-        .curve
-        .iter()
-        .map(|p| (p.angle.to_degrees(), p.error))
-        .collect();
-    let all = e_t.iter().chain(&e_n).chain(&check).map(|p| p.1);
-    let (mut y_lo, mut y_hi) = all.fold((0.0f64, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
-    let y_step = tick_step(y_hi - y_lo, 6.0);
-    y_lo = (y_lo / y_step).floor() * y_step;
-    y_hi = (y_hi / y_step).ceil() * y_step;
-    if y_hi - y_lo < y_step {
-        y_hi = y_lo + y_step;
+/// The plotted curves, (angle in degrees, error in mm).
+struct Series {
+    e_t: Vec<(f64, f64)>,
+    e_n: Vec<(f64, f64)>,
+    check: Vec<(f64, f64)>,
+}
+
+impl Series {
+    fn new(drawing: &DrawingInput) -> Self {
+        let profile = drawing.profile;
+        let dtheta = profile.step_angle();
+        let at = |n: usize| (n as f64 * dtheta).to_degrees();
+        let steps = &profile.steps;
+        Series {
+            e_t: std::iter::once((0.0, 0.0))
+                .chain(steps.iter().map(|s| (at(s.n), s.e_t)))
+                .collect(),
+            e_n: steps.iter().map(|s| (at(s.n), s.e_n)).collect(),
+            check: (drawing.validation.rotation.curve.iter())
+                .map(|p| (p.angle.to_degrees(), p.error))
+                .collect(),
+        }
     }
-    let x_hi = profile.design.range.to_degrees();
-    let x_step = tick_step(x_hi, 6.0);
-    let map = |(x, y): (f64, f64)| {
+}
+
+/// Axis ranges and ticks; `map` takes (degrees, mm) to the sheet.
+struct Axes {
+    x_hi: f64,
+    x_step: f64,
+    y_lo: f64,
+    y_hi: f64,
+    y_step: f64,
+}
+
+impl Axes {
+    fn new(series: &Series, range_deg: f64) -> Self {
+        let all = series.e_t.iter().chain(&series.e_n).chain(&series.check);
+        let (lo, hi) = all.fold((0.0f64, 0.0f64), |(lo, hi), p| (lo.min(p.1), hi.max(p.1)));
+        let y_step = tick_step(hi - lo, 6.0);
+        let y_lo = (lo / y_step).floor() * y_step;
+        let y_hi = ((hi / y_step).ceil() * y_step).max(y_lo + y_step);
+        Axes {
+            x_hi: range_deg.max(1e-9),
+            x_step: tick_step(range_deg, 6.0),
+            y_lo,
+            y_hi,
+            y_step,
+        }
+    }
+
+    fn map(&self, (x, y): (f64, f64)) -> (f64, f64) {
         (
-            PLOT.x + PLOT.w * x / x_hi.max(1e-9),
-            PLOT.y + PLOT.h * (y_hi - y) / (y_hi - y_lo),
+            PLOT.x + PLOT.w * x / self.x_hi,
+            PLOT.y + PLOT.h * (self.y_hi - y) / (self.y_hi - self.y_lo),
         )
-    };
-    let mut g = Group::new().set("id", "error-plot");
-    g.append(
-        text(
-            PLOT.x - 14.0,
-            PLOT.y - 9.0,
-            "Length error during the motion (paper Fig. 14)",
-        )
-        .set("class", "h2"),
-    );
-    // Grid and ticks.
-    let mut k = 0.0;
-    while k * x_step <= x_hi + 1e-9 {
-        let x = k * x_step;
-        let (sx, _) = map((x, 0.0));
-        g.append(line((sx, PLOT.y), (sx, PLOT.y + PLOT.h), "grid"));
-        g.append(
-            text(sx, PLOT.y + PLOT.h + 3.5, fixed(x, decimals_for(x_step)))
-                .set("class", "small")
-                .set("text-anchor", "middle"),
-        );
-        k += 1.0;
     }
-    let y_decimals = decimals_for(y_step);
-    let mut y = y_lo;
-    while y <= y_hi + 0.5 * y_step {
-        let (_, sy) = map((0.0, y));
-        g.append(line((PLOT.x, sy), (PLOT.x + PLOT.w, sy), "grid"));
-        g.append(
-            text(PLOT.x - 1.5, sy + 0.7, fixed(y, y_decimals))
-                .set("class", "small")
-                .set("text-anchor", "end"),
-        );
-        y += y_step;
-    }
-    let (_, zero) = map((0.0, 0.0));
-    g.append(line((PLOT.x, zero), (PLOT.x + PLOT.w, zero), "thin"));
-    g.append(rect(PLOT, "box"));
-    g.append(
-        text(
+
+    /// Grid, tick labels, the zero line, the frame and the axis titles.
+    fn draw(&self, g: &mut Group) {
+        let x_ticks = (self.x_hi / self.x_step + 1e-9).floor() as usize;
+        for k in 0..=x_ticks {
+            let x = k as f64 * self.x_step;
+            let (sx, _) = self.map((x, 0.0));
+            g.append(line((sx, PLOT.y), (sx, PLOT.y + PLOT.h), "grid"));
+            let label = text(
+                sx,
+                PLOT.y + PLOT.h + 3.5,
+                fixed(x, decimals_for(self.x_step)),
+            );
+            g.append(label.set("class", "small").set("text-anchor", "middle"));
+        }
+        let y_ticks = ((self.y_hi - self.y_lo) / self.y_step + 1e-9).floor() as usize;
+        for k in 0..=y_ticks {
+            let y = self.y_lo + k as f64 * self.y_step;
+            let (_, sy) = self.map((0.0, y));
+            g.append(line((PLOT.x, sy), (PLOT.x + PLOT.w, sy), "grid"));
+            let label = text(PLOT.x - 1.5, sy + 0.7, fixed(y, decimals_for(self.y_step)));
+            g.append(label.set("class", "small").set("text-anchor", "end"));
+        }
+        let (_, zero) = self.map((0.0, 0.0));
+        g.append(line((PLOT.x, zero), (PLOT.x + PLOT.w, zero), "thin"));
+        g.append(rect(PLOT, "box"));
+        let x_title = text(
             PLOT.x + PLOT.w / 2.0,
             PLOT.y + PLOT.h + 8.0,
             "joint angle θ (°)",
-        )
-        .set("text-anchor", "middle"),
-    );
-    let (ly_x, ly_y) = (PLOT.x - 11.0, PLOT.y + PLOT.h / 2.0);
-    g.append(
-        text(ly_x, ly_y, "length error (mm), > 0: cable longer")
-            .set("text-anchor", "middle")
-            .set("transform", format!("rotate(-90 {} {})", c(ly_x), c(ly_y))),
-    );
-    g.append(path(polyline_d(e_n.iter().map(|&p| map(p))), "curve-en"));
-    g.append(path(polyline_d(e_t.iter().map(|&p| map(p))), "curve-et"));
-    g.append(path(
-        polyline_d(check.iter().map(|&p| map(p))),
-        "curve-check",
-    ));
-    // e_peak: the method's, marked where it occurs.
-    let e_peak = profile.summary.errors.e_peak;
-    if let Some(&(px, py)) = e_t
-        .iter()
-        .chain(&e_n)
-        .find(|p| p.1 == e_peak && e_peak != 0.0)
-    {
-        let s = map((px, py));
-        g.append(dot(s, 0.7, "peak"));
-        let right = px > 0.6 * x_hi;
+        );
+        g.append(x_title.set("text-anchor", "middle"));
+        let (tx, ty) = (PLOT.x - 11.0, PLOT.y + PLOT.h / 2.0);
         g.append(
-            text(
-                s.0 + if right { -2.0 } else { 2.0 },
-                s.1 + if py >= 0.0 { 4.0 } else { -2.0 },
-                format!("e_peak = {} mm at {}°", signed(e_peak, 4), fixed(px, 2)),
-            )
-            .set("class", "h2")
-            .set("text-anchor", if right { "end" } else { "start" }),
+            text(tx, ty, "length error (mm), > 0: cable longer")
+                .set("text-anchor", "middle")
+                .set("transform", format!("rotate(-90 {} {})", c(tx), c(ty))),
         );
     }
-    // Legend inside the plot's upper left.
+}
+
+fn error_plot(drawing: &DrawingInput) -> Group {
+    let series = Series::new(drawing);
+    let axes = Axes::new(&series, drawing.profile.design.range.to_degrees());
+    let mut g = Group::new().set("id", "error-plot");
+    let title = "Length error during the motion (paper Fig. 14)";
+    g.append(text(PLOT.x - 14.0, PLOT.y - 9.0, title).set("class", "h2"));
+    axes.draw(&mut g);
+    for (points, class) in [
+        (&series.e_n, "curve-en"),
+        (&series.e_t, "curve-et"),
+        (&series.check, "curve-check"),
+    ] {
+        g.append(path(polyline_d(points.iter().map(|&p| axes.map(p))), class));
+    }
+    peak_marker(
+        &mut g,
+        &axes,
+        &series,
+        drawing.profile.summary.errors.e_peak,
+    );
+    plot_legend(&mut g, drawing.validation.rotation.curve.len());
+    g
+}
+
+/// The method's e_peak, marked where it occurs (on e_t or on an e_n).
+fn peak_marker(g: &mut Group, axes: &Axes, series: &Series, e_peak: f64) {
+    let found = (series.e_t.iter().chain(&series.e_n)).find(|p| p.1 == e_peak && e_peak != 0.0);
+    let Some(&(px, py)) = found else {
+        return;
+    };
+    let s = axes.map((px, py));
+    g.append(dot(s, 0.7, "peak"));
+    let right = px > 0.6 * axes.x_hi;
+    g.append(
+        text(
+            s.0 + if right { -2.0 } else { 2.0 },
+            s.1 + if py >= 0.0 { 4.0 } else { -2.0 },
+            format!("e_peak = {} mm at {}°", signed(e_peak, 4), fixed(px, 2)),
+        )
+        .set("class", "h2")
+        .set("text-anchor", if right { "end" } else { "start" }),
+    );
+}
+
+/// The key inside the plot's upper left corner.
+fn plot_legend(g: &mut Group, check_angles: usize) {
     let rows = [
         ("curve-et", "running e_t(n) (eq. 21)".to_string()),
         ("curve-en", "step error e_n (eq. 20)".to_string()),
         (
             "curve-check",
-            format!(
-                "rotation check: true error, {} angles",
-                rotation.curve.len()
-            ),
+            format!("rotation check: true error, {check_angles} angles"),
         ),
     ];
     let (lx, ly) = (PLOT.x + 3.0, PLOT.y + 4.0);
@@ -918,7 +951,6 @@ fn error_plot(drawing: &DrawingInput) -> Group {
         g.append(line((lx, y - 0.8), (lx + 7.0, y - 0.8), class));
         g.append(text(lx + 9.0, y, label.as_str()).set("class", "small"));
     }
-    g
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -931,126 +963,123 @@ const TABLE: Rect = Rect {
     h: 0.0,
 };
 
-fn parameter_table(drawing: &DrawingInput) -> Group {
+/// One row of the parameter table: name and value.
+type Row = (&'static str, String);
+
+/// The design and the solver's switches.
+fn design_rows(drawing: &DrawingInput) -> Vec<Row> {
     let p = drawing.profile;
     let d = &p.design;
-    let v = drawing.validation;
     let k = drawing.outline.corners();
+    let mm = |v: f64| format!("{} mm", fixed(v, 3));
+    let point = |v: Point2| format!("({}, {}) mm", fixed(v.x, 3), fixed(v.y, 3));
+    let o = &p.options;
+    vec![
+        (
+            "joint range Θ",
+            format!("{}°", fixed(d.range.to_degrees(), 3)),
+        ),
+        (
+            "steps N (Δθ)",
+            format!("{} ({}°)", o.steps, fixed(p.step_angle().to_degrees(), 4)),
+        ),
+        ("joint pulley r1", mm(d.r1)),
+        ("pin F (Fx, Fy)", point(d.f)),
+        ("pin E (Ex, Ey)", point(d.e)),
+        ("l_OC", mm(d.l_oc)),
+        ("dc", format!("{} mm/°", fixed(d.dc, 4))),
+        ("r at B", mm(k.b.coords.norm())),
+        ("|OA|", mm(k.a.coords.norm())),
+        (
+            "method",
+            format!(
+                "{:?}, first point {:?}, {:?}",
+                o.method, o.first_convexity_point, o.unsolvable
+            )
+            .to_lowercase(),
+        ),
+    ]
+}
+
+/// The outcome: status, error figures, the check's agreement and the coupling angles.
+fn figure_rows(drawing: &DrawingInput) -> Vec<Row> {
+    let p = drawing.profile;
+    let rotation = &drawing.validation.rotation;
     let errors = &p.summary.errors;
     let (lower, upper, free) = p.bound_counts();
     let status = match p.summary.failure {
         None => "satisfied".to_string(),
         Some(f) => format!("unsatisfied at step {} ({:?})", f.step, f.reason).to_lowercase(),
     };
-    let uncompensated = d.r1 * d.range;
-    let coupling = (errors.e_peak / drawing.upper_pulley_radius).to_degrees();
-    let true_coupling = (v.rotation.peak.error / drawing.upper_pulley_radius).to_degrees();
-    let circular = (uncompensated / drawing.upper_pulley_radius).to_degrees();
-    let left: Vec<(String, String)> = vec![
+    let up = drawing.upper_pulley_radius;
+    let uncompensated = p.design.r1 * p.design.range;
+    let degrees = |length: f64, decimals| fixed((length / up).to_degrees(), decimals);
+    vec![
+        ("status", status),
         (
-            "joint range Θ".into(),
-            format!("{}°", fixed(d.range.to_degrees(), 3)),
-        ),
-        (
-            "steps N (Δθ)".into(),
-            format!(
-                "{} ({}°)",
-                p.options.steps,
-                fixed(p.step_angle().to_degrees(), 4)
-            ),
-        ),
-        ("joint pulley r1".into(), format!("{} mm", fixed(d.r1, 3))),
-        (
-            "pin F (Fx, Fy)".into(),
-            format!("({}, {}) mm", fixed(d.f.x, 3), fixed(d.f.y, 3)),
-        ),
-        (
-            "pin E (Ex, Ey)".into(),
-            format!("({}, {}) mm", fixed(d.e.x, 3), fixed(d.e.y, 3)),
-        ),
-        ("l_OC".into(), format!("{} mm", fixed(d.l_oc, 3))),
-        ("dc".into(), format!("{} mm/°", fixed(d.dc, 4))),
-        (
-            "r at B".into(),
-            format!("{} mm", fixed(k.b.coords.norm(), 3)),
-        ),
-        ("|OA|".into(), format!("{} mm", fixed(k.a.coords.norm(), 3))),
-        (
-            "method".into(),
-            format!(
-                "{:?}, first point {:?}, {:?}",
-                p.options.method, p.options.first_convexity_point, p.options.unsolvable
-            )
-            .to_lowercase(),
-        ),
-    ];
-    let right: Vec<(String, String)> = vec![
-        ("status".into(), status),
-        (
-            "steps on b_l / upper / free".into(),
+            "steps on b_l / upper / free",
             format!("{lower} / {upper} / {free}"),
         ),
         (
-            "e_peak (method)".into(),
+            "e_peak (method)",
             format!("{} mm", signed(errors.e_peak, 4)),
         ),
         (
-            "e_max (eq. 21 figure)".into(),
+            "e_max (eq. 21 figure)",
             format!("{} mm", signed(errors.e_max_eq21, 4)),
         ),
         (
-            "true peak (rotation check)".into(),
+            "true peak (rotation check)",
             format!(
                 "{} mm at {}°",
-                signed(v.rotation.peak.error, 4),
-                fixed(v.rotation.peak.angle.to_degrees(), 2)
+                signed(rotation.peak.error, 4),
+                fixed(rotation.peak.angle.to_degrees(), 2)
             ),
         ),
         (
-            "check vs running e_t".into(),
-            format!("≤ {:.1e} mm", v.rotation.max_disagreement),
+            "check vs running e_t",
+            format!("≤ {:.1e} mm", rotation.max_disagreement),
         ),
         (
-            "uncompensated r1·Θ".into(),
+            "uncompensated r1·Θ",
             format!("{} mm", fixed(uncompensated, 3)),
         ),
+        ("upper pulley radius", format!("{} mm", fixed(up, 3))),
         (
-            "upper pulley radius".into(),
-            format!("{} mm", fixed(drawing.upper_pulley_radius, 3)),
-        ),
-        (
-            "predicted coupling".into(),
+            "predicted coupling",
             format!(
                 "{}° (true {}°)",
-                fixed(coupling, 3),
-                fixed(true_coupling, 3)
+                degrees(errors.e_peak, 3),
+                degrees(rotation.peak.error, 3)
             ),
         ),
         (
-            "circular pulley coupling".into(),
-            format!("{}°", fixed(circular, 2)),
+            "circular pulley coupling",
+            format!("{}°", degrees(uncompensated, 2)),
         ),
-    ];
+    ]
+}
+
+fn parameter_table(drawing: &DrawingInput) -> Group {
     let mut g = Group::new().set("id", "parameters");
     g.append(text(TABLE.x, TABLE.y - 4.0, "Parameters and figures").set("class", "h2"));
     let col = TABLE.w / 2.0;
-    for (side, rows) in [(0.0, &left), (1.0, &right)] {
-        let x = TABLE.x + side * col;
+    let columns = [design_rows(drawing), figure_rows(drawing)];
+    for (side, rows) in columns.iter().enumerate() {
+        let x = TABLE.x + side as f64 * col;
         for (k, (name, value)) in rows.iter().enumerate() {
             let y = TABLE.y + 3.6 * k as f64 + 1.0;
-            g.append(text(x, y, name.as_str()).set("class", "small"));
-            g.append(
-                text(x + col - 3.0, y, value.as_str())
-                    .set("class", "small mono")
-                    .set("text-anchor", "end"),
-            );
+            g.append(text(x, y, *name).set("class", "small"));
+            let value = text(x + col - 3.0, y, value.as_str());
+            g.append(value.set("class", "small mono").set("text-anchor", "end"));
             g.append(line((x, y + 1.0), (x + col - 3.0, y + 1.0), "rule"));
         }
     }
+    let rows = columns.iter().map(Vec::len).max().unwrap_or(0) as f64;
     g.append(
         text(
             TABLE.x,
-            TABLE.y + 3.6 * 10.0 + 2.0,
+            TABLE.y + 3.6 * rows + 2.0,
             "coupling angle = length error / upper pulley radius; the paper measured 0.67° \
              (noncircular) and 77.74° (circular).",
         )
@@ -1097,56 +1126,43 @@ fn findings_panel(v: &Validation) -> Group {
     } else {
         ("h2 t-error", "FAILED")
     };
-    g.append(
-        text(
-            FINDINGS.x,
-            FINDINGS.y - 4.0,
-            format!("Validation {verdict}: {e} error(s), {w} warning(s), {i} note(s)"),
-        )
-        .set("class", class),
-    );
+    let heading = format!("Validation {verdict}: {e} error(s), {w} warning(s), {i} note(s)");
+    g.append(text(FINDINGS.x, FINDINGS.y - 4.0, heading).set("class", class));
+    // Errors come first (the findings are sorted); one line stays free for "… more".
     let line_height = 2.5;
-    let max_lines = (FINDINGS.h / line_height).floor() as usize;
-    let mut y = FINDINGS.y;
+    let room = (FINDINGS.h / line_height).floor() as usize - 1;
     let mut used = 0;
     let mut shown = 0;
     for finding in &v.findings {
         let lines = finding_lines(finding);
-        if used + lines.len() > max_lines {
+        if used + lines.len() > room {
             break;
         }
-        for (k, l) in lines.iter().enumerate() {
-            let t = if k == 0 {
-                let (tag_class, tag) = match finding.severity {
-                    Severity::Error => ("tiny t-error", "ERROR"),
-                    Severity::Warning => ("tiny t-warning", "WARNING"),
-                    Severity::Info => ("tiny t-info", "note"),
-                };
-                g.append(text(FINDINGS.x, y, tag).set("class", tag_class));
-                text(FINDINGS.x + 12.0, y, l.as_str()).set("class", "tiny")
-            } else {
-                text(FINDINGS.x + 12.0, y, l.as_str()).set("class", "tiny")
-            };
-            g.append(t);
-            y += line_height;
-        }
+        let y = FINDINGS.y + line_height * used as f64;
+        finding_text(&mut g, finding.severity, &lines, y, line_height);
         used += lines.len();
         shown += 1;
     }
     if shown < v.findings.len() {
-        g.append(
-            text(
-                FINDINGS.x + 12.0,
-                y,
-                format!(
-                    "… {} more finding(s) in report.json",
-                    v.findings.len() - shown
-                ),
-            )
-            .set("class", "tiny"),
-        );
+        let more = format!("… {} more finding(s) not shown", v.findings.len() - shown);
+        let y = FINDINGS.y + line_height * used as f64;
+        g.append(text(FINDINGS.x + 12.0, y, more).set("class", "tiny"));
     }
     g
+}
+
+/// One finding: its severity tag, then its wrapped lines.
+fn finding_text(g: &mut Group, severity: Severity, lines: &[String], y: f64, step: f64) {
+    let (tag_class, tag) = match severity {
+        Severity::Error => ("tiny t-error", "ERROR"),
+        Severity::Warning => ("tiny t-warning", "WARNING"),
+        Severity::Info => ("tiny t-info", "note"),
+    };
+    g.append(text(FINDINGS.x, y, tag).set("class", tag_class));
+    for (k, l) in lines.iter().enumerate() {
+        let t = text(FINDINGS.x + 12.0, y + step * k as f64, l.as_str());
+        g.append(t.set("class", "tiny"));
+    }
 }
 
 fn finding_lines(f: &Finding) -> Vec<String> {
