@@ -24,7 +24,10 @@ fn check_case(case: &str) -> Vec<String> {
     let golden = root().join("tests/golden").join(case);
     let config = root().join("configs").join(format!("{case}.yaml"));
     let tmp = tempfile::tempdir().expect("tmp");
-    let o = run_in(tmp.path(), &["build", config.to_str().expect("utf8"), "-o", "."]);
+    let o = run_in(
+        tmp.path(),
+        &["build", config.to_str().expect("utf8"), "-o", "."],
+    );
     assert!(
         o.status.code().is_some_and(|c| c <= 1),
         "{case}: build failed: {}",
@@ -57,12 +60,19 @@ fn check_case(case: &str) -> Vec<String> {
     }
     for f in &built {
         if !expected.contains(f) {
-            problems.push(format!("{case}: {} has no golden file (bless to add it)", f.display()));
+            problems.push(format!(
+                "{case}: {} has no golden file (bless to add it)",
+                f.display()
+            ));
             continue;
         }
         match pulleygen::diff::compare(&golden.join(f), &built_dir.join(f), tolerance(f)) {
             Ok(d) if d.within_tolerance() => {}
-            Ok(d) => problems.push(format!("{case}/{}: {}", f.display(), d.differences.join("; "))),
+            Ok(d) => problems.push(format!(
+                "{case}/{}: {}",
+                f.display(),
+                d.differences.join("; ")
+            )),
             Err(e) => problems.push(format!("{case}/{}: {e}", f.display())),
         }
     }
@@ -76,7 +86,14 @@ fn golden_cases_match() {
         .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
         .collect();
     cases.sort();
-    assert!(cases.len() >= 2, "expected at least two golden cases, found {cases:?}");
+    assert!(
+        cases.len() >= 2,
+        "expected at least two golden cases, found {cases:?}"
+    );
     let problems: Vec<String> = cases.iter().flat_map(|c| check_case(c)).collect();
-    assert!(problems.is_empty(), "golden differences:\n{}", problems.join("\n"));
+    assert!(
+        problems.is_empty(),
+        "golden differences:\n{}",
+        problems.join("\n")
+    );
 }
