@@ -25,6 +25,7 @@ pub use clearance::PinClearance;
 pub use curvature::Curvature;
 pub use rotation::{CablePath, CurvePoint, Pin, RotationCheck, cable_path};
 
+use crate::design::PartParams;
 use crate::geom::Point2;
 use crate::profile::Profile;
 use crate::profile::outline::{Outline, Part};
@@ -169,6 +170,20 @@ impl Limits {
             chord_tolerance: 0.005,
             substeps: 10,
             curvature_span: 1.0,
+        }
+    }
+}
+
+impl Limits {
+    /// The limits of the spec's `part:` section: its cable, clearance and chord tolerance.
+    pub fn from_part(part: &PartParams) -> Self {
+        Limits {
+            chord_tolerance: part.chord_tolerance,
+            ..Limits::new(
+                part.cable_radius(),
+                part.clearance,
+                part.cable_min_bend_radius,
+            )
         }
     }
 }
@@ -369,6 +384,11 @@ mod tests {
             assert!(v.figures.convex);
             assert_eq!(v.figures.contact_violations, 0);
         }
+    }
+
+    #[test]
+    fn limits_of_the_default_part() {
+        assert_eq!(Limits::from_part(&PartParams::default()), Limits::default());
     }
 
     #[test]
