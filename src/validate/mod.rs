@@ -22,7 +22,7 @@ pub mod hull;
 pub mod rotation;
 
 pub use clearance::PinClearance;
-pub use curvature::Curvature;
+pub use curvature::{Curvature, Region};
 pub use rotation::{CablePath, CurvePoint, Pin, RotationCheck, cable_path};
 
 use crate::design::PartParams;
