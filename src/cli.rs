@@ -1,6 +1,6 @@
 //! Command-line interface (clap derive only): what the user can type.
 
-use clap::{Parser, Subcommand};
+use clap::{Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 
 /// Noncircular pulleys for motion decoupling in cable-driven serial robots.
@@ -23,13 +23,22 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Solve a spec and write its files to DIR/<name>/.
+    /// Solve and validate a spec and write its files to DIR/<name>/.
+    ///
+    /// Writes <name>.dxf (laser cutting), <name>.stl (3D printing), <name>.svg (drawing) and
+    /// report.json. A design that fails gets only its report, unless --allow-invalid.
     Build {
         /// Pulley spec (YAML).
         spec: PathBuf,
         /// Output folder.
         #[arg(short, long, default_value = "out")]
         output: PathBuf,
+        /// Outputs to write, comma-separated.
+        #[arg(long, value_delimiter = ',', default_value = "dxf,stl,svg,json")]
+        format: Vec<FormatArg>,
+        /// Write the part files even when validation found errors (never for unsatisfied sets).
+        #[arg(long)]
+        allow_invalid: bool,
     },
     /// Run a staged parameter search; write its tables, plots and best spec to DIR/<name>/.
     Optimize {
@@ -49,4 +58,25 @@ pub enum Command {
         #[arg(long, default_value_t = 1e-6)]
         tol: f64,
     },
+}
+
+/// An output format of `build`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum FormatArg {
+    Dxf,
+    Stl,
+    Svg,
+    Json,
+}
+
+impl From<FormatArg> for pulleygen::pipeline::Format {
+    fn from(f: FormatArg) -> Self {
+        use pulleygen::pipeline::Format;
+        match f {
+            FormatArg::Dxf => Format::Dxf,
+            FormatArg::Stl => Format::Stl,
+            FormatArg::Svg => Format::Svg,
+            FormatArg::Json => Format::Json,
+        }
+    }
 }

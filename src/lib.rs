@@ -10,6 +10,7 @@ pub mod diff;
 pub mod export;
 pub mod geom;
 pub mod part;
+pub mod pipeline;
 pub mod profile;
 pub mod search;
 pub mod spec;

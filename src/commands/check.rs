@@ -2,30 +2,35 @@
 
 use super::Outcome;
 use pulleygen::export::report::{self, Figures};
-use pulleygen::profile::{self, Profile};
-use pulleygen::spec::{self, Spec};
+use pulleygen::pipeline::{self, Analysis};
+use pulleygen::spec;
+use pulleygen::validate::Severity;
 use std::io::Write;
 use std::path::Path;
 
 pub fn run(path: &Path, json: bool) -> anyhow::Result<Outcome> {
-    let spec = spec::load(path)?;
-    let profile = profile::solve(&spec.design, &spec.solver);
+    let analysis = pipeline::analyse(spec::load(path)?);
     let mut out = std::io::stdout().lock();
     if json {
-        report::write::<()>(&spec, &profile, None, &mut out)?;
-        writeln!(out)?;
+        out.write_all(&pipeline::render_report(&analysis)?)?;
     } else {
-        write!(out, "{}", summary(&spec, &profile))?;
+        write!(out, "{}", summary(&analysis))?;
     }
-    Ok(if profile.satisfied() {
+    Ok(outcome(&analysis))
+}
+
+/// Exit status of a solved and validated spec.
+pub fn outcome(a: &Analysis) -> Outcome {
+    if a.passed() {
         Outcome::Success
     } else {
         Outcome::Failure
-    })
+    }
 }
 
-/// The human summary of a solved spec.
-pub fn summary(spec: &Spec, profile: &Profile) -> String {
+/// The human summary of a solved and validated spec.
+pub fn summary(a: &Analysis) -> String {
+    let (spec, profile) = (&a.spec, &a.profile);
     let e = profile.summary.errors;
     let fig = Figures::new(spec, profile);
     let mut s = format!(
@@ -54,6 +59,19 @@ pub fn summary(spec: &Spec, profile: &Profile) -> String {
         e.e_max_eq21
     );
     s += &format!("  final e_t       {:+.6} mm\n", e.e_final);
+    if let Some(env) = &profile.envelope {
+        s += &format!(
+            "  E1              {:.6} mm  (no convex Arc AB with these pins and Arc BC does better)\n",
+            env.e1
+        );
+    }
+    let rot = &a.validation.rotation;
+    s += &format!(
+        "  rotation check  peak {:+.6} mm at {:.3}°, |check − e_t| ≤ {:.1e} mm\n",
+        rot.peak.error,
+        rot.peak.angle.to_degrees(),
+        rot.max_disagreement
+    );
     s += &format!(
         "  steps on bound  lower {}, upper {}, free {}\n",
         fig.steps_on_lower_bound, fig.steps_on_upper_bound, fig.steps_free
@@ -66,5 +84,30 @@ pub fn summary(spec: &Spec, profile: &Profile) -> String {
         "  predicted upper-joint coupling {:+.3}° (e_peak / {} mm upper pulley radius)\n",
         fig.coupling_angle_deg, spec.upper_pulley_radius
     );
+    s + &findings(a)
+}
+
+fn findings(a: &Analysis) -> String {
+    let v = &a.validation;
+    let mut s = format!(
+        "  validation      {}: {} error(s), {} warning(s), {} note(s)\n",
+        if v.passed() { "passed" } else { "FAILED" },
+        v.count(Severity::Error),
+        v.count(Severity::Warning),
+        v.count(Severity::Info)
+    );
+    for f in v.at_least(Severity::Warning) {
+        let word = match f.severity {
+            Severity::Error => "error",
+            Severity::Warning => "warning",
+            Severity::Info => "note",
+        };
+        s += &format!(
+            "    {word} [{}] {} ({})\n",
+            f.check.name(),
+            f.message,
+            f.location.describe()
+        );
+    }
     s
 }

@@ -31,7 +31,15 @@ impl From<Outcome> for ExitCode {
 pub fn run(cli: Cli) -> anyhow::Result<Outcome> {
     match cli.command {
         Command::Check { spec, json } => check::run(&spec, json),
-        Command::Build { spec, output } => build::run(&spec, &output),
+        Command::Build {
+            spec,
+            output,
+            format,
+            allow_invalid,
+        } => {
+            let formats: Vec<_> = format.into_iter().map(Into::into).collect();
+            build::run(&spec, &output, &formats, allow_invalid)
+        }
         Command::Diff { a, b, tol } => diff::run(&a, &b, tol),
         Command::Optimize { spec, output } => optimize::run(&spec, &output),
     }

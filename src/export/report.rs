@@ -85,6 +85,9 @@ struct ReportOut<'a, V: Serialize> {
     steps: Vec<StepOut>,
     arc_ab: Vec<[f64; 2]>,
     arc_bc: Vec<[f64; 2]>,
+    /// The closed outline as exported, counter-clockwise from C, body frame.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    outline: Option<Vec<[f64; 2]>>,
     #[serde(skip_serializing_if = "Option::is_none")]
     validation: Option<&'a V>,
 }
@@ -106,10 +109,12 @@ pub fn status_word(profile: &Profile) -> &'static str {
     }
 }
 
-/// Writes the report; `validation` (any serialisable findings) is stored when given.
+/// Writes the report; the exported `outline` and `validation` (any serialisable findings) are
+/// stored when given.
 pub fn write<V: Serialize>(
     spec: &Spec,
     profile: &Profile,
+    outline: Option<&[Point2]>,
     validation: Option<&V>,
     w: impl Write,
 ) -> io::Result<()> {
@@ -156,6 +161,7 @@ pub fn write<V: Serialize>(
             .collect(),
         arc_ab: profile.arc_ab.iter().map(xy).collect(),
         arc_bc: profile.arc_bc.points.iter().map(xy).collect(),
+        outline: outline.map(|o| o.iter().map(xy).collect()),
         validation,
     };
     serde_json::to_writer_pretty(w, &out).map_err(io::Error::other)

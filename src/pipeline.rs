@@ -1,0 +1,161 @@
+//! The whole pipeline for one spec: solve → close the outline → validate → render the outputs.
+//!
+//! Takes a validated `Spec`; gives an `Analysis` (profile, outline as exported, validation) and,
+//! from it, the bytes of every requested output file. Nothing is written here: the caller
+//! writes the files (atomically) once all of them rendered, so a failure leaves nothing half-made.
+
+use crate::design::Method;
+use crate::export;
+use crate::profile::outline::{self, Outline};
+use crate::profile::{self, ErrorFigures, Profile};
+use crate::spec::Spec;
+use crate::validate::{self, Limits, RotationCheck, Validation};
+
+/// A solved and checked spec.
+#[derive(Clone, Debug)]
+pub struct Analysis {
+    pub spec: Spec,
+    pub profile: Profile,
+    pub outline: Outline,
+    pub validation: Validation,
+}
+
+impl Analysis {
+    /// True when the profile is satisfied and validation found no error.
+    pub fn passed(&self) -> bool {
+        self.profile.satisfied() && self.validation.passed()
+    }
+}
+
+/// Solves, closes and validates `spec`. For the envelope method the error figures are replaced
+/// by those of the independent rotation check (its design law is only the construction).
+pub fn analyse(spec: Spec) -> Analysis {
+    let mut profile = profile::solve(&spec.design, &spec.solver);
+    let outline = outline::close(&profile);
+    let validation = validate::run(&profile, &outline, &Limits::from_part(&spec.part));
+    if spec.solver.method == Method::Envelope && profile.satisfied() {
+        profile.summary.errors = checked_errors(&validation.rotation);
+    }
+    Analysis {
+        spec,
+        profile,
+        outline,
+        validation,
+    }
+}
+
+/// Error figures from the rotation check: e_peak over every checked angle, e_max_eq21 over the
+/// step-to-step increments and the final value, as ALGORITHM.md defines them for the method.
+pub fn checked_errors(check: &RotationCheck) -> ErrorFigures {
+    let at_steps: Vec<f64> = check
+        .curve
+        .iter()
+        .step_by(check.substeps.max(1))
+        .map(|p| p.error)
+        .collect();
+    let larger = |a: f64, b: f64| if b.abs() > a.abs() { b } else { a };
+    let e_final = check.curve.last().map_or(0.0, |p| p.error);
+    let max_step = at_steps.windows(2).map(|w| w[1] - w[0]).fold(0.0, larger);
+    ErrorFigures {
+        e_peak: check.peak.error,
+        e_max_eq21: larger(max_step, e_final),
+        e_final,
+    }
+}
+
+/// The output kinds `build` can write.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Format {
+    Dxf,
+    Stl,
+    Svg,
+    Json,
+}
+
+impl Format {
+    pub const ALL: [Format; 4] = [Format::Dxf, Format::Stl, Format::Svg, Format::Json];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Format::Dxf => "dxf",
+            Format::Stl => "stl",
+            Format::Svg => "svg",
+            Format::Json => "json",
+        }
+    }
+
+    /// The file name this format gets for a design called `name`.
+    pub fn file_name(self, name: &str) -> String {
+        match self {
+            Format::Json => "report.json".into(),
+            other => format!("{name}.{}", other.name()),
+        }
+    }
+}
+
+/// One rendered output: file name (inside DIR/<name>/) and bytes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rendered {
+    pub file_name: String,
+    pub bytes: Vec<u8>,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    #[error("cannot render {0}: {1}")]
+    Io(&'static str, #[source] std::io::Error),
+}
+
+/// Renders the report (always allowed) and, when `part_files` is set, the part files among
+/// `formats`, in the order of `Format::ALL`.
+pub fn render(
+    analysis: &Analysis,
+    formats: &[Format],
+    part_files: bool,
+) -> Result<Vec<Rendered>, RenderError> {
+    let mut out = Vec::new();
+    for format in Format::ALL.into_iter().filter(|f| formats.contains(f)) {
+        if format != Format::Json && !part_files {
+            continue;
+        }
+        let bytes = match format {
+            Format::Json => render_report(analysis),
+            Format::Svg => render_svg(analysis),
+            Format::Dxf | Format::Stl => continue,
+        }
+        .map_err(|e| RenderError::Io(format.name(), e))?;
+        out.push(Rendered {
+            file_name: format.file_name(&analysis.spec.name),
+            bytes,
+        });
+    }
+    Ok(out)
+}
+
+/// report.json of an analysis (what `check --json` prints and `build` writes).
+pub fn render_report(a: &Analysis) -> std::io::Result<Vec<u8>> {
+    let mut bytes = Vec::new();
+    let outline = a.outline.polyline(a.spec.part.chord_tolerance).vertices;
+    export::report::write(
+        &a.spec,
+        &a.profile,
+        Some(&outline),
+        Some(&a.validation),
+        &mut bytes,
+    )?;
+    bytes.push(b'\n');
+    Ok(bytes)
+}
+
+fn render_svg(a: &Analysis) -> std::io::Result<Vec<u8>> {
+    let mut bytes = Vec::new();
+    let input = export::svg::DrawingInput {
+        name: &a.spec.name,
+        profile: &a.profile,
+        outline: &a.outline,
+        validation: &a.validation,
+        upper_pulley_radius: a.spec.upper_pulley_radius,
+    };
+    export::svg::write(&input, &mut bytes)?;
+    Ok(bytes)
+}
