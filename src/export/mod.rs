@@ -3,7 +3,9 @@
 //! `write_atomic` puts a file in place only once it is complete (temporary file + rename), so
 //! a killed process leaves the old file or none.
 
+pub mod dxf;
 pub mod report;
+pub mod stl;
 pub mod svg;
 
 use std::io::{self, BufWriter, Write};

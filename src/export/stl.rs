@@ -1,0 +1,69 @@
+//! Binary STL of a part's solid: an 80-byte header, the triangle count and each triangle as
+//! its unit normal and three vertices (little-endian f32, mm).
+//!
+//! Takes a `part::Mesh` (shared vertices, outward counter-clockwise triangles) and a writer.
+//! Normals are computed from the f64 vertices; a degenerate triangle gets a zero normal. The
+//! header never starts with "solid", so readers do not take the file for ASCII STL.
+
+use super::norm_zero;
+use crate::part::Mesh;
+use std::io::{self, BufWriter, Write};
+
+/// The 80-byte header text (padded with spaces).
+const HEADER: &str = "pulleygen binary STL; units: mm; one closed solid";
+
+/// Writes `mesh` as binary STL to `w`.
+pub fn write(mesh: &Mesh, w: impl Write) -> io::Result<()> {
+    let count = u32::try_from(mesh.triangles.len())
+        .map_err(|_| io::Error::new(io::ErrorKind::InvalidInput, "too many triangles for STL"))?;
+    let mut w = BufWriter::new(w);
+    let mut header = [b' '; 80];
+    header[..HEADER.len()].copy_from_slice(HEADER.as_bytes());
+    w.write_all(&header)?;
+    w.write_all(&count.to_le_bytes())?;
+    for t in &mesh.triangles {
+        let [a, b, c] = t.map(|i| mesh.vertices[i as usize]);
+        let n = (b - a).cross(&(c - a));
+        let len = n.norm();
+        let n = if len > 0.0 { n / len } else { n * 0.0 };
+        for v in [n.x, n.y, n.z] {
+            w.write_all(&(norm_zero(v) as f32).to_le_bytes())?;
+        }
+        for p in [a, b, c] {
+            for v in [p.x, p.y, p.z] {
+                w.write_all(&(norm_zero(v) as f32).to_le_bytes())?;
+            }
+        }
+        w.write_all(&[0, 0])?;
+    }
+    w.flush()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::part::mesh::Point3;
+
+    #[test]
+    fn tetrahedron_round_trips_through_stl_io() {
+        let mesh = Mesh {
+            vertices: vec![
+                Point3::new(0.0, 0.0, 0.0),
+                Point3::new(1.0, 0.0, 0.0),
+                Point3::new(0.0, 1.0, 0.0),
+                Point3::new(0.0, 0.0, 1.0),
+            ],
+            triangles: vec![[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]],
+        };
+        assert!((mesh.volume() - 1.0 / 6.0).abs() < 1e-15);
+        let mut bytes = Vec::new();
+        write(&mesh, &mut bytes).expect("write");
+        assert_eq!(bytes.len(), 84 + 4 * 50);
+        let read = stl_io::read_stl(&mut std::io::Cursor::new(&bytes)).expect("read");
+        assert_eq!(read.faces.len(), 4);
+        assert_eq!(read.vertices.len(), 4);
+        read.validate().expect("closed");
+        // The first face points down (−z).
+        assert_eq!(read.faces[0].normal.0, [0.0, 0.0, -1.0]);
+    }
+}
