@@ -169,7 +169,7 @@ pub fn compare(a: &Path, b: &Path, tol: f64) -> Result<Diff, DiffError> {
         .texts
         .iter()
         .zip(&pb.texts)
-        .filter(|(x, y)| x != y)
+        .filter(|(x, y)| !same_text(x, y, tol))
         .map(|(x, y)| format!("{x:?} vs {y:?}"))
         .take(10)
         .collect();
@@ -182,6 +182,39 @@ pub fn compare(a: &Path, b: &Path, tol: f64) -> Result<Diff, DiffError> {
         ));
     }
     Ok(diff)
+}
+
+/// Texts agree when their words do, numbers (with a unit or punctuation around them) within
+/// `tol`, so that printed figures may differ in their last rounded digit across platforms.
+fn same_text(a: &str, b: &str, tol: f64) -> bool {
+    let number = |w: &str| {
+        let core =
+            w.trim_matches(|c: char| !(c.is_ascii_digit() || c == '-' || c == '+' || c == '.'));
+        core.parse::<f64>().ok()
+    };
+    let (wa, wb): (Vec<&str>, Vec<&str>) = (
+        a.split_whitespace().collect(),
+        b.split_whitespace().collect(),
+    );
+    wa.len() == wb.len()
+        && wa
+            .iter()
+            .zip(&wb)
+            .all(|(x, y)| match (number(x), number(y)) {
+                (Some(u), Some(v)) => (u - v).abs() <= tol.max(1e-12),
+                _ => x == y,
+            })
+}
+
+#[cfg(test)]
+mod text_tests {
+    #[test]
+    fn texts_compare_numbers_with_tolerance() {
+        assert!(super::same_text("≤ 8.5e-11 mm", "≤ 8.4e-11 mm", 1e-3));
+        assert!(super::same_text("e = 0.1135 mm", "e = 0.1136 mm", 1e-3));
+        assert!(!super::same_text("e = 0.1135 mm", "e = 0.2135 mm", 1e-3));
+        assert!(!super::same_text("arc AB", "arc BC", 1e-3));
+    }
 }
 
 #[cfg(test)]
