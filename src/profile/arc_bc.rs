@@ -8,7 +8,7 @@ use crate::geom::Point2;
 use std::f64::consts::FRAC_PI_2;
 
 /// The discretised Arc BC, C first.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct ArcBc {
     /// R_0 (C) … R_N (B), body frame.
     pub points: Vec<Point2>,
@@ -16,28 +16,69 @@ pub struct ArcBc {
     pub cumulative: Vec<f64>,
 }
 
+/// The angles β_m = m·(π/2)/N of an N-segment Arc BC: what every design with that N shares.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArcAngles {
+    /// (sin β_m, cos β_m), m = 0 … N.
+    sin_cos: Vec<(f64, f64)>,
+    /// β_m in degrees.
+    degrees: Vec<f64>,
+    /// cos(π/(2N)), for the chords (eq. 9).
+    cos_step: f64,
+}
+
+impl ArcAngles {
+    pub fn new(n: usize) -> Self {
+        let step = FRAC_PI_2 / n as f64;
+        let beta = |m: usize| m as f64 * step;
+        ArcAngles {
+            sin_cos: (0..=n).map(|m| beta(m).sin_cos()).collect(),
+            degrees: (0..=n).map(|m| beta(m).to_degrees()).collect(),
+            cos_step: step.cos(),
+        }
+    }
+
+    /// N, the number of segments.
+    pub fn segments(&self) -> usize {
+        self.degrees.len() - 1
+    }
+}
+
 impl ArcBc {
     /// Discretises Arc BC into `n` segments.
     pub fn new(design: &Design, n: usize) -> Self {
-        let step = FRAC_PI_2 / n as f64;
-        let radius = |m: usize| design.arc_radius(m as f64 * step);
-        let mut points: Vec<Point2> = (0..=n)
-            .map(|m| {
-                let (s, c) = (m as f64 * step).sin_cos();
-                Point2::new(radius(m) * c, radius(m) * s)
-            })
-            .collect();
-        points[n] = Point2::new(0.0, design.radius_b());
-        let cos_step = step.cos();
-        let mut cumulative = Vec::with_capacity(n + 1);
-        cumulative.push(0.0);
+        let mut arc = ArcBc {
+            points: Vec::new(),
+            cumulative: Vec::new(),
+        };
+        arc.fill(design, &ArcAngles::new(n));
+        arc
+    }
+
+    /// Discretises Arc BC of `design` at `angles` into this arc's buffers (no allocation once
+    /// they are large enough); gives exactly the points of `ArcBc::new`.
+    pub fn fill(&mut self, design: &Design, angles: &ArcAngles) {
+        let n = angles.segments();
+        // r(β) = l_OC + dc·β_deg (Design::arc_radius) with β_deg from the table.
+        let radius = |m: usize| design.l_oc + design.dc * angles.degrees[m];
+        self.points.clear();
+        self.points.extend((0..=n).map(|m| {
+            let (s, c) = angles.sin_cos[m];
+            Point2::new(radius(m) * c, radius(m) * s)
+        }));
+        self.points[n] = Point2::new(0.0, design.radius_b());
+        self.cumulative.clear();
+        self.cumulative.push(0.0);
+        let mut total = 0.0;
         for m in 1..=n {
             let (a, b) = (radius(m - 1), radius(m));
             // Law of cosines (eq. 9); max(0) guards the rounding of a zero-length chord.
-            let chord = (a * a + b * b - 2.0 * a * b * cos_step).max(0.0).sqrt();
-            cumulative.push(cumulative[m - 1] + chord);
+            let chord = (a * a + b * b - 2.0 * a * b * angles.cos_step)
+                .max(0.0)
+                .sqrt();
+            total += chord;
+            self.cumulative.push(total);
         }
-        ArcBc { points, cumulative }
     }
 
     /// Index of B (= N).
@@ -71,6 +112,28 @@ mod tests {
         let chord = 2.0 * 36.0 * (FRAC_PI_2 / 180.0).sin();
         assert_near!(arc.cumulative[90], 90.0 * chord, 1e-9);
         assert_near!(arc.b().y, 36.0, 0.0);
+    }
+
+    /// `fill` reuses the buffers and gives bit for bit the arc of the direct formula.
+    #[test]
+    fn fill_matches_the_direct_formula() {
+        let mut arc = ArcBc::new(&Design::paper_optimum(), 450);
+        for (l_oc, dc, n) in [(36.0, -0.09, 90), (20.0, -0.2, 90), (40.0, 0.05, 450)] {
+            let design = Design {
+                l_oc,
+                dc,
+                ..Design::paper_optimum()
+            };
+            arc.fill(&design, &ArcAngles::new(n));
+            let step = FRAC_PI_2 / n as f64;
+            assert_eq!(arc.last(), n);
+            for m in 0..n {
+                let (s, c) = (m as f64 * step).sin_cos();
+                let r = design.arc_radius(m as f64 * step);
+                assert_eq!(arc.points[m], Point2::new(r * c, r * s));
+            }
+            assert_eq!(arc.b(), Point2::new(0.0, design.radius_b()));
+        }
     }
 
     #[test]

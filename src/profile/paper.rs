@@ -5,15 +5,19 @@
 //! clockwise by Δθ, finds the E-side contact on Arc BC, bounds and solves the new F-side contact
 //! P_n on the +y axis (equation 12) and books the length error (equations 20–21).
 
+use super::arc_bc::ArcAngles;
 use super::{ArcBc, Bound, ErrorFigures, Failure, FailureReason, Profile, Step, Summary, eq};
 use crate::design::{Design, FirstConvexityPoint, SolverOptions, Unsolvable};
-use crate::geom::{Point2, Rotation, dist, signed_angle, y_intercept};
+use crate::geom::{Point2, Rotation, Vec2, cross, dist, signed_angle, y_intercept};
+use std::cell::RefCell;
 
 /// Runs the method and keeps every step and the body-frame Arc AB.
 pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
-    let arc_bc = ArcBc::new(design, options.steps);
+    let tables = StepTables::new(options.steps, design.range);
+    let mut arc_bc = ArcBc::default();
+    arc_bc.fill(design, &tables.angles);
     let mut record = Record::default();
-    let summary = run(design, options, &arc_bc, &mut record);
+    let summary = run(design, options, &arc_bc, &tables, &mut record);
     Profile {
         design: *design,
         options: *options,
@@ -26,9 +30,66 @@ pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
 }
 
 /// Runs the method and keeps only the summary.
+///
+/// A search evaluates thousands of designs with one N and Θ, so the step tables and the Arc BC
+/// buffer of the last call are kept per thread and reused (no allocation after the first call).
 pub fn evaluate(design: &Design, options: &SolverOptions) -> Summary {
-    let arc_bc = ArcBc::new(design, options.steps);
-    run(design, options, &arc_bc, &mut ())
+    WORKSPACE.with(|cell| {
+        let mut slot = cell.borrow_mut();
+        if !slot
+            .as_ref()
+            .is_some_and(|w| w.tables.fits(options.steps, design.range))
+        {
+            *slot = None;
+        }
+        let w = slot.get_or_insert_with(|| Workspace {
+            tables: StepTables::new(options.steps, design.range),
+            arc: ArcBc::default(),
+        });
+        w.arc.fill(design, &w.tables.angles);
+        run(design, options, &w.arc, &w.tables, &mut ())
+    })
+}
+
+/// What every run with the same N and Θ shares.
+struct StepTables {
+    steps: usize,
+    range_bits: u64,
+    /// Rotation clockwise by n·Δθ, n = 1 … N (index n − 1), and its inverse.
+    cw: Vec<Rotation>,
+    ccw: Vec<Rotation>,
+    cos_dtheta: f64,
+    sin_dtheta: f64,
+    angles: ArcAngles,
+}
+
+impl StepTables {
+    fn new(steps: usize, range: f64) -> Self {
+        let dtheta = range / steps as f64;
+        let angle = |n: usize| n as f64 * dtheta;
+        StepTables {
+            steps,
+            range_bits: range.to_bits(),
+            cw: (1..=steps).map(|n| Rotation::cw(angle(n))).collect(),
+            ccw: (1..=steps).map(|n| Rotation::ccw(angle(n))).collect(),
+            cos_dtheta: dtheta.cos(),
+            sin_dtheta: dtheta.sin(),
+            angles: ArcAngles::new(steps),
+        }
+    }
+
+    fn fits(&self, steps: usize, range: f64) -> bool {
+        self.steps == steps && self.range_bits == range.to_bits()
+    }
+}
+
+struct Workspace {
+    tables: StepTables,
+    arc: ArcBc,
+}
+
+thread_local! {
+    static WORKSPACE: RefCell<Option<Workspace>> = const { RefCell::new(None) };
 }
 
 /// Receives each finished step and its new body-frame profile point.
@@ -82,11 +143,20 @@ fn larger_magnitude(a: f64, b: f64) -> f64 {
     if b.abs() > a.abs() { b } else { a }
 }
 
-/// The E-side contact: index j on Arc BC and the point in the fixed frame.
+/// The E-side contact: index j on Arc BC and |Q E| of its point Q in the fixed frame.
 #[derive(Clone, Copy)]
 struct EContact {
     j: usize,
-    q: Point2,
+    to_e: f64,
+}
+
+impl EContact {
+    fn new(j: usize, q: Point2, e: Point2) -> Self {
+        EContact {
+            j,
+            to_e: dist(q, e),
+        }
+    }
 }
 
 /// Right-hand tangent point seen from E on Arc BC rotated by `rot` (step 1 of ALGORITHM.md).
@@ -94,20 +164,30 @@ struct EContact {
 /// the index moves monotonically, so this finds the global minimum of the full scan.
 fn e_contact(arc: &ArcBc, e: Point2, rot: &Rotation, from: usize) -> EContact {
     let to_o = Point2::origin() - e;
-    let angle = |j: usize| signed_angle(to_o, rot.apply(arc.points[j]) - e);
+    let seen = |j: usize| rot.apply(arc.points[j]) - e;
     let mut j = from;
-    let mut best = angle(j);
+    let mut best = seen(j);
     while j < arc.last() {
-        let next = angle(j + 1);
-        if next >= best {
+        let next = seen(j + 1);
+        if !smaller_angle(to_o, next, best) {
             break;
         }
         j += 1;
         best = next;
     }
-    EContact {
-        j,
-        q: rot.apply(arc.points[j]),
+    EContact::new(j, rot.apply(arc.points[j]), e)
+}
+
+/// signed_angle(to_o, a) < signed_angle(to_o, b), without atan2 where it is not needed.
+///
+/// When both directions lie within 90° of `to_o` (always so when E is outside the circle of
+/// Arc BC's largest radius) the angles differ by less than π and their order is the sign of
+/// b × a; otherwise the angles are compared.
+fn smaller_angle(to_o: Vec2, a: Vec2, b: Vec2) -> bool {
+    if to_o.dot(&a) > 0.0 && to_o.dot(&b) > 0.0 {
+        cross(b, a) < 0.0
+    } else {
+        signed_angle(to_o, a) < signed_angle(to_o, b)
     }
 }
 
@@ -152,7 +232,7 @@ impl Bounds {
     }
 }
 
-fn bounds(f: Point2, p1: Point2, p2: Option<Point2>, y_prev: f64, dtheta: f64) -> Bounds {
+fn bounds(f: Point2, p1: Point2, p2: Option<Point2>, y_prev: f64, t: &StepTables) -> Bounds {
     let b_u = p2
         .and_then(|p2| y_intercept(p1, p2))
         .unwrap_or(f64::INFINITY);
@@ -160,33 +240,52 @@ fn bounds(f: Point2, p1: Point2, p2: Option<Point2>, y_prev: f64, dtheta: f64) -
     Bounds {
         b_l,
         b_u,
-        l_opcp: eq::l_opcp(f, y_prev, dtheta),
+        l_opcp: l_opcp(f, y_prev, t.cos_dtheta, t.sin_dtheta),
     }
 }
 
+/// `eq::l_opcp` with cos Δθ and sin Δθ computed once per run: the same arithmetic.
+fn l_opcp(f: Point2, y_prev: f64, cos_dtheta: f64, sin_dtheta: f64) -> f64 {
+    let a = -f.x;
+    let den = a * cos_dtheta + (y_prev - f.y) * sin_dtheta;
+    if den <= 0.0 {
+        return f64::INFINITY;
+    }
+    let l = y_prev * a / den;
+    if l > 0.0 { l } else { f64::INFINITY }
+}
+
 /// The step loop (ALGORITHM.md "One step n").
-fn run(design: &Design, options: &SolverOptions, arc: &ArcBc, sink: &mut impl Sink) -> Summary {
+///
+/// `tables` must have been made for `options.steps` and `design.range`, and `arc` at its angles.
+fn run(
+    design: &Design,
+    options: &SolverOptions,
+    arc: &ArcBc,
+    tables: &StepTables,
+    sink: &mut impl Sink,
+) -> Summary {
     let n_steps = options.steps;
     let dtheta = design.range / n_steps as f64;
     let dl_i1 = design.r1 * dtheta;
     let (f, e) = (design.f, design.e);
-    let mut contact = EContact { j: 0, q: arc.c() };
+    let mut contact = EContact::new(0, arc.c(), e);
     let mut tail = initial_tail(arc, options.first_convexity_point);
     let mut y_prev = arc.b().y;
+    // |F P_{n−1}|, carried from the step before.
+    let mut f_to_prev = dist(f, Point2::new(0.0, y_prev));
     let mut errors = ErrorTracker::default();
     for n in 1..=n_steps {
-        let angle = n as f64 * dtheta;
-        let rot = Rotation::cw(angle);
+        let rot = tables.cw[n - 1];
         // E side, eq. 10–11.
         let next = e_contact(arc, e, &rot, contact.j);
         let dl_d = arc.cumulative[next.j] - arc.cumulative[contact.j];
-        let dl_i3 = dist(next.q, e) - dist(contact.q, e);
+        let dl_i3 = next.to_e - contact.to_e;
         contact = next;
         // F side, bounds (eq. 15–19).
-        let p_prev = Point2::new(0.0, y_prev);
         let p1 = rot.apply(tail.last);
         let p2 = tail.before.map(|p| rot.apply(p));
-        let b = bounds(f, p1, p2, y_prev, dtheta);
+        let b = bounds(f, p1, p2, y_prev, tables);
         let fail = |reason| Summary {
             failure: Some(Failure { step: n, reason }),
             errors: errors.figures(),
@@ -196,7 +295,7 @@ fn run(design: &Design, options: &SolverOptions, arc: &ArcBc, sink: &mut impl Si
             return fail(FailureReason::Bounds);
         }
         // Equation 12, upper root; clamp or fail when there is none.
-        let target = dist(f, p_prev) - dl_i1 - dl_i3 + dl_d;
+        let target = f_to_prev - dl_i1 - dl_i3 + dl_d;
         let (y, bound) = match (eq::ellipse_axis_root(f, p1, target), options.unsolvable) {
             (Some(y), _) if y > b.upper() => (b.upper(), Some(Bound::Upper)),
             (Some(y), _) if y < b.b_l => (b.b_l, Some(Bound::Lower)),
@@ -206,11 +305,12 @@ fn run(design: &Design, options: &SolverOptions, arc: &ArcBc, sink: &mut impl Si
         };
         // Eq. 7 and 20–21.
         let p_n = Point2::new(0.0, y);
-        let dl_i2 = dist(f, p_n) + dist(p_n, p1) - dist(f, p_prev);
+        let f_to_n = dist(f, p_n);
+        let dl_i2 = f_to_n + dist(p_n, p1) - f_to_prev;
         let e_n = dl_i1 + dl_i2 + dl_i3 - dl_d;
         errors.add(e_n);
         // Eq. 14: back to the body frame.
-        let body = Rotation::ccw(angle).apply(p_n);
+        let body = tables.ccw[n - 1].apply(p_n);
         sink.push(
             Step {
                 n,
@@ -230,6 +330,7 @@ fn run(design: &Design, options: &SolverOptions, arc: &ArcBc, sink: &mut impl Si
             last: body,
         };
         y_prev = y;
+        f_to_prev = f_to_n;
     }
     Summary {
         failure: None,
@@ -263,6 +364,39 @@ mod tests {
             assert_near!(p.steps[0].y, y1, 1e-6);
             assert_near!(p.steps[n - 1].y, yn, 1e-6);
             assert_eq!(p.arc_ab.len(), n);
+        }
+    }
+
+    /// The per-run l_OPcp is eq::l_opcp bit for bit.
+    #[test]
+    fn l_opcp_with_tabulated_trig_is_eq_l_opcp() {
+        for (fx, fy, y, n) in [
+            (-45.0, 2.0, 27.9, 90),
+            (-100.0, 10.0, 14.0, 450),
+            (-45.0, 100.0, 27.9, 2),
+        ] {
+            let f = Point2::new(fx, fy);
+            let t = StepTables::new(n, std::f64::consts::FRAC_PI_2);
+            let dtheta = std::f64::consts::FRAC_PI_2 / n as f64;
+            let a = l_opcp(f, y, t.cos_dtheta, t.sin_dtheta);
+            assert_eq!(a.to_bits(), eq::l_opcp(f, y, dtheta).to_bits());
+        }
+    }
+
+    /// The per-thread workspace follows changes of N and Θ.
+    #[test]
+    fn evaluate_reuses_its_workspace_correctly() {
+        let d = Design::paper_optimum();
+        let wide = Design {
+            range: 120f64.to_radians(),
+            ..d
+        };
+        let fresh = |d: &Design, n: usize| {
+            let arc = ArcBc::new(d, n);
+            run(d, &options(n), &arc, &StepTables::new(n, d.range), &mut ())
+        };
+        for (design, n) in [(d, 90), (d, 450), (wide, 90), (d, 90), (wide, 90)] {
+            assert_eq!(evaluate(&design, &options(n)), fresh(&design, n));
         }
     }
 
