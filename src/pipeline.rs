@@ -6,10 +6,11 @@
 
 use crate::design::Method;
 use crate::export;
+use crate::part::{self, Mesh, Part, Plates};
 use crate::profile::outline::{self, Outline};
 use crate::profile::{self, ErrorFigures, Profile};
 use crate::spec::Spec;
-use crate::validate::{self, Limits, RotationCheck, Validation};
+use crate::validate::{self, Check, Finding, Limits, RotationCheck, Severity, Validation};
 
 /// A solved and checked spec.
 #[derive(Clone, Debug)]
@@ -17,7 +18,18 @@ pub struct Analysis {
     pub spec: Spec,
     pub profile: Profile,
     pub outline: Outline,
+    /// Validation findings, including the part's when it could not be made.
     pub validation: Validation,
+    /// The manufacturable part (`None` when unsatisfied or when it could not be made).
+    pub made: Option<Made>,
+}
+
+/// The part and what the exporters serialise: the 3D solid and the sheet plates.
+#[derive(Clone, Debug)]
+pub struct Made {
+    pub part: Part,
+    pub mesh: Mesh,
+    pub plates: Plates,
 }
 
 impl Analysis {
@@ -32,15 +44,46 @@ impl Analysis {
 pub fn analyse(spec: Spec) -> Analysis {
     let mut profile = profile::solve(&spec.design, &spec.solver);
     let outline = outline::close(&profile);
-    let validation = validate::run(&profile, &outline, &Limits::from_part(&spec.part));
+    let mut validation = validate::run(&profile, &outline, &Limits::from_part(&spec.part));
     if spec.solver.method == Method::Envelope && profile.satisfied() {
         profile.summary.errors = checked_errors(&validation.rotation);
     }
+    let made = if profile.satisfied() {
+        make_part(&outline, &spec, &mut validation)
+    } else {
+        None
+    };
     Analysis {
         spec,
         profile,
         outline,
         validation,
+        made,
+    }
+}
+
+/// Builds the part; a part that cannot be made is an error finding, so that "no errors" keeps
+/// promising that every exporter succeeds.
+fn make_part(outline: &Outline, spec: &Spec, validation: &mut Validation) -> Option<Made> {
+    let made = part::build(outline, &spec.part).and_then(|part| {
+        let mesh = part::solid(&part)?;
+        let plates = part::plates(&part, &spec.name)?;
+        Ok(Made { part, mesh, plates })
+    });
+    match made {
+        Ok(p) => Some(p),
+        Err(e) => {
+            validation.findings.insert(
+                0,
+                Finding {
+                    check: Check::Part,
+                    severity: Severity::Error,
+                    message: format!("the part cannot be made: {e}"),
+                    location: Default::default(),
+                },
+            );
+            None
+        }
     }
 }
 
@@ -104,10 +147,14 @@ pub struct Rendered {
 pub enum RenderError {
     #[error("cannot render {0}: {1}")]
     Io(&'static str, #[source] std::io::Error),
+    #[error("cannot render the DXF: {0}")]
+    Dxf(#[from] export::dxf::DxfError),
+    #[error("cannot render {0}: the design has no part (unsatisfied or invalid)")]
+    NoPart(&'static str),
 }
 
-/// Renders the report (always allowed) and, when `part_files` is set, the part files among
-/// `formats`, in the order of `Format::ALL`.
+/// Renders the report (always) and, when `part_files` is set, the part files among `formats`,
+/// in the order of `Format::ALL`.
 pub fn render(
     analysis: &Analysis,
     formats: &[Format],
@@ -118,12 +165,13 @@ pub fn render(
         if format != Format::Json && !part_files {
             continue;
         }
+        let io = |e| RenderError::Io(format.name(), e);
         let bytes = match format {
-            Format::Json => render_report(analysis),
-            Format::Svg => render_svg(analysis),
-            Format::Dxf | Format::Stl => continue,
-        }
-        .map_err(|e| RenderError::Io(format.name(), e))?;
+            Format::Json => render_report(analysis).map_err(io)?,
+            Format::Svg => render_svg(analysis).map_err(io)?,
+            Format::Dxf => render_dxf(analysis)?,
+            Format::Stl => render_stl(analysis)?,
+        };
         out.push(Rendered {
             file_name: format.file_name(&analysis.spec.name),
             bytes,
@@ -144,6 +192,22 @@ pub fn render_report(a: &Analysis) -> std::io::Result<Vec<u8>> {
         &mut bytes,
     )?;
     bytes.push(b'\n');
+    Ok(bytes)
+}
+
+fn made<'a>(a: &'a Analysis, what: &'static str) -> Result<&'a Made, RenderError> {
+    a.made.as_ref().ok_or(RenderError::NoPart(what))
+}
+
+fn render_dxf(a: &Analysis) -> Result<Vec<u8>, RenderError> {
+    let mut bytes = Vec::new();
+    export::dxf::write(&made(a, "dxf")?.plates, &mut bytes)?;
+    Ok(bytes)
+}
+
+fn render_stl(a: &Analysis) -> Result<Vec<u8>, RenderError> {
+    let mut bytes = Vec::new();
+    export::stl::write(&made(a, "stl")?.mesh, &mut bytes).map_err(|e| RenderError::Io("stl", e))?;
     Ok(bytes)
 }
 

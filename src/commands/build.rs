@@ -15,7 +15,7 @@ pub fn run(
     allow_invalid: bool,
 ) -> anyhow::Result<Outcome> {
     let analysis = pipeline::analyse(spec::load(path)?);
-    let part_files = analysis.passed() || (allow_invalid && analysis.profile.satisfied());
+    let part_files = analysis.made.is_some() && (analysis.passed() || allow_invalid);
     let files = pipeline::render(&analysis, formats, part_files)?;
     let dir = output.join(&analysis.spec.name);
     std::fs::create_dir_all(&dir)

@@ -50,6 +50,8 @@ pub enum Check {
     Contact,
     PinClearance,
     Curvature,
+    /// The manufacturable part could not be made from the outline (added by the pipeline).
+    Part,
 }
 
 impl Check {
@@ -61,6 +63,7 @@ impl Check {
             Check::Contact => "contact",
             Check::PinClearance => "pin_clearance",
             Check::Curvature => "curvature",
+            Check::Part => "part",
         }
     }
 }
