@@ -255,6 +255,21 @@ fn l_opcp(f: Point2, y_prev: f64, cos_dtheta: f64, sin_dtheta: f64) -> f64 {
     if l > 0.0 { l } else { f64::INFINITY }
 }
 
+/// The upper root of equation 12, or ∞ when it certainly lies above `upper`.
+///
+/// The left side of equation 12 grows with y above b_l ≤ `upper`, so a root above `upper` shows
+/// in its value at `upper`: below T there. With a margin of 1e−9 mm the root then lies above
+/// `upper` by far more than the rounding of `eq::ellipse_axis_root`, so the step clamps to
+/// `upper` exactly as it would with the root, and the Newton polish is saved (about half of
+/// all steps end on the upper bound).
+fn upper_root(f: Point2, p: Point2, target: f64, upper: f64) -> Option<f64> {
+    const MARGIN: f64 = 1e-9;
+    if target >= dist(f, p) && eq::cable_via_axis(f, p, upper) < target - MARGIN {
+        return Some(f64::INFINITY);
+    }
+    eq::ellipse_axis_root(f, p, target)
+}
+
 /// The step loop (ALGORITHM.md "One step n").
 ///
 /// `tables` must have been made for `options.steps` and `design.range`, and `arc` at its angles.
@@ -296,7 +311,7 @@ fn run(
         }
         // Equation 12, upper root; clamp or fail when there is none.
         let target = f_to_prev - dl_i1 - dl_i3 + dl_d;
-        let (y, bound) = match (eq::ellipse_axis_root(f, p1, target), options.unsolvable) {
+        let (y, bound) = match (upper_root(f, p1, target, b.upper()), options.unsolvable) {
             (Some(y), _) if y > b.upper() => (b.upper(), Some(Bound::Upper)),
             (Some(y), _) if y < b.b_l => (b.b_l, Some(Bound::Lower)),
             (Some(y), _) => (y, None),
