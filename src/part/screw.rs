@@ -15,7 +15,7 @@
 //! checked, and a hole that breaks it is refused rather than meshed wrongly.
 
 use super::mesh::{Column, Gap, Mesh};
-use super::triangulate::ear_clip;
+use super::triangulate::strip;
 use super::{PartError, SetScrew};
 use crate::geom::{Point2, Vec2};
 
@@ -151,20 +151,18 @@ impl Window {
     pub fn faces(&self, mesh: &mut Mesh) -> Result<(), PartError> {
         for q in 0..self.levels.len() - 1 {
             let bore: Vec<usize> = (self.bore.at_level[q]..=self.bore.at_level[q + 1]).collect();
-            let hub: Vec<usize> = (self.hub.at_level[q]..=self.hub.at_level[q + 1])
-                .rev()
-                .collect();
-            let chart: Vec<Point2> = bore
-                .iter()
-                .map(|&k| Point2::new(self.bore.w[k], self.bore.s[k]))
-                .chain(
-                    hub.iter()
-                        .map(|&k| Point2::new(self.hub.w[k], self.hub.s[k])),
-                )
-                .collect();
-            let tris = ear_clip(&chart).ok_or(PartError::Triangulation {
-                what: "set-screw hole",
-            })?;
+            let hub: Vec<usize> = (self.hub.at_level[q]..=self.hub.at_level[q + 1]).collect();
+            let chart = |chain: &Chain, ks: &[usize]| -> Vec<Point2> {
+                ks.iter()
+                    .map(|&k| Point2::new(chain.w[k], chain.s[k]))
+                    .collect()
+            };
+            let tris = strip(&chart(&self.bore, &bore), &chart(&self.hub, &hub)).ok_or(
+                PartError::Triangulation {
+                    what: "set-screw hole",
+                },
+            )?;
+            // Strip indices: 0..bore.len() on the bore's chain, then the hub's.
             let id = |k: usize, upper: bool| {
                 let (chain, pos) = if k < bore.len() {
                     (&self.bore, bore[k])

@@ -12,6 +12,47 @@ fn orient(a: Point2, b: Point2, c: Point2) -> f64 {
     cross(b - a, c - a)
 }
 
+/// Whether (a, b, c) turns counter-clockwise by more than rounding: collinear points that
+/// rounding makes look convex would give slivers that collapse in an f32 STL.
+fn strictly_ccw(a: Point2, b: Point2, c: Point2) -> bool {
+    orient(a, b, c) > 1e-10 * (b - a).norm() * (c - b).norm()
+}
+
+/// Triangles of the strip between two chains running left to right (increasing x) from a common
+/// left side to a common right side: `bottom` below `top`. Indices 0..p are `bottom`, p..p+q
+/// are `top`. Every triangle uses both chains (no slivers along a chain); falls back to ear
+/// clipping when the zip is not valid.
+pub fn strip(bottom: &[Point2], top: &[Point2]) -> Option<Vec<[usize; 3]>> {
+    let (p, q) = (bottom.len(), top.len());
+    if p < 1 || q < 1 || p + q < 3 {
+        return None;
+    }
+    let mut triangles = Vec::with_capacity(p + q);
+    let (mut i, mut j) = (0, 0);
+    while i + 1 < p || j + 1 < q {
+        let advance_bottom = j + 1 == q || (i + 1 < p && bottom[i + 1].x <= top[j + 1].x);
+        if advance_bottom {
+            triangles.push([i, i + 1, p + j]);
+            i += 1;
+        } else {
+            triangles.push([i, p + j + 1, p + j]);
+            j += 1;
+        }
+    }
+    let at = |k: usize| if k < p { bottom[k] } else { top[k - p] };
+    if triangles
+        .iter()
+        .all(|t| strictly_ccw(at(t[0]), at(t[1]), at(t[2])))
+    {
+        return Some(triangles);
+    }
+    // Counter-clockwise ring: bottom left to right, top right to left.
+    let ring: Vec<usize> = (0..p).chain((p..p + q).rev()).collect();
+    let points: Vec<Point2> = ring.iter().map(|&k| at(k)).collect();
+    let local = ear_clip(&points)?;
+    Some(local.iter().map(|t| t.map(|k| ring[k])).collect())
+}
+
 /// Triangles of the region between `outer` and `inner` (both counter-clockwise, `inner`
 /// strictly inside `outer`). Indices 0..n are `outer`, n..n+m are `inner`.
 pub fn annulus(outer: &[Point2], inner: &[Point2]) -> Option<Vec<[usize; 3]>> {
@@ -65,7 +106,7 @@ fn zip_by_angle(outer: &[Point2], inner: &[Point2]) -> Option<Vec<[usize; 3]>> {
     let at = |k: usize| if k < n { outer[k] } else { inner[k - n] };
     triangles
         .iter()
-        .all(|t| orient(at(t[0]), at(t[1]), at(t[2])) > 0.0)
+        .all(|t| strictly_ccw(at(t[0]), at(t[1]), at(t[2])))
         .then_some(triangles)
 }
 
@@ -160,7 +201,7 @@ pub fn ear_clip(points: &[Point2]) -> Option<Vec<[usize; 3]>> {
         }
     }
     let (a, c) = (prev[i], next[i]);
-    if orient(points[a], points[i], points[c]) <= 0.0 {
+    if !strictly_ccw(points[a], points[i], points[c]) {
         return None;
     }
     triangles.push([a, i, c]);
@@ -169,7 +210,7 @@ pub fn ear_clip(points: &[Point2]) -> Option<Vec<[usize; 3]>> {
 
 fn is_ear(points: &[Point2], next: &[usize], a: usize, b: usize, c: usize) -> bool {
     let (pa, pb, pc) = (points[a], points[b], points[c]);
-    if orient(pa, pb, pc) <= 0.0 {
+    if !strictly_ccw(pa, pb, pc) {
         return false;
     }
     let mut k = next[c];
@@ -272,5 +313,26 @@ mod tests {
         let tris = ear_clip(&pts).expect("ears");
         assert_eq!(tris.len(), pts.len() - 2);
         assert_near!(area_of(&tris, |k| pts[k]), polygon_area(&pts), 1e-12);
+    }
+
+    #[test]
+    fn strip_between_chains_uses_both_chains() {
+        let bottom: Vec<Point2> = [(0.0, 0.0), (0.4, 0.1), (1.0, 0.0)]
+            .iter()
+            .map(|&(x, y)| Point2::new(x, y))
+            .collect();
+        // Three collinear points on top: ear clipping could make a sliver of them.
+        let top: Vec<Point2> = [(0.0, 2.0), (0.3, 2.0), (0.6, 2.0), (1.0, 2.0)]
+            .iter()
+            .map(|&(x, y)| Point2::new(x, y))
+            .collect();
+        let tris = strip(&bottom, &top).expect("strip");
+        assert_eq!(tris.len(), 5);
+        for t in &tris {
+            assert!(t.iter().any(|&k| k < 3) && t.iter().any(|&k| k >= 3));
+        }
+        let at = |k: usize| if k < 3 { bottom[k] } else { top[k - 3] };
+        let ring: Vec<Point2> = bottom.iter().chain(top.iter().rev()).copied().collect();
+        assert_near!(area_of(&tris, at), polygon_area(&ring), 1e-12);
     }
 }
