@@ -1,15 +1,19 @@
 //! The design law of the envelope method: which F-side cable line the profile must give at each
 //! joint angle, and the length error that law leaves.
 //!
-//! Takes a `Design`; gives, at any joint angle θ, the E-side cable line (p_E), the lowest
-//! admissible F-side line (p_low, the tangent from F to Arc BC) and the design line
-//! p = max(p_E − r1, p_low) with its body-frame normal φ_b. The total length error of a convex
-//! pulley turning clockwise grows at r1 + p_F − p_E (the rate law), so along the design line it
-//! grows only where the law is *forced* (p_low > p_E − r1), at rate p_low − p_E + r1. Its integral
-//! over the joint range is E1.
+//! Takes a `Design` and the exported Arc BC; gives, at any joint angle θ, the E-side cable line
+//! (p_E), the lowest admissible F-side line (p_low, the tangent from F to Arc BC) and the design
+//! line p = max(p_E − r1, p_low) with its body-frame normal φ_b. The total length error of a
+//! convex pulley turning clockwise grows at r1 + p_F − p_E (the rate law), so along the design
+//! line it grows only where the law is *forced* (p_low > p_E − r1), at rate p_low − p_E + r1. Its
+//! integral over the joint range is E1.
 //!
-//! Should p_E − r1 exceed |F| (a line through F cannot be that far from O) the design line is
-//! held at |F| and the law is *unreachable* there; the error then falls at r1 + |F| − p_E.
+//! Two more cases leave an error no Arc AB can change:
+//! - *blocked*: the design line's body normal is below ψ_B, the normal of Arc BC at B. Arc AB has
+//!   only normals above ψ_B (the outline is convex), so the F cable lies on B or on Arc BC and
+//!   p_F = p_low; the error changes at r1 + p_low − p_E, of either sign;
+//! - *unreachable*: p_E − r1 > |F| (no line through F is that far from O); the line is held at
+//!   |F| and the error falls at r1 + |F| − p_E.
 
 use super::support::{ArcPolygon, ArcSupport, Tangent, Touch};
 use crate::design::Design;
@@ -24,18 +28,23 @@ pub struct LawPoint {
     pub e: Tangent,
     /// The lowest F-side line that does not cut Arc BC; `normal` is fixed-frame.
     pub low: Tangent,
-    /// Distance of the design line from O (mm).
+    /// Distance from O of the F cable line the profile gives (mm): the design line, or p_low
+    /// where blocked.
     pub p: f64,
-    /// Fixed-frame normal of the design line through F.
+    /// Fixed-frame normal of that line through F.
     pub phi: f64,
     /// p_low − (p_E − r1): > 0 where the law is forced.
     pub forced_by: f64,
     /// (p_E − r1) − |F|: > 0 where the law is unreachable.
     pub unreachable_by: f64,
+    /// ψ_B − body normal of the design line: > 0 where the law is blocked.
+    pub blocked_by: f64,
+    /// r1 + p − p_E (mm per radian).
+    pub rate: f64,
 }
 
 impl LawPoint {
-    /// Body-frame normal of the design line, φ_b = φ + θ.
+    /// Body-frame normal of the F cable line, φ_b = φ + θ.
     pub fn body_normal(&self) -> f64 {
         self.phi + self.theta
     }
@@ -45,9 +54,14 @@ impl LawPoint {
         self.e.normal + self.theta
     }
 
-    /// The error rate along the design line, r1 + p − p_E (mm per radian).
-    pub fn rate(&self) -> f64 {
-        self.forced_by.max(0.0) - self.unreachable_by.max(0.0)
+    /// Neither forced, blocked nor unreachable: the profile follows p = p_E − r1.
+    pub fn free(&self) -> bool {
+        self.forced_by < 0.0 && self.unreachable_by < 0.0 && self.blocked_by < 0.0
+    }
+
+    /// The functions whose sign changes are the kinks of `rate`.
+    pub fn kinks(&self) -> [f64; 3] {
+        [self.forced_by, self.unreachable_by, self.blocked_by]
     }
 
     /// y value at x = 0 of a fixed-frame line through F with normal `phi` and distance `p`.
@@ -118,19 +132,26 @@ impl Law {
         Ok(self.point(theta, e, low))
     }
 
+    /// Normal through F of the line at distance `p`, passing over the top: φ_F − acos(p/|F|).
+    fn normal_at(&self, p: f64) -> f64 {
+        self.phi_f - (p / self.f_norm).clamp(-1.0, 1.0).acos()
+    }
+
     fn point(&self, theta: f64, e: Tangent, low: Tangent) -> LawPoint {
         let target = e.p - self.r1;
-        let p = target.max(low.p).min(self.f_norm);
-        // The line through F at distance p that passes over the top: φ = φ_F − acos(p/|F|).
-        let phi = self.phi_f - (p / self.f_norm).clamp(-1.0, 1.0).acos();
+        let design = target.max(low.p).min(self.f_norm);
+        let blocked_by = self.arc.psi_b() - (self.normal_at(design) + theta);
+        let p = if blocked_by > 0.0 { low.p } else { design };
         LawPoint {
             theta,
             e,
             low,
             p,
-            phi,
+            phi: self.normal_at(p),
             forced_by: low.p - target,
             unreachable_by: target - self.f_norm,
+            blocked_by,
+            rate: self.r1 + p - e.p,
         }
     }
 
@@ -152,19 +173,25 @@ impl Law {
     }
 }
 
-/// Three-point Gauss–Legendre rule on [a, b] (exact for polynomials of degree 5).
-pub fn gauss3(a: f64, b: f64, f: impl Fn(f64) -> f64) -> f64 {
+/// Three-point Gauss–Legendre rule on [a, b] for two integrands at once (exact for polynomials
+/// of degree 5).
+pub fn gauss3(a: f64, b: f64, f: impl Fn(f64) -> (f64, f64)) -> (f64, f64) {
     let (m, h) = (0.5 * (a + b), 0.5 * (b - a));
     let x = h * (0.6f64).sqrt();
-    h * (5.0 * f(m - x) + 8.0 * f(m) + 5.0 * f(m + x)) / 9.0
+    let [l, c, r] = [f(m - x), f(m), f(m + x)];
+    let rule = |l: f64, c: f64, r: f64| h * (5.0 * l + 8.0 * c + 5.0 * r) / 9.0;
+    (rule(l.0, c.0, r.0), rule(l.1, c.1, r.1))
 }
 
-/// The root of a continuous `f` between `a` and `b`, where f changes sign, by bisection.
+/// Bisection stops here (radians).
+const ROOT_TOLERANCE: f64 = 1e-13;
+
+/// Where `f` changes sign between `a` and `b` (a step function is fine), by bisection.
 pub fn bisect(mut a: f64, mut b: f64, f: impl Fn(f64) -> f64) -> f64 {
     let positive_at_a = f(a) > 0.0;
     for _ in 0..100 {
         let m = 0.5 * (a + b);
-        if m <= a.min(b) || m >= a.max(b) {
+        if (b - a).abs() <= ROOT_TOLERANCE || m <= a.min(b) || m >= a.max(b) {
             break;
         }
         if (f(m) > 0.0) == positive_at_a {
@@ -190,7 +217,7 @@ mod tests {
         assert_near!(at0.e.p, 36.0, 1e-12);
         assert!(at0.forced_by > 1.0, "{at0:?}");
         assert_near!(at0.p, at0.low.p, 0.0);
-        assert_near!(at0.rate(), at0.low.p - 23.0, 1e-12);
+        assert_near!(at0.rate, at0.low.p - 23.0, 1e-12);
         // The design line at rest passes through F and B.
         let b = law.arc.b();
         let (s, c) = at0.phi.sin_cos();
@@ -199,8 +226,10 @@ mod tests {
 
     #[test]
     fn gauss_rule_and_bisection() {
-        assert_near!(gauss3(0.0, 2.0, |x| x.powi(5)), 64.0 / 6.0, 1e-12);
-        assert_near!(bisect(0.0, 2.0, |x| x * x - 2.0), 2f64.sqrt(), 1e-15);
-        assert_near!(bisect(2.0, 0.0, |x| 2.0 - x * x), 2f64.sqrt(), 1e-15);
+        let (fifth, constant) = gauss3(0.0, 2.0, |x| (x.powi(5), 1.0));
+        assert_near!(fifth, 64.0 / 6.0, 1e-12);
+        assert_near!(constant, 2.0, 1e-15);
+        assert_near!(bisect(0.0, 2.0, |x| x * x - 2.0), 2f64.sqrt(), 1e-13);
+        assert_near!(bisect(2.0, 0.0, |x| 2.0 - x * x), 2f64.sqrt(), 1e-13);
     }
 }

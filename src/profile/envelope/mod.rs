@@ -99,6 +99,9 @@ pub struct Diagnostics {
     pub forced: Vec<Interval>,
     /// Joint angles where p_E − r1 > |F| (no line through F is that far from O).
     pub unreachable: Vec<Interval>,
+    /// Joint angles where the design line's body normal is below ψ_B, so that the F cable lies
+    /// on B or Arc BC whatever Arc AB is (the validator then reports F-side contact on Arc BC).
+    pub blocked: Vec<Interval>,
     /// Joint angles where the E cable leaves from corner C.
     pub e_on_corner_c: Vec<Interval>,
     /// Joint angles where the E cable leaves from corner B (then the E side turns past the
@@ -114,6 +117,10 @@ pub struct Diagnostics {
     pub min_curvature: Option<Curvature>,
     /// Design lines that bound Arc AB, of the N + 1.
     pub lines_used: usize,
+    /// Whether D = (0, −l_OC) of the default closure lies inside every line that bounds Arc AB.
+    /// When it does not, Line DA turns the outline the wrong way at A (the validator reports a
+    /// concave outline): the F cable at the end of the range passes closer to O than D allows.
+    pub closure_convex: bool,
 }
 
 /// Runs the method and keeps the step record, Arc AB and the diagnostics.
@@ -142,6 +149,7 @@ pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
         e1: samples.e1,
         forced: intervals(&samples, &law, |p| p.forced_by),
         unreachable: intervals(&samples, &law, |p| p.unreachable_by),
+        blocked: intervals(&samples, &law, |p| p.blocked_by),
         e_on_corner_c: intervals(&samples, &law, |p| on(p.e.touch, Touch::CornerC)),
         e_on_corner_b: intervals(&samples, &law, |p| on(p.e.touch, Touch::CornerB)),
         e_max_normal: profile_lines.e_max_normal,
@@ -153,6 +161,10 @@ pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
             .iter()
             .filter(|l| matches!(l.source, Source::Design(_)))
             .count(),
+        closure_convex: bounded
+            .lines
+            .iter()
+            .all(|l| -design.l_oc * l.normal.sin() <= l.p + MERGE_DISTANCE),
     };
     Profile {
         design: *design,
@@ -248,27 +260,30 @@ fn run(design: &Design, law: &Law, n: usize) -> Result<(Summary, Vec<Step>, Samp
 }
 
 /// ∫ over [a.θ, b.θ] of the error rate and of its forced part (both mm). The integrands are
-/// smooth except where `forced_by` or `unreachable_by` change sign; those roots split the
-/// interval and each piece gets a Gauss rule.
+/// smooth except where a kink function (`LawPoint::kinks`) changes sign; those roots split the
+/// interval and each piece gets a Gauss rule. Where the law is free at both ends the rate is
+/// zero throughout (a kink strictly between two samples is not seen).
 fn integrate(law: &Law, a: &LawPoint, b: &LawPoint) -> (f64, f64) {
-    let active = |p: &LawPoint| p.forced_by > 0.0 || p.unreachable_by > 0.0;
-    if !active(a) && !active(b) {
+    if a.free() && b.free() {
         return (0.0, 0.0);
     }
     let at = |t: f64| law.at(t).ok();
     let mut cuts = vec![a.theta, b.theta];
-    for kink in [|p: &LawPoint| p.forced_by, |p: &LawPoint| p.unreachable_by] {
-        if (kink(a) > 0.0) != (kink(b) > 0.0) {
+    for k in 0..3 {
+        if (a.kinks()[k] > 0.0) != (b.kinks()[k] > 0.0) {
             cuts.push(bisect(a.theta, b.theta, |t| {
-                at(t).map_or(f64::NAN, |p| kink(&p))
+                at(t).map_or(f64::NAN, |p| p.kinks()[k])
             }));
         }
     }
     cuts.sort_by(f64::total_cmp);
     let (mut rate, mut forced) = (0.0, 0.0);
     for w in cuts.windows(2) {
-        rate += gauss3(w[0], w[1], |t| at(t).map_or(0.0, |p| p.rate()));
-        forced += gauss3(w[0], w[1], |t| at(t).map_or(0.0, |p| p.forced_by.max(0.0)));
+        let (sum, forced_sum) = gauss3(w[0], w[1], |t| {
+            at(t).map_or((0.0, 0.0), |p| (p.rate, p.forced_by.max(0.0)))
+        });
+        rate += sum;
+        forced += forced_sum;
     }
     (rate, forced)
 }
@@ -407,7 +422,6 @@ const CURVATURE_STEP: f64 = 1e-3;
 
 /// ρ = p + d²p/dφ_b² of the law's envelope at the inner step angles where the law is free.
 fn min_curvature(law: &Law, samples: &Samples, n: usize) -> Option<Curvature> {
-    let free = |p: &LawPoint| p.forced_by < 0.0 && p.unreachable_by < 0.0;
     let mut best: Option<Curvature> = None;
     for j in 1..n {
         let theta = samples.at_step(j).theta;
@@ -419,7 +433,7 @@ fn min_curvature(law: &Law, samples: &Samples, n: usize) -> Option<Curvature> {
         ) else {
             continue;
         };
-        if !(free(&lo) && free(&mid) && free(&hi)) {
+        if !(lo.free() && mid.free() && hi.free()) {
             continue;
         }
         let (p, phi) = (mid.p, mid.body_normal());

@@ -177,6 +177,7 @@ fn envelope_outlines_are_convex() {
         for n in [90, 450] {
             let p = solve(&design, &options(n));
             assert!(p.satisfied());
+            assert!(diagnostics(&p).closure_convex);
             let poly = polygon(&p).vertices;
             let what = format!("{design:?} N = {n}");
             assert_convex(&poly, &what);
