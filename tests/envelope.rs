@@ -1,0 +1,78 @@
+//! The envelope method (`solver.method: envelope`) through the real binary: its configs check
+//! and build, and the figures the report gives are the rotation-checked ones.
+
+mod common;
+use common::*;
+
+fn report(config: &str) -> serde_json::Value {
+    let o = run_in(&root(), &["check", "--json", config]);
+    assert_eq!(o.status.code(), Some(0), "{config}: {}", stderr(&o));
+    serde_json::from_slice(&o.stdout).expect("json")
+}
+
+fn num(v: &serde_json::Value) -> f64 {
+    v.as_f64().expect("a number")
+}
+
+/// The paper's pins with the envelope method: 0.08347 mm against the paper method's 0.11350.
+#[test]
+fn paper_pins_envelope_figures() {
+    let v = report("configs/envelope-paper-pins.yaml");
+    assert_eq!(v["status"], "satisfied");
+    assert!(
+        (num(&v["e_peak"]) - 0.08347).abs() <= 1e-4,
+        "{}",
+        v["e_peak"]
+    );
+    let rotation = &v["validation"]["rotation"]["peak"]["error"];
+    assert!((num(&v["e_peak"]) - num(rotation)).abs() <= 1e-12);
+    assert_eq!(v["steps"].as_array().expect("steps").len(), 450);
+    let out = stdout(&run_in(
+        &root(),
+        &["check", "configs/envelope-paper-pins.yaml"],
+    ));
+    assert!(out.contains("method envelope"), "{out}");
+    assert!(out.contains("E1              0.0834"), "{out}");
+}
+
+/// The search's winner meets the goal of issue 6: |e_peak| ≤ 0.01 mm at N = 450, outline
+/// radius ≤ 40 mm, |Ey| ≤ 40, and passes validation.
+#[test]
+fn envelope_optimum_meets_the_goal() {
+    let v = report("configs/envelope-optimal.yaml");
+    let e_peak = num(&v["e_peak"]);
+    assert!(e_peak.abs() <= 0.01, "{e_peak}");
+    assert!((e_peak - -0.002103).abs() <= 1e-5, "{e_peak}");
+    // Arc CD (radius l_oc) and Line DA lie inside Arc BC and Arc AB's reach.
+    let radius = v["arc_ab"]
+        .as_array()
+        .expect("arc_ab")
+        .iter()
+        .chain(v["arc_bc"].as_array().expect("arc_bc"))
+        .map(|p| num(&p[0]).hypot(num(&p[1])))
+        .fold(0.0, f64::max);
+    assert!(radius <= 40.0, "{radius}");
+    assert!(num(&v["spec"]["e"][1]).abs() <= 40.0);
+}
+
+#[test]
+fn envelope_builds_every_export() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let cfg = root().join("configs/envelope-optimal.yaml");
+    let o = run_in(
+        dir.path(),
+        &["build", cfg.to_str().expect("path"), "-o", "out"],
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    for ext in ["dxf", "stl", "svg"] {
+        let file = dir
+            .path()
+            .join(format!("out/envelope-optimal/envelope-optimal.{ext}"));
+        assert!(file.is_file(), "{} missing; {}", file.display(), stdout(&o));
+    }
+    assert!(
+        dir.path()
+            .join("out/envelope-optimal/report.json")
+            .is_file()
+    );
+}
