@@ -1,0 +1,3 @@
+- 1
+- 2
+# expect: line 1
