@@ -87,7 +87,8 @@ pub fn write(plates: &Plates, mut w: impl Write) -> Result<(), DxfError> {
 /// Inserts a handle (group 5) after every `0 TABLE / 2 name` head, numbered from `$HANDSEED`
 /// on, and moves `$HANDSEED` past them.
 fn add_table_handles(text: &str) -> Result<String, DxfError> {
-    let lines: Vec<&str> = text.split('\n').collect();
+    let eol = if text.contains("\r\n") { "\r\n" } else { "\n" };
+    let lines: Vec<&str> = text.split(eol).collect();
     let missing = || DxfError::Dxf("no $HANDSEED in the header".to_string());
     let seed_at = lines
         .iter()
@@ -119,7 +120,7 @@ fn add_table_handles(text: &str) -> Result<String, DxfError> {
     }
     // The header comes before the tables: its line index is unchanged.
     out[seed_line] = format!("{next:X}");
-    Ok(out.join("\n"))
+    Ok(out.join(eol))
 }
 
 fn on_layer(layer: &str, specific: EntityType) -> Entity {

@@ -1,0 +1,269 @@
+//! The DXF plates: R2000, millimetres, closed contours on CUT, engravings on ENGRAVE, true
+//! arcs as bulges, chords within the tolerance, kerf compensation, layout and determinism.
+
+mod part_support;
+use dxf::Drawing;
+use dxf::entities::EntityType;
+use dxf::enums::{AcadVersion, Units};
+use part_support::*;
+use pulleygen::design::PartParams;
+use pulleygen::geom::Point2;
+use pulleygen::part::{self, Arc, Contour, Cut, Engrave, Plates, Vertex};
+
+fn sheet(params: &PartParams) -> (pulleygen::part::Part, Plates, Vec<u8>) {
+    let part = paper_part(450, params);
+    let plates = part::plates(&part, "optimal").expect("plates");
+    let mut bytes = Vec::new();
+    pulleygen::export::dxf::write(&plates, &mut bytes).expect("dxf");
+    (part, plates, bytes)
+}
+
+fn load(bytes: &[u8]) -> Drawing {
+    Drawing::load(&mut std::io::Cursor::new(bytes)).expect("readable DXF")
+}
+
+/// The closed LWPOLYLINEs of a drawing as contours, with their layer.
+fn polylines(d: &Drawing) -> Vec<(String, Contour)> {
+    d.entities()
+        .filter_map(|e| match &e.specific {
+            EntityType::LwPolyline(p) => {
+                assert!(p.is_closed(), "open LWPOLYLINE");
+                Some((
+                    e.common.layer.clone(),
+                    Contour {
+                        vertices: p
+                            .vertices
+                            .iter()
+                            .map(|v| Vertex {
+                                point: Point2::new(v.x, v.y),
+                                bulge: v.bulge,
+                            })
+                            .collect(),
+                    },
+                ))
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+#[test]
+fn r2000_millimetres_layers_and_closed_contours() {
+    let (_, plates, bytes) = sheet(&PartParams::default());
+    let d = load(&bytes);
+    assert_eq!(d.header.version, AcadVersion::R2000);
+    assert_eq!(d.header.default_drawing_units, Units::Millimeters);
+    let text = String::from_utf8(bytes.clone()).expect("ascii");
+    assert!(
+        text.contains("$INSUNITS\r\n 70\r\n     4\r\n"),
+        "no $INSUNITS = 4"
+    );
+    // One line ending throughout (the crate writes CRLF).
+    assert_eq!(text.matches('\n').count(), text.matches("\r\n").count());
+    let layers: Vec<String> = d.layers().map(|l| l.name.clone()).collect();
+    assert!(layers.contains(&"CUT".to_string()) && layers.contains(&"ENGRAVE".to_string()));
+    let mut counts = std::collections::BTreeMap::new();
+    for e in d.entities() {
+        let kind = match &e.specific {
+            EntityType::LwPolyline(_) => "LWPOLYLINE",
+            EntityType::Circle(_) => "CIRCLE",
+            EntityType::Line(_) => "LINE",
+            EntityType::Text(_) => "TEXT",
+            other => panic!("unexpected entity {other:?}"),
+        };
+        *counts.entry((kind, e.common.layer.clone())).or_insert(0) += 1;
+    }
+    // Four plates, each an outside contour and a D-flat bore.
+    assert_eq!(counts[&("LWPOLYLINE", "CUT".to_string())], 8);
+    assert!(counts.keys().all(|(k, layer)| match *k {
+        "LWPOLYLINE" | "CIRCLE" => layer == "CUT",
+        _ => layer == "ENGRAVE",
+    }));
+    // Every contour as written is the plate's, vertex for vertex, with no zero-length segment.
+    let written = polylines(&d);
+    let expected: Vec<&Contour> = plates
+        .plates
+        .iter()
+        .flat_map(|p| p.cut.iter())
+        .filter_map(|c| match c {
+            Cut::Contour(c) => Some(c),
+            Cut::Circle { .. } => None,
+        })
+        .collect();
+    assert_eq!(written.len(), expected.len());
+    for ((_, got), want) in written.iter().zip(expected) {
+        assert_eq!(got.len(), want.len());
+        for (a, b) in got.vertices.iter().zip(&want.vertices) {
+            assert!((a.point - b.point).norm() < 1e-9 && (a.bulge - b.bulge).abs() < 1e-12);
+        }
+        for s in got.segments() {
+            assert!(s.chord() > 1e-6, "zero-length segment");
+        }
+        assert!(got.area() > 0.0, "contours run counter-clockwise");
+    }
+}
+
+#[test]
+fn true_arcs_are_bulges_and_chords_stay_within_tolerance() {
+    let params = PartParams::default();
+    let (part, plates, _) = sheet(&params);
+    // The hub is arcs only; the flange has Arc CD's offset and the round joins at B, C and D
+    // (A turns by 6.5°, where the mitre stays within the tolerance); the core has Arc CD's
+    // offset.
+    let outside = |k: usize| match &plates.plates[k].cut[0] {
+        Cut::Contour(c) => c.clone(),
+        Cut::Circle { .. } => panic!("outside is a contour"),
+    };
+    let arcs = |c: &Contour| c.vertices.iter().filter(|v| v.bulge != 0.0).count();
+    assert_eq!(arcs(&outside(0)), outside(0).len());
+    assert_eq!(arcs(&outside(1)), 4, "flange arcs");
+    assert!(arcs(&outside(2)) >= 1);
+    // Distance from the pitch outline of points all along the cut contours (vertices, chord
+    // midpoints and arc midpoints): the offset distance within the chord tolerance.
+    let pitch = part.pitch.flatten(1e-5);
+    let tol = params.chord_tolerance;
+    for (k, want) in [(1, params.flange_height), (2, params.cable_radius())] {
+        let c = outside(k).translated(-plates.plates[k].center.coords);
+        let mut worst: f64 = 0.0;
+        for s in c.segments() {
+            let mids = match s {
+                part::Segment::Line { start, end } => vec![start, start + (end - start) * 0.5],
+                part::Segment::Arc(a) => vec![a.start, a.point_at(0.5)],
+            };
+            for q in mids {
+                worst = worst.max((distance_to(q, &pitch) - want).abs());
+            }
+        }
+        assert!(worst <= tol, "plate {k}: {worst:.6} mm off the offset");
+    }
+}
+
+fn distance_to(q: Point2, poly: &[Point2]) -> f64 {
+    let n = poly.len();
+    (0..n)
+        .map(|i| {
+            let (a, b) = (poly[i], poly[(i + 1) % n]);
+            let ab = b - a;
+            let t = ((q - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
+            (q - (a + ab * t)).norm()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn kerf_moves_outside_contours_out_and_holes_in() {
+    let round = PartParams {
+        bore_d_flat: None,
+        ..PartParams::default()
+    };
+    let kerfed = PartParams { kerf: 0.2, ..round };
+    let (_, plain, _) = sheet(&round);
+    let (_, cut, bytes) = sheet(&kerfed);
+    let d = load(&bytes);
+    let circles: Vec<f64> = d
+        .entities()
+        .filter_map(|e| match &e.specific {
+            EntityType::Circle(c) => Some(c.radius),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(circles.len(), 4, "round bores are CIRCLEs");
+    for r in circles {
+        assert!((r - (2.55 - 0.1)).abs() < 1e-12, "bore radius {r}");
+    }
+    for (a, b) in plain.plates.iter().zip(&cut.plates) {
+        let (Cut::Contour(a), Cut::Contour(b)) = (&a.cut[0], &b.cut[0]) else {
+            panic!("outside contours")
+        };
+        // Growing a convex-ish contour by 0.1 adds about perimeter × 0.1.
+        let perimeter: f64 = a.segments().map(|s| seg_length(&s)).sum();
+        let added = b.area() - a.area();
+        assert!(
+            (added - perimeter * 0.1).abs() < 0.05 * perimeter * 0.1 + 0.04,
+            "added {added} for perimeter {perimeter}"
+        );
+    }
+}
+
+fn seg_length(s: &part::Segment) -> f64 {
+    match s {
+        part::Segment::Line { .. } => s.chord(),
+        part::Segment::Arc(Arc { radius, sweep, .. }) => radius * sweep.abs(),
+    }
+}
+
+#[test]
+fn plates_are_apart_and_engravings_clear_the_cuts() {
+    let (_, plates, _) = sheet(&PartParams::default());
+    let tol = 0.005;
+    let mut previous_right = f64::NEG_INFINITY;
+    for p in &plates.plates {
+        let Cut::Contour(outside) = &p.cut[0] else {
+            panic!("outside is a contour")
+        };
+        let poly = outside.flatten(tol);
+        let bore = match &p.cut[1] {
+            Cut::Contour(c) => c.flatten(tol),
+            Cut::Circle { .. } => panic!("D-flat bore"),
+        };
+        let left = poly.iter().map(|q| q.x).fold(f64::INFINITY, f64::min);
+        let right = poly.iter().map(|q| q.x).fold(f64::NEG_INFINITY, f64::max);
+        assert!(left >= previous_right + 5.0 - 1e-9, "{} overlaps", p.name);
+        previous_right = right;
+        // The bore lies inside the outside contour.
+        assert!(bore.iter().all(|q| inside(*q, &poly)));
+        for e in &p.engrave {
+            match e {
+                Engrave::Line { start, end } => {
+                    for q in [*start, *end, start + (end - start) * 0.5] {
+                        assert!(inside(q, &poly) && !inside(q, &bore), "{}: tick", p.name);
+                        assert!(distance_to(q, &poly) > 0.3 && distance_to(q, &bore) > 0.3);
+                    }
+                }
+                Engrave::Text { at, height, text } => {
+                    let inner = inside(*at, &poly);
+                    // Labels inside the plate stay clear of its edges; others lie off the part.
+                    let half_width = 0.4 * height * text.chars().count() as f64;
+                    let corners =
+                        [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)].map(|(sx, sy)| {
+                            Point2::new(at.x + sx * half_width, at.y + sy * 0.5 * height)
+                        });
+                    if inner {
+                        assert!(
+                            corners
+                                .iter()
+                                .all(|c| inside(*c, &poly) && !inside(*c, &bore))
+                        );
+                    } else {
+                        assert!(corners.iter().all(|c| !inside(*c, &poly)), "{text}");
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Even-odd point in polygon.
+fn inside(q: Point2, poly: &[Point2]) -> bool {
+    let n = poly.len();
+    let mut c = false;
+    for i in 0..n {
+        let (a, b) = (poly[i], poly[(i + 1) % n]);
+        if (a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) * (b.x - a.x) / (b.y - a.y) {
+            c = !c;
+        }
+    }
+    c
+}
+
+#[test]
+fn same_plates_same_bytes() {
+    let (_, _, a) = sheet(&PartParams::default());
+    let (_, _, b) = sheet(&PartParams::default());
+    assert_eq!(a, b);
+    let text = String::from_utf8(a).expect("ascii");
+    assert!(
+        text.contains("$TDCREATE\r\n 40\r\n2451545.0000"),
+        "fixed creation date"
+    );
+}
