@@ -31,7 +31,7 @@ fn walk(a: &Value, b: &Value, path: &str, tol: f64, diff: &mut Diff) {
             );
             let d = (x - y).abs();
             diff.distance(d);
-            if !(d <= tol) {
+            if super::beyond(d, tol) {
                 diff.note(format!("{path}: {x} vs {y} (differs by {d:.3e})"));
             }
         }

@@ -90,6 +90,11 @@ pub fn compare(a: &Path, b: &Path, tol: f64) -> Result<Diff, DiffError> {
     }
 }
 
+/// True when `d` exceeds `tol`; NaN always does.
+fn beyond(d: f64, tol: f64) -> bool {
+    d.is_nan() || d > tol
+}
+
 fn read(path: &Path) -> Result<Vec<u8>, DiffError> {
     std::fs::read(path).map_err(|e| DiffError::Read(path.to_path_buf(), e))
 }

@@ -112,7 +112,7 @@ pub fn compare_sets(a: &[Contour], b: &[Contour], tol: f64, diff: &mut super::Di
         used[j] = true;
         let d = max_distance(&ca.points, &b[j].points);
         diff.distance(d);
-        if !(d <= tol) {
+        if super::beyond(d, tol) {
             diff.note(format!(
                 "{} near ({:.3}, {:.3}): contours differ by {d:.6} mm",
                 ca.label, ka[0], ka[1]

@@ -105,14 +105,14 @@ pub fn compare(pa: &Path, pb: &Path, tol: f64) -> Result<Diff, DiffError> {
     }
     let ((va, area), (vb, _)) = (a.volume_and_area(), b.volume_and_area());
     // A uniform surface shift of `tol` changes the volume by about area·tol.
-    if !((va - vb).abs() <= tol * area.max(1.0)) {
+    if super::beyond((va - vb).abs(), tol * area.max(1.0)) {
         diff.note(format!("volume {va:.4} vs {vb:.4} mm³"));
     }
     let ((la, ha), (lb, hb)) = (a.bounds(), b.bounds());
     let box_d = (0..3)
         .map(|i| (la[i] - lb[i]).abs().max((ha[i] - hb[i]).abs()))
         .fold(0.0, f64::max);
-    if !(box_d <= tol) {
+    if super::beyond(box_d, tol) {
         diff.note(format!(
             "bounding boxes differ by {box_d:.6} mm: {la:?}..{ha:?} vs {lb:?}..{hb:?}"
         ));
@@ -121,7 +121,7 @@ pub fn compare(pa: &Path, pb: &Path, tol: f64) -> Result<Diff, DiffError> {
         (Some(ma), Some(mb)) => {
             let d = one_sided(&a, &mb).max(one_sided(&b, &ma));
             diff.distance(d);
-            if !(d <= tol) {
+            if super::beyond(d, tol) {
                 diff.note(format!("largest vertex distance {d:.6} mm"));
             }
         }

@@ -161,7 +161,7 @@ pub fn compare(a: &Path, b: &Path, tol: f64) -> Result<Diff, DiffError> {
             .map(|(p, q)| (p[0] - q[0]).hypot(p[1] - q[1]))
             .fold(0.0, f64::max);
         diff.distance(d);
-        if !(d <= tol) {
+        if super::beyond(d, tol) {
             diff.note(format!("shape {i} ({ta}): points differ by up to {d:.6}"));
         }
     }
