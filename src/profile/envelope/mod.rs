@@ -54,6 +54,10 @@ use law::{Law, LawPoint, bisect, gauss3};
 /// Δθ/SUBSTEPS that fall between two samples are not seen.
 const SUBSTEPS: usize = 4;
 
+/// Normals of Arc AB's lines stay below ψ_B + HALF_TURN (radians), just short of π, so that
+/// their half-plane intersection is unbounded and its boundary a chain.
+const HALF_TURN: f64 = std::f64::consts::PI - 1e-6;
+
 /// Vertices closer than this are one (mm).
 const MERGE_DISTANCE: f64 = 1e-9;
 
@@ -117,9 +121,10 @@ pub struct Diagnostics {
     pub min_curvature: Option<Curvature>,
     /// Design lines that bound Arc AB, of the N + 1.
     pub lines_used: usize,
-    /// Whether D = (0, −l_OC) of the default closure lies inside every line that bounds Arc AB.
-    /// When it does not, Line DA turns the outline the wrong way at A (the validator reports a
-    /// concave outline): the F cable at the end of the range passes closer to O than D allows.
+    /// Whether the default closure (Line DA to D = (0, −l_OC), then Arc CD) turns the outline the
+    /// right way at A and at D: D lies inside every line that bounds Arc AB and A is not below D.
+    /// When not, the validator reports a concave outline (the F cable at the end of the range
+    /// passes closer to O than D allows, or Arc AB runs below the pulley).
     pub closure_convex: bool,
 }
 
@@ -161,10 +166,7 @@ pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
             .iter()
             .filter(|l| matches!(l.source, Source::Design(_)))
             .count(),
-        closure_convex: bounded
-            .lines
-            .iter()
-            .all(|l| -design.l_oc * l.normal.sin() <= l.p + MERGE_DISTANCE),
+        closure_convex: closure_convex(&bounded, &arc_ab, design.l_oc),
     };
     Profile {
         design: *design,
@@ -350,7 +352,9 @@ fn lines(law: &Law, samples: &Samples, n: usize) -> ProfileLines {
     for j in 0..=n {
         let at = samples.at_step(j);
         let normal = at.body_normal();
-        if normal > last {
+        // Past ψ_B + π the half-planes would close the region (the F cable would wrap more than
+        // half the pulley, only for joint ranges well past 90°): such lines are left out.
+        if normal > last && normal < psi_b + HALF_TURN {
             lines.push(Line {
                 normal,
                 p: at.p,
@@ -359,7 +363,7 @@ fn lines(law: &Law, samples: &Samples, n: usize) -> ProfileLines {
             last = normal;
         }
     }
-    if e_max_normal > psi_b {
+    if e_max_normal > psi_b && e_max_normal < psi_b + HALF_TURN {
         let limit = through_b(e_max_normal, Source::ELimitAtB);
         let at = lines.partition_point(|l| l.normal < limit.normal);
         match lines.get(at) {
@@ -399,6 +403,15 @@ fn arc_ab(chain: &chain::Chain, b: Point2, range: f64) -> Vec<Point2> {
         }
     }
     out
+}
+
+/// See `Diagnostics::closure_convex`.
+fn closure_convex(chain: &chain::Chain, arc_ab: &[Point2], l_oc: f64) -> bool {
+    let d_inside = chain
+        .lines
+        .iter()
+        .all(|l| -l_oc * l.normal.sin() <= l.p + MERGE_DISTANCE);
+    d_inside && arc_ab.last().is_none_or(|a| a.y >= -l_oc)
 }
 
 /// Vertices that join lines other than two consecutive design lines.
