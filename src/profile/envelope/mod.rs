@@ -2,37 +2,48 @@
 //! cancels the joint pulley's lengthening, up to a limit that can be computed.
 //!
 //! Takes a `Design` and `SolverOptions`; gives a `Profile` (`solve`) or its `Summary`
-//! (`evaluate`, for the search). Arc BC and the pins are the paper's (ALGORITHM.md); only Arc AB
-//! differs.
+//! (`evaluate`, for the search). Arc BC (discretised into N segments exactly as for the paper's
+//! method) and the pins are the paper's (ALGORITHM.md); only Arc AB differs.
 //!
-//! **The law.** A convex pulley turning clockwise by θ changes the length of the cable route
-//! F → pulley → E at dL/dθ = p_F − p_E, where p_F and p_E are the distances from O of the free
-//! cable lines on the F and E sides; with the joint pulley's r1 per radian the length error grows
-//! at r1 + p_F − p_E. Exact compensation is p_F = p_E − r1. The F line cannot come closer to O
-//! than p_low, the tangent from F to Arc BC (below it the cable would cut B or Arc BC), so the
-//! design line is p = max(p_E − r1, p_low) (`law`). Where p_low wins the law is *forced* and the
-//! error grows at p_low − p_E + r1; its integral over the range, E1, cannot be avoided by any
-//! convex Arc AB while the error is still rising from zero (for a forced interval that starts at
-//! θ = 0, as on the paper's optimum, E1 is a lower bound on e_peak).
+//! **The law** (`law`). A convex pulley turning clockwise by θ changes the length of the cable
+//! route F → pulley → E at dL/dθ = p_F − p_E, where p_F and p_E are the distances from O of the
+//! free cable lines on the F and E sides; with the joint pulley's r1 per radian the length error
+//! grows at r1 + p_F − p_E. Exact compensation is p_F = p_E − r1. The F line cannot come closer to
+//! O than p_low, the tangent from F to Arc BC (below it the cable would cut B or Arc BC), so the
+//! design line is p = max(p_E − r1, p_low). Both tangents are taken to Arc BC *as exported* (the
+//! N-segment polyline), so that the law describes the part that is cut; the continuous arc
+//! (`support`) gives ψ_B, the tangent at B, and the curvature diagnostic. Where p_low wins the law
+//! is *forced* and the error grows at p_low − p_E + r1; its integral over the range is E1. Where
+//! the design line's body normal is below ψ_B the law is *blocked*: the F cable then lies on B or
+//! Arc BC whatever Arc AB is (and the validator reports it); where p_E − r1 > |F| it is
+//! *unreachable*. E1 cannot be avoided by any convex Arc AB while the error still rises from zero:
+//! for a forced interval that starts at θ = 0, as on the paper's optimum, E1 ≤ e_peak.
 //!
-//! **The profile.** The design lines of the joint angles θ_j = j·Θ/N (j = 0 … N), turned into
-//! the body frame, bound Arc AB as the boundary of their half-plane intersection (`chain`), so
-//! the outline is convex by construction. Lines whose body normal does not increase, or is below
-//! ψ_B (they would lie on Arc BC), are left out; the tangent of Arc BC at B and, when the E-side
-//! cable turns past ψ_B, a line through B at its largest normal (so that the E cable leaves from
-//! B, never from Arc AB) are added. `arc_ab` holds the polygon's vertices after B, in order from
-//! B towards A; **A** is the point where the last design line (θ = Θ) meets the ray from O at
-//! polar angle π/2 + Θ (on −x for Θ = 90°, where the paper's A is), or the last vertex when that
-//! lies beyond the ray already. The closure (`outline::close`) joins A to D as for the paper.
+//! **The profile** (`chain`). The design lines of the joint angles θ_j = j·Θ/N (j = 0 … N), turned
+//! into the body frame, bound Arc AB as the boundary of their half-plane intersection, so Arc AB
+//! is convex and meets Arc BC convexly at B by construction. Lines whose body normal does not
+//! increase, is below ψ_B (they would lie on Arc BC) or reaches ψ_B + π are left out; the tangent
+//! of Arc BC at B and, when the E-side cable turns past ψ_B, a line through B at its largest
+//! normal (so that the E cable leaves from B, never from Arc AB) are added. Where the law asks for
+//! a curve of negative radius of curvature the intersection cuts lines away and leaves a corner;
+//! the F cable then bears on the corner and the error departs from the law (the rotation check
+//! shows by how much). `arc_ab` holds the polygon's vertices after B (B itself is not repeated),
+//! in order from B towards A, so its length is not N. **A** is the point where the last design
+//! line (θ = Θ) meets the ray from O at polar angle π/2 + Θ (on −x for Θ = 90°, where the paper's
+//! A is), or the last vertex when that lies beyond the ray already; the F cable at θ = Θ runs
+//! along the last line into A. The closure (`outline::close`) joins A to D as for the paper;
+//! `Diagnostics::closure_convex` says whether that keeps the outline convex.
 //!
-//! **The error figures.** `steps[n].e_n` and `e_t` and the summary's `errors` are the *design*
-//! law's figures: the integral of r1 + p − p_E over each step (zero where unforced). The polygon
-//! (discretised Arc BC, N + 1 tangent lines) differs from the law by O(Δθ²); the figure to report
-//! is the independent rotation check of the as-exported outline, which the caller puts in place
-//! of `summary.errors`. `Step::y` is the y value at x = 0 of the F cable's design line, `b_l` that
-//! of the lowest admissible line (p_low); `b_u` and `l_opcp` have no meaning here and are NaN;
-//! `bound` is None; `q_index` is the Arc BC index nearest the E contact. `Profile::envelope` holds
-//! the diagnostics (forced intervals, E1, corners, curvature).
+//! **The error figures.** `steps[n].e_n` and `e_t` and the summary's `errors` are the *design
+//! law's* figures: the integral of r1 + p − p_E over each step (zero where free). They do not see
+//! the lines the intersection cuts away, nor the polygon's O(Δθ²) departure between lines, so they
+//! are only the construction's prediction: the figure to report is the independent rotation check
+//! of the as-exported outline, which the caller (`pipeline::analyse`) puts in place of
+//! `summary.errors`, and which a search must rank by. `Step::y` is the y value at x = 0 of the F
+//! cable's line, `b_l` that of the lowest admissible line (p_low); `b_u` and `l_opcp` have no
+//! meaning here and are NaN (null in JSON); `bound` is None; `q_index` is the Arc BC index of the
+//! E contact. `Profile::envelope` holds the diagnostics (forced, blocked and unreachable
+//! intervals, E1, where the E cable leaves from C or B, corners, curvature, closure).
 
 mod chain;
 mod law;
