@@ -337,6 +337,29 @@ pub fn polygon_area(points: &[Point2]) -> f64 {
         .sum()
 }
 
+/// Distance from O to the nearest edge of a closed polygon; negative when O lies outside it,
+/// so that "fits within r of O" is `clearance(poly) > r`.
+pub fn clearance(points: &[Point2]) -> f64 {
+    let n = points.len();
+    let mut inside = false;
+    let mut nearest = f64::INFINITY;
+    for i in 0..n {
+        let (a, b) = (points[i], points[(i + 1) % n]);
+        if (a.y > 0.0) != (b.y > 0.0) && 0.0 < a.x + (0.0 - a.y) * (b.x - a.x) / (b.y - a.y) {
+            inside = !inside;
+        }
+        let ab = b - a;
+        let len2 = ab.norm_squared();
+        let t = if len2 > 0.0 {
+            (-(a.coords.dot(&ab)) / len2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        nearest = nearest.min((a + ab * t).coords.norm());
+    }
+    if inside { nearest } else { -nearest }
+}
+
 /// Axis-aligned bounds (min, max) of a set of points; `None` when empty.
 pub fn bounds(points: &[Point2]) -> Option<(Point2, Point2)> {
     let first = *points.first()?;

@@ -156,12 +156,7 @@ pub fn build(outline: &Outline, params: &PartParams) -> Result<Part, PartError> 
         flat_depth: params.bore_d_flat,
         flat_angle: SET_SCREW_ANGLE,
     };
-    let nearest = |c: &Contour| {
-        c.flatten(tol)
-            .iter()
-            .map(|p| p.coords.norm())
-            .fold(f64::INFINITY, f64::min)
-    };
+    let nearest = |c: &Contour| contour::clearance(&c.flatten(tol));
     let fits = |what, size: f64, inside, room: f64| {
         if size < room {
             Ok(())
@@ -369,5 +364,29 @@ mod tests {
             ]
         );
         assert_near!(part.height(), 7.0 + 2.0 + 1.5 + 2.0, 1e-12);
+    }
+
+    #[test]
+    fn unsatisfied_profile_is_refused_with_a_reason() {
+        // A set that fails at step 1 closes with A = B: Line DA runs along the y axis through
+        // O, so neither the bore nor the hub fits inside the plates.
+        let design = Design {
+            dc: -0.2,
+            ..Design::paper_optimum()
+        };
+        let p = profile::solve(&design, &SolverOptions::default());
+        assert!(!p.satisfied());
+        let err = build(&outline::close(&p), &PartParams::default()).expect_err("refused");
+        assert!(matches!(err, PartError::DoesNotFit { .. }), "{err}");
+        // Other satisfied designs make parts.
+        for dc in [-0.15, -0.12] {
+            let design = Design {
+                dc,
+                ..Design::paper_optimum()
+            };
+            let p = profile::solve(&design, &SolverOptions::default());
+            let part = build(&outline::close(&p), &PartParams::default()).expect("part");
+            assert!(solid(&part).expect("solid").volume() > 0.0);
+        }
     }
 }

@@ -8,7 +8,7 @@
 //! (radial ticks inside the edge on +x and +y, to line the plates up when stacking), and the
 //! plate's name and thickness, inside the plate where it fits, else below it on the sheet.
 
-use super::contour::{Contour, bounds, polygon_area};
+use super::contour::{Contour, bounds, clearance, polygon_area};
 use super::offset::offset;
 use super::{LayerKind, Part, PartError};
 use crate::geom::{Point2, Vec2};
@@ -144,7 +144,7 @@ fn layout(
         Cut::Circle { radius, .. } => *radius,
         Cut::Contour(_) => part.bore.radius,
     };
-    let room = nearest_radius(&poly);
+    let room = clearance(&poly);
     let mut engrave = Vec::new();
     // Centre cross: ticks from just outside the bore, as long as the material allows.
     let (t0, t1) = (bore_radius + CLEAR, (bore_radius + 2.0).min(room - CLEAR));
@@ -189,19 +189,6 @@ fn layout(
         engrave,
         bounds: (lo, hi),
     }
-}
-
-/// Smallest distance from O to the polygon's edges.
-fn nearest_radius(poly: &[Point2]) -> f64 {
-    let n = poly.len();
-    (0..n)
-        .map(|i| {
-            let (a, b) = (poly[i], poly[(i + 1) % n]);
-            let ab = b - a;
-            let t = (-(a.coords.dot(&ab)) / ab.norm_squared()).clamp(0.0, 1.0);
-            (a + ab * t).coords.norm()
-        })
-        .fold(f64::INFINITY, f64::min)
 }
 
 /// Distance from O to the polygon along direction `u` (the farthest crossing).
