@@ -206,7 +206,7 @@ impl Problem<'_> {
                 value = m.f;
                 best = self.evaluate(&self.set_at(&from.set, &u)).0;
             }
-            if !(gain > 1e-12) || shrink < 1e-3 {
+            if gain.is_nan() || gain <= 1e-12 || shrink < 1e-3 {
                 break;
             }
             shrink *= 0.25;

@@ -184,17 +184,11 @@ fn stand_in_base() -> Spec {
 }
 
 fn build(raw: &RawSearch, base: &Spec, c: &mut Checker) -> SearchSpec {
-    if raw.stages.value.is_empty() {
-        c.report(
-            "search.stages",
-            Some(&raw.stages.referenced),
-            "[]",
-            "at least one stage",
-        );
+    if raw.stages.is_empty() {
+        c.report("search.stages", None, "[]", "at least one stage");
     }
     let stages: Vec<StageSpec> = raw
         .stages
-        .value
         .iter()
         .enumerate()
         .map(|(i, s)| stage(i, s, base, c))
@@ -441,7 +435,7 @@ fn filter(at: &str, raw: &RawFilter, c: &mut Checker) -> Filter {
                 c.report(
                     &path,
                     Some(&b.referenced),
-                    format!("{{min: {min:?}, max: {max:?}}}"),
+                    bounds_text(min, max),
                     "{min: a, max: b} with finite a ≤ b (either may be left out, not both)",
                 );
             }
@@ -449,6 +443,15 @@ fn filter(at: &str, raw: &RawFilter, c: &mut Checker) -> Filter {
         }
     }
     f
+}
+
+/// `{min: a, max: b}` as written (absent keys left out).
+fn bounds_text(min: Option<f64>, max: Option<f64>) -> String {
+    let parts: Vec<String> = [("min", min), ("max", max)]
+        .iter()
+        .filter_map(|(k, v)| v.map(|v| format!("{k}: {v}")))
+        .collect();
+    format!("{{{}}}", parts.join(", "))
 }
 
 fn refine(raw: &RawRefine, c: &mut Checker) -> RefineSpec {
@@ -576,7 +579,7 @@ impl RawSearchSpec {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawSearch {
-    pub stages: Spanned<Vec<RawStage>>,
+    pub stages: Vec<RawStage>,
     #[serde(default)]
     pub refine: Option<RawRefine>,
     #[serde(default)]
@@ -635,7 +638,7 @@ impl RawGrid {
 #[derive(Debug, Deserialize)]
 #[serde(
     untagged,
-    expecting = "a number, {range: [min, max], step: s}, {range: previous, step: s} or (for ex) l_oc"
+    expecting = "expected a number, {range: [min, max], step: s}, {range: previous, step: s} (no other keys) or, for ex only, l_oc"
 )]
 pub enum RawAxis {
     Fixed(f64),

@@ -178,7 +178,8 @@ pub fn run_all(
     Ok(out)
 }
 
-fn run_one(
+/// Runs stage `index` (0-based) of `spec` with the ranges the stage before passed on.
+pub fn run_one(
     spec: &SearchSpec,
     index: usize,
     stage: &StageSpec,

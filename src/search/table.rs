@@ -5,7 +5,7 @@
 //! do not depend on the thread count.
 
 use super::stage::{Evaluated, StageResult};
-use super::{Param, ParamSet, ParetoFront};
+use super::{PARAM_COUNT, Param, ParamSet, ParetoFront};
 use rayon::prelude::*;
 use std::fmt::Write as _;
 use std::io::{self, Write};
@@ -28,13 +28,14 @@ pub fn write_stage(stage: &StageResult, out: &mut impl Write) -> io::Result<()> 
 
 /// The stage's table as bytes.
 pub fn stage_bytes(stage: &StageResult) -> Vec<u8> {
+    let columns = Columns::of(stage);
     let parts: Vec<String> = stage
         .sets
         .par_chunks(ROWS_PER_TASK)
         .map(|rows| {
             let mut s = String::with_capacity(rows.len() * 112);
             for e in rows {
-                stage_row(e, &mut s);
+                stage_row(&columns, e, &mut s);
             }
             s
         })
@@ -48,8 +49,41 @@ pub fn stage_bytes(stage: &StageResult) -> Vec<u8> {
     bytes
 }
 
-fn stage_row(e: &Evaluated, s: &mut String) {
-    params(&e.set, s);
+/// Each parameter's grid values already formatted: a grid has few values per parameter.
+struct Columns {
+    values: [Vec<(u64, String)>; PARAM_COUNT],
+}
+
+impl Columns {
+    fn of(stage: &StageResult) -> Self {
+        let format = |values: &[f64]| {
+            values
+                .iter()
+                .map(|&v| {
+                    let mut s = String::new();
+                    param(v, &mut s);
+                    (v.to_bits(), s)
+                })
+                .collect()
+        };
+        let l_oc = stage.axes[Param::LOc.index()].values().unwrap_or(&[]);
+        Columns {
+            values: Param::ALL.map(|p| format(stage.axes[p.index()].values().unwrap_or(l_oc))),
+        }
+    }
+
+    fn write(&self, set: &ParamSet, s: &mut String) {
+        for (column, v) in self.values.iter().zip(set.0) {
+            match column.iter().find(|(bits, _)| *bits == v.to_bits()) {
+                Some((_, text)) => s.push_str(text),
+                None => param(v, s),
+            }
+        }
+    }
+}
+
+fn stage_row(columns: &Columns, e: &Evaluated, s: &mut String) {
+    columns.write(&e.set, s);
     match e.failure {
         None => s.push_str("satisfied,,,"),
         Some(f) => {
@@ -92,9 +126,14 @@ pub fn write_pareto(front: &ParetoFront, out: &mut impl Write) -> io::Result<()>
 /// The seven parameters, each followed by a comma.
 fn params(set: &ParamSet, s: &mut String) {
     for v in set.0 {
-        let v = if v == 0.0 { 0.0 } else { v };
-        let _ = write!(s, "{v},");
+        param(v, s);
     }
+}
+
+/// A parameter in shortest round-trip form (−0 as 0), followed by a comma.
+fn param(v: f64, s: &mut String) {
+    let v = if v == 0.0 { 0.0 } else { v };
+    let _ = write!(s, "{v},");
 }
 
 /// Nine decimals, −0 as 0.
@@ -138,7 +177,10 @@ mod tests {
             }),
         };
         let mut s = String::new();
-        stage_row(&e, &mut s);
+        let columns = Columns {
+            values: std::array::from_fn(|_| Vec::new()),
+        };
+        stage_row(&columns, &e, &mut s);
         assert_eq!(
             s,
             "-45,2,36,-20,36,-0.09,13,unsatisfied,7,bounds,-0.200000000,0.100000000,0.000000000\n"

@@ -99,8 +99,10 @@ fn num(v: f64) -> String {
     format!("{v}")
 }
 
+/// A size that may be absent: 0 means none. (`null` would not do: the loader reads a `null`
+/// there as a missing key and puts the default back.)
 fn optional(v: Option<f64>) -> String {
-    v.map_or_else(|| "null".to_string(), num)
+    v.map_or_else(|| "0".to_string(), num)
 }
 
 /// Degrees of `range`, rounded to 1e−9 if that converts back to the same radians.
