@@ -15,9 +15,10 @@ fn solve(c: &mut Criterion) {
         c.bench_function(&format!("solve paper optimum N={n} (full profile)"), |b| {
             b.iter(|| profile::solve(black_box(&design), black_box(&options)))
         });
-        c.bench_function(&format!("evaluate paper optimum N={n} (summary only)"), |b| {
-            b.iter(|| profile::evaluate(black_box(&design), black_box(&options)))
-        });
+        c.bench_function(
+            &format!("evaluate paper optimum N={n} (summary only)"),
+            |b| b.iter(|| profile::evaluate(black_box(&design), black_box(&options))),
+        );
     }
 }
 
