@@ -120,7 +120,7 @@ fn true_arcs_are_bulges_and_chords_stay_within_tolerance() {
     assert!(arcs(&outside(2)) >= 1);
     // Distance from the pitch outline of points all along the cut contours (vertices, chord
     // midpoints and arc midpoints): the offset distance within the chord tolerance.
-    let pitch = part.pitch.flatten(1e-5);
+    let pitch = part.pitch.flatten(1e-4);
     let tol = params.chord_tolerance;
     for (k, want) in [(1, params.flange_height), (2, params.cable_radius())] {
         let c = outside(k).translated(-plates.plates[k].center.coords);

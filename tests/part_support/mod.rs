@@ -81,16 +81,25 @@ pub fn independent_volume(part: &Part) -> f64 {
     let d = Vec2::new(screw.angle.cos(), screw.angle.sin());
     let t = Vec2::new(-d.y, d.x);
     let hub = part.hub_contour.flatten(tol);
-    let reach = |poly: &[Point2], w: f64| {
+    // Edges of a polygon on the hole's side that reach into the window |w| ≤ ρ, as (s, w)
+    // pairs; the wall along d at offset w is the farthest crossing.
+    let window_edges = |poly: &[Point2]| -> Vec<((f64, f64), (f64, f64))> {
         let n = poly.len();
+        let sw = |p: Point2| (p.coords.dot(&d), p.coords.dot(&t));
         (0..n)
-            .filter_map(|i| {
-                let (a, b) = (poly[i], poly[(i + 1) % n]);
-                let (wa, wb) = (a.coords.dot(&t), b.coords.dot(&t));
-                ((wa - w) * (wb - w) <= 0.0 && wa != wb).then(|| {
-                    let p = a + (b - a) * ((w - wa) / (wb - wa));
-                    p.coords.dot(&d)
-                })
+            .map(|i| (sw(poly[i]), sw(poly[(i + 1) % n])))
+            .filter(|(a, b)| {
+                (a.0 > 0.0 || b.0 > 0.0) && a.1.min(b.1) <= rho && a.1.max(b.1) >= -rho
+            })
+            .collect()
+    };
+    let (hub_edges, bore_edges) = (window_edges(&hub), window_edges(&bore));
+    let reach = |edges: &[((f64, f64), (f64, f64))], w: f64| {
+        edges
+            .iter()
+            .filter_map(|&((sa, wa), (sb, wb))| {
+                ((wa - w) * (wb - w) <= 0.0 && wa != wb)
+                    .then(|| sa + (sb - sa) * ((w - wa) / (wb - wa)))
             })
             .fold(0.0, f64::max)
     };
@@ -99,7 +108,7 @@ pub fn independent_volume(part: &Part) -> f64 {
     let hole: f64 = (0..samples)
         .map(|k| {
             let w = -rho + (k as f64 + 0.5) * dw;
-            2.0 * half_height(w) * (reach(&hub, w) - reach(&bore, w)) * dw
+            2.0 * half_height(w) * (reach(&hub_edges, w) - reach(&bore_edges, w)) * dw
         })
         .sum();
     layers - hole
