@@ -81,26 +81,24 @@ pub fn independent_volume(part: &Part) -> f64 {
     let d = Vec2::new(screw.angle.cos(), screw.angle.sin());
     let t = Vec2::new(-d.y, d.x);
     let hub = part.hub_contour.flatten(tol);
-    // Edges of a polygon on the hole's side that reach into the window |w| ≤ ρ, as (s, w)
-    // pairs; the wall along d at offset w is the farthest crossing.
-    let window_edges = |poly: &[Point2]| -> Vec<((f64, f64), (f64, f64))> {
+    // Edges of a polygon on the hole's side that reach into the window |w| ≤ ρ, in (s, w);
+    // the wall along d at offset w is the farthest crossing.
+    let window_edges = |poly: &[Point2]| -> Vec<[(f64, f64); 2]> {
         let n = poly.len();
         let sw = |p: Point2| (p.coords.dot(&d), p.coords.dot(&t));
         (0..n)
-            .map(|i| (sw(poly[i]), sw(poly[(i + 1) % n])))
-            .filter(|(a, b)| {
+            .map(|i| [sw(poly[i]), sw(poly[(i + 1) % n])])
+            .filter(|[a, b]| {
                 (a.0 > 0.0 || b.0 > 0.0) && a.1.min(b.1) <= rho && a.1.max(b.1) >= -rho
             })
             .collect()
     };
     let (hub_edges, bore_edges) = (window_edges(&hub), window_edges(&bore));
-    let reach = |edges: &[((f64, f64), (f64, f64))], w: f64| {
+    let reach = |edges: &[[(f64, f64); 2]], w: f64| {
         edges
             .iter()
-            .filter_map(|&((sa, wa), (sb, wb))| {
-                ((wa - w) * (wb - w) <= 0.0 && wa != wb)
-                    .then(|| sa + (sb - sa) * ((w - wa) / (wb - wa)))
-            })
+            .filter(|[(_, wa), (_, wb)]| (wa - w) * (wb - w) <= 0.0 && wa != wb)
+            .map(|[(sa, wa), (sb, wb)]| sa + (sb - sa) * ((w - wa) / (wb - wa)))
             .fold(0.0, f64::max)
     };
     let samples = 40_000;
