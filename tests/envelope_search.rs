@@ -143,3 +143,56 @@ fn explore_fine() {
         ),
     );
 }
+
+/// The envelope against the paper's method on the paper's wide grid (N = 90): how often the
+/// rotation-checked envelope beats the paper's e_peak on the sets that method satisfies.
+#[test]
+#[ignore]
+fn against_the_paper() {
+    let sets = grid(
+        &steps(-100.0, -45.0, 5.0),
+        &steps(0.0, 10.0, 2.0),
+        &steps(-40.0, -10.0, 5.0),
+        &steps(20.0, 40.0, 2.0),
+        &steps(-0.2, 0.0, 0.05),
+    );
+    let paper = SolverOptions {
+        steps: 90,
+        ..SolverOptions::default()
+    };
+    let rows: Vec<(f64, f64, bool)> = sets[..if std::env::var("QUICK").is_ok() {
+        0
+    } else {
+        sets.len()
+    }]
+        .par_iter()
+        .filter_map(|d| {
+            let s = profile::evaluate(d, &paper);
+            s.satisfied().then(|| {
+                let (e, _, ok, _) = checked(d, 90);
+                (s.errors.e_peak, e, ok)
+            })
+        })
+        .collect();
+    let better = rows.iter().filter(|r| r.1.abs() < r.0.abs()).count();
+    let better_valid = rows.iter().filter(|r| r.2 && r.1.abs() < r.0.abs()).count();
+    println!(
+        "paper satisfies {} sets; the envelope is better on {better} ({better_valid} of them pass validation)",
+        rows.len()
+    );
+    let start = std::time::Instant::now();
+    for _ in 0..20 {
+        std::hint::black_box(profile::solve(&Design::paper_optimum(), &options(450)));
+    }
+    println!("solve N = 450: {:?} each", start.elapsed() / 20);
+    let start = std::time::Instant::now();
+    for _ in 0..20 {
+        std::hint::black_box(profile::evaluate(&Design::paper_optimum(), &options(90)));
+    }
+    println!("evaluate N = 90: {:?} each", start.elapsed() / 20);
+    let start = std::time::Instant::now();
+    for _ in 0..20 {
+        std::hint::black_box(profile::evaluate(&Design::paper_optimum(), &options(450)));
+    }
+    println!("evaluate N = 450: {:?} each", start.elapsed() / 20);
+}

@@ -222,36 +222,75 @@ impl ArcSupport {
 
 /// The exported Arc BC (the polyline R_0 = C … R_N = B of `ArcBc`) with O, as a support body:
 /// the tangents here are those of the part as it is cut, not of the continuous arc.
+///
+/// C … B, O is a convex polygon (O lies behind the arc). Seen from a pin outside it, the
+/// direction to its vertices, taken round the polygon, turns one way up to one tangent vertex and
+/// back to the other, so each tangent vertex is found by walking round from the last one found
+/// (kept per side in a `Cell`) while a neighbour is strictly more extreme.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ArcPolygon {
     points: Vec<Point2>,
+    /// Last extreme index found, for the clockwise (E) and counter-clockwise (F) sides.
+    hints: [std::cell::Cell<usize>; 2],
 }
 
 impl ArcPolygon {
     pub fn new(points: &[Point2]) -> Self {
+        let mut points = points.to_vec();
+        points.push(Point2::origin());
         ArcPolygon {
-            points: points.to_vec(),
+            points,
+            hints: Default::default(),
         }
     }
 
-    fn touch(&self, index: Option<usize>) -> Touch {
-        let n = self.points.len().saturating_sub(1);
+    /// Index of O (after the arc's points).
+    fn axis(&self) -> usize {
+        self.points.len() - 1
+    }
+
+    fn touch(&self, index: usize) -> Touch {
+        let n = self.axis() - 1;
         match index {
-            None => Touch::Axis,
-            Some(0) => Touch::CornerC,
-            Some(j) if j >= n => Touch::CornerB,
-            Some(j) => Touch::Arc(FRAC_PI_2 * j as f64 / n as f64),
+            0 => Touch::CornerC,
+            j if j == n => Touch::CornerB,
+            j if j > n => Touch::Axis,
+            j => Touch::Arc(FRAC_PI_2 * j as f64 / n as f64),
         }
     }
 
-    /// The candidate (vertex index, or `None` for O) that is extreme as seen from `pin` (body
-    /// frame): the most counter-clockwise when `ccw`, else the most clockwise.
-    fn extreme(&self, pin: Point2, ccw: bool) -> (Option<usize>, Point2) {
-        let mut best = (None, Point2::origin());
+    /// The vertex that is extreme as seen from `pin` (body frame): the most counter-clockwise
+    /// when `ccw`, else the most clockwise.
+    fn extreme(&self, pin: Point2, ccw: bool) -> usize {
+        let beats = |best: usize, v: usize| {
+            let turn = crate::geom::cross(self.points[best] - pin, self.points[v] - pin);
+            if ccw { turn > 0.0 } else { turn < 0.0 }
+        };
+        let len = self.points.len();
+        let hint = &self.hints[usize::from(ccw)];
+        let mut j = hint.get() % len;
+        for _ in 0..len {
+            let (next, prev) = ((j + 1) % len, (j + len - 1) % len);
+            if beats(j, next) {
+                j = next;
+            } else if beats(j, prev) {
+                j = prev;
+            } else {
+                break;
+            }
+        }
+        hint.set(j);
+        j
+    }
+
+    /// The extreme by a full scan (what the walk must find).
+    #[cfg(test)]
+    fn extreme_by_scan(&self, pin: Point2, ccw: bool) -> usize {
+        let mut best = self.axis();
         for (j, &v) in self.points.iter().enumerate() {
-            let turn = crate::geom::cross(best.1 - pin, v - pin);
+            let turn = crate::geom::cross(self.points[best] - pin, v - pin);
             if (ccw && turn > 0.0) || (!ccw && turn < 0.0) {
-                best = (Some(j), v);
+                best = j;
             }
         }
         best
@@ -261,7 +300,8 @@ impl ArcPolygon {
     /// the side `ccw`; its normal is given within π of `near`.
     fn tangent(&self, pin: Point2, theta: f64, ccw: bool, near: f64) -> Option<Tangent> {
         let body_pin = crate::geom::rot_ccw(pin, theta);
-        let (index, q) = self.extreme(body_pin, ccw);
+        let index = self.extreme(body_pin, ccw);
+        let q = self.points[index];
         let d = q - body_pin;
         let len = d.norm();
         if len.is_nan() || len <= 0.0 {
@@ -353,5 +393,35 @@ mod tests {
         let b = s.b();
         let fb = b - d.f;
         assert_near!(f.p, (d.f.x * fb.y - d.f.y * fb.x).abs() / fb.norm(), 1e-12);
+    }
+
+    /// The walk from the last tangent point finds the tangent line of a full scan, for pins and
+    /// angles in any order.
+    #[test]
+    fn polygon_walk_matches_full_scan() {
+        for dc in [-0.09, 0.0, -0.2] {
+            let design = Design {
+                dc,
+                ..Design::paper_optimum()
+            };
+            let arc = crate::profile::ArcBc::new(&design, 90);
+            let poly = ArcPolygon::new(&arc.points);
+            for i in [0usize, 17, 3, 89, 45, 90, 1, 60, 33] {
+                let theta = i as f64 * FRAC_PI_2 / 90.0;
+                for (pin, ccw) in [(design.e, false), (design.f, true)] {
+                    let body = crate::geom::rot_ccw(pin, theta);
+                    let (walk, scan) = (
+                        poly.points[poly.extreme(body, ccw)],
+                        poly.points[poly.extreme_by_scan(body, ccw)],
+                    );
+                    let t = crate::geom::cross(walk - body, scan - body);
+                    assert!(
+                        t.abs() <= 1e-9,
+                        "dc {dc}, θ {theta}, ccw {ccw}: {walk:?} vs {scan:?}, pin {body:?}, hints {:?}",
+                        poly.hints
+                    );
+                }
+            }
+        }
     }
 }
