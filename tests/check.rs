@@ -165,6 +165,41 @@ fn bad_spec_corpus_exits_2_naming_file_key_and_location_and_writes_nothing() {
     }
 }
 
+/// Every search spec under tests/bad-search/ exits 2 for `optimize`, naming the file and the
+/// key, and writes nothing.
+#[test]
+fn bad_search_corpus_exits_2_and_writes_nothing() {
+    let mut specs: Vec<_> = std::fs::read_dir(root().join("tests/bad-search"))
+        .expect("tests/bad-search")
+        .map(|e| e.expect("entry").path())
+        .collect();
+    specs.sort();
+    assert!(specs.len() >= 10, "only {} bad search specs", specs.len());
+    let dir = tempfile::tempdir().expect("tmp");
+    for spec in specs {
+        let needles = expectations(&spec);
+        let name = spec
+            .file_name()
+            .expect("name")
+            .to_string_lossy()
+            .into_owned();
+        let o = run_in(
+            dir.path(),
+            &["optimize", spec.to_str().expect("utf8"), "-o", "out"],
+        );
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{name}: {err}");
+        assert!(err.contains(&name), "{name} does not name the file: {err}");
+        for n in &needles {
+            assert!(err.contains(n.as_str()), "{name}: {n:?} missing in: {err}");
+        }
+        assert!(
+            !dir.path().join("out").exists(),
+            "{name}: optimize wrote output"
+        );
+    }
+}
+
 #[test]
 fn binary_and_missing_files_are_refused() {
     let dir = tempfile::tempdir().expect("tmp");

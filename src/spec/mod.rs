@@ -96,11 +96,22 @@ pub fn parse_yaml<T: DeserializeOwned>(text: &str, file: &Path) -> Result<T, Spe
 
 /// Drops the `.value` segments that `Spanned` adds and the `?` of unnamed positions.
 fn clean_path(path: &str) -> String {
-    let kept: Vec<&str> = path
-        .split('.')
-        .filter(|s| *s != "value" && *s != "?" && !s.is_empty())
-        .collect();
-    kept.join(".")
+    let mut out = String::new();
+    // `Spanned` shows up as a `value` segment, or as `value[3]` on a spanned list.
+    for seg in path.split('.') {
+        let index = seg.strip_prefix("value").filter(|r| r.starts_with('['));
+        match index {
+            Some(idx) => out.push_str(idx),
+            None if seg == "value" || seg == "?" || seg.is_empty() => {}
+            None => {
+                if !out.is_empty() {
+                    out.push('.');
+                }
+                out.push_str(seg);
+            }
+        }
+    }
+    out
 }
 
 /// The first line of a serde-saphyr message without its own location prefix.
@@ -578,5 +589,18 @@ impl Checker {
             );
         }
         Point2::new(xy[0], xy[1])
+    }
+}
+
+#[cfg(test)]
+mod path_tests {
+    #[test]
+    fn spanned_segments_are_dropped() {
+        assert_eq!(super::clean_path("arc_bc.dc.value"), "arc_bc.dc");
+        assert_eq!(
+            super::clean_path("search.stages.value[0].colour"),
+            "search.stages[0].colour"
+        );
+        assert_eq!(super::clean_path("arc_bc.?"), "arc_bc");
     }
 }
