@@ -16,7 +16,7 @@ const WIDTH: f64 = 760.0;
 const HEIGHT: f64 = 480.0;
 const LEFT: f64 = 84.0;
 const RIGHT: f64 = 24.0;
-const TOP: f64 = 44.0;
+const TOP: f64 = 54.0;
 const BOTTOM: f64 = 60.0;
 
 /// One set of dots (and optionally the line through them, in the given order).
@@ -35,6 +35,8 @@ pub struct Chart {
     pub title: String,
     pub x_label: String,
     pub y_label: String,
+    /// A logarithmic y axis (values below 1e−6 are drawn at 1e−6).
+    pub log_y: bool,
     pub series: Vec<Series>,
 }
 
@@ -66,6 +68,7 @@ pub fn stage_error_against(
         ),
         x_label: axis_label(param),
         y_label: format!("|{}| (mm)", metric.name()),
+        log_y: false,
         series: vec![
             Series {
                 label: "satisfied".into(),
@@ -114,6 +117,7 @@ pub fn pareto_against(front: &ParetoFront, size: Size) -> String {
         ),
         x_label: label.into(),
         y_label: "|e_peak| (mm)".into(),
+        log_y: true,
         series: vec![
             Series {
                 label: "satisfied candidates".into(),
@@ -143,9 +147,10 @@ fn axis_label(p: Param) -> String {
 
 /// Renders a chart as SVG text.
 pub fn render(chart: &Chart) -> String {
+    let ty = |y: f64| if chart.log_y { y.max(1e-6).log10() } else { y };
     let pts = || chart.series.iter().flat_map(|s| s.points.iter());
     let (x0, x1) = padded(pts().map(|p| p.0));
-    let (y0, y1) = padded(pts().map(|p| p.1));
+    let (y0, y1) = padded(pts().map(|p| ty(p.1)));
     let plot_w = WIDTH - LEFT - RIGHT;
     let plot_h = HEIGHT - TOP - BOTTOM;
     let sx = |x: f64| round2(LEFT + (x - x0) / (x1 - x0) * plot_w);
@@ -173,7 +178,12 @@ pub fn render(chart: &Chart) -> String {
                 .set("stroke", "#333"),
         );
     doc = doc.add(ticks(x0, x1, true, &sx, &sy, (y0, y1)));
-    doc = doc.add(ticks(y0, y1, false, &sx, &sy, (x0, x1)));
+    // On a log axis `sy` takes log10 y.
+    doc = doc.add(if chart.log_y {
+        log_ticks(y0, y1, &sx, &sy, (x0, x1))
+    } else {
+        ticks(y0, y1, false, &sx, &sy, (x0, x1))
+    });
     doc = doc
         .add(text(WIDTH / 2.0, 22.0, "middle", &chart.title).set("font-size", 13))
         .add(text(
@@ -192,7 +202,7 @@ pub fn render(chart: &Chart) -> String {
             let path: Vec<String> = s
                 .points
                 .iter()
-                .map(|p| format!("{},{}", sx(p.0), sy(p.1)))
+                .map(|p| format!("{},{}", sx(p.0), sy(ty(p.1))))
                 .collect();
             g = g.add(
                 Polyline::new()
@@ -203,14 +213,15 @@ pub fn render(chart: &Chart) -> String {
         }
         let mut seen = BTreeSet::new();
         for &(x, y) in &s.points {
-            let (px, py) = (sx(x), sy(y));
+            let (px, py) = (sx(x), sy(ty(y)));
             if seen.insert(((px * 2.0).round() as i64, (py * 2.0).round() as i64)) {
                 g = g.add(Circle::new().set("cx", px).set("cy", py).set("r", s.radius));
             }
         }
         doc = doc.add(g);
-        let ly = TOP + 14.0 + 16.0 * k as f64;
-        let lx = WIDTH - RIGHT - 170.0;
+        // Legend in the top margin, one entry after the other, clear of the data.
+        let ly = TOP - 6.0;
+        let lx = LEFT + 8.0 + 230.0 * k as f64;
         doc = doc
             .add(
                 Circle::new()
@@ -281,6 +292,48 @@ fn ticks(
     g
 }
 
+/// Ticks at 1, 2 and 5 times the powers of ten between 10^lo and 10^hi (log axis).
+fn log_ticks(
+    lo: f64,
+    hi: f64,
+    sx: &dyn Fn(f64) -> f64,
+    sy: &dyn Fn(f64) -> f64,
+    other: (f64, f64),
+) -> Group {
+    let mut g = Group::new().set("stroke", "#ddd");
+    let multiples: &[f64] = if hi - lo > 4.0 {
+        &[1.0]
+    } else {
+        &[1.0, 2.0, 5.0]
+    };
+    for k in (lo.floor() as i32)..=(hi.ceil() as i32) {
+        for &m in multiples {
+            let v = m * 10f64.powi(k);
+            let t = v.log10();
+            if t < lo || t > hi {
+                continue;
+            }
+            let y = sy(t);
+            let decimals = (-k).max(0) as usize;
+            let label = format!("{v:.decimals$}");
+            g = g
+                .add(
+                    Line::new()
+                        .set("x1", sx(other.0))
+                        .set("x2", sx(other.1))
+                        .set("y1", y)
+                        .set("y2", y),
+                )
+                .add(
+                    text(sx(other.0) - 6.0, y + 4.0, "end", &label)
+                        .set("stroke", "none")
+                        .set("fill", "#333"),
+                );
+        }
+    }
+    g
+}
+
 /// 1, 2 or 5 times a power of ten, at least `raw`.
 fn nice_step(raw: f64) -> f64 {
     if !(raw.is_finite() && raw > 0.0) {
@@ -336,6 +389,7 @@ mod tests {
             title: "t <&>".into(),
             x_label: "x".into(),
             y_label: "y".into(),
+            log_y: false,
             series: vec![Series {
                 label: "s".into(),
                 color: "#000",
