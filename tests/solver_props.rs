@@ -68,3 +68,44 @@ proptest! {
         prop_assert_eq!(profile::evaluate(&d, &o), p.summary);
     }
 }
+
+/// Designs around the paper's search ranges, where most sets are satisfied.
+fn paper_like_design() -> impl Strategy<Value = Design> {
+    (
+        (-100.0..-45.0f64, 0.0..10.0f64),
+        (-40.0..-10.0f64, 20.0..40.0f64),
+        (-0.2..0.0f64, 8.0..16.0f64),
+    )
+        .prop_map(|((fx, fy), (ey, l_oc), (dc, r1))| Design {
+            range: std::f64::consts::FRAC_PI_2,
+            r1,
+            f: Point2::new(fx, fy),
+            e: Point2::new(l_oc, ey),
+            l_oc,
+            dc,
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(120))]
+
+    /// The independent rotation check of the as-exported outline agrees with the method's
+    /// running e_t to 1e-6 mm wherever the cable's contacts stay on their arcs.
+    #[test]
+    fn rotation_check_agrees_with_running_error(d in paper_like_design(), steps in 30usize..200) {
+        use pulleygen::profile::outline;
+        use pulleygen::validate::{self, Check, Limits};
+        let o = SolverOptions { steps, ..SolverOptions::default() };
+        let p = profile::solve(&d, &o);
+        prop_assume!(p.satisfied());
+        let v = validate::run(&p, &outline::close(&p), &Limits::default());
+        let off_arc = v.findings.iter().any(|f| f.check == Check::Contact);
+        prop_assume!(!off_arc);
+        prop_assert!(
+            v.rotation.max_disagreement <= 1e-6,
+            "check and e_t differ by {:.3e} mm at step {} for {d:?}",
+            v.rotation.max_disagreement,
+            v.rotation.max_disagreement_step
+        );
+    }
+}

@@ -1,0 +1,100 @@
+//! No NaN or infinity reaches an output file: every config, an unsatisfied set and an invalid
+//! part are built and their files scanned for Rust's float spellings ("NaN", "inf", "-inf").
+
+mod common;
+use common::*;
+
+/// Positions of `NaN` or a standalone `inf` in `text`.
+fn non_finite_tokens(text: &str) -> Vec<usize> {
+    let bytes = text.as_bytes();
+    let mut hits: Vec<usize> = text.match_indices("NaN").map(|(i, _)| i).collect();
+    for (i, _) in text.match_indices("inf") {
+        let before = i.checked_sub(1).map(|j| bytes[j]);
+        let after = bytes.get(i + 3).copied();
+        let word_char = |c: Option<u8>| c.is_some_and(|c| c.is_ascii_alphabetic() || c == b'_');
+        if !word_char(before) && !word_char(after) {
+            hits.push(i);
+        }
+    }
+    hits
+}
+
+#[test]
+fn the_scanner_finds_non_finite_numbers() {
+    assert_eq!(non_finite_tokens("x=1.5 y=NaN"), vec![8]);
+    assert_eq!(non_finite_tokens("r -inf mm"), vec![3]);
+    assert!(non_finite_tokens("info, infinite, define").is_empty());
+}
+
+#[test]
+fn no_output_file_holds_nan_or_infinity() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let mut specs: Vec<std::path::PathBuf> = std::fs::read_dir(root().join("configs"))
+        .expect("configs")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| !p.to_string_lossy().contains("search"))
+        .collect();
+    let steep = dir.path().join("steep.yaml");
+    std::fs::write(
+        &steep,
+        optimal_with("dc: -0.09", "dc: -0.2").replace("name: optimal", "name: steep"),
+    )
+    .expect("write");
+    let tight = dir.path().join("tight.yaml");
+    let tight_text = optimal_with(
+        "  unsolvable: clamp",
+        "  unsolvable: clamp\npart:\n  cable: {min_bend_radius: 40}",
+    )
+    .replace("name: optimal", "name: tight");
+    std::fs::write(&tight, tight_text).expect("write");
+    specs.extend([steep, tight]);
+    for spec in &specs {
+        let o = run_in(
+            dir.path(),
+            &[
+                "build",
+                spec.to_str().expect("utf8"),
+                "-o",
+                "out",
+                "--allow-invalid",
+            ],
+        );
+        assert!(
+            o.status.code().is_some_and(|c| c <= 1),
+            "{}: {}",
+            spec.display(),
+            stderr(&o)
+        );
+    }
+    let out = dir.path().join("out");
+    let files = files_under(&out);
+    assert!(files.len() >= 4 * (specs.len() - 1), "{files:?}");
+    for f in files
+        .iter()
+        .filter(|f| !f.to_string_lossy().ends_with(".stl"))
+    {
+        let text = std::fs::read_to_string(out.join(f)).expect("text output");
+        let hits = non_finite_tokens(&text);
+        assert!(
+            hits.is_empty(),
+            "{}: non-finite number near {:?}",
+            f.display(),
+            hits.first()
+                .map(|&i| &text[i.saturating_sub(40)..(i + 20).min(text.len())])
+        );
+    }
+    for f in files
+        .iter()
+        .filter(|f| f.to_string_lossy().ends_with(".stl"))
+    {
+        let mut file = std::fs::File::open(out.join(f)).expect("stl");
+        let mesh = stl_io::read_stl(&mut file).expect("readable STL");
+        assert!(
+            mesh.vertices
+                .iter()
+                .all(|v| (0..3).all(|i| v[i].is_finite())),
+            "{}",
+            f.display()
+        );
+    }
+}
