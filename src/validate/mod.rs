@@ -253,7 +253,12 @@ pub fn run(profile: &Profile, outline: &Outline, limits: &Limits) -> Validation 
     findings.extend(shape.findings);
     let sweep = rotation::sweep(&poly, profile, limits.substeps.max(10));
     let rotation = sweep.check(profile);
-    findings.extend(rotation::findings(&rotation, profile.steps.len()));
+    let predicted = profile.options.method == crate::design::Method::Envelope;
+    findings.extend(rotation::findings(
+        &rotation,
+        profile.steps.len(),
+        predicted,
+    ));
     let contact = contact::check(&poly, &sweep);
     findings.extend(contact.findings);
     let pins = clearance::check(&poly, profile, limits);

@@ -227,8 +227,10 @@ impl Sweep {
 /// Above this the method's bookkeeping does not describe the profile it produced (mm).
 pub const AGREEMENT_TOLERANCE: f64 = 1e-6;
 
-/// Findings of the rotation check: the figures as info, a disagreement as a warning.
-pub(crate) fn findings(check: &RotationCheck, steps_done: usize) -> Vec<Finding> {
+/// Findings of the rotation check: the figures as info, a disagreement as a warning. When the
+/// step record is only a design prediction (`predicted`, the envelope method, whose reported
+/// figures are the rotation check's own), the disagreement is a note on that prediction.
+pub(crate) fn findings(check: &RotationCheck, steps_done: usize, predicted: bool) -> Vec<Finding> {
     let mut out = vec![Finding {
         check: Check::Rotation,
         severity: Severity::Info,
@@ -244,7 +246,17 @@ pub(crate) fn findings(check: &RotationCheck, steps_done: usize) -> Vec<Finding>
         ),
         location: Location::at_angle(check.peak.angle),
     }];
-    if steps_done > 0 {
+    if steps_done > 0 && predicted {
+        out.push(Finding {
+            check: Check::Rotation,
+            severity: Severity::Info,
+            message: format!(
+                "the design law's predicted e_t differs from the true length change by at most                  {:.6} mm (step {}); the reported error figures are the true ones",
+                check.max_disagreement, check.max_disagreement_step
+            ),
+            location: Location::at_step(check.max_disagreement_step),
+        });
+    } else if steps_done > 0 {
         let agree = check.max_disagreement <= AGREEMENT_TOLERANCE;
         out.push(Finding {
             check: Check::Rotation,
