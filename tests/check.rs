@@ -231,3 +231,14 @@ fn every_config_loads() {
         pulleygen::spec::load(&path).unwrap_or_else(|e| panic!("{e}"));
     }
 }
+
+#[test]
+fn null_means_none_and_absent_means_default() {
+    let kerf = pulleygen::spec::load(&root().join("configs/laser-kerf.yaml")).expect("loads");
+    assert_eq!(kerf.part.bore_d_flat, None);
+    assert_eq!(kerf.part.set_screw_diameter, None);
+    assert_eq!(kerf.part.kerf, 0.15);
+    let optimal = pulleygen::spec::load(&root().join("configs/optimal.yaml")).expect("loads");
+    assert_eq!(optimal.part.bore_d_flat, Some(0.5));
+    assert_eq!(optimal.part.set_screw_diameter, Some(3.0));
+}

@@ -9,6 +9,16 @@ use serde_saphyr::Spanned;
 /// A scalar with its location.
 pub type Num = Spanned<f64>;
 
+/// A key that is present, even with the value `null`: `Some`. (Plain `Option` would read
+/// `null` as absent and so give the default back where the user asked for "none".)
+fn present<'de, D, T>(d: D) -> Result<Option<T>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    T::deserialize(d).map(Some)
+}
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawSpec {
@@ -122,8 +132,8 @@ pub struct RawBore {
     pub diameter: Option<Num>,
     #[serde(default)]
     pub fit_clearance: Option<Num>,
-    /// Depth of the D-flat; `null` or 0 = round bore.
-    #[serde(default)]
+    /// Depth of the D-flat; `null` or 0 = round bore. Absent = the default.
+    #[serde(default, deserialize_with = "present")]
     pub d_flat: Option<Spanned<Option<f64>>>,
 }
 
@@ -136,8 +146,8 @@ pub struct RawHub {
     pub width: Option<Num>,
     #[serde(default)]
     pub tooth_allowance: Option<Num>,
-    /// Set-screw hole diameter (3 = M3); `null` = none.
-    #[serde(default)]
+    /// Set-screw hole diameter (3 = M3); `null` or 0 = none. Absent = the default.
+    #[serde(default, deserialize_with = "present")]
     pub set_screw: Option<Spanned<Option<f64>>>,
 }
 
