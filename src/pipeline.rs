@@ -8,9 +8,9 @@ use crate::design::Method;
 use crate::export;
 use crate::part::{self, Mesh, Part, Plates};
 use crate::profile::outline::{self, Outline};
-use crate::profile::{self, ErrorFigures, Profile};
+use crate::profile::{self, Profile};
 use crate::spec::Spec;
-use crate::validate::{self, Check, Finding, Limits, RotationCheck, Severity, Validation};
+use crate::validate::{self, Check, Finding, Limits, Severity, Validation};
 
 /// A solved and checked spec.
 #[derive(Clone, Debug)]
@@ -46,7 +46,7 @@ pub fn analyse(spec: Spec) -> Analysis {
     let outline = outline::close(&profile);
     let mut validation = validate::run(&profile, &outline, &Limits::from_part(&spec.part));
     if spec.solver.method == Method::Envelope && profile.satisfied() {
-        profile.summary.errors = checked_errors(&validation.rotation);
+        profile.summary.errors = validation.rotation.error_figures();
     }
     let made = if profile.satisfied() {
         make_part(&outline, &spec, &mut validation)
@@ -84,25 +84,6 @@ fn make_part(outline: &Outline, spec: &Spec, validation: &mut Validation) -> Opt
             );
             None
         }
-    }
-}
-
-/// Error figures from the rotation check: e_peak over every checked angle, e_max_eq21 over the
-/// step-to-step increments and the final value, as ALGORITHM.md defines them for the method.
-pub fn checked_errors(check: &RotationCheck) -> ErrorFigures {
-    let at_steps: Vec<f64> = check
-        .curve
-        .iter()
-        .step_by(check.substeps.max(1))
-        .map(|p| p.error)
-        .collect();
-    let larger = |a: f64, b: f64| if b.abs() > a.abs() { b } else { a };
-    let e_final = check.curve.last().map_or(0.0, |p| p.error);
-    let max_step = at_steps.windows(2).map(|w| w[1] - w[0]).fold(0.0, larger);
-    ErrorFigures {
-        e_peak: check.peak.error,
-        e_max_eq21: larger(max_step, e_final),
-        e_final,
     }
 }
 

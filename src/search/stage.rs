@@ -24,6 +24,9 @@ pub enum SetFailureReason {
     /// The set breaks a frame rule before any step: a pin inside the pulley, Fx ≥ 0, Ey ≥ 0,
     /// or an Arc BC radius that is not positive.
     Geometry,
+    /// An envelope set whose closed outline fails validation (convexity, cable contact, pins,
+    /// curvature with the default part limits).
+    Invalid,
 }
 
 impl SetFailureReason {
@@ -33,6 +36,7 @@ impl SetFailureReason {
             SetFailureReason::Bounds => "bounds",
             SetFailureReason::Unsolvable => "unsolvable",
             SetFailureReason::Geometry => "geometry",
+            SetFailureReason::Invalid => "invalid",
         }
     }
 }
@@ -118,6 +122,9 @@ pub fn evaluate_set(set: &ParamSet, range: f64, options: &SolverOptions) -> Eval
             }),
         };
     }
+    if options.method == crate::design::Method::Envelope {
+        return evaluate_envelope(set, &design, options);
+    }
     let s = profile::evaluate(&design, options);
     Evaluated {
         set: *set,
@@ -129,6 +136,34 @@ pub fn evaluate_set(set: &ParamSet, range: f64, options: &SolverOptions) -> Eval
                 FailureReason::Unsolvable => SetFailureReason::Unsolvable,
             },
         }),
+    }
+}
+
+/// The envelope method's own figures are its design law; a set is ranked by the independent
+/// rotation check of its closed outline, and one that fails validation is unsatisfied.
+fn evaluate_envelope(
+    set: &ParamSet,
+    design: &crate::design::Design,
+    options: &SolverOptions,
+) -> Evaluated {
+    use crate::validate::{self, Limits};
+    let p = profile::solve(design, options);
+    let v = validate::run(&p, &crate::profile::outline::close(&p), &Limits::default());
+    let failure = match p.summary.failure {
+        Some(f) => Some(SetFailure {
+            step: f.step,
+            reason: SetFailureReason::Bounds,
+        }),
+        None if !v.passed() => Some(SetFailure {
+            step: 0,
+            reason: SetFailureReason::Invalid,
+        }),
+        None => None,
+    };
+    Evaluated {
+        set: *set,
+        errors: v.rotation.error_figures(),
+        failure,
     }
 }
 

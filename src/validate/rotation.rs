@@ -66,6 +66,28 @@ pub struct RotationCheck {
     pub method_e_peak: f64,
 }
 
+impl RotationCheck {
+    /// Error figures from the check: e_peak over every checked angle, e_max_eq21 over the
+    /// step-to-step increments and the final value, as ALGORITHM.md defines them for the
+    /// method. They are the reported figures of the envelope method.
+    pub fn error_figures(&self) -> crate::profile::ErrorFigures {
+        let larger = |a: f64, b: f64| if b.abs() > a.abs() { b } else { a };
+        let at_steps: Vec<f64> = self
+            .curve
+            .iter()
+            .step_by(self.substeps.max(1))
+            .map(|p| p.error)
+            .collect();
+        let e_final = self.curve.last().map_or(0.0, |p| p.error);
+        let max_step = at_steps.windows(2).map(|w| w[1] - w[0]).fold(0.0, larger);
+        crate::profile::ErrorFigures {
+            e_peak: self.peak.error,
+            e_max_eq21: larger(max_step, e_final),
+            e_final,
+        }
+    }
+}
+
 /// The cable at one angle, for drawings: world frame.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CablePath {
