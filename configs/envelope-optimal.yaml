@@ -1,8 +1,8 @@
-# The best envelope design found over configs/envelope-search.yaml's ranges, ranked by the
-# rotation check of the exported outline (tests/envelope_search.rs): Fx −55, Fy −6, Ex 39,
-# Ey −40, l_oc 39, dc −0.08, r1 13, Θ 90°, N = 450. Expected: forced over the first degrees only,
-# E1 0.00165 mm, rotation-checked e_peak −0.00210 mm (the paper's optimum: 0.11350 mm, and the
-# envelope method on the paper's pins 0.08347 mm); outline radius 39 mm.
+# The winner of `pulleygen optimize configs/envelope-search.yaml` (stages ranked by the rotation
+# check of each set's exported outline; sets failing validation dropped): Fx −40, Fy 0, Ex 39,
+# Ey −40, l_oc 39, dc −0.05, r1 13, Θ 90°, N = 450. Expected: rotation-checked e_peak
+# +0.000622 mm, E1 0.000610 mm (the paper's optimum: 0.11350 mm; the envelope method on the
+# paper's pins 0.08347 mm); outline radius 39 mm, |Ey| 40 mm.
 pulleygen: 1
 name: envelope-optimal
 joint:
@@ -10,11 +10,21 @@ joint:
   pulley_radius: 13
   upper_pulley_radius: 15
 pins:
-  f: [-55, -6]
-  e: [39, -40]
+  f: [-40, 0]
+  e: {y: -40}             # x = arc_bc.l_oc
 arc_bc:
   l_oc: 39
-  dc: -0.08
+  dc: -0.05
 solver:
   method: envelope
   steps: 450
+  first_convexity_point: arc2
+  unsolvable: clamp
+part:
+  cable: {diameter: 1, min_bend_radius: 2}
+  clearance: 0.3
+  groove: {width: 1.5}
+  flange: {height: 3, thickness: 2}
+  bore: {diameter: 5, fit_clearance: 0.1, d_flat: 0.5}
+  hub: {teeth: 20, width: 7, tooth_allowance: 0.2, set_screw: 3}
+  export: {chord_tolerance: 0.005, kerf: 0}

@@ -42,7 +42,7 @@ fn envelope_optimum_meets_the_goal() {
     let v = report("configs/envelope-optimal.yaml");
     let e_peak = num(&v["e_peak"]);
     assert!(e_peak.abs() <= 0.01, "{e_peak}");
-    assert!((e_peak - -0.002103).abs() <= 1e-5, "{e_peak}");
+    assert!((e_peak - 0.000622).abs() <= 1e-5, "{e_peak}");
     // Arc CD (radius l_oc) and Line DA lie inside Arc BC and Arc AB's reach.
     let radius = v["arc_ab"]
         .as_array()
