@@ -28,7 +28,7 @@
 
 use super::{Metric, PARAM_COUNT, Param};
 use crate::spec::raw::{RawArcBc, RawJoint, RawPart, RawPins, RawSolver, RawSpec};
-use crate::spec::{self, Location, MAX_STEPS, Problem, Spec, SpecError};
+use crate::spec::{self, Checker, Spec, SpecError};
 use serde::Deserialize;
 use serde_saphyr::Spanned;
 use std::path::Path;
@@ -185,7 +185,7 @@ fn stand_in_base() -> Spec {
 
 fn build(raw: &RawSearch, base: &Spec, c: &mut Checker) -> SearchSpec {
     if raw.stages.is_empty() {
-        c.report("search.stages", None, "[]", "at least one stage");
+        c.report_at("search.stages", None, "[]", "at least one stage");
     }
     let stages: Vec<StageSpec> = raw
         .stages
@@ -211,7 +211,7 @@ fn stage(i: usize, raw: &RawStage, base: &Spec, c: &mut Checker) -> StageSpec {
         Some(n) => {
             let ok = !n.value.trim().is_empty() && n.value.len() <= 100;
             if !ok {
-                c.report(
+                c.report_at(
                     &format!("{at}.name"),
                     Some(&n.referenced),
                     format!("{:?}", n.value),
@@ -235,7 +235,7 @@ fn stage(i: usize, raw: &RawStage, base: &Spec, c: &mut Checker) -> StageSpec {
         RawKeep::All => Keep::All,
         RawKeep::Best(k) => {
             if !(1..=MAX_SETS as i64).contains(&k) {
-                c.report(
+                c.report_at(
                     &format!("{at}.keep.best"),
                     Some(&raw.keep.referenced),
                     k,
@@ -279,7 +279,7 @@ fn axis(
         }
         RawAxis::Word(RawAxisWord::LOc) => {
             if p != Param::Ex {
-                c.report(
+                c.report_at(
                     &path,
                     loc,
                     "l_oc",
@@ -290,12 +290,12 @@ fn axis(
         }
         RawAxis::Grid(g) => {
             if !(g.step.is_finite() && g.step > 0.0) {
-                c.report(&format!("{path}.step"), loc, g.step, "a positive step");
+                c.report_at(&format!("{path}.step"), loc, g.step, "a positive step");
             }
             match g.range {
                 RawRange::Previous(_) => {
                     if stage == 0 {
-                        c.report(
+                        c.report_at(
                             &format!("{path}.range"),
                             loc,
                             "previous",
@@ -322,7 +322,7 @@ fn range_axis(
 ) -> Axis {
     let range = format!("[{min}, {max}]");
     if !(min.is_finite() && max.is_finite()) || min > max {
-        c.report(
+        c.report_at(
             &format!("{path}.range"),
             loc,
             &range,
@@ -331,7 +331,7 @@ fn range_axis(
     } else if step.is_finite() && step > 0.0 {
         let count = (max - min) / step;
         if count >= MAX_AXIS_VALUES as f64 {
-            c.report(
+            c.report_at(
                 &format!("{path}.step"),
                 loc,
                 step,
@@ -369,7 +369,7 @@ fn check_sign(
         Param::Fy | Param::Ex | Param::Dc => (true, ""),
     };
     if !ok && lo.is_finite() && hi.is_finite() {
-        c.report(path, loc, format!("{lo}..{hi}"), expected);
+        c.report_at(path, loc, format!("{lo}..{hi}"), expected);
     }
 }
 
@@ -388,7 +388,7 @@ fn check_literal_size(at: &str, axes: &[Axis; PARAM_COUNT], grid: &RawGrid, c: &
             .iter()
             .find_map(|&p| grid.get(p))
             .map(|s| &s.referenced);
-        c.report(
+        c.report_at(
             &format!("{at}.grid"),
             loc,
             format!("{sets:.0} sets"),
@@ -410,7 +410,7 @@ fn filter(at: &str, raw: &RawFilter, c: &mut Checker) -> Filter {
             if let Some(v) = v {
                 let path = format!("{at}.filter.abs_below.{}", metric.name());
                 if !(v.value.is_finite() && v.value > 0.0) {
-                    c.report(
+                    c.report_at(
                         &path,
                         Some(&v.referenced),
                         v.value,
@@ -432,7 +432,7 @@ fn filter(at: &str, raw: &RawFilter, c: &mut Checker) -> Filter {
                 _ => true,
             };
             if !finite || !ordered || (min.is_none() && max.is_none()) {
-                c.report(
+                c.report_at(
                     &path,
                     Some(&b.referenced),
                     bounds_text(min, max),
@@ -460,7 +460,7 @@ fn refine(raw: &RawRefine, c: &mut Checker) -> RefineSpec {
         |c: &mut Checker, path: &str, v: &Option<Spanned<i64>>, default: usize, max: i64| {
             let Some(v) = v else { return default };
             if !(1..=max).contains(&v.value) {
-                c.report(
+                c.report_at(
                     path,
                     Some(&v.referenced),
                     v.value,
@@ -484,7 +484,7 @@ fn refine(raw: &RawRefine, c: &mut Checker) -> RefineSpec {
 fn pareto(raw: &RawPareto, stages: usize, last_steps: usize, c: &mut Checker) -> ParetoSpec {
     let s = raw.stage.value;
     if !(1..=stages as i64).contains(&s) {
-        c.report(
+        c.report_at(
             "search.pareto.stage",
             Some(&raw.stage.referenced),
             s,
@@ -497,47 +497,6 @@ fn pareto(raw: &RawPareto, stages: usize, last_steps: usize, c: &mut Checker) ->
             .steps
             .as_ref()
             .map_or(last_steps, |v| c.steps("search.pareto.steps", v)),
-    }
-}
-
-/// Gathers problems; every check goes on so that all are reported at once.
-#[derive(Default)]
-struct Checker {
-    problems: Vec<Problem>,
-}
-
-impl Checker {
-    fn report(
-        &mut self,
-        path: &str,
-        loc: Option<&serde_saphyr::Location>,
-        value: impl ToString,
-        expected: &str,
-    ) {
-        self.problems.push(Problem {
-            path: path.to_string(),
-            location: loc.and_then(Location::of),
-            value: value.to_string(),
-            expected: expected.to_string(),
-        });
-    }
-
-    fn finite(&mut self, path: &str, loc: Option<&serde_saphyr::Location>, v: f64) {
-        if !v.is_finite() {
-            self.report(path, loc, v, "a finite number");
-        }
-    }
-
-    fn steps(&mut self, path: &str, v: &Spanned<i64>) -> usize {
-        if !(2..=MAX_STEPS).contains(&v.value) {
-            self.report(
-                path,
-                Some(&v.referenced),
-                v.value,
-                &format!("an integer N in 2..={MAX_STEPS}"),
-            );
-        }
-        v.value.clamp(2, MAX_STEPS) as usize
     }
 }
 

@@ -539,13 +539,34 @@ fn fmt_point(p: Point2) -> String {
     format!("[{}, {}]", p.x, p.y)
 }
 
-/// Gathers problems; every check goes on so that all are reported at once.
+/// Gathers problems; every check goes on so that all are reported at once. Shared with the
+/// search spec loader.
 #[derive(Default)]
-struct Checker {
-    problems: Vec<Problem>,
+pub(crate) struct Checker {
+    pub(crate) problems: Vec<Problem>,
 }
 
 impl Checker {
+    /// A finite number, whatever else it must be.
+    pub(crate) fn finite(&mut self, path: &str, loc: Option<&serde_saphyr::Location>, v: f64) {
+        if !v.is_finite() {
+            self.report_at(path, loc, v, "a finite number");
+        }
+    }
+
+    /// Solver steps N in 2..=MAX_STEPS (clamped into range so that checking can go on).
+    pub(crate) fn steps(&mut self, path: &str, v: &Spanned<i64>) -> usize {
+        if !(2..=MAX_STEPS).contains(&v.value) {
+            self.report_at(
+                path,
+                Some(&v.referenced),
+                v.value,
+                &format!("an integer N in 2..={MAX_STEPS}"),
+            );
+        }
+        v.value.clamp(2, MAX_STEPS) as usize
+    }
+
     fn report(
         &mut self,
         path: &str,
@@ -556,7 +577,7 @@ impl Checker {
         self.report_at(path, Some(loc), value, expected);
     }
 
-    fn report_at(
+    pub(crate) fn report_at(
         &mut self,
         path: &str,
         loc: Option<&serde_saphyr::Location>,
