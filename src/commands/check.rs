@@ -61,7 +61,7 @@ pub fn summary(a: &Analysis) -> String {
     s += &format!("  final e_t       {:+.6} mm\n", e.e_final);
     if let Some(env) = &profile.envelope {
         s += &format!(
-            "  E1              {:.6} mm  (no convex Arc AB with these pins and Arc BC does better)\n",
+            "  E1              {:.6} mm  (error forced on any convex Arc AB with these pins and Arc BC)\n",
             env.e1
         );
     }
