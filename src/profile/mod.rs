@@ -99,6 +99,36 @@ pub struct ErrorFigures {
     pub e_final: f64,
 }
 
+/// Running e_peak / e_max_eq21 bookkeeping (ALGORITHM.md "Error figures"), shared by the
+/// solvers.
+#[derive(Default)]
+pub(crate) struct ErrorTracker {
+    pub(crate) e_t: f64,
+    peak: f64,
+    max_step: f64,
+}
+
+impl ErrorTracker {
+    pub(crate) fn add(&mut self, e_n: f64) {
+        self.e_t += e_n;
+        self.max_step = larger_magnitude(self.max_step, e_n);
+        self.peak = larger_magnitude(larger_magnitude(self.peak, e_n), self.e_t);
+    }
+
+    pub(crate) fn figures(&self) -> ErrorFigures {
+        ErrorFigures {
+            e_peak: self.peak,
+            e_max_eq21: larger_magnitude(self.max_step, self.e_t),
+            e_final: self.e_t,
+        }
+    }
+}
+
+/// The signed value of larger magnitude; the first wins a tie.
+pub(crate) fn larger_magnitude(a: f64, b: f64) -> f64 {
+    if b.abs() > a.abs() { b } else { a }
+}
+
 /// What a run gives without its per-step record: enough for the search.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Summary {

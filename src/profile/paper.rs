@@ -6,7 +6,7 @@
 //! P_n on the +y axis (equation 12) and books the length error (equations 20–21).
 
 use super::arc_bc::ArcAngles;
-use super::{ArcBc, Bound, ErrorFigures, Failure, FailureReason, Profile, Step, Summary, eq};
+use super::{ArcBc, Bound, ErrorTracker, Failure, FailureReason, Profile, Step, Summary, eq};
 use crate::design::{Design, FirstConvexityPoint, SolverOptions, Unsolvable};
 use crate::geom::{Point2, Rotation, Vec2, cross, dist, signed_angle, y_intercept};
 use std::cell::RefCell;
@@ -112,35 +112,6 @@ impl Sink for Record {
         self.steps.push(step);
         self.arc_ab.push(body_point);
     }
-}
-
-/// Running e_peak / e_max_eq21 bookkeeping.
-#[derive(Default)]
-struct ErrorTracker {
-    e_t: f64,
-    peak: f64,
-    max_step: f64,
-}
-
-impl ErrorTracker {
-    fn add(&mut self, e_n: f64) {
-        self.e_t += e_n;
-        self.max_step = larger_magnitude(self.max_step, e_n);
-        self.peak = larger_magnitude(larger_magnitude(self.peak, e_n), self.e_t);
-    }
-
-    fn figures(&self) -> ErrorFigures {
-        ErrorFigures {
-            e_peak: self.peak,
-            e_max_eq21: larger_magnitude(self.max_step, self.e_t),
-            e_final: self.e_t,
-        }
-    }
-}
-
-/// The signed value of larger magnitude; the first wins a tie.
-fn larger_magnitude(a: f64, b: f64) -> f64 {
-    if b.abs() > a.abs() { b } else { a }
 }
 
 /// The E-side contact: index j on Arc BC and |Q E| of its point Q in the fixed frame.

@@ -71,7 +71,7 @@ impl RotationCheck {
     /// step-to-step increments and the final value, as ALGORITHM.md defines them for the
     /// method. They are the reported figures of the envelope method.
     pub fn error_figures(&self) -> crate::profile::ErrorFigures {
-        let larger = |a: f64, b: f64| if b.abs() > a.abs() { b } else { a };
+        let larger = crate::profile::larger_magnitude;
         let at_steps: Vec<f64> = self
             .curve
             .iter()

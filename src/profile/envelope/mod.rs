@@ -55,7 +55,7 @@ mod tests;
 pub use chain::Source;
 pub use support::Touch;
 
-use super::{ArcBc, ErrorFigures, Failure, FailureReason, Profile, Step, Summary};
+use super::{ArcBc, ErrorFigures, ErrorTracker, Failure, FailureReason, Profile, Step, Summary};
 use crate::design::{Design, SolverOptions};
 use crate::geom::{Point2, dist};
 use chain::Line;
@@ -478,32 +478,4 @@ fn min_curvature(law: &Law, samples: &Samples, n: usize) -> Option<Curvature> {
         }
     }
     best
-}
-
-/// Running e_peak / e_max_eq21 bookkeeping, as for the paper's method.
-#[derive(Default)]
-struct ErrorTracker {
-    e_t: f64,
-    peak: f64,
-    max_step: f64,
-}
-
-impl ErrorTracker {
-    fn add(&mut self, e_n: f64) {
-        self.e_t += e_n;
-        self.max_step = larger_magnitude(self.max_step, e_n);
-        self.peak = larger_magnitude(larger_magnitude(self.peak, e_n), self.e_t);
-    }
-
-    fn figures(&self) -> ErrorFigures {
-        ErrorFigures {
-            e_peak: self.peak,
-            e_max_eq21: larger_magnitude(self.max_step, self.e_t),
-            e_final: self.e_t,
-        }
-    }
-}
-
-fn larger_magnitude(a: f64, b: f64) -> f64 {
-    if b.abs() > a.abs() { b } else { a }
 }
