@@ -13,6 +13,7 @@ pub mod envelope;
 pub mod eq;
 pub mod outline;
 pub mod paper;
+pub mod rounding;
 
 pub use arc_bc::ArcBc;
 

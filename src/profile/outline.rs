@@ -185,6 +185,10 @@ pub struct Outline {
     /// Arc BC, Arc AB, Line DA, Arc CD; each piece ends where the next one starts and the last
     /// ends at the start of the first.
     pub pieces: [Piece; 4],
+    /// The bend radius the outline was rounded to (`profile::rounding`), or `None` for the
+    /// solver's own outline. A rounded outline is no longer the method's: its error figures are
+    /// the rotation check's.
+    pub rounded_to: Option<f64>,
 }
 
 /// The outline's corner points.
@@ -234,6 +238,7 @@ pub fn close(profile: &Profile) -> Outline {
                 }),
             },
         ],
+        rounded_to: None,
     }
 }
 
@@ -241,6 +246,22 @@ impl Outline {
     /// The piece of `part`.
     pub fn piece(&self, part: Part) -> &Piece {
         &self.pieces[part as usize]
+    }
+
+    /// The outline of a closed polygon whose edges know their parts (a rounded outline): every
+    /// piece becomes a polyline, true arcs included.
+    pub fn from_polyline(poly: &Polyline, rounded_to: Option<f64>) -> Outline {
+        let piece = |part: Part| {
+            let points: Vec<Point2> = poly.indices_of(part).map(|i| poly.vertices[i]).collect();
+            Piece {
+                part,
+                shape: Shape::Polyline(points),
+            }
+        };
+        Outline {
+            pieces: Part::ALL.map(piece),
+            rounded_to,
+        }
     }
 
     /// A, B, C and D.
@@ -290,6 +311,45 @@ pub struct Polyline {
 }
 
 impl Polyline {
+    /// A closed polygon from its vertices and the part of each edge. The parts must run in
+    /// outline order (Arc BC, Arc AB, Line DA, Arc CD), each once, cyclically; the polygon is
+    /// turned so that vertex 0 starts Arc BC. A part without edges starts where the next one
+    /// does. `None` when the lengths differ, there is no Arc BC edge or the parts are out of
+    /// order.
+    pub fn from_edges(vertices: Vec<Point2>, edge_parts: Vec<Part>) -> Option<Polyline> {
+        let n = vertices.len();
+        if n == 0 || edge_parts.len() != n {
+            return None;
+        }
+        // The first Arc BC edge after an edge of another part.
+        let first = (0..n)
+            .find(|&i| edge_parts[i] == Part::ArcBc && edge_parts[(i + n - 1) % n] != Part::ArcBc);
+        let first = match first {
+            Some(i) => i,
+            None if edge_parts.iter().all(|&p| p == Part::ArcBc) => 0,
+            None => return None,
+        };
+        let mut vertices = vertices;
+        let mut edge_parts = edge_parts;
+        vertices.rotate_left(first);
+        edge_parts.rotate_left(first);
+        let order = |p: Part| p as usize;
+        if edge_parts.windows(2).any(|w| order(w[1]) < order(w[0])) {
+            return None;
+        }
+        let mut starts = [n; 4];
+        for part in Part::ALL.iter().rev() {
+            let next = starts.get(order(*part) + 1).copied().unwrap_or(n);
+            starts[order(*part)] = edge_parts.iter().position(|p| p == part).unwrap_or(next);
+        }
+        starts.iter_mut().for_each(|s| *s %= n);
+        Some(Polyline {
+            vertices,
+            edge_parts,
+            starts,
+        })
+    }
+
     pub fn len(&self) -> usize {
         self.vertices.len()
     }
@@ -333,6 +393,20 @@ impl Polyline {
             (Part::ArcAb, _) => Part::ArcAb,
             (_, after) => after,
         }
+    }
+
+    /// The outline's name of vertex `i` when it is a junction of two parts: "C", "B", "A", "D".
+    pub fn junction(&self, i: usize) -> Option<&'static str> {
+        let names = [
+            (Part::ArcBc, "C"),
+            (Part::ArcAb, "B"),
+            (Part::LineDa, "A"),
+            (Part::ArcCd, "D"),
+        ];
+        names
+            .iter()
+            .find(|(part, _)| self.start_of(*part) == i)
+            .map(|&(_, name)| name)
     }
 
     /// The vertices of `part` from its start to its end inclusive, as indices (the end of Arc CD

@@ -12,16 +12,20 @@
 //! - `contact` (`contact.rs`): at every checked angle the cable touches only Arc AB on the F
 //!   side and Arc BC on the E side;
 //! - `pin_clearance` (`clearance.rs`): the pins stay clear of the turning part;
-//! - `curvature` (`curvature.rs`): the smallest radius of curvature the cable is bent around.
+//! - `curvature` (`curvature.rs`): the smallest radius of curvature the cable is bent around;
+//! - `corners` (`corners.rs`): corners tighter than the cable's bend radius where the cable
+//!   touches them, and the true error once the outline is rounded to that radius.
 
 mod clearance;
 mod contact;
 mod convexity;
+mod corners;
 mod curvature;
 pub mod hull;
 pub mod rotation;
 
 pub use clearance::PinClearance;
+pub use corners::{CORNER_DEPTH, Corner, CornerFigures};
 pub use curvature::{Curvature, Region};
 pub use rotation::{CablePath, CurvePoint, Pin, RotationCheck, cable_path};
 
@@ -50,6 +54,7 @@ pub enum Check {
     Contact,
     PinClearance,
     Curvature,
+    Corners,
     /// The manufacturable part could not be made from the outline (added by the pipeline).
     Part,
 }
@@ -63,6 +68,7 @@ impl Check {
             Check::Contact => "contact",
             Check::PinClearance => "pin_clearance",
             Check::Curvature => "curvature",
+            Check::Corners => "corners",
             Check::Part => "part",
         }
     }
@@ -214,6 +220,8 @@ pub struct Figures {
     pub curvature: Vec<Curvature>,
     /// Checked angles at which the cable touched something other than its own parts.
     pub contact_violations: usize,
+    /// Corners tighter than the bend radius and the error of the outline rounded to it.
+    pub corners: CornerFigures,
 }
 
 /// Everything the validator found.
@@ -253,7 +261,9 @@ pub fn run(profile: &Profile, outline: &Outline, limits: &Limits) -> Validation 
     findings.extend(shape.findings);
     let sweep = rotation::sweep(&poly, profile, limits.substeps.max(10));
     let rotation = sweep.check(profile);
-    let predicted = profile.options.method == crate::design::Method::Envelope;
+    // The step record describes the outline only when the method's own outline is exported.
+    let predicted =
+        profile.options.method == crate::design::Method::Envelope || outline.rounded_to.is_some();
     findings.extend(rotation::findings(
         &rotation,
         profile.steps.len(),
@@ -265,6 +275,8 @@ pub fn run(profile: &Profile, outline: &Outline, limits: &Limits) -> Validation 
     findings.extend(pins.iter().map(PinClearance::finding));
     let curvature = curvature::check(&poly, limits);
     findings.extend(curvature.findings);
+    let corners = corners::check(&poly, &sweep, profile, rotation.peak.error, limits);
+    findings.extend(corners.findings);
     // A stable sort keeps each check's own order within a severity.
     findings.sort_by(|a, b| b.severity.cmp(&a.severity).then(a.check.cmp(&b.check)));
     Validation {
@@ -280,6 +292,7 @@ pub fn run(profile: &Profile, outline: &Outline, limits: &Limits) -> Validation 
             pins,
             curvature: curvature.per_part,
             contact_violations: contact.violations,
+            corners: corners.figures,
         },
     }
 }
@@ -369,6 +382,7 @@ mod tests {
                     shape: Shape::Arc(CircularArc::ccw(Point2::origin(), d, c)),
                 },
             ],
+            rounded_to: None,
         }
     }
 
@@ -388,7 +402,10 @@ mod tests {
             let p = paper(steps);
             let v = run(&p, &outline::close(&p), &Limits::default());
             let errors: Vec<_> = v.at_least(Severity::Warning).collect();
-            assert!(errors.is_empty(), "N = {steps}: {errors:#?}");
+            // The one warning: the corner at B, where Arc AB starts at an angle to Arc BC.
+            assert_eq!(errors.len(), 1, "N = {steps}: {errors:#?}");
+            assert_eq!(errors[0].check, Check::Corners);
+            assert!(errors[0].message.starts_with("corner at B"), "{errors:#?}");
             assert!(v.figures.convex);
             assert_eq!(v.figures.contact_violations, 0);
         }
