@@ -150,6 +150,9 @@ pub struct PartParams {
     pub chord_tolerance: f64,
     /// Laser kerf (width of the cut); contours are offset by half of it. 0 = none.
     pub kerf: f64,
+    /// Export the outline rounded to the cable's minimum bend radius (the path a real cable
+    /// follows) instead of the solver's sharp-cornered one.
+    pub round_corners: bool,
 }
 
 impl Default for PartParams {
@@ -170,6 +173,7 @@ impl Default for PartParams {
             set_screw_diameter: Some(3.0),
             chord_tolerance: 0.005,
             kerf: 0.0,
+            round_corners: false,
         }
     }
 }

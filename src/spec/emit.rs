@@ -90,6 +90,7 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
         num(p.chord_tolerance),
         num(p.kerf)
     );
+    let _ = writeln!(s, "  round_corners: {}", p.round_corners);
     s
 }
 
@@ -169,6 +170,7 @@ mod tests {
                 set_screw_diameter: None,
                 hub_teeth: 24,
                 kerf: 0.15,
+                round_corners: true,
                 ..PartParams::default()
             },
         };

@@ -13,7 +13,7 @@ pub use error::{Location, Problem, SpecError};
 
 use crate::design::{Design, PartParams, SolverOptions};
 use crate::geom::Point2;
-use raw::{Num, RawPart, RawPinE, RawSpec};
+use raw::{Num, RawBool, RawPart, RawPinE, RawSpec};
 use serde::de::DeserializeOwned;
 use serde_saphyr::Spanned;
 use std::path::Path;
@@ -80,7 +80,9 @@ pub fn parse_yaml<T: DeserializeOwned>(text: &str, file: &Path) -> Result<T, Spe
         });
     }
     let mut path = String::new();
-    let result = serde_saphyr::with_deserializer_from_str(text, |de| {
+    // YAML 1.2 booleans only: `yes`, `no`, `on` and `off` are strings, not true and false.
+    let options = serde_saphyr::options! { strict_booleans: true };
+    let result = serde_saphyr::with_deserializer_from_str_with_options(text, options, |de| {
         serde_path_to_error::deserialize::<_, T>(de).map_err(|e| {
             path = clean_path(&e.path().to_string());
             e.into_inner()
@@ -408,6 +410,10 @@ fn part_params(raw: Option<&RawPart>, c: &mut Checker) -> PartParams {
             |v| (0.0..=1.0).contains(&v),
             "a kerf in [0, 1] mm",
         ),
+        round_corners: raw
+            .round_corners
+            .as_ref()
+            .map_or(d.round_corners, |v| c.flag("part.round_corners", v)),
         ..d
     };
     p.bore_d_flat = optional_num(
@@ -598,6 +604,17 @@ impl Checker {
             self.report(path, &v.referenced, v.value, expected);
         }
         v.value
+    }
+
+    /// `true` or `false`; anything else is reported (and read as false so checking goes on).
+    pub(crate) fn flag(&mut self, path: &str, v: &Spanned<RawBool>) -> bool {
+        match &v.value {
+            RawBool::Bool(b) => *b,
+            RawBool::Other(text) => {
+                self.report(path, &v.referenced, text, "true or false");
+                false
+            }
+        }
     }
 
     fn point(&mut self, path: &str, xy: &[f64; 2], loc: &serde_saphyr::Location) -> Point2 {

@@ -19,6 +19,52 @@ where
     T::deserialize(d).map(Some)
 }
 
+/// A YAML boolean, or the scalar written in its place (which the loader refuses, quoting
+/// it). A plain `bool` would fail inside the parser, whose message names neither the value nor
+/// what is allowed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RawBool {
+    Bool(bool),
+    /// The value as written: strings quoted, numbers as they read.
+    Other(String),
+}
+
+impl<'de> Deserialize<'de> for RawBool {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(RawBoolVisitor)
+    }
+}
+
+struct RawBoolVisitor;
+
+impl serde::de::Visitor<'_> for RawBoolVisitor {
+    type Value = RawBool;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("true or false")
+    }
+
+    fn visit_bool<E>(self, v: bool) -> Result<RawBool, E> {
+        Ok(RawBool::Bool(v))
+    }
+
+    fn visit_i64<E>(self, v: i64) -> Result<RawBool, E> {
+        Ok(RawBool::Other(v.to_string()))
+    }
+
+    fn visit_u64<E>(self, v: u64) -> Result<RawBool, E> {
+        Ok(RawBool::Other(v.to_string()))
+    }
+
+    fn visit_f64<E>(self, v: f64) -> Result<RawBool, E> {
+        Ok(RawBool::Other(v.to_string()))
+    }
+
+    fn visit_str<E>(self, v: &str) -> Result<RawBool, E> {
+        Ok(RawBool::Other(format!("{v:?}")))
+    }
+}
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawSpec {
@@ -98,6 +144,8 @@ pub struct RawPart {
     pub hub: Option<RawHub>,
     #[serde(default)]
     pub export: Option<RawExport>,
+    #[serde(default)]
+    pub round_corners: Option<Spanned<RawBool>>,
 }
 
 #[derive(Debug, Deserialize)]
