@@ -126,6 +126,9 @@ pub struct PartParams {
     pub cable_min_bend_radius: f64,
     /// Clearance: pins beyond the cable radius; groove width beyond the cable diameter.
     pub clearance: f64,
+    /// Diameter of pins F and E; 0 = points. A pin's centre must stay pin radius + cable radius
+    /// + clearance from the turning part.
+    pub pin_diameter: f64,
     /// Groove width (axial), ≥ cable diameter + clearance.
     pub groove_width: f64,
     /// Flange height beyond the profile (radial).
@@ -161,6 +164,7 @@ impl Default for PartParams {
             cable_diameter: 1.0,
             cable_min_bend_radius: 2.0,
             clearance: 0.3,
+            pin_diameter: 0.0,
             groove_width: 1.5,
             flange_height: 3.0,
             flange_thickness: 2.0,
@@ -181,5 +185,9 @@ impl Default for PartParams {
 impl PartParams {
     pub fn cable_radius(&self) -> f64 {
         0.5 * self.cable_diameter
+    }
+
+    pub fn pin_radius(&self) -> f64 {
+        0.5 * self.pin_diameter
     }
 }

@@ -62,6 +62,7 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
         num(p.cable_min_bend_radius)
     );
     let _ = writeln!(s, "  clearance: {}", num(p.clearance));
+    let _ = writeln!(s, "  pin_diameter: {}", num(p.pin_diameter));
     let _ = writeln!(s, "  groove: {{width: {}}}", num(p.groove_width));
     let _ = writeln!(
         s,
@@ -171,6 +172,7 @@ mod tests {
                 hub_teeth: 24,
                 kerf: 0.15,
                 round_corners: true,
+                pin_diameter: 2.5,
                 ..PartParams::default()
             },
         };

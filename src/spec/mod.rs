@@ -347,6 +347,13 @@ fn part_params(raw: Option<&RawPart>, c: &mut Checker) -> PartParams {
             |v| (0.0..=10.0).contains(&v),
             "a clearance in [0, 10] mm",
         ),
+        pin_diameter: num(
+            "part.pin_diameter",
+            raw.pin_diameter.as_ref(),
+            d.pin_diameter,
+            |v| v >= 0.0,
+            "a diameter ≥ 0 mm (0 = pins as points)",
+        ),
         groove_width: num(
             "part.groove.width",
             groove.and_then(|x| x.width.as_ref()),

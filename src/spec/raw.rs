@@ -135,6 +135,8 @@ pub struct RawPart {
     #[serde(default)]
     pub clearance: Option<Num>,
     #[serde(default)]
+    pub pin_diameter: Option<Num>,
+    #[serde(default)]
     pub groove: Option<RawGroove>,
     #[serde(default)]
     pub flange: Option<RawFlange>,

@@ -1,5 +1,6 @@
-//! Do the pins clear the turning part? The smallest distance from each pin to the exported
-//! polygon over the whole joint range must be at least cable radius + clearance.
+//! Do the pins clear the turning part? The smallest distance from each pin's centre to the
+//! exported polygon over the whole joint range must be at least pin radius + cable radius +
+//! clearance (pin radius 0: pins as points).
 //!
 //! The minimum over the range is exact, not sampled: in the body frame the pin runs along an arc
 //! of radius ρ = |O pin|, and the distance from that arc to a point p is |ρ − |p|| when p lies in
@@ -20,10 +21,13 @@ use std::f64::consts::{FRAC_PI_2, TAU};
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct PinClearance {
     pub pin: Pin,
-    /// Smallest distance from the pin to the part over the joint range (mm); ≤ 0 when the part
-    /// runs into the pin, < 0 when the pin starts inside it.
+    /// Diameter of the pin (mm; 0 = a point, and then not written to JSON).
+    #[serde(skip_serializing_if = "is_point")]
+    pub pin_diameter: f64,
+    /// Smallest distance from the pin's centre to the part over the joint range (mm); ≤ the pin
+    /// radius when the part runs into the pin, < 0 when the centre starts inside it.
     pub clearance: f64,
-    /// cable radius + clearance (mm).
+    /// pin radius + cable radius + clearance (mm).
     pub required: f64,
     /// Joint angle of the closest approach (radians; degrees in JSON).
     #[serde(rename = "angle_deg", serialize_with = "as_degrees")]
@@ -41,12 +45,31 @@ impl PinClearance {
             self.edge,
             self.angle.to_degrees()
         );
-        let (severity, message) = if self.clearance <= 0.0 {
+        let pin_radius = 0.5 * self.pin_diameter;
+        // A point pin keeps the short wording; a pin of some size says its diameter, that the
+        // distance is from its centre and what the requirement is made of.
+        let (pin, from, terms) = if is_point(&self.pin_diameter) {
+            (
+                format!("pin {}", self.pin.name()),
+                "",
+                "cable radius + clearance",
+            )
+        } else {
+            (
+                format!(
+                    "pin {} (diameter {:.3} mm)",
+                    self.pin.name(),
+                    self.pin_diameter
+                ),
+                " from its centre",
+                "pin radius + cable radius + clearance",
+            )
+        };
+        let (severity, message) = if self.clearance <= pin_radius {
             (
                 Severity::Error,
                 format!(
-                    "pin {} collides with the pulley: {at}, {:.3} mm",
-                    self.pin.name(),
+                    "{pin} collides with the pulley: {at}, {:.3} mm{from}",
                     self.clearance
                 ),
             )
@@ -54,21 +77,17 @@ impl PinClearance {
             (
                 Severity::Error,
                 format!(
-                    "pin {} clears {at} by {:.3} mm, less than the {:.3} mm required (cable radius \
-                     + clearance)",
-                    self.pin.name(),
-                    self.clearance,
-                    self.required
+                    "{pin} clears {at} by {:.3} mm{from}, less than the {:.3} mm required \
+                     ({terms})",
+                    self.clearance, self.required
                 ),
             )
         } else {
             (
                 Severity::Info,
                 format!(
-                    "pin {} clears the pulley by {:.3} mm (required {:.3} mm), closest at {at}",
-                    self.pin.name(),
-                    self.clearance,
-                    self.required
+                    "{pin} clears the pulley by {:.3} mm{from} (required {:.3} mm), closest at {at}",
+                    self.clearance, self.required
                 ),
             )
         };
@@ -85,19 +104,35 @@ impl PinClearance {
     }
 }
 
-/// Both pins of the design against `poly` over the joint range.
+fn is_point(pin_diameter: &f64) -> bool {
+    *pin_diameter == 0.0
+}
+
+/// Both pins of the design, as points, against `poly` over the joint range.
 pub(crate) fn check(
     poly: &Polyline,
     profile: &Profile,
     limits: &super::Limits,
 ) -> Vec<PinClearance> {
-    let required = limits.cable_radius + limits.clearance;
+    check_with_pin_radius(poly, profile, limits, 0.0)
+}
+
+/// Both pins of the design, each a disc of `pin_radius` (mm, 0 = a point), against `poly` over
+/// the joint range.
+pub(crate) fn check_with_pin_radius(
+    poly: &Polyline,
+    profile: &Profile,
+    limits: &super::Limits,
+    pin_radius: f64,
+) -> Vec<PinClearance> {
+    let required = pin_radius + limits.cable_radius + limits.clearance;
     [(Pin::F, profile.design.f), (Pin::E, profile.design.e)]
         .into_iter()
         .map(|(pin, x)| {
             let c = closest(poly, x, profile.design.range);
             PinClearance {
                 pin,
+                pin_diameter: 2.0 * pin_radius,
                 clearance: c.distance,
                 required,
                 angle: c.angle,
@@ -321,5 +356,62 @@ mod tests {
         let inside = check(&poly, &p, &Limits::default())[0];
         assert!(inside.clearance < 0.0, "{inside:?}");
         assert!(inside.finding().message.contains("collides"));
+    }
+
+    #[test]
+    fn a_pin_that_clears_as_a_point_fails_with_its_diameter() {
+        let p = profile::solve(
+            &Design::paper_optimum(),
+            &SolverOptions {
+                steps: 90,
+                ..SolverOptions::default()
+            },
+        );
+        let poly = outline::close(&p).polyline(0.005);
+        let limits = Limits::default();
+        // Pin E's centre comes within √1696 − 36 = 5.183 mm of the part.
+        let point = check(&poly, &p, &limits)[1];
+        assert_near!(point.required, 0.8, 1e-12);
+        assert_eq!(point.finding().severity, Severity::Info);
+        assert!(point.finding().message.starts_with("pin E clears"));
+        // A 10 mm pin (radius 5) needs 5 + 0.5 + 0.3 mm.
+        let thick = check_with_pin_radius(&poly, &p, &limits, 5.0)[1];
+        assert_eq!(thick.clearance, point.clearance);
+        assert_near!(thick.required, 5.8, 1e-12);
+        let finding = thick.finding();
+        assert_eq!(finding.severity, Severity::Error);
+        for words in [
+            "pin E (diameter 10.000 mm)",
+            "5.183 mm from its centre",
+            "less than the 5.800 mm required (pin radius + cable radius + clearance)",
+        ] {
+            assert!(finding.message.contains(words), "{}", finding.message);
+        }
+        // A 12 mm pin overlaps the part.
+        let collides = check_with_pin_radius(&poly, &p, &limits, 6.0)[1].finding();
+        assert_eq!(collides.severity, Severity::Error);
+        assert!(
+            collides.message.contains("(diameter 12.000 mm) collides"),
+            "{}",
+            collides.message
+        );
+    }
+
+    #[test]
+    fn point_pins_write_no_diameter_to_json() {
+        let p = profile::solve(
+            &Design::paper_optimum(),
+            &SolverOptions {
+                steps: 90,
+                ..SolverOptions::default()
+            },
+        );
+        let poly = outline::close(&p).polyline(0.005);
+        let json = |r: f64| {
+            serde_json::to_value(check_with_pin_radius(&poly, &p, &Limits::default(), r)[0])
+                .expect("serialisable")
+        };
+        assert!(json(0.0).get("pin_diameter").is_none());
+        assert_eq!(json(1.5)["pin_diameter"], 3.0);
     }
 }
