@@ -38,6 +38,87 @@ impl Design {
     pub fn arc_max_radius(&self) -> f64 {
         self.l_oc.max(self.radius_b())
     }
+
+    /// Pin F or pin E.
+    pub fn pin(&self, pin: GuidePin) -> Point2 {
+        match pin {
+            GuidePin::F => self.f,
+            GuidePin::E => self.e,
+        }
+    }
+
+    /// Every frame rule of the method (ALGORITHM.md "Frames and symbols") the design breaks, in
+    /// this order: not finite, |OC| ≤ 0, the radius law, r1 ≤ 0, the pins' sides, pins inside
+    /// the pulley. With a non-finite l_OC or dc, or a radius law that is not positive, nothing
+    /// after it is checked (those rules need the radii of Arc BC).
+    pub fn frame_problems(&self) -> Vec<FrameProblem> {
+        let mut out = Vec::new();
+        let values = [self.f.x, self.f.y, self.e.x, self.e.y, self.r1];
+        if !(self.l_oc.is_finite() && self.dc.is_finite()) {
+            out.push(FrameProblem::NotFinite);
+            return out;
+        }
+        if values.iter().any(|v| !v.is_finite()) {
+            out.push(FrameProblem::NotFinite);
+        }
+        if self.l_oc <= 0.0 {
+            out.push(FrameProblem::ArcStartNotPositive);
+        }
+        let radius_b = self.radius_b();
+        if radius_b <= 0.0 {
+            out.push(FrameProblem::RadiusLawNotPositive { radius_b });
+            return out;
+        }
+        if self.r1 <= 0.0 {
+            out.push(FrameProblem::PulleyRadiusNotPositive);
+        }
+        if self.f.x >= 0.0 {
+            out.push(FrameProblem::WrongSide(GuidePin::F));
+        }
+        if self.e.y >= 0.0 {
+            out.push(FrameProblem::WrongSide(GuidePin::E));
+        }
+        let r_max = self.arc_max_radius();
+        for pin in [GuidePin::F, GuidePin::E] {
+            let distance = self.pin(pin).coords.norm();
+            if distance <= r_max {
+                out.push(FrameProblem::PinInside {
+                    pin,
+                    distance,
+                    r_max,
+                });
+            }
+        }
+        out
+    }
+}
+
+/// One of the two guide pins.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GuidePin {
+    F,
+    E,
+}
+
+/// A frame rule of the method that a design breaks (`Design::frame_problems`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FrameProblem {
+    /// A parameter is NaN or infinite.
+    NotFinite,
+    /// |OC| ≤ 0.
+    ArcStartNotPositive,
+    /// r(90°) = l_OC + 90·dc ≤ 0: the radius law turns non-positive over Arc BC.
+    RadiusLawNotPositive { radius_b: f64 },
+    /// r1 ≤ 0.
+    PulleyRadiusNotPositive,
+    /// Fx ≥ 0 (pin F must be left of O) or Ey ≥ 0 (pin E must be below O).
+    WrongSide(GuidePin),
+    /// A pin no farther from O than the largest Arc BC radius `r_max`.
+    PinInside {
+        pin: GuidePin,
+        distance: f64,
+        r_max: f64,
+    },
 }
 
 /// Which profile synthesis to run.
@@ -189,5 +270,46 @@ impl PartParams {
 
     pub fn pin_radius(&self) -> f64 {
         0.5 * self.pin_diameter
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn frame_problems_are_all_listed_in_order() {
+        let ok = Design::paper_optimum();
+        assert_eq!(ok.frame_problems(), vec![]);
+        let both = Design {
+            f: Point2::new(5.0, 40.0),
+            e: Point2::new(20.0, -10.0),
+            ..ok
+        };
+        let problems = both.frame_problems();
+        assert_eq!(problems[0], FrameProblem::WrongSide(GuidePin::F));
+        assert!(
+            matches!(
+                problems[1..],
+                [FrameProblem::PinInside {
+                    pin: GuidePin::E,
+                    r_max: 36.0,
+                    ..
+                }]
+            ),
+            "{problems:?}"
+        );
+        // A radius law that turns negative stops the pin rules: they need Arc BC's radii.
+        let shrunk = Design {
+            dc: -0.5,
+            f: Point2::new(5.0, 2.0),
+            ..ok
+        };
+        assert!(matches!(
+            shrunk.frame_problems()[..],
+            [FrameProblem::RadiusLawNotPositive { radius_b }] if radius_b == 36.0 - 45.0
+        ));
+        let nan = Design { dc: f64::NAN, ..ok };
+        assert_eq!(nan.frame_problems(), vec![FrameProblem::NotFinite]);
     }
 }

@@ -7,7 +7,7 @@
 use super::grid::{self, Interval, ResolvedAxis};
 use super::spec::{Filter, Keep, SearchSpec, StageSpec};
 use super::{PARAM_COUNT, Param, ParamSet, Progress, SearchError};
-use crate::design::{Design, SolverOptions};
+use crate::design::{Design, FrameProblem, SolverOptions};
 use crate::profile::{self, ErrorFigures, FailureReason};
 use rayon::prelude::*;
 
@@ -87,26 +87,19 @@ impl StageResult {
     }
 }
 
-/// A frame rule the set breaks (the same rules as the pulley spec's), if any.
+/// The first frame rule the set breaks (`Design::frame_problems`, the pulley spec's rules), if
+/// any, in words.
 pub fn geometry_problem(d: &Design) -> Option<&'static str> {
-    let values = [d.f.x, d.f.y, d.e.x, d.e.y, d.l_oc, d.dc, d.r1];
-    if values.iter().any(|v| !v.is_finite()) {
-        return Some("a parameter is not finite");
-    }
-    if d.l_oc <= 0.0 || d.radius_b() <= 0.0 {
-        return Some("Arc BC radius not positive");
-    }
-    if d.r1 <= 0.0 {
-        return Some("r1 not positive");
-    }
-    if d.f.x >= 0.0 || d.e.y >= 0.0 {
-        return Some("pin on the wrong side (Fx ≥ 0 or Ey ≥ 0)");
-    }
-    let r_max = d.arc_max_radius();
-    if d.f.coords.norm() <= r_max || d.e.coords.norm() <= r_max {
-        return Some("pin inside the largest Arc BC radius");
-    }
-    None
+    let reason = match d.frame_problems().first()? {
+        FrameProblem::NotFinite => "a parameter is not finite",
+        FrameProblem::ArcStartNotPositive | FrameProblem::RadiusLawNotPositive { .. } => {
+            "Arc BC radius not positive"
+        }
+        FrameProblem::PulleyRadiusNotPositive => "r1 not positive",
+        FrameProblem::WrongSide(_) => "pin on the wrong side (Fx ≥ 0 or Ey ≥ 0)",
+        FrameProblem::PinInside { .. } => "pin inside the largest Arc BC radius",
+    };
+    Some(reason)
 }
 
 /// Solves one set at `options` (range from `range`).

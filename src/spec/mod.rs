@@ -11,7 +11,7 @@ pub mod raw;
 
 pub use error::{Location, Problem, SpecError};
 
-use crate::design::{Design, PartParams, SolverOptions};
+use crate::design::{Design, FrameProblem, GuidePin, PartParams, SolverOptions};
 use crate::geom::Point2;
 use raw::{Num, RawBool, RawPart, RawPinE, RawSpec};
 use serde::de::DeserializeOwned;
@@ -235,52 +235,49 @@ fn pin_e(raw: &RawSpec, l_oc: f64, c: &mut Checker) -> Point2 {
     }
 }
 
-/// Frame and clearance rules of the method (ALGORITHM.md "Frames and symbols").
+/// Frame and clearance rules of the method (ALGORITHM.md "Frames and symbols"), located at the
+/// key they come from. Non-finite values and |OC|, r1 out of range are reported with the
+/// ranges of their own keys.
 fn check_geometry(raw: &RawSpec, d: &Design, c: &mut Checker) {
-    if !(d.l_oc.is_finite() && d.dc.is_finite()) {
-        return;
-    }
-    let r_b = d.radius_b();
-    if r_b <= 0.0 {
-        c.report(
-            "arc_bc.dc",
-            &raw.arc_bc.dc.referenced,
-            d.dc,
-            &format!(
-                "a radius law that stays positive over Arc BC: r(90°) = l_oc + 90·dc = {r_b:.4} mm, so dc > {:.6}",
-                -d.l_oc / 90.0
+    let pin_key = |pin: GuidePin| match pin {
+        GuidePin::F => ("pins.f", &raw.pins.f.referenced),
+        GuidePin::E => ("pins.e", &raw.pins.e.referenced),
+    };
+    for problem in d.frame_problems() {
+        match problem {
+            FrameProblem::NotFinite
+            | FrameProblem::ArcStartNotPositive
+            | FrameProblem::PulleyRadiusNotPositive => {}
+            FrameProblem::RadiusLawNotPositive { radius_b } => c.report(
+                "arc_bc.dc",
+                &raw.arc_bc.dc.referenced,
+                d.dc,
+                &format!(
+                    "a radius law that stays positive over Arc BC: r(90°) = l_oc + 90·dc = {radius_b:.4} mm, so dc > {:.6}",
+                    -d.l_oc / 90.0
+                ),
             ),
-        );
-        return;
-    }
-    let r_max = d.arc_max_radius();
-    let f_loc = &raw.pins.f.referenced;
-    let e_loc = &raw.pins.e.referenced;
-    if d.f.x >= 0.0 {
-        c.report(
-            "pins.f",
-            f_loc,
-            fmt_point(d.f),
-            "Fx < 0 (pin F is on the incoming side, left of O)",
-        );
-    }
-    if d.e.y >= 0.0 {
-        c.report(
-            "pins.e",
-            e_loc,
-            fmt_point(d.e),
-            "Ey < 0 (pin E is on the outgoing side, below O)",
-        );
-    }
-    for (path, p, loc) in [("pins.f", d.f, f_loc), ("pins.e", d.e, e_loc)] {
-        let r = p.coords.norm();
-        if r <= r_max {
-            c.report(
-                path,
-                loc,
-                format!("{} (distance from O {r:.4} mm)", fmt_point(p)),
-                &format!("a pin outside the pulley: distance from O > {r_max:.4} mm (largest Arc BC radius)"),
-            );
+            FrameProblem::WrongSide(pin) => {
+                let (path, loc) = pin_key(pin);
+                let expected = match pin {
+                    GuidePin::F => "Fx < 0 (pin F is on the incoming side, left of O)",
+                    GuidePin::E => "Ey < 0 (pin E is on the outgoing side, below O)",
+                };
+                c.report(path, loc, fmt_point(d.pin(pin)), expected);
+            }
+            FrameProblem::PinInside {
+                pin,
+                distance,
+                r_max,
+            } => {
+                let (path, loc) = pin_key(pin);
+                c.report(
+                    path,
+                    loc,
+                    format!("{} (distance from O {distance:.4} mm)", fmt_point(d.pin(pin))),
+                    &format!("a pin outside the pulley: distance from O > {r_max:.4} mm (largest Arc BC radius)"),
+                );
+            }
         }
     }
 }
