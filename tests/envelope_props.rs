@@ -3,31 +3,24 @@
 //! the closed outline is convex whenever the default closure's D lies inside Arc AB's lines
 //! (and Arc BC meets Arc CD convexly at C, dc ≤ 0).
 
+mod common;
+use common::{DesignRanges, valid_design};
 use proptest::prelude::*;
 use pulleygen::geom::cross;
 use pulleygen::profile::{self, outline};
 use pulleygen::{Design, Method, Point2, SolverOptions};
 
 fn design() -> impl Strategy<Value = Design> {
-    (
-        (-120.0..-30.0f64, -20.0..20.0f64),
-        (5.0..60.0f64, -50.0..-3.0f64),
-        (10.0..50.0f64, -0.3..0.15f64),
-        (1.0..30.0f64, 20.0..150.0f64),
-    )
-        .prop_map(|((fx, fy), (ex, ey), (l_oc, dc), (r1, range_deg))| Design {
-            range: range_deg.to_radians(),
-            r1,
-            f: Point2::new(fx, fy),
-            e: Point2::new(ex, ey),
-            l_oc,
-            dc,
-        })
-        .prop_filter("valid spec: positive radius law, pins outside", |d| {
-            d.radius_b() > 0.0
-                && d.f.coords.norm() > d.arc_max_radius()
-                && d.e.coords.norm() > d.arc_max_radius()
-        })
+    valid_design(DesignRanges {
+        fx: -120.0..-30.0,
+        fy: -20.0..20.0,
+        ex: 5.0..60.0,
+        ey: -50.0..-3.0,
+        l_oc: 10.0..50.0,
+        dc: -0.3..0.15,
+        r1: 1.0..30.0,
+        range_deg: 20.0..150.0,
+    })
 }
 
 /// Smallest cross product of consecutive unit edges along `points` (> 0: every turn left).

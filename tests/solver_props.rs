@@ -1,29 +1,22 @@
 //! Property tests over random valid designs: the solver never panics, satisfied results are
 //! finite, and a failure always names a step inside the run.
 
+mod common;
+use common::{DesignRanges, valid_design};
 use proptest::prelude::*;
 use pulleygen::{Design, FirstConvexityPoint, Point2, SolverOptions, Unsolvable, profile};
 
 fn design() -> impl Strategy<Value = Design> {
-    (
-        (-120.0..-30.0f64, -15.0..20.0f64),
-        (5.0..60.0f64, -50.0..-3.0f64),
-        (10.0..50.0f64, -0.3..0.15f64),
-        (1.0..30.0f64, 5.0..180.0f64),
-    )
-        .prop_map(|((fx, fy), (ex, ey), (l_oc, dc), (r1, range_deg))| Design {
-            range: range_deg.to_radians(),
-            r1,
-            f: Point2::new(fx, fy),
-            e: Point2::new(ex, ey),
-            l_oc,
-            dc,
-        })
-        .prop_filter("valid spec: positive radius law, pins outside", |d| {
-            d.radius_b() > 0.0
-                && d.f.coords.norm() > d.arc_max_radius()
-                && d.e.coords.norm() > d.arc_max_radius()
-        })
+    valid_design(DesignRanges {
+        fx: -120.0..-30.0,
+        fy: -15.0..20.0,
+        ex: 5.0..60.0,
+        ey: -50.0..-3.0,
+        l_oc: 10.0..50.0,
+        dc: -0.3..0.15,
+        r1: 1.0..30.0,
+        range_deg: 5.0..180.0,
+    })
 }
 
 fn options() -> impl Strategy<Value = SolverOptions> {

@@ -1,6 +1,9 @@
 //! Helpers shared by the integration tests: run the real binary in a temporary folder.
 #![allow(dead_code)]
 
+use proptest::prelude::*;
+use pulleygen::{Design, Point2};
+use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -52,4 +55,40 @@ pub fn files_under(dir: &Path) -> Vec<PathBuf> {
     }
     out.sort();
     out
+}
+
+/// Where the random designs of the property tests are drawn from (mm, degrees, dc in mm per
+/// degree).
+pub struct DesignRanges {
+    pub fx: Range<f64>,
+    pub fy: Range<f64>,
+    pub ex: Range<f64>,
+    pub ey: Range<f64>,
+    pub l_oc: Range<f64>,
+    pub dc: Range<f64>,
+    pub r1: Range<f64>,
+    pub range_deg: Range<f64>,
+}
+
+/// Random designs from `ranges` that the spec would accept (no frame problem: positive radius
+/// law, pins on their sides and outside the pulley).
+pub fn valid_design(ranges: DesignRanges) -> impl Strategy<Value = Design> {
+    let r = ranges;
+    (
+        (r.fx, r.fy),
+        (r.ex, r.ey),
+        (r.l_oc, r.dc),
+        (r.r1, r.range_deg),
+    )
+        .prop_map(|((fx, fy), (ex, ey), (l_oc, dc), (r1, range_deg))| Design {
+            range: range_deg.to_radians(),
+            r1,
+            f: Point2::new(fx, fy),
+            e: Point2::new(ex, ey),
+            l_oc,
+            dc,
+        })
+        .prop_filter("valid spec: no frame problem", |d| {
+            d.frame_problems().is_empty()
+        })
 }
