@@ -284,12 +284,26 @@ fn inside(poly: &Polyline, x: Point2) -> bool {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::design::{Design, SolverOptions};
     use crate::geom::tests::assert_near;
     use crate::profile::{self, outline};
     use crate::validate::Limits;
+
+    /// The paper's optimum at N = 90 and its polygon as exported (0.005 mm chords). Shared
+    /// with the contact check's tests.
+    pub(crate) fn paper_n90() -> (Profile, Polyline) {
+        let p = profile::solve(
+            &Design::paper_optimum(),
+            &SolverOptions {
+                steps: 90,
+                ..SolverOptions::default()
+            },
+        );
+        let poly = outline::close(&p).polyline(0.005);
+        (p, poly)
+    }
 
     /// Brute force: the pin against the polygon at many angles.
     fn sampled(poly: &Polyline, x: Point2, range: f64, n: usize) -> f64 {
@@ -308,14 +322,7 @@ mod tests {
 
     #[test]
     fn exact_minimum_matches_fine_sampling() {
-        let p = profile::solve(
-            &Design::paper_optimum(),
-            &SolverOptions {
-                steps: 90,
-                ..SolverOptions::default()
-            },
-        );
-        let poly = outline::close(&p).polyline(0.005);
+        let (p, poly) = paper_n90();
         let pins = check(&poly, &p, &Limits::default());
         for (pin, x) in [(0, p.design.f), (1, p.design.e)] {
             let brute = sampled(&poly, x, p.design.range, 20_000);
@@ -338,14 +345,7 @@ mod tests {
 
     #[test]
     fn a_pin_inside_or_too_close_is_an_error() {
-        let mut p = profile::solve(
-            &Design::paper_optimum(),
-            &SolverOptions {
-                steps: 90,
-                ..SolverOptions::default()
-            },
-        );
-        let poly = outline::close(&p).polyline(0.005);
+        let (mut p, poly) = paper_n90();
         // E right beside C: 0.2 mm outside Arc BC's start at θ = 0.
         p.design.e = Point2::new(36.2, -0.0);
         let near = check(&poly, &p, &Limits::default())[1];
@@ -360,14 +360,7 @@ mod tests {
 
     #[test]
     fn a_pin_that_clears_as_a_point_fails_with_its_diameter() {
-        let p = profile::solve(
-            &Design::paper_optimum(),
-            &SolverOptions {
-                steps: 90,
-                ..SolverOptions::default()
-            },
-        );
-        let poly = outline::close(&p).polyline(0.005);
+        let (p, poly) = paper_n90();
         let limits = Limits::default();
         // Pin E's centre comes within √1696 − 36 = 5.183 mm of the part.
         let point = check(&poly, &p, &limits)[1];
@@ -399,14 +392,7 @@ mod tests {
 
     #[test]
     fn point_pins_write_no_diameter_to_json() {
-        let p = profile::solve(
-            &Design::paper_optimum(),
-            &SolverOptions {
-                steps: 90,
-                ..SolverOptions::default()
-            },
-        );
-        let poly = outline::close(&p).polyline(0.005);
+        let (p, poly) = paper_n90();
         let json = |r: f64| {
             serde_json::to_value(check_with_pin_radius(&poly, &p, &Limits::default(), r)[0])
                 .expect("serialisable")

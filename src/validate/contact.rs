@@ -168,22 +168,14 @@ fn finding(poly: &Polyline, run: &Run) -> Finding {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::design::{Design, SolverOptions};
     use crate::geom::Point2;
-    use crate::profile::{self, outline};
+    use crate::validate::clearance::tests::paper_n90;
     use crate::validate::rotation::sweep;
     use crate::validate::tests::hand_made;
 
     #[test]
     fn paper_optimum_touches_only_its_arcs() {
-        let p = profile::solve(
-            &Design::paper_optimum(),
-            &SolverOptions {
-                steps: 90,
-                ..SolverOptions::default()
-            },
-        );
-        let poly = outline::close(&p).polyline(0.005);
+        let (p, poly) = paper_n90();
         let c = check(&poly, &sweep(&poly, &p, 10));
         assert_eq!(c.violations, 0);
         assert!(c.findings.is_empty());
@@ -193,13 +185,7 @@ mod tests {
     /// too far from E, turned through 143°: the E side runs onto Arc AB, the F side onto Line DA.
     #[test]
     fn foreign_parts_are_reported_by_side_and_angle() {
-        let mut p = profile::solve(
-            &Design::paper_optimum(),
-            &SolverOptions {
-                steps: 90,
-                ..SolverOptions::default()
-            },
-        );
+        let (mut p, _) = paper_n90();
         p.design.range = 2.5;
         let on_circle = |deg: f64| {
             let a = deg.to_radians();
