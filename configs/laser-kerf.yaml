@@ -21,3 +21,4 @@ part:
   bore: {diameter: 5.0, fit_clearance: 0.0, d_flat: null}
   hub: {teeth: 20, width: 6.0, set_screw: null}
   export: {chord_tolerance: 0.005, kerf: 0.15}
+  round_corners: true     # cut the path a cable of bend radius 2 mm follows

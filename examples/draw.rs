@@ -37,6 +37,7 @@ fn main() -> std::io::Result<()> {
         outline: &o,
         validation: &v,
         upper_pulley_radius: 15.0,
+        methods: None,
     };
     write(&input, BufWriter::new(std::fs::File::create(&out)?))?;
     let drawn = started.elapsed();

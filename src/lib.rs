@@ -5,6 +5,7 @@
 //! Units: millimetres and degrees in files and on the command line; millimetres and radians
 //! inside. The spec loader converts degrees to radians once; exporters convert back.
 
+pub mod compare;
 pub mod design;
 pub mod diff;
 pub mod export;

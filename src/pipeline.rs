@@ -4,13 +4,14 @@
 //! from it, the bytes of every requested output file. Nothing is written here: the caller
 //! writes the files (atomically) once all of them rendered, so a failure leaves nothing half-made.
 
+use crate::compare::{self, Comparison};
 use crate::design::Method;
 use crate::export;
 use crate::part::{self, Mesh, Part, Plates};
 use crate::profile::outline::{self, Outline};
-use crate::profile::{self, Profile};
+use crate::profile::{self, Profile, rounding};
 use crate::spec::Spec;
-use crate::validate::{self, Check, Finding, Limits, Severity, Validation};
+use crate::validate::{self, Check, CornerFigures, Finding, Limits, Severity, Validation};
 
 /// A solved and checked spec.
 #[derive(Clone, Debug)]
@@ -22,6 +23,8 @@ pub struct Analysis {
     pub validation: Validation,
     /// The manufacturable part (`None` when unsatisfied or when it could not be made).
     pub made: Option<Made>,
+    /// Both methods on the same pins, each on its own sharp outline.
+    pub methods: Comparison,
 }
 
 /// The part and what the exporters serialise: the 3D solid and the sheet plates.
@@ -39,13 +42,22 @@ impl Analysis {
     }
 }
 
-/// Solves, closes and validates `spec`. For the envelope method the error figures are replaced
-/// by those of the independent rotation check (its design law is only the construction).
+/// Solves, closes and validates `spec`; with `part.round_corners` the outline is rounded to the
+/// cable's bend radius and validated again. When the exported outline is not the method's own
+/// step record (the envelope method, whose design law is only the construction, or a rounded
+/// outline) the error figures are replaced by those of the independent rotation check.
 pub fn analyse(spec: Spec) -> Analysis {
     let mut profile = profile::solve(&spec.design, &spec.solver);
-    let outline = outline::close(&profile);
-    let mut validation = validate::run(&profile, &outline, &Limits::from_part(&spec.part));
-    if spec.solver.method == Method::Envelope && profile.satisfied() {
+    let limits = Limits::from_part(&spec.part);
+    let sharp = outline::close(&profile);
+    let mut validation = validate::run(&profile, &sharp, &limits);
+    let outline = if spec.part.round_corners && profile.satisfied() {
+        round_outline(&profile, sharp, &limits, &mut validation)
+    } else {
+        sharp
+    };
+    let own_record = spec.solver.method == Method::Paper && outline.rounded_to.is_none();
+    if !own_record && profile.satisfied() {
         profile.summary.errors = validation.rotation.error_figures();
     }
     let made = if profile.satisfied() {
@@ -53,13 +65,63 @@ pub fn analyse(spec: Spec) -> Analysis {
     } else {
         None
     };
+    let methods = compare::compare(&spec.design, &spec.solver, spec.part.chord_tolerance);
     Analysis {
         spec,
         profile,
         outline,
         validation,
         made,
+        methods,
     }
+}
+
+/// The outline rounded to the cable's bend radius, validated in place of the sharp one; the
+/// corner figures stay those of the sharp outline (what the rounding changed). When the outline
+/// cannot be rounded that is an error finding and the sharp outline stays.
+fn round_outline(
+    profile: &Profile,
+    sharp: Outline,
+    limits: &Limits,
+    validation: &mut Validation,
+) -> Outline {
+    let poly = sharp.polyline(limits.chord_tolerance);
+    let rounded = match rounding::round(&poly, limits.min_bend_radius, limits.chord_tolerance) {
+        Ok(r) => Outline::from_polyline(&r.polyline, Some(r.radius)),
+        Err(e) => {
+            validation.findings.insert(
+                0,
+                Finding {
+                    check: Check::Corners,
+                    severity: Severity::Error,
+                    message: format!("part.round_corners: the outline cannot be rounded: {e}"),
+                    location: Default::default(),
+                },
+            );
+            return sharp;
+        }
+    };
+    let sharp_corners = validation.figures.corners.clone();
+    let sharp_peak = validation.rotation.peak.error;
+    *validation = validate::run(profile, &rounded, limits);
+    validation.figures.corners = CornerFigures {
+        applied: true,
+        ..sharp_corners
+    };
+    validation.findings.push(Finding {
+        check: Check::Corners,
+        severity: Severity::Info,
+        message: format!(
+            "the outline is exported rounded to the bend radius {:.3} mm (part.round_corners): \
+             true e_peak {:+.6} mm, against {:+.6} mm for the method's sharp outline",
+            limits.min_bend_radius, validation.rotation.peak.error, sharp_peak
+        ),
+        location: Default::default(),
+    });
+    validation
+        .findings
+        .sort_by(|a, b| b.severity.cmp(&a.severity).then(a.check.cmp(&b.check)));
+    rounded
 }
 
 /// Builds the part; a part that cannot be made is an error finding, so that "no errors" keeps
@@ -165,13 +227,12 @@ pub fn render(
 pub fn render_report(a: &Analysis) -> std::io::Result<Vec<u8>> {
     let mut bytes = Vec::new();
     let outline = a.outline.polyline(a.spec.part.chord_tolerance).vertices;
-    export::report::write(
-        &a.spec,
-        &a.profile,
-        Some(&outline),
-        Some(&a.validation),
-        &mut bytes,
-    )?;
+    let extras = export::report::Extras {
+        outline: Some(&outline),
+        validation: Some(&a.validation),
+        methods: Some(&a.methods),
+    };
+    export::report::write(&a.spec, &a.profile, extras, &mut bytes)?;
     bytes.push(b'\n');
     Ok(bytes)
 }
@@ -200,6 +261,7 @@ fn render_svg(a: &Analysis) -> std::io::Result<Vec<u8>> {
         outline: &a.outline,
         validation: &a.validation,
         upper_pulley_radius: a.spec.upper_pulley_radius,
+        methods: Some(&a.methods),
     };
     export::svg::write(&input, &mut bytes)?;
     Ok(bytes)

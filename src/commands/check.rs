@@ -84,7 +84,40 @@ pub fn summary(a: &Analysis) -> String {
         "  predicted upper-joint coupling {:+.3}° (e_peak / {} mm upper pulley radius)\n",
         fig.coupling_angle_deg, spec.upper_pulley_radius
     );
+    s += &methods(a);
     s + &findings(a)
+}
+
+/// Both methods on the same pins, and which to use.
+fn methods(a: &Analysis) -> String {
+    let m = &a.methods;
+    let mut s = String::from(
+        "  both methods on these pins (true e_peak, sharp outlines):
+",
+    );
+    for run in [&m.paper, &m.envelope] {
+        let result = match (run.e_peak, run.failure) {
+            (Some(e), _) => format!("{e:+.6} mm, outline radius {:.3} mm", run.outline_radius),
+            (None, Some(f)) => format!("unsatisfied at step {}: {}", f.step, f.reason.describe()),
+            (None, None) => "no profile".to_string(),
+        };
+        s += &format!(
+            "    {:<9} {result}
+",
+            run.method.name()
+        );
+    }
+    s += &format!(
+        "    E1        {:.6} mm
+",
+        m.e1
+    );
+    s += &format!(
+        "    so: {}
+",
+        m.advice()
+    );
+    s
 }
 
 fn findings(a: &Analysis) -> String {

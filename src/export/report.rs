@@ -4,6 +4,7 @@
 //! stable; numbers are printed by serde_json (shortest round-trip form) with −0 normalised.
 
 use super::norm_zero;
+use crate::compare::Comparison;
 use crate::design::{FirstConvexityPoint, Method, Unsolvable};
 use crate::geom::Point2;
 use crate::profile::{Bound, Failure, Profile};
@@ -90,6 +91,16 @@ struct ReportOut<'a, V: Serialize> {
     outline: Option<Vec<[f64; 2]>>,
     #[serde(skip_serializing_if = "Option::is_none")]
     validation: Option<&'a V>,
+    /// Both methods on the same pins.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    methods: Option<MethodsOut<'a>>,
+}
+
+#[derive(Serialize)]
+struct MethodsOut<'a> {
+    #[serde(flatten)]
+    comparison: &'a Comparison,
+    advice: String,
 }
 
 fn xy(p: &Point2) -> [f64; 2] {
@@ -109,13 +120,31 @@ pub fn status_word(profile: &Profile) -> &'static str {
     }
 }
 
-/// Writes the report; the exported `outline` and `validation` (any serialisable findings) are
-/// stored when given.
+/// What a report may hold beyond the spec and the profile.
+pub struct Extras<'a, V> {
+    /// The closed outline as exported.
+    pub outline: Option<&'a [Point2]>,
+    /// Any serialisable findings (the validation, a search summary).
+    pub validation: Option<&'a V>,
+    /// Both methods on the same pins.
+    pub methods: Option<&'a Comparison>,
+}
+
+impl<V> Default for Extras<'_, V> {
+    fn default() -> Self {
+        Extras {
+            outline: None,
+            validation: None,
+            methods: None,
+        }
+    }
+}
+
+/// Writes the report with the `extras` that are given.
 pub fn write<V: Serialize>(
     spec: &Spec,
     profile: &Profile,
-    outline: Option<&[Point2]>,
-    validation: Option<&V>,
+    extras: Extras<V>,
     w: impl Write,
 ) -> io::Result<()> {
     let d = &spec.design;
@@ -161,8 +190,12 @@ pub fn write<V: Serialize>(
             .collect(),
         arc_ab: profile.arc_ab.iter().map(xy).collect(),
         arc_bc: profile.arc_bc.points.iter().map(xy).collect(),
-        outline: outline.map(|o| o.iter().map(xy).collect()),
-        validation,
+        outline: extras.outline.map(|o| o.iter().map(xy).collect()),
+        validation: extras.validation,
+        methods: extras.methods.map(|comparison| MethodsOut {
+            comparison,
+            advice: comparison.advice(),
+        }),
     };
     serde_json::to_writer_pretty(w, &out).map_err(io::Error::other)
 }

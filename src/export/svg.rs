@@ -15,6 +15,10 @@
 //! maps it to the sheet. Deterministic: every number has a fixed number of decimals, −0 is
 //! printed as 0, nothing depends on time or environment.
 
+mod compare;
+
+use crate::compare::Comparison;
+use crate::design::Method;
 use crate::geom::{Point2, Rotation};
 use crate::profile::Profile;
 use crate::profile::outline::{Outline, Part, Polyline, Shape};
@@ -33,6 +37,8 @@ pub struct DrawingInput<'a> {
     pub validation: &'a Validation,
     /// Radius of the upper joint's pulley (mm) for the predicted coupling angle (15 by default).
     pub upper_pulley_radius: f64,
+    /// Both methods on the same pins, for the comparison panel (left out when `None`).
+    pub methods: Option<&'a Comparison>,
 }
 
 /// The sheet template: frame, styles, arrow markers and title block with `{{…}}` fields.
@@ -49,6 +55,10 @@ pub fn render(drawing: &DrawingInput) -> String {
         .outline
         .polyline(drawing.validation.limits.chord_tolerance);
     let main = main_view(drawing, &poly);
+    let design = &drawing.profile.design;
+    let methods = drawing
+        .methods
+        .map(|m| compare::panel(m, design, design.range.to_degrees()));
     let content: Vec<String> = [
         main.group,
         routing_views(drawing, &poly),
@@ -56,6 +66,9 @@ pub fn render(drawing: &DrawingInput) -> String {
         parameter_table(drawing),
         findings_panel(drawing.validation),
     ]
+    .into_iter()
+    .chain(methods)
+    .collect::<Vec<Group>>()
     .iter()
     .map(|g| g.to_string())
     .collect();
@@ -375,6 +388,7 @@ fn main_view(drawing: &DrawingInput, poly: &Polyline) -> MainView {
     dimensions(&mut g, drawing, &view);
     rotation_arrow(&mut g, &view);
     corner_points(&mut g, drawing, &view);
+    corner_flags(&mut g, drawing, &view);
     pins(&mut g, drawing, &view);
     legend(
         &mut g,
@@ -388,6 +402,33 @@ fn main_view(drawing: &DrawingInput, poly: &Polyline) -> MainView {
     MainView {
         group: g,
         scale_label: scale_label(view.scale),
+    }
+}
+
+/// The corners the cable touches that are tighter than its bend radius: a ring and the turn,
+/// or, when the outline is exported rounded, a note that it is.
+fn corner_flags(g: &mut Group, drawing: &DrawingInput, view: &View) {
+    let figures = &drawing.validation.figures.corners;
+    if figures.applied {
+        let note = format!(
+            "outline rounded to the cable's bend radius {} mm (part.round_corners)",
+            fixed(figures.radius, 3)
+        );
+        g.append(text(MAIN.x, MAIN.y + 2.0, note).set("class", "small t-warning"));
+        return;
+    }
+    let o = view.map(Point2::origin());
+    for corner in figures.corners.iter().filter(|k| k.wrapped) {
+        let Some(p) = corner.point else { continue };
+        let s = view.map(p);
+        g.append(dot(s, 2.2, "corner-flag"));
+        let label = format!(
+            "corner {}°: cable (R {}) lies {} mm inside",
+            fixed(corner.turn_deg, 1),
+            fixed(figures.radius, 1),
+            fixed(corner.depth, 3)
+        );
+        g.append(label_away(s, o, 4.0, &label, "small t-warning"));
     }
 }
 
@@ -754,7 +795,7 @@ const PLOT: Rect = Rect {
     x: 245.0,
     y: 24.0,
     w: 158.0,
-    h: 100.0,
+    h: 52.0,
 };
 
 /// "Nice" tick step for a span: 1, 1.5, 2, 2.5, 3 or 5 × 10^k, at most about `count` ticks
@@ -791,13 +832,19 @@ struct Series {
 }
 
 impl Series {
+    /// The method's own step record (e_t, e_n) is drawn only where it describes the exported
+    /// outline: the paper's method on its own, unrounded outline. The envelope method's record
+    /// is its design law, and a rounded outline is not the method's; there the true error is
+    /// the rotation check's curve alone.
     fn new(drawing: &DrawingInput) -> Self {
         let profile = drawing.profile;
         let dtheta = profile.step_angle();
         let at = |n: usize| (n as f64 * dtheta).to_degrees();
-        let steps = &profile.steps;
+        let own_record =
+            profile.options.method == Method::Paper && drawing.outline.rounded_to.is_none();
+        let steps = if own_record { &profile.steps[..] } else { &[] };
         Series {
-            e_t: std::iter::once((0.0, 0.0))
+            e_t: (own_record.then_some((0.0, 0.0)).into_iter())
                 .chain(steps.iter().map(|s| (at(s.n), s.e_t)))
                 .collect(),
             e_n: steps.iter().map(|s| (at(s.n), s.e_n)).collect(),
@@ -900,13 +947,28 @@ fn error_plot(drawing: &DrawingInput) -> Group {
         &series,
         drawing.profile.summary.errors.e_peak,
     );
-    plot_legend(&mut g, drawing.validation.rotation.curve.len());
+    if let Some(env) = &drawing.profile.envelope {
+        let (x0, y) = axes.map((0.0, env.e1));
+        g.append(line((x0, y), (PLOT.x + PLOT.w, y), "cmp-e1"));
+        let label = format!(
+            "E1 = {} mm (forced by the pins and Arc BC)",
+            fixed(env.e1, 4)
+        );
+        let t = text(PLOT.x + PLOT.w - 1.0, y - 0.8, label).set("class", "tiny");
+        g.append(t.set("text-anchor", "end"));
+    }
+    plot_legend(
+        &mut g,
+        drawing.validation.rotation.curve.len(),
+        !series.e_t.is_empty(),
+    );
     g
 }
 
 /// The method's e_peak, marked where it occurs (on e_t or on an e_n).
 fn peak_marker(g: &mut Group, axes: &Axes, series: &Series, e_peak: f64) {
-    let found = (series.e_t.iter().chain(&series.e_n)).find(|p| p.1 == e_peak && e_peak != 0.0);
+    let found = (series.e_t.iter().chain(&series.e_n).chain(&series.check))
+        .find(|p| p.1 == e_peak && e_peak != 0.0);
     let Some(&(px, py)) = found else {
         return;
     };
@@ -925,22 +987,27 @@ fn peak_marker(g: &mut Group, axes: &Axes, series: &Series, e_peak: f64) {
 }
 
 /// The key inside the plot's upper left corner.
-fn plot_legend(g: &mut Group, check_angles: usize) {
-    let rows = [
-        ("curve-et", "running e_t(n) (eq. 21)".to_string()),
-        ("curve-en", "step error e_n (eq. 20)".to_string()),
-        (
-            "curve-check",
-            format!("rotation check: true error, {check_angles} angles"),
-        ),
-    ];
+fn plot_legend(g: &mut Group, check_angles: usize, own_record: bool) {
+    let check = (
+        "curve-check",
+        format!("rotation check: true error, {check_angles} angles"),
+    );
+    let rows = if own_record {
+        vec![
+            ("curve-et", "running e_t(n) (eq. 21)".to_string()),
+            ("curve-en", "step error e_n (eq. 20)".to_string()),
+            check,
+        ]
+    } else {
+        vec![check]
+    };
     let (lx, ly) = (PLOT.x + 3.0, PLOT.y + 4.0);
     g.append(
         Rectangle::new()
             .set("x", c(lx - 1.5))
             .set("y", c(ly - 3.0))
             .set("width", c(70.0))
-            .set("height", c(10.5))
+            .set("height", c(3.2 * rows.len() as f64 + 0.9))
             .set("fill", "#fff")
             .set("fill-opacity", "0.85")
             .set("stroke", "#bbb")
@@ -958,7 +1025,7 @@ fn plot_legend(g: &mut Group, check_angles: usize) {
 
 const TABLE: Rect = Rect {
     x: 232.0,
-    y: 147.0,
+    y: 153.0,
     w: 171.0,
     h: 0.0,
 };
@@ -1192,6 +1259,7 @@ mod tests {
             outline: &o,
             validation: &v,
             upper_pulley_radius: 15.0,
+            methods: None,
         };
         let mut out = Vec::new();
         write(&input, &mut out).expect("writes to memory");

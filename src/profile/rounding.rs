@@ -13,9 +13,9 @@
 //!    circular arc of radius R about each vertex of Q between the normals of its two edges.
 //!
 //! The arcs are sampled so that no chord's sagitta exceeds the tolerance. Each output edge keeps
-//! the part (Arc BC, Arc AB, …) of the original edge it lies on; an arc's chords take the part of
-//! the original edge whose normal is nearest theirs, so the junctions B, A, … move to the middle
-//! of the fillet that replaced them. Pure geometry: no I/O.
+//! the part (Arc BC, Arc AB, …) of the original edge it lies on. A fillet between the cable's two
+//! parts is split where the normals meet, so B moves to its middle; a fillet between a cable part
+//! and a closure (at C and A) belongs to the cable part, which the cable lies on. Pure geometry: no I/O.
 
 use super::outline::{Part, Polyline};
 use crate::geom::{Point2, Vec2, cross, dist};
@@ -227,15 +227,27 @@ fn chord_count(sweep: f64, radius: f64, tolerance: f64) -> usize {
     }
     let ratio = (1.0 - tolerance / radius).clamp(-1.0, 1.0);
     let max_angle = 2.0 * ratio.acos();
-    if !(max_angle > 0.0) {
+    if max_angle.is_nan() || max_angle <= 0.0 {
         return 1 << 16;
     }
     ((sweep / max_angle).ceil() as usize).clamp(1, 1 << 16)
 }
 
-/// The part of the original edge, among the lines `from` ..= `to` (cyclic), whose normal is
-/// nearest the direction `angle`.
+/// The part of a fillet chord of normal direction `angle` between the lines `from` and `to`. A
+/// fillet between a part the cable runs on (Arc BC, Arc AB) and one it does not (Line DA,
+/// Arc CD) belongs to the cable's part, as the cable lies on it; otherwise the chord takes the
+/// part of the original edge, among the lines `from` ..= `to` (cyclic), whose normal is nearest.
 fn nearest_part(poly: &Polyline, lines: &[Line], from: usize, to: usize, angle: f64) -> Part {
+    let carries = |p: Part| matches!(p, Part::ArcBc | Part::ArcAb);
+    let (a, b) = (
+        poly.edge_parts[lines[from].edge],
+        poly.edge_parts[lines[to].edge],
+    );
+    match (carries(a), carries(b)) {
+        (true, false) => return a,
+        (false, true) => return b,
+        _ => {}
+    }
     let mut best = (f64::INFINITY, from);
     let mut k = from;
     loop {

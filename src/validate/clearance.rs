@@ -108,13 +108,13 @@ fn is_point(pin_diameter: &f64) -> bool {
     *pin_diameter == 0.0
 }
 
-/// Both pins of the design, as points, against `poly` over the joint range.
+/// Both pins of the design, discs of `limits.pin_radius`, against `poly` over the joint range.
 pub(crate) fn check(
     poly: &Polyline,
     profile: &Profile,
     limits: &super::Limits,
 ) -> Vec<PinClearance> {
-    check_with_pin_radius(poly, profile, limits, 0.0)
+    check_with_pin_radius(poly, profile, limits, limits.pin_radius)
 }
 
 /// Both pins of the design, each a disc of `pin_radius` (mm, 0 = a point), against `poly` over

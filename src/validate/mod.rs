@@ -159,6 +159,8 @@ pub struct Limits {
     pub cable_radius: f64,
     /// Required gap between the pin's cable and the part, beyond the cable radius.
     pub clearance: f64,
+    /// Radius of the pins F and E (0: points).
+    pub pin_radius: f64,
     /// The cable's smallest allowed bend radius.
     pub min_bend_radius: f64,
     /// Sagitta tolerance of true arcs in the exported polygon (as the DXF exporter gets it).
@@ -175,6 +177,7 @@ impl Limits {
         Limits {
             cable_radius,
             clearance,
+            pin_radius: 0.0,
             min_bend_radius,
             chord_tolerance: 0.005,
             substeps: 10,
@@ -188,6 +191,7 @@ impl Limits {
     pub fn from_part(part: &PartParams) -> Self {
         Limits {
             chord_tolerance: part.chord_tolerance,
+            pin_radius: 0.5 * part.pin_diameter,
             ..Limits::new(
                 part.cable_radius(),
                 part.clearance,
@@ -262,12 +266,17 @@ pub fn run(profile: &Profile, outline: &Outline, limits: &Limits) -> Validation 
     let sweep = rotation::sweep(&poly, profile, limits.substeps.max(10));
     let rotation = sweep.check(profile);
     // The step record describes the outline only when the method's own outline is exported.
-    let predicted =
-        profile.options.method == crate::design::Method::Envelope || outline.rounded_to.is_some();
+    let other_record = if outline.rounded_to.is_some() {
+        Some("the method's running e_t (of its sharp outline)")
+    } else if profile.options.method == crate::design::Method::Envelope {
+        Some("the design law's predicted e_t")
+    } else {
+        None
+    };
     findings.extend(rotation::findings(
         &rotation,
         profile.steps.len(),
-        predicted,
+        other_record,
     ));
     let contact = contact::check(&poly, &sweep);
     findings.extend(contact.findings);

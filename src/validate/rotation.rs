@@ -250,9 +250,14 @@ impl Sweep {
 pub const AGREEMENT_TOLERANCE: f64 = 1e-6;
 
 /// Findings of the rotation check: the figures as info, a disagreement as a warning. When the
-/// step record is only a design prediction (`predicted`, the envelope method, whose reported
-/// figures are the rotation check's own), the disagreement is a note on that prediction.
-pub(crate) fn findings(check: &RotationCheck, steps_done: usize, predicted: bool) -> Vec<Finding> {
+/// step record does not describe the exported outline (`other_record` names it: the envelope
+/// method's design law, or the sharp outline of a rounded one), the reported figures are the
+/// check's own and the disagreement is only a note.
+pub(crate) fn findings(
+    check: &RotationCheck,
+    steps_done: usize,
+    other_record: Option<&str>,
+) -> Vec<Finding> {
     let mut out = vec![Finding {
         check: Check::Rotation,
         severity: Severity::Info,
@@ -268,12 +273,13 @@ pub(crate) fn findings(check: &RotationCheck, steps_done: usize, predicted: bool
         ),
         location: Location::at_angle(check.peak.angle),
     }];
-    if steps_done > 0 && predicted {
+    if let (true, Some(record)) = (steps_done > 0, other_record) {
         out.push(Finding {
             check: Check::Rotation,
             severity: Severity::Info,
             message: format!(
-                "the design law's predicted e_t differs from the true length change by at most                  {:.6} mm (step {}); the reported error figures are the true ones",
+                "{record} differs from the true length change by at most {:.6} mm (step {}); the \
+                 reported error figures are the true ones",
                 check.max_disagreement, check.max_disagreement_step
             ),
             location: Location::at_step(check.max_disagreement_step),

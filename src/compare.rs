@@ -1,0 +1,182 @@
+//! Both methods on the same pins: the paper's step-by-step synthesis and the envelope synthesis.
+//!
+//! Takes a design and the solver options; gives, for each method, its outline as that method
+//! closes it (sharp, not rounded), the independent rotation check's true error curve over it
+//! and the figures, and E1 — the error no convex Arc AB can avoid with these pins and Arc BC.
+//! The drawing, `check` and the report show them side by side, so that the choice of method is
+//! made on measured numbers. Uses `profile` and `validate`; no I/O.
+
+use crate::design::{Design, Method, SolverOptions};
+use crate::geom::Point2;
+use crate::profile::outline::{self, Part};
+use crate::profile::{self, Failure};
+use crate::validate::CurvePoint;
+use crate::validate::rotation;
+use serde::Serialize;
+
+/// One method's result on the pins.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct MethodRun {
+    pub method: Method,
+    /// Where the method gave up (the paper's method only); `None` when satisfied.
+    pub failure: Option<Failure>,
+    /// The closed outline as exported (body frame), counter-clockwise from C.
+    #[serde(skip)]
+    pub outline: Vec<Point2>,
+    /// Indices of B and A in `outline` (Arc AB runs between them).
+    #[serde(skip)]
+    pub arc_ab: (usize, usize),
+    /// True length error (rotation check) at every checked angle; empty when unsatisfied.
+    #[serde(skip)]
+    pub curve: Vec<CurvePoint>,
+    /// Signed true e_peak (mm); `None` when unsatisfied.
+    pub e_peak: Option<f64>,
+    /// Largest radial distance of the outline from O (mm): the part's size.
+    pub outline_radius: f64,
+}
+
+impl MethodRun {
+    pub fn satisfied(&self) -> bool {
+        self.failure.is_none()
+    }
+}
+
+/// The two methods on one set of pins.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Comparison {
+    pub paper: MethodRun,
+    pub envelope: MethodRun,
+    /// ∫ max(0, p_low − p_E + r1) dθ (mm): the error forced on any convex Arc AB.
+    pub e1: f64,
+}
+
+impl Comparison {
+    /// The run of `method`.
+    pub fn run(&self, method: Method) -> &MethodRun {
+        match method {
+            Method::Paper => &self.paper,
+            Method::Envelope => &self.envelope,
+        }
+    }
+
+    /// Which method to use for these pins, in one sentence.
+    pub fn advice(&self) -> String {
+        match (self.paper.e_peak, self.envelope.e_peak) {
+            (Some(p), Some(e)) if e.abs() < p.abs() => format!(
+                "the envelope method leaves {:.1}× less error here ({:.4} against {:.4} mm; \
+                 these pins and Arc BC force E1 = {:.4} mm on any convex Arc AB): use it for \
+                 parts, the paper's method to reproduce the paper",
+                p.abs() / e.abs().max(1e-12),
+                e.abs(),
+                p.abs(),
+                self.e1
+            ),
+            (Some(p), Some(e)) => format!(
+                "the paper's method does as well or better here ({:.4} against {:.4} mm): use it",
+                p.abs(),
+                e.abs()
+            ),
+            (None, Some(e)) => format!(
+                "the paper's method cannot synthesise these pins; the envelope method leaves \
+                 {:.4} mm (E1 = {:.4} mm)",
+                e.abs(),
+                self.e1
+            ),
+            (Some(p), None) => format!(
+                "only the paper's method gives a profile here ({:.4} mm)",
+                p.abs()
+            ),
+            (None, None) => "neither method gives a profile for these pins".to_string(),
+        }
+    }
+}
+
+/// Solves `design` with both methods (the other options as given) and checks each outline.
+pub fn compare(design: &Design, options: &SolverOptions, chord_tolerance: f64) -> Comparison {
+    let run = |method| {
+        run_method(
+            design,
+            &SolverOptions { method, ..*options },
+            chord_tolerance,
+        )
+    };
+    let (paper, _) = run(Method::Paper);
+    let (envelope, e1) = run(Method::Envelope);
+    Comparison {
+        paper,
+        envelope,
+        e1: e1.unwrap_or(0.0),
+    }
+}
+
+/// One method's run and, for the envelope method, its E1.
+fn run_method(
+    design: &Design,
+    options: &SolverOptions,
+    chord_tolerance: f64,
+) -> (MethodRun, Option<f64>) {
+    let p = profile::solve(design, options);
+    let e1 = p.envelope.as_ref().map(|d| d.e1);
+    let poly = outline::close(&p).polyline(chord_tolerance);
+    let failure = p.summary.failure;
+    let curve = if failure.is_none() {
+        rotation::sweep(&poly, &p, 10).check(&p).curve
+    } else {
+        Vec::new()
+    };
+    let e_peak = (failure.is_none()).then(|| {
+        curve
+            .iter()
+            .map(|c| c.error)
+            .fold(0.0, profile::larger_magnitude)
+    });
+    let outline_radius = poly
+        .vertices
+        .iter()
+        .map(|v| v.coords.norm())
+        .fold(0.0, f64::max);
+    let run = MethodRun {
+        method: options.method,
+        failure,
+        arc_ab: (poly.start_of(Part::ArcAb), poly.start_of(Part::LineDa)),
+        outline: poly.vertices,
+        curve,
+        e_peak,
+        outline_radius,
+    };
+    (run, e1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::tests::assert_near;
+
+    #[test]
+    fn paper_pins_both_methods() {
+        let c = compare(&Design::paper_optimum(), &SolverOptions::default(), 0.005);
+        assert_near!(c.paper.e_peak.expect("satisfied"), 0.113497387, 1e-6);
+        assert_near!(c.envelope.e_peak.expect("satisfied"), 0.083473, 1e-5);
+        assert_near!(c.e1, 0.083457, 1e-5);
+        assert!(
+            c.advice()
+                .starts_with("the envelope method leaves 1.4× less error")
+        );
+        assert_eq!(c.paper.curve.len(), 4501);
+    }
+
+    #[test]
+    fn unsatisfied_paper_run_has_no_curve() {
+        let design = Design {
+            dc: -0.2,
+            ..Design::paper_optimum()
+        };
+        let c = compare(&design, &SolverOptions::default(), 0.005);
+        assert!(!c.paper.satisfied() && c.paper.curve.is_empty() && c.paper.e_peak.is_none());
+        assert!(
+            c.advice().starts_with("the paper's method cannot"),
+            "{}",
+            c.advice()
+        );
+    }
+}

@@ -1,0 +1,193 @@
+//! The drawing's panel "Both methods on the same pins": the paper's and the envelope method's
+//! outlines over each other, their true error curves (rotation check) on one axis with E1
+//! marked, and which method to use. Serialiser only: the numbers come from `compare`.
+
+use super::{
+    Rect, View, dot, fixed, line, pad, path, polyline_d, rect, signed, text, tick_step, wrap,
+};
+use crate::compare::{Comparison, MethodRun};
+use crate::design::{Design, Method};
+use crate::geom::Point2;
+use ::svg::Node;
+use ::svg::node::element::Group;
+
+/// The whole panel, below the main error plot.
+pub(super) const PANEL: Rect = Rect {
+    x: 232.0,
+    y: 92.0,
+    w: 171.0,
+    h: 47.0,
+};
+
+/// The overlaid outlines.
+const PROFILES: Rect = Rect {
+    x: 232.0,
+    y: 100.0,
+    w: 52.0,
+    h: 39.0,
+};
+
+/// The two error curves.
+const CURVES: Rect = Rect {
+    x: 300.0,
+    y: 101.0,
+    w: 103.0,
+    h: 31.0,
+};
+
+fn class_of(method: Method) -> &'static str {
+    match method {
+        Method::Paper => "cmp-paper",
+        Method::Envelope => "cmp-envelope",
+    }
+}
+
+pub(super) fn panel(m: &Comparison, design: &Design, range_deg: f64) -> Group {
+    let mut g = Group::new().set("id", "methods");
+    let title = "Both methods on the same pins (sharp outlines, true error)";
+    g.append(text(PANEL.x, PANEL.y, title).set("class", "h2"));
+    for (k, l) in wrap(&format!("Use: {}.", m.advice()), 135)
+        .iter()
+        .enumerate()
+    {
+        let y = PANEL.y + 3.5 + 2.3 * k as f64;
+        g.append(text(PANEL.x, y, l.as_str()).set("class", "tiny"));
+    }
+    g.append(profiles(m, design));
+    g.append(curves(m, range_deg));
+    g
+}
+
+/// Both outlines at one scale, with O and the pins.
+fn profiles(m: &Comparison, design: &Design) -> Group {
+    let mut g = Group::new().set("class", "mini");
+    let runs = [&m.paper, &m.envelope];
+    let all = runs.iter().flat_map(|r| r.outline.iter().copied()).chain([
+        design.f,
+        design.e,
+        Point2::origin(),
+    ]);
+    let (min, max) = pad(super::bounds(all), 3.0);
+    let view = View::fit(min, max, PROFILES, &[]);
+    g.append(rect(PROFILES, "box"));
+    let o = view.map(Point2::origin());
+    g.append(line(
+        (PROFILES.x, o.1),
+        (PROFILES.x + PROFILES.w, o.1),
+        "centre",
+    ));
+    g.append(line(
+        (o.0, PROFILES.y),
+        (o.0, PROFILES.y + PROFILES.h),
+        "centre",
+    ));
+    for run in runs {
+        if run.outline.is_empty() {
+            continue;
+        }
+        let closed = run.outline.iter().chain(run.outline.first());
+        let d = polyline_d(closed.map(|&p| view.map(p)));
+        g.append(path(d, class_of(run.method)));
+    }
+    for (name, p) in [("F", design.f), ("E", design.e)] {
+        let s = view.map(p);
+        g.append(dot(s, 0.5, "pin"));
+        let label = text(s.0 + 1.0, s.1 - 0.8, name).set("class", "tiny");
+        g.append(label);
+    }
+    g.append(dot(o, 0.3, "point"));
+    g
+}
+
+/// The axis ranges of the curves: both runs, ±E1, and zero.
+fn y_range(m: &Comparison) -> (f64, f64, f64) {
+    let values = [&m.paper, &m.envelope]
+        .into_iter()
+        .flat_map(|r| r.curve.iter().map(|p| p.error))
+        .chain([0.0, m.e1]);
+    let (lo, hi) = values.fold((0.0f64, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    let step = tick_step(hi - lo, 4.0);
+    let y_lo = (lo / step).floor() * step;
+    let y_hi = ((hi / step).ceil() * step).max(y_lo + step);
+    (y_lo, y_hi, step)
+}
+
+fn curves(m: &Comparison, range_deg: f64) -> Group {
+    let mut g = Group::new();
+    let (y_lo, y_hi, y_step) = y_range(m);
+    let x_hi = range_deg.max(1e-9);
+    let map = |x: f64, y: f64| {
+        (
+            CURVES.x + CURVES.w * x / x_hi,
+            CURVES.y + CURVES.h * (y_hi - y) / (y_hi - y_lo),
+        )
+    };
+    let x_step = tick_step(range_deg, 6.0);
+    let x_ticks = (x_hi / x_step + 1e-9).floor() as usize;
+    for k in 0..=x_ticks {
+        let (sx, _) = map(k as f64 * x_step, 0.0);
+        g.append(line((sx, CURVES.y), (sx, CURVES.y + CURVES.h), "grid"));
+        let label = text(sx, CURVES.y + CURVES.h + 3.0, fixed(k as f64 * x_step, 0));
+        g.append(label.set("class", "tiny").set("text-anchor", "middle"));
+    }
+    let y_ticks = ((y_hi - y_lo) / y_step + 1e-9).floor() as usize;
+    let decimals = super::decimals_for(y_step);
+    for k in 0..=y_ticks {
+        let y = y_lo + k as f64 * y_step;
+        let (_, sy) = map(0.0, y);
+        g.append(line((CURVES.x, sy), (CURVES.x + CURVES.w, sy), "grid"));
+        let label = text(CURVES.x - 1.0, sy + 0.6, fixed(y, decimals));
+        g.append(label.set("class", "tiny").set("text-anchor", "end"));
+    }
+    let zero = map(0.0, 0.0).1;
+    g.append(line((CURVES.x, zero), (CURVES.x + CURVES.w, zero), "thin"));
+    let e1 = map(0.0, m.e1).1;
+    g.append(line((CURVES.x, e1), (CURVES.x + CURVES.w, e1), "cmp-e1"));
+    g.append(rect(CURVES, "box"));
+    for run in [&m.paper, &m.envelope] {
+        let points = run.curve.iter().map(|p| map(p.angle.to_degrees(), p.error));
+        g.append(path(polyline_d(points), class_of(run.method)));
+    }
+    let x_title = text(
+        CURVES.x + CURVES.w,
+        CURVES.y + CURVES.h + 6.0,
+        "θ (°), error in mm",
+    );
+    g.append(x_title.set("class", "tiny").set("text-anchor", "end"));
+    legend(&mut g, m);
+    g
+}
+
+fn run_label(run: &MethodRun) -> String {
+    match (run.e_peak, run.failure) {
+        (Some(e), _) => format!("{}: e_peak {} mm", run.method.name(), signed(e, 4)),
+        (None, Some(f)) => format!("{}: unsatisfied at step {}", run.method.name(), f.step),
+        (None, None) => format!("{}: no profile", run.method.name()),
+    }
+}
+
+/// The key, inside the upper left corner of the curves.
+fn legend(g: &mut Group, m: &Comparison) {
+    let rows = [
+        (class_of(Method::Paper), run_label(&m.paper)),
+        (class_of(Method::Envelope), run_label(&m.envelope)),
+        ("cmp-e1", format!("E1 = {} mm (forced)", fixed(m.e1, 4))),
+    ];
+    let (lx, ly) = (CURVES.x + 2.0, CURVES.y + 3.0);
+    let mut bg = rect(
+        Rect {
+            x: lx - 1.0,
+            y: ly - 2.3,
+            w: 48.0,
+            h: 7.6,
+        },
+        "key",
+    );
+    bg.assign("fill", "#fff");
+    g.append(bg);
+    for (k, (class, label)) in rows.iter().enumerate() {
+        let y = ly + 2.4 * k as f64;
+        g.append(line((lx, y - 0.6), (lx + 5.0, y - 0.6), class));
+        g.append(text(lx + 6.5, y, label.as_str()).set("class", "tiny"));
+    }
+}
