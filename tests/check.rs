@@ -10,6 +10,16 @@ fn optimal_is_satisfied_with_the_papers_error() {
     let out = stdout(&o);
     assert!(out.contains("satisfied"), "{out}");
     assert!(out.contains("e_peak          +0.113497 mm"), "{out}");
+    // Both methods on the same pins, and the corner at B.
+    for line in [
+        "    paper     +0.113497 mm, outline radius 36.000 mm",
+        "    envelope  +0.083473 mm, outline radius 36.000 mm",
+        "    E1        0.083457 mm",
+        "    so: the envelope method leaves 1.4× less error here",
+        "warning [corners] corner at B: the outline turns 20.1°",
+    ] {
+        assert!(out.contains(line), "missing {line:?} in\n{out}");
+    }
     let o = run_in(&root(), &["check", "configs/optimal-n90.yaml"]);
     assert!(stdout(&o).contains("+0.136879 mm"), "{}", stdout(&o));
 }
@@ -27,6 +37,39 @@ fn check_json_is_the_report() {
     assert_eq!(v["arc_bc"].as_array().expect("arc_bc").len(), 91);
     let first = &v["steps"][0];
     assert!((first["y"].as_f64().expect("y") - 27.618545429).abs() < 1e-8);
+    let methods = &v["methods"];
+    assert!((methods["paper"]["e_peak"].as_f64().expect("num") - 0.136879149).abs() < 1e-8);
+    assert!((methods["envelope"]["e_peak"].as_f64().expect("num") - 0.083993).abs() < 1e-5);
+    assert!(
+        methods["advice"]
+            .as_str()
+            .expect("text")
+            .contains("envelope")
+    );
+    let corners = &v["validation"]["figures"]["corners"];
+    assert_eq!(corners["radius"], 2.0);
+    assert_eq!(corners["applied"], false);
+}
+
+#[test]
+fn rounded_corners_are_exported_and_checked() {
+    let o = run_in(&root(), &["check", "--json", "configs/laser-kerf.yaml"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    let corners = &v["validation"]["figures"]["corners"];
+    assert_eq!(corners["applied"], true);
+    // The reported error is the rounded outline's true one, which the sharp corner figures
+    // predicted; the sharp outline's is the paper's.
+    let e_peak = v["e_peak"].as_f64().expect("num");
+    assert!((e_peak - 0.119262).abs() < 1e-5, "{e_peak}");
+    let predicted = corners["rounded_e_peak"].as_f64().expect("num");
+    assert!((e_peak - predicted).abs() < 1e-9, "{e_peak} vs {predicted}");
+    assert!((corners["e_peak"].as_f64().expect("num") - 0.113497387).abs() < 1e-8);
+    let findings = v["validation"]["findings"].as_array().expect("findings");
+    assert!(
+        findings.iter().all(|f| f["severity"] == "info"),
+        "{findings:#?}"
+    );
 }
 
 #[test]

@@ -50,14 +50,23 @@ pub fn summary(a: &Analysis) -> String {
         );
         s += &format!("  figures below cover steps 1..{}\n", f.step - 1);
     }
-    s += &format!(
-        "  e_peak          {:+.6} mm  (largest |e_n| or running |e_t|)\n",
-        e.e_peak
-    );
-    s += &format!(
-        "  e_max_eq21      {:+.6} mm  (largest |e_n| or final |e_t|)\n",
-        e.e_max_eq21
-    );
+    // The paper's method on its own outline reports its step record; otherwise the figures
+    // are the rotation check's (pipeline::analyse).
+    let own_record =
+        spec.solver.method == pulleygen::Method::Paper && a.outline.rounded_to.is_none();
+    let (peak_is, max_is) = if own_record {
+        (
+            "largest |e_n| or running |e_t|",
+            "largest |e_n| or final |e_t|",
+        )
+    } else {
+        (
+            "true length error, rotation check",
+            "largest true step change or final error",
+        )
+    };
+    s += &format!("  e_peak          {:+.6} mm  ({peak_is})\n", e.e_peak);
+    s += &format!("  e_max_eq21      {:+.6} mm  ({max_is})\n", e.e_max_eq21);
     s += &format!("  final e_t       {:+.6} mm\n", e.e_final);
     if let Some(env) = &profile.envelope {
         s += &format!(

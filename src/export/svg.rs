@@ -1313,6 +1313,35 @@ mod tests {
     }
 
     #[test]
+    fn both_methods_panel() {
+        let p = profile::paper_optimum_at(90);
+        let o = outline::close(&p);
+        let v = validate::run(&p, &o, &Limits::default());
+        let m = crate::compare::compare(&p.design, &p.options, 0.005);
+        let input = DrawingInput {
+            name: "optimal",
+            profile: &p,
+            outline: &o,
+            validation: &v,
+            upper_pulley_radius: 15.0,
+            methods: Some(&m),
+        };
+        let s = render(&input);
+        for label in [
+            "Both methods on the same pins",
+            "paper: e_peak +0.1369 mm",
+            "envelope: e_peak +0.0840 mm",
+            "E1 = 0.0835 mm (forced)",
+            "Use: the envelope method leaves",
+            r#"class="cmp-paper""#,
+            r#"class="cmp-envelope""#,
+            r#"class="corner-flag""#,
+        ] {
+            assert!(s.contains(label), "missing {label}");
+        }
+    }
+
+    #[test]
     fn unsatisfied_design_still_draws() {
         let s = drawing_of(
             &Design {

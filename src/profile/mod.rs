@@ -181,6 +181,18 @@ impl Profile {
 }
 
 /// Synthesises the profile with the method the options name.
+/// Test fixture shared by the modules' tests: the paper's optimum solved at `steps`.
+#[cfg(test)]
+pub(crate) fn paper_optimum_at(steps: usize) -> Profile {
+    solve(
+        &Design::paper_optimum(),
+        &SolverOptions {
+            steps,
+            ..SolverOptions::default()
+        },
+    )
+}
+
 pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
     match options.method {
         Method::Paper => paper::solve(design, options),

@@ -425,15 +425,7 @@ mod tests {
     use crate::geom::tests::assert_near;
     use crate::profile;
 
-    fn paper(steps: usize) -> Profile {
-        profile::solve(
-            &Design::paper_optimum(),
-            &SolverOptions {
-                steps,
-                ..SolverOptions::default()
-            },
-        )
-    }
+    use crate::profile::paper_optimum_at as paper;
 
     #[test]
     fn pieces_join_end_to_start() {

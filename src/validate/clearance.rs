@@ -108,23 +108,14 @@ fn is_point(pin_diameter: &f64) -> bool {
     *pin_diameter == 0.0
 }
 
-/// Both pins of the design, discs of `limits.pin_radius`, against `poly` over the joint range.
+/// Both pins of the design, each a disc of `limits.pin_radius` (mm, 0 = a point), against
+/// `poly` over the joint range.
 pub(crate) fn check(
     poly: &Polyline,
     profile: &Profile,
     limits: &super::Limits,
 ) -> Vec<PinClearance> {
-    check_with_pin_radius(poly, profile, limits, limits.pin_radius)
-}
-
-/// Both pins of the design, each a disc of `pin_radius` (mm, 0 = a point), against `poly` over
-/// the joint range.
-pub(crate) fn check_with_pin_radius(
-    poly: &Polyline,
-    profile: &Profile,
-    limits: &super::Limits,
-    pin_radius: f64,
-) -> Vec<PinClearance> {
+    let pin_radius = limits.pin_radius;
     let required = pin_radius + limits.cable_radius + limits.clearance;
     [(Pin::F, profile.design.f), (Pin::E, profile.design.e)]
         .into_iter()
@@ -286,7 +277,6 @@ fn inside(poly: &Polyline, x: Point2) -> bool {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::design::{Design, SolverOptions};
     use crate::geom::tests::assert_near;
     use crate::profile::{self, outline};
     use crate::validate::Limits;
@@ -294,13 +284,7 @@ pub(crate) mod tests {
     /// The paper's optimum at N = 90 and its polygon as exported (0.005 mm chords). Shared
     /// with the contact check's tests.
     pub(crate) fn paper_n90() -> (Profile, Polyline) {
-        let p = profile::solve(
-            &Design::paper_optimum(),
-            &SolverOptions {
-                steps: 90,
-                ..SolverOptions::default()
-            },
-        );
+        let p = profile::paper_optimum_at(90);
         let poly = outline::close(&p).polyline(0.005);
         (p, poly)
     }
@@ -368,7 +352,11 @@ pub(crate) mod tests {
         assert_eq!(point.finding().severity, Severity::Info);
         assert!(point.finding().message.starts_with("pin E clears"));
         // A 10 mm pin (radius 5) needs 5 + 0.5 + 0.3 mm.
-        let thick = check_with_pin_radius(&poly, &p, &limits, 5.0)[1];
+        let with_pin = |pin_radius| Limits {
+            pin_radius,
+            ..limits
+        };
+        let thick = check(&poly, &p, &with_pin(5.0))[1];
         assert_eq!(thick.clearance, point.clearance);
         assert_near!(thick.required, 5.8, 1e-12);
         let finding = thick.finding();
@@ -381,7 +369,7 @@ pub(crate) mod tests {
             assert!(finding.message.contains(words), "{}", finding.message);
         }
         // A 12 mm pin overlaps the part.
-        let collides = check_with_pin_radius(&poly, &p, &limits, 6.0)[1].finding();
+        let collides = check(&poly, &p, &with_pin(6.0))[1].finding();
         assert_eq!(collides.severity, Severity::Error);
         assert!(
             collides.message.contains("(diameter 12.000 mm) collides"),
@@ -393,9 +381,12 @@ pub(crate) mod tests {
     #[test]
     fn point_pins_write_no_diameter_to_json() {
         let (p, poly) = paper_n90();
-        let json = |r: f64| {
-            serde_json::to_value(check_with_pin_radius(&poly, &p, &Limits::default(), r)[0])
-                .expect("serialisable")
+        let json = |pin_radius: f64| {
+            let limits = Limits {
+                pin_radius,
+                ..Limits::default()
+            };
+            serde_json::to_value(check(&poly, &p, &limits)[0]).expect("serialisable")
         };
         assert!(json(0.0).get("pin_diameter").is_none());
         assert_eq!(json(1.5)["pin_diameter"], 3.0);

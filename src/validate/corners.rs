@@ -242,9 +242,9 @@ fn findings(f: &CornerFigures) -> Vec<Finding> {
     let wrapped = out.len();
     let message = if wrapped == 0 {
         format!(
-            "no corner the cable touches is tighter than its bend radius {:.3} mm (rounding to it \
-             moves Arc BC and Arc AB by at most {:.4} mm; true e_peak {:+.6} mm rounded, {:+.6} mm \
-             as exported)",
+            "no corner the cable touches makes a cable of bend radius {:.3} mm miss the outline \
+             by more than {CORNER_DEPTH} mm (it misses Arc BC and Arc AB by at most {:.4} mm; \
+             true e_peak {:+.6} mm rounded, {:+.6} mm as exported)",
             f.radius, f.max_depth_on_cable_parts, rounded, f.e_peak
         )
     } else {
@@ -311,6 +311,20 @@ mod tests {
                 .any(|k| k.vertex == d && !k.wrapped)
         );
         assert!(c.figures.rounded_e_peak.is_some());
+    }
+
+    /// The measured cost of rounding to the default 2 mm bend radius (README "Corners").
+    #[test]
+    fn rounding_costs() {
+        let (_, paper) = run(&Design::paper_optimum(), Method::Paper);
+        let f = &paper.figures;
+        assert!((f.e_peak - 0.113497387).abs() < 1e-8, "{}", f.e_peak);
+        let rounded = f.rounded_e_peak.expect("rounded");
+        assert!((rounded - 0.119262).abs() < 1e-5, "{rounded}");
+        let (_, envelope) = run(&envelope_optimum(), Method::Envelope);
+        let rounded = envelope.figures.rounded_e_peak.expect("rounded");
+        assert!((rounded - 0.000641).abs() < 1e-5, "{rounded}");
+        assert!((envelope.figures.e_peak - 0.000622).abs() < 1e-5);
     }
 
     #[test]

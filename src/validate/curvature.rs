@@ -224,20 +224,13 @@ fn finding(poly: &Polyline, c: &Curvature, limits: &Limits) -> Finding {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::design::{Design, SolverOptions};
+    use crate::design::Design;
     use crate::geom::tests::assert_near;
     use crate::profile::{self, outline};
     use crate::validate::tests::hand_made;
 
     fn paper(steps: usize) -> Polyline {
-        let p = profile::solve(
-            &Design::paper_optimum(),
-            &SolverOptions {
-                steps,
-                ..SolverOptions::default()
-            },
-        );
-        outline::close(&p).polyline(0.005)
+        outline::close(&profile::paper_optimum_at(steps)).polyline(0.005)
     }
 
     /// r(β) = l + k·β (k = dc per radian) has radius of curvature (r² + k²)^{3/2} / (r² + 2k²).

@@ -395,15 +395,7 @@ mod tests {
         }
     }
 
-    fn paper(steps: usize) -> Profile {
-        profile::solve(
-            &Design::paper_optimum(),
-            &SolverOptions {
-                steps,
-                ..SolverOptions::default()
-            },
-        )
-    }
+    use crate::profile::paper_optimum_at as paper;
 
     #[test]
     fn paper_optimum_passes() {

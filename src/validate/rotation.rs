@@ -349,19 +349,10 @@ pub fn cable_path(poly: &Polyline, design: &Design, angle: f64) -> Option<CableP
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::design::SolverOptions;
     use crate::geom::tests::assert_near;
-    use crate::profile::{self, outline};
+    use crate::profile::outline;
 
-    fn paper(steps: usize) -> Profile {
-        profile::solve(
-            &Design::paper_optimum(),
-            &SolverOptions {
-                steps,
-                ..SolverOptions::default()
-            },
-        )
-    }
+    use crate::profile::paper_optimum_at as paper;
 
     /// ALGORITHM.md: for the paper optimum the true error equals the running e_t at the step
     /// angles (to ~1e-10 mm) and has no larger excursion between steps.
