@@ -104,6 +104,9 @@ fn round_outline(
     let sharp_corners = validation.figures.corners.clone();
     let sharp_peak = validation.rotation.peak.error;
     *validation = validate::run(profile, &rounded, limits);
+    // Rounding the rounded outline again would only measure its chord sampling; the corner
+    // finding that matters is what rounding the method's outline changed.
+    validation.findings.retain(|f| f.check != Check::Corners);
     validation.figures.corners = CornerFigures {
         applied: true,
         ..sharp_corners
