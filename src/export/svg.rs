@@ -1244,22 +1244,26 @@ mod tests {
     use crate::validate::Limits;
 
     fn drawing_of(design: &Design, steps: usize) -> String {
-        let p = profile::solve(
-            design,
-            &SolverOptions {
-                steps,
-                ..SolverOptions::default()
-            },
-        );
+        drawing_with(design, steps, false)
+    }
+
+    /// The drawing of `design` at N = `steps`, with the panel of both methods when asked.
+    fn drawing_with(design: &Design, steps: usize, both_methods: bool) -> String {
+        let options = SolverOptions {
+            steps,
+            ..SolverOptions::default()
+        };
+        let p = profile::solve(design, &options);
         let o = outline::close(&p);
         let v = validate::run(&p, &o, &Limits::default());
+        let m = both_methods.then(|| crate::compare::compare(design, &options, 0.005));
         let input = DrawingInput {
             name: "optimal",
             profile: &p,
             outline: &o,
             validation: &v,
             upper_pulley_radius: 15.0,
-            methods: None,
+            methods: m.as_ref(),
         };
         let mut out = Vec::new();
         write(&input, &mut out).expect("writes to memory");
@@ -1314,19 +1318,7 @@ mod tests {
 
     #[test]
     fn both_methods_panel() {
-        let p = profile::paper_optimum_at(90);
-        let o = outline::close(&p);
-        let v = validate::run(&p, &o, &Limits::default());
-        let m = crate::compare::compare(&p.design, &p.options, 0.005);
-        let input = DrawingInput {
-            name: "optimal",
-            profile: &p,
-            outline: &o,
-            validation: &v,
-            upper_pulley_radius: 15.0,
-            methods: Some(&m),
-        };
-        let s = render(&input);
+        let s = drawing_with(&Design::paper_optimum(), 90, true);
         for label in [
             "Both methods on the same pins",
             "paper: e_peak +0.1369 mm",
