@@ -417,7 +417,6 @@ fn corner_flags(g: &mut Group, drawing: &DrawingInput, view: &View) {
         g.append(text(MAIN.x, MAIN.y + 2.0, note).set("class", "small t-warning"));
         return;
     }
-    let o = view.map(Point2::origin());
     for corner in figures.corners.iter().filter(|k| k.wrapped) {
         let Some(p) = corner.point else { continue };
         let s = view.map(p);
@@ -428,7 +427,9 @@ fn corner_flags(g: &mut Group, drawing: &DrawingInput, view: &View) {
             fixed(figures.radius, 1),
             fixed(corner.depth, 3)
         );
-        g.append(label_away(s, o, 4.0, &label, "small t-warning"));
+        // Up and to the left: the point's own name sits beside it, away from O.
+        let t = text(s.0 - 3.0, s.1 - 3.0, label).set("class", "small t-warning");
+        g.append(t.set("text-anchor", "end"));
     }
 }
 
