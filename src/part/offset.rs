@@ -13,6 +13,7 @@
 use super::PartError;
 use super::contour::{Arc, Contour, Segment, Vertex, wrap_pi};
 use crate::geom::{Point2, Vec2, cross, signed_angle};
+use std::collections::BTreeSet;
 use std::f64::consts::FRAC_PI_2;
 
 /// Turns below this (radians) count as tangent joins: both ends meet at their midpoint.
@@ -76,41 +77,73 @@ pub fn offset(contour: &Contour, distance: f64, tolerance: f64) -> Result<Contou
         .map(|s| offset_segment(s, distance))
         .collect::<Result<Vec<_>, _>>()?;
     let n = pieces.len();
-    let mut alive: Vec<usize> = (0..n).collect();
-    while alive.len() >= 2 {
-        let m = alive.len();
-        let joins = (0..m)
-            .map(|k| {
-                let (a, b) = (alive[k], alive[(k + 1) % m]);
-                join(
-                    &pieces[a],
-                    &pieces[b],
-                    (a + 1) % n == b,
-                    distance,
-                    tolerance,
-                )
-            })
-            .collect::<Result<Vec<_>, _>>()?;
-        let trimmed: Vec<(Point2, Point2)> = (0..m)
-            .map(|k| {
-                (
-                    joins[(k + m - 1) % m].start_of_second(),
-                    joins[k].end_of_first(),
-                )
-            })
-            .collect();
-        let inverted = (0..m).find(|&k| {
-            let (s, e) = trimmed[k];
-            trimmed_bulge(&pieces[alive[k]], s, e).is_none()
-        });
-        match inverted {
-            Some(k) => {
-                alive.remove(k);
+    if n < 2 {
+        return Err(PartError::OffsetCollapsed { distance });
+    }
+    let join_of = |a: usize, b: usize| {
+        join(
+            &pieces[a],
+            &pieces[b],
+            (a + 1) % n == b,
+            distance,
+            tolerance,
+        )
+    };
+    // The live pieces as a ring (next/prev); joins[i] joins piece i to next[i].
+    let mut next: Vec<usize> = (0..n).map(|i| (i + 1) % n).collect();
+    let mut prev: Vec<usize> = (0..n).map(|i| (i + n - 1) % n).collect();
+    let mut joins = (0..n)
+        .map(|i| join_of(i, next[i]))
+        .collect::<Result<Vec<_>, _>>()?;
+    let inverted_at = |i: usize, joins: &[Join], prev: &[usize]| {
+        let (s, e) = (joins[prev[i]].start_of_second(), joins[i].end_of_first());
+        trimmed_bulge(&pieces[i], s, e).is_none()
+    };
+    // Drop the first inverted piece, join its neighbours, look at them again, and repeat: only
+    // the neighbours' trims change, so one pass over the ring does (was a rescan per drop).
+    let mut inverted: BTreeSet<usize> = (0..n).filter(|&i| inverted_at(i, &joins, &prev)).collect();
+    let mut alive = n;
+    while let Some(k) = inverted.pop_first() {
+        if alive <= 2 {
+            return Err(PartError::OffsetCollapsed { distance });
+        }
+        let (p, q) = (prev[k], next[k]);
+        next[p] = q;
+        prev[q] = p;
+        alive -= 1;
+        joins[p] = join_of(p, q)?;
+        for i in [p, q] {
+            if inverted_at(i, &joins, &prev) {
+                inverted.insert(i);
+            } else {
+                inverted.remove(&i);
             }
-            None => return Ok(assemble(&pieces, &alive, &joins, &trimmed)),
         }
     }
-    Err(PartError::OffsetCollapsed { distance })
+    // The live pieces in their original order, from the first.
+    let first = (0..n)
+        .find(|&i| next[prev[i]] == i)
+        .expect("invariant: at least two pieces are alive");
+    let mut order = Vec::with_capacity(alive);
+    let mut i = first;
+    loop {
+        order.push(i);
+        i = next[i];
+        if i == first {
+            break;
+        }
+    }
+    let ring_joins: Vec<Join> = order.iter().map(|&i| joins[i]).collect();
+    let m = order.len();
+    let trimmed: Vec<(Point2, Point2)> = (0..m)
+        .map(|k| {
+            (
+                ring_joins[(k + m - 1) % m].start_of_second(),
+                ring_joins[k].end_of_first(),
+            )
+        })
+        .collect();
+    Ok(assemble(&pieces, &order, &ring_joins, &trimmed))
 }
 
 fn assemble(
