@@ -1082,16 +1082,21 @@ fn figure_rows(drawing: &DrawingInput) -> Vec<Row> {
     let up = drawing.upper_pulley_radius;
     let uncompensated = p.design.r1 * p.design.range;
     let degrees = |length: f64, decimals| fixed((length / up).to_degrees(), decimals);
+    // The paper's method on its own outline reports its step record; otherwise the figures
+    // are the rotation check's and the step record is a prediction (pipeline::analyse).
+    let own_record = p.options.method == Method::Paper && drawing.outline.rounded_to.is_none();
+    let (peak_is, record_is) = if own_record {
+        ("e_peak (method)", "check vs running e_t")
+    } else {
+        ("e_peak (rotation check)", "check vs predicted e_t")
+    };
     vec![
         ("status", status),
         (
             "steps on b_l / upper / free",
             format!("{lower} / {upper} / {free}"),
         ),
-        (
-            "e_peak (method)",
-            format!("{} mm", signed(errors.e_peak, 4)),
-        ),
+        (peak_is, format!("{} mm", signed(errors.e_peak, 4))),
         (
             "e_max (eq. 21 figure)",
             format!("{} mm", signed(errors.e_max_eq21, 4)),
@@ -1104,10 +1109,7 @@ fn figure_rows(drawing: &DrawingInput) -> Vec<Row> {
                 fixed(rotation.peak.angle.to_degrees(), 2)
             ),
         ),
-        (
-            "check vs running e_t",
-            format!("≤ {:.1e} mm", rotation.max_disagreement),
-        ),
+        (record_is, format!("≤ {:.1e} mm", rotation.max_disagreement)),
         (
             "uncompensated r1·Θ",
             format!("{} mm", fixed(uncompensated, 3)),
