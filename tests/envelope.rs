@@ -76,3 +76,55 @@ fn envelope_builds_every_export() {
             .is_file()
     );
 }
+
+/// Over a coarse grid of the paper's Table 1 ranges (Fy 0, 10; Fx −100 … −45 by 5; Ey −40 …
+/// −10 by 10; l_OC 20, 30, 40; dc −0.2 … 0 by 0.05; N = 90), the envelope method's true error is
+/// below the paper method's on nearly every set that method solves (the issue computed about
+/// 328 of 336 on its grid), and its best set is about 0.012 mm.
+#[test]
+fn envelope_beats_the_paper_method_on_a_coarse_grid() {
+    use pulleygen::compare::compare;
+    use pulleygen::{Design, Point2, SolverOptions};
+    use rayon::prelude::*;
+    let span = |lo: f64, step: f64, n: usize| (0..n).map(move |k| lo + k as f64 * step);
+    let mut sets = Vec::new();
+    for fy in span(0.0, 10.0, 2) {
+        for fx in span(-100.0, 5.0, 12) {
+            for ey in span(-40.0, 10.0, 4) {
+                for l_oc in span(20.0, 10.0, 3) {
+                    for dc in span(-0.2, 0.05, 5) {
+                        sets.push(Design {
+                            f: Point2::new(fx, fy),
+                            e: Point2::new(l_oc, ey),
+                            l_oc,
+                            dc,
+                            ..Design::paper_optimum()
+                        });
+                    }
+                }
+            }
+        }
+    }
+    let options = SolverOptions {
+        steps: 90,
+        ..SolverOptions::default()
+    };
+    let results: Vec<(f64, f64)> = sets
+        .par_iter()
+        .filter(|d| d.frame_problems().is_empty())
+        .filter_map(|d| {
+            let c = compare(d, &options, 0.005);
+            Some((c.paper.e_peak?, c.envelope.e_peak?))
+        })
+        .collect();
+    let solved = results.len();
+    let beaten = results.iter().filter(|(p, e)| e.abs() < p.abs()).count();
+    let best = results
+        .iter()
+        .map(|r| r.1.abs())
+        .fold(f64::INFINITY, f64::min);
+    assert_eq!((sets.len(), solved, beaten), (1440, 720, 706));
+    assert!(beaten as f64 >= 0.97 * solved as f64);
+    assert!((best - 0.011745).abs() < 1e-5, "best {best}");
+    assert!((best - 0.012).abs() < 1e-3, "best {best}");
+}
