@@ -182,7 +182,7 @@ impl Format {
     }
 }
 
-/// One rendered output: file name (inside DIR/<name>/) and bytes.
+/// One rendered output: file name (inside `DIR/<name>/`) and bytes.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Rendered {
     pub file_name: String,
