@@ -169,6 +169,7 @@ fn refinement_goes_below_the_grid_inside_the_last_ranges() {
             steps: 450,
             ..s.base.solver
         },
+        &pulleygen::validate::Limits::from_part(&s.base.part),
     );
     assert_eq!(check, r.best);
 }
@@ -226,4 +227,33 @@ fn the_paper_spec_states_the_papers_stages() {
         vec![Metric::EMaxEq21, Metric::EMaxEq21, Metric::EPeak]
     );
     assert_eq!(s.stages[0].filter.abs_below, vec![(Metric::EMaxEq21, 0.1)]);
+}
+
+/// Envelope sets are validated against the base spec's part: the envelope optimum's pin F clears
+/// the pulley by 1.0 mm, enough for a point pin but not for a 3 mm one.
+#[test]
+fn envelope_sets_are_validated_with_the_spec_part() {
+    use pulleygen::search::stage::SetFailureReason;
+    let optimum = spec::load(&config("envelope-optimal.yaml")).expect("loads");
+    let set = ParamSet::of_design(&optimum.design);
+    let evaluate = |pin_diameter: f64| {
+        let part = pulleygen::design::PartParams {
+            pin_diameter,
+            ..optimum.part
+        };
+        stage::evaluate_set(
+            &set,
+            optimum.design.range,
+            &optimum.solver,
+            &pulleygen::validate::Limits::from_part(&part),
+        )
+    };
+    let point = evaluate(0.0);
+    assert!(point.satisfied(), "{point:?}");
+    assert!((point.errors.e_peak - 0.000622).abs() < 1e-5);
+    let thick = evaluate(3.0);
+    assert_eq!(
+        thick.failure.map(|f| f.reason),
+        Some(SetFailureReason::Invalid)
+    );
 }

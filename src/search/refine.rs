@@ -14,6 +14,7 @@ use super::spec::{RefineSpec, SearchSpec, StageSpec};
 use super::stage::{self, Evaluated, StageResult};
 use super::{Metric, Param, ParamSet, Progress};
 use crate::design::SolverOptions;
+use crate::validate::Limits;
 use rayon::prelude::*;
 
 /// What the refinement found.
@@ -78,6 +79,7 @@ pub fn refine(
     let problem = Problem {
         range: spec.base.design.range,
         solver,
+        limits: Limits::from_part(&spec.base.part),
         stage: last_spec,
         free: &free,
         follows,
@@ -142,6 +144,8 @@ fn free_params(stage: &StageResult) -> Vec<FreeParam> {
 struct Problem<'a> {
     range: f64,
     solver: SolverOptions,
+    /// The validator's limits (the base spec's part), for envelope sets.
+    limits: Limits,
     stage: &'a StageSpec,
     free: &'a [FreeParam],
     follows: bool,
@@ -161,7 +165,7 @@ impl Problem<'_> {
     }
 
     fn evaluate(&self, set: &ParamSet) -> (Evaluated, f64) {
-        let e = stage::evaluate_set(set, self.range, &self.solver);
+        let e = stage::evaluate_set(set, self.range, &self.solver, &self.limits);
         let value = if stage::passes(&self.stage.filter, &e) && e.satisfied() {
             self.stage.rank.of(&e.errors).abs()
         } else {

@@ -9,6 +9,7 @@ use super::spec::{Filter, Keep, SearchSpec, StageSpec};
 use super::{PARAM_COUNT, Param, ParamSet, Progress, SearchError};
 use crate::design::{Design, FrameProblem, SolverOptions};
 use crate::profile::{self, ErrorFigures, FailureReason};
+use crate::validate::Limits;
 use rayon::prelude::*;
 
 /// Sets evaluated between two progress reports.
@@ -25,7 +26,7 @@ pub enum SetFailureReason {
     /// or an Arc BC radius that is not positive.
     Geometry,
     /// An envelope set whose closed outline fails validation (convexity, cable contact, pins,
-    /// curvature with the default part limits).
+    /// curvature) against the base spec's part: its cable, clearance and pin diameter.
     Invalid,
 }
 
@@ -103,7 +104,13 @@ pub fn geometry_problem(d: &Design) -> Option<&'static str> {
 }
 
 /// Solves one set at `options` (range from `range`).
-pub fn evaluate_set(set: &ParamSet, range: f64, options: &SolverOptions) -> Evaluated {
+/// `limits` are the validator's (the base spec's part), used by the envelope method's sets.
+pub fn evaluate_set(
+    set: &ParamSet,
+    range: f64,
+    options: &SolverOptions,
+    limits: &Limits,
+) -> Evaluated {
     let design = set.design(range);
     if geometry_problem(&design).is_some() {
         return Evaluated {
@@ -116,7 +123,7 @@ pub fn evaluate_set(set: &ParamSet, range: f64, options: &SolverOptions) -> Eval
         };
     }
     if options.method == crate::design::Method::Envelope {
-        return evaluate_envelope(set, &design, options);
+        return evaluate_envelope(set, &design, options, limits);
     }
     let s = profile::evaluate(&design, options);
     Evaluated {
@@ -138,10 +145,10 @@ fn evaluate_envelope(
     set: &ParamSet,
     design: &crate::design::Design,
     options: &SolverOptions,
+    limits: &Limits,
 ) -> Evaluated {
-    use crate::validate::{self, Limits};
     let p = profile::solve(design, options);
-    let v = validate::run(&p, &crate::profile::outline::close(&p), &Limits::default());
+    let v = crate::validate::run(&p, &crate::profile::outline::close(&p), limits);
     let failure = match p.summary.failure {
         Some(f) => Some(SetFailure {
             step: f.step,
@@ -175,6 +182,7 @@ pub fn evaluate_all(
     sets: &[ParamSet],
     range: f64,
     options: &SolverOptions,
+    limits: &Limits,
     progress: &dyn Progress,
 ) -> Vec<Evaluated> {
     let chunks: Vec<Vec<Evaluated>> = sets
@@ -182,7 +190,7 @@ pub fn evaluate_all(
         .map(|chunk| {
             let out: Vec<Evaluated> = chunk
                 .iter()
-                .map(|s| evaluate_set(s, range, options))
+                .map(|s| evaluate_set(s, range, options, limits))
                 .collect();
             progress.advance(chunk.len());
             out
@@ -224,7 +232,8 @@ pub fn run_one(
         &format!("stage {} ({}), N = {}", index + 1, stage.name, stage.steps),
         sets.len(),
     );
-    let sets = evaluate_all(&sets, spec.base.design.range, &options, progress);
+    let limits = Limits::from_part(&spec.base.part);
+    let sets = evaluate_all(&sets, spec.base.design.range, &options, &limits, progress);
     progress.finish();
     Ok(select(stage, axes, sets))
 }
