@@ -88,6 +88,22 @@ fn unsatisfied_exits_1_and_names_step_and_constraint() {
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
     assert_eq!(v["failure"]["step"], 1);
     assert_eq!(v["failure"]["reason"], "bounds");
+    // build writes the report only, and says why.
+    let o = run_in(
+        dir.path(),
+        &["build", "steep.yaml", "-o", "o", "--allow-invalid"],
+    );
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(
+        err.contains("no part files written: the design is unsatisfied"),
+        "{err}"
+    );
+    let written: Vec<_> = std::fs::read_dir(dir.path().join("o/optimal"))
+        .expect("folder")
+        .map(|e| e.expect("entry").file_name())
+        .collect();
+    assert_eq!(written, ["report.json"]);
 }
 
 #[test]

@@ -28,19 +28,14 @@ pub fn run(
         eprintln!("wrote {}", file.display());
     }
     if !part_files {
-        eprintln!(
-            "no part files written: the design {} (report.json says why{})",
-            if analysis.profile.satisfied() {
-                "failed validation"
-            } else {
-                "is unsatisfied"
-            },
-            if analysis.profile.satisfied() {
-                "; --allow-invalid writes them anyway"
-            } else {
-                ""
-            }
-        );
+        let why = if !analysis.profile.satisfied() {
+            "the design is unsatisfied"
+        } else if analysis.made.is_none() {
+            "the part cannot be made (the part error above says why)"
+        } else {
+            "the design failed validation; --allow-invalid writes them anyway"
+        };
+        eprintln!("no part files written: {why} (report.json has every finding)");
     }
     Ok(super::check::outcome(&analysis))
 }
