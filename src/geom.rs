@@ -61,6 +61,13 @@ pub fn signed_angle(from: Vec2, to: Vec2) -> f64 {
     cross(from, to).atan2(from.dot(&to))
 }
 
+/// Wraps an angle into (−π, π].
+pub fn wrap_pi(a: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    let w = (a + PI).rem_euclid(TAU) - PI;
+    if w == -PI { PI } else { w }
+}
+
 /// y value at x = 0 of the line through `a` and `b`; `None` when the line is vertical.
 pub fn y_intercept(a: Point2, b: Point2) -> Option<f64> {
     let dx = b.x - a.x;

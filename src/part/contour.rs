@@ -6,7 +6,7 @@
 //! polygon whose chords stay within a tolerance of the arcs (inscribed chords, sagitta ≤ tol).
 
 use crate::geom::{Point2, Vec2, cross};
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::TAU;
 
 /// One vertex of a contour and the bulge of the segment that leaves it:
 /// bulge = tan(sweep / 4), 0 for a straight segment, > 0 for a counter-clockwise arc.
@@ -48,11 +48,7 @@ pub fn perp(v: Vec2) -> Vec2 {
     Vec2::new(-v.y, v.x)
 }
 
-/// Wraps an angle into (−π, π].
-pub fn wrap_pi(a: f64) -> f64 {
-    let w = (a + PI).rem_euclid(TAU) - PI;
-    if w == -PI { PI } else { w }
-}
+pub use crate::geom::wrap_pi;
 
 fn angle_of(v: Vec2) -> f64 {
     v.y.atan2(v.x)
@@ -375,6 +371,7 @@ pub fn bounds(points: &[Point2]) -> Option<(Point2, Point2)> {
 mod tests {
     use super::*;
     use crate::geom::tests::assert_near;
+    use std::f64::consts::PI;
 
     #[test]
     fn bulge_round_trip() {

@@ -277,6 +277,7 @@ pub fn run(profile: &Profile, outline: &Outline, limits: &Limits) -> Validation 
         &rotation,
         profile.steps.len(),
         other_record,
+        limits.pin_radius,
     ));
     let contact = contact::check(&poly, &sweep);
     findings.extend(contact.findings);
@@ -410,6 +411,38 @@ mod tests {
             assert!(v.figures.convex);
             assert_eq!(v.figures.contact_violations, 0);
         }
+    }
+
+    /// Pins with a diameter: the length change of the wrap on them is flagged when it exceeds
+    /// the true error (the model's pins are points).
+    #[test]
+    fn round_pins_warn_about_their_wrap() {
+        let p = paper(450);
+        let o = outline::close(&p);
+        let v = run(&p, &o, &Limits::default());
+        let (f, e) = v.rotation.pin_swing;
+        assert!((f.to_degrees() - 13.93).abs() < 0.01, "{}", f.to_degrees());
+        assert!((e.to_degrees() - 22.05).abs() < 0.01, "{}", e.to_degrees());
+        let about = |v: &Validation| {
+            v.findings
+                .iter()
+                .find(|f| f.message.contains("cable's direction turns"))
+                .cloned()
+                .expect("a pin swing finding")
+        };
+        assert_eq!(about(&v).severity, Severity::Info);
+        let limits = Limits {
+            pin_radius: 0.5,
+            ..Limits::default()
+        };
+        let with_pins = run(&p, &o, &limits);
+        let finding = about(&with_pins);
+        assert_eq!(finding.severity, Severity::Warning);
+        assert!(
+            finding.message.contains("by up to 0.3140 mm"),
+            "{}",
+            finding.message
+        );
     }
 
     #[test]

@@ -64,6 +64,35 @@ pub struct RotationCheck {
     pub max_disagreement_step: usize,
     /// The method's own e_peak, for comparison.
     pub method_e_peak: f64,
+    /// How far the free span's direction turns over the joint range at F and at E (radians;
+    /// degrees in JSON). The model takes the pins as points the cable passes through; a post
+    /// or roller of radius r there would change the length by about r times this.
+    #[serde(serialize_with = "swing_degrees")]
+    pub pin_swing: (f64, f64),
+}
+
+fn swing_degrees<S: serde::Serializer>(v: &(f64, f64), s: S) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeStruct;
+    let mut out = s.serialize_struct("PinSwing", 2)?;
+    out.serialize_field("f_deg", &super::norm_zero(v.0.to_degrees()))?;
+    out.serialize_field("e_deg", &super::norm_zero(v.1.to_degrees()))?;
+    out.end()
+}
+
+/// Largest minus smallest of the finite `angles`, followed continuously (no 2π jumps); 0 when
+/// there are none.
+fn swing(angles: impl Iterator<Item = f64>) -> f64 {
+    let mut run: Option<(f64, f64, f64)> = None; // (last, min, max), unwrapped
+    for a in angles.filter(|a| a.is_finite()) {
+        run = Some(match run {
+            None => (a, a, a),
+            Some((last, lo, hi)) => {
+                let next = last + crate::geom::wrap_pi(a - last);
+                (next, lo.min(next), hi.max(next))
+            }
+        });
+    }
+    run.map_or(0.0, |(_, lo, hi)| hi - lo)
 }
 
 impl RotationCheck {
@@ -120,6 +149,9 @@ pub(crate) enum Lay {
 pub(crate) struct Sample {
     pub angle: f64,
     pub lay: Lay,
+    /// Directions (world frame, radians) of the free spans at F (pin → pulley) and at E
+    /// (pulley → pin); NaN when the cable does not wrap.
+    pub directions: (f64, f64),
     /// Cable length without r1·θ (mm); the straight F–E distance when there is no path.
     pub length: f64,
 }
@@ -192,7 +224,22 @@ pub(crate) fn sweep(poly: &Polyline, profile: &Profile, substeps: usize) -> Swee
             };
         }
         let (lay, length) = lay(&hull, f, e, &mut cursor);
-        samples.push(Sample { angle, lay, length });
+        let directions = match lay {
+            Lay::Wrapped { .. } => {
+                let world = |v: crate::geom::Vec2| v.y.atan2(v.x) - angle;
+                (
+                    world(hull.points[cursor.f] - f),
+                    world(e - hull.points[cursor.e]),
+                )
+            }
+            _ => (f64::NAN, f64::NAN),
+        };
+        samples.push(Sample {
+            angle,
+            lay,
+            length,
+            directions,
+        });
     }
     Sweep { samples, substeps }
 }
@@ -234,7 +281,12 @@ impl Sweep {
                 max_disagreement_step = step.n;
             }
         }
+        let pin_swing = (
+            swing(self.samples.iter().map(|s| s.directions.0)),
+            swing(self.samples.iter().map(|s| s.directions.1)),
+        );
         RotationCheck {
+            pin_swing,
             substeps: self.substeps,
             curve,
             peak,
@@ -257,6 +309,7 @@ pub(crate) fn findings(
     check: &RotationCheck,
     steps_done: usize,
     other_record: Option<&str>,
+    pin_radius: f64,
 ) -> Vec<Finding> {
     let mut out = vec![Finding {
         check: Check::Rotation,
@@ -273,6 +326,7 @@ pub(crate) fn findings(
         ),
         location: Location::at_angle(check.peak.angle),
     }];
+    out.push(pin_swing_finding(check, pin_radius));
     if let (true, Some(record)) = (steps_done > 0, other_record) {
         out.push(Finding {
             check: Check::Rotation,
@@ -310,6 +364,48 @@ pub(crate) fn findings(
         });
     }
     out
+}
+
+/// The model's pins are points the cable passes through (eyelets). A post or roller of radius
+/// r at a pin changes the cable's length by r times the turn of the free span there, which is
+/// not in the figures: a note with the turns for point pins, a warning when the spec's pins
+/// have a diameter and that change is larger than the true e_peak.
+fn pin_swing_finding(check: &RotationCheck, pin_radius: f64) -> Finding {
+    let (f, e) = check.pin_swing;
+    let words = format!(
+        "over the joint range the cable's direction turns {:.2}° at F and {:.2}° at E",
+        f.to_degrees(),
+        e.to_degrees()
+    );
+    let added = pin_radius * (f + e);
+    let (severity, message) = if pin_radius > 0.0 && added > check.peak.error.abs() {
+        (
+            Severity::Warning,
+            format!(
+                "{words}: round pins of diameter {:.3} mm change the cable length by up to \
+                 {added:.4} mm on top of the true e_peak {:+.6} mm (the model takes F and E as \
+                 points); use eyelets or a smaller pin diameter",
+                2.0 * pin_radius,
+                check.peak.error
+            ),
+        )
+    } else {
+        (
+            Severity::Info,
+            format!(
+                "{words}; the figures take F and E as points the cable passes through \
+                 (eyelets): posts or rollers of radius r there would change the length by up to \
+                 about {:.4}·r",
+                f + e
+            ),
+        )
+    };
+    Finding {
+        check: Check::Rotation,
+        severity,
+        message,
+        location: Location::default(),
+    }
 }
 
 /// The cable at `angle`, computed from scratch (for drawings; the check uses `sweep`).
