@@ -5,7 +5,6 @@
 //! writes the files (atomically) once all of them rendered, so a failure leaves nothing half-made.
 
 use crate::compare::{self, Comparison};
-use crate::design::Method;
 use crate::export;
 use crate::part::{self, Mesh, Part, Plates};
 use crate::profile::outline::{self, Outline};
@@ -56,8 +55,7 @@ pub fn analyse(spec: Spec) -> Analysis {
     } else {
         sharp
     };
-    let own_record = spec.solver.method == Method::Paper && outline.rounded_to.is_none();
-    if !own_record && profile.satisfied() {
+    if !profile.record_describes(&outline) && profile.satisfied() {
         profile.summary.errors = validation.rotation.error_figures();
     }
     let made = if profile.satisfied() {

@@ -52,9 +52,7 @@ pub fn summary(a: &Analysis) -> String {
     }
     // The paper's method on its own outline reports its step record; otherwise the figures
     // are the rotation check's (pipeline::analyse).
-    let own_record =
-        spec.solver.method == pulleygen::Method::Paper && a.outline.rounded_to.is_none();
-    let (peak_is, max_is) = if own_record {
+    let (peak_is, max_is) = if profile.record_describes(&a.outline) {
         (
             "largest |e_n| or running |e_t|",
             "largest |e_n| or final |e_t|",

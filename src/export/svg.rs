@@ -18,7 +18,6 @@
 mod compare;
 
 use crate::compare::Comparison;
-use crate::design::Method;
 use crate::geom::{Point2, Rotation};
 use crate::profile::Profile;
 use crate::profile::outline::{Outline, Part, Polyline, Shape};
@@ -841,8 +840,7 @@ impl Series {
         let profile = drawing.profile;
         let dtheta = profile.step_angle();
         let at = |n: usize| (n as f64 * dtheta).to_degrees();
-        let own_record =
-            profile.options.method == Method::Paper && drawing.outline.rounded_to.is_none();
+        let own_record = profile.record_describes(drawing.outline);
         let steps = if own_record { &profile.steps[..] } else { &[] };
         Series {
             e_t: (own_record.then_some((0.0, 0.0)).into_iter())
@@ -1084,7 +1082,7 @@ fn figure_rows(drawing: &DrawingInput) -> Vec<Row> {
     let degrees = |length: f64, decimals| fixed((length / up).to_degrees(), decimals);
     // The paper's method on its own outline reports its step record; otherwise the figures
     // are the rotation check's and the step record is a prediction (pipeline::analyse).
-    let own_record = p.options.method == Method::Paper && drawing.outline.rounded_to.is_none();
+    let own_record = p.record_describes(drawing.outline);
     let (peak_is, record_is) = if own_record {
         ("e_peak (method)", "check vs running e_t")
     } else {

@@ -178,9 +178,15 @@ impl Profile {
     pub fn step_angle(&self) -> f64 {
         self.design.range / self.options.steps as f64
     }
+
+    /// Whether the step record (e_n, running e_t) describes `outline`: the paper's method on
+    /// its own, unrounded outline. Otherwise (the envelope method's design law, or a rounded
+    /// outline) the true figures are the rotation check's.
+    pub fn record_describes(&self, outline: &outline::Outline) -> bool {
+        self.options.method == Method::Paper && outline.rounded_to.is_none()
+    }
 }
 
-/// Synthesises the profile with the method the options name.
 /// Test fixture shared by the modules' tests: the paper's optimum solved at `steps`.
 #[cfg(test)]
 pub(crate) fn paper_optimum_at(steps: usize) -> Profile {
@@ -193,6 +199,7 @@ pub(crate) fn paper_optimum_at(steps: usize) -> Profile {
     )
 }
 
+/// Synthesises the profile with the method the options name.
 pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
     match options.method {
         Method::Paper => paper::solve(design, options),
