@@ -8,7 +8,7 @@ use crate::compare::{self, Comparison};
 use crate::export;
 use crate::part::{self, Mesh, Part, Plates};
 use crate::profile::outline::{self, Outline};
-use crate::profile::{self, Profile, rounding};
+use crate::profile::{self, Profile};
 use crate::spec::Spec;
 use crate::validate::{self, Check, CornerFigures, Finding, Limits, Severity, Validation};
 
@@ -83,28 +83,25 @@ fn round_outline(
     limits: &Limits,
     validation: &mut Validation,
 ) -> Outline {
-    let poly = sharp.polyline(limits.chord_tolerance);
-    let rounded = match rounding::round(&poly, limits.min_bend_radius, limits.chord_tolerance) {
-        Ok(r) => Outline::from_polyline(&r.polyline, Some(r.radius)),
-        Err(e) => {
-            validation.findings.insert(
-                0,
-                Finding {
-                    check: Check::Corners,
-                    severity: Severity::Error,
-                    message: format!("part.round_corners: the outline cannot be rounded: {e}"),
-                    location: Default::default(),
-                },
-            );
-            return sharp;
-        }
+    // The corner check rounded the sharp outline already.
+    let corners = &mut validation.figures.corners;
+    let Some(poly) = corners.rounded.take() else {
+        let why = corners.not_rounded.clone().unwrap_or_default();
+        validation.findings.insert(
+            0,
+            Finding {
+                check: Check::Corners,
+                severity: Severity::Error,
+                message: format!("part.round_corners: the outline cannot be rounded: {why}"),
+                location: Default::default(),
+            },
+        );
+        return sharp;
     };
+    let rounded = Outline::from_polyline(&poly, Some(corners.radius));
     let sharp_corners = validation.figures.corners.clone();
     let sharp_peak = validation.rotation.peak.error;
     *validation = validate::run(profile, &rounded, limits);
-    // Rounding the rounded outline again would only measure its chord sampling; the corner
-    // finding that matters is what rounding the method's outline changed.
-    validation.findings.retain(|f| f.check != Check::Corners);
     validation.figures.corners = CornerFigures {
         applied: true,
         ..sharp_corners

@@ -64,8 +64,12 @@ pub struct CornerFigures {
     pub not_rounded: Option<String>,
     /// Whether the exported outline is itself the rounded one (`part.round_corners`).
     pub applied: bool,
+    /// The rounded polygon, for the pipeline to export when asked (not in the report).
+    #[serde(skip)]
+    pub rounded: Option<Polyline>,
 }
 
+#[derive(Default)]
 pub(crate) struct CornerCheck {
     pub findings: Vec<Finding>,
     pub figures: CornerFigures,
@@ -110,6 +114,7 @@ pub(crate) fn check(
     let substeps = sweep.substeps;
     let rounded_check = rotation::sweep(&rounded.polyline, profile, substeps).check(profile);
     figures.rounded_e_peak = Some(rounded_check.peak.error);
+    figures.rounded = Some(rounded.polyline);
     CornerCheck {
         findings: findings(&figures),
         figures,

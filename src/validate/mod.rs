@@ -285,7 +285,12 @@ pub fn run(profile: &Profile, outline: &Outline, limits: &Limits) -> Validation 
     findings.extend(pins.iter().map(PinClearance::finding));
     let curvature = curvature::check(&poly, limits);
     findings.extend(curvature.findings);
-    let corners = corners::check(&poly, &sweep, profile, rotation.peak.error, limits);
+    // A rounded outline's corners are those of the outline it was rounded from, measured there
+    // (pipeline); rounding it again would only measure its chord sampling.
+    let corners = match outline.rounded_to {
+        Some(_) => corners::CornerCheck::default(),
+        None => corners::check(&poly, &sweep, profile, rotation.peak.error, limits),
+    };
     findings.extend(corners.findings);
     // A stable sort keeps each check's own order within a severity.
     findings.sort_by(|a, b| b.severity.cmp(&a.severity).then(a.check.cmp(&b.check)));
