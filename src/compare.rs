@@ -8,10 +8,10 @@
 
 use crate::design::{Design, Method, SolverOptions};
 use crate::geom::Point2;
-use crate::profile::outline::{self, Part};
-use crate::profile::{self, Failure};
-use crate::validate::CurvePoint;
+use crate::profile::outline::{self, Part, Polyline};
+use crate::profile::{self, Failure, Profile};
 use crate::validate::rotation;
+use crate::validate::{CurvePoint, RotationCheck};
 use serde::Serialize;
 
 /// One method's result on the pins.
@@ -93,34 +93,58 @@ impl Comparison {
 
 /// Solves `design` with both methods (the other options as given) and checks each outline.
 pub fn compare(design: &Design, options: &SolverOptions, chord_tolerance: f64) -> Comparison {
-    let run = |method| {
-        run_method(
-            design,
-            &SolverOptions { method, ..*options },
-            chord_tolerance,
-        )
+    let p = profile::solve(design, options);
+    let poly = outline::close(&p).polyline(chord_tolerance);
+    let check = rotation::sweep(&poly, &p, SUBSTEPS).check(&p);
+    compare_with(&p, &poly, &check, chord_tolerance)
+}
+
+/// The comparison for a profile already solved, closed to `poly` and rotation-checked
+/// (`check`): only the other method is solved here.
+pub fn compare_with(
+    profile: &Profile,
+    poly: &Polyline,
+    check: &RotationCheck,
+    chord_tolerance: f64,
+) -> Comparison {
+    let own = run_of(profile, poly, &check.curve);
+    let other_method = match profile.options.method {
+        Method::Paper => Method::Envelope,
+        Method::Envelope => Method::Paper,
     };
-    let (paper, _) = run(Method::Paper);
-    let (envelope, e1) = run(Method::Envelope);
+    let options = SolverOptions {
+        method: other_method,
+        ..profile.options
+    };
+    let other = profile::solve(&profile.design, &options);
+    let other_poly = outline::close(&other).polyline(chord_tolerance);
+    let other_curve = rotation::sweep(&other_poly, &other, SUBSTEPS)
+        .check(&other)
+        .curve;
+    let other_run = run_of(&other, &other_poly, &other_curve);
+    let e1 = [profile, &other]
+        .iter()
+        .find_map(|p| p.envelope.as_ref().map(|d| d.e1))
+        .unwrap_or(0.0);
+    let (paper, envelope) = match profile.options.method {
+        Method::Paper => (own, other_run),
+        Method::Envelope => (other_run, own),
+    };
     Comparison {
         paper,
         envelope,
-        e1: e1.unwrap_or(0.0),
+        e1,
     }
 }
 
-/// One method's run and, for the envelope method, its E1.
-fn run_method(
-    design: &Design,
-    options: &SolverOptions,
-    chord_tolerance: f64,
-) -> (MethodRun, Option<f64>) {
-    let p = profile::solve(design, options);
-    let e1 = p.envelope.as_ref().map(|d| d.e1);
-    let poly = outline::close(&p).polyline(chord_tolerance);
+/// Rotation-check angles per solver step (as the validator's default).
+const SUBSTEPS: usize = 10;
+
+/// One method's run from its profile, its polygon as exported and the true error curve on it.
+fn run_of(p: &Profile, poly: &Polyline, curve: &[CurvePoint]) -> MethodRun {
     let failure = p.summary.failure;
     let curve = if failure.is_none() {
-        rotation::sweep(&poly, &p, 10).check(&p).curve
+        curve.to_vec()
     } else {
         Vec::new()
     };
@@ -135,16 +159,15 @@ fn run_method(
         .iter()
         .map(|v| v.coords.norm())
         .fold(0.0, f64::max);
-    let run = MethodRun {
-        method: options.method,
+    MethodRun {
+        method: p.options.method,
         failure,
         arc_ab: (poly.start_of(Part::ArcAb), poly.start_of(Part::LineDa)),
-        outline: poly.vertices,
+        outline: poly.vertices.clone(),
         curve,
         e_peak,
         outline_radius,
-    };
-    (run, e1)
+    }
 }
 
 #[cfg(test)]

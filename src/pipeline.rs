@@ -50,6 +50,13 @@ pub fn analyse(spec: Spec) -> Analysis {
     let limits = Limits::from_part(&spec.part);
     let sharp = outline::close(&profile);
     let mut validation = validate::run(&profile, &sharp, &limits);
+    let sharp_poly = sharp.polyline(limits.chord_tolerance);
+    let methods = compare::compare_with(
+        &profile,
+        &sharp_poly,
+        &validation.rotation,
+        limits.chord_tolerance,
+    );
     let outline = if spec.part.round_corners && profile.satisfied() {
         round_outline(&profile, sharp, &limits, &mut validation)
     } else {
@@ -63,7 +70,6 @@ pub fn analyse(spec: Spec) -> Analysis {
     } else {
         None
     };
-    let methods = compare::compare(&spec.design, &spec.solver, spec.part.chord_tolerance);
     Analysis {
         spec,
         profile,
