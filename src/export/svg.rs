@@ -854,8 +854,10 @@ impl Series {
     }
 }
 
-/// Axis ranges and ticks; `map` takes (degrees, mm) to the sheet.
+/// Axis ranges and ticks of a plot of error (mm) against joint angle (degrees) in `rect`;
+/// `map` takes (degrees, mm) to the sheet.
 struct Axes {
+    rect: Rect,
     x_hi: f64,
     x_step: f64,
     y_lo: f64,
@@ -863,14 +865,31 @@ struct Axes {
     y_step: f64,
 }
 
+/// How the tick labels of a plot are set: their class and their distances from the frame (mm).
+struct TickLabels {
+    class: &'static str,
+    below: f64,
+    left: f64,
+    raise: f64,
+}
+
+/// The main plot's tick labels.
+const PLOT_TICKS: TickLabels = TickLabels {
+    class: "small",
+    below: 3.5,
+    left: 1.5,
+    raise: 0.7,
+};
+
 impl Axes {
-    fn new(series: &Series, range_deg: f64) -> Self {
-        let all = series.e_t.iter().chain(&series.e_n).chain(&series.check);
-        let (lo, hi) = all.fold((0.0f64, 0.0f64), |(lo, hi), p| (lo.min(p.1), hi.max(p.1)));
-        let y_step = tick_step(hi - lo, 6.0);
+    /// Axes over 0 … `range_deg` and over `values` and 0, with about `y_count` ticks on y.
+    fn fit(values: impl Iterator<Item = f64>, range_deg: f64, rect: Rect, y_count: f64) -> Self {
+        let (lo, hi) = values.fold((0.0f64, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
+        let y_step = tick_step(hi - lo, y_count);
         let y_lo = (lo / y_step).floor() * y_step;
         let y_hi = ((hi / y_step).ceil() * y_step).max(y_lo + y_step);
         Axes {
+            rect,
             x_hi: range_deg.max(1e-9),
             x_step: tick_step(range_deg, 6.0),
             y_lo,
@@ -879,37 +898,57 @@ impl Axes {
         }
     }
 
+    fn new(series: &Series, range_deg: f64) -> Self {
+        let all = series.e_t.iter().chain(&series.e_n).chain(&series.check);
+        Axes::fit(all.map(|p| p.1), range_deg, PLOT, 6.0)
+    }
+
     fn map(&self, (x, y): (f64, f64)) -> (f64, f64) {
+        let r = self.rect;
         (
-            PLOT.x + PLOT.w * x / self.x_hi,
-            PLOT.y + PLOT.h * (self.y_hi - y) / (self.y_hi - self.y_lo),
+            r.x + r.w * x / self.x_hi,
+            r.y + r.h * (self.y_hi - y) / (self.y_hi - self.y_lo),
         )
     }
 
-    /// Grid, tick labels, the zero line, the frame and the axis titles.
-    fn draw(&self, g: &mut Group) {
+    /// Grid, tick labels and the zero line (the caller adds the frame over what it draws).
+    fn draw_grid(&self, g: &mut Group, labels: &TickLabels) {
+        let r = self.rect;
         let x_ticks = (self.x_hi / self.x_step + 1e-9).floor() as usize;
         for k in 0..=x_ticks {
             let x = k as f64 * self.x_step;
             let (sx, _) = self.map((x, 0.0));
-            g.append(line((sx, PLOT.y), (sx, PLOT.y + PLOT.h), "grid"));
+            g.append(line((sx, r.y), (sx, r.y + r.h), "grid"));
             let label = text(
                 sx,
-                PLOT.y + PLOT.h + 3.5,
+                r.y + r.h + labels.below,
                 fixed(x, decimals_for(self.x_step)),
             );
-            g.append(label.set("class", "small").set("text-anchor", "middle"));
+            g.append(
+                label
+                    .set("class", labels.class)
+                    .set("text-anchor", "middle"),
+            );
         }
         let y_ticks = ((self.y_hi - self.y_lo) / self.y_step + 1e-9).floor() as usize;
         for k in 0..=y_ticks {
             let y = self.y_lo + k as f64 * self.y_step;
             let (_, sy) = self.map((0.0, y));
-            g.append(line((PLOT.x, sy), (PLOT.x + PLOT.w, sy), "grid"));
-            let label = text(PLOT.x - 1.5, sy + 0.7, fixed(y, decimals_for(self.y_step)));
-            g.append(label.set("class", "small").set("text-anchor", "end"));
+            g.append(line((r.x, sy), (r.x + r.w, sy), "grid"));
+            let label = text(
+                r.x - labels.left,
+                sy + labels.raise,
+                fixed(y, decimals_for(self.y_step)),
+            );
+            g.append(label.set("class", labels.class).set("text-anchor", "end"));
         }
         let (_, zero) = self.map((0.0, 0.0));
-        g.append(line((PLOT.x, zero), (PLOT.x + PLOT.w, zero), "thin"));
+        g.append(line((r.x, zero), (r.x + r.w, zero), "thin"));
+    }
+
+    /// The main plot's grid and its axis titles.
+    fn draw(&self, g: &mut Group) {
+        self.draw_grid(g, &PLOT_TICKS);
         g.append(rect(PLOT, "box"));
         let x_title = text(
             PLOT.x + PLOT.w / 2.0,

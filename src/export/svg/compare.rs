@@ -3,7 +3,7 @@
 //! marked, and which method to use. Serialiser only: the numbers come from `compare`.
 
 use super::{
-    Rect, View, dot, fixed, line, pad, path, polyline_d, rect, signed, text, tick_step, wrap,
+    Axes, Rect, TickLabels, View, dot, fixed, line, pad, path, polyline_d, rect, signed, text, wrap,
 };
 use crate::compare::{Comparison, MethodRun};
 use crate::design::{Design, Method};
@@ -99,53 +99,24 @@ fn profiles(m: &Comparison, design: &Design) -> Group {
     g
 }
 
-/// The axis ranges of the curves: both runs, ±E1, and zero.
-fn y_range(m: &Comparison) -> (f64, f64, f64) {
-    let values = [&m.paper, &m.envelope]
-        .into_iter()
-        .flat_map(|r| r.curve.iter().map(|p| p.error))
-        .chain([0.0, m.e1]);
-    let (lo, hi) = values.fold((0.0f64, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
-    let step = tick_step(hi - lo, 4.0);
-    let y_lo = (lo / step).floor() * step;
-    let y_hi = ((hi / step).ceil() * step).max(y_lo + step);
-    (y_lo, y_hi, step)
-}
-
+/// The two runs' true error curves on one axis, with E1.
 fn curves(m: &Comparison, range_deg: f64) -> Group {
     let mut g = Group::new();
-    let (y_lo, y_hi, y_step) = y_range(m);
-    let x_hi = range_deg.max(1e-9);
-    let map = |x: f64, y: f64| {
-        (
-            CURVES.x + CURVES.w * x / x_hi,
-            CURVES.y + CURVES.h * (y_hi - y) / (y_hi - y_lo),
-        )
-    };
-    let x_step = tick_step(range_deg, 6.0);
-    let x_ticks = (x_hi / x_step + 1e-9).floor() as usize;
-    for k in 0..=x_ticks {
-        let (sx, _) = map(k as f64 * x_step, 0.0);
-        g.append(line((sx, CURVES.y), (sx, CURVES.y + CURVES.h), "grid"));
-        let label = text(sx, CURVES.y + CURVES.h + 3.0, fixed(k as f64 * x_step, 0));
-        g.append(label.set("class", "tiny").set("text-anchor", "middle"));
-    }
-    let y_ticks = ((y_hi - y_lo) / y_step + 1e-9).floor() as usize;
-    let decimals = super::decimals_for(y_step);
-    for k in 0..=y_ticks {
-        let y = y_lo + k as f64 * y_step;
-        let (_, sy) = map(0.0, y);
-        g.append(line((CURVES.x, sy), (CURVES.x + CURVES.w, sy), "grid"));
-        let label = text(CURVES.x - 1.0, sy + 0.6, fixed(y, decimals));
-        g.append(label.set("class", "tiny").set("text-anchor", "end"));
-    }
-    let zero = map(0.0, 0.0).1;
-    g.append(line((CURVES.x, zero), (CURVES.x + CURVES.w, zero), "thin"));
-    let e1 = map(0.0, m.e1).1;
+    let runs = [&m.paper, &m.envelope];
+    let values = runs
+        .iter()
+        .flat_map(|r| r.curve.iter().map(|p| p.error))
+        .chain([m.e1]);
+    let axes = Axes::fit(values, range_deg, CURVES, 4.0);
+    axes.draw_grid(&mut g, &CURVE_TICKS);
+    let e1 = axes.map((0.0, m.e1)).1;
     g.append(line((CURVES.x, e1), (CURVES.x + CURVES.w, e1), "cmp-e1"));
     g.append(rect(CURVES, "box"));
-    for run in [&m.paper, &m.envelope] {
-        let points = run.curve.iter().map(|p| map(p.angle.to_degrees(), p.error));
+    for run in runs {
+        let points = run
+            .curve
+            .iter()
+            .map(|p| axes.map((p.angle.to_degrees(), p.error)));
         g.append(path(polyline_d(points), class_of(run.method)));
     }
     let x_title = text(
@@ -157,6 +128,14 @@ fn curves(m: &Comparison, range_deg: f64) -> Group {
     legend(&mut g, m);
     g
 }
+
+/// The curves' tick labels.
+const CURVE_TICKS: TickLabels = TickLabels {
+    class: "tiny",
+    below: 3.0,
+    left: 1.0,
+    raise: 0.6,
+};
 
 fn run_label(run: &MethodRun) -> String {
     match (run.e_peak, run.failure) {
