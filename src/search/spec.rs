@@ -458,16 +458,8 @@ fn refine(raw: &RawRefine, c: &mut Checker) -> RefineSpec {
     let d = RefineSpec::default();
     let count =
         |c: &mut Checker, path: &str, v: &Option<Spanned<i64>>, default: usize, max: i64| {
-            let Some(v) = v else { return default };
-            if !(1..=max).contains(&v.value) {
-                c.report_at(
-                    path,
-                    Some(&v.referenced),
-                    v.value,
-                    &format!("an integer in 1..={max}"),
-                );
-            }
-            v.value.clamp(1, max) as usize
+            v.as_ref()
+                .map_or(default, |v| c.integer_in(path, v, 1..=max, "an integer"))
         };
     RefineSpec {
         starts: count(c, "search.refine.starts", &raw.starts, d.starts, 1000),

@@ -285,18 +285,9 @@ fn check_geometry(raw: &RawSpec, d: &Design, c: &mut Checker) {
 fn solver_options(raw: &RawSpec, c: &mut Checker) -> SolverOptions {
     let s = &raw.solver;
     let defaults = SolverOptions::default();
-    let steps = s.steps.value;
-    if !(2..=MAX_STEPS).contains(&steps) {
-        c.report(
-            "solver.steps",
-            &s.steps.referenced,
-            steps,
-            "an integer N in 2..=100000",
-        );
-    }
     SolverOptions {
         method: s.method.value,
-        steps: steps.clamp(2, MAX_STEPS) as usize,
+        steps: c.steps("solver.steps", &s.steps),
         first_convexity_point: s
             .first_convexity_point
             .as_ref()
@@ -566,15 +557,24 @@ impl Checker {
 
     /// Solver steps N in 2..=MAX_STEPS (clamped into range so that checking can go on).
     pub(crate) fn steps(&mut self, path: &str, v: &Spanned<i64>) -> usize {
-        if !(2..=MAX_STEPS).contains(&v.value) {
-            self.report_at(
-                path,
-                Some(&v.referenced),
-                v.value,
-                &format!("an integer N in 2..={MAX_STEPS}"),
-            );
+        self.integer_in(path, v, 2..=MAX_STEPS, "an integer N")
+    }
+
+    /// An integer in `range`, "`what` in lo..=hi" when it is not (clamped into range so that
+    /// checking can go on).
+    pub(crate) fn integer_in(
+        &mut self,
+        path: &str,
+        v: &Spanned<i64>,
+        range: std::ops::RangeInclusive<i64>,
+        what: &str,
+    ) -> usize {
+        let (lo, hi) = (*range.start(), *range.end());
+        if !range.contains(&v.value) {
+            let expected = format!("{what} in {lo}..={hi}");
+            self.report_at(path, Some(&v.referenced), v.value, &expected);
         }
-        v.value.clamp(2, MAX_STEPS) as usize
+        v.value.clamp(lo, hi) as usize
     }
 
     fn report(
