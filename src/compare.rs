@@ -8,7 +8,7 @@
 
 use crate::design::{Design, Method, SolverOptions};
 use crate::geom::Point2;
-use crate::profile::outline::{self, Part, Polyline};
+use crate::profile::outline::{self, Polyline};
 use crate::profile::{self, Failure, Profile};
 use crate::validate::rotation;
 use crate::validate::{CurvePoint, RotationCheck};
@@ -23,9 +23,6 @@ pub struct MethodRun {
     /// The closed outline as exported (body frame), counter-clockwise from C.
     #[serde(skip)]
     pub outline: Vec<Point2>,
-    /// Indices of B and A in `outline` (Arc AB runs between them).
-    #[serde(skip)]
-    pub arc_ab: (usize, usize),
     /// True length error (rotation check) at every checked angle; empty when unsatisfied.
     #[serde(skip)]
     pub curve: Vec<CurvePoint>,
@@ -51,14 +48,6 @@ pub struct Comparison {
 }
 
 impl Comparison {
-    /// The run of `method`.
-    pub fn run(&self, method: Method) -> &MethodRun {
-        match method {
-            Method::Paper => &self.paper,
-            Method::Envelope => &self.envelope,
-        }
-    }
-
     /// Which method to use for these pins, in one sentence.
     pub fn advice(&self) -> String {
         match (self.paper.e_peak, self.envelope.e_peak) {
@@ -162,7 +151,6 @@ fn run_of(p: &Profile, poly: &Polyline, curve: &[CurvePoint]) -> MethodRun {
     MethodRun {
         method: p.options.method,
         failure,
-        arc_ab: (poly.start_of(Part::ArcAb), poly.start_of(Part::LineDa)),
         outline: poly.vertices.clone(),
         curve,
         e_peak,
