@@ -6,7 +6,7 @@
 //!
 //! Diameters: pitch diameter PD = teeth·2/π; the belt's pitch line runs 0.254 mm outside the
 //! pulley, so the outside diameter is OD = PD − 0.508; each groove is 0.75 mm deep (root
-//! diameter OD − 1.5, as `spec::gt2_root_diameter`).
+//! diameter OD − 1.5, as `spec::gt2::root_diameter`); these belt dimensions are `spec::gt2`'s.
 //!
 //! The groove is the GT2 belt tooth made a little bigger, approximated by arcs: the belt tooth
 //! has a tip arc of radius 0.555 mm, flanks of radius 1.00 mm whose centres lie 0.40 mm either
@@ -24,14 +24,9 @@ use super::PartError;
 use super::contour::{Arc, Contour, Segment};
 use super::offset::circle_circle;
 use crate::geom::{Point2, Vec2};
+use crate::spec::gt2::{GROOVE_DEPTH, PITCH, PITCH_LINE_OFFSET};
 use std::f64::consts::{PI, TAU};
 
-/// Belt pitch (mm).
-pub const PITCH: f64 = 2.0;
-/// Distance of the belt's pitch line outside the pulley's outside circle (mm).
-pub const PITCH_LINE_OFFSET: f64 = 0.254;
-/// Depth of a groove below the outside circle (mm).
-pub const GROOVE_DEPTH: f64 = 0.75;
 /// Radius of the belt tooth's tip arc (mm).
 pub const TIP_RADIUS: f64 = 0.555;
 /// Radius of the belt tooth's flanks (mm).
@@ -175,7 +170,6 @@ mod tests {
         let g = hub(20, 0.2);
         assert_near!(g.pitch_diameter(), 40.0 / PI, 1e-12);
         assert_near!(g.outside_diameter(), 40.0 / PI - 0.508, 1e-12);
-        assert_near!(g.root_diameter(), crate::spec::gt2_root_diameter(20), 1e-12);
     }
 
     #[test]

@@ -1,6 +1,6 @@
 //! The serde mirror of the spec file (format version 1): every value keeps its YAML location.
 //!
-//! Nothing here is checked beyond its type; `spec::validate` turns a `RawSpec` into a `Spec`.
+//! Nothing here is checked beyond its type; `spec::from_raw` turns a `RawSpec` into a `Spec`.
 
 use crate::design::{FirstConvexityPoint, Method, Unsolvable};
 use serde::Deserialize;

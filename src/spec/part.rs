@@ -1,0 +1,225 @@
+//! The `part:` section: `RawPart` → `PartParams`, with defaults for whatever is not given.
+//!
+//! Takes the raw section and the `Checker`; gives the part parameters and pushes a located
+//! problem for every value out of its range (one table row per plain number, `PART_NUMBERS`)
+//! and for every rule between values (groove against cable, bore against the GT2 hub's root,
+//! D-flat against the bore, set screw against the hub width).
+
+use super::checker::{Allowed, Checker, Rule};
+use super::gt2;
+use super::raw::{Num, RawPart};
+use crate::design::PartParams;
+use serde_saphyr::Spanned;
+
+/// Smallest wall left between the bore and the hub's tooth root (mm).
+pub const MIN_HUB_WALL: f64 = 1.0;
+
+/// One plain number of `part:`: its key path, where it is in the raw section, the parameter it
+/// sets and its range.
+struct PartNumber {
+    path: &'static str,
+    raw: fn(&RawPart) -> Option<&Num>,
+    field: fn(&mut PartParams) -> &mut f64,
+    rule: Rule,
+}
+
+/// A rule for a number in mm.
+const fn mm(noun: &'static str, allowed: Allowed) -> Rule {
+    Rule {
+        noun,
+        allowed,
+        unit: "mm",
+    }
+}
+
+use Allowed::{AtLeast, Between, PositiveUpTo};
+
+/// The plain numbers of `part:`, in the order their problems are reported.
+const PART_NUMBERS: [PartNumber; 13] = [
+    PartNumber {
+        path: "part.cable.diameter",
+        raw: |r| r.cable.as_ref()?.diameter.as_ref(),
+        field: |p| &mut p.cable_diameter,
+        rule: mm("a diameter", PositiveUpTo(20.0)),
+    },
+    PartNumber {
+        path: "part.cable.min_bend_radius",
+        raw: |r| r.cable.as_ref()?.min_bend_radius.as_ref(),
+        field: |p| &mut p.cable_min_bend_radius,
+        rule: mm("a radius", Between(0.0, 1000.0)),
+    },
+    PartNumber {
+        path: "part.clearance",
+        raw: |r| r.clearance.as_ref(),
+        field: |p| &mut p.clearance,
+        rule: mm("a clearance", Between(0.0, 10.0)),
+    },
+    PartNumber {
+        path: "part.pin_diameter",
+        raw: |r| r.pin_diameter.as_ref(),
+        field: |p| &mut p.pin_diameter,
+        rule: Rule {
+            noun: "a diameter",
+            allowed: AtLeast(0.0),
+            unit: "mm (0 = pins as points)",
+        },
+    },
+    PartNumber {
+        path: "part.groove.width",
+        raw: |r| r.groove.as_ref()?.width.as_ref(),
+        field: |p| &mut p.groove_width,
+        rule: mm("a width", PositiveUpTo(50.0)),
+    },
+    PartNumber {
+        path: "part.flange.height",
+        raw: |r| r.flange.as_ref()?.height.as_ref(),
+        field: |p| &mut p.flange_height,
+        rule: mm("a height", PositiveUpTo(50.0)),
+    },
+    PartNumber {
+        path: "part.flange.thickness",
+        raw: |r| r.flange.as_ref()?.thickness.as_ref(),
+        field: |p| &mut p.flange_thickness,
+        rule: mm("a thickness", PositiveUpTo(50.0)),
+    },
+    PartNumber {
+        path: "part.bore.diameter",
+        raw: |r| r.bore.as_ref()?.diameter.as_ref(),
+        field: |p| &mut p.bore_diameter,
+        rule: mm("a diameter", PositiveUpTo(500.0)),
+    },
+    PartNumber {
+        path: "part.bore.fit_clearance",
+        raw: |r| r.bore.as_ref()?.fit_clearance.as_ref(),
+        field: |p| &mut p.bore_fit_clearance,
+        rule: mm("a clearance", Between(0.0, 2.0)),
+    },
+    PartNumber {
+        path: "part.hub.width",
+        raw: |r| r.hub.as_ref()?.width.as_ref(),
+        field: |p| &mut p.hub_width,
+        rule: mm("a width", PositiveUpTo(100.0)),
+    },
+    PartNumber {
+        path: "part.hub.tooth_allowance",
+        raw: |r| r.hub.as_ref()?.tooth_allowance.as_ref(),
+        field: |p| &mut p.hub_tooth_allowance,
+        rule: mm("an allowance", Between(0.0, 0.5)),
+    },
+    PartNumber {
+        path: "part.export.chord_tolerance",
+        raw: |r| r.export.as_ref()?.chord_tolerance.as_ref(),
+        field: |p| &mut p.chord_tolerance,
+        rule: mm("a tolerance", Between(1e-5, 0.1)),
+    },
+    PartNumber {
+        path: "part.export.kerf",
+        raw: |r| r.export.as_ref()?.kerf.as_ref(),
+        field: |p| &mut p.kerf,
+        rule: mm("a kerf", Between(0.0, 1.0)),
+    },
+];
+
+/// Smallest and largest GT2 tooth count of the hub.
+const HUB_TEETH: std::ops::RangeInclusive<i64> = 10..=200;
+
+/// `part:` with defaults for whatever is not given.
+pub(super) fn part_params(raw: Option<&RawPart>, c: &mut Checker) -> PartParams {
+    let mut p = PartParams::default();
+    let Some(raw) = raw else { return p };
+    for n in &PART_NUMBERS {
+        if let Some(v) = (n.raw)(raw) {
+            *(n.field)(&mut p) = c.num(n.path, v, n.rule);
+        }
+    }
+    if let Some(v) = &raw.round_corners {
+        p.round_corners = c.flag("part.round_corners", v);
+    }
+    let (bore, hub) = (raw.bore.as_ref(), raw.hub.as_ref());
+    if let Some(v) = bore.and_then(|x| x.d_flat.as_ref()) {
+        p.bore_d_flat = optional_size(c, "part.bore.d_flat", v);
+    }
+    if let Some(v) = hub.and_then(|x| x.set_screw.as_ref()) {
+        p.set_screw_diameter = optional_size(c, "part.hub.set_screw", v);
+    }
+    if let Some(t) = hub.and_then(|x| x.teeth.as_ref()) {
+        p.hub_teeth = c.integer_in("part.hub.teeth", t, HUB_TEETH, "a GT2 tooth count") as u32;
+    }
+    check_consistency(raw, &p, c);
+    p
+}
+
+/// `null` or 0 means "none"; otherwise a positive finite number.
+fn optional_size(c: &mut Checker, path: &str, v: &Spanned<Option<f64>>) -> Option<f64> {
+    match v.value {
+        None | Some(0.0) => None,
+        Some(x) => {
+            if !(x.is_finite() && x > 0.0 && x <= 100.0) {
+                c.report(
+                    path,
+                    &v.referenced,
+                    x,
+                    "a positive size in (0, 100] mm, 0 or null for none",
+                );
+            }
+            Some(x)
+        }
+    }
+}
+
+/// The rules between part values, each located at the key it names (if that key was given).
+fn check_consistency(raw: &RawPart, p: &PartParams, c: &mut Checker) {
+    let groove_loc = raw.groove.as_ref().and_then(|g| g.width.as_ref());
+    if p.groove_width < p.cable_diameter + p.clearance {
+        c.report_at(
+            "part.groove.width",
+            groove_loc.map(|v| &v.referenced),
+            p.groove_width,
+            &format!(
+                "at least cable diameter + clearance = {:.3} mm",
+                p.cable_diameter + p.clearance
+            ),
+        );
+    }
+    let root = gt2::root_diameter(p.hub_teeth);
+    let bore = p.bore_diameter + p.bore_fit_clearance;
+    let teeth_given_ok = raw
+        .hub
+        .as_ref()
+        .and_then(|h| h.teeth.as_ref())
+        .is_none_or(|t| HUB_TEETH.contains(&t.value));
+    if teeth_given_ok && bore + 2.0 * MIN_HUB_WALL > root {
+        let bore_loc = raw.bore.as_ref().and_then(|b| b.diameter.as_ref());
+        c.report_at(
+            "part.bore.diameter",
+            bore_loc.map(|v| &v.referenced),
+            p.bore_diameter,
+            &format!(
+                "a bore (with fit clearance) at most the GT2 hub's root diameter {root:.3} mm minus 2 x {MIN_HUB_WALL} mm wall, i.e. ≤ {:.3} mm (or more hub teeth)",
+                root - 2.0 * MIN_HUB_WALL - p.bore_fit_clearance
+            ),
+        );
+    }
+    if let Some(flat) = p.bore_d_flat {
+        if flat >= 0.5 * p.bore_diameter {
+            let loc = raw.bore.as_ref().and_then(|b| b.d_flat.as_ref());
+            c.report_at(
+                "part.bore.d_flat",
+                loc.map(|v| &v.referenced),
+                flat,
+                "a flat depth below the bore radius",
+            );
+        }
+    }
+    if let Some(screw) = p.set_screw_diameter {
+        if screw >= p.hub_width {
+            let loc = raw.hub.as_ref().and_then(|h| h.set_screw.as_ref());
+            c.report_at(
+                "part.hub.set_screw",
+                loc.map(|v| &v.referenced),
+                screw,
+                &format!("a hole narrower than the hub width {:.3} mm", p.hub_width),
+            );
+        }
+    }
+}
