@@ -15,6 +15,7 @@ pub mod grid;
 pub mod nelder_mead;
 pub mod pareto;
 pub mod plot;
+mod raw;
 pub mod refine;
 pub mod report;
 pub mod spec;

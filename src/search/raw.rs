@@ -1,0 +1,227 @@
+//! The serde mirror of the search spec file: the pulley spec's keys (`spec::raw`) plus
+//! `search:`.
+//!
+//! Nothing here is checked beyond its type; `search::spec::parse` turns a `RawSearchSpec` into a
+//! `SearchSpec`.
+
+use super::{Metric, Param};
+use crate::spec::raw::{Num, RawArcBc, RawJoint, RawPart, RawPins, RawSolver, RawSpec};
+use serde::Deserialize;
+use serde_saphyr::Spanned;
+
+/// The whole file: the pulley spec's keys plus `search`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawSearchSpec {
+    pub pulleygen: Spanned<i64>,
+    pub name: Spanned<String>,
+    pub joint: RawJoint,
+    pub pins: RawPins,
+    pub arc_bc: RawArcBc,
+    pub solver: RawSolver,
+    #[serde(default)]
+    pub part: Option<RawPart>,
+    pub search: RawSearch,
+}
+
+impl RawSearchSpec {
+    /// The base pulley spec and the search section.
+    pub fn split(self) -> (RawSpec, RawSearch) {
+        (
+            RawSpec {
+                pulleygen: self.pulleygen,
+                name: self.name,
+                joint: self.joint,
+                pins: self.pins,
+                arc_bc: self.arc_bc,
+                solver: self.solver,
+                part: self.part,
+            },
+            self.search,
+        )
+    }
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawSearch {
+    pub stages: Vec<RawStage>,
+    #[serde(default)]
+    pub refine: Option<RawRefine>,
+    #[serde(default)]
+    pub pareto: Option<RawPareto>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawStage {
+    #[serde(default)]
+    pub name: Option<Spanned<String>>,
+    pub steps: Spanned<i64>,
+    #[serde(default)]
+    pub grid: RawGrid,
+    #[serde(default)]
+    pub filter: Option<RawFilter>,
+    pub rank: Spanned<Metric>,
+    pub keep: Spanned<RawKeep>,
+}
+
+/// One entry per parameter; a missing one keeps the base design's value.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawGrid {
+    #[serde(default)]
+    pub fx: Option<Spanned<RawAxis>>,
+    #[serde(default)]
+    pub fy: Option<Spanned<RawAxis>>,
+    #[serde(default)]
+    pub ex: Option<Spanned<RawAxis>>,
+    #[serde(default)]
+    pub ey: Option<Spanned<RawAxis>>,
+    #[serde(default)]
+    pub l_oc: Option<Spanned<RawAxis>>,
+    #[serde(default)]
+    pub dc: Option<Spanned<RawAxis>>,
+    #[serde(default)]
+    pub r1: Option<Spanned<RawAxis>>,
+}
+
+impl RawGrid {
+    pub fn get(&self, p: Param) -> Option<&Spanned<RawAxis>> {
+        match p {
+            Param::Fx => self.fx.as_ref(),
+            Param::Fy => self.fy.as_ref(),
+            Param::Ex => self.ex.as_ref(),
+            Param::Ey => self.ey.as_ref(),
+            Param::LOc => self.l_oc.as_ref(),
+            Param::Dc => self.dc.as_ref(),
+            Param::R1 => self.r1.as_ref(),
+        }
+    }
+}
+
+/// `2`, `{range: [min, max], step: s}`, `{range: previous, step: s}` or `l_oc` (ex only).
+#[derive(Debug, Deserialize)]
+#[serde(
+    untagged,
+    expecting = "expected a number, {range: [min, max], step: s}, {range: previous, step: s} (no other keys) or, for ex only, l_oc"
+)]
+pub enum RawAxis {
+    Fixed(f64),
+    Grid(RawGridAxis),
+    Word(RawAxisWord),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawGridAxis {
+    pub range: RawRange,
+    pub step: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+pub enum RawRange {
+    Bounds([f64; 2]),
+    Previous(RawPrevious),
+}
+
+#[derive(Debug, Deserialize)]
+pub enum RawPrevious {
+    #[serde(rename = "previous")]
+    Previous,
+}
+
+#[derive(Debug, Deserialize)]
+pub enum RawAxisWord {
+    #[serde(rename = "l_oc")]
+    LOc,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawFilter {
+    #[serde(default)]
+    pub satisfied: Option<Spanned<bool>>,
+    #[serde(default)]
+    pub abs_below: Option<RawAbsBelow>,
+    #[serde(default)]
+    pub params: Option<RawParamBounds>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawAbsBelow {
+    #[serde(default)]
+    pub e_max_eq21: Option<Num>,
+    #[serde(default)]
+    pub e_peak: Option<Num>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawParamBounds {
+    #[serde(default)]
+    pub fx: Option<Spanned<RawBounds>>,
+    #[serde(default)]
+    pub fy: Option<Spanned<RawBounds>>,
+    #[serde(default)]
+    pub ex: Option<Spanned<RawBounds>>,
+    #[serde(default)]
+    pub ey: Option<Spanned<RawBounds>>,
+    #[serde(default)]
+    pub l_oc: Option<Spanned<RawBounds>>,
+    #[serde(default)]
+    pub dc: Option<Spanned<RawBounds>>,
+    #[serde(default)]
+    pub r1: Option<Spanned<RawBounds>>,
+}
+
+impl RawParamBounds {
+    pub fn get(&self, p: Param) -> Option<&Spanned<RawBounds>> {
+        match p {
+            Param::Fx => self.fx.as_ref(),
+            Param::Fy => self.fy.as_ref(),
+            Param::Ex => self.ex.as_ref(),
+            Param::Ey => self.ey.as_ref(),
+            Param::LOc => self.l_oc.as_ref(),
+            Param::Dc => self.dc.as_ref(),
+            Param::R1 => self.r1.as_ref(),
+        }
+    }
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawBounds {
+    #[serde(default)]
+    pub min: Option<f64>,
+    #[serde(default)]
+    pub max: Option<f64>,
+}
+
+/// `all` or `{best: K}`.
+#[derive(Debug, Deserialize)]
+pub enum RawKeep {
+    #[serde(rename = "all")]
+    All,
+    #[serde(rename = "best")]
+    Best(i64),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawRefine {
+    #[serde(default)]
+    pub starts: Option<Spanned<i64>>,
+    #[serde(default)]
+    pub max_evaluations: Option<Spanned<i64>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPareto {
+    pub stage: Spanned<i64>,
+    #[serde(default)]
+    pub steps: Option<Spanned<i64>>,
+}
