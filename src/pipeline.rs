@@ -192,7 +192,7 @@ pub struct Rendered {
 
 #[derive(Debug, thiserror::Error)]
 pub enum RenderError {
-    #[error("cannot render {0}: {1}")]
+    #[error("cannot render {0}")]
     Io(&'static str, #[source] std::io::Error),
     #[error("cannot render the DXF: {0}")]
     Dxf(#[from] export::dxf::DxfError),

@@ -275,6 +275,39 @@ fn binary_and_missing_files_are_refused() {
     );
 }
 
+/// An unreadable input names the OS error once: the error chain (`{:#}`) prints each cause once,
+/// so no message repeats its source.
+#[test]
+fn os_errors_are_printed_once() {
+    let dir = tempfile::tempdir().expect("tmp");
+    std::fs::create_dir(dir.path().join("folder.yaml")).expect("mkdir");
+    std::fs::create_dir(dir.path().join("folder.json")).expect("mkdir");
+    let cases: [(&[&str], &str); 3] = [
+        (
+            &["check", "folder.yaml"],
+            "folder.yaml: cannot read the spec: ",
+        ),
+        (
+            &["optimize", "folder.yaml", "-o", "out"],
+            "folder.yaml: cannot read the spec: ",
+        ),
+        (
+            &["diff", "folder.json", "folder.json"],
+            "folder.json: cannot read: ",
+        ),
+    ];
+    for (args, message) in cases {
+        let o = run_in(dir.path(), args);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains(message),
+            "{args:?}: {message:?} missing in: {err}"
+        );
+        assert_eq!(err.matches("(os error").count(), 1, "{args:?}: {err}");
+    }
+}
+
 #[test]
 fn every_config_loads() {
     for entry in std::fs::read_dir(root().join("configs")).expect("configs") {

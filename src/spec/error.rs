@@ -48,7 +48,7 @@ impl fmt::Display for Problem {
 /// Why a spec could not be loaded.
 #[derive(Debug, thiserror::Error)]
 pub enum SpecError {
-    #[error("{file}: cannot read the spec: {source}")]
+    #[error("{file}: cannot read the spec")]
     Read {
         file: PathBuf,
         source: std::io::Error,
