@@ -2,7 +2,18 @@
 //!
 //! Takes a validated `Spec`; gives YAML that `spec::parse` turns into the same `Spec`: every
 //! key is written, numbers in Rust's shortest round-trip form, the joint range in degrees
-//! rounded to 1e−9 when that gives back the same radians. Used for the search's `best.yaml`.
+//! rounded to 1e−9 when that gives back the same radians. Used for the search's `best.yaml`
+//! and `refined.yaml`.
+//!
+//! Written by hand rather than through a `Serialize` mirror and serde-saphyr's serializer,
+//! because that serializer does not give these bytes (measured with serde-saphyr 3.0 on the
+//! search's best.yaml): it writes every whole number as a float (`range_deg: 90.0`,
+//! `f: [-45.0, 2.0]` where the file has `90` and `[-45, 2]`); it drops a `Commented` comment on a
+//! flow mapping (`e: {y: -20}             # x = arc_bc.l_oc` loses its comment) and puts a scalar's
+//! comment one space after it, with no option for the column; without `yaml_12` it quotes the
+//! key `y` (`{"y": -20.0}`). The round-trip tests below load the text back and compare the
+//! `Spec`: a value written wrong, or left out where the test's value differs from the default,
+//! fails them.
 
 use super::Spec;
 use crate::design::{FirstConvexityPoint, Unsolvable};
@@ -101,8 +112,8 @@ fn num(v: f64) -> String {
     format!("{v}")
 }
 
-/// A size that may be absent: 0 means none. (`null` would not do: the loader reads a `null`
-/// there as a missing key and puts the default back.)
+/// A size that may be absent, written 0 for none. The loader reads 0 and `null` alike as none
+/// (`RawBore::d_flat`, `RawHub::set_screw`); only leaving the key out gives the default.
 fn optional(v: Option<f64>) -> String {
     v.map_or_else(|| "0".to_string(), num)
 }
