@@ -22,4 +22,4 @@ pub mod validate;
 
 pub use design::{Design, FirstConvexityPoint, Method, SolverOptions, Unsolvable};
 pub use geom::{Point2, Vec2};
-pub use profile::{Profile, Summary};
+pub use profile::{Profile, RunSummary};

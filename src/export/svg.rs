@@ -18,9 +18,9 @@
 mod compare;
 
 use crate::compare::Comparison;
-use crate::geom::{Point2, Rotation};
+use crate::geom::{Point2, rotation_cw};
 use crate::profile::Profile;
-use crate::profile::outline::{Outline, Part, Polyline, Shape};
+use crate::profile::outline::{Outline, Polyline, Section, Shape};
 use crate::validate::{self, Finding, Severity, Validation};
 use ::svg::Node;
 use ::svg::node::element::{Circle, Group, Line, Path, Rectangle, Text};
@@ -269,19 +269,19 @@ fn rect(r: Rect, class: &str) -> Rectangle {
         .set("height", c(r.h))
 }
 
-fn part_class(part: Part) -> &'static str {
+fn part_class(part: Section) -> &'static str {
     match part {
-        Part::ArcBc => "arc-bc",
-        Part::ArcAb => "arc-ab",
-        Part::LineDa => "line-da",
-        Part::ArcCd => "arc-cd",
+        Section::ArcBc => "arc-bc",
+        Section::ArcAb => "arc-ab",
+        Section::LineDa => "line-da",
+        Section::ArcCd => "arc-cd",
     }
 }
 
 /// The outline's pieces turned clockwise by `angle`, one path per part, true arcs as SVG arcs.
 fn outline_paths(outline: &Outline, view: &View, angle: f64) -> Group {
-    let rot = Rotation::cw(angle);
-    let map = |p: Point2| view.map(rot.apply(p));
+    let rot = rotation_cw(angle);
+    let map = |p: Point2| view.map(rot * p);
     let mut g = Group::new();
     for piece in &outline.pieces {
         let d = match &piece.shape {
@@ -478,14 +478,14 @@ fn pins(g: &mut Group, drawing: &DrawingInput, view: &View) {
 fn part_labels(g: &mut Group, drawing: &DrawingInput, poly: &Polyline, view: &View) {
     let o = view.map(Point2::origin());
     let l_oc = drawing.profile.design.l_oc;
-    for part in Part::ALL {
+    for part in Section::ALL {
         let indices: Vec<usize> = poly.indices_of(part).collect();
         let Some(&mid) = indices.get(indices.len() / 2) else {
             continue;
         };
         let p = match part {
             // The line's midpoint, not a vertex.
-            Part::LineDa => {
+            Section::LineDa => {
                 let (a, d) = (
                     poly.vertices[indices[0]],
                     poly.vertices[indices[indices.len() - 1]],
@@ -495,20 +495,20 @@ fn part_labels(g: &mut Group, drawing: &DrawingInput, poly: &Polyline, view: &Vi
             _ => poly.vertices[mid],
         };
         let name = match part {
-            Part::ArcBc => "Arc BC (predefined)".to_string(),
-            Part::ArcAb => "Arc AB (synthesised)".to_string(),
-            Part::LineDa => "Line DA".to_string(),
-            Part::ArcCd => format!("Arc CD (R {})", fixed(l_oc, 3)),
+            Section::ArcBc => "Arc BC (predefined)".to_string(),
+            Section::ArcAb => "Arc AB (synthesised)".to_string(),
+            Section::LineDa => "Line DA".to_string(),
+            Section::ArcCd => format!("Arc CD (R {})", fixed(l_oc, 3)),
         };
         let class = format!("h2 t-{}", part_class(part));
         let s = view.map(p);
         match part {
             // Line DA: beside the line, inside the outline.
-            Part::LineDa => g.append(text(s.0 + 2.0, s.1 + 1.0, name).set("class", class)),
+            Section::LineDa => g.append(text(s.0 + 2.0, s.1 + 1.0, name).set("class", class)),
             // The cable from F runs just outside Arc AB: label it inside, on two lines, next to
             // the point two thirds of the way to A.
-            Part::ArcAb if indices.len() < 3 => {}
-            Part::ArcAb => {
+            Section::ArcAb if indices.len() < 3 => {}
+            Section::ArcAb => {
                 let q = view.map(poly.vertices[indices[indices.len() * 2 / 3]]);
                 g.append(text(q.0 + 2.5, q.1 - 2.0, "Arc AB").set("class", class.clone()));
                 let class = format!("t-{}", part_class(part));
@@ -661,8 +661,8 @@ fn routing_views(drawing: &DrawingInput, poly: &Polyline) -> Group {
             angles
                 .iter()
                 .flat_map(|&a| {
-                    let rot = Rotation::cw(a);
-                    poly.vertices.iter().map(move |&p| rot.apply(p))
+                    let rot = rotation_cw(a);
+                    poly.vertices.iter().map(move |&p| rot * p)
                 })
                 .chain([design.f, design.e]),
         ),
@@ -719,9 +719,9 @@ fn routing_cell(
         g.append(path(cable_d(route, design.f, design.e, &view), "cable"));
     }
     g.append(outline_paths(drawing.outline, &view, angle));
-    let (rot, corners) = (Rotation::cw(angle), drawing.outline.corners());
+    let (rot, corners) = (rotation_cw(angle), drawing.outline.corners());
     for (name, p) in [("B", corners.b), ("C", corners.c)] {
-        let s = view.map(rot.apply(p));
+        let s = view.map(rot * p);
         g.append(dot(s, 0.35, "point"));
         g.append(label_away(s, o, 2.2, name, "small"));
     }
@@ -773,9 +773,9 @@ fn cable_caption(
 /// A polygon vertex in the paper's names: the corners, R_j on Arc BC, P_n on Arc AB.
 fn vertex_name(poly: &Polyline, i: usize) -> String {
     let (b, a, d) = (
-        poly.start_of(Part::ArcAb),
-        poly.start_of(Part::LineDa),
-        poly.start_of(Part::ArcCd),
+        poly.start_of(Section::ArcAb),
+        poly.start_of(Section::LineDa),
+        poly.start_of(Section::ArcCd),
     );
     match i {
         0 => "C (Arc BC)".to_string(),

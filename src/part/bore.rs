@@ -4,7 +4,8 @@
 //! and the direction the flat faces; gives a closed counter-clockwise `Contour` (true arcs and
 //! one straight flat).
 
-use super::contour::{Arc, Contour, Segment};
+use super::contour::{Contour, Segment};
+use crate::geom::Arc;
 use crate::geom::{Point2, Vec2};
 
 /// A bore about O.

@@ -21,8 +21,9 @@
 //! against the true outside circle, so every junction is tangent.
 
 use super::PartError;
-use super::contour::{Arc, Contour, Segment};
+use super::contour::{Contour, Segment};
 use super::offset::circle_circle;
+use crate::geom::Arc;
 use crate::geom::{Point2, Vec2};
 use std::f64::consts::{PI, TAU};
 
@@ -159,8 +160,8 @@ impl Gt2 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geom::signed_area;
     use crate::geom::tests::assert_near;
-    use crate::part::contour::polygon_area;
 
     fn hub(teeth: u32, allowance: f64) -> Gt2 {
         Gt2 {
@@ -203,7 +204,7 @@ mod tests {
             assert_near!(r_max, 0.5 * g.outside_diameter(), 1e-9);
             let area = c.area();
             assert!(area > PI * r_min * r_min && area < PI * r_max * r_max);
-            assert_near!(polygon_area(&poly), area, 0.002 * poly.len() as f64);
+            assert_near!(signed_area(&poly), area, 0.002 * poly.len() as f64);
         }
     }
 

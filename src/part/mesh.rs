@@ -1,17 +1,10 @@
-//! The 3D solid of a part as an indexed triangle mesh.
+//! The indexed triangle mesh of a part and the pieces the solid is stitched from.
 //!
-//! Takes a `Part`; gives one closed, consistently oriented (outward normals) `Mesh` in mm. Every
-//! layer of the stack is its 2D outside contour extruded (flattened to the chord tolerance);
-//! neighbouring layers are joined by annular caps at their common z; the bore is one tube from
-//! z = 0 to the top; the bottom and top caps are rings between the outermost contour and the
-//! bore. A set-screw hole, when asked for, is a polygonal prism (inscribed, chord tolerance)
-//! along a radial axis through the hub wall: the hub's and the bore's walls get a window cut in
-//! them and the prism's faces join the two (`screw`). Vertices are shared by index, so the
-//! mesh is watertight by construction; the tests check it with parry3d's half-edge topology.
+//! `Mesh` holds vertices in mm and counter-clockwise (outward) triangles; `Column` and `Gap`
+//! describe the vertical edge of a wall at one ring vertex and what a hole cuts out of it. The
+//! solid itself is assembled in `solid`, the set-screw hole in `screw`; both build on these
+//! types, and this file depends on neither.
 
-use super::screw::Window;
-use super::triangulate;
-use super::{Part, PartError};
 use crate::geom::Point2;
 
 /// A point in space (mm).
@@ -23,10 +16,6 @@ pub struct Mesh {
     pub vertices: Vec<Point3>,
     pub triangles: Vec<[u32; 3]>,
 }
-
-/// Longest angular step (radians, about O) between consecutive ring vertices, so that the caps
-/// can be zipped by polar angle.
-const MAX_RING_STEP: f64 = 1.0 * std::f64::consts::PI / 180.0;
 
 impl Mesh {
     /// Enclosed volume by the divergence theorem (mm³; > 0 for outward normals).
@@ -60,7 +49,7 @@ impl Mesh {
             .push(if flip { [t[0], t[2], t[1]] } else { t });
     }
 
-    fn ring(&mut self, points: &[Point2], z: f64) -> Vec<u32> {
+    pub(super) fn ring(&mut self, points: &[Point2], z: f64) -> Vec<u32> {
         points.iter().map(|&p| self.vertex(p, z)).collect()
     }
 }
@@ -82,220 +71,4 @@ pub(super) struct Column {
     pub bottom: u32,
     pub top: u32,
     pub gap: Gap,
-}
-
-fn columns(bottom: &[u32], top: &[u32]) -> Vec<Column> {
-    bottom
-        .iter()
-        .zip(top)
-        .map(|(&bottom, &top)| Column {
-            bottom,
-            top,
-            gap: Gap::None,
-        })
-        .collect()
-}
-
-/// A ring: the flattened contour, with long steps split so that caps can be zipped.
-pub fn ring_points(contour: &super::Contour, tolerance: f64) -> Vec<Point2> {
-    let flat = contour.flatten(tolerance);
-    let n = flat.len();
-    let mut out = Vec::with_capacity(n);
-    for i in 0..n {
-        let (a, b) = (flat[i], flat[(i + 1) % n]);
-        let step = crate::geom::cross(a.coords, b.coords).atan2(a.coords.dot(&b.coords));
-        let pieces = (step.abs() / MAX_RING_STEP).ceil().max(1.0) as usize;
-        out.extend((0..pieces).map(|k| a + (b - a) * (k as f64 / pieces as f64)));
-    }
-    out
-}
-
-/// The watertight solid of `part`.
-pub fn solid(part: &Part) -> Result<Mesh, PartError> {
-    let tol = part.params.chord_tolerance;
-    let layers = part.layers();
-    let height = part.height();
-    let mut hub = ring_points(&part.hub_contour, tol);
-    let mut bore = ring_points(&part.bore.contour(), tol);
-    let mut window = part
-        .set_screw
-        .map(|s| Window::new(&s, tol, &mut hub, &mut bore))
-        .transpose()?;
-    let mut mesh = Mesh::default();
-
-    // Bore tube and hub wall, with the set-screw window cut into both.
-    let bore_bottom = mesh.ring(&bore, 0.0);
-    let bore_top = mesh.ring(&bore, height);
-    let mut bore_columns = columns(&bore_bottom, &bore_top);
-    let hub_bottom = mesh.ring(&hub, 0.0);
-    let hub_top = mesh.ring(&hub, layers[0].top);
-    let mut hub_columns = columns(&hub_bottom, &hub_top);
-    if let Some(w) = &mut window {
-        w.cut_walls(&mut mesh, &hub, &mut hub_columns, &bore, &mut bore_columns);
-    }
-    wall(&mut mesh, &hub_columns, false);
-    wall(&mut mesh, &bore_columns, true);
-    cap(
-        &mut mesh,
-        (&hub, &hub_bottom),
-        (&bore, &bore_bottom),
-        true,
-        "bottom",
-    )?;
-
-    // The layers above the hub, each joined to the one below by an annular step.
-    let mut below = (hub, hub_top);
-    for layer in &layers[1..] {
-        let points = ring_points(part.contour(layer.kind), tol);
-        let bottom = mesh.ring(&points, layer.bottom);
-        let top = mesh.ring(&points, layer.top);
-        wall(&mut mesh, &columns(&bottom, &top), false);
-        let lower = (&below.0[..], &below.1[..]);
-        let upper = (&points[..], &bottom[..]);
-        if area(&points) > area(&below.0) {
-            cap(&mut mesh, upper, lower, true, "step between layers")?;
-        } else {
-            cap(&mut mesh, lower, upper, false, "step between layers")?;
-        }
-        below = (points, top);
-    }
-    cap(
-        &mut mesh,
-        (&below.0, &below.1),
-        (&bore, &bore_top),
-        false,
-        "top",
-    )?;
-    if let Some(w) = &window {
-        w.faces(&mut mesh)?;
-    }
-    Ok(mesh)
-}
-
-fn area(points: &[Point2]) -> f64 {
-    super::contour::polygon_area(points)
-}
-
-/// The annulus between `outer` and `inner` (points and their vertex ids), facing −z when
-/// `down`.
-fn cap(
-    mesh: &mut Mesh,
-    outer: (&[Point2], &[u32]),
-    inner: (&[Point2], &[u32]),
-    down: bool,
-    what: &'static str,
-) -> Result<(), PartError> {
-    let tris = triangulate::annulus(outer.0, inner.0).ok_or(PartError::Triangulation { what })?;
-    let n = outer.0.len();
-    let id = |k: usize| if k < n { outer.1[k] } else { inner.1[k - n] };
-    for t in tris {
-        mesh.triangle(t.map(id), down);
-    }
-    Ok(())
-}
-
-/// The vertical wall through `cols` (a counter-clockwise ring); normals point to the right of
-/// the ring's direction (outward), or to the left when `inward` (a bore).
-fn wall(mesh: &mut Mesh, cols: &[Column], inward: bool) {
-    let n = cols.len();
-    for i in 0..n {
-        let (a, b) = (cols[i], cols[(i + 1) % n]);
-        match (a.gap, b.gap) {
-            (Gap::None, _) | (_, Gap::None) => {
-                // One quad, possibly with points on one of its vertical sides: a fan from the
-                // bottom corner of the whole side.
-                let mut ring = Vec::with_capacity(6);
-                if a.gap == Gap::None {
-                    ring.extend([a.bottom, b.bottom]);
-                    ring.extend(interior(b.gap));
-                    ring.extend([b.top, a.top]);
-                } else {
-                    ring.extend([b.bottom, b.top, a.top]);
-                    ring.extend(interior(a.gap).into_iter().rev());
-                    ring.push(a.bottom);
-                }
-                for k in 1..ring.len() - 1 {
-                    mesh.triangle([ring[0], ring[k], ring[k + 1]], inward);
-                }
-            }
-            _ => {
-                // Both sides cut by the hole: a quad below it and one above.
-                let (al, au) = low_up(a.gap);
-                let (bl, bu) = low_up(b.gap);
-                mesh.triangle([a.bottom, b.bottom, bl], inward);
-                mesh.triangle([a.bottom, bl, al], inward);
-                mesh.triangle([au, bu, b.top], inward);
-                mesh.triangle([au, b.top, a.top], inward);
-            }
-        }
-    }
-}
-
-/// The vertices inside a vertical edge, bottom to top.
-fn interior(gap: Gap) -> Vec<u32> {
-    match gap {
-        Gap::None => vec![],
-        Gap::Pinch(v) => vec![v],
-        Gap::Open { low, up } => vec![low, up],
-    }
-}
-
-fn low_up(gap: Gap) -> (u32, u32) {
-    match gap {
-        Gap::None => (u32::MAX, u32::MAX),
-        Gap::Pinch(v) => (v, v),
-        Gap::Open { low, up } => (low, up),
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::design::PartParams;
-    use crate::geom::tests::assert_near;
-    use std::collections::HashMap;
-
-    /// Every directed edge appears once and its reverse once.
-    fn assert_closed_and_oriented(mesh: &Mesh) {
-        let mut edges: HashMap<(u32, u32), usize> = HashMap::new();
-        for t in &mesh.triangles {
-            for k in 0..3 {
-                *edges.entry((t[k], t[(k + 1) % 3])).or_default() += 1;
-            }
-        }
-        for (&(a, b), &count) in &edges {
-            assert_eq!(count, 1, "edge {a}-{b} used {count} times");
-            assert_eq!(edges.get(&(b, a)), Some(&1), "edge {a}-{b} has no twin");
-        }
-    }
-
-    #[test]
-    fn plain_solid_is_closed_with_the_layer_volume() {
-        let params = PartParams {
-            set_screw_diameter: None,
-            ..PartParams::default()
-        };
-        let part = crate::part::tests::paper_part(90, &params);
-        let mesh = solid(&part).expect("mesh");
-        assert_closed_and_oriented(&mesh);
-        let tol = params.chord_tolerance;
-        let bore = area(&part.bore.contour().flatten(tol));
-        let expected: f64 = part
-            .layers()
-            .iter()
-            .map(|l| (area(&part.contour(l.kind).flatten(tol)) - bore) * (l.top - l.bottom))
-            .sum();
-        assert_near!(mesh.volume(), expected, 1e-9 * expected);
-    }
-
-    #[test]
-    fn solid_with_set_screw_is_closed() {
-        let part = crate::part::tests::paper_part(90, &PartParams::default());
-        let mesh = solid(&part).expect("mesh");
-        assert_closed_and_oriented(&mesh);
-        // Euler characteristic of a solid with two through holes (bore, screw): V − E + F = −2.
-        let v = mesh.vertices.len() as i64;
-        let f = mesh.triangles.len() as i64;
-        assert_eq!(v - 3 * f / 2 + f, -2);
-    }
 }

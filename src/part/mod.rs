@@ -24,16 +24,19 @@ pub mod mesh;
 pub mod offset;
 pub mod plates;
 mod screw;
+mod solid;
 pub mod triangulate;
 
+pub use crate::geom::Arc;
 pub use bore::Bore;
-pub use contour::{Arc, Contour, Segment, Vertex};
+pub use contour::{Contour, Segment, Vertex};
 pub use gt2::Gt2;
-pub use mesh::{Mesh, solid};
+pub use mesh::Mesh;
 pub use plates::{Cut, Engrave, Plate, Plates, plates};
+pub use solid::solid;
 
 use crate::design::PartParams;
-use crate::geom::Point2;
+use crate::geom::{self, Point2};
 use crate::profile::outline::{Outline, Shape};
 use thiserror::Error;
 
@@ -156,7 +159,7 @@ pub fn build(outline: &Outline, params: &PartParams) -> Result<Part, PartError> 
         flat_depth: params.bore_d_flat,
         flat_angle: SET_SCREW_ANGLE,
     };
-    let nearest = |c: &Contour| contour::clearance(&c.flatten(tol));
+    let nearest = |c: &Contour| geom::clearance(&c.flatten(tol));
     let fits = |what, size: f64, inside, room: f64| {
         if size < room {
             Ok(())
@@ -264,8 +267,8 @@ impl Part {
 mod tests {
     use super::*;
     use crate::design::{Design, SolverOptions};
+    use crate::geom::signed_area;
     use crate::geom::tests::assert_near;
-    use crate::part::contour::polygon_area;
     use crate::profile::{self, outline};
 
     pub(crate) fn paper_part(steps: usize, params: &PartParams) -> Part {
@@ -341,7 +344,7 @@ mod tests {
             1e-3
         );
         // Chords of Arc CD (sagitta 1e-4) lose about ⅔·sagitta·length.
-        assert_near!(polygon_area(&pitch), a, 0.005);
+        assert_near!(signed_area(&pitch), a, 0.005);
     }
 
     fn segment_distance(q: Point2, a: Point2, b: Point2) -> f64 {

@@ -11,8 +11,8 @@
 //! inward offset of a convex contour loses edges shorter than the offset.
 
 use super::PartError;
-use super::contour::{Arc, Contour, Segment, Vertex, wrap_pi};
-use crate::geom::{Point2, Vec2, cross, signed_angle};
+use super::contour::{Contour, Segment, Vertex};
+use crate::geom::{Arc, Point2, Vec2, angle_of, cross, signed_angle, wrap_pi};
 use std::collections::BTreeSet;
 use std::f64::consts::FRAC_PI_2;
 
@@ -28,7 +28,7 @@ enum Carrier {
 
 /// An offset segment with its untrimmed ends.
 #[derive(Clone, Copy, Debug)]
-struct Piece {
+struct OffsetSegment {
     source: Segment,
     carrier: Carrier,
     start: Point2,
@@ -147,7 +147,7 @@ pub fn offset(contour: &Contour, distance: f64, tolerance: f64) -> Result<Contou
 }
 
 fn assemble(
-    pieces: &[Piece],
+    pieces: &[OffsetSegment],
     alive: &[usize],
     joins: &[Join],
     trimmed: &[(Point2, Point2)],
@@ -174,12 +174,12 @@ fn right(dir: Vec2) -> Vec2 {
     Vec2::new(dir.y, -dir.x)
 }
 
-fn offset_segment(s: Segment, d: f64) -> Result<Piece, PartError> {
+fn offset_segment(s: Segment, d: f64) -> Result<OffsetSegment, PartError> {
     match s {
         Segment::Line { start, end } => {
             let dir = (end - start).normalize();
             let shift = right(dir) * d;
-            Ok(Piece {
+            Ok(OffsetSegment {
                 source: s,
                 carrier: Carrier::Line {
                     point: start + shift,
@@ -200,7 +200,7 @@ fn offset_segment(s: Segment, d: f64) -> Result<Piece, PartError> {
                 return Err(PartError::OffsetCollapsed { distance: d });
             }
             let scale = radius / arc.radius;
-            Ok(Piece {
+            Ok(OffsetSegment {
                 source: s,
                 carrier: Carrier::Circle {
                     center: arc.center,
@@ -213,7 +213,13 @@ fn offset_segment(s: Segment, d: f64) -> Result<Piece, PartError> {
     }
 }
 
-fn join(a: &Piece, b: &Piece, adjacent: bool, d: f64, tol: f64) -> Result<Join, PartError> {
+fn join(
+    a: &OffsetSegment,
+    b: &OffsetSegment,
+    adjacent: bool,
+    d: f64,
+    tol: f64,
+) -> Result<Join, PartError> {
     let turn = signed_angle(a.source.end_tangent(), b.source.start_tangent());
     if adjacent && turn.abs() < TANGENT_TURN {
         return Ok(Join::Point(a.end + (b.start - a.end) * 0.5));
@@ -247,7 +253,7 @@ fn join(a: &Piece, b: &Piece, adjacent: bool, d: f64, tol: f64) -> Result<Join, 
 
 /// Bulge of piece `p` trimmed to run from `s` to `e`; `None` when the trims turned it inside
 /// out (or to nothing).
-fn trimmed_bulge(p: &Piece, s: Point2, e: Point2) -> Option<f64> {
+fn trimmed_bulge(p: &OffsetSegment, s: Point2, e: Point2) -> Option<f64> {
     match (p.source, p.carrier) {
         (Segment::Line { start, end }, _) => ((e - s).dot(&(end - start)) > 0.0).then_some(0.0),
         (Segment::Arc(arc), Carrier::Circle { center, .. }) => {
@@ -261,9 +267,9 @@ fn trimmed_bulge(p: &Piece, s: Point2, e: Point2) -> Option<f64> {
 /// Sweep from `s` to `e` about `center`, continuing the original arc's direction (the trims
 /// move the ends by much less than a half turn).
 fn trimmed_sweep(arc: &Arc, center: Point2, s: Point2, e: Point2) -> f64 {
-    let a0 = arc.start_angle();
+    let a0 = arc.start_angle;
     let a1 = a0 + arc.sweep;
-    let angle = |p: Point2| (p - center).y.atan2((p - center).x);
+    let angle = |p: Point2| angle_of(p - center);
     let s_angle = a0 + wrap_pi(angle(s) - a0);
     let e_angle = a1 + wrap_pi(angle(e) - a1);
     e_angle - s_angle
@@ -340,8 +346,8 @@ pub fn circle_circle(c1: Point2, r1: f64, c2: Point2, r2: f64) -> [Option<Point2
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geom::signed_area;
     use crate::geom::tests::assert_near;
-    use crate::part::contour::polygon_area;
     use std::f64::consts::PI;
 
     fn square(side: f64) -> Contour {
@@ -406,7 +412,7 @@ mod tests {
         let inner = offset(&c, -2.0, 0.001).expect("offset");
         // The chamfer's offset line x + y = 19.5 − 2√2 = 16.67 misses the 8 × 8 square.
         assert_eq!(inner.len(), 4);
-        assert_near!(polygon_area(&inner.flatten(0.001)), 36.0, 1e-9);
+        assert_near!(signed_area(&inner.flatten(0.001)), 36.0, 1e-9);
         let small = offset(&c, -0.1, 0.001).expect("offset");
         assert_eq!(small.len(), 5);
         let big = offset(&c, -4.9, 0.001).expect("offset");

@@ -8,10 +8,11 @@
 //! (radial ticks inside the edge on +x and +y, to line the plates up when stacking), and the
 //! plate's name and thickness, inside the plate where it fits, else below it on the sheet.
 
-use super::contour::{Contour, bounds, clearance, polygon_area};
+use super::contour::Contour;
 use super::offset::offset;
 use super::{LayerKind, Part, PartError};
 use crate::geom::{Point2, Vec2};
+use crate::geom::{bounds, clearance, is_ccw};
 
 /// Gap between neighbouring plates on the sheet (mm).
 pub const GAP: f64 = 5.0;
@@ -228,7 +229,7 @@ fn span_at(poly: &[Point2], y: f64) -> Option<(f64, f64)> {
 /// A centre for a label of `width` inside the (convex) plate below the bore, clear of the cuts
 /// and the index marks; `None` when it does not fit.
 fn label_spot(poly: &[Point2], bore_radius: f64, width: f64) -> Option<Point2> {
-    if polygon_area(poly) <= 0.0 {
+    if !is_ccw(poly) {
         return None;
     }
     let (lo, _) = bounds(poly)?;

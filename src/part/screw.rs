@@ -33,7 +33,7 @@ struct Level {
 /// Where a ring crosses the window: ring indices in increasing w, their (s, w), the chain
 /// position of every level, and the vertex ids below and above the hole.
 #[derive(Clone, Debug, Default)]
-struct Chain {
+struct Crossing {
     ring: Vec<usize>,
     s: Vec<f64>,
     w: Vec<f64>,
@@ -47,8 +47,8 @@ struct Chain {
 pub(super) struct Window {
     z0: f64,
     levels: Vec<Level>,
-    hub: Chain,
-    bore: Chain,
+    hub: Crossing,
+    bore: Crossing,
 }
 
 impl Window {
@@ -128,7 +128,7 @@ impl Window {
         self.bore = bore_chain;
     }
 
-    fn cut(&self, mesh: &mut Mesh, ring: &[Point2], columns: &mut [Column], chain: &mut Chain) {
+    fn cut(&self, mesh: &mut Mesh, ring: &[Point2], columns: &mut [Column], chain: &mut Crossing) {
         for (k, &r) in chain.ring.iter().enumerate() {
             let dz = self.dz(chain.w[k]);
             let (low, up) = if dz == 0.0 {
@@ -152,7 +152,7 @@ impl Window {
         for q in 0..self.levels.len() - 1 {
             let bore: Vec<usize> = (self.bore.at_level[q]..=self.bore.at_level[q + 1]).collect();
             let hub: Vec<usize> = (self.hub.at_level[q]..=self.hub.at_level[q + 1]).collect();
-            let chart = |chain: &Chain, ks: &[usize]| -> Vec<Point2> {
+            let chart = |chain: &Crossing, ks: &[usize]| -> Vec<Point2> {
                 ks.iter()
                     .map(|&k| Point2::new(chain.w[k], chain.s[k]))
                     .collect()
@@ -185,7 +185,7 @@ impl Window {
 /// Inserts a vertex into `ring` at every level offset it crosses on the hole's side (s > 0),
 /// and returns the chain of the ring through the window. Errors say why the ring cannot be
 /// meshed with the hole.
-fn refine(ring: &mut Vec<Point2>, d: Vec2, t: Vec2, levels: &[Level]) -> Result<Chain, String> {
+fn refine(ring: &mut Vec<Point2>, d: Vec2, t: Vec2, levels: &[Level]) -> Result<Crossing, String> {
     let sw = |p: Point2| (p.coords.dot(&d), p.coords.dot(&t));
     let level_near = |w: f64| levels.iter().position(|l| (l.w - w).abs() < SNAP);
     let n = ring.len();
@@ -235,7 +235,7 @@ fn refine(ring: &mut Vec<Point2>, d: Vec2, t: Vec2, levels: &[Level]) -> Result<
     };
     let (start, end) = (unique(0)?, unique(last)?);
     let len = points.len();
-    let mut chain = Chain::default();
+    let mut chain = Crossing::default();
     let mut i = start;
     loop {
         let (s, w) = sw(points[i]);

@@ -5,7 +5,7 @@
 //! Every triangulation returned has only strictly positive triangles, which together with its
 //! boundary being the input polygons means the triangles tile the region without overlap.
 
-use crate::geom::{Point2, cross};
+use crate::geom::{Point2, angle_of, cross, signed_angle, wrap_pi};
 
 /// Twice the signed area of triangle (a, b, c).
 fn orient(a: Point2, b: Point2, c: Point2) -> f64 {
@@ -68,7 +68,7 @@ fn unwrapped_angles(points: &[Point2], first: f64) -> Option<Vec<f64>> {
     angles.push(first);
     for i in 0..n {
         let (a, b) = (points[i].coords, points[(i + 1) % n].coords);
-        let step = cross(a, b).atan2(a.dot(&b));
+        let step = signed_angle(a, b);
         if step <= 0.0 || step.is_nan() {
             return None;
         }
@@ -84,8 +84,8 @@ fn zip_by_angle(outer: &[Point2], inner: &[Point2]) -> Option<Vec<[usize; 3]>> {
     if n < 3 || m < 3 {
         return None;
     }
-    let a0 = outer[0].y.atan2(outer[0].x);
-    let wrapped = |p: Point2| super::contour::wrap_pi(p.y.atan2(p.x) - a0);
+    let a0 = angle_of(outer[0].coords);
+    let wrapped = |p: Point2| wrap_pi(angle_of(p.coords) - a0);
     let j0 = (0..m).min_by(|&i, &j| wrapped(inner[i]).abs().total_cmp(&wrapped(inner[j]).abs()))?;
     let rotated: Vec<Point2> = (0..m).map(|k| inner[(j0 + k) % m]).collect();
     let a = unwrapped_angles(outer, a0)?;
@@ -160,7 +160,7 @@ fn visible_outer_vertex(outer: &[Point2], from: Point2) -> Option<usize> {
         let reflex = orient(outer[(i + n - 1) % n], q, outer[(i + 1) % n]) <= 0.0;
         if i != candidate && reflex && inside(q) {
             let v = q - from;
-            let angle = v.y.atan2(v.x).abs();
+            let angle = angle_of(v).abs();
             if angle < best_angle {
                 best_angle = angle;
                 chosen = i;
@@ -229,8 +229,8 @@ fn is_ear(points: &[Point2], next: &[usize], a: usize, b: usize, c: usize) -> bo
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geom::signed_area;
     use crate::geom::tests::assert_near;
-    use crate::part::contour::polygon_area;
 
     fn circle(r: f64, n: usize, phase: f64) -> Vec<Point2> {
         (0..n)
@@ -256,7 +256,7 @@ mod tests {
         let at = |k: usize| if k < 37 { outer[k] } else { inner[k - 37] };
         assert_near!(
             area_of(&tris, at),
-            polygon_area(&outer) - polygon_area(&inner),
+            signed_area(&outer) - signed_area(&inner),
             1e-9
         );
     }
@@ -290,7 +290,7 @@ mod tests {
         );
         assert_near!(
             area_of(&tris, at),
-            polygon_area(&outer) - polygon_area(&inner),
+            signed_area(&outer) - signed_area(&inner),
             1e-9
         );
     }
@@ -312,7 +312,7 @@ mod tests {
         .collect();
         let tris = ear_clip(&pts).expect("ears");
         assert_eq!(tris.len(), pts.len() - 2);
-        assert_near!(area_of(&tris, |k| pts[k]), polygon_area(&pts), 1e-12);
+        assert_near!(area_of(&tris, |k| pts[k]), signed_area(&pts), 1e-12);
     }
 
     #[test]
@@ -333,6 +333,6 @@ mod tests {
         }
         let at = |k: usize| if k < 3 { bottom[k] } else { top[k - 3] };
         let ring: Vec<Point2> = bottom.iter().chain(top.iter().rev()).copied().collect();
-        assert_near!(area_of(&tris, at), polygon_area(&ring), 1e-12);
+        assert_near!(area_of(&tris, at), signed_area(&ring), 1e-12);
     }
 }

@@ -132,14 +132,14 @@ pub(crate) fn larger_magnitude(a: f64, b: f64) -> f64 {
 
 /// What a run gives without its per-step record: enough for the search.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Summary {
+pub struct RunSummary {
     pub failure: Option<Failure>,
     pub errors: ErrorFigures,
     /// Number of steps computed (N when satisfied).
     pub steps_done: usize,
 }
 
-impl Summary {
+impl RunSummary {
     pub fn satisfied(&self) -> bool {
         self.failure.is_none()
     }
@@ -154,7 +154,7 @@ pub struct Profile {
     /// P_1^(o) … P_n^(o), body frame (N points when satisfied; A = the last one).
     pub arc_ab: Vec<Point2>,
     pub steps: Vec<Step>,
-    pub summary: Summary,
+    pub summary: RunSummary,
     /// Diagnostics of the envelope method (`None` for the paper's method).
     pub envelope: Option<envelope::Diagnostics>,
 }
@@ -208,7 +208,7 @@ pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
 }
 
 /// Runs the method without keeping the step record (used by the search).
-pub fn evaluate(design: &Design, options: &SolverOptions) -> Summary {
+pub fn evaluate(design: &Design, options: &SolverOptions) -> RunSummary {
     match options.method {
         Method::Paper => paper::evaluate(design, options),
         Method::Envelope => envelope::evaluate(design, options),

@@ -7,16 +7,21 @@
 //! points; Arc CD stays an arc so that the DXF exporter can write it as a bulge. `Outline::polyline`
 //! gives the closed polygon *as exported* (the arc sampled to a chord tolerance), which is what the
 //! validator rotates and what the drawing shows. The cable never touches Line DA or Arc CD.
+//!
+//! The four named stretches are `Section`s (the manufactured part is `part::Part`). Fields and
+//! methods that take a section say `part` (`Piece::part`, `Polyline::edge_parts`,
+//! `part_of_vertex`), the word the validator's findings and their JSON use. Arcs are the
+//! kernel's `geom::Arc`.
 
 use super::Profile;
-use crate::geom::{Point2, Vec2};
+use crate::geom::{Arc, Point2, angle_of, wrap_tau};
 use serde::Serialize;
-use std::f64::consts::{FRAC_PI_2, TAU};
+use std::f64::consts::FRAC_PI_2;
 
-/// The four parts of the outline, in counter-clockwise order from C.
+/// The four sections of the outline, in counter-clockwise order from C.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
 #[serde(rename_all = "snake_case")]
-pub enum Part {
+pub enum Section {
     /// The predefined arc, C → B (first quadrant at θ = 0); the E side of the cable.
     ArcBc,
     /// The synthesised arc, B → A (P_1^(o) … P_N^(o)); the F side of the cable.
@@ -27,113 +32,27 @@ pub enum Part {
     ArcCd,
 }
 
-impl Part {
-    /// All parts in outline order.
-    pub const ALL: [Part; 4] = [Part::ArcBc, Part::ArcAb, Part::LineDa, Part::ArcCd];
+impl Section {
+    /// All sections in outline order.
+    pub const ALL: [Section; 4] = [
+        Section::ArcBc,
+        Section::ArcAb,
+        Section::LineDa,
+        Section::ArcCd,
+    ];
 
     /// The name used in drawings and messages ("Arc BC").
     pub fn name(self) -> &'static str {
         match self {
-            Part::ArcBc => "Arc BC",
-            Part::ArcAb => "Arc AB",
-            Part::LineDa => "Line DA",
-            Part::ArcCd => "Arc CD",
+            Section::ArcBc => "Arc BC",
+            Section::ArcAb => "Arc AB",
+            Section::LineDa => "Line DA",
+            Section::ArcCd => "Arc CD",
         }
     }
 }
 
-/// A circular arc running counter-clockwise about `center` from `start` to `end`.
-///
-/// The end points are stored exactly (they are shared with the neighbouring parts); the sweep
-/// is in (0, 2π].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct CircularArc {
-    pub center: Point2,
-    pub radius: f64,
-    pub start: Point2,
-    pub end: Point2,
-    /// Counter-clockwise sweep angle (radians).
-    pub sweep: f64,
-}
-
-impl CircularArc {
-    /// The arc about `center` from `start` counter-clockwise to `end`; the radius is the one of
-    /// `start`.
-    pub fn ccw(center: Point2, start: Point2, end: Point2) -> Self {
-        let a0 = polar_angle(start - center);
-        let a1 = polar_angle(end - center);
-        let mut sweep = (a1 - a0).rem_euclid(TAU);
-        if sweep == 0.0 {
-            sweep = TAU;
-        }
-        CircularArc {
-            center,
-            radius: (start - center).norm(),
-            start,
-            end,
-            sweep,
-        }
-    }
-
-    /// Polar angle of `start` about the centre.
-    pub fn start_angle(&self) -> f64 {
-        polar_angle(self.start - self.center)
-    }
-
-    /// The point at fraction `t` ∈ [0, 1] of the sweep (t = 0 and 1 give the stored ends).
-    pub fn point_at(&self, t: f64) -> Point2 {
-        if t <= 0.0 {
-            return self.start;
-        }
-        if t >= 1.0 {
-            return self.end;
-        }
-        let (s, c) = (self.start_angle() + t * self.sweep).sin_cos();
-        self.center + Vec2::new(c, s) * self.radius
-    }
-
-    /// LWPOLYLINE bulge of the arc written from `start` to `end`: tan(sweep / 4), > 0 for CCW.
-    pub fn bulge(&self) -> f64 {
-        (self.sweep / 4.0).tan()
-    }
-
-    /// Arc length.
-    pub fn length(&self) -> f64 {
-        self.radius * self.sweep
-    }
-
-    /// Number of equal chords whose sagitta r·(1 − cos(φ/2)) is at most `tolerance` (mm).
-    pub fn chord_count(&self, tolerance: f64) -> usize {
-        let ratio = 1.0 - tolerance / self.radius;
-        if ratio.is_nan() || ratio <= -1.0 || self.radius.is_nan() || self.radius <= 0.0 {
-            return 1;
-        }
-        let max_angle = 2.0 * ratio.min(1.0).acos();
-        if max_angle.is_nan() || max_angle <= 0.0 {
-            // A zero tolerance: the caller asked for the impossible; cap rather than loop.
-            return MAX_CHORDS;
-        }
-        ((self.sweep / max_angle).ceil() as usize).clamp(1, MAX_CHORDS)
-    }
-
-    /// The chord vertices from `start` to `end` inclusive, sagitta ≤ `tolerance` (mm).
-    pub fn sample(&self, tolerance: f64) -> Vec<Point2> {
-        let n = self.chord_count(tolerance);
-        (0..=n)
-            .map(|k| self.point_at(k as f64 / n as f64))
-            .collect()
-    }
-}
-
-/// Upper limit of the chords of one arc (a tolerance of 1e-9 mm on a 100 mm arc stays below it).
-const MAX_CHORDS: usize = 1 << 20;
-
-/// Polar angle in [0, 2π).
-fn polar_angle(v: Vec2) -> f64 {
-    v.y.atan2(v.x).rem_euclid(TAU)
-}
-
-/// The geometry of one part.
+/// The geometry of one section.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Shape {
     /// Straight segments through the points, first to last (at least one point).
@@ -142,7 +61,7 @@ pub enum Shape {
         start: Point2,
         end: Point2,
     },
-    Arc(CircularArc),
+    Arc(Arc),
 }
 
 impl Shape {
@@ -172,10 +91,10 @@ impl Shape {
     }
 }
 
-/// One part of the outline and its geometry.
+/// One section of the outline and its geometry.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Piece {
-    pub part: Part,
+    pub part: Section,
     pub shape: Shape,
 }
 
@@ -216,24 +135,26 @@ pub fn close(profile: &Profile) -> Outline {
     Outline {
         pieces: [
             Piece {
-                part: Part::ArcBc,
+                part: Section::ArcBc,
                 shape: Shape::Polyline(profile.arc_bc.points.clone()),
             },
             Piece {
-                part: Part::ArcAb,
+                part: Section::ArcAb,
                 shape: Shape::Polyline(arc_ab),
             },
             Piece {
-                part: Part::LineDa,
+                part: Section::LineDa,
                 shape: Shape::Line { start: a, end: d },
             },
             Piece {
-                part: Part::ArcCd,
-                shape: Shape::Arc(CircularArc {
+                part: Section::ArcCd,
+                shape: Shape::Arc(Arc {
                     center: Point2::origin(),
                     radius: l_oc,
                     start: d,
                     end: c,
+                    // D on −y measured as a turn: Arc CD runs over polar angles [3π/2, 2π].
+                    start_angle: wrap_tau(angle_of(d.coords)),
                     sweep: FRAC_PI_2,
                 }),
             },
@@ -244,14 +165,14 @@ pub fn close(profile: &Profile) -> Outline {
 
 impl Outline {
     /// The piece of `part`.
-    pub fn piece(&self, part: Part) -> &Piece {
+    pub fn piece(&self, part: Section) -> &Piece {
         &self.pieces[part as usize]
     }
 
     /// The outline of a closed polygon whose edges know their parts (a rounded outline): every
     /// piece becomes a polyline, true arcs included.
     pub fn from_polyline(poly: &Polyline, rounded_to: Option<f64>) -> Outline {
-        let piece = |part: Part| {
+        let piece = |part: Section| {
             let points: Vec<Point2> = poly.indices_of(part).map(|i| poly.vertices[i]).collect();
             Piece {
                 part,
@@ -259,7 +180,7 @@ impl Outline {
             }
         };
         Outline {
-            pieces: Part::ALL.map(piece),
+            pieces: Section::ALL.map(piece),
             rounded_to,
         }
     }
@@ -267,10 +188,10 @@ impl Outline {
     /// A, B, C and D.
     pub fn corners(&self) -> Corners {
         Corners {
-            c: self.piece(Part::ArcBc).shape.start(),
-            b: self.piece(Part::ArcAb).shape.start(),
-            a: self.piece(Part::LineDa).shape.start(),
-            d: self.piece(Part::ArcCd).shape.start(),
+            c: self.piece(Section::ArcBc).shape.start(),
+            b: self.piece(Section::ArcAb).shape.start(),
+            a: self.piece(Section::LineDa).shape.start(),
+            d: self.piece(Section::ArcCd).shape.start(),
         }
     }
 
@@ -304,9 +225,9 @@ impl Outline {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Polyline {
     pub vertices: Vec<Point2>,
-    /// Part of edge i.
-    pub edge_parts: Vec<Part>,
-    /// Index of the first vertex of each part (C, B, A, D), by `Part as usize`.
+    /// Section of edge i.
+    pub edge_parts: Vec<Section>,
+    /// Index of the first vertex of each part (C, B, A, D), by `Section as usize`.
     starts: [usize; 4],
 }
 
@@ -316,29 +237,30 @@ impl Polyline {
     /// turned so that vertex 0 starts Arc BC. A part without edges starts where the next one
     /// does. `None` when the lengths differ, there is no Arc BC edge or the parts are out of
     /// order.
-    pub fn from_edges(vertices: Vec<Point2>, edge_parts: Vec<Part>) -> Option<Polyline> {
+    pub fn from_edges(vertices: Vec<Point2>, edge_parts: Vec<Section>) -> Option<Polyline> {
         let n = vertices.len();
         if n == 0 || edge_parts.len() != n {
             return None;
         }
         // The first Arc BC edge after an edge of another part.
-        let first = (0..n)
-            .find(|&i| edge_parts[i] == Part::ArcBc && edge_parts[(i + n - 1) % n] != Part::ArcBc);
+        let first = (0..n).find(|&i| {
+            edge_parts[i] == Section::ArcBc && edge_parts[(i + n - 1) % n] != Section::ArcBc
+        });
         let first = match first {
             Some(i) => i,
-            None if edge_parts.iter().all(|&p| p == Part::ArcBc) => 0,
+            None if edge_parts.iter().all(|&p| p == Section::ArcBc) => 0,
             None => return None,
         };
         let mut vertices = vertices;
         let mut edge_parts = edge_parts;
         vertices.rotate_left(first);
         edge_parts.rotate_left(first);
-        let order = |p: Part| p as usize;
+        let order = |p: Section| p as usize;
         if edge_parts.windows(2).any(|w| order(w[1]) < order(w[0])) {
             return None;
         }
         let mut starts = [n; 4];
-        for part in Part::ALL.iter().rev() {
+        for part in Section::ALL.iter().rev() {
             let next = starts.get(order(*part) + 1).copied().unwrap_or(n);
             starts[order(*part)] = edge_parts.iter().position(|p| p == part).unwrap_or(next);
         }
@@ -369,28 +291,28 @@ impl Polyline {
     }
 
     /// Index of the vertex where `part` starts (C for Arc BC, B for Arc AB, A, D).
-    pub fn start_of(&self, part: Part) -> usize {
+    pub fn start_of(&self, part: Section) -> usize {
         self.starts[part as usize]
     }
 
     /// The parts of the edges arriving at and leaving vertex `i`.
-    pub fn parts_at(&self, i: usize) -> (Part, Part) {
+    pub fn parts_at(&self, i: usize) -> (Section, Section) {
         (self.edge_parts[self.prev(i)], self.edge_parts[i])
     }
 
     /// Whether vertex `i` is a point of `part` (its end points included).
-    pub fn vertex_in(&self, i: usize, part: Part) -> bool {
+    pub fn vertex_in(&self, i: usize, part: Section) -> bool {
         let (before, after) = self.parts_at(i);
         before == part || after == part
     }
 
     /// The part of vertex `i` for messages: the part of the edge leaving it, except at the end
     /// points of the cable's parts, which are named for Arc BC (C, B) and Arc AB (A).
-    pub fn part_of_vertex(&self, i: usize) -> Part {
+    pub fn part_of_vertex(&self, i: usize) -> Section {
         let (before, after) = self.parts_at(i);
         match (before, after) {
-            (Part::ArcCd, Part::ArcBc) | (Part::ArcBc, Part::ArcAb) => Part::ArcBc,
-            (Part::ArcAb, _) => Part::ArcAb,
+            (Section::ArcCd, Section::ArcBc) | (Section::ArcBc, Section::ArcAb) => Section::ArcBc,
+            (Section::ArcAb, _) => Section::ArcAb,
             (_, after) => after,
         }
     }
@@ -398,10 +320,10 @@ impl Polyline {
     /// The outline's name of vertex `i` when it is a junction of two parts: "C", "B", "A", "D".
     pub fn junction(&self, i: usize) -> Option<&'static str> {
         let names = [
-            (Part::ArcBc, "C"),
-            (Part::ArcAb, "B"),
-            (Part::LineDa, "A"),
-            (Part::ArcCd, "D"),
+            (Section::ArcBc, "C"),
+            (Section::ArcAb, "B"),
+            (Section::LineDa, "A"),
+            (Section::ArcCd, "D"),
         ];
         names
             .iter()
@@ -411,7 +333,7 @@ impl Polyline {
 
     /// The vertices of `part` from its start to its end inclusive, as indices (the end of Arc CD
     /// is vertex 0, C).
-    pub fn indices_of(&self, part: Part) -> impl Iterator<Item = usize> + '_ {
+    pub fn indices_of(&self, part: Section) -> impl Iterator<Item = usize> + '_ {
         let first = self.start_of(part);
         let count = self.edge_parts.iter().filter(|&&p| p == part).count();
         (0..=count).map(move |k| (first + k) % self.len())
@@ -434,7 +356,7 @@ mod tests {
             let here = &outline.pieces[k].shape;
             let next = &outline.pieces[(k + 1) % 4].shape;
             assert_eq!(here.end(), next.start(), "piece {k}");
-            assert_eq!(outline.pieces[k].part, Part::ALL[k]);
+            assert_eq!(outline.pieces[k].part, Section::ALL[k]);
         }
         let c = outline.corners();
         assert_near!(c.c.x, 36.0, 1e-12);
@@ -448,53 +370,28 @@ mod tests {
     fn polyline_counts_and_labels() {
         let outline = close(&paper(90));
         let poly = outline.polyline(0.005);
-        let arc_cd = match &outline.piece(Part::ArcCd).shape {
+        let arc_cd = match &outline.piece(Section::ArcCd).shape {
             Shape::Arc(arc) => *arc,
             other => panic!("Arc CD is {other:?}"),
         };
         let chords = arc_cd.chord_count(0.005);
         // 90 Arc BC edges, 90 Arc AB edges, one line, the arc's chords.
         assert_eq!(poly.len(), 90 + 90 + 1 + chords);
-        assert_eq!(poly.start_of(Part::ArcBc), 0);
-        assert_eq!(poly.start_of(Part::ArcAb), 90);
-        assert_eq!(poly.start_of(Part::LineDa), 180);
-        assert_eq!(poly.start_of(Part::ArcCd), 181);
-        assert_eq!(poly.parts_at(90), (Part::ArcBc, Part::ArcAb));
-        assert_eq!(poly.part_of_vertex(0), Part::ArcBc);
-        assert_eq!(poly.part_of_vertex(90), Part::ArcBc);
-        assert_eq!(poly.part_of_vertex(180), Part::ArcAb);
-        assert_eq!(poly.part_of_vertex(181), Part::ArcCd);
+        assert_eq!(poly.start_of(Section::ArcBc), 0);
+        assert_eq!(poly.start_of(Section::ArcAb), 90);
+        assert_eq!(poly.start_of(Section::LineDa), 180);
+        assert_eq!(poly.start_of(Section::ArcCd), 181);
+        assert_eq!(poly.parts_at(90), (Section::ArcBc, Section::ArcAb));
+        assert_eq!(poly.part_of_vertex(0), Section::ArcBc);
+        assert_eq!(poly.part_of_vertex(90), Section::ArcBc);
+        assert_eq!(poly.part_of_vertex(180), Section::ArcAb);
+        assert_eq!(poly.part_of_vertex(181), Section::ArcCd);
         assert_eq!(
-            poly.indices_of(Part::LineDa).collect::<Vec<_>>(),
+            poly.indices_of(Section::LineDa).collect::<Vec<_>>(),
             [180, 181]
         );
-        assert_eq!(poly.indices_of(Part::ArcCd).last(), Some(0));
-        assert!(poly.vertex_in(0, Part::ArcCd) && poly.vertex_in(0, Part::ArcBc));
-    }
-
-    #[test]
-    fn arc_sampling_meets_the_tolerance() {
-        let arc = CircularArc::ccw(
-            Point2::origin(),
-            Point2::new(0.0, -36.0),
-            Point2::new(36.0, 0.0),
-        );
-        assert_near!(arc.sweep, FRAC_PI_2, 1e-15);
-        assert_near!(arc.bulge(), (FRAC_PI_2 / 4.0).tan(), 1e-15);
-        for tol in [0.5, 0.05, 0.005, 0.0005] {
-            let pts = arc.sample(tol);
-            assert_eq!(pts[0], arc.start);
-            assert_eq!(pts[pts.len() - 1], arc.end);
-            let n = pts.len() - 1;
-            let sagitta = 36.0 * (1.0 - (arc.sweep / n as f64 / 2.0).cos());
-            assert!(sagitta <= tol, "tol {tol}: sagitta {sagitta}");
-            // One chord fewer would break the tolerance: the count is the smallest.
-            let coarser = 36.0 * (1.0 - (arc.sweep / (n - 1) as f64 / 2.0).cos());
-            assert!(coarser > tol, "tol {tol}: {n} chords are more than needed");
-            for p in &pts {
-                assert_near!(p.coords.norm(), 36.0, 1e-12);
-            }
-        }
+        assert_eq!(poly.indices_of(Section::ArcCd).last(), Some(0));
+        assert!(poly.vertex_in(0, Section::ArcCd) && poly.vertex_in(0, Section::ArcBc));
     }
 
     #[test]
@@ -509,7 +406,10 @@ mod tests {
         let c = outline.corners();
         assert_eq!(c.a, c.b);
         let poly = outline.polyline(0.005);
-        assert_eq!(poly.start_of(Part::ArcAb), poly.start_of(Part::LineDa));
-        assert_eq!(poly.vertices[poly.start_of(Part::LineDa)], c.b);
+        assert_eq!(
+            poly.start_of(Section::ArcAb),
+            poly.start_of(Section::LineDa)
+        );
+        assert_eq!(poly.vertices[poly.start_of(Section::LineDa)], c.b);
     }
 }

@@ -1,14 +1,16 @@
 //! The reference paper's step-by-step synthesis, exactly as ALGORITHM.md states it.
 //!
-//! Takes a `Design` and `SolverOptions`; gives a `Profile` (`solve`) or just its `Summary`
+//! Takes a `Design` and `SolverOptions`; gives a `Profile` (`solve`) or just its `RunSummary`
 //! (`evaluate`, no allocation per step, for the search). Each step n rotates the pulley
 //! clockwise by Δθ, finds the E-side contact on Arc BC, bounds and solves the new F-side contact
 //! P_n on the +y axis (equation 12) and books the length error (equations 20–21).
 
 use super::arc_bc::ArcAngles;
-use super::{ArcBc, Bound, ErrorTracker, Failure, FailureReason, Profile, Step, Summary, eq};
+use super::{ArcBc, Bound, ErrorTracker, Failure, FailureReason, Profile, RunSummary, Step, eq};
 use crate::design::{Design, FirstConvexityPoint, SolverOptions, Unsolvable};
-use crate::geom::{Point2, Rotation, Vec2, cross, dist, signed_angle, y_intercept};
+use crate::geom::{
+    Point2, Rotation, Vec2, cross, dist, rotation_ccw, rotation_cw, signed_angle, y_intercept,
+};
 use std::cell::RefCell;
 
 /// Runs the method and keeps every step and the body-frame Arc AB.
@@ -33,7 +35,7 @@ pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
 ///
 /// A search evaluates thousands of designs with one N and Θ, so the step tables and the Arc BC
 /// buffer of the last call are kept per thread and reused (no allocation after the first call).
-pub fn evaluate(design: &Design, options: &SolverOptions) -> Summary {
+pub fn evaluate(design: &Design, options: &SolverOptions) -> RunSummary {
     WORKSPACE.with(|cell| {
         let mut slot = cell.borrow_mut();
         if !slot
@@ -70,8 +72,8 @@ impl StepTables {
         StepTables {
             steps,
             range_bits: range.to_bits(),
-            cw: (1..=steps).map(|n| Rotation::cw(angle(n))).collect(),
-            ccw: (1..=steps).map(|n| Rotation::ccw(angle(n))).collect(),
+            cw: (1..=steps).map(|n| rotation_cw(angle(n))).collect(),
+            ccw: (1..=steps).map(|n| rotation_ccw(angle(n))).collect(),
             cos_dtheta: dtheta.cos(),
             sin_dtheta: dtheta.sin(),
             angles: ArcAngles::new(steps),
@@ -135,7 +137,7 @@ impl EContact {
 /// the index moves monotonically, so this finds the global minimum of the full scan.
 fn e_contact(arc: &ArcBc, e: Point2, rot: &Rotation, from: usize) -> EContact {
     let to_o = Point2::origin() - e;
-    let seen = |j: usize| rot.apply(arc.points[j]) - e;
+    let seen = |j: usize| rot * arc.points[j] - e;
     let mut j = from;
     let mut best = seen(j);
     while j < arc.last() {
@@ -146,7 +148,7 @@ fn e_contact(arc: &ArcBc, e: Point2, rot: &Rotation, from: usize) -> EContact {
         j += 1;
         best = next;
     }
-    EContact::new(j, rot.apply(arc.points[j]), e)
+    EContact::new(j, rot * arc.points[j], e)
 }
 
 /// signed_angle(to_o, a) < signed_angle(to_o, b), without atan2 where it is not needed.
@@ -250,7 +252,7 @@ fn run(
     arc: &ArcBc,
     tables: &StepTables,
     sink: &mut impl Sink,
-) -> Summary {
+) -> RunSummary {
     let n_steps = options.steps;
     let dtheta = design.range / n_steps as f64;
     let dl_i1 = design.r1 * dtheta;
@@ -269,10 +271,10 @@ fn run(
         let dl_i3 = next.to_e - contact.to_e;
         contact = next;
         // F side, bounds (eq. 15–19).
-        let p1 = rot.apply(tail.last);
-        let p2 = tail.before.map(|p| rot.apply(p));
+        let p1 = rot * tail.last;
+        let p2 = tail.before.map(|p| rot * p);
         let b = bounds(f, p1, p2, y_prev, tables);
-        let fail = |reason| Summary {
+        let fail = |reason| RunSummary {
             failure: Some(Failure { step: n, reason }),
             errors: errors.figures(),
             steps_done: n - 1,
@@ -296,7 +298,7 @@ fn run(
         let e_n = dl_i1 + dl_i2 + dl_i3 - dl_d;
         errors.add(e_n);
         // Eq. 14: back to the body frame.
-        let body = tables.ccw[n - 1].apply(p_n);
+        let body = tables.ccw[n - 1] * p_n;
         sink.push(
             Step {
                 n,
@@ -318,7 +320,7 @@ fn run(
         y_prev = y;
         f_to_prev = f_to_n;
     }
-    Summary {
+    RunSummary {
         failure: None,
         errors: errors.figures(),
         steps_done: n_steps,
@@ -439,12 +441,12 @@ mod tests {
             let p = solve(&design, &options(90));
             let to_o = Point2::origin() - design.e;
             for step in &p.steps {
-                let rot = Rotation::cw(step.n as f64 * p.step_angle());
+                let rot = rotation_cw(step.n as f64 * p.step_angle());
                 let angles: Vec<f64> = p
                     .arc_bc
                     .points
                     .iter()
-                    .map(|&r| signed_angle(to_o, rot.apply(r) - design.e))
+                    .map(|&r| signed_angle(to_o, rot * r - design.e))
                     .collect();
                 let min = angles.iter().cloned().fold(f64::INFINITY, f64::min);
                 let full = angles.iter().position(|&a| a == min).expect("non-empty");

@@ -17,8 +17,8 @@
 //! parts is split where the normals meet, so B moves to its middle; a fillet between a cable part
 //! and a closure (at C and A) belongs to the cable part, which the cable lies on. Pure geometry: no I/O.
 
-use super::outline::{Part, Polyline};
-use crate::geom::{Point2, Vec2, cross, dist};
+use super::outline::{Polyline, Section};
+use crate::geom::{self, Point2, Vec2, cross, dist};
 use std::collections::VecDeque;
 use std::f64::consts::TAU;
 
@@ -192,7 +192,7 @@ fn dilate(
     eroded: &[Labelled],
     radius: f64,
     tolerance: f64,
-) -> (Vec<Point2>, Vec<Part>) {
+) -> (Vec<Point2>, Vec<Section>) {
     let mut vertices = Vec::new();
     let mut parts = Vec::new();
     let m = eroded.len();
@@ -225,20 +225,15 @@ fn chord_count(sweep: f64, radius: f64, tolerance: f64) -> usize {
     if sweep <= 1e-12 {
         return 0;
     }
-    let ratio = (1.0 - tolerance / radius).clamp(-1.0, 1.0);
-    let max_angle = 2.0 * ratio.acos();
-    if max_angle.is_nan() || max_angle <= 0.0 {
-        return 1 << 16;
-    }
-    ((sweep / max_angle).ceil() as usize).clamp(1, 1 << 16)
+    geom::chord_count(sweep, radius, tolerance)
 }
 
 /// The part of a fillet chord of normal direction `angle` between the lines `from` and `to`. A
 /// fillet between a part the cable runs on (Arc BC, Arc AB) and one it does not (Line DA,
 /// Arc CD) belongs to the cable's part, as the cable lies on it; otherwise the chord takes the
 /// part of the original edge, among the lines `from` ..= `to` (cyclic), whose normal is nearest.
-fn nearest_part(poly: &Polyline, lines: &[Line], from: usize, to: usize, angle: f64) -> Part {
-    let carries = |p: Part| matches!(p, Part::ArcBc | Part::ArcAb);
+fn nearest_part(poly: &Polyline, lines: &[Line], from: usize, to: usize, angle: f64) -> Section {
+    let carries = |p: Section| matches!(p, Section::ArcBc | Section::ArcAb);
     let (a, b) = (
         poly.edge_parts[lines[from].edge],
         poly.edge_parts[lines[to].edge],
@@ -265,10 +260,10 @@ fn nearest_part(poly: &Polyline, lines: &[Line], from: usize, to: usize, angle: 
 }
 
 /// Drops vertices that repeat the one before (an edge of Q of zero length, an arc of no turn).
-fn drop_repeats(vertices: Vec<Point2>, parts: Vec<Part>) -> (Vec<Point2>, Vec<Part>) {
+fn drop_repeats(vertices: Vec<Point2>, parts: Vec<Section>) -> (Vec<Point2>, Vec<Section>) {
     let n = vertices.len();
     let mut keep_v = Vec::with_capacity(n);
-    let mut keep_p: Vec<Part> = Vec::with_capacity(n);
+    let mut keep_p: Vec<Section> = Vec::with_capacity(n);
     for (i, (&p, &part)) in vertices.iter().zip(&parts).enumerate() {
         let next = vertices[(i + 1) % n];
         if dist(p, next) < 1e-9 && n > 3 {
@@ -328,7 +323,12 @@ mod tests {
         let v = [(10.0, -10.0), (10.0, 10.0), (-10.0, 10.0), (-10.0, -10.0)]
             .map(|(x, y)| Point2::new(x, y))
             .to_vec();
-        let parts = vec![Part::ArcBc, Part::ArcAb, Part::LineDa, Part::ArcCd];
+        let parts = vec![
+            Section::ArcBc,
+            Section::ArcAb,
+            Section::LineDa,
+            Section::ArcCd,
+        ];
         Polyline::from_edges(v, parts).expect("a valid polygon")
     }
 
@@ -353,7 +353,7 @@ mod tests {
         for p in &r.polyline.vertices {
             assert!(p.x.abs() <= 10.0 + 1e-12 && p.y.abs() <= 10.0 + 1e-12);
         }
-        assert_eq!(r.polyline.start_of(Part::ArcBc), 0);
+        assert_eq!(r.polyline.start_of(Section::ArcBc), 0);
     }
 
     #[test]
@@ -365,7 +365,7 @@ mod tests {
                 Point2::new(20.0 * a.cos(), 20.0 * a.sin())
             })
             .collect();
-        let parts = vec![Part::ArcBc; n];
+        let parts = vec![Section::ArcBc; n];
         let poly = Polyline::from_edges(v, parts).expect("valid");
         let r = round(&poly, 2.0, 1e-4).expect("rounds");
         let worst = r.departure.iter().fold(0.0f64, |a, &b| a.max(b));
@@ -390,11 +390,11 @@ mod tests {
             Point2::new(-10.0, -10.0),
         ];
         let parts = vec![
-            Part::ArcBc,
-            Part::ArcAb,
-            Part::ArcAb,
-            Part::LineDa,
-            Part::ArcCd,
+            Section::ArcBc,
+            Section::ArcAb,
+            Section::ArcAb,
+            Section::LineDa,
+            Section::ArcCd,
         ];
         let poly = Polyline::from_edges(dent, parts).expect("valid labels");
         assert_eq!(round(&poly, 1.0, 1e-3), Err(RoundingError::NotConvex(2)));
@@ -416,15 +416,15 @@ mod tests {
         let p = profile::solve(&design, &options);
         let poly = outline::close(&p).polyline(0.005);
         let r = round(&poly, 2.0, 0.005).expect("rounds");
-        let b = poly.start_of(Part::ArcAb);
+        let b = poly.start_of(Section::ArcAb);
         // On the cable's parts (D, between Line DA and Arc CD, is sharper still).
-        let (worst, at) = (0..poly.start_of(Part::LineDa))
+        let (worst, at) = (0..poly.start_of(Section::LineDa))
             .map(|i| (r.departure[i], i))
             .fold((0.0, 0), |a, b| if b.0 > a.0 { b } else { a });
         assert_eq!(at, b, "the largest move is at B");
         assert!(worst > 0.05, "B moves in by {worst} mm");
         // The parts stay in order and the rounded outline is convex.
         assert!(check_convex(&r.polyline).is_ok());
-        assert!(r.polyline.start_of(Part::ArcAb) > 0);
+        assert!(r.polyline.start_of(Section::ArcAb) > 0);
     }
 }

@@ -11,9 +11,9 @@
 
 use super::rotation::Pin;
 use super::{Check, Finding, Location, Severity, as_degrees};
-use crate::geom::{Point2, Rotation, Vec2, cross};
+use crate::geom::{Point2, Vec2, cross, rotation_ccw};
 use crate::profile::Profile;
-use crate::profile::outline::{Part, Polyline};
+use crate::profile::outline::{Polyline, Section};
 use serde::Serialize;
 use std::f64::consts::{FRAC_PI_2, TAU};
 
@@ -33,7 +33,7 @@ pub struct PinClearance {
     #[serde(rename = "angle_deg", serialize_with = "as_degrees")]
     pub angle: f64,
     /// Part and polygon edge of the closest approach.
-    pub part: Part,
+    pub part: Section,
     pub edge: usize,
 }
 
@@ -163,7 +163,7 @@ fn closest(poly: &Polyline, x: Point2, range: f64) -> Closest {
     let edges = || (0..poly.len()).map(|i| (i, poly.vertices[i], poly.vertices[poly.next(i)]));
     // (a) The pin at both ends of the range (body frame: rotated the other way).
     for angle in [0.0, range] {
-        let xb = Rotation::ccw(angle).apply(x);
+        let xb = rotation_ccw(angle) * x;
         for (i, a, b) in edges() {
             best.keep((xb - nearest_on_segment(xb, a, b)).norm(), angle, i);
         }
@@ -293,7 +293,7 @@ pub(crate) mod tests {
     fn sampled(poly: &Polyline, x: Point2, range: f64, n: usize) -> f64 {
         (0..=n)
             .map(|k| {
-                let xb = Rotation::ccw(range * k as f64 / n as f64).apply(x);
+                let xb = rotation_ccw(range * k as f64 / n as f64) * x;
                 (0..poly.len())
                     .map(|i| {
                         (xb - nearest_on_segment(xb, poly.vertices[i], poly.vertices[poly.next(i)]))
@@ -321,7 +321,7 @@ pub(crate) mod tests {
         // E is √1696 = 41.18 mm from O, and the points of radius 36 (C and Arc CD) pass it.
         assert_near!(pins[1].clearance, 1696f64.sqrt() - 36.0, 1e-9);
         assert!(
-            matches!(pins[1].part, Part::ArcCd | Part::ArcBc),
+            matches!(pins[1].part, Section::ArcCd | Section::ArcBc),
             "{:?}",
             pins[1]
         );

@@ -6,7 +6,7 @@
 
 use super::rotation::{Lay, Pin, Sweep};
 use super::{Check, Finding, Location, Severity};
-use crate::profile::outline::{Part, Polyline};
+use crate::profile::outline::{Polyline, Section};
 
 pub(crate) struct ContactCheck {
     pub findings: Vec<Finding>,
@@ -20,7 +20,7 @@ enum Fault {
     /// The pin's side of the cable touches a vertex of another part.
     Touches {
         pin: Pin,
-        part: Part,
+        part: Section,
         vertex: usize,
     },
     PinInside(Pin),
@@ -45,8 +45,8 @@ impl Fault {
         match self {
             Fault::Touches { pin, part, .. } => {
                 let own = match pin {
-                    Pin::F => Part::ArcAb,
-                    Pin::E => Part::ArcBc,
+                    Pin::F => Section::ArcAb,
+                    Pin::E => Section::ArcBc,
                 };
                 format!(
                     "the cable on the {} side touches {} instead of {}",
@@ -69,14 +69,14 @@ fn faults(poly: &Polyline, lay: Lay) -> Vec<Fault> {
             let mut out = Vec::new();
             // From the F contact the cable wraps back over the edge arriving there; from the E
             // contact it came over the edge leaving it. That edge's part is the one touched.
-            if !poly.vertex_in(f, Part::ArcAb) {
+            if !poly.vertex_in(f, Section::ArcAb) {
                 out.push(Fault::Touches {
                     pin: Pin::F,
                     part: poly.parts_at(f).0,
                     vertex: f,
                 });
             }
-            if !poly.vertex_in(e, Part::ArcBc) {
+            if !poly.vertex_in(e, Section::ArcBc) {
                 out.push(Fault::Touches {
                     pin: Pin::E,
                     part: poly.parts_at(e).1,
@@ -211,6 +211,6 @@ mod tests {
         let deg = |f: &Finding| f.location.angle.expect("angle").to_degrees();
         assert!((deg(e_side) - 82.7).abs() < 0.5, "{}", deg(e_side));
         assert!((deg(f_side) - 97.5).abs() < 0.5, "{}", deg(f_side));
-        assert_eq!(f_side.location.vertex, Some(poly.start_of(Part::ArcCd)));
+        assert_eq!(f_side.location.vertex, Some(poly.start_of(Section::ArcCd)));
     }
 }

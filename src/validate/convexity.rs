@@ -211,7 +211,7 @@ fn finding(severity: Severity, message: String, location: Location) -> Finding {
 mod tests {
     use super::*;
     use crate::design::{Design, SolverOptions};
-    use crate::profile::outline::{self, Part};
+    use crate::profile::outline::{self, Section};
     use crate::profile::{self};
     use crate::validate::tests::hand_made;
 
@@ -243,7 +243,7 @@ mod tests {
             Point2::new(-20.0, 0.0),
         ];
         let poly = hand_made(arc_ab).polyline(0.005);
-        let dent = poly.start_of(Part::ArcAb) + 2;
+        let dent = poly.start_of(Section::ArcAb) + 2;
         assert_eq!(poly.vertices[dent], Point2::new(-10.0, 10.0));
         let shape = check(&poly);
         assert!(!shape.convex);
@@ -251,7 +251,7 @@ mod tests {
         let f = &shape.findings[0];
         assert_eq!(f.severity, Severity::Error);
         assert_eq!(f.location.vertex, Some(dent));
-        assert_eq!(f.location.part, Some(Part::ArcAb));
+        assert_eq!(f.location.part, Some(Section::ArcAb));
         assert!(f.message.contains("concave"), "{}", f.message);
     }
 

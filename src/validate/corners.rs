@@ -16,7 +16,7 @@ use super::rotation::{self, Lay, Sweep};
 use super::{Check, Finding, Limits, Location, Severity, opt_point};
 use crate::geom::{Point2, cross, dist};
 use crate::profile::Profile;
-use crate::profile::outline::{Part, Polyline};
+use crate::profile::outline::{Polyline, Section};
 use crate::profile::rounding;
 use serde::Serialize;
 
@@ -32,7 +32,7 @@ pub struct Corner {
     pub last: usize,
     /// The vertex the rounded outline misses most, its part and position.
     pub vertex: usize,
-    pub part: Part,
+    pub part: Section,
     #[serde(serialize_with = "opt_point")]
     pub point: Option<Point2>,
     /// How far inside that vertex the rounded outline lies (mm).
@@ -108,7 +108,7 @@ pub(crate) fn check(
     let wrapped = wrapped_vertices(poly, sweep);
     figures.corners = corners(poly, &rounded.departure, &wrapped);
     figures.max_depth_on_cable_parts = (0..poly.len())
-        .filter(|&i| poly.vertex_in(i, Part::ArcBc) || poly.vertex_in(i, Part::ArcAb))
+        .filter(|&i| poly.vertex_in(i, Section::ArcBc) || poly.vertex_in(i, Section::ArcAb))
         .map(|i| rounded.departure[i])
         .fold(0.0, f64::max);
     let substeps = sweep.substeps;
@@ -300,7 +300,7 @@ mod tests {
     #[test]
     fn envelope_optimum_has_a_wrapped_corner_at_b() {
         let (poly, c) = run(&envelope_optimum(), Method::Envelope);
-        let b = poly.start_of(Part::ArcAb);
+        let b = poly.start_of(Section::ArcAb);
         let at_b: Vec<_> = c.figures.corners.iter().filter(|k| k.wrapped).collect();
         assert_eq!(at_b.len(), 1, "{:#?}", c.figures.corners);
         assert_eq!(at_b[0].vertex, b);
@@ -308,7 +308,7 @@ mod tests {
         assert!(at_b[0].depth > 0.1, "{:?}", at_b[0]);
         assert_eq!(c.findings[0].severity, Severity::Warning);
         // D (Line DA → Arc CD) is a corner too, but the cable never touches it.
-        let d = poly.start_of(Part::ArcCd);
+        let d = poly.start_of(Section::ArcCd);
         assert!(
             c.figures
                 .corners

@@ -17,7 +17,7 @@
 
 use super::{Check, Finding, Limits, Location, Severity};
 use crate::geom::{Point2, cross, dist};
-use crate::profile::outline::{Part, Polyline};
+use crate::profile::outline::{Polyline, Section};
 use serde::Serialize;
 
 /// Where a radius was measured.
@@ -128,8 +128,8 @@ fn turn(points: &[Point2], k: usize) -> f64 {
 
 pub(crate) fn check(poly: &Polyline, limits: &Limits) -> CurvatureCheck {
     // The chain runs from C (vertex 0) to A, the start of Line DA.
-    let end = poly.start_of(Part::LineDa);
-    let b_index = poly.start_of(Part::ArcAb);
+    let end = poly.start_of(Section::LineDa);
+    let b_index = poly.start_of(Section::ArcAb);
     let points = &poly.vertices[..=end.min(poly.len().saturating_sub(1))];
     if points.len() < 3 {
         return CurvatureCheck {
@@ -273,7 +273,7 @@ mod tests {
             .chain([Point2::new(-30.0, 0.0)])
             .collect();
         let poly = hand_made(arc_ab).polyline(0.005);
-        let b = poly.start_of(Part::ArcAb);
+        let b = poly.start_of(Section::ArcAb);
         let limits = Limits {
             curvature_span: 4.0,
             ..Limits::default()

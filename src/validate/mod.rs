@@ -32,7 +32,7 @@ pub use rotation::{CablePath, CurvePoint, Pin, RotationCheck, cable_path};
 use crate::design::PartParams;
 use crate::geom::Point2;
 use crate::profile::Profile;
-use crate::profile::outline::{Outline, Part};
+use crate::profile::outline::{Outline, Section};
 use serde::{Serialize, Serializer};
 
 /// How bad a finding is.
@@ -91,7 +91,7 @@ pub struct Location {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub vertex: Option<usize>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub part: Option<Part>,
+    pub part: Option<Section>,
     /// Body-frame point (mm).
     #[serde(skip_serializing_if = "Option::is_none", serialize_with = "opt_point")]
     pub point: Option<Point2>,
@@ -112,7 +112,7 @@ impl Location {
         }
     }
 
-    pub fn at_vertex(vertex: usize, part: Part, point: Point2) -> Self {
+    pub fn at_vertex(vertex: usize, part: Section, point: Point2) -> Self {
         Location {
             vertex: Some(vertex),
             part: Some(part),
@@ -357,7 +357,8 @@ fn opt_point<S: Serializer>(v: &Option<Point2>, s: S) -> Result<S::Ok, S::Error>
 mod tests {
     use super::*;
     use crate::design::{Design, SolverOptions};
-    use crate::profile::outline::{CircularArc, Piece, Shape};
+    use crate::geom::Arc;
+    use crate::profile::outline::{Piece, Shape};
     use crate::profile::{self, outline};
 
     /// A hand-made outline: quarter-circle Arc BC of radius 30, Arc AB given, Line DA, Arc CD.
@@ -381,20 +382,20 @@ mod tests {
         Outline {
             pieces: [
                 Piece {
-                    part: Part::ArcBc,
+                    part: Section::ArcBc,
                     shape: Shape::Polyline(arc_bc),
                 },
                 Piece {
-                    part: Part::ArcAb,
+                    part: Section::ArcAb,
                     shape: Shape::Polyline(std::iter::once(b).chain(arc_ab).collect()),
                 },
                 Piece {
-                    part: Part::LineDa,
+                    part: Section::LineDa,
                     shape: Shape::Line { start: a, end: d },
                 },
                 Piece {
-                    part: Part::ArcCd,
-                    shape: Shape::Arc(CircularArc::ccw(Point2::origin(), d, c)),
+                    part: Section::ArcCd,
+                    shape: Shape::Arc(Arc::new(Point2::origin(), d, c, true)),
                 },
             ],
             rounded_to: None,

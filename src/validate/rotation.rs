@@ -13,7 +13,7 @@
 use super::hull::Hull;
 use super::{Check, Finding, Location, Severity, as_degrees};
 use crate::design::Design;
-use crate::geom::{Point2, Rotation, cross, dist};
+use crate::geom::{Point2, cross, dist, rotation_ccw, rotation_cw};
 use crate::profile::Profile;
 use crate::profile::outline::Polyline;
 use serde::Serialize;
@@ -214,8 +214,8 @@ pub(crate) fn sweep(poly: &Polyline, profile: &Profile, substeps: usize) -> Swee
     let mut cursor = Cursor::default();
     let mut samples = Vec::with_capacity(profile.options.steps * substeps + 1);
     for (i, angle) in angles(profile, substeps).enumerate() {
-        let rot = Rotation::ccw(angle);
-        let (f, e) = (rot.apply(design.f), rot.apply(design.e));
+        let rot = rotation_ccw(angle);
+        let (f, e) = (rot * design.f, rot * design.e);
         if i == 0 {
             // Start the walk from the nearest hull vertices; any start gives the same tangent.
             cursor = Cursor {
@@ -412,8 +412,8 @@ fn pin_swing_finding(check: &RotationCheck, pin_radius: f64) -> Finding {
 /// `None` when a pin is inside the pulley or the cable does not touch it.
 pub fn cable_path(poly: &Polyline, design: &Design, angle: f64) -> Option<CablePath> {
     let hull = Hull::new(&poly.vertices);
-    let rot = Rotation::ccw(angle);
-    let (f, e) = (rot.apply(design.f), rot.apply(design.e));
+    let rot = rotation_ccw(angle);
+    let (f, e) = (rot * design.f, rot * design.e);
     let mut cursor = Cursor {
         f: nearest(&hull, f),
         e: nearest(&hull, e),
@@ -426,11 +426,11 @@ pub fn cable_path(poly: &Polyline, design: &Design, angle: f64) -> Option<CableP
     else {
         return None;
     };
-    let to_world = Rotation::cw(angle);
+    let to_world = rotation_cw(angle);
     let mut wrap: Vec<Point2> = hull
         .walk(cursor.e, cursor.f)
         .into_iter()
-        .map(|k| to_world.apply(hull.points[k]))
+        .map(|k| to_world * hull.points[k])
         .collect();
     wrap.reverse();
     Some(CablePath {
@@ -510,8 +510,8 @@ mod tests {
         let (lay0, l0) = lay(&hull, design.f, design.e, &mut cursor);
         assert!(matches!(lay0, Lay::Wrapped { .. }));
         for k in [1, 7, 90, 180] {
-            let rot = Rotation::ccw(k as f64 * pitch);
-            let (_, l) = lay(&hull, rot.apply(design.f), rot.apply(design.e), &mut cursor);
+            let rot = rotation_ccw(k as f64 * pitch);
+            let (_, l) = lay(&hull, rot * design.f, rot * design.e, &mut cursor);
             assert_near!(l, l0, 1e-9);
         }
     }

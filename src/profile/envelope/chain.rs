@@ -12,7 +12,7 @@ use crate::geom::Point2;
 
 /// A body-frame line n(normal)·x = p.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Line {
+pub struct DesignLine {
     /// Outward normal angle (radians).
     pub normal: f64,
     /// Distance from O (mm).
@@ -32,14 +32,14 @@ pub enum Source {
     Design(usize),
 }
 
-impl Line {
+impl DesignLine {
     fn value(&self, x: Point2) -> f64 {
         let (s, c) = self.normal.sin_cos();
         c * x.x + s * x.y - self.p
     }
 
     /// Intersection with `other`; `None` when they are parallel.
-    pub fn meet(&self, other: &Line) -> Option<Point2> {
+    pub fn meet(&self, other: &DesignLine) -> Option<Point2> {
         let (s1, c1) = self.normal.sin_cos();
         let (s2, c2) = other.normal.sin_cos();
         let det = c1 * s2 - s1 * c2;
@@ -63,13 +63,13 @@ impl Line {
 /// `lines[i + 1]`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Chain {
-    pub lines: Vec<Line>,
+    pub lines: Vec<DesignLine>,
     pub vertices: Vec<Point2>,
 }
 
 /// The boundary of ⋂ {n·x ≤ p} over `lines` (sorted by strictly increasing normal).
-pub fn bound(lines: &[Line], tolerance: f64) -> Chain {
-    let mut kept: Vec<Line> = Vec::with_capacity(lines.len());
+pub fn bound(lines: &[DesignLine], tolerance: f64) -> Chain {
+    let mut kept: Vec<DesignLine> = Vec::with_capacity(lines.len());
     for &line in lines {
         while kept.len() >= 2 {
             let (before, top) = (kept[kept.len() - 2], kept[kept.len() - 1]);
@@ -95,8 +95,8 @@ mod tests {
     use crate::geom::tests::assert_near;
     use std::f64::consts::PI;
 
-    fn line(normal: f64, p: f64, j: usize) -> Line {
-        Line {
+    fn line(normal: f64, p: f64, j: usize) -> DesignLine {
+        DesignLine {
             normal,
             p,
             source: Source::Design(j),
@@ -107,7 +107,7 @@ mod tests {
     /// distance r / cos(δ/2).
     #[test]
     fn circle_tangents() {
-        let lines: Vec<Line> = (0..10).map(|j| line(0.1 * j as f64, 5.0, j)).collect();
+        let lines: Vec<DesignLine> = (0..10).map(|j| line(0.1 * j as f64, 5.0, j)).collect();
         let chain = bound(&lines, 1e-12);
         assert_eq!(chain.lines.len(), 10);
         for v in &chain.vertices {

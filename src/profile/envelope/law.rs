@@ -17,7 +17,7 @@
 
 use super::support::{ArcPolygon, ArcSupport, Tangent, Touch};
 use crate::design::Design;
-use crate::geom::Point2;
+use crate::geom::{Point2, angle_of, wrap_tau};
 use crate::profile::ArcBc;
 
 /// The cable lines of the law at one joint angle (fixed frame unless said).
@@ -104,11 +104,7 @@ impl Law {
             r1: design.r1,
             f_norm: design.f.coords.norm(),
             // F is left of O: its polar angle is taken in (π/2, 3π/2), not across ±π.
-            phi_f: design
-                .f
-                .y
-                .atan2(design.f.x)
-                .rem_euclid(std::f64::consts::TAU),
+            phi_f: wrap_tau(angle_of(design.f.coords)),
         }
     }
 

@@ -1,7 +1,7 @@
 //! Envelope synthesis (`solver.method: envelope`): Arc AB built so that the F-side cable
 //! cancels the joint pulley's lengthening, up to a limit that can be computed.
 //!
-//! Takes a `Design` and `SolverOptions`; gives a `Profile` (`solve`) or its `Summary`
+//! Takes a `Design` and `SolverOptions`; gives a `Profile` (`solve`) or its `RunSummary`
 //! (`evaluate`, for the search). Arc BC (discretised into N segments exactly as for the paper's
 //! method) and the pins are the paper's (ALGORITHM.md); only Arc AB differs.
 //!
@@ -55,10 +55,10 @@ mod tests;
 pub use chain::Source;
 pub use support::Touch;
 
-use super::{ArcBc, ErrorFigures, ErrorTracker, Failure, FailureReason, Profile, Step, Summary};
+use super::{ArcBc, ErrorFigures, ErrorTracker, Failure, FailureReason, Profile, RunSummary, Step};
 use crate::design::{Design, SolverOptions};
 use crate::geom::{Point2, dist};
-use chain::Line;
+use chain::DesignLine;
 use law::{Law, LawPoint, bisect, gauss3};
 
 /// Sub-steps per solver step at which the law is sampled: forced intervals shorter than
@@ -74,7 +74,7 @@ const MERGE_DISTANCE: f64 = 1e-9;
 
 /// A range of joint angles [start, end] (radians).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Interval {
+pub struct JointInterval {
     pub start: f64,
     pub end: f64,
 }
@@ -82,7 +82,7 @@ pub struct Interval {
 /// A corner of the profile: a vertex where the outline turns by more than its neighbouring
 /// design lines do (B at the end of a forced interval, or where lines were cut away).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Corner {
+pub struct Kink {
     /// Body frame (mm).
     pub position: Point2,
     /// Turn of the outline at the corner: the normal after less the normal before (radians).
@@ -95,7 +95,7 @@ pub struct Corner {
 
 /// The smallest radius of curvature of the design law's envelope and where it is.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Curvature {
+pub struct MinCurvature {
     /// ρ = p + d²p/dφ_b² (mm); negative where the law asks for a non-convex curve, which the
     /// half-plane intersection then cuts away (leaving a corner).
     pub radius: f64,
@@ -111,25 +111,25 @@ pub struct Diagnostics {
     /// E1 = ∫ max(0, p_low − p_E + r1) dθ over [0, Θ].
     pub e1: f64,
     /// Joint angles where p_low > p_E − r1 (the F cable has to bear on B).
-    pub forced: Vec<Interval>,
+    pub forced: Vec<JointInterval>,
     /// Joint angles where p_E − r1 > |F| (no line through F is that far from O).
-    pub unreachable: Vec<Interval>,
+    pub unreachable: Vec<JointInterval>,
     /// Joint angles where the design line's body normal is below ψ_B, so that the F cable lies
     /// on B or Arc BC whatever Arc AB is (the validator then reports F-side contact on Arc BC).
-    pub blocked: Vec<Interval>,
+    pub blocked: Vec<JointInterval>,
     /// Joint angles where the E cable leaves from corner C.
-    pub e_on_corner_c: Vec<Interval>,
+    pub e_on_corner_c: Vec<JointInterval>,
     /// Joint angles where the E cable leaves from corner B (then the E side turns past the
     /// last segment of Arc BC, and a line through B keeps Arc AB out of its way).
-    pub e_on_corner_b: Vec<Interval>,
+    pub e_on_corner_b: Vec<JointInterval>,
     /// Largest body-frame normal of the E-side cable over the range, and ψ_B for comparison.
     pub e_max_normal: f64,
     pub psi_b: f64,
     /// Corners of Arc AB (B included), in order from B to A.
-    pub corners: Vec<Corner>,
+    pub corners: Vec<Kink>,
     /// Smallest radius of curvature over the step angles inside the range where the law is
     /// neither forced nor unreachable; `None` when there is no such angle.
-    pub min_curvature: Option<Curvature>,
+    pub min_curvature: Option<MinCurvature>,
     /// Design lines that bound Arc AB, of the N + 1.
     pub lines_used: usize,
     /// Whether the default closure (Line DA to D = (0, −l_OC), then Arc CD) turns the outline the
@@ -191,7 +191,7 @@ pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
 }
 
 /// Runs the design law only (no polygon): the summary with the law's error figures.
-pub fn evaluate(design: &Design, options: &SolverOptions) -> Summary {
+pub fn evaluate(design: &Design, options: &SolverOptions) -> RunSummary {
     let n = options.steps.max(1);
     match run(design, &Law::new(design, &ArcBc::new(design, n)), n) {
         Ok((summary, ..)) => summary,
@@ -221,7 +221,11 @@ fn sample_angle(i: usize, dtheta: f64) -> f64 {
 }
 
 /// Samples the law, integrates it step by step and books the step record.
-fn run(design: &Design, law: &Law, n: usize) -> Result<(Summary, Vec<Step>, Samples), Summary> {
+fn run(
+    design: &Design,
+    law: &Law,
+    n: usize,
+) -> Result<(RunSummary, Vec<Step>, Samples), RunSummary> {
     let dtheta = design.range / n as f64;
     let mut points = Vec::with_capacity(n * SUBSTEPS + 1);
     for i in 0..=n * SUBSTEPS {
@@ -229,7 +233,7 @@ fn run(design: &Design, law: &Law, n: usize) -> Result<(Summary, Vec<Step>, Samp
             Ok(p) => points.push(p),
             // Only a pin inside the hull of Arc BC and O gets here, which the spec rules out.
             Err(_) => {
-                return Err(Summary {
+                return Err(RunSummary {
                     failure: Some(Failure {
                         step: i.div_ceil(SUBSTEPS).max(1),
                         reason: FailureReason::Bounds,
@@ -264,7 +268,7 @@ fn run(design: &Design, law: &Law, n: usize) -> Result<(Summary, Vec<Step>, Samp
             q_index: law.e_index(at, n),
         });
     }
-    let summary = Summary {
+    let summary = RunSummary {
         failure: None,
         errors: errors.figures(),
         steps_done: n,
@@ -302,7 +306,7 @@ fn integrate(law: &Law, a: &LawPoint, b: &LawPoint) -> (f64, f64) {
 }
 
 /// Where `f` of the law is positive, from the samples, each end refined by bisection.
-fn intervals(samples: &Samples, law: &Law, f: impl Fn(&LawPoint) -> f64) -> Vec<Interval> {
+fn intervals(samples: &Samples, law: &Law, f: impl Fn(&LawPoint) -> f64) -> Vec<JointInterval> {
     let pts = &samples.points;
     let edge = |i: usize| {
         bisect(pts[i].theta, pts[i + 1].theta, |t| {
@@ -316,7 +320,7 @@ fn intervals(samples: &Samples, law: &Law, f: impl Fn(&LawPoint) -> f64) -> Vec<
         match (inside, start) {
             (true, None) => start = Some(if i == 0 { pts[0].theta } else { edge(i - 1) }),
             (false, Some(s)) => {
-                out.push(Interval {
+                out.push(JointInterval {
                     start: s,
                     end: edge(i - 1),
                 });
@@ -326,7 +330,7 @@ fn intervals(samples: &Samples, law: &Law, f: impl Fn(&LawPoint) -> f64) -> Vec<
         }
     }
     if let (Some(s), Some(last)) = (start, pts.last()) {
-        out.push(Interval {
+        out.push(JointInterval {
             start: s,
             end: last.theta,
         });
@@ -341,13 +345,13 @@ fn on(touch: Touch, corner: Touch) -> f64 {
 
 /// The lines that bound Arc AB, sorted by increasing body normal.
 struct ProfileLines {
-    lines: Vec<Line>,
+    lines: Vec<DesignLine>,
     e_max_normal: f64,
 }
 
 fn lines(law: &Law, samples: &Samples, n: usize) -> ProfileLines {
     let b = law.arc.b();
-    let through_b = |normal: f64, source| Line {
+    let through_b = |normal: f64, source| DesignLine {
         normal,
         p: normal.sin() * b.y,
         source,
@@ -366,7 +370,7 @@ fn lines(law: &Law, samples: &Samples, n: usize) -> ProfileLines {
         // Past ψ_B + π the half-planes would close the region (the F cable would wrap more than
         // half the pulley, only for joint ranges well past 90°): such lines are left out.
         if normal > last && normal < psi_b + HALF_TURN {
-            lines.push(Line {
+            lines.push(DesignLine {
                 normal,
                 p: at.p,
                 source: Source::Design(j),
@@ -426,13 +430,13 @@ fn closure_convex(chain: &chain::Chain, arc_ab: &[Point2], l_oc: f64) -> bool {
 }
 
 /// Vertices that join lines other than two consecutive design lines.
-fn corners(chain: &chain::Chain) -> Vec<Corner> {
+fn corners(chain: &chain::Chain) -> Vec<Kink> {
     chain
         .lines
         .windows(2)
         .zip(&chain.vertices)
         .filter(|(w, _)| !matches!((w[0].source, w[1].source), (Source::Design(i), Source::Design(j)) if j == i + 1))
-        .map(|(w, &position)| Corner {
+        .map(|(w, &position)| Kink {
             position,
             turn: w[1].normal - w[0].normal,
             normals: (w[0].normal, w[1].normal),
@@ -445,8 +449,8 @@ fn corners(chain: &chain::Chain) -> Vec<Corner> {
 const CURVATURE_STEP: f64 = 1e-3;
 
 /// ρ = p + d²p/dφ_b² of the law's envelope at the inner step angles where the law is free.
-fn min_curvature(law: &Law, samples: &Samples, n: usize) -> Option<Curvature> {
-    let mut best: Option<Curvature> = None;
+fn min_curvature(law: &Law, samples: &Samples, n: usize) -> Option<MinCurvature> {
+    let mut best: Option<MinCurvature> = None;
     for j in 1..n {
         let theta = samples.at_step(j).theta;
         let h = CURVATURE_STEP;
@@ -470,7 +474,7 @@ fn min_curvature(law: &Law, samples: &Samples, n: usize) -> Option<Curvature> {
         let (s, c) = phi.sin_cos();
         let position = Point2::new(p * c - slope * s, p * s + slope * c);
         if best.is_none_or(|b| radius < b.radius) {
-            best = Some(Curvature {
+            best = Some(MinCurvature {
                 radius,
                 theta,
                 position,

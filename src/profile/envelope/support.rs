@@ -12,7 +12,7 @@
 //! B (r_B·sin ψ), whichever reaches further.
 
 use crate::design::Design;
-use crate::geom::Point2;
+use crate::geom::{Point2, angle_of, wrap_tau};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 /// Where the supporting line with a given normal touches Arc BC.
@@ -207,7 +207,7 @@ impl ArcSupport {
     /// The E side: the cable line from E (fixed frame) to the arc turned by `theta`, normal in
     /// (φ_E, φ_E + π/2]; p is p_E.
     pub fn e_tangent(&self, e: Point2, theta: f64) -> Option<Tangent> {
-        let phi = e.y.atan2(e.x);
+        let phi = angle_of(e.coords);
         self.tangent(e, theta, phi, phi + FRAC_PI_2)
     }
 
@@ -215,7 +215,7 @@ impl ArcSupport {
     /// `theta`, normal in [φ_F − π/2, φ_F]; its p is p_low.
     pub fn f_tangent(&self, f: Point2, theta: f64) -> Option<Tangent> {
         // F is left of O: its polar angle is taken in [0, 2π), not across ±π.
-        let phi = f.y.atan2(f.x).rem_euclid(TAU);
+        let phi = wrap_tau(angle_of(f.coords));
         self.tangent(f, theta, phi - FRAC_PI_2, phi)
     }
 }
@@ -311,7 +311,7 @@ impl ArcPolygon {
         if normal.dot(&body_pin.coords) < 0.0 {
             normal = -normal;
         }
-        let fixed = normal.y.atan2(normal.x) - theta;
+        let fixed = angle_of(normal) - theta;
         Some(Tangent {
             normal: near + (fixed - near + PI).rem_euclid(TAU) - PI,
             p: normal.dot(&body_pin.coords),
@@ -321,14 +321,14 @@ impl ArcPolygon {
 
     /// The E-side cable line (p_E): from E to the clockwise-most point seen from E.
     pub fn e_tangent(&self, e: Point2, theta: f64) -> Option<Tangent> {
-        let phi = e.y.atan2(e.x);
+        let phi = angle_of(e.coords);
         self.tangent(e, theta, false, phi + FRAC_PI_2 * 0.5)
     }
 
     /// The lowest F line that does not cut the exported Arc BC (p_low).
     pub fn f_tangent(&self, f: Point2, theta: f64) -> Option<Tangent> {
         // F is left of O: its polar angle is taken in [0, 2π), not across ±π.
-        let phi = f.y.atan2(f.x).rem_euclid(TAU);
+        let phi = wrap_tau(angle_of(f.coords));
         self.tangent(f, theta, true, phi - FRAC_PI_2 * 0.5)
     }
 }

@@ -3,7 +3,7 @@
 use super::*;
 use crate::design::Method;
 use crate::geom::tests::assert_near;
-use crate::geom::{Vec2, cross};
+use crate::geom::{Vec2, cross, signed_angle};
 use crate::profile::outline;
 use crate::validate::{self, cable_path};
 
@@ -166,7 +166,7 @@ fn assert_convex(poly: &[Point2], what: &str) {
             cross(u, v) >= -1e-12 * u.norm() * v.norm(),
             "{what}: right turn at vertex {i} ({b:?})"
         );
-        total += cross(u, v).atan2(u.dot(&v));
+        total += signed_angle(u, v);
     }
     assert_near!(total, std::f64::consts::TAU, 1e-9);
 }
