@@ -62,13 +62,13 @@ impl DesignLine {
 /// The bounding lines and the vertices between them (`vertices[i]` joins `lines[i]` and
 /// `lines[i + 1]`).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Chain {
+pub struct LineChain {
     pub lines: Vec<DesignLine>,
     pub vertices: Vec<Point2>,
 }
 
 /// The boundary of ⋂ {n·x ≤ p} over `lines` (sorted by strictly increasing normal).
-pub fn bound(lines: &[DesignLine], tolerance: f64) -> Chain {
+pub fn bound(lines: &[DesignLine], tolerance: f64) -> LineChain {
     let mut kept: Vec<DesignLine> = Vec::with_capacity(lines.len());
     for &line in lines {
         while kept.len() >= 2 {
@@ -83,7 +83,7 @@ pub fn bound(lines: &[DesignLine], tolerance: f64) -> Chain {
         kept.push(line);
     }
     let vertices = kept.windows(2).filter_map(|w| w[0].meet(&w[1])).collect();
-    Chain {
+    LineChain {
         lines: kept,
         vertices,
     }

@@ -397,7 +397,7 @@ fn lines(law: &Law, samples: &Samples, n: usize) -> ProfileLines {
 }
 
 /// The vertices after B, ending at A (see the module docs).
-fn arc_ab(chain: &chain::Chain, b: Point2, range: f64) -> Vec<Point2> {
+fn arc_ab(chain: &chain::LineChain, b: Point2, range: f64) -> Vec<Point2> {
     let mut out: Vec<Point2> = Vec::with_capacity(chain.vertices.len() + 1);
     for &v in &chain.vertices {
         let previous = out.last().copied().unwrap_or(b);
@@ -421,7 +421,7 @@ fn arc_ab(chain: &chain::Chain, b: Point2, range: f64) -> Vec<Point2> {
 }
 
 /// See `Diagnostics::closure_convex`.
-fn closure_convex(chain: &chain::Chain, arc_ab: &[Point2], l_oc: f64) -> bool {
+fn closure_convex(chain: &chain::LineChain, arc_ab: &[Point2], l_oc: f64) -> bool {
     let d_inside = chain
         .lines
         .iter()
@@ -430,7 +430,7 @@ fn closure_convex(chain: &chain::Chain, arc_ab: &[Point2], l_oc: f64) -> bool {
 }
 
 /// Vertices that join lines other than two consecutive design lines.
-fn corners(chain: &chain::Chain) -> Vec<Kink> {
+fn corners(chain: &chain::LineChain) -> Vec<Kink> {
     chain
         .lines
         .windows(2)
