@@ -62,7 +62,7 @@ impl Diff {
 
 #[derive(Debug, thiserror::Error)]
 pub enum DiffError {
-    #[error("{0}: cannot read: {1}")]
+    #[error("{0}: cannot read")]
     Read(PathBuf, #[source] std::io::Error),
     #[error("{0}: not a valid {1} file: {2}")]
     Parse(PathBuf, &'static str, String),

@@ -87,41 +87,48 @@ pub fn max_distance(a: &[[f64; 2]], b: &[[f64; 2]]) -> f64 {
     one(a, b).max(one(b, a))
 }
 
-/// Matches contours of `a` to those of `b` with the same label by nearest centroid, compares
-/// each pair and notes unmatched ones.
+/// Pairs contours of `a` with those of `b` of the same label, closest centroids first (so that
+/// the order of the files does not decide the pairing), compares each pair and notes unmatched
+/// ones.
 pub fn compare_sets(a: &[Contour], b: &[Contour], tol: f64, diff: &mut super::Diff) {
-    let mut used = vec![false; b.len()];
-    for ca in a {
-        let ka = ca.centroid();
-        let best = b
-            .iter()
-            .enumerate()
-            .filter(|(j, cb)| !used[*j] && cb.label == ca.label)
-            .map(|(j, cb)| {
-                let kb = cb.centroid();
-                (j, (ka[0] - kb[0]).hypot(ka[1] - kb[1]))
-            })
-            .min_by(|x, y| x.1.total_cmp(&y.1));
-        let Some((j, _)) = best else {
+    let (ka, kb): (Vec<_>, Vec<_>) = (
+        a.iter().map(Contour::centroid).collect(),
+        b.iter().map(Contour::centroid).collect(),
+    );
+    let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
+    for (i, ca) in a.iter().enumerate() {
+        for (j, cb) in b.iter().enumerate().filter(|(_, cb)| cb.label == ca.label) {
+            pairs.push(((ka[i][0] - kb[j][0]).hypot(ka[i][1] - kb[j][1]), i, j));
+        }
+    }
+    pairs.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)).then(x.2.cmp(&y.2)));
+    let (mut partner, mut used) = (vec![None; a.len()], vec![false; b.len()]);
+    for (_, i, j) in pairs {
+        if partner[i].is_none() && !used[j] {
+            partner[i] = Some(j);
+            used[j] = true;
+        }
+    }
+    for (i, ca) in a.iter().enumerate() {
+        let k = ka[i];
+        let Some(j) = partner[i] else {
             diff.note(format!(
                 "{} near ({:.3}, {:.3}): only in the first file",
-                ca.label, ka[0], ka[1]
+                ca.label, k[0], k[1]
             ));
             continue;
         };
-        used[j] = true;
         let d = max_distance(&ca.points, &b[j].points);
         diff.distance(d);
         if super::beyond(d, tol) {
             diff.note(format!(
                 "{} near ({:.3}, {:.3}): contours differ by {d:.6} mm",
-                ca.label, ka[0], ka[1]
+                ca.label, k[0], k[1]
             ));
         }
     }
     for (j, cb) in b.iter().enumerate().filter(|(j, _)| !used[*j]) {
-        let k = cb.centroid();
-        let _ = j;
+        let k = kb[j];
         diff.note(format!(
             "{} near ({:.3}, {:.3}): only in the second file",
             cb.label, k[0], k[1]
@@ -148,5 +155,59 @@ mod tests {
         let b = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.2], [0.0, 1.2]];
         assert!((max_distance(&a, &b) - 0.2).abs() < 1e-12);
         assert_eq!(max_distance(&a, &a), 0.0);
+    }
+
+    #[test]
+    fn clockwise_bulge_passes_below() {
+        // bulge −1 = 180° clockwise from (1,0) to (-1,0) about O: passes (0, −1).
+        let pts = bulge_points([1.0, 0.0], [-1.0, 0.0], -1.0);
+        assert!((pts[90][1] + 1.0).abs() < 1e-12, "{:?}", pts[90]);
+    }
+
+    /// Every vertex of the square lies on the spiked square, but the spike's tip is 1 from the
+    /// square: a one-sided distance would miss it in one order.
+    #[test]
+    fn distance_is_symmetric() {
+        let square = [[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]];
+        let spiked = [[0.0, 0.0], [5.0, -1.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]];
+        assert!((max_distance(&square, &spiked) - 1.0).abs() < 1e-12);
+        assert!((max_distance(&spiked, &square) - 1.0).abs() < 1e-12);
+        assert_eq!(max_distance(&square, &[]), f64::INFINITY);
+    }
+
+    fn contour(label: &str, dx: f64) -> Contour {
+        Contour {
+            label: label.into(),
+            points: vec![[dx, 0.0], [dx + 1.0, 0.0], [dx + 1.0, 1.0], [dx, 1.0]],
+        }
+    }
+
+    /// Contours are matched by label and nearest centroid whatever their order (the CUT at 5
+    /// keeps its partner even though the CUT at 0 comes first); a contour with no partner is
+    /// named on its side.
+    #[test]
+    fn sets_match_by_label_and_centroid() {
+        let a = [contour("CUT", 0.0), contour("CUT", 5.0)];
+        let b = [contour("CUT", 5.0), contour("CUT", 0.0)];
+        let mut d = crate::diff::Diff::default();
+        compare_sets(&a, &b, 1e-9, &mut d);
+        assert!(d.within_tolerance(), "{d:?}");
+        let b = [contour("CUT", 5.0), contour("ENGRAVE", 0.0)];
+        let mut d = crate::diff::Diff::default();
+        compare_sets(&a, &b, 1e-9, &mut d);
+        assert_eq!(
+            d.differences,
+            vec![
+                "CUT near (0.500, 0.500): only in the first file",
+                "ENGRAVE near (0.500, 0.500): only in the second file",
+            ]
+        );
+        let b = [contour("CUT", 0.0), contour("CUT", 5.3)];
+        let mut d = crate::diff::Diff::default();
+        compare_sets(&a, &b, 0.1, &mut d);
+        assert_eq!(
+            d.differences,
+            vec!["CUT near (5.500, 0.500): contours differ by 0.300000 mm"]
+        );
     }
 }

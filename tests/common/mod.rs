@@ -1,5 +1,23 @@
-//! Helpers shared by the integration tests: run the real binary in a temporary folder.
+//! Helpers shared by the integration tests: run the real binary in a temporary folder, compare
+//! numbers (`assert_near!`), draw random valid designs.
 #![allow(dead_code)]
+
+/// Asserts |a − b| ≤ tol, printing both expressions, their values and the difference.
+#[allow(unused_macros)]
+macro_rules! assert_near {
+    ($a:expr, $b:expr, $tol:expr) => {{
+        let (a, b, tol): (f64, f64, f64) = ($a, $b, $tol);
+        assert!(
+            (a - b).abs() <= tol,
+            "assert_near failed: {} = {a:.12}, {} = {b:.12}, difference {:.3e} > tol {tol:.1e}",
+            stringify!($a),
+            stringify!($b),
+            (a - b).abs()
+        );
+    }};
+}
+#[allow(unused_imports)]
+pub(crate) use assert_near;
 
 use proptest::prelude::*;
 use pulleygen::{Design, Point2};
