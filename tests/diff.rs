@@ -250,7 +250,10 @@ fn dxf_differs_when_a_vertex_moves_beyond_the_tolerance() {
     };
     let b = dxf_file(dir.path(), "b.dxf", &moved);
     let d = compare(&a, &b, 1e-3);
-    assert_names(&d, "CUT closed lwpolyline near (5.000, 5.000): contours differ by 0.2000");
+    assert_names(
+        &d,
+        "CUT closed lwpolyline near (5.000, 5.000): contours differ by 0.2000",
+    );
     assert_near!(d.largest, 0.2, 1e-9);
     assert!(compare(&a, &b, 0.25).within_tolerance());
 }
@@ -295,7 +298,10 @@ fn dxf_differs_when_a_contour_is_dropped() {
     };
     let d = compare(&a, &dxf_file(dir.path(), "b.dxf", &without), 1e-3);
     assert_names(&d, "2 vs 1 contours");
-    assert_names(&d, "CUT circle near (20.000, 0.000): only in the first file");
+    assert_names(
+        &d,
+        "CUT circle near (20.000, 0.000): only in the first file",
+    );
 }
 
 #[test]
@@ -307,8 +313,14 @@ fn dxf_differs_when_a_contour_changes_layer() {
         ..SHEET
     };
     let d = compare(&a, &dxf_file(dir.path(), "b.dxf", &engraved), 1e-3);
-    assert_names(&d, "CUT closed lwpolyline near (5.000, 5.000): only in the first file");
-    assert_names(&d, "ENGRAVE closed lwpolyline near (5.000, 5.000): only in the second");
+    assert_names(
+        &d,
+        "CUT closed lwpolyline near (5.000, 5.000): only in the first file",
+    );
+    assert_names(
+        &d,
+        "ENGRAVE closed lwpolyline near (5.000, 5.000): only in the second",
+    );
 }
 
 #[test]
@@ -356,9 +368,7 @@ fn dxf_golden_plates_equal_and_perturbed() {
 // --- SVG -------------------------------------------------------------------------------------
 
 fn svg_doc(body: &str) -> String {
-    format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 100\">\n{body}\n</svg>\n"
-    )
+    format!("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 100\">\n{body}\n</svg>\n")
 }
 
 const SHAPES: &str = r#"<path d="M 0 0 L 10 0 L 10 10 Z"/>
@@ -404,10 +414,9 @@ fn svg_differs_when_a_circle_or_polyline_changes() {
 #[test]
 fn svg_differs_when_a_shape_changes_kind_or_is_dropped() {
     let d = svg_pair(
-        &SHAPES.replace("<polyline", "<polygon").replace(
-            "<circle cx=\"5\" cy=\"5\" r=\"2\"/>\n",
-            "",
-        ),
+        &SHAPES
+            .replace("<polyline", "<polygon")
+            .replace("<circle cx=\"5\" cy=\"5\" r=\"2\"/>\n", ""),
         1e-3,
     );
     assert_names(&d, "3 vs 2 shapes");
@@ -421,7 +430,10 @@ fn svg_texts_compare_words_and_numbers() {
         &svg_pair(&SHAPES.replace("0.1135", "0.2135"), 1e-3),
         "texts differ",
     );
-    assert_names(&svg_pair(&SHAPES.replace("e =", "E ="), 1e-3), "texts differ");
+    assert_names(
+        &svg_pair(&SHAPES.replace("e =", "E ="), 1e-3),
+        "texts differ",
+    );
 }
 
 /// The golden drawing against itself, and with one shape added.

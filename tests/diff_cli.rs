@@ -59,7 +59,11 @@ fn a_moved_svg_shape_exits_1_and_is_named() {
     let text = std::fs::read_to_string(golden("optimal.svg")).expect("golden");
     std::fs::write(
         dir.path().join("b.svg"),
-        text.replacen("</svg>", "<line x1=\"0\" y1=\"0\" x2=\"1\" y2=\"1\"/></svg>", 1),
+        text.replacen(
+            "</svg>",
+            "<line x1=\"0\" y1=\"0\" x2=\"1\" y2=\"1\"/></svg>",
+            1,
+        ),
     )
     .expect("write");
     let (code, out, err) = diff(dir.path(), &[&golden("optimal.svg"), "b.svg"]);
@@ -75,7 +79,10 @@ fn unreadable_and_mismatched_files_exit_2() {
     assert!(err.contains("missing.json: cannot read"), "{err}");
     // The OS error is printed once, as the cause.
     assert_eq!(err.matches("os error").count(), 1, "{err}");
-    let (code, _, err) = diff(dir.path(), &[&golden("report.json"), &golden("optimal.stl")]);
+    let (code, _, err) = diff(
+        dir.path(),
+        &[&golden("report.json"), &golden("optimal.stl")],
+    );
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("not files of one known kind"), "{err}");
     std::fs::write(dir.path().join("bad.stl"), "not an stl").expect("write");

@@ -169,7 +169,13 @@ mod tests {
     #[test]
     fn distance_is_symmetric() {
         let square = [[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]];
-        let spiked = [[0.0, 0.0], [5.0, -1.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]];
+        let spiked = [
+            [0.0, 0.0],
+            [5.0, -1.0],
+            [10.0, 0.0],
+            [10.0, 10.0],
+            [0.0, 10.0],
+        ];
         assert!((max_distance(&square, &spiked) - 1.0).abs() < 1e-12);
         assert!((max_distance(&spiked, &square) - 1.0).abs() < 1e-12);
         assert_eq!(max_distance(&square, &[]), f64::INFINITY);
