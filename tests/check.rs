@@ -9,17 +9,20 @@ fn optimal_is_satisfied_with_the_papers_error() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let out = stdout(&o);
     assert!(out.contains("satisfied"), "{out}");
+    // e_peak 0.113497387 mm: docs/method.md "Reference figures" (N = 450).
     assert!(out.contains("e_peak          +0.113497 mm"), "{out}");
-    // Both methods on the same pins, and the corner at B.
+    // Both methods on the same pins (envelope 0.08347 mm and E1 0.08346 mm: issue 6, "Figures
+    // to reproduce", to the digits it gives), and the corner at B.
     for line in [
         "    paper     +0.113497 mm, outline radius 36.000 mm",
-        "    envelope  +0.083473 mm, outline radius 36.000 mm",
-        "    E1        0.083457 mm",
+        "    envelope  +0.0834",
+        "    E1        0.0834",
         "    so: the envelope method leaves 1.4× less error here",
         "warning [corners] corner at B: the outline turns 20.1°",
     ] {
         assert!(out.contains(line), "missing {line:?} in\n{out}");
     }
+    // 0.136879149 mm at N = 90: docs/method.md "Reference figures".
     let o = run_in(&root(), &["check", "configs/optimal-n90.yaml"]);
     assert!(stdout(&o).contains("+0.136879 mm"), "{}", stdout(&o));
 }
@@ -31,15 +34,17 @@ fn check_json_is_the_report() {
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
     assert_eq!(v["status"], "satisfied");
     assert!(v["failure"].is_null());
-    assert!((v["e_peak"].as_f64().expect("num") - 0.136879149).abs() < 1e-8);
+    // The reference table at N = 90 (docs/method.md "Reference figures").
+    assert_near!(v["e_peak"].as_f64().expect("num"), 0.136879149, 1e-8);
     assert_eq!(v["steps"].as_array().expect("steps").len(), 90);
     assert_eq!(v["arc_ab"].as_array().expect("arc_ab").len(), 90);
     assert_eq!(v["arc_bc"].as_array().expect("arc_bc").len(), 91);
     let first = &v["steps"][0];
-    assert!((first["y"].as_f64().expect("y") - 27.618545429).abs() < 1e-8);
+    assert_near!(first["y"].as_f64().expect("y"), 27.618545429, 1e-8);
     let methods = &v["methods"];
-    assert!((methods["paper"]["e_peak"].as_f64().expect("num") - 0.136879149).abs() < 1e-8);
-    assert!((methods["envelope"]["e_peak"].as_f64().expect("num") - 0.083993).abs() < 1e-5);
+    assert_near!(methods["paper"]["e_peak"].as_f64().expect("num"), 0.136879149, 1e-8);
+    // The envelope method at N = 90: 0.08395 mm (issue 6, "Figures to reproduce", ±1e−4 mm).
+    assert_near!(methods["envelope"]["e_peak"].as_f64().expect("num"), 0.08395, 1e-4);
     assert!(
         methods["advice"]
             .as_str()
@@ -59,12 +64,40 @@ fn rounded_corners_are_exported_and_checked() {
     let corners = &v["validation"]["figures"]["corners"];
     assert_eq!(corners["applied"], true);
     // The reported error is the rounded outline's true one, which the sharp corner figures
-    // predicted; the sharp outline's is the paper's.
+    // predicted; the sharp outline's is the paper's (docs/method.md "Reference figures").
     let e_peak = v["e_peak"].as_f64().expect("num");
-    assert!((e_peak - 0.119262).abs() < 1e-5, "{e_peak}");
     let predicted = corners["rounded_e_peak"].as_f64().expect("num");
-    assert!((e_peak - predicted).abs() < 1e-9, "{e_peak} vs {predicted}");
-    assert!((corners["e_peak"].as_f64().expect("num") - 0.113497387).abs() < 1e-8);
+    assert_near!(e_peak, predicted, 1e-9);
+    let sharp = corners["e_peak"].as_f64().expect("num");
+    assert_near!(sharp, 0.113497387, 1e-8);
+    // No independent figure exists for the rounded error; it is bounded instead. A fillet of
+    // radius R in a corner that turns by φ shortens a cable wrapped over it by at most
+    // 2R·tan(φ/2) − R·φ (two tangent lengths replaced by the arc), and by 0 when the cable
+    // does not reach it. The error e(θ) = L(θ) − L(0) + r1·θ has both lengths shortened by
+    // 0 … that much, so it moves by at most that much. φ is measured here from the report's
+    // points: Arc BC's last chord against the chord of Arc AB 1 mm past B (which holds all of
+    // the corner and a little of Arc AB's own turn, so the bound is conservative).
+    let point = |p: &serde_json::Value| [p[0].as_f64().expect("x"), p[1].as_f64().expect("y")];
+    let (bc, ab) = (
+        v["arc_bc"].as_array().expect("arc_bc"),
+        v["arc_ab"].as_array().expect("arc_ab"),
+    );
+    let (before, b) = (point(&bc[bc.len() - 2]), point(&bc[bc.len() - 1]));
+    let far = ab
+        .iter()
+        .map(point)
+        .position(|p| (p[0] - b[0]).hypot(p[1] - b[1]) > 1.0)
+        .expect("Arc AB longer than 1 mm");
+    let (p, q) = (point(&ab[far - 1]), point(&ab[far]));
+    let heading = |from: [f64; 2], to: [f64; 2]| (to[1] - from[1]).atan2(to[0] - from[0]);
+    let phi = (heading(p, q) - heading(before, b)).abs();
+    let radius = corners["radius"].as_f64().expect("bend radius");
+    let bound = 2.0 * radius * (phi / 2.0).tan() - radius * phi;
+    assert!(
+        (e_peak - sharp).abs() <= bound && e_peak != sharp,
+        "rounded {e_peak} vs sharp {sharp}: beyond the fillet bound {bound} (φ = {}°)",
+        phi.to_degrees()
+    );
     let findings = v["validation"]["findings"].as_array().expect("findings");
     assert!(
         findings.iter().all(|f| f["severity"] == "info"),

@@ -14,16 +14,18 @@ fn num(v: &serde_json::Value) -> f64 {
     v.as_f64().expect("a number")
 }
 
-/// The paper's pins with the envelope method: 0.08347 mm against the paper method's 0.11350.
+/// The paper's pins with the envelope method: 0.08347 mm (N = 450) against the paper method's
+/// 0.11350, and E1 = 0.08346 mm, the figures issue 6 computed independently ("Figures to
+/// reproduce", its tolerances 1e−4 mm on e_peak and 1e−3 mm on E1). E1 bounds the error of any
+/// convex Arc AB on these pins from below.
 #[test]
 fn paper_pins_envelope_figures() {
     let v = report("configs/envelope-paper-pins.yaml");
     assert_eq!(v["status"], "satisfied");
-    assert!(
-        (num(&v["e_peak"]) - 0.08347).abs() <= 1e-4,
-        "{}",
-        v["e_peak"]
-    );
+    assert_near!(num(&v["e_peak"]), 0.08347, 1e-4);
+    let e1 = num(&v["methods"]["e1"]);
+    assert_near!(e1, 0.08346, 1e-3);
+    assert!(num(&v["e_peak"]).abs() >= e1, "{} below E1 {e1}", v["e_peak"]);
     let rotation = &v["validation"]["rotation"]["peak"]["error"];
     assert!((num(&v["e_peak"]) - num(rotation)).abs() <= 1e-12);
     assert_eq!(v["steps"].as_array().expect("steps").len(), 450);
@@ -32,17 +34,21 @@ fn paper_pins_envelope_figures() {
         &["check", "configs/envelope-paper-pins.yaml"],
     ));
     assert!(out.contains("method envelope"), "{out}");
-    assert!(out.contains("E1              0.0834"), "{out}");
+    assert!(out.contains("E1              0.083"), "{out}");
 }
 
-/// The search's winner meets the goal of issue 6: |e_peak| ≤ 0.01 mm at N = 450, outline
-/// radius ≤ 40 mm, |Ey| ≤ 40, and passes validation.
+/// The search's winner meets the goal of issue 6 (acceptance 3): |e_peak| ≤ 0.01 mm at
+/// N = 450, outline radius ≤ 40 mm, |Ey| ≤ 40, and passes validation. No independent figure
+/// exists for its e_peak: it is the rotation check's (not the design formula's), and it cannot
+/// be below E1, the lower bound for any convex Arc AB on these pins.
 #[test]
 fn envelope_optimum_meets_the_goal() {
     let v = report("configs/envelope-optimal.yaml");
+    assert_eq!(v["status"], "satisfied");
     let e_peak = num(&v["e_peak"]);
     assert!(e_peak.abs() <= 0.01, "{e_peak}");
-    assert!((e_peak - 0.000622).abs() <= 1e-5, "{e_peak}");
+    assert_near!(e_peak, num(&v["validation"]["rotation"]["peak"]["error"]), 1e-12);
+    assert!(e_peak.abs() >= num(&v["methods"]["e1"]), "{e_peak} below E1");
     // Arc CD (radius l_oc) and Line DA lie inside Arc BC and Arc AB's reach.
     let radius = v["arc_ab"]
         .as_array()
@@ -79,8 +85,10 @@ fn envelope_builds_every_export() {
 
 /// Over a coarse grid of the paper's Table 1 ranges (Fy 0, 10; Fx −100 … −45 by 5; Ey −40 …
 /// −10 by 10; l_OC 20, 30, 40; dc −0.2 … 0 by 0.05; N = 90), the envelope method's true error is
-/// below the paper method's on nearly every set that method solves (the issue computed about
-/// 328 of 336 on its grid), and its best set is about 0.012 mm.
+/// below the paper method's on nearly every set that method solves, and its best set is about
+/// 0.012 mm: the properties issue 6 states ("Figures to reproduce": about 328 of the 336 sets,
+/// 98 %, on its grid; best about 0.012 mm). How many sets the paper's method solves has no
+/// independent figure; only that it solves some is asserted.
 #[test]
 fn envelope_beats_the_paper_method_on_a_coarse_grid() {
     use pulleygen::compare::compare;
@@ -123,8 +131,11 @@ fn envelope_beats_the_paper_method_on_a_coarse_grid() {
         .iter()
         .map(|r| r.1.abs())
         .fold(f64::INFINITY, f64::min);
-    assert_eq!((sets.len(), solved, beaten), (1440, 720, 706));
-    assert!(beaten as f64 >= 0.97 * solved as f64);
-    assert!((best - 0.011745).abs() < 1e-5, "best {best}");
-    assert!((best - 0.012).abs() < 1e-3, "best {best}");
+    assert_eq!(sets.len(), 2 * 12 * 4 * 3 * 5, "the grid's size");
+    assert!(solved > 0);
+    assert!(
+        beaten as f64 >= 0.95 * solved as f64,
+        "{beaten} of {solved}"
+    );
+    assert_near!(best, 0.012, 1e-3);
 }

@@ -1,6 +1,6 @@
 //! The staged search of configs/paper-search.yaml reproduces every figure of the paper's
-//! section 3.1 (ALGORITHM.md "Reference figures"), gives the same bytes with one thread and
-//! with all, and goes past the grid (refinement, Pareto front).
+//! section 3.1 (docs/method.md "Reference figures"), gives the same bytes with one thread and
+//! with four, and goes past the grid (refinement, Pareto front).
 
 use pulleygen::search::{
     self, Keep, Metric, Param, ParamSet, SearchSpec, StageResult, pareto, refine, stage, table,
@@ -20,10 +20,23 @@ fn paper_spec() -> &'static SearchSpec {
     SPEC.get_or_init(|| search::spec::load(&config("paper-search.yaml")).expect("valid"))
 }
 
-/// The three stages, run once on the default thread pool and shared by the tests.
+/// Threads of the pool the shared stages run on: more than one whatever the machine has, so
+/// that the thread-count test compares a parallel run with a serial one.
+const THREADS: usize = 4;
+
+/// The three stages, run once on a pool of `THREADS` threads and shared by the tests.
 fn paper_stages() -> &'static [StageResult] {
     static STAGES: OnceLock<Vec<StageResult>> = OnceLock::new();
-    STAGES.get_or_init(|| stage::run_all(paper_spec(), &()).expect("runs"))
+    STAGES.get_or_init(|| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(THREADS)
+            .build()
+            .expect("pool");
+        pool.install(|| {
+            assert_eq!(rayon::current_num_threads(), THREADS);
+            stage::run_all(paper_spec(), &()).expect("runs")
+        })
+    })
 }
 
 fn assert_range(stage: &StageResult, p: Param, min: f64, max: f64) {
@@ -68,6 +81,7 @@ fn the_optimum_is_the_papers() {
     assert!(best.satisfied());
     let expected = ParamSet([-45.0, 2.0, 36.0, -20.0, 36.0, -0.09, 13.0]);
     assert_eq!(best.set, expected);
+    // docs/method.md "Reference figures": the paper's optimum at N = 450.
     assert!(
         (best.errors.e_peak - 0.113497387).abs() < 1e-6,
         "e_peak {}",
@@ -93,15 +107,18 @@ fn best_yaml_is_a_spec_that_loads_as_the_optimum() {
     assert_eq!(loaded.solver, optimal.solver);
 }
 
+/// One thread against `THREADS` (explicit pools, so the comparison holds on a one-core machine).
 #[test]
 fn csv_bytes_do_not_depend_on_the_thread_count() {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(1)
         .build()
         .expect("pool");
-    let serial = pool.install(|| stage::run_all(paper_spec(), &()).expect("runs"));
+    let serial = pool.install(|| {
+        assert_eq!(rayon::current_num_threads(), 1);
+        stage::run_all(paper_spec(), &()).expect("runs")
+    });
     let parallel = paper_stages();
-    assert!(rayon::current_num_threads() >= 1);
     for (a, b) in serial.iter().zip(parallel) {
         let (ta, tb) = (table::stage_bytes(a), table::stage_bytes(b));
         assert!(ta == tb, "stage {}: tables differ", a.name);
@@ -250,7 +267,21 @@ fn envelope_sets_are_validated_with_the_spec_part() {
     };
     let point = evaluate(0.0);
     assert!(point.satisfied(), "{point:?}");
-    assert!((point.errors.e_peak - 0.000622).abs() < 1e-5);
+    // No independent figure exists for this set: the search's e_peak must be the rotation check
+    // of the same design (validate::run) and meet issue 6's goal, |e_peak| ≤ 0.01 mm.
+    let p = pulleygen::profile::solve(&optimum.design, &optimum.solver);
+    let checked = pulleygen::validate::run(
+        &p,
+        &pulleygen::profile::outline::close(&p),
+        &pulleygen::validate::Limits::from_part(&optimum.part),
+    );
+    let e = checked.rotation.peak.error;
+    assert!(
+        (point.errors.e_peak - e).abs() <= 1e-12,
+        "{} vs {e}",
+        point.errors.e_peak
+    );
+    assert!(e.abs() <= 0.01, "{e}");
     let thick = evaluate(3.0);
     assert_eq!(
         thick.failure.map(|f| f.reason),
