@@ -42,9 +42,17 @@ fn check_json_is_the_report() {
     let first = &v["steps"][0];
     assert_near!(first["y"].as_f64().expect("y"), 27.618545429, 1e-8);
     let methods = &v["methods"];
-    assert_near!(methods["paper"]["e_peak"].as_f64().expect("num"), 0.136879149, 1e-8);
+    assert_near!(
+        methods["paper"]["e_peak"].as_f64().expect("num"),
+        0.136879149,
+        1e-8
+    );
     // The envelope method at N = 90: 0.08395 mm (issue 6, "Figures to reproduce", ±1e−4 mm).
-    assert_near!(methods["envelope"]["e_peak"].as_f64().expect("num"), 0.08395, 1e-4);
+    assert_near!(
+        methods["envelope"]["e_peak"].as_f64().expect("num"),
+        0.08395,
+        1e-4
+    );
     assert!(
         methods["advice"]
             .as_str()

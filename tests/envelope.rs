@@ -25,7 +25,11 @@ fn paper_pins_envelope_figures() {
     assert_near!(num(&v["e_peak"]), 0.08347, 1e-4);
     let e1 = num(&v["methods"]["e1"]);
     assert_near!(e1, 0.08346, 1e-3);
-    assert!(num(&v["e_peak"]).abs() >= e1, "{} below E1 {e1}", v["e_peak"]);
+    assert!(
+        num(&v["e_peak"]).abs() >= e1,
+        "{} below E1 {e1}",
+        v["e_peak"]
+    );
     let rotation = &v["validation"]["rotation"]["peak"]["error"];
     assert!((num(&v["e_peak"]) - num(rotation)).abs() <= 1e-12);
     assert_eq!(v["steps"].as_array().expect("steps").len(), 450);
@@ -47,8 +51,15 @@ fn envelope_optimum_meets_the_goal() {
     assert_eq!(v["status"], "satisfied");
     let e_peak = num(&v["e_peak"]);
     assert!(e_peak.abs() <= 0.01, "{e_peak}");
-    assert_near!(e_peak, num(&v["validation"]["rotation"]["peak"]["error"]), 1e-12);
-    assert!(e_peak.abs() >= num(&v["methods"]["e1"]), "{e_peak} below E1");
+    assert_near!(
+        e_peak,
+        num(&v["validation"]["rotation"]["peak"]["error"]),
+        1e-12
+    );
+    assert!(
+        e_peak.abs() >= num(&v["methods"]["e1"]),
+        "{e_peak} below E1"
+    );
     // Arc CD (radius l_oc) and Line DA lie inside Arc BC and Arc AB's reach.
     let radius = v["arc_ab"]
         .as_array()

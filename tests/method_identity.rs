@@ -135,13 +135,16 @@ fn circle_arc_bc_error_from_the_closed_form() {
     let mut previous = b;
     let mut running = Vec::new();
     for step in &p.steps {
-        assert_eq!(step.q_index, step.n, "the E contact moves one point per step");
+        assert_eq!(
+            step.q_index, step.n,
+            "the E contact moves one point per step"
+        );
         let angle = step.n as f64 * dtheta;
         let body = rot_ccw((0.0, step.y), angle);
         wrapped += dist(body, previous);
         previous = body;
-        let e_t = d.r1 * angle + dist(f, (0.0, step.y)) - dist(f, b) + wrapped
-            - step.n as f64 * chord;
+        let e_t =
+            d.r1 * angle + dist(f, (0.0, step.y)) - dist(f, b) + wrapped - step.n as f64 * chord;
         assert_near!(step.e_t, e_t, 1e-9);
         running.push(e_t);
     }

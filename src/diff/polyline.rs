@@ -97,7 +97,7 @@ pub fn compare_sets(a: &[Contour], b: &[Contour], tol: f64, diff: &mut super::Di
     );
     let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
     for (i, ca) in a.iter().enumerate() {
-        for (j, cb) in b.iter().enumerate().filter(|(_, cb)| cb.label == ca.label) {
+        for (j, _) in b.iter().enumerate().filter(|(_, cb)| cb.label == ca.label) {
             pairs.push(((ka[i][0] - kb[j][0]).hypot(ka[i][1] - kb[j][1]), i, j));
         }
     }

@@ -1,6 +1,17 @@
-//! Exploration of the envelope method over the paper's ranges and beyond, ranked by the
-//! validator's rotation check (what `configs/envelope-search.yaml` is meant to find).
-//! Slow: `cargo test --release --test envelope_search -- --ignored --nocapture`.
+//! Explores the envelope method over the paper's ranges and beyond, ranked by the validator's
+//! rotation check (what `configs/envelope-search.yaml` is meant to find), and prints what it
+//! finds; it asserts nothing.
+//!
+//! `cargo run --release --example envelope_explore -- WHAT`, WHAT one of
+//! - `explore`: the paper's wide grid, then a wider one ("beyond": Fy down to −20, dc −0.3 …
+//!   0.1); for each, how many sets pass validation with an outline radius ≤ 40 mm, the 15 best
+//!   at N = 90 and the 10 best re-checked at N = 450 (e_peak, E1, radius, F, Ey, l_OC, dc);
+//! - `fine`: the same for a refined grid around the envelope optimum;
+//! - `against-paper`: on how many of the sets the paper's method satisfies on its wide grid the
+//!   envelope's true error is smaller (and how many of those pass validation), and how long one
+//!   solve (N = 450) and one evaluation (N = 90, 450) take.
+//!
+//! Slow: minutes for `explore` on two cores.
 
 use pulleygen::profile::{self, outline};
 use pulleygen::validate::{self, Limits};
@@ -104,8 +115,6 @@ fn grid(fx: &[f64], fy: &[f64], ey: &[f64], l_oc: &[f64], dc: &[f64]) -> Vec<Des
     sets
 }
 
-#[test]
-#[ignore]
 fn explore() {
     explore_grid(
         "paper's wide grid",
@@ -129,8 +138,6 @@ fn explore() {
     );
 }
 
-#[test]
-#[ignore]
 fn explore_fine() {
     explore_grid(
         "refined",
@@ -145,9 +152,8 @@ fn explore_fine() {
 }
 
 /// The envelope against the paper's method on the paper's wide grid (N = 90): how often the
-/// rotation-checked envelope beats the paper's e_peak on the sets that method satisfies.
-#[test]
-#[ignore]
+/// rotation-checked envelope beats the paper's e_peak on the sets that method satisfies, then
+/// the time of one solve and one evaluation.
 fn against_the_paper() {
     let sets = grid(
         &steps(-100.0, -45.0, 5.0),
@@ -160,11 +166,7 @@ fn against_the_paper() {
         steps: 90,
         ..SolverOptions::default()
     };
-    let rows: Vec<(f64, f64, bool)> = sets[..if std::env::var("QUICK").is_ok() {
-        0
-    } else {
-        sets.len()
-    }]
+    let rows: Vec<(f64, f64, bool)> = sets
         .par_iter()
         .filter_map(|d| {
             let s = profile::evaluate(d, &paper);
@@ -195,4 +197,17 @@ fn against_the_paper() {
         std::hint::black_box(profile::evaluate(&Design::paper_optimum(), &options(450)));
     }
     println!("evaluate N = 450: {:?} each", start.elapsed() / 20);
+}
+
+fn main() {
+    let what = std::env::args().nth(1).unwrap_or_default();
+    match what.as_str() {
+        "explore" => explore(),
+        "fine" => explore_fine(),
+        "against-paper" => against_the_paper(),
+        _ => {
+            eprintln!("usage: envelope_explore explore | fine | against-paper");
+            std::process::exit(2);
+        }
+    }
 }
