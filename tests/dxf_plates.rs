@@ -1,7 +1,9 @@
 //! The DXF plates: R2000, millimetres, closed contours on CUT, engravings on ENGRAVE, true
 //! arcs as bulges, chords within the tolerance, kerf compensation, layout and determinism.
 
+mod common;
 mod part_support;
+use common::assert_near;
 use dxf::Drawing;
 use dxf::entities::EntityType;
 use dxf::enums::{AcadVersion, Units};
@@ -169,7 +171,7 @@ fn kerf_moves_outside_contours_out_and_holes_in() {
         .collect();
     assert_eq!(circles.len(), 4, "round bores are CIRCLEs");
     for r in circles {
-        assert!((r - (2.55 - 0.1)).abs() < 1e-12, "bore radius {r}");
+        assert_near!(r, 2.55 - 0.1, 1e-12);
     }
     for (a, b) in plain.plates.iter().zip(&cut.plates) {
         let (Cut::Contour(a), Cut::Contour(b)) = (&a.cut[0], &b.cut[0]) else {

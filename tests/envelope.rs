@@ -31,7 +31,7 @@ fn paper_pins_envelope_figures() {
         v["e_peak"]
     );
     let rotation = &v["validation"]["rotation"]["peak"]["error"];
-    assert!((num(&v["e_peak"]) - num(rotation)).abs() <= 1e-12);
+    assert_near!(num(&v["e_peak"]), num(rotation), 1e-12);
     assert_eq!(v["steps"].as_array().expect("steps").len(), 450);
     let out = stdout(&run_in(
         &root(),

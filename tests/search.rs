@@ -2,6 +2,8 @@
 //! section 3.1 (docs/method.md "Reference figures"), gives the same bytes with one thread and
 //! with four, and goes past the grid (refinement, Pareto front).
 
+mod common;
+use common::assert_near;
 use pulleygen::search::{
     self, Keep, Metric, Param, ParamSet, SearchSpec, StageResult, pareto, refine, stage, table,
 };
@@ -82,11 +84,7 @@ fn the_optimum_is_the_papers() {
     let expected = ParamSet([-45.0, 2.0, 36.0, -20.0, 36.0, -0.09, 13.0]);
     assert_eq!(best.set, expected);
     // docs/method.md "Reference figures": the paper's optimum at N = 450.
-    assert!(
-        (best.errors.e_peak - 0.113497387).abs() < 1e-6,
-        "e_peak {}",
-        best.errors.e_peak
-    );
+    assert_near!(best.errors.e_peak, 0.113497387, 1e-6);
 }
 
 #[test]
@@ -276,11 +274,7 @@ fn envelope_sets_are_validated_with_the_spec_part() {
         &pulleygen::validate::Limits::from_part(&optimum.part),
     );
     let e = checked.rotation.peak.error;
-    assert!(
-        (point.errors.e_peak - e).abs() <= 1e-12,
-        "{} vs {e}",
-        point.errors.e_peak
-    );
+    assert_near!(point.errors.e_peak, e, 1e-12);
     assert!(e.abs() <= 0.01, "{e}");
     let thick = evaluate(3.0);
     assert_eq!(

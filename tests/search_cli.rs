@@ -51,7 +51,7 @@ fn a_120_degree_search_writes_every_output() {
     assert_eq!(summary["stages"][0]["sets"], 1500);
     assert_eq!(summary["stages"][2]["steps"], 480);
     let best = pulleygen::spec::load(&out.join("best.yaml")).expect("best.yaml loads");
-    assert!((best.design.range.to_degrees() - 120.0).abs() < 1e-12);
+    assert_near!(best.design.range.to_degrees(), 120.0, 1e-12);
     assert_eq!(best.design.r1, 10.0);
     assert_eq!(best.solver.steps, 480);
     let refined = pulleygen::spec::load(&out.join("refined.yaml")).expect("refined.yaml loads");

@@ -1,7 +1,9 @@
 //! The STL solid: watertight and oriented (parry3d half-edges, stl_io), with the volume of the
 //! stacked layers, for the paper's optimum and for variants of the part parameters.
 
+mod common;
 mod part_support;
+use common::assert_near;
 use part_support::*;
 use pulleygen::design::PartParams;
 use pulleygen::part::{self, Part};
@@ -12,10 +14,7 @@ fn check_solid(part: &Part, euler: i64) -> (usize, usize) {
     // f64 mesh against the independent layer computation.
     let expected = independent_volume(part);
     let volume = mesh.volume();
-    assert!(
-        (volume - expected).abs() < 2e-3,
-        "mesh volume {volume:.6} vs layers {expected:.6}"
-    );
+    assert_near!(volume, expected, 2e-3);
     // Through the file: stl_io merges equal vertices; none may collapse in f32.
     let (_, read) = stl_round_trip(&mesh);
     read.validate().expect("stl_io: closed mesh");
@@ -31,12 +30,8 @@ fn check_solid(part: &Part, euler: i64) -> (usize, usize) {
     assert_eq!(topo.half_edges, 3 * tris.len());
     let signed = signed_volume(&read);
     assert!(signed > 0.0, "normals point inward");
-    assert!(
-        (topo.volume - expected).abs() < 1e-5 * expected,
-        "parry volume {:.6} vs layers {expected:.6}",
-        topo.volume
-    );
-    assert!((signed - topo.volume).abs() < 1e-6 * expected);
+    assert_near!(topo.volume, expected, 1e-5 * expected);
+    assert_near!(signed, topo.volume, 1e-6 * expected);
     let (v, f) = (verts.len() as i64, tris.len() as i64);
     assert_eq!(v - 3 * f / 2 + f, euler, "Euler characteristic");
     (verts.len(), tris.len())
@@ -143,7 +138,7 @@ fn stl_file_is_binary_deterministic_with_unit_normals() {
         assert!(
             (len - 1.0).abs() < 1e-5,
             "triangle {k}: normal length {len}"
-        );
+        ); // f32
         let (a, b, c) = ([f(3), f(4), f(5)], [f(6), f(7), f(8)], [f(9), f(10), f(11)]);
         let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
         let e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
