@@ -34,6 +34,7 @@ fn main() -> std::io::Result<()> {
     let input = DrawingInput {
         name: "optimal",
         profile: &p,
+        errors: &p.summary.errors,
         outline: &o,
         validation: &v,
         upper_pulley_radius: 15.0,

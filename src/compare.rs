@@ -5,6 +5,10 @@
 //! and the figures, and E1 — the error no convex Arc AB can avoid with these pins and Arc BC.
 //! The drawing, `check` and the report show them side by side, so that the choice of method is
 //! made on measured numbers. Uses `profile` and `validate`; no I/O.
+//!
+//! Layout: `compare` solves and checks both methods; `compare_with` takes the pipeline's own
+//! solved, closed and rotation-checked profile and solves only the other method. Each method's
+//! result is a `MethodRun`; `Comparison::advice` puts the choice in one sentence.
 
 use crate::design::{Design, Method, SolverOptions};
 use crate::geom::Point2;

@@ -1,23 +1,36 @@
-//! The whole pipeline for one spec: solve → close the outline → validate → render the outputs.
+//! The whole pipeline for one spec: solve → close the outline → round it → validate → choose
+//! the outline to export → make the part → render the outputs.
 //!
-//! Takes a validated `Spec`; gives an `Analysis` (profile, outline as exported, validation) and,
-//! from it, the bytes of every requested output file. Nothing is written here: the caller
-//! writes the files (atomically) once all of them rendered, so a failure leaves nothing half-made.
+//! Takes a validated `Spec`; gives an `Analysis` and, from it, the bytes of every requested
+//! output file. Each step owns its result: the solver's `Profile` (its figures stay the
+//! solver's), the rounding's `Result<Rounded, RoundingError>` (made once, measured by the corner
+//! check and exported with `part.round_corners`), the `Validation` (findings added through
+//! `Validation::push` only), the `Reported` error figures beside the solver's, and the part.
+//! Nothing is written here: the caller writes the files (atomically) once all of them rendered,
+//! so a failure leaves nothing half-made.
+//!
+//! Layout: `analyse` and its steps (`export_rounded`, `make_part`), then `Format` and `render`
+//! with one renderer per format.
 
 use crate::compare::{self, Comparison};
 use crate::export;
 use crate::part::{self, Mesh, Part, Plates};
 use crate::profile::outline::{self, Outline};
+use crate::profile::rounding::{Rounded, RoundingError};
 use crate::profile::{self, Profile};
 use crate::spec::Spec;
-use crate::validate::{self, Check, CornerFigures, Finding, Limits, Severity, Validation};
+use crate::validate::{self, Check, Finding, Limits, Location, Reported, Severity, Validation};
 
 /// A solved and checked spec.
 #[derive(Clone, Debug)]
 pub struct Analysis {
     pub spec: Spec,
+    /// The profile as the solver gave it (its step record and figures).
     pub profile: Profile,
+    /// The outline as exported: sharp, or rounded with `part.round_corners`.
     pub outline: Outline,
+    /// The error figures reported for the exported outline, and their source.
+    pub reported: Reported,
     /// Validation findings, including the part's when it could not be made.
     pub validation: Validation,
     /// The manufacturable part (`None` when unsatisfied or when it could not be made).
@@ -41,16 +54,16 @@ impl Analysis {
     }
 }
 
-/// Solves, closes and validates `spec`; with `part.round_corners` the outline is rounded to the
-/// cable's bend radius and validated again. When the exported outline is not the method's own
-/// step record (the envelope method, whose design law is only the construction, or a rounded
-/// outline) the error figures are replaced by those of the independent rotation check.
+/// Solves, closes, rounds and validates `spec`; with `part.round_corners` the rounded outline is
+/// exported and validated in place of the sharp one. The reported error figures are those of
+/// the exported outline (`Reported::of`).
 pub fn analyse(spec: Spec) -> Analysis {
-    let mut profile = profile::solve(&spec.design, &spec.solver);
+    let profile = profile::solve(&spec.design, &spec.solver);
     let limits = Limits::from_part(&spec.part);
     let sharp = outline::close(&profile);
-    let mut validation = validate::run(&profile, &sharp, &limits);
     let sharp_poly = sharp.polyline(limits.chord_tolerance);
+    let rounding = validate::round_to_bend(&sharp_poly, &limits);
+    let mut validation = validate::run_sharp(&profile, &sharp, &rounding, &limits);
     let methods = compare::compare_with(
         &profile,
         &sharp_poly,
@@ -58,13 +71,11 @@ pub fn analyse(spec: Spec) -> Analysis {
         limits.chord_tolerance,
     );
     let outline = if spec.part.round_corners && profile.satisfied() {
-        round_outline(&profile, sharp, &limits, &mut validation)
+        export_rounded(&profile, sharp, rounding, &limits, &mut validation)
     } else {
         sharp
     };
-    if !profile.record_describes(&outline) && profile.satisfied() {
-        profile.summary.errors = validation.rotation.error_figures();
-    }
+    let reported = Reported::of(&profile, &outline, &validation.rotation);
     let made = if profile.satisfied() {
         make_part(&outline, &spec, &mut validation)
     } else {
@@ -74,58 +85,51 @@ pub fn analyse(spec: Spec) -> Analysis {
         spec,
         profile,
         outline,
+        reported,
         validation,
         made,
         methods,
     }
 }
 
-/// The outline rounded to the cable's bend radius, validated in place of the sharp one; the
-/// corner figures stay those of the sharp outline (what the rounding changed). When the outline
-/// cannot be rounded that is an error finding and the sharp outline stays.
-fn round_outline(
+/// The outline to export with `part.round_corners`: the sharp outline's `rounding`, validated
+/// in place of it (`validate::run_rounded`: the corner figures stay the sharp outline's). When
+/// the outline cannot be rounded that is an error finding and the sharp outline stays.
+fn export_rounded(
     profile: &Profile,
     sharp: Outline,
+    rounding: Result<Rounded, RoundingError>,
     limits: &Limits,
     validation: &mut Validation,
 ) -> Outline {
-    // The corner check rounded the sharp outline already.
-    let corners = &mut validation.figures.corners;
-    let Some(poly) = corners.rounded.take() else {
-        let why = corners.not_rounded.clone().unwrap_or_default();
-        validation.findings.insert(
-            0,
-            Finding {
+    let rounded = match rounding {
+        Ok(rounded) => rounded,
+        Err(why) => {
+            validation.push(Finding {
                 check: Check::Corners,
                 severity: Severity::Error,
                 message: format!("part.round_corners: the outline cannot be rounded: {why}"),
-                location: Default::default(),
-            },
-        );
-        return sharp;
+                location: Location::default(),
+            });
+            return sharp;
+        }
     };
-    let rounded = Outline::from_polyline(&poly, Some(corners.radius));
-    let sharp_corners = validation.figures.corners.clone();
+    let outline = Outline::from_polyline(&rounded.polyline, Some(rounded.radius));
     let sharp_peak = validation.rotation.peak.error;
-    *validation = validate::run(profile, &rounded, limits);
-    validation.figures.corners = CornerFigures {
-        applied: true,
-        ..sharp_corners
-    };
-    validation.findings.push(Finding {
+    let sharp_corners = std::mem::take(&mut validation.figures.corners);
+    *validation = validate::run_rounded(profile, &outline, sharp_corners, limits);
+    let message = format!(
+        "the outline is exported rounded to the bend radius {:.3} mm (part.round_corners): \
+         true e_peak {:+.6} mm, against {:+.6} mm for the method's sharp outline",
+        limits.min_bend_radius, validation.rotation.peak.error, sharp_peak
+    );
+    validation.push(Finding {
         check: Check::Corners,
         severity: Severity::Info,
-        message: format!(
-            "the outline is exported rounded to the bend radius {:.3} mm (part.round_corners): \
-             true e_peak {:+.6} mm, against {:+.6} mm for the method's sharp outline",
-            limits.min_bend_radius, validation.rotation.peak.error, sharp_peak
-        ),
-        location: Default::default(),
+        message,
+        location: Location::default(),
     });
-    validation
-        .findings
-        .sort_by(|a, b| b.severity.cmp(&a.severity).then(a.check.cmp(&b.check)));
-    rounded
+    outline
 }
 
 /// Builds the part; a part that cannot be made is an error finding, so that "no errors" keeps
@@ -139,15 +143,12 @@ fn make_part(outline: &Outline, spec: &Spec, validation: &mut Validation) -> Opt
     match made {
         Ok(p) => Some(p),
         Err(e) => {
-            validation.findings.insert(
-                0,
-                Finding {
-                    check: Check::Part,
-                    severity: Severity::Error,
-                    message: format!("the part cannot be made: {e}"),
-                    location: Default::default(),
-                },
-            );
+            validation.push(Finding {
+                check: Check::Part,
+                severity: Severity::Error,
+                message: format!("the part cannot be made: {e}"),
+                location: Location::default(),
+            });
             None
         }
     }
@@ -236,7 +237,7 @@ pub fn render_report(a: &Analysis) -> std::io::Result<Vec<u8>> {
         validation: Some(&a.validation),
         methods: Some(&a.methods),
     };
-    export::report::write(&a.spec, &a.profile, extras, &mut bytes)?;
+    export::report::write(&a.spec, &a.profile, &a.reported.errors, extras, &mut bytes)?;
     bytes.push(b'\n');
     Ok(bytes)
 }
@@ -262,6 +263,7 @@ fn render_svg(a: &Analysis) -> std::io::Result<Vec<u8>> {
     let input = export::svg::DrawingInput {
         name: &a.spec.name,
         profile: &a.profile,
+        errors: &a.reported.errors,
         outline: &a.outline,
         validation: &a.validation,
         upper_pulley_radius: a.spec.upper_pulley_radius,

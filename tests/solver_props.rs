@@ -92,7 +92,7 @@ proptest! {
         let p = profile::solve(&d, &o);
         prop_assume!(p.satisfied());
         let v = validate::run(&p, &outline::close(&p), &Limits::default());
-        let off_arc = v.findings.iter().any(|f| f.check == Check::Contact);
+        let off_arc = v.findings().iter().any(|f| f.check == Check::Contact);
         prop_assume!(!off_arc);
         prop_assert!(
             v.rotation.max_disagreement <= 1e-6,

@@ -31,8 +31,8 @@ pub fn outcome(a: &Analysis) -> Outcome {
 /// The human summary of a solved and validated spec.
 pub fn summary(a: &Analysis) -> String {
     let (spec, profile) = (&a.spec, &a.profile);
-    let e = profile.summary.errors;
-    let fig = Figures::new(spec, profile);
+    let e = a.reported.errors;
+    let fig = Figures::new(spec, profile, &e);
     let mut s = format!(
         "{}: {} (method {}, N = {})\n",
         spec.name,

@@ -7,7 +7,7 @@ use super::norm_zero;
 use crate::compare::Comparison;
 use crate::design::{FirstConvexityPoint, Method, Unsolvable};
 use crate::geom::Point2;
-use crate::profile::{Bound, Failure, Profile};
+use crate::profile::{Bound, ErrorFigures, Failure, Profile};
 use crate::spec::Spec;
 use serde::Serialize;
 use std::io::{self, Write};
@@ -27,13 +27,13 @@ pub struct Figures {
 }
 
 impl Figures {
-    pub fn new(spec: &Spec, profile: &Profile) -> Self {
+    /// The figures of `profile`, with the coupling angle from the reported `errors`.
+    pub fn new(spec: &Spec, profile: &Profile, errors: &ErrorFigures) -> Self {
         let (lower, upper, free) = profile.bound_counts();
         let change = spec.design.r1 * spec.design.range;
         Figures {
             uncompensated_change: change,
-            coupling_angle_deg: (profile.summary.errors.e_peak / spec.upper_pulley_radius)
-                .to_degrees(),
+            coupling_angle_deg: (errors.e_peak / spec.upper_pulley_radius).to_degrees(),
             uncompensated_coupling_angle_deg: (change / spec.upper_pulley_radius).to_degrees(),
             steps_on_lower_bound: lower,
             steps_on_upper_bound: upper,
@@ -140,16 +140,16 @@ impl<V> Default for Extras<'_, V> {
     }
 }
 
-/// Writes the report with the `extras` that are given.
+/// Writes the report of `profile` with the reported `errors` and the `extras` that are given.
 pub fn write<V: Serialize>(
     spec: &Spec,
     profile: &Profile,
+    errors: &ErrorFigures,
     extras: Extras<V>,
     w: impl Write,
 ) -> io::Result<()> {
     let d = &spec.design;
     let dtheta = profile.step_angle();
-    let errors = profile.summary.errors;
     let out = ReportOut {
         pulleygen_version: env!("CARGO_PKG_VERSION"),
         spec: SpecEcho {
@@ -171,7 +171,7 @@ pub fn write<V: Serialize>(
         e_peak: norm_zero(errors.e_peak),
         e_max_eq21: norm_zero(errors.e_max_eq21),
         e_final: norm_zero(errors.e_final),
-        figures: Figures::new(spec, profile),
+        figures: Figures::new(spec, profile, errors),
         steps: profile
             .steps
             .iter()

@@ -19,8 +19,8 @@ mod compare;
 
 use crate::compare::Comparison;
 use crate::geom::{Point2, Rotation};
-use crate::profile::Profile;
 use crate::profile::outline::{Outline, Part, Polyline, Shape};
+use crate::profile::{ErrorFigures, Profile};
 use crate::validate::{self, Finding, Severity, Validation};
 use ::svg::Node;
 use ::svg::node::element::{Circle, Group, Line, Path, Rectangle, Text};
@@ -32,6 +32,8 @@ pub struct DrawingInput<'a> {
     /// Design name for the title block.
     pub name: &'a str,
     pub profile: &'a Profile,
+    /// The error figures reported for `outline` (`validate::Reported`).
+    pub errors: &'a ErrorFigures,
     pub outline: &'a Outline,
     pub validation: &'a Validation,
     /// Radius of the upper joint's pulley (mm) for the predicted coupling angle (15 by default).
@@ -979,12 +981,7 @@ fn error_plot(drawing: &DrawingInput) -> Group {
     ] {
         g.append(path(polyline_d(points.iter().map(|&p| axes.map(p))), class));
     }
-    peak_marker(
-        &mut g,
-        &axes,
-        &series,
-        drawing.profile.summary.errors.e_peak,
-    );
+    peak_marker(&mut g, &axes, &series, drawing.errors.e_peak);
     if let Some(env) = &drawing.profile.envelope {
         let (x0, y) = axes.map((0.0, env.e1));
         g.append(line((x0, y), (PLOT.x + PLOT.w, y), "cmp-e1"));
@@ -1110,7 +1107,7 @@ fn design_rows(drawing: &DrawingInput) -> Vec<Row> {
 fn figure_rows(drawing: &DrawingInput) -> Vec<Row> {
     let p = drawing.profile;
     let rotation = &drawing.validation.rotation;
-    let errors = &p.summary.errors;
+    let errors = drawing.errors;
     let (lower, upper, free) = p.bound_counts();
     let status = match p.summary.failure {
         None => "satisfied".to_string(),
@@ -1240,7 +1237,7 @@ fn findings_panel(v: &Validation) -> Group {
     let room = (FINDINGS.h / line_height).floor() as usize - 1;
     let mut used = 0;
     let mut shown = 0;
-    for finding in &v.findings {
+    for finding in v.findings() {
         let lines = finding_lines(finding);
         if used + lines.len() > room {
             break;
@@ -1250,8 +1247,8 @@ fn findings_panel(v: &Validation) -> Group {
         used += lines.len();
         shown += 1;
     }
-    if shown < v.findings.len() {
-        let more = format!("… {} more finding(s) not shown", v.findings.len() - shown);
+    if shown < v.findings().len() {
+        let more = format!("… {} more finding(s) not shown", v.findings().len() - shown);
         let y = FINDINGS.y + line_height * used as f64;
         g.append(text(FINDINGS.x + 12.0, y, more).set("class", "tiny"));
     }
@@ -1300,6 +1297,7 @@ mod tests {
         let input = DrawingInput {
             name: "optimal",
             profile: &p,
+            errors: &p.summary.errors,
             outline: &o,
             validation: &v,
             upper_pulley_radius: 15.0,

@@ -12,10 +12,10 @@ use std::f64::consts::{PI, TAU};
 
 /// A turn to the right by less than this (radians) counts as straight: the solver's convexity
 /// bound makes three Arc AB points collinear, up to rounding of ~1e-13.
-pub const TURN_TOLERANCE: f64 = 1e-9;
+pub(crate) const TURN_TOLERANCE: f64 = 1e-9;
 
 /// Edges shorter than this (mm) are degenerate.
-pub const MIN_EDGE: f64 = 1e-9;
+pub(crate) const MIN_EDGE: f64 = 1e-9;
 
 /// At most this many intersecting edge pairs are listed one by one.
 const MAX_LISTED_CROSSINGS: usize = 20;

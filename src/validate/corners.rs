@@ -1,7 +1,9 @@
 //! Corners the cable cannot bend around, and what rounding them costs.
 //!
-//! Takes the exported polygon, the rotation sweep laid on it and the cable's minimum bend radius
-//! R; gives the corners and the true error of the rounded outline. A cable that cannot bend
+//! Takes the exported polygon, its rounding to the cable's minimum bend radius R (made once by
+//! the caller with `round_to_bend`, which may also export it) and the rotation sweep laid on the
+//! polygon; gives findings and `CornerFigures`: the corners and the true error of the rounded
+//! outline. It measures only; which outline is exported is the pipeline's choice. A cable that cannot bend
 //! tighter than R does not follow a corner: it lies on the outline's opening by R
 //! (`profile::rounding`). So a *corner* is a run of vertices where that opening lies more than
 //! `CORNER_DEPTH` inside the outline, and it matters to the cable when the cable touches it at
@@ -17,7 +19,7 @@ use super::{Check, Finding, Limits, Location, Severity, opt_point};
 use crate::geom::{Point2, cross, dist};
 use crate::profile::Profile;
 use crate::profile::outline::{Part, Polyline};
-use crate::profile::rounding;
+use crate::profile::rounding::{self, Rounded, RoundingError};
 use serde::Serialize;
 
 /// A vertex that a cable of the bend radius misses by more than this (mm) is a corner: it is
@@ -64,9 +66,6 @@ pub struct CornerFigures {
     pub not_rounded: Option<String>,
     /// Whether the exported outline is itself the rounded one (`part.round_corners`).
     pub applied: bool,
-    /// The rounded polygon, for the pipeline to export when asked (not in the report).
-    #[serde(skip)]
-    pub rounded: Option<Polyline>,
 }
 
 #[derive(Default)]
@@ -75,21 +74,28 @@ pub(crate) struct CornerCheck {
     pub figures: CornerFigures,
 }
 
-/// Rounds `poly` to the bend radius, finds its corners and lays the cable on the rounded polygon.
+/// `poly` rounded to the cable's bend radius, arcs sampled to the chord tolerance: the outline
+/// the corner check measures and `part.round_corners` exports.
+pub fn round_to_bend(poly: &Polyline, limits: &Limits) -> Result<Rounded, RoundingError> {
+    rounding::round(poly, limits.min_bend_radius, limits.chord_tolerance)
+}
+
+/// Finds the corners of `poly` from its `rounding` (`round_to_bend`) and lays the cable on the
+/// rounded polygon; `e_peak` is the true e_peak of `poly`.
 pub(crate) fn check(
     poly: &Polyline,
+    rounding: &Result<Rounded, RoundingError>,
     sweep: &Sweep,
     profile: &Profile,
     e_peak: f64,
     limits: &Limits,
 ) -> CornerCheck {
-    let radius = limits.min_bend_radius;
     let mut figures = CornerFigures {
-        radius,
+        radius: limits.min_bend_radius,
         e_peak,
         ..CornerFigures::default()
     };
-    let rounded = match rounding::round(poly, radius, limits.chord_tolerance) {
+    let rounded = match rounding {
         Ok(r) => r,
         Err(e) => {
             figures.not_rounded = Some(e.to_string());
@@ -114,7 +120,6 @@ pub(crate) fn check(
     let substeps = sweep.substeps;
     let rounded_check = rotation::sweep(&rounded.polyline, profile, substeps).check(profile);
     figures.rounded_e_peak = Some(rounded_check.peak.error);
-    figures.rounded = Some(rounded.polyline);
     CornerCheck {
         findings: findings(&figures),
         figures,
@@ -283,7 +288,9 @@ mod tests {
         let poly = outline::close(&p).polyline(0.005);
         let sweep = rotation::sweep(&poly, &p, 10);
         let e_peak = sweep.check(&p).peak.error;
-        let check = check(&poly, &sweep, &p, e_peak, &Limits::default());
+        let limits = Limits::default();
+        let rounding = round_to_bend(&poly, &limits);
+        let check = check(&poly, &rounding, &sweep, &p, e_peak, &limits);
         (poly, check)
     }
 

@@ -9,11 +9,11 @@ use crate::geom::{Point2, cross, dist};
 
 /// Convex hull, counter-clockwise, collinear points dropped.
 #[derive(Clone, Debug)]
-pub struct Hull {
+pub(crate) struct Hull {
     /// Hull vertices, body frame.
-    pub points: Vec<Point2>,
+    pub(crate) points: Vec<Point2>,
     /// For each hull vertex, its index in the polygon it was built from.
-    pub source: Vec<usize>,
+    pub(crate) source: Vec<usize>,
     /// `cumulative[k]`: length of the hull boundary from vertex 0 to vertex k (CCW).
     cumulative: Vec<f64>,
     perimeter: f64,
@@ -22,7 +22,7 @@ pub struct Hull {
 impl Hull {
     /// Andrew's monotone chain over `vertices`; the hull then starts at the vertex of smallest
     /// source index, so that for a simple polygon the source indices increase along the hull.
-    pub fn new(vertices: &[Point2]) -> Hull {
+    pub(crate) fn new(vertices: &[Point2]) -> Hull {
         let mut order: Vec<usize> = (0..vertices.len()).collect();
         order.sort_by(|&i, &j| {
             let (p, q) = (vertices[i], vertices[j]);
@@ -65,11 +65,11 @@ impl Hull {
         }
     }
 
-    pub fn len(&self) -> usize {
+    pub(crate) fn len(&self) -> usize {
         self.points.len()
     }
 
-    pub fn is_empty(&self) -> bool {
+    pub(crate) fn is_empty(&self) -> bool {
         self.points.is_empty()
     }
 
@@ -82,13 +82,13 @@ impl Hull {
     }
 
     /// Boundary length counter-clockwise from hull vertex `from` to hull vertex `to`.
-    pub fn chain(&self, from: usize, to: usize) -> f64 {
+    pub(crate) fn chain(&self, from: usize, to: usize) -> f64 {
         let d = self.cumulative[to] - self.cumulative[from];
         if d < 0.0 { d + self.perimeter } else { d }
     }
 
     /// Hull vertex indices counter-clockwise from `from` to `to`, both included.
-    pub fn walk(&self, from: usize, to: usize) -> Vec<usize> {
+    pub(crate) fn walk(&self, from: usize, to: usize) -> Vec<usize> {
         let mut k = from;
         let mut out = vec![k];
         while k != to && out.len() <= self.len() {
@@ -98,29 +98,18 @@ impl Hull {
         out
     }
 
-    /// Whether `x` lies inside the hull or on its boundary.
-    pub fn contains(&self, x: Point2) -> bool {
-        self.len() >= 3
-            && (0..self.len()).all(|k| {
-                cross(
-                    self.points[self.next(k)] - self.points[k],
-                    x - self.points[k],
-                ) >= 0.0
-            })
-    }
-
     /// The tangent point of a cable that comes from `x` and wraps the hull clockwise: the vertex
     /// t with every hull vertex on the right of the ray x → t (the nearest one to `x` among
     /// collinear candidates). Walks from `start`; each step is O(1) and, as the pulley turns,
     /// the point moves by a few vertices, so a sweep costs O(angles + vertices). `None` when `x`
     /// is inside the hull (no tangent exists).
-    pub fn tangent_from(&self, x: Point2, start: usize) -> Option<usize> {
+    pub(crate) fn tangent_from(&self, x: Point2, start: usize) -> Option<usize> {
         self.walk_to_tangent(x, start, 1.0)
     }
 
     /// The tangent point of a cable that leaves the hull, after wrapping it clockwise, towards
     /// `x`: the vertex t with every hull vertex on the left of the ray x → t.
-    pub fn tangent_to(&self, x: Point2, start: usize) -> Option<usize> {
+    pub(crate) fn tangent_to(&self, x: Point2, start: usize) -> Option<usize> {
         self.walk_to_tangent(x, start, -1.0)
     }
 
@@ -174,8 +163,6 @@ mod tests {
         assert_near!(hull.chain(3, 1), 4.0, 1e-15);
         assert_near!(hull.chain(2, 2), 0.0, 0.0);
         assert_eq!(hull.walk(3, 1), [3, 0, 1]);
-        assert!(hull.contains(Point2::new(1.0, 1.0)));
-        assert!(!hull.contains(Point2::new(3.0, 1.0)));
     }
 
     #[test]

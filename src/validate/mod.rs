@@ -7,33 +7,46 @@
 //! succeeds on it. The checks:
 //! - `solver`: the method found a contact point at every step;
 //! - `convexity` (`convexity.rs`): the closed polygon as exported is simple and convex;
-//! - `rotation` (`rotation.rs`): the independent length check, which rotates that polygon and
-//!   lays the real cable at every sub-step, against the method's running e_t;
+//! - `rotation` (`rotation.rs`, on the convex hull of `hull.rs`): the independent length check,
+//!   which rotates that polygon and lays the real cable at every sub-step, against the method's
+//!   running e_t;
 //! - `contact` (`contact.rs`): at every checked angle the cable touches only Arc AB on the F
 //!   side and Arc BC on the E side;
 //! - `pin_clearance` (`clearance.rs`): the pins stay clear of the turning part;
 //! - `curvature` (`curvature.rs`): the smallest radius of curvature the cable is bent around;
 //! - `corners` (`corners.rs`): corners tighter than the cable's bend radius where the cable
-//!   touches them, and the true error once the outline is rounded to that radius.
+//!   touches them, and the true error of the outline rounded to that radius.
+//!
+//! Layout: this file holds the findings (`Finding`, `Severity`, `Check`, `Location`), the
+//! `Limits` they are measured against, the `Validation` that keeps them in order (`push`, the one
+//! way findings are added) and the entry points: `run` for any outline, `run_sharp` for a sharp
+//! outline whose rounding (`round_to_bend`) the caller made once, `run_rounded` for an outline
+//! rounded from a sharp one. `reported.rs` picks the error figures a design reports (the step
+//! record's or the rotation check's). Each check lives in its own file and gives its findings
+//! and figures; none edits another's.
 
 mod clearance;
 mod contact;
 mod convexity;
 mod corners;
 mod curvature;
-pub mod hull;
-pub mod rotation;
+mod hull;
+mod reported;
+pub(crate) mod rotation;
 
 pub use clearance::PinClearance;
-pub use corners::{CORNER_DEPTH, Corner, CornerFigures};
+pub use corners::{CORNER_DEPTH, Corner, CornerFigures, round_to_bend};
 pub use curvature::{Curvature, Region};
+pub use reported::{FigureSource, Reported};
 pub use rotation::{CablePath, CurvePoint, Pin, RotationCheck, cable_path};
 
 use crate::design::PartParams;
 use crate::geom::Point2;
 use crate::profile::Profile;
-use crate::profile::outline::{Outline, Part};
+use crate::profile::outline::{Outline, Part, Polyline};
+use crate::profile::rounding::{Rounded, RoundingError};
 use serde::{Serialize, Serializer};
+use std::cmp::Reverse;
 
 /// How bad a finding is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
@@ -44,7 +57,8 @@ pub enum Severity {
     Error,
 }
 
-/// Which check made a finding.
+/// Which check made a finding; findings of one severity are listed in this order (the order the
+/// checks run in).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Check {
@@ -152,6 +166,13 @@ pub struct Finding {
     pub location: Location,
 }
 
+impl Finding {
+    /// Where the finding is listed: by severity (errors first), then by check.
+    fn rank(&self) -> (Reverse<Severity>, Check) {
+        (Reverse(self.severity), self.check)
+    }
+}
+
 /// What the checks are measured against (mm).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Limits {
@@ -172,39 +193,25 @@ pub struct Limits {
 }
 
 impl Limits {
-    /// The limits of a cable of `cable_radius`, with the default tolerances.
-    pub fn new(cable_radius: f64, clearance: f64, min_bend_radius: f64) -> Self {
+    /// The limits of the spec's `part:` section: its cable, pins, clearance and chord tolerance,
+    /// with the checks' own sampling (`substeps`, `curvature_span`).
+    pub fn from_part(part: &PartParams) -> Self {
         Limits {
-            cable_radius,
-            clearance,
-            pin_radius: 0.0,
-            min_bend_radius,
-            chord_tolerance: 0.005,
+            cable_radius: part.cable_radius(),
+            clearance: part.clearance,
+            pin_radius: part.pin_radius(),
+            min_bend_radius: part.cable_min_bend_radius,
+            chord_tolerance: part.chord_tolerance,
             substeps: 10,
             curvature_span: 1.0,
         }
     }
 }
 
-impl Limits {
-    /// The limits of the spec's `part:` section: its cable, clearance and chord tolerance.
-    pub fn from_part(part: &PartParams) -> Self {
-        Limits {
-            chord_tolerance: part.chord_tolerance,
-            pin_radius: 0.5 * part.pin_diameter,
-            ..Limits::new(
-                part.cable_radius(),
-                part.clearance,
-                part.cable_min_bend_radius,
-            )
-        }
-    }
-}
-
 impl Default for Limits {
-    /// A 1 mm cable bent no tighter than 2 mm, 0.3 mm clearance.
+    /// The limits of the default part (`PartParams::default`).
     fn default() -> Self {
-        Limits::new(0.5, 0.3, 2.0)
+        Limits::from_part(&PartParams::default())
     }
 }
 
@@ -232,13 +239,34 @@ pub struct Figures {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Validation {
     pub limits: Limits,
-    /// Sorted by severity (errors first), then check, then location order.
-    pub findings: Vec<Finding>,
+    /// Sorted by severity (errors first), then check; within one check in the order it made
+    /// them. Added through `push` only.
+    findings: Vec<Finding>,
     pub rotation: RotationCheck,
     pub figures: Figures,
 }
 
 impl Validation {
+    /// The findings, errors first (see `push` for the order).
+    pub fn findings(&self) -> &[Finding] {
+        &self.findings
+    }
+
+    /// Adds `finding` in its place: after every finding of a higher severity, and after those of
+    /// its severity whose check comes before its own or is its own.
+    pub fn push(&mut self, finding: Finding) {
+        let rank = finding.rank();
+        let at = self.findings.partition_point(|f| f.rank() <= rank);
+        self.findings.insert(at, finding);
+    }
+
+    /// Pushes every finding of `findings`, in order.
+    pub fn extend(&mut self, findings: impl IntoIterator<Item = Finding>) {
+        for finding in findings {
+            self.push(finding);
+        }
+    }
+
     /// No error findings: every exporter succeeds.
     pub fn passed(&self) -> bool {
         self.count(Severity::Error) == 0
@@ -257,13 +285,70 @@ impl Validation {
     }
 }
 
-/// Runs every check on `profile` and its closed `outline`.
+/// Runs every check on `profile` and its closed `outline`. A sharp outline is rounded here for
+/// the corner check; the corners of a rounded one are not measured (they are those of the outline
+/// it was rounded from: `run_rounded`).
 pub fn run(profile: &Profile, outline: &Outline, limits: &Limits) -> Validation {
     let poly = outline.polyline(limits.chord_tolerance);
-    let mut findings = solver_findings(profile);
-    let shape = convexity::check(&poly);
-    findings.extend(shape.findings);
-    let sweep = rotation::sweep(&poly, profile, limits.substeps.max(10));
+    match outline.rounded_to {
+        None => {
+            let rounding = round_to_bend(&poly, limits);
+            checks(profile, outline, &poly, Some(&rounding), limits)
+        }
+        Some(_) => checks(profile, outline, &poly, None, limits),
+    }
+}
+
+/// Runs every check on a sharp `outline` whose rounding to the bend radius the caller made
+/// (`round_to_bend` of its polygon at `limits.chord_tolerance`), so that it is made once for
+/// the corner check and for an export of the rounded outline.
+pub fn run_sharp(
+    profile: &Profile,
+    outline: &Outline,
+    rounding: &Result<Rounded, RoundingError>,
+    limits: &Limits,
+) -> Validation {
+    debug_assert!(
+        outline.rounded_to.is_none(),
+        "run_sharp takes a sharp outline"
+    );
+    let poly = outline.polyline(limits.chord_tolerance);
+    checks(profile, outline, &poly, Some(rounding), limits)
+}
+
+/// Runs every check on an outline `rounded` from a sharp one whose corner figures are
+/// `sharp_corners`: those stay the figures of the corners (what the rounding changed), marked as
+/// applied.
+pub fn run_rounded(
+    profile: &Profile,
+    rounded: &Outline,
+    sharp_corners: CornerFigures,
+    limits: &Limits,
+) -> Validation {
+    debug_assert!(
+        rounded.rounded_to.is_some(),
+        "run_rounded takes a rounded outline"
+    );
+    let poly = rounded.polyline(limits.chord_tolerance);
+    let mut validation = checks(profile, rounded, &poly, None, limits);
+    validation.figures.corners = CornerFigures {
+        applied: true,
+        ..sharp_corners
+    };
+    validation
+}
+
+/// The checks on `poly`, the polygon of `outline`; the corner check runs when the outline's
+/// `rounding` is given.
+fn checks(
+    profile: &Profile,
+    outline: &Outline,
+    poly: &Polyline,
+    rounding: Option<&Result<Rounded, RoundingError>>,
+    limits: &Limits,
+) -> Validation {
+    let shape = convexity::check(poly);
+    let sweep = rotation::sweep(poly, profile, limits.substeps.max(10));
     let rotation = sweep.check(profile);
     // The step record describes the outline only when the method's own outline is exported.
     let other_record = if outline.rounded_to.is_some() {
@@ -273,30 +358,25 @@ pub fn run(profile: &Profile, outline: &Outline, limits: &Limits) -> Validation 
     } else {
         None
     };
-    findings.extend(rotation::findings(
+    let rotation_findings = rotation::findings(
         &rotation,
         profile.steps.len(),
         other_record,
         limits.pin_radius,
-    ));
-    let contact = contact::check(&poly, &sweep);
-    findings.extend(contact.findings);
-    let pins = clearance::check(&poly, profile, limits);
-    findings.extend(pins.iter().map(PinClearance::finding));
-    let curvature = curvature::check(&poly, limits);
-    findings.extend(curvature.findings);
-    // A rounded outline's corners are those of the outline it was rounded from, measured there
-    // (pipeline); rounding it again would only measure its chord sampling.
-    let corners = match outline.rounded_to {
-        Some(_) => corners::CornerCheck::default(),
-        None => corners::check(&poly, &sweep, profile, rotation.peak.error, limits),
+    );
+    let contact = contact::check(poly, &sweep);
+    let pins = clearance::check(poly, profile, limits);
+    let curvature = curvature::check(poly, limits);
+    let corners = match rounding {
+        Some(rounding) => {
+            corners::check(poly, rounding, &sweep, profile, rotation.peak.error, limits)
+        }
+        None => corners::CornerCheck::default(),
     };
-    findings.extend(corners.findings);
-    // A stable sort keeps each check's own order within a severity.
-    findings.sort_by(|a, b| b.severity.cmp(&a.severity).then(a.check.cmp(&b.check)));
-    Validation {
+    let pin_findings: Vec<Finding> = pins.iter().map(PinClearance::finding).collect();
+    let mut validation = Validation {
         limits: *limits,
-        findings,
+        findings: Vec::new(),
         rotation,
         figures: Figures {
             vertices: poly.len(),
@@ -309,7 +389,15 @@ pub fn run(profile: &Profile, outline: &Outline, limits: &Limits) -> Validation 
             contact_violations: contact.violations,
             corners: corners.figures,
         },
-    }
+    };
+    validation.extend(solver_findings(profile));
+    validation.extend(shape.findings);
+    validation.extend(rotation_findings);
+    validation.extend(contact.findings);
+    validation.extend(pin_findings);
+    validation.extend(curvature.findings);
+    validation.extend(corners.findings);
+    validation
 }
 
 fn solver_findings(profile: &Profile) -> Vec<Finding> {
@@ -429,7 +517,7 @@ mod tests {
         assert!((f.to_degrees() - 13.93).abs() < 0.01, "{}", f.to_degrees());
         assert!((e.to_degrees() - 22.05).abs() < 0.01, "{}", e.to_degrees());
         let about = |v: &Validation| {
-            v.findings
+            v.findings()
                 .iter()
                 .find(|f| f.message.contains("cable's direction turns"))
                 .cloned()
@@ -450,9 +538,49 @@ mod tests {
         );
     }
 
+    /// The limits follow every field of the part they are made from.
     #[test]
-    fn limits_of_the_default_part() {
-        assert_eq!(Limits::from_part(&PartParams::default()), Limits::default());
+    fn limits_follow_the_part() {
+        let part = PartParams {
+            cable_diameter: 1.6,
+            cable_min_bend_radius: 3.5,
+            clearance: 0.25,
+            pin_diameter: 4.0,
+            chord_tolerance: 0.002,
+            ..PartParams::default()
+        };
+        let limits = Limits::from_part(&part);
+        assert_eq!(limits.cable_radius, 0.8);
+        assert_eq!(limits.min_bend_radius, 3.5);
+        assert_eq!(limits.clearance, 0.25);
+        assert_eq!(limits.pin_radius, 2.0);
+        assert_eq!(limits.chord_tolerance, 0.002);
+    }
+
+    /// `push` keeps the findings in order whatever order they come in, and a finding of the
+    /// same rank goes after those already there.
+    #[test]
+    fn push_keeps_findings_in_order() {
+        let p = paper(90);
+        let mut v = run(&p, &outline::close(&p), &Limits::default());
+        let finding = |check, severity, message: &str| Finding {
+            check,
+            severity,
+            message: message.to_string(),
+            location: Location::default(),
+        };
+        v.push(finding(Check::Part, Severity::Error, "part"));
+        v.push(finding(Check::Convexity, Severity::Error, "first"));
+        v.push(finding(Check::Solver, Severity::Info, "solver"));
+        v.push(finding(Check::Convexity, Severity::Error, "second"));
+        let ranks: Vec<_> = v.findings().iter().map(Finding::rank).collect();
+        assert!(ranks.windows(2).all(|w| w[0] <= w[1]), "{ranks:?}");
+        let messages: Vec<&str> = v.findings()[..3].iter().map(|f| &f.message[..]).collect();
+        assert_eq!(messages, ["first", "second", "part"]);
+        let infos = v
+            .at_least(Severity::Info)
+            .filter(|f| f.severity == Severity::Info);
+        assert_eq!(infos.map(|f| f.check).next(), Some(Check::Solver));
     }
 
     #[test]
@@ -464,8 +592,8 @@ mod tests {
         let p = profile::solve(&design, &SolverOptions::default());
         let v = run(&p, &outline::close(&p), &Limits::default());
         assert!(!v.passed());
-        assert_eq!(v.findings[0].check, Check::Solver);
-        assert_eq!(v.findings[0].location.step, Some(1));
+        assert_eq!(v.findings()[0].check, Check::Solver);
+        assert_eq!(v.findings()[0].location.step, Some(1));
     }
 
     #[test]

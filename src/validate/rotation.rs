@@ -299,7 +299,7 @@ impl Sweep {
 }
 
 /// Above this the method's bookkeeping does not describe the profile it produced (mm).
-pub const AGREEMENT_TOLERANCE: f64 = 1e-6;
+pub(crate) const AGREEMENT_TOLERANCE: f64 = 1e-6;
 
 /// Findings of the rotation check: the figures as info, a disagreement as a warning. When the
 /// step record does not describe the exported outline (`other_record` names it: the envelope

@@ -38,8 +38,8 @@
 //! law's* figures: the integral of r1 + p − p_E over each step (zero where free). They do not see
 //! the lines the intersection cuts away, nor the polygon's O(Δθ²) departure between lines, so they
 //! are only the construction's prediction: the figure to report is the independent rotation check
-//! of the as-exported outline, which the caller (`pipeline::analyse`) puts in place of
-//! `summary.errors`, and which a search must rank by. `Step::y` is the y value at x = 0 of the F
+//! of the as-exported outline, which the analysis reports beside `summary.errors`
+//! (`validate::Reported`), and which a search must rank by. `Step::y` is the y value at x = 0 of the F
 //! cable's line, `b_l` that of the lowest admissible line (p_low); `b_u` and `l_opcp` have no
 //! meaning here and are NaN (null in JSON); `bound` is None; `q_index` is the Arc BC index of the
 //! E contact. `Profile::envelope` holds the diagnostics (forced, blocked and unreachable
