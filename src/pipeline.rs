@@ -272,3 +272,67 @@ fn render_svg(a: &Analysis) -> std::io::Result<Vec<u8>> {
     export::svg::write(&input, &mut bytes)?;
     Ok(bytes)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::design::{Design, PartParams, SolverOptions};
+    use crate::validate::FigureSource;
+
+    fn spec(part: PartParams) -> Spec {
+        Spec {
+            name: "t".into(),
+            design: Design::paper_optimum(),
+            e_x_given: true,
+            solver: SolverOptions {
+                steps: 90,
+                ..SolverOptions::default()
+            },
+            upper_pulley_radius: 15.0,
+            part,
+        }
+    }
+
+    /// A rounded export reports the rotation check's figures beside the solver's, which stay as
+    /// the solver gave them.
+    #[test]
+    fn a_rounded_outline_reports_the_rotation_check() {
+        let s = spec(PartParams {
+            round_corners: true,
+            ..PartParams::default()
+        });
+        let a = analyse(s.clone());
+        assert_eq!(a.outline.rounded_to, Some(2.0));
+        assert!(a.validation.figures.corners.applied);
+        assert_eq!(a.reported.source, FigureSource::RotationCheck);
+        assert_eq!(a.reported.errors, a.validation.rotation.error_figures());
+        let solver = profile::solve(&s.design, &s.solver);
+        assert_eq!(a.profile.summary.errors, solver.summary.errors);
+        assert_ne!(a.reported.errors, a.profile.summary.errors);
+    }
+
+    /// An outline no disc of the bend radius fits in stays sharp, with an error finding in its
+    /// place among the findings.
+    #[test]
+    fn an_outline_that_cannot_be_rounded_stays_sharp() {
+        let a = analyse(spec(PartParams {
+            round_corners: true,
+            cable_min_bend_radius: 60.0,
+            ..PartParams::default()
+        }));
+        assert_eq!(a.outline.rounded_to, None);
+        assert_eq!(a.reported.source, FigureSource::StepRecord);
+        let errors: Vec<_> = a.validation.at_least(Severity::Error).collect();
+        assert!(
+            errors
+                .iter()
+                .any(|f| f.check == Check::Corners && f.message.contains("cannot be rounded")),
+            "{errors:#?}"
+        );
+        let severities: Vec<_> = a.validation.findings().iter().map(|f| f.severity).collect();
+        assert!(
+            severities.windows(2).all(|w| w[0] >= w[1]),
+            "{severities:?}"
+        );
+    }
+}

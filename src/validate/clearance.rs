@@ -8,6 +8,10 @@
 //! the smaller of (a) the distance from the two end positions of the pin to the polygon and
 //! (b) the radial gap |ρ − |p|| over the polygon clipped to the sector, whose extremes sit at
 //! the clipped edges' ends or at their points nearest to O.
+//!
+//! Takes the exported polygon, the profile (pins and joint range) and the `Limits`; gives one
+//! `PinClearance` per pin (its figures, and its finding through `PinClearance::finding`). Layout:
+//! `check`, then the distance helpers (`closest`, the wedge clipping, the arc crossings).
 
 use super::rotation::Pin;
 use super::{Check, Finding, Location, Severity, as_degrees};

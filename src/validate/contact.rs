@@ -3,6 +3,10 @@
 //! parts, C and A to their arcs). The method's error figures assume exactly this.
 //!
 //! Consecutive angles with the same fault make one finding (first angle, last angle, count).
+//!
+//! Takes the exported polygon and the rotation sweep laid on it; gives `ContactCheck`: the
+//! findings and the number of checked angles with a fault. Layout: `faults` of one angle's lay,
+//! `check` grouping them into runs, `finding` wording a run.
 
 use super::rotation::{Lay, Pin, Sweep};
 use super::{Check, Finding, Location, Severity};

@@ -4,6 +4,10 @@
 //! convex and simple. So the check measures the turning angle at every vertex; only when that
 //! test fails does it search for self-intersections edge against edge (O(n²), which a failing
 //! outline can afford), so that a concave but simple outline is told apart from a crossing one.
+//!
+//! Takes the exported polygon; gives `ShapeCheck`: convex or not, the smallest and largest turn
+//! and the findings (concave runs, crossing edges). Layout: `turns`, `check`, then the two
+//! searches a failing outline gets (`concave_runs`, `crossings`).
 
 use super::{Check, Finding, Location, Severity};
 use crate::geom::{Point2, cross};

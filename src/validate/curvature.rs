@@ -14,6 +14,10 @@
 //!
 //! The chain C … B … A is measured as one, and the vertices within h of B form their own region:
 //! there the estimate mixes both arcs and shows the corner at B, if there is one.
+//!
+//! Takes the exported polygon and the `Limits` (bend radius, `curvature_span`); gives
+//! `CurvatureCheck`: the smallest radius per region (`Curvature`) and the findings. Layout: the
+//! figures, the circumradius helpers, `check`, `finding`.
 
 use super::{Check, Finding, Limits, Location, Severity};
 use crate::geom::{Point2, cross, dist};

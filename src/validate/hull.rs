@@ -4,6 +4,10 @@
 //! A taut cable wrapped over a body touches only its convex hull, so the rotation check works on
 //! the hull (for a convex outline the two are the same polygon, up to collinear vertices). The
 //! hull stays in the body frame; the pins are rotated instead, one rotation per angle.
+//!
+//! Takes the polygon's vertices; gives `Hull` (its points, which input vertex each is, prefix
+//! sums of the chain length) with `chain`, `walk` and the tangent searches. Used by the
+//! rotation check only.
 
 use crate::geom::{Point2, cross, dist};
 

@@ -17,8 +17,8 @@
 //! - `corners` (`corners.rs`): corners tighter than the cable's bend radius where the cable
 //!   touches them, and the true error of the outline rounded to that radius.
 //!
-//! Layout: this file holds the findings (`Finding`, `Severity`, `Check`, `Location`), the
-//! `Limits` they are measured against, the `Validation` that keeps them in order (`push`, the one
+//! Layout: `finding.rs` holds the findings (`Finding`, `Severity`, `Check`, `Location`); this
+//! file the `Limits` they are measured against, the `Validation` that keeps them in order (`push`, the one
 //! way findings are added) and the entry points: `run` for any outline, `run_sharp` for a sharp
 //! outline whose rounding (`round_to_bend`) the caller made once, `run_rounded` for an outline
 //! rounded from a sharp one. `reported.rs` picks the error figures a design reports (the step
@@ -30,6 +30,7 @@ mod contact;
 mod convexity;
 mod corners;
 mod curvature;
+mod finding;
 mod hull;
 mod reported;
 pub(crate) mod rotation;
@@ -37,141 +38,16 @@ pub(crate) mod rotation;
 pub use clearance::PinClearance;
 pub use corners::{CORNER_DEPTH, Corner, CornerFigures, round_to_bend};
 pub use curvature::{Curvature, Region};
+pub use finding::{Check, Finding, Location, Severity};
 pub use reported::{FigureSource, Reported};
 pub use rotation::{CablePath, CurvePoint, Pin, RotationCheck, cable_path};
 
 use crate::design::PartParams;
 use crate::geom::Point2;
 use crate::profile::Profile;
-use crate::profile::outline::{Outline, Part, Polyline};
+use crate::profile::outline::{Outline, Polyline};
 use crate::profile::rounding::{Rounded, RoundingError};
 use serde::{Serialize, Serializer};
-use std::cmp::Reverse;
-
-/// How bad a finding is.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Severity {
-    Info,
-    Warning,
-    Error,
-}
-
-/// Which check made a finding; findings of one severity are listed in this order (the order the
-/// checks run in).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Check {
-    Solver,
-    Convexity,
-    Rotation,
-    Contact,
-    PinClearance,
-    Curvature,
-    Corners,
-    /// The manufacturable part could not be made from the outline (added by the pipeline).
-    Part,
-}
-
-impl Check {
-    pub fn name(self) -> &'static str {
-        match self {
-            Check::Solver => "solver",
-            Check::Convexity => "convexity",
-            Check::Rotation => "rotation",
-            Check::Contact => "contact",
-            Check::PinClearance => "pin_clearance",
-            Check::Curvature => "curvature",
-            Check::Corners => "corners",
-            Check::Part => "part",
-        }
-    }
-}
-
-/// Where a finding is; every field is optional.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
-pub struct Location {
-    /// Solver step n.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub step: Option<usize>,
-    /// Joint angle (radians; degrees in JSON).
-    #[serde(
-        rename = "angle_deg",
-        skip_serializing_if = "Option::is_none",
-        serialize_with = "opt_degrees"
-    )]
-    pub angle: Option<f64>,
-    /// Index of the vertex in the exported polygon (0 = C, counter-clockwise).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub vertex: Option<usize>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub part: Option<Part>,
-    /// Body-frame point (mm).
-    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "opt_point")]
-    pub point: Option<Point2>,
-}
-
-impl Location {
-    pub fn at_step(step: usize) -> Self {
-        Location {
-            step: Some(step),
-            ..Location::default()
-        }
-    }
-
-    pub fn at_angle(angle: f64) -> Self {
-        Location {
-            angle: Some(angle),
-            ..Location::default()
-        }
-    }
-
-    pub fn at_vertex(vertex: usize, part: Part, point: Point2) -> Self {
-        Location {
-            vertex: Some(vertex),
-            part: Some(part),
-            point: Some(point),
-            ..Location::default()
-        }
-    }
-
-    /// The location in words for messages and drawings ("step 12, 2.400°, Arc AB vertex 102").
-    pub fn describe(&self) -> String {
-        let mut words = Vec::new();
-        if let Some(n) = self.step {
-            words.push(format!("step {n}"));
-        }
-        if let Some(a) = self.angle {
-            words.push(format!("{:.3}°", norm_zero(a.to_degrees())));
-        }
-        match (self.part, self.vertex) {
-            (Some(part), Some(v)) => words.push(format!("{} vertex {v}", part.name())),
-            (Some(part), None) => words.push(part.name().to_string()),
-            (None, Some(v)) => words.push(format!("vertex {v}")),
-            (None, None) => {}
-        }
-        if let Some(p) = self.point {
-            words.push(format!("({:.3}, {:.3})", norm_zero(p.x), norm_zero(p.y)));
-        }
-        words.join(", ")
-    }
-}
-
-/// One finding of one check.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Finding {
-    pub check: Check,
-    pub severity: Severity,
-    pub message: String,
-    pub location: Location,
-}
-
-impl Finding {
-    /// Where the finding is listed: by severity (errors first), then by check.
-    fn rank(&self) -> (Reverse<Severity>, Check) {
-        (Reverse(self.severity), self.check)
-    }
-}
 
 /// What the checks are measured against (mm).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -445,7 +321,7 @@ fn opt_point<S: Serializer>(v: &Option<Point2>, s: S) -> Result<S::Ok, S::Error>
 mod tests {
     use super::*;
     use crate::design::{Design, SolverOptions};
-    use crate::profile::outline::{CircularArc, Piece, Shape};
+    use crate::profile::outline::{CircularArc, Part, Piece, Shape};
     use crate::profile::{self, outline};
 
     /// A hand-made outline: quarter-circle Arc BC of radius 30, Arc AB given, Line DA, Arc CD.

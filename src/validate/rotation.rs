@@ -9,6 +9,11 @@
 //! The hull is built once in the body frame and the pins are rotated the other way; the tangent
 //! points are walked on from the previous angle and the chain length comes from prefix sums, so
 //! the sweep costs O(angles + vertices).
+//!
+//! Gives the `Sweep` (the cable's lay at every checked angle, which the contact and corner
+//! checks read), the `RotationCheck` made from it (true error curve, peak, agreement with the
+//! running e_t, pin swing, and `error_figures`), its findings, and `cable_path` for drawings.
+//! Layout: the public figures, the sweep, the check and its findings, then `cable_path`.
 
 use super::hull::Hull;
 use super::{Check, Finding, Location, Severity, as_degrees};
