@@ -4,6 +4,10 @@
 //! convex and simple. So the check measures the turning angle at every vertex; only when that
 //! test fails does it search for self-intersections edge against edge (O(n²), which a failing
 //! outline can afford), so that a concave but simple outline is told apart from a crossing one.
+//!
+//! Takes the exported polygon; gives `ShapeCheck`: convex or not, the smallest and largest turn
+//! and the findings (concave runs, crossing edges). Layout: `turns`, `check`, then the two
+//! searches a failing outline gets (`concave_runs`, `crossings`).
 
 use super::{Check, Finding, Location, Severity};
 use crate::geom::{Point2, cross};
@@ -12,10 +16,10 @@ use std::f64::consts::{PI, TAU};
 
 /// A turn to the right by less than this (radians) counts as straight: the solver's convexity
 /// bound makes three Arc AB points collinear, up to rounding of ~1e-13.
-pub const TURN_TOLERANCE: f64 = 1e-9;
+pub(crate) const TURN_TOLERANCE: f64 = 1e-9;
 
 /// Edges shorter than this (mm) are degenerate.
-pub const MIN_EDGE: f64 = 1e-9;
+pub(crate) const MIN_EDGE: f64 = 1e-9;
 
 /// At most this many intersecting edge pairs are listed one by one.
 const MAX_LISTED_CROSSINGS: usize = 20;
