@@ -259,11 +259,18 @@ fn render_stl(a: &Analysis) -> Result<Vec<u8>, RenderError> {
 
 fn render_svg(a: &Analysis) -> std::io::Result<Vec<u8>> {
     let mut bytes = Vec::new();
+    let poly = a.outline.polyline(a.validation.limits.chord_tolerance);
+    let design = &a.profile.design;
+    let cables = export::svg::routing_angles(design.range).map(|angle| export::svg::CableAt {
+        angle,
+        path: validate::cable_path(&poly, design, angle),
+    });
     let input = export::svg::DrawingInput {
         name: &a.spec.name,
         profile: &a.profile,
         outline: &a.outline,
         validation: &a.validation,
+        cables: &cables,
         upper_pulley_radius: a.spec.upper_pulley_radius,
         methods: Some(&a.methods),
     };

@@ -3,6 +3,8 @@
 //! Takes and gives millimetres and radians. `Point2` and `Vec2` are different types
 //! (point − point = vector; there is no point + point), as in kurbo. No I/O here.
 
+pub mod format;
+
 /// A position in the plane (mm).
 pub type Point2 = nalgebra::Point2<f64>;
 /// A displacement in the plane (mm).

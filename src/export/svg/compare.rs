@@ -2,17 +2,17 @@
 //! outlines over each other, their true error curves (rotation check) on one axis with E1
 //! marked, and which method to use. Serialiser only: the numbers come from `compare`.
 
-use super::{
-    Axes, Rect, TickLabels, View, dot, fixed, line, pad, path, polyline_d, rect, signed, text, wrap,
-};
+use super::plot::{Axes, TickLabels};
+use super::view::{Rect, View, bounds, dot, line, pad, path, polyline_d, rect, text, wrap};
 use crate::compare::{Comparison, MethodRun};
 use crate::design::{Design, Method};
 use crate::geom::Point2;
+use crate::geom::format::{fixed_text, signed};
 use ::svg::Node;
 use ::svg::node::element::Group;
 
 /// The whole panel, below the main error plot.
-pub(super) const PANEL: Rect = Rect {
+const PANEL: Rect = Rect {
     x: 232.0,
     y: 92.0,
     w: 171.0,
@@ -67,7 +67,7 @@ fn profiles(m: &Comparison, design: &Design) -> Group {
         design.e,
         Point2::origin(),
     ]);
-    let (min, max) = pad(super::bounds(all), 3.0);
+    let (min, max) = pad(bounds(all), 3.0);
     let view = View::fit(min, max, PROFILES, &[]);
     g.append(rect(PROFILES, "box"));
     let o = view.map(Point2::origin());
@@ -150,7 +150,10 @@ fn legend(g: &mut Group, m: &Comparison) {
     let rows = [
         (class_of(Method::Paper), run_label(&m.paper)),
         (class_of(Method::Envelope), run_label(&m.envelope)),
-        ("cmp-e1", format!("E1 = {} mm (forced)", fixed(m.e1, 4))),
+        (
+            "cmp-e1",
+            format!("E1 = {} mm (forced)", fixed_text(m.e1, 4)),
+        ),
     ];
     let (lx, ly) = (CURVES.x + 2.0, CURVES.y + 3.0);
     let mut bg = rect(

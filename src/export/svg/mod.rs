@@ -1,0 +1,217 @@
+//! drawing.svg: the annotated drawing of one design on an A3 sheet (`templates/sheet.svg`).
+//!
+//! Takes a `DrawingInput`: the profile, its closed outline, its validation and the cable laid
+//! on that outline at the routing angles; gives an SVG in millimetres (width and height in mm,
+//! viewBox in mm, 1 user unit = 1 mm on paper). The sheet shows:
+//! - the profile at a standard scale with its four parts told apart by colour and line style
+//!   and labelled, the points O, A, B, C, D and the pins E, F, the cable at θ = 0 and the key
+//!   dimensions (l_OC, r at B, |OA|, pin coordinates);
+//! - the cable routing at 0°, 45° and 90° of joint rotation (or 0, Θ/2, Θ), as the validator's
+//!   rotation check lays it on the outline as exported;
+//! - e_n and the running e_t against the joint angle with e_peak marked (the paper's Fig. 14),
+//!   and the rotation check's true length error over it;
+//! - the parameter table, the predicted upper-joint coupling angle and the validation summary;
+//! - both methods on the same pins, when given.
+//!
+//! Serialiser only: the geometry comes from `profile`, `outline` and `validate` through the
+//! input; this module maps it to the sheet. Deterministic: every number has a fixed number of
+//! decimals (`geom::format`), −0 is printed as 0, nothing depends on time or environment.
+//!
+//! Layout: this file takes the input and puts the panels on the page; `sheet` fills the
+//! template's fields; `view` maps the model to the sheet and holds the small SVG builders every
+//! panel uses; then one file per panel: `profile_view` (the main view), `routing` (the three
+//! routing cells), `plot` (the error plot and its axes), `table` (parameter table and
+//! findings) and `compare` (both methods).
+
+mod compare;
+mod plot;
+mod profile_view;
+mod routing;
+mod sheet;
+mod table;
+mod view;
+
+pub use routing::routing_angles;
+
+use crate::compare::Comparison;
+use crate::profile::Profile;
+use crate::profile::outline::Outline;
+use crate::validate::{CablePath, Severity, Validation};
+use ::svg::node::element::Group;
+use std::io::{self, Write};
+
+/// The cable at one joint angle, as the validator lays it on the exported outline
+/// (`validate::cable_path`); `None` when a pin is inside the pulley or the cable misses it.
+#[derive(Clone, Debug)]
+pub struct CableAt {
+    /// Joint angle θ (radians).
+    pub angle: f64,
+    pub path: Option<CablePath>,
+}
+
+/// Everything the drawing shows.
+#[derive(Clone, Copy, Debug)]
+pub struct DrawingInput<'a> {
+    /// Design name for the title block.
+    pub name: &'a str,
+    pub profile: &'a Profile,
+    pub outline: &'a Outline,
+    pub validation: &'a Validation,
+    /// The cable on `outline`'s polyline at the validation's chord tolerance, at the angles of
+    /// `routing_angles` (θ = 0 first): the main view draws the one at θ = 0, the routing
+    /// panel one cell per angle.
+    pub cables: &'a [CableAt],
+    /// Radius of the upper joint's pulley (mm) for the predicted coupling angle (15 by default).
+    pub upper_pulley_radius: f64,
+    /// Both methods on the same pins, for the comparison panel (left out when `None`).
+    pub methods: Option<&'a Comparison>,
+}
+
+/// Writes the drawing as SVG.
+pub fn write(drawing: &DrawingInput, mut w: impl Write) -> io::Result<()> {
+    w.write_all(render(drawing).as_bytes())
+}
+
+/// The drawing as an SVG document.
+pub fn render(drawing: &DrawingInput) -> String {
+    let poly = drawing
+        .outline
+        .polyline(drawing.validation.limits.chord_tolerance);
+    let main = profile_view::main_view(drawing, &poly);
+    let design = &drawing.profile.design;
+    let methods = drawing
+        .methods
+        .map(|m| compare::panel(m, design, design.range.to_degrees()));
+    let content: Vec<String> = [
+        main.group,
+        routing::routing_views(drawing, &poly),
+        plot::error_plot(drawing),
+        table::parameter_table(drawing),
+        table::findings_panel(drawing.validation),
+    ]
+    .into_iter()
+    .chain(methods)
+    .collect::<Vec<Group>>()
+    .iter()
+    .map(|g| g.to_string())
+    .collect();
+    let status = if drawing.validation.passed() {
+        "PASSED".to_string()
+    } else {
+        format!(
+            "FAILED: {} error(s)",
+            drawing.validation.count(Severity::Error)
+        )
+    };
+    sheet::page(
+        drawing.name,
+        &main.scale_label,
+        &status,
+        &content.join("\n"),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::design::{Design, SolverOptions};
+    use crate::profile::{self, outline};
+    use crate::validate::{self, Limits};
+
+    fn drawing_of(design: &Design, steps: usize) -> String {
+        drawing_with(design, steps, false)
+    }
+
+    /// The drawing of `design` at N = `steps`, with the panel of both methods when asked.
+    fn drawing_with(design: &Design, steps: usize, both_methods: bool) -> String {
+        let options = SolverOptions {
+            steps,
+            ..SolverOptions::default()
+        };
+        let p = profile::solve(design, &options);
+        let o = outline::close(&p);
+        let v = validate::run(&p, &o, &Limits::default());
+        let m = both_methods.then(|| crate::compare::compare(design, &options, 0.005));
+        let poly = o.polyline(v.limits.chord_tolerance);
+        let cables = routing_angles(design.range).map(|angle| CableAt {
+            angle,
+            path: validate::cable_path(&poly, design, angle),
+        });
+        let input = DrawingInput {
+            name: "optimal",
+            profile: &p,
+            outline: &o,
+            validation: &v,
+            cables: &cables,
+            upper_pulley_radius: 15.0,
+            methods: m.as_ref(),
+        };
+        let mut out = Vec::new();
+        write(&input, &mut out).expect("writes to memory");
+        String::from_utf8(out).expect("utf-8")
+    }
+
+    #[test]
+    fn drawing_is_complete_and_deterministic() {
+        let a = drawing_of(&Design::paper_optimum(), 90);
+        let b = drawing_of(&Design::paper_optimum(), 90);
+        assert_eq!(a, b);
+        assert!(a.starts_with("<?xml"));
+        assert!(a.contains(r#"width="420mm" height="297mm" viewBox="0 0 420 297""#));
+        assert!(!a.contains("{{"), "unfilled template field");
+        for label in [
+            "Arc BC (predefined)",
+            "Arc AB",
+            "(synthesised)",
+            "Line DA",
+            "Arc CD (R 36.000)",
+            "l_OC = 36.000",
+            "r_B = 27.900",
+            "|OA| = 14.895",
+            "(\u{2212}45.000, 2.000)",
+            "(36.000, \u{2212}20.000)",
+            "e_peak = +0.1369 mm at 90.00°",
+            "θ = 45.0°",
+            "Validation PASSED",
+            "predicted coupling",
+        ] {
+            assert!(a.contains(label), "missing {label}");
+        }
+        // Arc CD is a true arc on the sheet.
+        assert!(
+            a.contains(" A72.000 72.000 0 0 0 "),
+            "no arc of radius 36 at 2:1"
+        );
+        assert!(!a.contains("-0.000"));
+    }
+
+    #[test]
+    fn both_methods_panel() {
+        let s = drawing_with(&Design::paper_optimum(), 90, true);
+        for label in [
+            "Both methods on the same pins",
+            "paper: e_peak +0.1369 mm",
+            "envelope: e_peak +0.0840 mm",
+            "E1 = 0.0835 mm (forced)",
+            "Use: the envelope method leaves",
+            r#"class="cmp-paper""#,
+            r#"class="cmp-envelope""#,
+            r#"class="corner-flag""#,
+        ] {
+            assert!(s.contains(label), "missing {label}");
+        }
+    }
+
+    #[test]
+    fn unsatisfied_design_still_draws() {
+        let s = drawing_of(
+            &Design {
+                dc: -0.2,
+                ..Design::paper_optimum()
+            },
+            90,
+        );
+        assert!(s.contains("Validation FAILED"));
+        assert!(s.contains("unsatisfied at step 1"));
+    }
+}

@@ -1,0 +1,216 @@
+//! The parameter table and the findings panel of the drawing.
+//!
+//! Takes the drawing input (the table: design, solver switches, error figures, the rotation
+//! check's agreement and the coupling angles) and the validation (the panel: verdict and
+//! findings, wrapped); gives one group each. Layout: the table's box and its two columns of
+//! rows, the table; the panel's box, the panel and one finding.
+
+use super::DrawingInput;
+use super::view::{Rect, line, text, wrap};
+use crate::geom::Point2;
+use crate::geom::format::{fixed_text, signed};
+use crate::validate::{Finding, Severity, Validation};
+use ::svg::Node;
+use ::svg::node::element::Group;
+
+const TABLE: Rect = Rect {
+    x: 232.0,
+    y: 153.0,
+    w: 171.0,
+    h: 0.0,
+};
+
+/// One row of the parameter table: name and value.
+type Row = (&'static str, String);
+
+/// The design and the solver's switches.
+fn design_rows(drawing: &DrawingInput) -> Vec<Row> {
+    let p = drawing.profile;
+    let d = &p.design;
+    let k = drawing.outline.corners();
+    let mm = |v: f64| format!("{} mm", fixed_text(v, 3));
+    let point = |v: Point2| format!("({}, {}) mm", fixed_text(v.x, 3), fixed_text(v.y, 3));
+    let o = &p.options;
+    vec![
+        (
+            "joint range Θ",
+            format!("{}°", fixed_text(d.range.to_degrees(), 3)),
+        ),
+        (
+            "steps N (Δθ)",
+            format!(
+                "{} ({}°)",
+                o.steps,
+                fixed_text(p.step_angle().to_degrees(), 4)
+            ),
+        ),
+        ("joint pulley r1", mm(d.r1)),
+        ("pin F (Fx, Fy)", point(d.f)),
+        ("pin E (Ex, Ey)", point(d.e)),
+        ("l_OC", mm(d.l_oc)),
+        ("dc", format!("{} mm/°", fixed_text(d.dc, 4))),
+        ("r at B", mm(k.b.coords.norm())),
+        ("|OA|", mm(k.a.coords.norm())),
+        (
+            "method",
+            format!(
+                "{:?}, first point {:?}, {:?}",
+                o.method, o.first_convexity_point, o.unsolvable
+            )
+            .to_lowercase(),
+        ),
+    ]
+}
+
+/// The outcome: status, error figures, the check's agreement and the coupling angles.
+fn figure_rows(drawing: &DrawingInput) -> Vec<Row> {
+    let p = drawing.profile;
+    let rotation = &drawing.validation.rotation;
+    let errors = &p.summary.errors;
+    let (lower, upper, free) = p.bound_counts();
+    let status = match p.summary.failure {
+        None => "satisfied".to_string(),
+        Some(f) => format!("unsatisfied at step {} ({:?})", f.step, f.reason).to_lowercase(),
+    };
+    let up = drawing.upper_pulley_radius;
+    let uncompensated = p.design.r1 * p.design.range;
+    let degrees = |length: f64, decimals| fixed_text((length / up).to_degrees(), decimals);
+    // The paper's method on its own outline reports its step record; otherwise the figures
+    // are the rotation check's and the step record is a prediction (pipeline::analyse).
+    let own_record = p.record_describes(drawing.outline);
+    let (peak_is, record_is) = if own_record {
+        ("e_peak (method)", "check vs running e_t")
+    } else {
+        ("e_peak (rotation check)", "check vs predicted e_t")
+    };
+    vec![
+        ("status", status),
+        (
+            "steps on b_l / upper / free",
+            format!("{lower} / {upper} / {free}"),
+        ),
+        (peak_is, format!("{} mm", signed(errors.e_peak, 4))),
+        (
+            "e_max (eq. 21 figure)",
+            format!("{} mm", signed(errors.e_max_eq21, 4)),
+        ),
+        (
+            "true peak (rotation check)",
+            format!(
+                "{} mm at {}°",
+                signed(rotation.peak.error, 4),
+                fixed_text(rotation.peak.angle.to_degrees(), 2)
+            ),
+        ),
+        (record_is, format!("≤ {:.1e} mm", rotation.max_disagreement)),
+        (
+            "uncompensated r1·Θ",
+            format!("{} mm", fixed_text(uncompensated, 3)),
+        ),
+        ("upper pulley radius", format!("{} mm", fixed_text(up, 3))),
+        (
+            "predicted coupling",
+            format!(
+                "{}° (true {}°)",
+                degrees(errors.e_peak, 3),
+                degrees(rotation.peak.error, 3)
+            ),
+        ),
+        (
+            "circular pulley coupling",
+            format!("{}°", degrees(uncompensated, 2)),
+        ),
+    ]
+}
+
+/// The two columns of the parameter table (design, figures) and the note on coupling angles.
+pub(super) fn parameter_table(drawing: &DrawingInput) -> Group {
+    let mut g = Group::new().set("id", "parameters");
+    g.append(text(TABLE.x, TABLE.y - 4.0, "Parameters and figures").set("class", "h2"));
+    let col = TABLE.w / 2.0;
+    let columns = [design_rows(drawing), figure_rows(drawing)];
+    for (side, rows) in columns.iter().enumerate() {
+        let x = TABLE.x + side as f64 * col;
+        for (k, (name, value)) in rows.iter().enumerate() {
+            let y = TABLE.y + 3.6 * k as f64 + 1.0;
+            g.append(text(x, y, *name).set("class", "small"));
+            let value = text(x + col - 3.0, y, value.as_str());
+            g.append(value.set("class", "small mono").set("text-anchor", "end"));
+            g.append(line((x, y + 1.0), (x + col - 3.0, y + 1.0), "rule"));
+        }
+    }
+    let rows = columns.iter().map(Vec::len).max().unwrap_or(0) as f64;
+    g.append(
+        text(
+            TABLE.x,
+            TABLE.y + 3.6 * rows + 2.0,
+            "coupling angle = length error / upper pulley radius; the paper measured 0.67° \
+             (noncircular) and 77.74° (circular).",
+        )
+        .set("class", "tiny"),
+    );
+    g
+}
+
+const FINDINGS: Rect = Rect {
+    x: 232.0,
+    y: 203.0,
+    w: 171.0,
+    h: 52.0,
+};
+
+/// The validation verdict and as many findings as fit, errors first, with a count of the rest.
+pub(super) fn findings_panel(v: &Validation) -> Group {
+    let mut g = Group::new().set("id", "validation");
+    let (e, w, i) = (
+        v.count(Severity::Error),
+        v.count(Severity::Warning),
+        v.count(Severity::Info),
+    );
+    let (class, verdict) = if v.passed() {
+        ("h2 t-pass", "PASSED")
+    } else {
+        ("h2 t-error", "FAILED")
+    };
+    let heading = format!("Validation {verdict}: {e} error(s), {w} warning(s), {i} note(s)");
+    g.append(text(FINDINGS.x, FINDINGS.y - 4.0, heading).set("class", class));
+    // Errors come first (the findings are sorted); one line stays free for "… more".
+    let line_height = 2.5;
+    let room = (FINDINGS.h / line_height).floor() as usize - 1;
+    let mut used = 0;
+    let mut shown = 0;
+    for finding in &v.findings {
+        let lines = finding_lines(finding);
+        if used + lines.len() > room {
+            break;
+        }
+        let y = FINDINGS.y + line_height * used as f64;
+        finding_text(&mut g, finding.severity, &lines, y, line_height);
+        used += lines.len();
+        shown += 1;
+    }
+    if shown < v.findings.len() {
+        let more = format!("… {} more finding(s) not shown", v.findings.len() - shown);
+        let y = FINDINGS.y + line_height * used as f64;
+        g.append(text(FINDINGS.x + 12.0, y, more).set("class", "tiny"));
+    }
+    g
+}
+
+/// One finding: its severity tag, then its wrapped lines.
+fn finding_text(g: &mut Group, severity: Severity, lines: &[String], y: f64, step: f64) {
+    let (tag_class, tag) = match severity {
+        Severity::Error => ("tiny t-error", "ERROR"),
+        Severity::Warning => ("tiny t-warning", "WARNING"),
+        Severity::Info => ("tiny t-info", "note"),
+    };
+    g.append(text(FINDINGS.x, y, tag).set("class", tag_class));
+    for (k, l) in lines.iter().enumerate() {
+        let t = text(FINDINGS.x + 12.0, y + step * k as f64, l.as_str());
+        g.append(t.set("class", "tiny"));
+    }
+}
+
+fn finding_lines(f: &Finding) -> Vec<String> {
+    wrap(&format!("{}: {}", f.check.name(), f.message), 150)
+}
