@@ -4,8 +4,9 @@
 //! A plain `main` rather than criterion: one run is a third of a second, and what matters is
 //! the whole pipeline's wall time, per stage, best and median of a few runs.
 
+use pulleygen::export::search::csv as table;
 use pulleygen::export::write_atomic;
-use pulleygen::search::{self, stage, table};
+use pulleygen::search::{self, stage};
 use std::path::Path;
 use std::time::{Duration, Instant};
 

@@ -12,6 +12,8 @@ use crate::profile::{self, Profile};
 use crate::spec::Spec;
 use crate::validate::{self, Check, CornerFigures, Finding, Limits, Severity, Validation};
 
+pub use crate::export::outputs::{Format, Rendered};
+
 /// A solved and checked spec.
 #[derive(Clone, Debug)]
 pub struct Analysis {
@@ -151,43 +153,6 @@ fn make_part(outline: &Outline, spec: &Spec, validation: &mut Validation) -> Opt
             None
         }
     }
-}
-
-/// The output kinds `build` can write.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Format {
-    Dxf,
-    Stl,
-    Svg,
-    Json,
-}
-
-impl Format {
-    pub const ALL: [Format; 4] = [Format::Dxf, Format::Stl, Format::Svg, Format::Json];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Format::Dxf => "dxf",
-            Format::Stl => "stl",
-            Format::Svg => "svg",
-            Format::Json => "json",
-        }
-    }
-
-    /// The file name this format gets for a design called `name`.
-    pub fn file_name(self, name: &str) -> String {
-        match self {
-            Format::Json => "report.json".into(),
-            other => format!("{name}.{}", other.name()),
-        }
-    }
-}
-
-/// One rendered output: file name (inside `DIR/<name>/`) and bytes.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Rendered {
-    pub file_name: String,
-    pub bytes: Vec<u8>,
 }
 
 #[derive(Debug, thiserror::Error)]

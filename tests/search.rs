@@ -2,8 +2,9 @@
 //! section 3.1 (ALGORITHM.md "Reference figures"), gives the same bytes with one thread and
 //! with all, and goes past the grid (refinement, Pareto front).
 
+use pulleygen::export::search::csv as table;
 use pulleygen::search::{
-    self, Keep, Metric, Param, ParamSet, SearchSpec, StageResult, pareto, refine, stage, table,
+    self, Keep, Metric, Param, ParamSet, SearchSpec, StageResult, pareto, refine, stage,
 };
 use pulleygen::spec::{self, emit};
 use std::path::{Path, PathBuf};

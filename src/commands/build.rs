@@ -1,10 +1,11 @@
-//! `pulleygen build SPEC [-o DIR] [--format …] [--allow-invalid]`: every output rendered in
-//! memory first, then each file written atomically into DIR/<name>/.
+//! `pulleygen build SPEC [-o DIR] [--format …] [--allow-invalid]`: every output (the list is
+//! `export::outputs`) rendered in memory first, then each file written atomically into
+//! DIR/<name>/.
 
 use super::Outcome;
 use anyhow::Context;
-use pulleygen::export;
-use pulleygen::pipeline::{self, Format};
+use pulleygen::export::{self, outputs::Format};
+use pulleygen::pipeline;
 use pulleygen::spec;
 use std::path::Path;
 

@@ -1,16 +1,13 @@
 //! `pulleygen optimize SEARCH [-o DIR]`: the staged search; its tables, plots, summary and the
-//! best set as a pulley spec, each written atomically into DIR/<name>/.
+//! best set as a pulley spec (the list is `export::outputs`), each written atomically into
+//! DIR/<name>/, and a summary with a progress bar on stderr.
 
 use super::Outcome;
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
-use pulleygen::export;
-use pulleygen::search::plot::{self, Size};
-use pulleygen::search::report::Summary;
-use pulleygen::search::{
-    self, Evaluated, Param, ParamSet, Progress, SearchResult, SearchSpec, report, table,
-};
-use pulleygen::spec::emit;
+use pulleygen::export::{self, outputs, search::figures};
+use pulleygen::geom::format;
+use pulleygen::search::{self, Param, ParamSet, Progress, SearchResult, SearchSpec};
 use std::io::IsTerminal;
 use std::path::Path;
 use std::sync::Mutex;
@@ -22,13 +19,13 @@ pub fn run(path: &Path, output: &Path) -> anyhow::Result<Outcome> {
         current: Mutex::new(None),
     };
     let result = search::run(&spec, &bar)?;
-    let files = render(&spec, &result)?;
+    let files = outputs::search_files(&spec, &result)?;
     let dir = output.join(&spec.base.name);
     std::fs::create_dir_all(&dir)
         .with_context(|| format!("cannot create the output folder {}", dir.display()))?;
-    for (name, bytes) in &files {
-        let file = dir.join(name);
-        export::write_atomic(&file, bytes)
+    for f in &files {
+        let file = dir.join(&f.file_name);
+        export::write_atomic(&file, &f.bytes)
             .with_context(|| format!("cannot write {}", file.display()))?;
     }
     eprint!("{}", summary(&spec, &result));
@@ -38,72 +35,6 @@ pub fn run(path: &Path, output: &Path) -> anyhow::Result<Outcome> {
     } else {
         Outcome::Failure
     })
-}
-
-/// Every output file, rendered in memory.
-fn render(spec: &SearchSpec, r: &SearchResult) -> anyhow::Result<Vec<(String, Vec<u8>)>> {
-    let mut files = Vec::new();
-    for (i, (stage, stage_spec)) in r.stages.iter().zip(&spec.stages).enumerate() {
-        let n = i + 1;
-        files.push((format!("stage-{n}.csv"), table::stage_bytes(stage)));
-        for p in [Param::LOc, Param::Dc] {
-            let svg = plot::stage_error_against(stage, n, stage_spec.rank, p);
-            files.push((format!("stage-{n}-{}.svg", p.name()), svg.into_bytes()));
-        }
-    }
-    let mut json = Vec::new();
-    report::write(&Summary::of(spec, r), &mut json)?;
-    files.push(("summary.json".into(), json));
-    let last_steps = r.stages.last().map_or(spec.base.solver.steps, |s| s.steps);
-    if let Some(best) = &r.best {
-        let best_spec = search::spec_of(spec, &best.set, last_steps, "-best");
-        let comment = format!(
-            "Best set of the staged search {} (last stage, N = {}): {}",
-            spec.base.name,
-            last_steps,
-            figures(best)
-        );
-        files.push((
-            "best.yaml".into(),
-            emit::to_yaml(&best_spec, &comment).into_bytes(),
-        ));
-    }
-    if let Some(refined) = &r.refinement {
-        let s = search::spec_of(spec, &refined.best.set, refined.steps, "-refined");
-        let comment = format!(
-            "Nelder–Mead refinement of the staged search {} (N = {}): {}\n|{}| {:.6} mm below the grid optimum",
-            spec.base.name,
-            refined.steps,
-            figures(&refined.best),
-            refined.metric.name(),
-            refined.improvement()
-        );
-        files.push((
-            "refined.yaml".into(),
-            emit::to_yaml(&s, &comment).into_bytes(),
-        ));
-    }
-    if let Some(front) = &r.pareto {
-        let mut csv = Vec::new();
-        table::write_pareto(front, &mut csv)?;
-        files.push(("pareto.csv".into(), csv));
-        files.push((
-            "pareto-radius.svg".into(),
-            plot::pareto_against(front, Size::BoundingRadius).into_bytes(),
-        ));
-        files.push((
-            "pareto-ey.svg".into(),
-            plot::pareto_against(front, Size::AbsEy).into_bytes(),
-        ));
-    }
-    Ok(files)
-}
-
-fn figures(e: &Evaluated) -> String {
-    format!(
-        "e_peak {:+.6} mm, e_max_eq21 {:+.6} mm",
-        e.errors.e_peak, e.errors.e_max_eq21
-    )
 }
 
 fn params(s: &ParamSet) -> String {
@@ -116,9 +47,7 @@ fn params(s: &ParamSet) -> String {
 
 /// Up to six decimals, without trailing zeros.
 fn short(v: f64) -> String {
-    let s = format!("{:.6}", if v == 0.0 { 0.0 } else { v });
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" { "0".into() } else { s.into() }
+    format::short(v, 6)
 }
 
 /// The human summary of a search.

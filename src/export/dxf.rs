@@ -8,7 +8,7 @@
 //! The crate writes the TABLE heads without handles, which R2000 readers repair (ezdxf's audit
 //! lists one fix per table); `add_table_handles` gives each head a fresh handle instead.
 
-use super::norm_zero;
+use crate::geom::format::norm_zero;
 use crate::part::{Contour, Cut, Engrave, Plates};
 use dxf::entities::{Circle, Entity, EntityType, Line, LwPolyline, Text};
 use dxf::enums::{

@@ -1,10 +1,15 @@
 //! Serialisers of finished results: each takes validated data and a writer, no geometry here.
 //!
-//! `write_atomic` puts a file in place only once it is complete (temporary file + rename), so
-//! a killed process leaves the old file or none.
+//! Layout: one module per output of `build` (`dxf` the plates, `stl` the solid, `svg` the
+//! drawing, `report` report.json), `search` for the outputs of `optimize`, and `outputs`, the
+//! list of what each command writes. `write_atomic` puts a file in place only once it is
+//! complete (temporary file + rename), so a killed process leaves the old file or none.
+//! Numbers are formatted by `geom::format` (fixed decimals, −0 as 0).
 
 pub mod dxf;
+pub mod outputs;
 pub mod report;
+pub mod search;
 pub mod stl;
 pub mod svg;
 
@@ -38,11 +43,6 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
     Ok(())
 }
 
-/// −0 becomes 0, so that outputs do not depend on the sign of a rounded zero.
-pub fn norm_zero(v: f64) -> f64 {
-    if v == 0.0 { 0.0 } else { v }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -67,11 +67,5 @@ mod tests {
         let path = dir.path().join("missing/a.txt");
         assert!(write_atomic(&path, b"x").is_err());
         assert!(!dir.path().join("missing").exists());
-    }
-
-    #[test]
-    fn negative_zero_is_normalised() {
-        assert!(norm_zero(-0.0).is_sign_positive());
-        assert_eq!(norm_zero(-1.5), -1.5);
     }
 }

@@ -3,10 +3,10 @@
 //! Takes a `Spec` and its `Profile`; gives JSON (lengths in mm, angles in degrees). Keys are
 //! stable; numbers are printed by serde_json (shortest round-trip form) with −0 normalised.
 
-use super::norm_zero;
 use crate::compare::Comparison;
 use crate::design::{FirstConvexityPoint, Method, Unsolvable};
 use crate::geom::Point2;
+use crate::geom::format::norm_zero;
 use crate::profile::{Bound, Failure, Profile};
 use crate::spec::Spec;
 use serde::Serialize;

@@ -4,8 +4,14 @@
 //! Takes a `part::Mesh` (shared vertices, outward counter-clockwise triangles) and a writer.
 //! Normals are computed from the f64 vertices; a degenerate triangle gets a zero normal. The
 //! header never starts with "solid", so readers do not take the file for ASCII STL.
+//!
+//! Written here rather than by `stl_io::write_stl`: that writer's output differs from ours in
+//! bytes 0–79 only, the header, which it fills with zeros where ours says what the file is
+//! (units, one closed solid); the count, the triangles (normal then vertices, little-endian
+//! f32) and the zero attribute bytes are the same bytes (`body_is_stl_io_s` checks it).
+//! stl_io reads the files back in the tests.
 
-use super::norm_zero;
+use crate::geom::format::norm_zero;
 use crate::part::Mesh;
 use std::io::{self, BufWriter, Write};
 
@@ -65,5 +71,31 @@ mod tests {
         read.validate().expect("closed");
         // The first face points down (−z).
         assert_eq!(read.faces[0].normal.0, [0.0, 0.0, -1.0]);
+    }
+
+    #[test]
+    fn body_is_stl_io_s() {
+        let mesh = Mesh {
+            vertices: vec![
+                Point3::new(0.0, 0.0, 0.0),
+                Point3::new(2.0, 0.0, 0.0),
+                Point3::new(0.0, 3.0, 0.0),
+                Point3::new(0.0, 0.0, 1.5),
+            ],
+            triangles: vec![[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]],
+        };
+        let mut ours = Vec::new();
+        write(&mesh, &mut ours).expect("write");
+        let read = stl_io::read_stl(&mut std::io::Cursor::new(&ours)).expect("read");
+        let triangles = read.faces.iter().map(|f| stl_io::Triangle {
+            normal: f.normal,
+            vertices: f.vertices.map(|i| read.vertices[i]),
+        });
+        let mut theirs = Vec::new();
+        stl_io::write_stl(&mut theirs, triangles).expect("write");
+        assert_eq!(theirs.len(), ours.len());
+        assert_eq!(theirs[80..], ours[80..]);
+        assert_eq!(theirs[..80], [0u8; 80]);
+        assert!(ours[..80].starts_with(HEADER.as_bytes()));
     }
 }

@@ -4,9 +4,9 @@
 //! Takes a validated `SearchSpec` (a base pulley spec plus a list of stages, `spec`); gives a
 //! `SearchResult`: every evaluated set of every stage sorted by its parameter tuple, what each
 //! stage keeps and the ranges it passes on, the best set, a continuous refinement from the best
-//! grid points (`refine`) and a Pareto front of error against size (`pareto`). Writers of the
-//! CSV tables, summary and plots are in `table`, `report` and `plot`; the library never prints
-//! and never touches files.
+//! grid points (`refine`) and a Pareto front of error against size (`pareto`). The writers of
+//! the CSV tables, summary and plots are in `export::search`; the library never prints and
+//! never touches files.
 //!
 //! Every set is evaluated on its own (rayon over sets) and results are put back in grid order,
 //! so the outputs are the same bytes whatever the number of threads.
@@ -14,12 +14,9 @@
 pub mod grid;
 pub mod nelder_mead;
 pub mod pareto;
-pub mod plot;
 pub mod refine;
-pub mod report;
 pub mod spec;
 pub mod stage;
-pub mod table;
 
 pub use grid::{Interval, ResolvedAxis};
 pub use pareto::{ParetoFront, ParetoPoint};

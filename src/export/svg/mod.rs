@@ -46,6 +46,7 @@ use std::io::{self, Write};
 pub struct CableAt {
     /// Joint angle θ (radians).
     pub angle: f64,
+    /// The cable from F over the outline to E, in the fixed frame.
     pub path: Option<CablePath>,
 }
 
@@ -54,8 +55,11 @@ pub struct CableAt {
 pub struct DrawingInput<'a> {
     /// Design name for the title block.
     pub name: &'a str,
+    /// The solved profile: design, step record and error figures.
     pub profile: &'a Profile,
+    /// The closed outline as exported.
     pub outline: &'a Outline,
+    /// The validation of `outline`: findings, rotation check and corner figures.
     pub validation: &'a Validation,
     /// The cable on `outline`'s polyline at the validation's chord tolerance, at the angles of
     /// `routing_angles` (θ = 0 first): the main view draws the one at θ = 0, the routing

@@ -1,11 +1,16 @@
-//! CSV tables of a stage and of the Pareto front: fixed formatting, rows in tuple order.
+//! stage-N.csv and pareto.csv: the table of a stage's sets and of the Pareto front, fixed
+//! formatting, rows in tuple order.
 //!
-//! Parameters print as their grid values (`-0.09`, `34.5`); error figures with nine decimals;
-//! −0 is written as 0. Rows are rendered in parallel chunks and joined in order, so the bytes
-//! do not depend on the thread count.
+//! Takes a `StageResult` or a `ParetoFront`; gives bytes or writes them to a writer.
+//! Parameters print as their grid values (`-0.09`, `34.5`); error figures with nine decimals
+//! (`geom::format::write_fixed`); −0 is written as 0. Rows are rendered in parallel chunks and
+//! joined in order, so the bytes do not depend on the thread count. Layout: the headers, the
+//! stage table (with its per-column cache of formatted grid values), the Pareto table, then
+//! the cell formats.
 
-use super::stage::{Evaluated, StageResult};
-use super::{PARAM_COUNT, Param, ParamSet, ParetoFront};
+use crate::geom::format::{norm_zero, write_fixed};
+use crate::search::stage::{Evaluated, StageResult};
+use crate::search::{PARAM_COUNT, Param, ParamSet, ParetoFront};
 use rayon::prelude::*;
 use std::fmt::Write as _;
 use std::io::{self, Write};
@@ -132,17 +137,12 @@ fn params(set: &ParamSet, s: &mut String) {
 
 /// A parameter in shortest round-trip form (−0 as 0), followed by a comma.
 fn param(v: f64, s: &mut String) {
-    let v = if v == 0.0 { 0.0 } else { v };
-    let _ = write!(s, "{v},");
+    let _ = write!(s, "{},", norm_zero(v));
 }
 
-/// Nine decimals, −0 as 0.
-pub fn fixed(v: f64, s: &mut String) {
-    let start = s.len();
-    let _ = write!(s, "{v:.9}");
-    if s[start..].bytes().all(|b| matches!(b, b'-' | b'0' | b'.')) && s[start..].starts_with('-') {
-        s.remove(start);
-    }
+/// An error figure: nine decimals, −0 as 0.
+fn fixed(v: f64, s: &mut String) {
+    write_fixed(s, v, 9);
 }
 
 #[cfg(test)]

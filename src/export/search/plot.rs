@@ -1,13 +1,17 @@
-//! SVG scatter plots of the search: |error| against a parameter for a stage's satisfied sets
-//! (the paper's Figs. 11 and 12) and the Pareto front against size.
+//! stage-N-<param>.svg and pareto-*.svg: scatter plots of the search, |error| against a
+//! parameter for a stage's satisfied sets (the paper's Figs. 11 and 12) and the Pareto front
+//! against size.
 //!
 //! Takes results; gives the SVG text (the command writes it). Dots that would land on the same
 //! half pixel are drawn once, so tens of thousands of sets give a small file; coordinates are
-//! rounded to 0.01 px, so the text is the same on every run.
+//! rounded to 0.01 px, so the text is the same on every run. Layout: the page geometry, the
+//! `Chart` a plot is made of, the two plots of the search, `render`, then the axes: linear
+//! ticks on `geom::format`'s rule (1, 2, 5 × 10^k) and the log axis' own ticks.
 
-use super::pareto::ParetoFront;
-use super::stage::StageResult;
-use super::{Metric, Param};
+use crate::geom::format::{DECADE_STEPS, decimals_for, fixed, norm_zero, tick_step};
+use crate::search::pareto::ParetoFront;
+use crate::search::stage::StageResult;
+use crate::search::{Metric, Param};
 use std::collections::BTreeSet;
 use svg::Document;
 use svg::node::element::{Circle, Group, Line, Polyline, Rectangle, Text};
@@ -258,14 +262,14 @@ fn ticks(
     sy: &dyn Fn(f64) -> f64,
     other: (f64, f64),
 ) -> Group {
-    let step = nice_step((hi - lo) / 6.0);
-    let decimals = (-step.log10().floor()).max(0.0) as usize;
+    let step = tick_step(hi - lo, 6.0, DECADE_STEPS);
+    let decimals = decimals_for(step);
     let mut g = Group::new().set("stroke", "#ddd");
     let first = (lo / step).ceil() as i64;
     let last = (hi / step).floor() as i64;
     for i in first..=last {
         let v = i as f64 * step;
-        let label = format!("{:.*}", decimals, if v == 0.0 { 0.0 } else { v });
+        let label = fixed(v, decimals);
         let (line, t) = if horizontal {
             let x = sx(v);
             (
@@ -292,7 +296,9 @@ fn ticks(
     g
 }
 
-/// Ticks at 1, 2 and 5 times the powers of ten between 10^lo and 10^hi (log axis).
+/// Ticks at 1, 2 and 5 times the powers of ten between 10^lo and 10^hi (log axis): values at
+/// the decades, not a step, so this is not `tick_step`'s rule; only 1 × 10^k when the axis
+/// spans more than four decades.
 fn log_ticks(
     lo: f64,
     hi: f64,
@@ -315,7 +321,7 @@ fn log_ticks(
             }
             let y = sy(t);
             let decimals = (-k).max(0) as usize;
-            let label = format!("{v:.decimals$}");
+            let label = fixed(v, decimals);
             g = g
                 .add(
                     Line::new()
@@ -332,19 +338,6 @@ fn log_ticks(
         }
     }
     g
-}
-
-/// 1, 2 or 5 times a power of ten, at least `raw`.
-fn nice_step(raw: f64) -> f64 {
-    if !(raw.is_finite() && raw > 0.0) {
-        return 1.0;
-    }
-    let p = 10f64.powf(raw.log10().floor());
-    [1.0, 2.0, 5.0, 10.0]
-        .iter()
-        .map(|m| m * p)
-        .find(|s| *s >= raw * (1.0 - 1e-9))
-        .unwrap_or(10.0 * p)
 }
 
 /// The data range with 4 % margin each side (a unit range around a single value).
@@ -365,23 +358,14 @@ fn padded(values: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - 0.04 * span, hi + 0.04 * span)
 }
 
+/// Rounded to 0.01 px, −0 as 0.
 fn round2(v: f64) -> f64 {
-    let r = (v * 100.0).round() / 100.0;
-    if r == 0.0 { 0.0 } else { r }
+    norm_zero((v * 100.0).round() / 100.0)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn nice_steps() {
-        assert_eq!(nice_step(0.9), 1.0);
-        assert_eq!(nice_step(1.1), 2.0);
-        assert_eq!(nice_step(0.03), 0.05);
-        assert_eq!(nice_step(3.0), 5.0);
-        assert_eq!(nice_step(6.0), 10.0);
-    }
 
     #[test]
     fn renders_dots_once_per_half_pixel() {

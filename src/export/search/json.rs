@@ -1,12 +1,17 @@
-//! `summary.json` of a search: per stage the sets, satisfied, kept, grid and ranges passed on;
-//! the best set; the refinement and the Pareto front. Data only; `write` serialises it.
+//! summary.json of a search: per stage the sets, satisfied, kept, grid and ranges passed on;
+//! the best set; the refinement and the Pareto front.
+//!
+//! Takes a `SearchSpec` and its `SearchResult`; gives `SearchSummary`, the file's shape (serde
+//! `Serialize`, one struct per JSON object, fields in file order), and `write` serialises it
+//! as pretty JSON. Layout: `PerParam` (one value per parameter), one summary per set, stage,
+//! refinement and Pareto front, then the whole `SearchSummary` and `write`.
 
-use super::grid::{Interval, ResolvedAxis};
-use super::pareto::ParetoFront;
-use super::refine::Refinement;
-use super::spec::{Keep, SearchSpec};
-use super::stage::{Evaluated, StageResult};
-use super::{Metric, PARAM_COUNT, Param, ParamSet, SearchResult};
+use crate::search::grid::{Interval, ResolvedAxis};
+use crate::search::pareto::ParetoFront;
+use crate::search::refine::Refinement;
+use crate::search::spec::{Keep, SearchSpec};
+use crate::search::stage::{Evaluated, StageResult};
+use crate::search::{Metric, PARAM_COUNT, Param, ParamSet, SearchResult};
 use serde::Serialize;
 use std::io::{self, Write};
 
@@ -202,7 +207,7 @@ impl ParetoSummary {
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Summary {
+pub struct SearchSummary {
     pub name: String,
     pub stages: Vec<StageSummary>,
     pub best: Option<SetSummary>,
@@ -210,9 +215,9 @@ pub struct Summary {
     pub pareto: Option<ParetoSummary>,
 }
 
-impl Summary {
+impl SearchSummary {
     pub fn of(spec: &SearchSpec, r: &SearchResult) -> Self {
-        Summary {
+        SearchSummary {
             name: spec.base.name.clone(),
             stages: r
                 .stages
@@ -229,7 +234,7 @@ impl Summary {
 }
 
 /// Writes the summary as pretty JSON with a final newline.
-pub fn write(summary: &Summary, out: &mut impl Write) -> io::Result<()> {
+pub fn write(summary: &SearchSummary, out: &mut impl Write) -> io::Result<()> {
     serde_json::to_writer_pretty(&mut *out, summary)?;
     out.write_all(b"\n")
 }
