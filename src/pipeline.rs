@@ -21,6 +21,8 @@ use crate::profile::{self, Profile};
 use crate::spec::Spec;
 use crate::validate::{self, Check, Finding, Limits, Location, Reported, Severity, Validation};
 
+pub use crate::export::outputs::{Format, Rendered};
+
 /// A solved and checked spec.
 #[derive(Clone, Debug)]
 pub struct Analysis {
@@ -154,43 +156,6 @@ fn make_part(outline: &Outline, spec: &Spec, validation: &mut Validation) -> Opt
     }
 }
 
-/// The output kinds `build` can write.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Format {
-    Dxf,
-    Stl,
-    Svg,
-    Json,
-}
-
-impl Format {
-    pub const ALL: [Format; 4] = [Format::Dxf, Format::Stl, Format::Svg, Format::Json];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Format::Dxf => "dxf",
-            Format::Stl => "stl",
-            Format::Svg => "svg",
-            Format::Json => "json",
-        }
-    }
-
-    /// The file name this format gets for a design called `name`.
-    pub fn file_name(self, name: &str) -> String {
-        match self {
-            Format::Json => "report.json".into(),
-            other => format!("{name}.{}", other.name()),
-        }
-    }
-}
-
-/// One rendered output: file name (inside `DIR/<name>/`) and bytes.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Rendered {
-    pub file_name: String,
-    pub bytes: Vec<u8>,
-}
-
 #[derive(Debug, thiserror::Error)]
 pub enum RenderError {
     #[error("cannot render {0}")]
@@ -260,12 +225,19 @@ fn render_stl(a: &Analysis) -> Result<Vec<u8>, RenderError> {
 
 fn render_svg(a: &Analysis) -> std::io::Result<Vec<u8>> {
     let mut bytes = Vec::new();
+    let poly = a.outline.polyline(a.validation.limits.chord_tolerance);
+    let design = &a.profile.design;
+    let cables = export::svg::routing_angles(design.range).map(|angle| export::svg::CableAt {
+        angle,
+        path: validate::cable_path(&poly, design, angle),
+    });
     let input = export::svg::DrawingInput {
         name: &a.spec.name,
         profile: &a.profile,
         errors: &a.reported.errors,
         outline: &a.outline,
         validation: &a.validation,
+        cables: &cables,
         upper_pulley_radius: a.spec.upper_pulley_radius,
         methods: Some(&a.methods),
     };

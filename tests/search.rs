@@ -4,8 +4,9 @@
 
 mod common;
 use common::assert_near;
+use pulleygen::export::search::csv as table;
 use pulleygen::search::{
-    self, Keep, Metric, Param, ParamSet, SearchSpec, StageResult, pareto, refine, stage, table,
+    self, Keep, Metric, Param, ParamSet, SearchSpec, StageResult, pareto, refine, stage,
 };
 use pulleygen::spec::{self, emit};
 use std::path::{Path, PathBuf};

@@ -14,6 +14,7 @@
 
 mod angle;
 mod arc;
+pub mod format;
 mod line;
 mod point;
 mod polygon;
