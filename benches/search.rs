@@ -1,25 +1,22 @@
-//! Wall time of the paper's three search stages (configs/paper-search.yaml) including the CSV
-//! output, in release: `cargo bench --bench search`. Target on a 2-core machine: ≤ 0.3 s.
+//! Wall time of the search configs' stages including their CSV output, in release:
+//! `cargo bench --bench search`. Targets on a 2-core machine: paper ≤ 0.3 s, envelope ≤ 3 s.
 //!
-//! A plain `main` rather than criterion: one run is a third of a second, and what matters is
-//! the whole pipeline's wall time, per stage, best and median of a few runs.
+//! A plain `main` rather than criterion: one run is a fraction of a second to a few seconds,
+//! and what matters is the whole pipeline's wall time, per stage, best and median of a few runs.
+//! A config is benched by adding one line to `CONFIGS`.
 
 use pulleygen::export::write_atomic;
 use pulleygen::search::{self, stage, table};
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-const RUNS: usize = 7;
+/// Each search config (relative to the package) and how many runs it gets.
+const CONFIGS: &[(&str, usize)] = &[
+    ("configs/paper-search.yaml", 7),
+    ("configs/envelope-search.yaml", 3),
+];
 
 fn main() {
-    let config = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/paper-search.yaml");
-    let spec = match search::spec::load(&config) {
-        Ok(s) => s,
-        Err(e) => {
-            eprintln!("search bench: {e}");
-            std::process::exit(2);
-        }
-    };
     let dir = match tempfile::tempdir() {
         Ok(d) => d,
         Err(e) => {
@@ -27,15 +24,31 @@ fn main() {
             std::process::exit(2);
         }
     };
+    for &(config, runs) in CONFIGS {
+        bench(config, runs, dir.path());
+    }
+}
+
+/// Runs every stage of `config` `runs` times and prints the times.
+fn bench(config: &str, runs: usize, dir: &Path) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(config);
+    let spec = match search::spec::load(&path) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("search bench: {e}");
+            std::process::exit(2);
+        }
+    };
     println!(
-        "paper search, {} threads, {RUNS} runs (stages include their CSV output)",
+        "{} ({config}), {} threads, {runs} runs (stages include their CSV output)",
+        spec.base.name,
         rayon::current_num_threads()
     );
     let mut totals = Vec::new();
     let mut csv_times = Vec::new();
     let mut per_stage: Vec<Vec<Duration>> = vec![Vec::new(); spec.stages.len()];
     let cpu_start = cpu_ms();
-    for _ in 0..RUNS {
+    for _ in 0..runs {
         let start = Instant::now();
         let mut csv = Duration::ZERO;
         let mut previous = None;
@@ -43,7 +56,7 @@ fn main() {
             let t = Instant::now();
             let result = stage::run_one(&spec, i, st, previous.as_ref(), &())
                 .unwrap_or_else(|e| panic!("stage {}: {e}", i + 1));
-            let file = dir.path().join(format!("stage-{}.csv", i + 1));
+            let file = dir.join(format!("stage-{}.csv", i + 1));
             let c = Instant::now();
             write_atomic(&file, &table::stage_bytes(&result))
                 .unwrap_or_else(|e| panic!("{}: {e}", file.display()));
@@ -54,7 +67,7 @@ fn main() {
         totals.push(start.elapsed());
         csv_times.push(csv);
     }
-    let cpu = cpu_ms().map(|end| (end - cpu_start.unwrap_or(end)) / RUNS as f64);
+    let cpu = cpu_ms().map(|end| (end - cpu_start.unwrap_or(end)) / runs as f64);
     for (i, times) in per_stage.iter_mut().enumerate() {
         let (best, median) = best_median(times);
         println!(
@@ -67,7 +80,8 @@ fn main() {
     }
     let (best, median) = best_median(&mut totals);
     println!(
-        "  three stages + CSV: best {:7.1} ms, median {:7.1} ms",
+        "  {} stages + CSV: best {:7.1} ms, median {:7.1} ms",
+        spec.stages.len(),
         ms(best),
         ms(median)
     );

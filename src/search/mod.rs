@@ -18,6 +18,7 @@ pub mod plot;
 mod raw;
 pub mod refine;
 pub mod report;
+pub mod screen;
 pub mod spec;
 pub mod stage;
 pub mod table;

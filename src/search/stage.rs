@@ -13,7 +13,7 @@ use crate::validate::Limits;
 use rayon::prelude::*;
 
 /// Sets evaluated between two progress reports.
-const CHUNK: usize = 256;
+pub(super) const CHUNK: usize = 256;
 
 /// Why a set is unsatisfied.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -28,6 +28,9 @@ pub enum SetFailureReason {
     /// An envelope set whose closed outline fails validation (convexity, cable contact, pins,
     /// curvature) against the base spec's part: its cable, clearance and pin diameter.
     Invalid,
+    /// An envelope set that was not evaluated in full because it cannot be among the sets the
+    /// stage keeps (`screen`); its figures are those of the rotation check at the step angles.
+    Screened,
 }
 
 impl SetFailureReason {
@@ -38,6 +41,7 @@ impl SetFailureReason {
             SetFailureReason::Unsolvable => "unsolvable",
             SetFailureReason::Geometry => "geometry",
             SetFailureReason::Invalid => "invalid",
+            SetFailureReason::Screened => "screened",
         }
     }
 }
@@ -147,7 +151,7 @@ fn evaluate_envelope(
     options: &SolverOptions,
     limits: &Limits,
 ) -> Evaluated {
-    let p = profile::solve(design, options);
+    let p = profile::envelope::solve_outline(design, options);
     let v = crate::validate::run(&p, &crate::profile::outline::close(&p), limits);
     let failure = match p.summary.failure {
         Some(f) => Some(SetFailure {
@@ -167,9 +171,13 @@ fn evaluate_envelope(
     }
 }
 
-/// Whether a set passes a stage's filters.
+/// Whether a set passes a stage's filters (a screened set never does).
 pub fn passes(filter: &Filter, e: &Evaluated) -> bool {
-    (!filter.satisfied_only || e.satisfied())
+    let screened = e
+        .failure
+        .is_some_and(|f| f.reason == SetFailureReason::Screened);
+    !screened
+        && (!filter.satisfied_only || e.satisfied())
         && filter
             .abs_below
             .iter()
@@ -233,9 +241,43 @@ pub fn run_one(
         sets.len(),
     );
     let limits = Limits::from_part(&spec.base.part);
-    let sets = evaluate_all(&sets, spec.base.design.range, &options, &limits, progress);
+    let range = spec.base.design.range;
+    let sets = match screened_keep(spec, index, stage) {
+        Some(keep) => super::screen::evaluate(
+            &sets,
+            range,
+            &options,
+            &limits,
+            &stage.filter,
+            stage.rank,
+            keep,
+            progress,
+        ),
+        None => evaluate_all(&sets, range, &options, &limits, progress),
+    };
     progress.finish();
     Ok(select(stage, axes, sets))
+}
+
+/// How many of stage `index`'s best sets later code reads, when the stage may be screened
+/// (`screen`): envelope sets only (the paper's method has no costly validation), never the
+/// Pareto front's stage (it reads every satisfied set). A `best: K` stage passes on the box of
+/// its K best; the last stage's `keep: all` is read only for the winner and the refinement's
+/// starts. `None`: evaluate every set in full.
+pub fn screened_keep(spec: &SearchSpec, index: usize, stage: &StageSpec) -> Option<usize> {
+    if spec.base.solver.method != crate::design::Method::Envelope
+        || spec.pareto.as_ref().is_some_and(|p| p.stage == index)
+    {
+        return None;
+    }
+    match stage.keep {
+        Keep::Best(0) => None,
+        Keep::Best(k) => Some(k),
+        Keep::All if index + 1 == spec.stages.len() => {
+            Some(spec.refine.map_or(1, |r| r.starts.max(1)))
+        }
+        Keep::All => None,
+    }
 }
 
 /// Filters, ranks and keeps (ALGORITHM.md: ties broken by the parameter tuple).

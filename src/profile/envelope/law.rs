@@ -17,7 +17,7 @@
 
 use super::support::{ArcPolygon, ArcSupport, Tangent, Touch};
 use crate::design::Design;
-use crate::geom::{Point2, angle_of, wrap_tau};
+use crate::geom::{Point2, angle_of, rotation_ccw, wrap_tau};
 use crate::profile::ArcBc;
 
 /// The cable lines of the law at one joint angle (fixed frame unless said).
@@ -110,13 +110,14 @@ impl Law {
 
     /// The law at joint angle `theta`, against the exported Arc BC.
     pub fn at(&self, theta: f64) -> Result<LawPoint, LawError> {
+        let turn = rotation_ccw(theta);
         let e = self
             .exported
-            .e_tangent(self.e, theta)
+            .e_tangent(self.e, theta, &turn)
             .ok_or(LawError::PinE)?;
         let low = self
             .exported
-            .f_tangent(self.f, theta)
+            .f_tangent(self.f, theta, &turn)
             .ok_or(LawError::PinF)?;
         Ok(self.point(theta, e, low))
     }
@@ -136,14 +137,19 @@ impl Law {
     fn point(&self, theta: f64, e: Tangent, low: Tangent) -> LawPoint {
         let target = e.p - self.r1;
         let design = target.max(low.p).min(self.f_norm);
-        let blocked_by = self.arc.psi_b() - (self.normal_at(design) + theta);
-        let p = if blocked_by > 0.0 { low.p } else { design };
+        let design_normal = self.normal_at(design);
+        let blocked_by = self.arc.psi_b() - (design_normal + theta);
+        let (p, phi) = if blocked_by > 0.0 {
+            (low.p, self.normal_at(low.p))
+        } else {
+            (design, design_normal)
+        };
         LawPoint {
             theta,
             e,
             low,
             p,
-            phi: self.normal_at(p),
+            phi,
             forced_by: low.p - target,
             unreachable_by: target - self.f_norm,
             blocked_by,

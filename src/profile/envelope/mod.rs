@@ -141,13 +141,93 @@ pub struct Diagnostics {
 
 /// Runs the method and keeps the step record, Arc AB and the diagnostics.
 pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
+    let (mut profile, built) = build(design, options, Record::Steps);
+    if let Some(built) = built {
+        profile.envelope = Some(built.diagnostics(design, &profile.arc_ab));
+    }
+    profile
+}
+
+/// The profile without the diagnostics (`envelope` is `None`): the step record and Arc AB,
+/// all that validation reads (`validate::run` never looks at the diagnostics), so a search
+/// that validates each set does not pay for the intervals' bisections and the curvature's
+/// continuous tangents. Every other field is the same as `solve`'s.
+pub fn solve_outline(design: &Design, options: &SolverOptions) -> Profile {
+    build(design, options, Record::Steps).0
+}
+
+/// Arc BC and Arc AB only, for a rotation check of the outline: the design law is sampled and
+/// its lines bound Arc AB exactly as in `solve`, but it is not integrated, so `steps` is empty,
+/// `summary.errors` is zero and `summary.steps_done` is 0; `summary.failure` is `solve`'s.
+/// `arc_bc` and `arc_ab` are `solve`'s, bit for bit (the integration never feeds the outline).
+pub fn solve_shape(design: &Design, options: &SolverOptions) -> Profile {
+    build(design, options, Record::None).0
+}
+
+/// Whether `build` integrates the law into the step record.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Record {
+    Steps,
+    None,
+}
+
+/// What `build` keeps for the diagnostics.
+struct Built {
+    law: Law,
+    samples: Samples,
+    bounded: chain::LineChain,
+    e_max_normal: f64,
+    n: usize,
+}
+
+impl Built {
+    fn diagnostics(&self, design: &Design, arc_ab: &[Point2]) -> Diagnostics {
+        let (law, samples, bounded) = (&self.law, &self.samples, &self.bounded);
+        Diagnostics {
+            e1: samples.e1,
+            forced: intervals(samples, law, |p| p.forced_by),
+            unreachable: intervals(samples, law, |p| p.unreachable_by),
+            blocked: intervals(samples, law, |p| p.blocked_by),
+            e_on_corner_c: intervals(samples, law, |p| on(p.e.touch, Touch::CornerC)),
+            e_on_corner_b: intervals(samples, law, |p| on(p.e.touch, Touch::CornerB)),
+            e_max_normal: self.e_max_normal,
+            psi_b: law.arc.psi_b(),
+            corners: corners(bounded),
+            min_curvature: min_curvature(law, samples, self.n),
+            lines_used: bounded
+                .lines
+                .iter()
+                .filter(|l| matches!(l.source, Source::Design(_)))
+                .count(),
+            closure_convex: closure_convex(bounded, arc_ab, design.l_oc),
+        }
+    }
+}
+
+/// The profile (diagnostics left `None`) and, when the law could be sampled, what the
+/// diagnostics are computed from.
+fn build(design: &Design, options: &SolverOptions, record: Record) -> (Profile, Option<Built>) {
     let n = options.steps.max(1);
     let arc_bc = ArcBc::new(design, n);
     let law = Law::new(design, &arc_bc);
-    let (summary, steps, samples) = match run(design, &law, n) {
+    let sampled = sample(design, &law, n).map(|mut samples| {
+        let (summary, steps) = match record {
+            Record::Steps => integrate_steps(&law, n, &mut samples),
+            Record::None => (
+                RunSummary {
+                    failure: None,
+                    errors: ErrorFigures::default(),
+                    steps_done: 0,
+                },
+                Vec::new(),
+            ),
+        };
+        (summary, steps, samples)
+    });
+    let (summary, steps, samples) = match sampled {
         Ok(run) => run,
         Err(failed) => {
-            return Profile {
+            let profile = Profile {
                 design: *design,
                 options: *options,
                 arc_bc,
@@ -156,45 +236,37 @@ pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
                 summary: failed,
                 envelope: None,
             };
+            return (profile, None);
         }
     };
     let profile_lines = lines(&law, &samples, n);
     let bounded = chain::bound(&profile_lines.lines, MERGE_DISTANCE);
     let arc_ab = arc_ab(&bounded, law.arc.b(), design.range);
-    let diagnostics = Diagnostics {
-        e1: samples.e1,
-        forced: intervals(&samples, &law, |p| p.forced_by),
-        unreachable: intervals(&samples, &law, |p| p.unreachable_by),
-        blocked: intervals(&samples, &law, |p| p.blocked_by),
-        e_on_corner_c: intervals(&samples, &law, |p| on(p.e.touch, Touch::CornerC)),
-        e_on_corner_b: intervals(&samples, &law, |p| on(p.e.touch, Touch::CornerB)),
-        e_max_normal: profile_lines.e_max_normal,
-        psi_b: law.arc.psi_b(),
-        corners: corners(&bounded),
-        min_curvature: min_curvature(&law, &samples, n),
-        lines_used: bounded
-            .lines
-            .iter()
-            .filter(|l| matches!(l.source, Source::Design(_)))
-            .count(),
-        closure_convex: closure_convex(&bounded, &arc_ab, design.l_oc),
-    };
-    Profile {
+    let profile = Profile {
         design: *design,
         options: *options,
         arc_bc,
         arc_ab,
         steps,
         summary,
-        envelope: Some(diagnostics),
-    }
+        envelope: None,
+    };
+    let built = Built {
+        law,
+        samples,
+        bounded,
+        e_max_normal: profile_lines.e_max_normal,
+        n,
+    };
+    (profile, Some(built))
 }
 
 /// Runs the design law only (no polygon): the summary with the law's error figures.
 pub fn evaluate(design: &Design, options: &SolverOptions) -> RunSummary {
     let n = options.steps.max(1);
-    match run(design, &Law::new(design, &ArcBc::new(design, n)), n) {
-        Ok((summary, ..)) => summary,
+    let law = Law::new(design, &ArcBc::new(design, n));
+    match sample(design, &law, n) {
+        Ok(mut samples) => integrate_steps(&law, n, &mut samples).0,
         Err(failed) => failed,
     }
 }
@@ -220,12 +292,8 @@ fn sample_angle(i: usize, dtheta: f64) -> f64 {
     }
 }
 
-/// Samples the law, integrates it step by step and books the step record.
-fn run(
-    design: &Design,
-    law: &Law,
-    n: usize,
-) -> Result<(RunSummary, Vec<Step>, Samples), RunSummary> {
+/// Samples the law at SUBSTEPS points per step (E1 left at 0 for `integrate_steps`).
+fn sample(design: &Design, law: &Law, n: usize) -> Result<Samples, RunSummary> {
     let dtheta = design.range / n as f64;
     let mut points = Vec::with_capacity(n * SUBSTEPS + 1);
     for i in 0..=n * SUBSTEPS {
@@ -244,6 +312,12 @@ fn run(
             }
         }
     }
+    Ok(Samples { points, e1: 0.0 })
+}
+
+/// Integrates the sampled law step by step, books the step record and E1.
+fn integrate_steps(law: &Law, n: usize, samples: &mut Samples) -> (RunSummary, Vec<Step>) {
+    let points = &samples.points;
     let mut errors = ErrorTracker::default();
     let mut steps = Vec::with_capacity(n);
     let mut e1 = 0.0;
@@ -268,12 +342,13 @@ fn run(
             q_index: law.e_index(at, n),
         });
     }
+    samples.e1 = e1;
     let summary = RunSummary {
         failure: None,
         errors: errors.figures(),
         steps_done: n,
     };
-    Ok((summary, steps, Samples { points, e1 }))
+    (summary, steps)
 }
 
 /// ∫ over [a.θ, b.θ] of the error rate and of its forced part (both mm). The integrands are

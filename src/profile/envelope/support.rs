@@ -12,7 +12,7 @@
 //! B (r_B·sin ψ), whichever reaches further.
 
 use crate::design::Design;
-use crate::geom::{Point2, angle_of, wrap_tau};
+use crate::geom::{Point2, Rotation, angle_of, wrap_tau};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 /// Where the supporting line with a given normal touches Arc BC.
@@ -296,10 +296,10 @@ impl ArcPolygon {
         best
     }
 
-    /// The line from `pin` (fixed frame) touching the polygon turned clockwise by `theta`, on
-    /// the side `ccw`; its normal is given within π of `near`.
-    fn tangent(&self, pin: Point2, theta: f64, ccw: bool, near: f64) -> Option<Tangent> {
-        let body_pin = crate::geom::rot_ccw(pin, theta);
+    /// The line from a pin touching the polygon turned clockwise by `theta`, on the side `ccw`;
+    /// `body_pin` is the pin turned counter-clockwise by `theta` (the body frame); the normal is
+    /// given in the fixed frame, within π of `near`.
+    fn tangent(&self, body_pin: Point2, theta: f64, ccw: bool, near: f64) -> Option<Tangent> {
         let index = self.extreme(body_pin, ccw);
         let q = self.points[index];
         let d = q - body_pin;
@@ -320,16 +320,17 @@ impl ArcPolygon {
     }
 
     /// The E-side cable line (p_E): from E to the clockwise-most point seen from E.
-    pub fn e_tangent(&self, e: Point2, theta: f64) -> Option<Tangent> {
+    /// `turn` is the rotation counter-clockwise by `theta` (shared with the F side).
+    pub fn e_tangent(&self, e: Point2, theta: f64, turn: &Rotation) -> Option<Tangent> {
         let phi = angle_of(e.coords);
-        self.tangent(e, theta, false, phi + FRAC_PI_2 * 0.5)
+        self.tangent(turn * e, theta, false, phi + FRAC_PI_2 * 0.5)
     }
 
-    /// The lowest F line that does not cut the exported Arc BC (p_low).
-    pub fn f_tangent(&self, f: Point2, theta: f64) -> Option<Tangent> {
+    /// The lowest F line that does not cut the exported Arc BC (p_low); `turn` as for E.
+    pub fn f_tangent(&self, f: Point2, theta: f64, turn: &Rotation) -> Option<Tangent> {
         // F is left of O: its polar angle is taken in [0, 2π), not across ±π.
         let phi = wrap_tau(angle_of(f.coords));
-        self.tangent(f, theta, true, phi - FRAC_PI_2 * 0.5)
+        self.tangent(turn * f, theta, true, phi - FRAC_PI_2 * 0.5)
     }
 }
 

@@ -1,0 +1,284 @@
+//! Screening: which sets of an envelope stage need the full evaluation.
+//!
+//! Takes a stage's sets, how many of its best sets later code reads (`K`) and the stage's filter
+//! and rank; gives every set's `Evaluated`, in the order of the sets, with the first `K` passing
+//! sets by rank exactly those of a full evaluation. An envelope set is ranked by the rotation
+//! check of its validated outline (`stage::evaluate_set`), which costs a solve, a sweep at
+//! `Limits::substeps` angles per step and every validation check. A set whose rank figure cannot
+//! beat the K-th best found so far does not need it.
+//!
+//! **The bound.** `step_check` solves the set's outline (`envelope::solve_shape`: the same Arc
+//! BC and Arc AB as the full solve, bit for bit, without integrating the design law, which
+//! feeds only the step record) and runs the same rotation sweep on the same polygon with one
+//! angle per solver step. Its angles are the full check's step angles, the same
+//! floating-point numbers (`validate::rotation` computes the step angles as n·Δθ whatever the
+//! sub-step count), the pins are turned by the same rotations and the cable is laid on the same
+//! hull, so each of its errors is the full check's error at that step angle. The walk to the
+//! tangent vertices starts from the previous angle's, which is the only difference: where several
+//! hull vertices are equally extreme (collinear with the pin) another one may be found, and the
+//! length then differs only by rounding, far below `MARGIN`. Hence, per set,
+//! - e_peak: the full check takes the largest magnitude over a superset of these angles, so
+//!   |e_peak| ≥ |largest step-angle error| − MARGIN;
+//! - e_max_eq21 and e_final: the full check computes them from the step-angle errors alone by the
+//!   same formula, so they agree within 2·MARGIN (a difference of two errors).
+//!
+//! `bound` = |rank figure of the step check| − 2·MARGIN ≤ |rank figure of the full evaluation|
+//! for every set, valid or not, solver failure or not (NaN is taken as −∞: always evaluated).
+//!
+//! **The screening.** Sets that break a frame rule are evaluated in full (no solve; exact).
+//! The others are step-checked; those outside the filter's parameter bounds can never pass and
+//! stay screened; the rest are evaluated in full in increasing order of `bound` (ties by grid
+//! index), `BATCH` at a time. After each batch T is the K-th smallest |rank figure| (total
+//! order, as `stage::select` sorts) among the evaluated sets that pass the filter; evaluation
+//! stops at the first set whose bound is above T. Every set left has |figure| ≥ bound > T, so
+//! at least K passing sets sort strictly before it and it is not among the first K kept: the
+//! first K kept sets, their order and their figures are those of a full evaluation. The batches
+//! depend only on the sorted bounds, not on the thread count, so the outputs are deterministic.
+//!
+//! **A screened set's row** has `failure_reason` `screened` (step 0, never satisfied, never
+//! passes a filter) and the step check's figures: e_peak over the step angles only (a lower
+//! bound on the full figure), e_max_eq21 and e_final as the full check gives them.
+
+use super::Metric;
+use super::spec::Filter;
+use super::stage::{self, Evaluated, SetFailure, SetFailureReason};
+use super::{ParamSet, Progress};
+use crate::design::SolverOptions;
+use crate::profile::{self, outline};
+use crate::validate::{Limits, rotation};
+use rayon::prelude::*;
+
+/// What the step check's error may differ from the full check's at a step angle (mm).
+pub const MARGIN: f64 = 1e-9;
+
+/// Sets evaluated in full between two updates of the threshold.
+const BATCH: usize = 64;
+
+/// The set solved and checked at the step angles only; `failure` is `Screened`.
+pub fn step_check(
+    set: &ParamSet,
+    range: f64,
+    options: &SolverOptions,
+    limits: &Limits,
+) -> Evaluated {
+    let design = set.design(range);
+    let p = profile::envelope::solve_shape(&design, options);
+    let poly = outline::close(&p).polyline(limits.chord_tolerance);
+    let check = rotation::sweep(&poly, &p, 1).check(&p);
+    Evaluated {
+        set: *set,
+        errors: check.error_figures(),
+        failure: Some(SetFailure {
+            step: 0,
+            reason: SetFailureReason::Screened,
+        }),
+    }
+}
+
+/// A lower bound on |`rank` figure| of the full evaluation of the set `step_check` gave `e`.
+pub fn bound(e: &Evaluated, rank: Metric) -> f64 {
+    let b = rank.of(&e.errors).abs() - 2.0 * MARGIN;
+    if b.is_nan() { f64::NEG_INFINITY } else { b }
+}
+
+/// Evaluates `sets` so that the first `keep` passing sets by `rank` are exact (module docs).
+#[allow(clippy::too_many_arguments)]
+pub fn evaluate(
+    sets: &[ParamSet],
+    range: f64,
+    options: &SolverOptions,
+    limits: &Limits,
+    filter: &Filter,
+    rank: Metric,
+    keep: usize,
+    progress: &dyn Progress,
+) -> Vec<Evaluated> {
+    let mut out: Vec<Evaluated> = sets
+        .par_chunks(super::stage::CHUNK)
+        .map(|chunk| {
+            let part: Vec<Evaluated> = chunk
+                .iter()
+                .map(|s| {
+                    if stage::geometry_problem(&s.design(range)).is_some() {
+                        stage::evaluate_set(s, range, options, limits)
+                    } else {
+                        step_check(s, range, options, limits)
+                    }
+                })
+                .collect();
+            progress.advance(chunk.len());
+            part
+        })
+        .collect::<Vec<_>>()
+        .concat();
+    let mut order: Vec<(f64, usize)> = (0..out.len())
+        .filter(|&i| {
+            is_screened(&out[i])
+                && filter
+                    .params
+                    .iter()
+                    .all(|b| b.holds(out[i].set.get(b.param)))
+        })
+        .map(|i| (bound(&out[i], rank), i))
+        .collect();
+    order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    let mut next = 0;
+    while next < order.len() {
+        let t = threshold(&out, filter, rank, keep);
+        let end = (next..order.len().min(next + BATCH))
+            .find(|&j| order[j].0.total_cmp(&t).is_gt())
+            .unwrap_or(order.len().min(next + BATCH));
+        if end == next {
+            break;
+        }
+        let batch: Vec<Evaluated> = order[next..end]
+            .par_iter()
+            .map(|&(_, i)| stage::evaluate_set(&sets[i], range, options, limits))
+            .collect();
+        for (&(_, i), e) in order[next..end].iter().zip(batch) {
+            out[i] = e;
+        }
+        next = end;
+    }
+    out
+}
+
+fn is_screened(e: &Evaluated) -> bool {
+    e.failure
+        .is_some_and(|f| f.reason == SetFailureReason::Screened)
+}
+
+/// The `keep`-th smallest |rank figure| among the sets that pass `filter`; +∞ while fewer pass.
+fn threshold(sets: &[Evaluated], filter: &Filter, rank: Metric, keep: usize) -> f64 {
+    let mut figures: Vec<f64> = sets
+        .iter()
+        .filter(|e| stage::passes(filter, e))
+        .map(|e| rank.of(&e.errors).abs())
+        .collect();
+    if keep == 0 || figures.len() < keep {
+        return f64::INFINITY;
+    }
+    figures.sort_by(f64::total_cmp);
+    figures[keep - 1]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::search::spec::{Keep, ParamBound, StageSpec};
+    use crate::search::stage::select;
+    use crate::search::{PARAM_COUNT, Param};
+
+    /// Envelope sets around the envelope search's optimum and far from it: valid, invalid,
+    /// forced at rest and free at rest, with solver failures and frame-rule breaks.
+    fn sets() -> Vec<ParamSet> {
+        let mut out = Vec::new();
+        for fx in [-100.0, -70.0, -55.0, -45.0] {
+            for fy in [-20.0, -6.0, 0.0, 10.0] {
+                for ey in [-40.0, -20.0] {
+                    for l_oc in [30.0, 36.0, 39.0] {
+                        for dc in [-0.2, -0.08, 0.0] {
+                            out.push(ParamSet([fx, fy, l_oc, ey, l_oc, dc, 13.0]));
+                        }
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    fn options(steps: usize) -> SolverOptions {
+        SolverOptions {
+            steps,
+            method: crate::design::Method::Envelope,
+            ..SolverOptions::default()
+        }
+    }
+
+    /// The bound is below the full evaluation's figure for every set, and the step check's
+    /// e_max_eq21 and e_final are the full check's.
+    #[test]
+    fn bound_is_a_lower_bound_for_every_set() {
+        let limits = Limits::default();
+        let range = std::f64::consts::FRAC_PI_2;
+        let mut screened = 0;
+        for steps in [90, 450] {
+            let options = options(steps);
+            for set in sets().iter().step_by(if steps == 90 { 1 } else { 7 }) {
+                if stage::geometry_problem(&set.design(range)).is_some() {
+                    continue;
+                }
+                let full = stage::evaluate_set(set, range, &options, &limits);
+                let step = step_check(set, range, &options, &limits);
+                screened += 1;
+                for rank in [Metric::EPeak, Metric::EMaxEq21] {
+                    let (b, f) = (bound(&step, rank), rank.of(&full.errors).abs());
+                    assert!(
+                        b <= f,
+                        "{set:?} N {steps}: bound {b} > |{}| {f}",
+                        rank.name()
+                    );
+                }
+                let (a, b) = (step.errors, full.errors);
+                assert!(
+                    (a.e_final - b.e_final).abs() <= 2.0 * MARGIN,
+                    "{set:?}: {a:?} {b:?}"
+                );
+                assert!(
+                    (a.e_max_eq21 - b.e_max_eq21).abs() <= 2.0 * MARGIN,
+                    "{set:?}"
+                );
+            }
+        }
+        assert!(screened > 200, "{screened} sets checked");
+    }
+
+    fn stage_spec(keep: Keep, satisfied_only: bool) -> StageSpec {
+        StageSpec {
+            name: "t".into(),
+            steps: 90,
+            axes: [super::super::spec::Axis::Fixed(0.0); PARAM_COUNT],
+            filter: Filter {
+                satisfied_only,
+                abs_below: vec![(Metric::EPeak, 0.5)],
+                params: vec![ParamBound {
+                    param: Param::Fx,
+                    min: Some(-90.0),
+                    max: None,
+                }],
+            },
+            rank: Metric::EPeak,
+            keep,
+        }
+    }
+
+    /// Screening keeps exactly what the full evaluation keeps: the same sets in the same order
+    /// with the same figures, and every set it evaluated has the full figures.
+    #[test]
+    fn screening_keeps_what_the_full_evaluation_keeps() {
+        let limits = Limits::default();
+        let range = std::f64::consts::FRAC_PI_2;
+        let options = options(90);
+        let sets = sets();
+        let full = stage::evaluate_all(&sets, range, &options, &limits, &());
+        for satisfied_only in [true, false] {
+            for k in [1, 3, 20, 200] {
+                let spec = stage_spec(Keep::Best(k), satisfied_only);
+                let (filter, rank) = (&spec.filter, spec.rank);
+                let screened = evaluate(&sets, range, &options, &limits, filter, rank, k, &());
+                let axes = std::array::from_fn(|_| crate::search::ResolvedAxis::FollowsLOc);
+                let a = select(&spec, axes.clone(), full.clone());
+                let b = select(&spec, axes, screened.clone());
+                assert_eq!(a.kept, b.kept, "k {k}, satisfied only {satisfied_only}");
+                assert_eq!(a.ranges, b.ranges);
+                for &i in &b.kept {
+                    assert_eq!(full[i], screened[i]);
+                }
+                for (f, s) in full.iter().zip(&screened) {
+                    assert!(is_screened(s) || f == s, "{f:?} vs {s:?}");
+                }
+                assert!(screened.iter().any(is_screened), "k {k}: nothing screened");
+            }
+        }
+    }
+}
