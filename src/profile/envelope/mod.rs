@@ -1,8 +1,9 @@
 //! Envelope synthesis (`solver.method: envelope`): Arc AB built so that the F-side cable
 //! cancels the joint pulley's lengthening, up to a limit that can be computed.
 //!
-//! Takes a `Design` and `SolverOptions`; gives a `Profile` (`solve`) or its `RunSummary`
-//! (`evaluate`, for the search). Arc BC (discretised into N segments exactly as for the paper's
+//! Takes a `Design` and `SolverOptions`; gives a `Profile` (`solve`), the same without the
+//! diagnostics (`solve_outline`, what a search validates), its outline alone (`solve_shape`,
+//! for a search's screening rotation check) or its `RunSummary` (`evaluate`). Arc BC (discretised into N segments exactly as for the paper's
 //! method) and the pins are the paper's (ALGORITHM.md); only Arc AB differs.
 //!
 //! **The law** (`law`). A convex pulley turning clockwise by θ changes the length of the cable
