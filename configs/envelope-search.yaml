@@ -1,12 +1,12 @@
-# Search for the envelope method (issue 6): the paper's ranges and beyond (F below the x axis,
-# E down to −40, l_oc up to 40, steeper and flatter Arc BC), ranked by |e_peak|. Goal:
-# |e_peak| ≤ 0.01 mm at N = 450 with an outline no larger than the paper's (radius ≤ 40 mm,
-# |Ey| ≤ 40). r1 stays the robot's 13 mm; Ex = l_oc (E straight below C).
+# Search for the envelope method (docs/method.md#envelope-method): the paper's ranges and beyond
+# (F below the x axis, E down to −40, l_oc up to 40, steeper and flatter Arc BC), ranked by
+# |e_peak|. Goal: |e_peak| ≤ 0.01 mm at N = 450 with an outline no larger than the paper's
+# (radius ≤ 40 mm, |Ey| ≤ 40). r1 stays the robot's 13 mm; Ex = l_oc (E straight below C).
 #
 # The envelope's e_peak must be the rotation-checked one (its design law alone does not see the
 # lines the half-plane intersection cuts away, nor F-side contact on Arc BC): the search must
 # solve, close and validate each envelope set, drop those that fail validation and rank by the
-# rotation check. Checked that way (tests/envelope_search.rs) this grid's best is
+# rotation check. Checked that way (examples/envelope_explore.rs) this grid's best is
 # configs/envelope-optimal.yaml: e_peak −0.00210 mm at N = 450, E1 0.00165 mm, radius 39 mm.
 pulleygen: 1
 name: envelope-search

@@ -1,4 +1,5 @@
-# The staged search of the reference paper (section 3.1, Tables 1–3), as ALGORITHM.md states it.
+# The staged search of the reference paper (section 3.1, Tables 1–3), as
+# docs/method.md#staged-search states it.
 # `pulleygen optimize configs/paper-search.yaml` reproduces: 27 720 / 32 175 / 8 640 sets;
 # 13 874 satisfied in stage 1; the ranges of Tables 2 and 3; the optimum Fx −45, Fy 2, Ey −20,
 # l_oc 36, dc −0.09 with e_peak 0.113497 mm at N = 450.
@@ -13,7 +14,7 @@ joint:
   upper_pulley_radius: 15
 pins:
   f: [-45, 2]
-  e: {y: -20}                 # Ex = l_oc of each set (ALGORITHM.md)
+  e: {y: -20}                 # Ex = l_oc of each set (docs/method.md#frames-and-symbols)
 arc_bc:
   l_oc: 36
   dc: -0.09

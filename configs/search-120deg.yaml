@@ -1,7 +1,7 @@
 # A staged search for a 120° joint with a 10 mm joint pulley, built like the paper's
 # (configs/paper-search.yaml) but smaller. For a joint range other than 90° the paper is silent;
-# pulleygen keeps Arc BC over β ∈ [0°, 90°] of the body frame (ALGORITHM.md), so Arc AB covers
-# the remaining turn, and N is the number of steps over the whole 120°.
+# pulleygen keeps Arc BC over β ∈ [0°, 90°] of the body frame (docs/method.md#arc-bc), so Arc
+# AB covers the remaining turn, and N is the number of steps over the whole 120°.
 pulleygen: 1
 name: search-120deg
 joint:

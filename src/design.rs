@@ -1,7 +1,7 @@
 //! The physical parameters of one pulley design and the solver's switches.
 //!
 //! This is what the spec loader gives and what the solvers and the search take. Lengths in mm,
-//! angles in radians, `dc` in mm per degree (the paper's unit, ALGORITHM.md).
+//! angles in radians, `dc` in mm per degree (the paper's unit, docs/method.md#arc-bc).
 
 use crate::geom::Point2;
 use serde::{Deserialize, Serialize};
@@ -47,7 +47,7 @@ impl Design {
         }
     }
 
-    /// Every frame rule of the method (ALGORITHM.md "Frames and symbols") the design breaks, in
+    /// Every frame rule of the method (docs/method.md#frames-and-symbols) the design breaks, in
     /// this order: not finite, |OC| ≤ 0, the radius law, r1 ≤ 0, the pins' sides, pins inside
     /// the pulley. With a non-finite l_OC or dc, or a radius law that is not positive, nothing
     /// after it is checked (those rules need the radii of Arc BC).
@@ -125,9 +125,10 @@ pub enum FrameProblem {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Method {
-    /// The step-by-step method of the reference paper (ALGORITHM.md).
+    /// The step-by-step method of the reference paper (docs/method.md#one-step).
     Paper,
-    /// Envelope synthesis: Arc AB bounded by the cable lines that cancel r1 (issue 6).
+    /// Envelope synthesis: Arc AB bounded by the cable lines that cancel r1
+    /// (docs/method.md#envelope-method).
     Envelope,
 }
 

@@ -11,8 +11,8 @@ fn optimal_is_satisfied_with_the_papers_error() {
     assert!(out.contains("satisfied"), "{out}");
     // e_peak 0.113497387 mm: docs/method.md "Reference figures" (N = 450).
     assert!(out.contains("e_peak          +0.113497 mm"), "{out}");
-    // Both methods on the same pins (envelope 0.08347 mm and E1 0.08346 mm: issue 6, "Figures
-    // to reproduce", to the digits it gives), and the corner at B.
+    // Both methods on the same pins (envelope 0.08347 mm and E1 0.08346 mm:
+    // docs/method.md#envelope-method, to the digits it gives), and the corner at B.
     for line in [
         "    paper     +0.113497 mm, outline radius 36.000 mm",
         "    envelope  +0.0834",
@@ -47,7 +47,7 @@ fn check_json_is_the_report() {
         0.136879149,
         1e-8
     );
-    // The envelope method at N = 90: 0.08395 mm (issue 6, "Figures to reproduce", ±1e−4 mm).
+    // The envelope method at N = 90: 0.08395 mm (docs/method.md#envelope-method, ±1e−4 mm).
     assert_near!(
         methods["envelope"]["e_peak"].as_f64().expect("num"),
         0.08395,

@@ -15,8 +15,8 @@ fn num(v: &serde_json::Value) -> f64 {
 }
 
 /// The paper's pins with the envelope method: 0.08347 mm (N = 450) against the paper method's
-/// 0.11350, and E1 = 0.08346 mm, the figures issue 6 computed independently ("Figures to
-/// reproduce", its tolerances 1e−4 mm on e_peak and 1e−3 mm on E1). E1 bounds the error of any
+/// 0.11350, and E1 = 0.08346 mm, figures computed independently of
+/// pulleygen (docs/method.md#envelope-method, tolerances 1e−4 mm on e_peak and 1e−3 mm on E1). E1 bounds the error of any
 /// convex Arc AB on these pins from below.
 #[test]
 fn paper_pins_envelope_figures() {
@@ -41,7 +41,7 @@ fn paper_pins_envelope_figures() {
     assert!(out.contains("E1              0.083"), "{out}");
 }
 
-/// The search's winner meets the goal of issue 6 (acceptance 3): |e_peak| ≤ 0.01 mm at
+/// The search's winner meets the envelope method's goal (docs/method.md#envelope-method): |e_peak| ≤ 0.01 mm at
 /// N = 450, outline radius ≤ 40 mm, |Ey| ≤ 40, and passes validation. No independent figure
 /// exists for its e_peak: it is the rotation check's (not the design formula's), and it cannot
 /// be below E1, the lower bound for any convex Arc AB on these pins.
@@ -97,8 +97,8 @@ fn envelope_builds_every_export() {
 /// Over a coarse grid of the paper's Table 1 ranges (Fy 0, 10; Fx −100 … −45 by 5; Ey −40 …
 /// −10 by 10; l_OC 20, 30, 40; dc −0.2 … 0 by 0.05; N = 90), the envelope method's true error is
 /// below the paper method's on nearly every set that method solves, and its best set is about
-/// 0.012 mm: the properties issue 6 states ("Figures to reproduce": about 328 of the 336 sets,
-/// 98 %, on its grid; best about 0.012 mm). How many sets the paper's method solves has no
+/// 0.012 mm: the properties docs/method.md#envelope-method states (about 328 of 336
+/// sets, 98 %, on a grid it does not give; best about 0.012 mm). How many sets the paper's method solves has no
 /// independent figure; only that it solves some is asserted.
 #[test]
 fn envelope_beats_the_paper_method_on_a_coarse_grid() {

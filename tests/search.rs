@@ -267,7 +267,8 @@ fn envelope_sets_are_validated_with_the_spec_part() {
     let point = evaluate(0.0);
     assert!(point.satisfied(), "{point:?}");
     // No independent figure exists for this set: the search's e_peak must be the rotation check
-    // of the same design (validate::run) and meet issue 6's goal, |e_peak| ≤ 0.01 mm.
+    // of the same design (validate::run) and meet the envelope method's goal, |e_peak| ≤ 0.01 mm
+    // (docs/method.md#envelope-method).
     let p = pulleygen::profile::solve(&optimum.design, &optimum.solver);
     let checked = pulleygen::validate::run(
         &p,

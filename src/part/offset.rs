@@ -100,7 +100,7 @@ pub fn offset(contour: &Contour, distance: f64, tolerance: f64) -> Result<Contou
         trimmed_bulge(&pieces[i], s, e).is_none()
     };
     // Drop the first inverted piece, join its neighbours, look at them again, and repeat: only
-    // the neighbours' trims change, so one pass over the ring does (was a rescan per drop).
+    // the neighbours' trims change, so one pass over the ring does, with no rescan per drop.
     let mut inverted: BTreeSet<usize> = (0..n).filter(|&i| inverted_at(i, &joins, &prev)).collect();
     let mut alive = n;
     while let Some(k) = inverted.pop_first() {

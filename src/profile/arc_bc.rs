@@ -1,7 +1,7 @@
 //! Arc BC: the predefined part of the profile in the first quadrant (body frame).
 //!
 //! Takes a `Design` and N; gives the N+1 points R_0 = C … R_N = B and the chord lengths
-//! cumulated from C (equation 9 of the paper, ALGORITHM.md "Arc BC").
+//! cumulated from C (equation 9 of the paper, docs/method.md#arc-bc).
 
 use crate::design::Design;
 use crate::geom::Point2;

@@ -1,4 +1,4 @@
-//! The paper's equations that stand on their own, one function each (ALGORITHM.md "One step").
+//! The paper's equations that stand on their own, one function each (docs/method.md#one-step).
 //!
 //! Pure functions of points and lengths (mm, radians). The step loop in `paper.rs` calls them.
 

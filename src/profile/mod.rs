@@ -89,7 +89,7 @@ fn finite_or_null<S: serde::Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error
     }
 }
 
-/// The error figures of a run (ALGORITHM.md "Error figures"), over the steps computed.
+/// The error figures of a run (docs/method.md#error-figures), over the steps computed.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct ErrorFigures {
     /// Signed value of largest magnitude among all e_n and every running e_t(n).
@@ -100,7 +100,7 @@ pub struct ErrorFigures {
     pub e_final: f64,
 }
 
-/// Running e_peak / e_max_eq21 bookkeeping (ALGORITHM.md "Error figures"), shared by the
+/// Running e_peak / e_max_eq21 bookkeeping (docs/method.md#error-figures), shared by the
 /// solvers.
 #[derive(Default)]
 pub(crate) struct ErrorTracker {

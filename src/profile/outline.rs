@@ -1,5 +1,5 @@
-//! Closing a solved profile into the full outline of the pulley (ALGORITHM.md "Closing the
-//! outline").
+//! Closing a solved profile into the full outline of the pulley
+//! (docs/method.md#closing-the-outline).
 //!
 //! Takes a `Profile`; gives an `Outline`: counter-clockwise from C, Arc BC (C → B), Arc AB
 //! (B → A), Line DA (A → D) and Arc CD (D → C), where Arc CD is a true circular arc about O of
@@ -105,7 +105,7 @@ pub struct Outline {
     /// ends at the start of the first.
     pub pieces: [Piece; 4],
     /// The bend radius the outline was rounded to (`profile::rounding`), or `None` for the
-    /// solver's own outline. A rounded outline is no longer the method's: its error figures are
+    /// solver's own outline. A rounded outline is not the method's: its error figures are
     /// the rotation check's.
     pub rounded_to: Option<f64>,
 }

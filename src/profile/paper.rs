@@ -1,4 +1,4 @@
-//! The reference paper's step-by-step synthesis, exactly as ALGORITHM.md states it.
+//! The reference paper's step-by-step synthesis, exactly as docs/method.md states it.
 //!
 //! Takes a `Design` and `SolverOptions`; gives a `Profile` (`solve`) or just its `RunSummary`
 //! (`evaluate`, no allocation per step, for the search). Each step n rotates the pulley
@@ -132,7 +132,8 @@ impl EContact {
     }
 }
 
-/// Right-hand tangent point seen from E on Arc BC rotated by `rot` (step 1 of ALGORITHM.md).
+/// Right-hand tangent point seen from E on Arc BC rotated by `rot` (step 1 of
+/// docs/method.md#one-step).
 /// Starts at `from` and walks towards B while the signed angle against E→O strictly falls;
 /// the index moves monotonically, so this finds the global minimum of the full scan.
 fn e_contact(arc: &ArcBc, e: Point2, rot: &Rotation, from: usize) -> EContact {
@@ -243,7 +244,7 @@ fn upper_root(f: Point2, p: Point2, target: f64, upper: f64) -> Option<f64> {
     eq::ellipse_axis_root(f, p, target)
 }
 
-/// The step loop (ALGORITHM.md "One step n").
+/// The step loop (docs/method.md#one-step).
 ///
 /// `tables` must have been made for `options.steps` and `design.range`, and `arc` at its angles.
 fn run(
@@ -339,7 +340,7 @@ mod tests {
         }
     }
 
-    /// ALGORITHM.md reference table.
+    /// The reference table (docs/method.md#reference-figures).
     #[test]
     fn paper_optimum_reference_table() {
         for (n, e_peak, y1, yn) in [

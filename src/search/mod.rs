@@ -1,4 +1,4 @@
-//! The staged parameter search of section 3.1 of the paper (ALGORITHM.md "The staged search"),
+//! The staged parameter search of section 3.1 of the paper (docs/method.md#staged-search),
 //! and what goes past its grid.
 //!
 //! Takes a validated `SearchSpec` (a base pulley spec plus a list of stages, `spec`); gives a
@@ -117,7 +117,7 @@ impl ParamSet {
     }
 }
 
-/// The error figure a stage ranks and filters by (ALGORITHM.md "Error figures").
+/// The error figure a stage ranks and filters by (docs/method.md#error-figures).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Metric {
     /// Largest |e_n| or final |e_t| (what the paper's stages 1 and 2 use).

@@ -68,7 +68,7 @@ pub enum Axis {
     Range { min: f64, max: f64, step: f64 },
     /// The range the stage before passes on (the bounding box of what it kept), new step.
     Previous { step: f64 },
-    /// Ex only: Ex = l_oc of each set (ALGORITHM.md: E straight below C).
+    /// Ex only: Ex = l_oc of each set (docs/method.md#frames-and-symbols: E straight below C).
     FollowsLOc,
 }
 

@@ -238,7 +238,7 @@ pub fn run_one(
     Ok(select(stage, axes, sets))
 }
 
-/// Filters, ranks and keeps (ALGORITHM.md: ties broken by the parameter tuple).
+/// Filters, ranks and keeps (docs/method.md#staged-search: ties broken by the parameter tuple).
 pub fn select(
     stage: &StageSpec,
     axes: [ResolvedAxis; PARAM_COUNT],

@@ -106,7 +106,7 @@ fn pin_e(raw: &RawSpec, l_oc: f64, c: &mut Checker) -> Point2 {
     }
 }
 
-/// Frame and clearance rules of the method (ALGORITHM.md "Frames and symbols"), located at the
+/// Frame and clearance rules of the method (docs/method.md#frames-and-symbols), located at the
 /// key they come from. Non-finite values and |OC|, r1 out of range are reported with the
 /// ranges of their own keys.
 fn check_geometry(raw: &RawSpec, d: &Design, c: &mut Checker) {

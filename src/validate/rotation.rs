@@ -1,4 +1,4 @@
-//! The independent rotation check (ALGORITHM.md "Independent check of a finished profile").
+//! The independent rotation check (docs/method.md#rotation-check).
 //!
 //! Takes the exported polygon and the design; rotates the pulley clockwise over the joint range
 //! in `substeps` sub-steps per solver step and, at each angle, lays the real cable: the tangent
@@ -102,8 +102,8 @@ fn swing(angles: impl Iterator<Item = f64>) -> f64 {
 
 impl RotationCheck {
     /// Error figures from the check: e_peak over every checked angle, e_max_eq21 over the
-    /// step-to-step increments and the final value, as ALGORITHM.md defines them for the
-    /// method. They are the reported figures of the envelope method.
+    /// step-to-step increments and the final value, as docs/method.md#error-figures defines them
+    /// for the method. They are the reported figures of the envelope method.
     pub fn error_figures(&self) -> crate::profile::ErrorFigures {
         let larger = crate::profile::larger_magnitude;
         let at_steps: Vec<f64> = self
@@ -455,8 +455,8 @@ mod tests {
 
     use crate::profile::paper_optimum_at as paper;
 
-    /// ALGORITHM.md: for the paper optimum the true error equals the running e_t at the step
-    /// angles (to ~1e-10 mm) and has no larger excursion between steps.
+    /// docs/method.md#rotation-check: for the paper optimum the true error equals the running e_t
+    /// at the step angles (to ~1e-10 mm) and has no larger excursion between steps.
     #[test]
     fn paper_optimum_agrees_with_the_running_error() {
         for steps in [90, 450] {

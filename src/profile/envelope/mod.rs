@@ -3,7 +3,7 @@
 //!
 //! Takes a `Design` and `SolverOptions`; gives a `Profile` (`solve`) or its `RunSummary`
 //! (`evaluate`, for the search). Arc BC (discretised into N segments exactly as for the paper's
-//! method) and the pins are the paper's (ALGORITHM.md); only Arc AB differs.
+//! method) and the pins are the paper's (docs/method.md#arc-bc); only Arc AB differs.
 //!
 //! **The law** (`law`). A convex pulley turning clockwise by θ changes the length of the cable
 //! route F → pulley → E at dL/dθ = p_F − p_E, where p_F and p_E are the distances from O of the

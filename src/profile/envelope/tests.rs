@@ -1,4 +1,4 @@
-//! The figures of issue 6, the rate law and convexity, checked against the rotation check.
+//! The envelope method's reference figures (docs/method.md#envelope-method), the rate law and convexity, checked against the rotation check.
 
 use super::*;
 use crate::design::Method;
@@ -19,7 +19,8 @@ fn diagnostics(p: &Profile) -> &Diagnostics {
     p.envelope.as_ref().expect("envelope diagnostics")
 }
 
-/// Sub-steps per solver step of the rotation checks here (ALGORITHM.md asks for ≤ Δθ/10).
+/// Sub-steps per solver step of the rotation checks here (docs/method.md#rotation-check asks
+/// for ≤ Δθ/10).
 const CHECK_SUBSTEPS: usize = 10;
 
 /// The exported polygon (default chord tolerance).
@@ -40,7 +41,7 @@ fn line_distance(a: Point2, b: Point2) -> f64 {
     cross(a.coords, b - a).abs() / dist(a, b)
 }
 
-/// Issue 6: forced over 0–9.56°, E1 = 0.08346 mm, e_peak 0.08395 (N = 90) and 0.08347
+/// docs/method.md#envelope-method: forced over 0–9.56°, E1 = 0.08346 mm, e_peak 0.08395 (N = 90) and 0.08347
 /// (N = 450) by the rotation check of the exported outline.
 #[test]
 fn paper_optimum_figures() {
@@ -51,7 +52,8 @@ fn paper_optimum_figures() {
         assert_near!(d.e1, 0.08346, 1e-3);
         assert_eq!(d.forced.len(), 1, "{:?}", d.forced);
         assert_near!(d.forced[0].start, 0.0, 0.0);
-        // The end is 9.5785° (checked by brute force on a 20 000-point arc); the issue rounds it.
+        // The end is 9.5785° (checked by brute force on a 20 000-point arc); the method doc
+        // rounds it.
         assert_near!(d.forced[0].end.to_degrees(), 9.56, 0.03);
         let checked = checked_peak(&p);
         assert_near!(checked, e_peak, 1e-4);
@@ -61,7 +63,7 @@ fn paper_optimum_figures() {
     }
 }
 
-/// Issue 6: dc = 0, r1 = 5: nothing forced, e_peak ≈ 5e−5 mm at N = 450.
+/// docs/method.md#envelope-method: dc = 0, r1 = 5: nothing forced, e_peak ≈ 5e−5 mm at N = 450.
 #[test]
 fn circular_arc_with_small_joint_pulley_is_compensated() {
     let design = Design {
