@@ -36,14 +36,14 @@ pub struct Analysis {
     /// Validation findings, including the part's when it could not be made.
     pub validation: Validation,
     /// The manufacturable part (`None` when unsatisfied or when it could not be made).
-    pub made: Option<Made>,
+    pub built: Option<BuiltPart>,
     /// Both methods on the same pins, each on its own sharp outline.
     pub methods: Comparison,
 }
 
 /// The part and what the exporters serialise: the 3D solid and the sheet plates.
 #[derive(Clone, Debug)]
-pub struct Made {
+pub struct BuiltPart {
     pub part: Part,
     pub mesh: Mesh,
     pub plates: Plates,
@@ -78,7 +78,7 @@ pub fn analyse(spec: Spec) -> Analysis {
         sharp
     };
     let reported = Reported::of(&profile, &outline, &validation.rotation);
-    let made = if profile.satisfied() {
+    let built = if profile.satisfied() {
         make_part(&outline, &spec, &mut validation)
     } else {
         None
@@ -89,7 +89,7 @@ pub fn analyse(spec: Spec) -> Analysis {
         outline,
         reported,
         validation,
-        made,
+        built,
         methods,
     }
 }
@@ -136,11 +136,11 @@ fn export_rounded(
 
 /// Builds the part; a part that cannot be made is an error finding, so that "no errors" keeps
 /// promising that every exporter succeeds.
-fn make_part(outline: &Outline, spec: &Spec, validation: &mut Validation) -> Option<Made> {
+fn make_part(outline: &Outline, spec: &Spec, validation: &mut Validation) -> Option<BuiltPart> {
     let made = part::build(outline, &spec.part).and_then(|part| {
         let mesh = part::solid(&part)?;
         let plates = part::plates(&part, &spec.name)?;
-        Ok(Made { part, mesh, plates })
+        Ok(BuiltPart { part, mesh, plates })
     });
     match made {
         Ok(p) => Some(p),
@@ -197,29 +197,29 @@ pub fn render(
 pub fn render_report(a: &Analysis) -> std::io::Result<Vec<u8>> {
     let mut bytes = Vec::new();
     let outline = a.outline.polyline(a.spec.part.chord_tolerance).vertices;
-    let extras = export::report::Extras {
+    let sections = export::report::ReportSections {
         outline: Some(&outline),
         validation: Some(&a.validation),
         methods: Some(&a.methods),
     };
-    export::report::write(&a.spec, &a.profile, &a.reported.errors, extras, &mut bytes)?;
+    export::report::write(&a.spec, &a.profile, &a.reported.errors, sections, &mut bytes)?;
     bytes.push(b'\n');
     Ok(bytes)
 }
 
-fn made<'a>(a: &'a Analysis, what: &'static str) -> Result<&'a Made, RenderError> {
-    a.made.as_ref().ok_or(RenderError::NoPart(what))
+fn built<'a>(a: &'a Analysis, what: &'static str) -> Result<&'a BuiltPart, RenderError> {
+    a.built.as_ref().ok_or(RenderError::NoPart(what))
 }
 
 fn render_dxf(a: &Analysis) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
-    export::dxf::write(&made(a, "dxf")?.plates, &mut bytes)?;
+    export::dxf::write(&built(a, "dxf")?.plates, &mut bytes)?;
     Ok(bytes)
 }
 
 fn render_stl(a: &Analysis) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
-    export::stl::write(&made(a, "stl")?.mesh, &mut bytes).map_err(|e| RenderError::Io("stl", e))?;
+    export::stl::write(&built(a, "stl")?.mesh, &mut bytes).map_err(|e| RenderError::Io("stl", e))?;
     Ok(bytes)
 }
 

@@ -16,7 +16,7 @@ pub fn run(
     allow_invalid: bool,
 ) -> anyhow::Result<Outcome> {
     let analysis = pipeline::analyse(spec::load(path)?);
-    let part_files = analysis.made.is_some() && (analysis.passed() || allow_invalid);
+    let part_files = analysis.built.is_some() && (analysis.passed() || allow_invalid);
     let files = pipeline::render(&analysis, formats, part_files)?;
     let dir = output.join(&analysis.spec.name);
     std::fs::create_dir_all(&dir)
@@ -31,7 +31,7 @@ pub fn run(
     if !part_files {
         let why = if !analysis.profile.satisfied() {
             "the design is unsatisfied"
-        } else if analysis.made.is_none() {
+        } else if analysis.built.is_none() {
             "the part cannot be made (the part error above says why)"
         } else {
             "the design failed validation; --allow-invalid writes them anyway"

@@ -1,7 +1,7 @@
 //! `pulleygen check SPEC [--json]`.
 
 use super::Outcome;
-use pulleygen::export::report::{self, Figures};
+use pulleygen::export::report::{self, DerivedFigures};
 use pulleygen::pipeline::{self, Analysis};
 use pulleygen::spec;
 use pulleygen::validate::Severity;
@@ -32,7 +32,7 @@ pub fn outcome(a: &Analysis) -> Outcome {
 pub fn summary(a: &Analysis) -> String {
     let (spec, profile) = (&a.spec, &a.profile);
     let e = a.reported.errors;
-    let fig = Figures::new(spec, profile, &e);
+    let fig = DerivedFigures::new(spec, profile, &e);
     let mut s = format!(
         "{}: {} (method {}, N = {})\n",
         spec.name,

@@ -1,18 +1,18 @@
 //! DXF: $INSUNITS, contours (LWPOLYLINE with bulges sampled, CIRCLE) matched per layer by
 //! centroid with their largest distance, and TEXT values per layer.
 
-use super::polyline::{Contour, bulge_points, compare_sets};
+use super::polyline::{PointContour, bulge_points, compare_sets};
 use super::{Diff, DiffError};
 use dxf::entities::EntityType;
 use std::path::Path;
 
-struct Parsed {
+struct ParsedDxf {
     insunits: String,
-    contours: Vec<Contour>,
+    contours: Vec<PointContour>,
     texts: Vec<String>,
 }
 
-fn parse(path: &Path) -> Result<Parsed, DiffError> {
+fn parse(path: &Path) -> Result<ParsedDxf, DiffError> {
     let drawing = dxf::Drawing::load_file(path)
         .map_err(|e| DiffError::Parse(path.to_path_buf(), "DXF", e.to_string()))?;
     let mut contours = Vec::new();
@@ -38,7 +38,7 @@ fn parse(path: &Path) -> Result<Parsed, DiffError> {
                 } else {
                     "OPEN lwpolyline"
                 };
-                contours.push(Contour {
+                contours.push(PointContour {
                     label: format!("{layer} {kind}"),
                     points,
                 });
@@ -53,12 +53,12 @@ fn parse(path: &Path) -> Result<Parsed, DiffError> {
                         ]
                     })
                     .collect();
-                contours.push(Contour {
+                contours.push(PointContour {
                     label: format!("{layer} circle"),
                     points,
                 });
             }
-            EntityType::Line(l) => contours.push(Contour {
+            EntityType::Line(l) => contours.push(PointContour {
                 label: format!("{layer} line"),
                 points: vec![[l.p1.x, l.p1.y], [l.p2.x, l.p2.y]],
             }),
@@ -73,7 +73,7 @@ fn parse(path: &Path) -> Result<Parsed, DiffError> {
         }
     }
     texts.sort();
-    Ok(Parsed {
+    Ok(ParsedDxf {
         insunits: format!("{:?}", drawing.header.default_drawing_units),
         contours,
         texts,

@@ -2,13 +2,13 @@
 
 /// A closed contour: vertices in order, the last joined to the first.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Contour {
+pub struct PointContour {
     /// What the contour is, e.g. `CUT lwpolyline`; only contours of one label are matched.
     pub label: String,
     pub points: Vec<[f64; 2]>,
 }
 
-impl Contour {
+impl PointContour {
     pub fn centroid(&self) -> [f64; 2] {
         let n = self.points.len().max(1) as f64;
         let (sx, sy) = self
@@ -90,10 +90,10 @@ pub fn max_distance(a: &[[f64; 2]], b: &[[f64; 2]]) -> f64 {
 /// Pairs contours of `a` with those of `b` of the same label, closest centroids first (so that
 /// the order of the files does not decide the pairing), compares each pair and notes unmatched
 /// ones.
-pub fn compare_sets(a: &[Contour], b: &[Contour], tol: f64, diff: &mut super::Diff) {
+pub fn compare_sets(a: &[PointContour], b: &[PointContour], tol: f64, diff: &mut super::Diff) {
     let (ka, kb): (Vec<_>, Vec<_>) = (
-        a.iter().map(Contour::centroid).collect(),
-        b.iter().map(Contour::centroid).collect(),
+        a.iter().map(PointContour::centroid).collect(),
+        b.iter().map(PointContour::centroid).collect(),
     );
     let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
     for (i, ca) in a.iter().enumerate() {
@@ -181,8 +181,8 @@ mod tests {
         assert_eq!(max_distance(&square, &[]), f64::INFINITY);
     }
 
-    fn contour(label: &str, dx: f64) -> Contour {
-        Contour {
+    fn contour(label: &str, dx: f64) -> PointContour {
+        PointContour {
             label: label.into(),
             points: vec![[dx, 0.0], [dx + 1.0, 0.0], [dx + 1.0, 1.0], [dx, 1.0]],
         }

@@ -7,12 +7,12 @@ use parry3d_f64::query::PointQuery;
 use parry3d_f64::shape::TriMesh;
 use std::path::Path;
 
-struct Mesh {
+struct StlMesh {
     vertices: Vec<[f64; 3]>,
     triangles: Vec<[u32; 3]>,
 }
 
-fn parse(path: &Path) -> Result<Mesh, DiffError> {
+fn parse(path: &Path) -> Result<StlMesh, DiffError> {
     let mut file = std::fs::File::open(path).map_err(|e| DiffError::Read(path.to_path_buf(), e))?;
     let m = stl_io::read_stl(&mut file)
         .map_err(|e| DiffError::Parse(path.to_path_buf(), "STL", e.to_string()))?;
@@ -32,13 +32,13 @@ fn parse(path: &Path) -> Result<Mesh, DiffError> {
             ]
         })
         .collect();
-    Ok(Mesh {
+    Ok(StlMesh {
         vertices,
         triangles,
     })
 }
 
-impl Mesh {
+impl StlMesh {
     fn corners(&self, t: &[u32; 3]) -> [[f64; 3]; 3] {
         t.map(|i| self.vertices[i as usize])
     }
@@ -86,7 +86,7 @@ impl Mesh {
 }
 
 /// Largest distance of a vertex of `a` from the surface of `b`.
-fn one_sided(a: &Mesh, b: &TriMesh) -> f64 {
+fn one_sided(a: &StlMesh, b: &TriMesh) -> f64 {
     a.vertices
         .iter()
         .map(|p| b.distance_to_local_point(Vector::new(p[0], p[1], p[2]), false))

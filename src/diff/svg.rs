@@ -6,7 +6,7 @@ use std::path::Path;
 use svg::node::element::path::{Command, Data, Position};
 use svg::parser::Event;
 
-struct Parsed {
+struct ParsedSvg {
     shapes: Vec<(String, Vec<[f64; 2]>)>,
     texts: Vec<String>,
 }
@@ -99,12 +99,12 @@ fn points_attr(s: &str) -> Vec<[f64; 2]> {
     nums.chunks_exact(2).map(|c| [c[0], c[1]]).collect()
 }
 
-fn parse(path: &Path) -> Result<Parsed, DiffError> {
+fn parse(path: &Path) -> Result<ParsedSvg, DiffError> {
     let bytes = read(path)?;
     let text = String::from_utf8(bytes)
         .map_err(|e| DiffError::Parse(path.to_path_buf(), "SVG", e.to_string()))?;
     let err = |m: String| DiffError::Parse(path.to_path_buf(), "SVG", m);
-    let mut parsed = Parsed {
+    let mut parsed = ParsedSvg {
         shapes: Vec::new(),
         texts: Vec::new(),
     };

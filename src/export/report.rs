@@ -14,7 +14,7 @@ use std::io::{self, Write};
 
 /// Figures derived from a run that `check` prints and the report stores.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct Figures {
+pub struct DerivedFigures {
     /// r1·Θ: cable change on Pulley 2 without compensation.
     pub uncompensated_change: f64,
     /// Predicted upper-joint coupling angle (degrees): e_peak / upper_pulley_radius.
@@ -26,12 +26,12 @@ pub struct Figures {
     pub steps_free: usize,
 }
 
-impl Figures {
+impl DerivedFigures {
     /// The figures of `profile`, with the coupling angle from the reported `errors`.
     pub fn new(spec: &Spec, profile: &Profile, errors: &ErrorFigures) -> Self {
         let (lower, upper, free) = profile.bound_counts();
         let change = spec.design.r1 * spec.design.range;
-        Figures {
+        DerivedFigures {
             uncompensated_change: change,
             coupling_angle_deg: (errors.e_peak / spec.upper_pulley_radius).to_degrees(),
             uncompensated_coupling_angle_deg: (change / spec.upper_pulley_radius).to_degrees(),
@@ -82,7 +82,7 @@ struct ReportOut<'a, V: Serialize> {
     e_peak: f64,
     e_max_eq21: f64,
     e_final: f64,
-    figures: Figures,
+    figures: DerivedFigures,
     steps: Vec<StepOut>,
     arc_ab: Vec<[f64; 2]>,
     arc_bc: Vec<[f64; 2]>,
@@ -120,8 +120,8 @@ pub fn status_word(profile: &Profile) -> &'static str {
     }
 }
 
-/// What a report may hold beyond the spec and the profile.
-pub struct Extras<'a, V> {
+/// The optional sections of a report, beside the spec and the profile.
+pub struct ReportSections<'a, V> {
     /// The closed outline as exported.
     pub outline: Option<&'a [Point2]>,
     /// Any serialisable findings (the validation, a search summary).
@@ -130,9 +130,9 @@ pub struct Extras<'a, V> {
     pub methods: Option<&'a Comparison>,
 }
 
-impl<V> Default for Extras<'_, V> {
+impl<V> Default for ReportSections<'_, V> {
     fn default() -> Self {
-        Extras {
+        ReportSections {
             outline: None,
             validation: None,
             methods: None,
@@ -140,12 +140,12 @@ impl<V> Default for Extras<'_, V> {
     }
 }
 
-/// Writes the report of `profile` with the reported `errors` and the `extras` that are given.
+/// Writes the report of `profile` with the reported `errors` and the optional `sections` that are given.
 pub fn write<V: Serialize>(
     spec: &Spec,
     profile: &Profile,
     errors: &ErrorFigures,
-    extras: Extras<V>,
+    sections: ReportSections<V>,
     w: impl Write,
 ) -> io::Result<()> {
     let d = &spec.design;
@@ -171,7 +171,7 @@ pub fn write<V: Serialize>(
         e_peak: norm_zero(errors.e_peak),
         e_max_eq21: norm_zero(errors.e_max_eq21),
         e_final: norm_zero(errors.e_final),
-        figures: Figures::new(spec, profile, errors),
+        figures: DerivedFigures::new(spec, profile, errors),
         steps: profile
             .steps
             .iter()
@@ -190,9 +190,9 @@ pub fn write<V: Serialize>(
             .collect(),
         arc_ab: profile.arc_ab.iter().map(xy).collect(),
         arc_bc: profile.arc_bc.points.iter().map(xy).collect(),
-        outline: extras.outline.map(|o| o.iter().map(xy).collect()),
-        validation: extras.validation,
-        methods: extras.methods.map(|comparison| MethodsOut {
+        outline: sections.outline.map(|o| o.iter().map(xy).collect()),
+        validation: sections.validation,
+        methods: sections.methods.map(|comparison| MethodsOut {
             comparison,
             advice: comparison.advice(),
         }),

@@ -2,11 +2,11 @@
 //! once. Shared by the pulley spec and the search spec loaders.
 //!
 //! Takes raw values with their YAML locations; gives the value back (clamped where checking must
-//! go on) and pushes a `Problem` naming the key path, line and column, the value and what is
+//! go on) and pushes a `SpecProblem` naming the key path, line and column, the value and what is
 //! allowed. `Allowed` is the range of a number as the messages show it.
 
 use super::MAX_STEPS;
-use super::error::{Location, Problem};
+use super::error::{SpecLocation, SpecProblem};
 use super::raw::{Num, RawBool};
 use crate::geom::Point2;
 use serde_saphyr::Spanned;
@@ -65,7 +65,7 @@ impl Rule {
 /// Gathers problems; every check goes on so that all are reported at once.
 #[derive(Default)]
 pub(crate) struct Checker {
-    pub(crate) problems: Vec<Problem>,
+    pub(crate) problems: Vec<SpecProblem>,
 }
 
 impl Checker {
@@ -115,9 +115,9 @@ impl Checker {
         value: impl ToString,
         expected: &str,
     ) {
-        self.problems.push(Problem {
+        self.problems.push(SpecProblem {
             path: path.to_string(),
-            location: loc.and_then(Location::of),
+            location: loc.and_then(SpecLocation::of),
             value: value.to_string(),
             expected: expected.to_string(),
         });

@@ -6,14 +6,14 @@ use std::path::PathBuf;
 
 /// Where in the file a problem is (1-based).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Location {
+pub struct SpecLocation {
     pub line: u64,
     pub column: u64,
 }
 
-impl Location {
+impl SpecLocation {
     pub(crate) fn of(loc: &serde_saphyr::Location) -> Option<Self> {
-        (loc.line() > 0).then(|| Location {
+        (loc.line() > 0).then(|| SpecLocation {
             line: loc.line(),
             column: loc.column(),
         })
@@ -22,17 +22,17 @@ impl Location {
 
 /// One value that is out of range or inconsistent.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Problem {
+pub struct SpecProblem {
     /// Key path, e.g. `arc_bc.dc`.
     pub path: String,
-    pub location: Option<Location>,
+    pub location: Option<SpecLocation>,
     /// The value as written (or computed, for derived quantities).
     pub value: String,
     /// What is allowed.
     pub expected: String,
 }
 
-impl fmt::Display for Problem {
+impl fmt::Display for SpecProblem {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         if let Some(l) = self.location {
             write!(f, "line {} column {}: ", l.line, l.column)?;
@@ -58,13 +58,13 @@ pub enum SpecError {
         file: PathBuf,
         /// Key path where the parser was ("" at the top).
         path: String,
-        location: Option<Location>,
+        location: Option<SpecLocation>,
         message: String,
     },
     #[error("{file}: {}", problems_text(.problems))]
     Invalid {
         file: PathBuf,
-        problems: Vec<Problem>,
+        problems: Vec<SpecProblem>,
     },
 }
 
@@ -79,7 +79,7 @@ impl SpecError {
     }
 }
 
-fn syntax_text(path: &str, location: &Option<Location>, message: &str) -> String {
+fn syntax_text(path: &str, location: &Option<SpecLocation>, message: &str) -> String {
     let mut s = String::new();
     if let Some(l) = location {
         s.push_str(&format!("line {} column {}: ", l.line, l.column));
@@ -91,7 +91,7 @@ fn syntax_text(path: &str, location: &Option<Location>, message: &str) -> String
     s
 }
 
-fn problems_text(problems: &[Problem]) -> String {
+fn problems_text(problems: &[SpecProblem]) -> String {
     match problems {
         [one] => one.to_string(),
         many => {

@@ -22,7 +22,7 @@ pub mod raw;
 mod yaml;
 
 pub(crate) use checker::Checker;
-pub use error::{Location, Problem, SpecError};
+pub use error::{SpecError, SpecLocation, SpecProblem};
 pub use part::MIN_HUB_WALL;
 pub use yaml::{parse_yaml, read_text};
 

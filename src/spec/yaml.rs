@@ -5,7 +5,7 @@
 //! `Spanned` segments dropped), the line and column (from serde-saphyr) and the first line of
 //! the parser's message. YAML 1.2 booleans only.
 
-use super::error::{Location, SpecError};
+use super::error::{SpecError, SpecLocation};
 use serde::de::DeserializeOwned;
 use std::path::Path;
 
@@ -51,7 +51,7 @@ pub fn parse_yaml<T: DeserializeOwned>(text: &str, file: &Path) -> Result<T, Spe
     result.map_err(|e| SpecError::Syntax {
         file: file.to_path_buf(),
         path,
-        location: e.location().as_ref().and_then(Location::of),
+        location: e.location().as_ref().and_then(SpecLocation::of),
         message: clean_message(&e.to_string()),
     })
 }
