@@ -3,7 +3,7 @@
 //! `cargo run --release --example draw [-- OUT.svg [N [DC]]]` (default /tmp/pulleygen-optimal.svg,
 //! N = 450, the paper's dc = −0.09; another dc shows how a failing design is drawn).
 
-use pulleygen::export::svg::{CableAt, DrawingInput, routing_angles, write};
+use pulleygen::export::svg::{DrawingInput, routing_angles, write};
 use pulleygen::profile::{self, outline};
 use pulleygen::validate::{self, Limits};
 use pulleygen::{Design, SolverOptions};
@@ -32,10 +32,7 @@ fn main() -> std::io::Result<()> {
     let v = validate::run(&p, &o, &Limits::default());
     let validated = started.elapsed();
     let poly = o.polyline(v.limits.chord_tolerance);
-    let cables = routing_angles(design.range).map(|angle| CableAt {
-        angle,
-        path: validate::cable_path(&poly, &design, angle),
-    });
+    let cables = validate::cable_paths(&poly, &design, &routing_angles(design.range));
     let input = DrawingInput {
         name: "optimal",
         profile: &p,

@@ -202,7 +202,13 @@ pub fn render_report(a: &Analysis) -> std::io::Result<Vec<u8>> {
         validation: Some(&a.validation),
         methods: Some(&a.methods),
     };
-    export::report::write(&a.spec, &a.profile, &a.reported.errors, sections, &mut bytes)?;
+    export::report::write(
+        &a.spec,
+        &a.profile,
+        &a.reported.errors,
+        sections,
+        &mut bytes,
+    )?;
     bytes.push(b'\n');
     Ok(bytes)
 }
@@ -219,7 +225,8 @@ fn render_dxf(a: &Analysis) -> Result<Vec<u8>, RenderError> {
 
 fn render_stl(a: &Analysis) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
-    export::stl::write(&built(a, "stl")?.mesh, &mut bytes).map_err(|e| RenderError::Io("stl", e))?;
+    export::stl::write(&built(a, "stl")?.mesh, &mut bytes)
+        .map_err(|e| RenderError::Io("stl", e))?;
     Ok(bytes)
 }
 
@@ -227,10 +234,8 @@ fn render_svg(a: &Analysis) -> std::io::Result<Vec<u8>> {
     let mut bytes = Vec::new();
     let poly = a.outline.polyline(a.validation.limits.chord_tolerance);
     let design = &a.profile.design;
-    let cables = export::svg::routing_angles(design.range).map(|angle| export::svg::CableAt {
-        angle,
-        path: validate::cable_path(&poly, design, angle),
-    });
+    let angles = export::svg::routing_angles(design.range);
+    let cables = validate::cable_paths(&poly, design, &angles);
     let input = export::svg::DrawingInput {
         name: &a.spec.name,
         profile: &a.profile,

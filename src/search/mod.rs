@@ -147,8 +147,7 @@ impl Metric {
 
 /// Rounds a grid value to 1e−9 so that `lo + i·step` prints as written (−0 becomes 0).
 pub fn clean_value(v: f64) -> f64 {
-    let r = (v * 1e9).round() / 1e9;
-    if r == 0.0 { 0.0 } else { r }
+    crate::geom::format::norm_zero((v * 1e9).round() / 1e9)
 }
 
 /// Why a search could not run to its end.

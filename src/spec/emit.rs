@@ -17,6 +17,7 @@
 
 use super::Spec;
 use crate::design::{FirstConvexityPoint, Unsolvable};
+use crate::geom::format::norm_zero;
 use std::fmt::Write as _;
 
 /// The spec as YAML; `comment` lines (without `#`) go at the top.
@@ -108,8 +109,7 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
 
 /// Shortest form that reads back as the same f64 (−0 as 0).
 fn num(v: f64) -> String {
-    let v = if v == 0.0 { 0.0 } else { v };
-    format!("{v}")
+    format!("{}", norm_zero(v))
 }
 
 /// A size that may be absent, written 0 for none. The loader reads 0 and `null` alike as none

@@ -25,6 +25,7 @@
 //! record's or the rotation check's). Each check lives in its own file and gives its findings
 //! and figures; none edits another's.
 
+mod cables;
 mod clearance;
 mod contact;
 mod convexity;
@@ -35,6 +36,7 @@ mod hull;
 mod reported;
 pub(crate) mod rotation;
 
+pub use cables::{CableAt, cable_paths};
 pub use clearance::PinClearance;
 pub use corners::{CORNER_DEPTH, Corner, CornerFigures, round_to_bend};
 pub use curvature::{Curvature, Region};
@@ -44,6 +46,7 @@ pub use rotation::{CablePath, CurvePoint, Pin, RotationCheck, cable_path};
 
 use crate::design::PartParams;
 use crate::geom::Point2;
+use crate::geom::format::norm_zero;
 use crate::profile::Profile;
 use crate::profile::outline::{Outline, Polyline};
 use crate::profile::rounding::{Rounded, RoundingError};
@@ -292,11 +295,6 @@ fn solver_findings(profile: &Profile) -> Vec<Finding> {
         }],
         None => Vec::new(),
     }
-}
-
-/// −0 becomes 0 (for messages).
-fn norm_zero(v: f64) -> f64 {
-    if v == 0.0 { 0.0 } else { v }
 }
 
 fn as_degrees<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {

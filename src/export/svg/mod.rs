@@ -36,19 +36,9 @@ pub use routing::routing_angles;
 use crate::compare::Comparison;
 use crate::profile::outline::Outline;
 use crate::profile::{ErrorFigures, Profile};
-use crate::validate::{CablePath, Severity, Validation};
+use crate::validate::{CableAt, Severity, Validation};
 use ::svg::node::element::Group;
 use std::io::{self, Write};
-
-/// The cable at one joint angle, as the validator lays it on the exported outline
-/// (`validate::cable_path`); `None` when a pin is inside the pulley or the cable misses it.
-#[derive(Clone, Debug)]
-pub struct CableAt {
-    /// Joint angle θ (radians).
-    pub angle: f64,
-    /// The cable from F over the outline to E, in the fixed frame.
-    pub path: Option<CablePath>,
-}
 
 /// Everything the drawing shows.
 #[derive(Clone, Copy, Debug)]
@@ -139,10 +129,7 @@ mod tests {
         let v = validate::run(&p, &o, &Limits::default());
         let m = both_methods.then(|| crate::compare::compare(design, &options, 0.005));
         let poly = o.polyline(v.limits.chord_tolerance);
-        let cables = routing_angles(design.range).map(|angle| CableAt {
-            angle,
-            path: validate::cable_path(&poly, design, angle),
-        });
+        let cables = validate::cable_paths(&poly, design, &routing_angles(design.range));
         let input = DrawingInput {
             name: "optimal",
             profile: &p,

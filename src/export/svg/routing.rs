@@ -6,14 +6,14 @@
 //! group. Layout: `routing_angles` (which angles the pipeline lays the cable at), the panel,
 //! one cell, and the caption with the paper's vertex names.
 
+use super::DrawingInput;
 use super::view::{
     Rect, View, bounds, cable_d, dot, label_away, line, outline_paths, pad, path, rect, text, wrap,
 };
-use super::{CableAt, DrawingInput};
 use crate::geom::format::{fixed_text, signed};
 use crate::geom::{Point2, rotation_cw};
 use crate::profile::outline::{Polyline, Section};
-use crate::validate::CablePath;
+use crate::validate::{CableAt, CablePath};
 use ::svg::Node;
 use ::svg::node::element::Group;
 
