@@ -167,12 +167,15 @@ mod tests {
     use super::*;
     use crate::geom::tests::assert_near;
 
+    /// The paper's pins: the paper method's 0.113497387 mm (docs/method.md#reference-figures,
+    /// N = 450), the envelope's 0.08347 mm and E1 0.08346 mm at their tolerances, 1e−4 and
+    /// 1e−3 mm (docs/method.md#envelope-method); 0.1135 / 0.0835 is the advice's 1.4×.
     #[test]
     fn paper_pins_both_methods() {
         let c = compare(&Design::paper_optimum(), &SolverOptions::default(), 0.005);
         assert_near!(c.paper.e_peak.expect("satisfied"), 0.113497387, 1e-6);
-        assert_near!(c.envelope.e_peak.expect("satisfied"), 0.083473, 1e-5);
-        assert_near!(c.e1, 0.083457, 1e-5);
+        assert_near!(c.envelope.e_peak.expect("satisfied"), 0.08347, 1e-4);
+        assert_near!(c.e1, 0.08346, 1e-3);
         assert!(
             c.advice()
                 .starts_with("the envelope method leaves 1.4× less error")

@@ -358,6 +358,8 @@ mod tests {
             assert_eq!(here.end(), next.start(), "piece {k}");
             assert_eq!(outline.pieces[k].part, Section::ALL[k]);
         }
+        // C = (l_OC, 0), B = (0, r(90°)) = (0, 36 − 0.09·90), and A = P_N turned back by 90°,
+        // (−y_N, 0) with y_N = 14.894764556 at N = 90 (docs/method.md#reference-figures).
         let c = outline.corners();
         assert_near!(c.c.x, 36.0, 1e-12);
         assert_near!(c.b.y, 27.9, 1e-12);

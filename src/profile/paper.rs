@@ -405,6 +405,9 @@ mod tests {
         );
     }
 
+    /// A circular Arc BC is solved to the end, and the search's `evaluate` gives the figures of
+    /// `solve`; their value is checked against the closed form of the running error in
+    /// tests/method_identity.rs (circle_arc_bc_error_from_the_closed_form).
     #[test]
     fn circle_arc_bc() {
         let design = Design {
@@ -413,7 +416,7 @@ mod tests {
         };
         let s = evaluate(&design, &options(90));
         assert!(s.satisfied());
-        assert_near!(s.errors.e_peak, -2.819, 1e-3);
+        assert_eq!(s, solve(&design, &options(90)).summary);
     }
 
     #[test]

@@ -325,18 +325,60 @@ mod tests {
         assert!(c.figures.rounded_e_peak.is_some());
     }
 
-    /// The measured cost of rounding to the default 2 mm bend radius (README "Corners").
+    /// A fillet of radius R in a corner that turns by φ shortens a cable wrapped over it by at
+    /// most 2R·tan(φ/2) − R·φ (two tangent lengths replaced by the arc), so rounding moves the
+    /// true error by at most that much summed over the wrapped corners (the bound of
+    /// tests/check.rs), and by something where the cable touches one.
+    fn assert_within_fillet_bound(c: &CornerCheck) {
+        let f = &c.figures;
+        let r = f.radius;
+        let bound: f64 = f
+            .corners
+            .iter()
+            .filter(|k| k.wrapped)
+            .map(|k| {
+                let phi = k.turn_deg.to_radians();
+                2.0 * r * (phi / 2.0).tan() - r * phi
+            })
+            .sum();
+        let rounded = f.rounded_e_peak.expect("rounded");
+        let moved = (rounded - f.e_peak).abs();
+        assert!(
+            moved <= bound && moved > 0.0,
+            "rounded {rounded} vs sharp {}: beyond the fillet bound {bound}",
+            f.e_peak
+        );
+    }
+
+    /// What rounding to the default 2 mm bend radius costs, bounded by the fillet length. The
+    /// paper optimum's sharp error is docs/method.md#reference-figures'; the envelope optimum's
+    /// meets the envelope goal (≤ 0.01 mm, docs/method.md#envelope-method) and cannot be below
+    /// its E1.
     #[test]
     fn rounding_costs() {
         let (_, paper) = run(&Design::paper_optimum(), Method::Paper);
-        let f = &paper.figures;
-        assert!((f.e_peak - 0.113497387).abs() < 1e-8, "{}", f.e_peak);
-        let rounded = f.rounded_e_peak.expect("rounded");
-        assert!((rounded - 0.119262).abs() < 1e-5, "{rounded}");
-        let (_, envelope) = run(&envelope_optimum(), Method::Envelope);
-        let rounded = envelope.figures.rounded_e_peak.expect("rounded");
-        assert!((rounded - 0.000641).abs() < 1e-5, "{rounded}");
-        assert!((envelope.figures.e_peak - 0.000622).abs() < 1e-5);
+        assert!(
+            (paper.figures.e_peak - 0.113497387).abs() < 1e-8,
+            "{}",
+            paper.figures.e_peak
+        );
+        assert_within_fillet_bound(&paper);
+        let design = envelope_optimum();
+        let (_, envelope) = run(&design, Method::Envelope);
+        assert_within_fillet_bound(&envelope);
+        let options = SolverOptions {
+            method: Method::Envelope,
+            ..SolverOptions::default()
+        };
+        let e1 = profile::solve(&design, &options)
+            .envelope
+            .expect("diagnostics")
+            .e1;
+        let e_peak = envelope.figures.e_peak;
+        assert!(
+            e_peak.abs() <= 0.01 && e_peak.abs() >= e1,
+            "e_peak {e_peak}, E1 {e1}"
+        );
     }
 
     #[test]

@@ -388,9 +388,8 @@ mod tests {
         let p = paper(450);
         let o = outline::close(&p);
         let v = run(&p, &o, &Limits::default());
+        // The turns themselves are computed by trigonometry in tests/pin_turn.rs.
         let (f, e) = v.rotation.pin_swing;
-        assert!((f.to_degrees() - 13.93).abs() < 0.01, "{}", f.to_degrees());
-        assert!((e.to_degrees() - 22.05).abs() < 0.01, "{}", e.to_degrees());
         let about = |v: &Validation| {
             v.findings()
                 .iter()
@@ -406,11 +405,9 @@ mod tests {
         let with_pins = run(&p, &o, &limits);
         let finding = about(&with_pins);
         assert_eq!(finding.severity, Severity::Warning);
-        assert!(
-            finding.message.contains("by up to 0.3140 mm"),
-            "{}",
-            finding.message
-        );
+        // A round pin of radius r adds r times the span's turn at each pin.
+        let added = format!("by up to {:.4} mm", limits.pin_radius * (f + e));
+        assert!(finding.message.contains(&added), "{}", finding.message);
     }
 
     /// The limits follow every field of the part they are made from.
