@@ -21,6 +21,7 @@ use serde::Serialize;
 /// One method's result on the pins.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct MethodRun {
+    /// Which method this is.
     pub method: Method,
     /// Where the method gave up (the paper's method only); `None` when satisfied.
     pub failure: Option<Failure>,
@@ -37,6 +38,7 @@ pub struct MethodRun {
 }
 
 impl MethodRun {
+    /// Whether the method solved the pins to the end.
     pub fn satisfied(&self) -> bool {
         self.failure.is_none()
     }
@@ -45,7 +47,9 @@ impl MethodRun {
 /// The two methods on one set of pins.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Comparison {
+    /// The paper's step-by-step method.
     pub paper: MethodRun,
+    /// The envelope method.
     pub envelope: MethodRun,
     /// ∫ max(0, p_low − p_E + r1) dθ (mm): the error forced on any convex Arc AB.
     pub e1: f64,

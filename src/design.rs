@@ -96,7 +96,9 @@ impl Design {
 /// One of the two guide pins.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum GuidePin {
+    /// The incoming pin, left of O.
     F,
+    /// The outgoing pin, below O.
     E,
 }
 
@@ -108,15 +110,21 @@ pub enum FrameProblem {
     /// |OC| ≤ 0.
     ArcStartNotPositive,
     /// r(90°) = l_OC + 90·dc ≤ 0: the radius law turns non-positive over Arc BC.
-    RadiusLawNotPositive { radius_b: f64 },
+    RadiusLawNotPositive {
+        /// r(90°) (mm).
+        radius_b: f64,
+    },
     /// r1 ≤ 0.
     PulleyRadiusNotPositive,
     /// Fx ≥ 0 (pin F must be left of O) or Ey ≥ 0 (pin E must be below O).
     WrongSide(GuidePin),
     /// A pin no farther from O than the largest Arc BC radius `r_max`.
     PinInside {
+        /// Which pin.
         pin: GuidePin,
+        /// Its distance from O (mm).
         distance: f64,
+        /// The largest Arc BC radius (mm).
         r_max: f64,
     },
 }
@@ -167,10 +175,13 @@ pub enum Unsolvable {
 /// Solver switches.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct SolverOptions {
+    /// Which solver synthesises Arc AB.
     pub method: Method,
     /// N: number of steps over the joint range and of segments of Arc BC.
     pub steps: usize,
+    /// The point before B for the first step's convexity bound.
     pub first_convexity_point: FirstConvexityPoint,
+    /// What a step does when equation 12 has no root.
     pub unsolvable: Unsolvable,
 }
 
@@ -266,10 +277,12 @@ impl Default for PartParams {
 }
 
 impl PartParams {
+    /// Half the cable diameter (mm).
     pub fn cable_radius(&self) -> f64 {
         0.5 * self.cable_diameter
     }
 
+    /// Half the pin diameter (mm; 0 for point pins).
     pub fn pin_radius(&self) -> f64 {
         0.5 * self.pin_diameter
     }

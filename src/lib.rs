@@ -8,6 +8,8 @@
 //! Units: millimetres and degrees in files and on the command line; millimetres and radians
 //! inside. The spec loader converts degrees to radians once; exporters convert back.
 
+#![warn(missing_docs)]
+
 pub mod compare;
 pub mod design;
 pub mod diff;

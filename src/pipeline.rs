@@ -26,6 +26,7 @@ pub use crate::export::outputs::{Format, Rendered};
 /// A solved and checked spec.
 #[derive(Clone, Debug)]
 pub struct Analysis {
+    /// The spec that was run.
     pub spec: Spec,
     /// The profile as the solver gave it (its step record and figures).
     pub profile: Profile,
@@ -44,8 +45,11 @@ pub struct Analysis {
 /// The part and what the exporters serialise: the 3D solid and the sheet plates.
 #[derive(Clone, Debug)]
 pub struct BuiltPart {
+    /// The part: contours of every layer, hub and bore.
     pub part: Part,
+    /// The 3D solid (for STL).
     pub mesh: Mesh,
+    /// The sheet plates (for DXF).
     pub plates: Plates,
 }
 
@@ -156,12 +160,16 @@ fn make_part(outline: &Outline, spec: &Spec, validation: &mut Validation) -> Opt
     }
 }
 
+/// Why one output could not be rendered.
 #[derive(Debug, thiserror::Error)]
 pub enum RenderError {
+    /// Writing the named output failed.
     #[error("cannot render {0}")]
     Io(&'static str, #[source] std::io::Error),
+    /// The DXF writer failed.
     #[error("cannot render the DXF: {0}")]
     Dxf(#[from] export::dxf::DxfError),
+    /// The named output needs a part and there is none.
     #[error("cannot render {0}: the design has no part (unsatisfied or invalid)")]
     NoPart(&'static str),
 }

@@ -15,9 +15,13 @@ use std::path::{Path, PathBuf};
 /// The file kinds `compare` understands, by extension.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
+    /// report.json (`.json`).
     Report,
+    /// A binary STL mesh (`.stl`).
     Stl,
+    /// A DXF drawing (`.dxf`).
     Dxf,
+    /// An SVG drawing (`.svg`).
     Svg,
 }
 
@@ -60,14 +64,23 @@ impl Diff {
     }
 }
 
+/// Why two outputs could not be compared.
 #[derive(Debug, thiserror::Error)]
 pub enum DiffError {
+    /// A file could not be read.
     #[error("{0}: cannot read")]
     Read(PathBuf, #[source] std::io::Error),
+    /// A file is not valid for its kind (path, kind, parser message).
     #[error("{0}: not a valid {1} file: {2}")]
     Parse(PathBuf, &'static str, String),
+    /// The two files are not of one known kind.
     #[error("{a} and {b} are not files of one known kind (.json, .stl, .dxf, .svg)")]
-    Kinds { a: PathBuf, b: PathBuf },
+    Kinds {
+        /// The first file.
+        a: PathBuf,
+        /// The second file.
+        b: PathBuf,
+    },
 }
 
 /// Compares `a` and `b` with tolerance `tol` (mm, or absolute for report numbers).

@@ -27,6 +27,7 @@ pub const ENGRAVE: &str = "ENGRAVE";
 /// Why the DXF could not be written.
 #[derive(Debug, Error)]
 pub enum DxfError {
+    /// The DXF writer's own error.
     #[error("writing the DXF failed: {0}")]
     Dxf(String),
 }

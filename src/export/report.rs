@@ -21,8 +21,11 @@ pub struct DerivedFigures {
     pub coupling_angle_deg: f64,
     /// Coupling angle a circular pulley would leave (degrees): r1·Θ / upper_pulley_radius.
     pub uncompensated_coupling_angle_deg: f64,
+    /// Steps whose y_n the lower bound b_l held.
     pub steps_on_lower_bound: usize,
+    /// Steps whose y_n the upper bound min(b_u, l_OPcp) held.
     pub steps_on_upper_bound: usize,
+    /// Steps whose y_n lay strictly between the bounds.
     pub steps_free: usize,
 }
 

@@ -40,9 +40,13 @@ pub fn chord_count(sweep: f64, radius: f64, tolerance: f64) -> usize {
 /// `profile::outline`), `sweep` is signed (> 0 counter-clockwise) with |sweep| in (0, 2π].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Arc {
+    /// Centre of the circle.
     pub center: Point2,
+    /// Radius (mm, > 0).
     pub radius: f64,
+    /// First end point.
     pub start: Point2,
+    /// Last end point.
     pub end: Point2,
     /// Polar angle of `start` about `center` (radians).
     pub start_angle: f64,

@@ -12,24 +12,35 @@ use crate::geom::{Arc, Point2, Vec2, cross};
 /// bulge = tan(sweep / 4), 0 for a straight segment, > 0 for a counter-clockwise arc.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Vertex {
+    /// The vertex.
     pub point: Point2,
+    /// Bulge of the segment from this vertex to the next.
     pub bulge: f64,
 }
 
 /// A closed contour of lines and arcs (the last vertex joins the first).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Contour {
+    /// The vertices in order; the last joins the first.
     pub vertices: Vec<Vertex>,
 }
 
 /// One segment of a contour.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Segment {
-    Line { start: Point2, end: Point2 },
+    /// A straight segment.
+    Line {
+        /// Start point.
+        start: Point2,
+        /// End point.
+        end: Point2,
+    },
+    /// A circular arc.
     Arc(Arc),
 }
 
 impl Segment {
+    /// Where the segment starts.
     pub fn start(&self) -> Point2 {
         match self {
             Segment::Line { start, .. } => *start,
@@ -37,6 +48,7 @@ impl Segment {
         }
     }
 
+    /// Where the segment ends.
     pub fn end(&self) -> Point2 {
         match self {
             Segment::Line { end, .. } => *end,
@@ -44,6 +56,7 @@ impl Segment {
         }
     }
 
+    /// Its bulge: 0 for a line, tan(sweep / 4) for an arc.
     pub fn bulge(&self) -> f64 {
         match self {
             Segment::Line { .. } => 0.0,
@@ -104,10 +117,12 @@ impl Contour {
         }
     }
 
+    /// Number of vertices (and of segments).
     pub fn len(&self) -> usize {
         self.vertices.len()
     }
 
+    /// Whether the contour has no vertex.
     pub fn is_empty(&self) -> bool {
         self.vertices.is_empty()
     }
@@ -127,6 +142,7 @@ impl Contour {
         }
     }
 
+    /// The segments in order, the last one back to the first vertex.
     pub fn segments(&self) -> impl Iterator<Item = Segment> + '_ {
         (0..self.vertices.len()).map(|i| self.segment(i))
     }

@@ -40,7 +40,9 @@ pub const TIP_FILLET: f64 = 0.15;
 /// A GT2 hub: tooth count, allowance added to the groove width, angle of a land's centre.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Gt2 {
+    /// Number of teeth of the belt pulley.
     pub teeth: u32,
+    /// Added to the groove width (mm), for the fit.
     pub allowance: f64,
     /// Polar angle (radians) at which the middle of a land lies; grooves are centred half a
     /// pitch angle to either side.
@@ -53,14 +55,17 @@ struct Groove {
 }
 
 impl Gt2 {
+    /// Pitch diameter: teeth × 2 mm pitch / π (mm).
     pub fn pitch_diameter(&self) -> f64 {
         self.teeth as f64 * PITCH / PI
     }
 
+    /// Outside diameter: the pitch diameter less twice the pitch line offset (mm).
     pub fn outside_diameter(&self) -> f64 {
         self.pitch_diameter() - 2.0 * PITCH_LINE_OFFSET
     }
 
+    /// Root diameter: the outside diameter less twice the groove depth (mm).
     pub fn root_diameter(&self) -> f64 {
         self.outside_diameter() - 2.0 * GROOVE_DEPTH
     }

@@ -17,15 +17,15 @@
 //! arcs here; the solver's points (Arc BC, Arc AB) stay the polyline they are. Chord tolerance
 //! (`PartParams::chord_tolerance`) applies wherever an arc becomes chords.
 
-pub mod bore;
-pub mod contour;
-pub mod gt2;
-pub mod mesh;
-pub mod offset;
-pub mod plates;
+pub(crate) mod bore;
+pub(crate) mod contour;
+pub(crate) mod gt2;
+pub(crate) mod mesh;
+pub(crate) mod offset;
+pub(crate) mod plates;
 mod screw;
 mod solid;
-pub mod triangulate;
+pub(crate) mod triangulate;
 
 pub use crate::geom::Arc;
 pub use bore::Bore;
@@ -46,36 +46,68 @@ pub const SET_SCREW_ANGLE: f64 = -std::f64::consts::FRAC_PI_2;
 /// Why a part could not be made.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum PartError {
+    /// An inward offset leaves nothing.
     #[error("offsetting a contour by {distance:.4} mm collapses it")]
-    OffsetCollapsed { distance: f64 },
+    OffsetCollapsed {
+        /// The offset (mm).
+        distance: f64,
+    },
+    /// Neighbouring offset segments do not meet.
     #[error(
         "offsetting a contour by {distance:.4} mm failed near ({:.4}, {:.4}): neighbouring segments do not meet",
         at.x,
         at.y
     )]
-    OffsetFailed { at: Point2, distance: f64 },
+    OffsetFailed {
+        /// Near where.
+        at: Point2,
+        /// The offset (mm).
+        distance: f64,
+    },
+    /// The hub grooves leave no land.
     #[error(
         "the GT2 hub's {teeth} grooves (tooth allowance {allowance:.3} mm) leave no land between them"
     )]
-    HubGroovesOverlap { teeth: u32, allowance: f64 },
+    HubGroovesOverlap {
+        /// Hub teeth.
+        teeth: u32,
+        /// Groove allowance (mm).
+        allowance: f64,
+    },
+    /// A feature does not fit inside another.
     #[error("{what} ({size:.3} mm) does not fit inside {inside} ({room:.3} mm)")]
     DoesNotFit {
+        /// The feature, e.g. "the bore".
         what: &'static str,
+        /// Its size (mm).
         size: f64,
+        /// What it must fit inside.
         inside: &'static str,
+        /// The room there (mm).
         room: f64,
     },
+    /// The set-screw hole cannot be meshed.
     #[error(
         "the set-screw hole (diameter {diameter:.3} mm) cannot be meshed: {reason}; choose a smaller screw or more hub teeth"
     )]
-    SetScrew { diameter: f64, reason: String },
+    SetScrew {
+        /// Hole diameter (mm).
+        diameter: f64,
+        /// Why.
+        reason: String,
+    },
+    /// Triangulating a face failed.
     #[error("triangulating the {what} failed")]
-    Triangulation { what: &'static str },
+    Triangulation {
+        /// Which face.
+        what: &'static str,
+    },
 }
 
 /// A radial set-screw hole through the hub wall.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SetScrew {
+    /// Hole diameter (mm).
     pub diameter: f64,
     /// Polar angle of the hole's axis (radians).
     pub angle: f64,
@@ -86,22 +118,29 @@ pub struct SetScrew {
 /// The layers of the axial stack, bottom to top.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LayerKind {
+    /// The GT2 hub.
     Hub,
+    /// A flange plate, either side of the core.
     Flange,
+    /// The core plate the cable lies on.
     Core,
 }
 
 /// One layer of the stack: its kind and its z range (mm).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Layer {
+    /// What the layer is.
     pub kind: LayerKind,
+    /// Lower face height (mm).
     pub bottom: f64,
+    /// Upper face height (mm).
     pub top: f64,
 }
 
 /// The part, body frame (x, y as the profile; z along the axis), mm.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Part {
+    /// The part parameters of the spec.
     pub params: PartParams,
     /// The outline the cable's centre line runs on (as closed by `profile::outline`).
     pub pitch: Contour,
@@ -109,10 +148,13 @@ pub struct Part {
     pub core: Contour,
     /// Flange outline: `pitch` offset outward by the flange height.
     pub flange: Contour,
+    /// The GT2 hub.
     pub hub: Gt2,
     /// The hub's toothed outside contour.
     pub hub_contour: Contour,
+    /// The bore, with its flat if any.
     pub bore: Bore,
+    /// The set-screw hole, when the spec asks for one.
     pub set_screw: Option<SetScrew>,
 }
 

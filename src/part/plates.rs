@@ -32,20 +32,31 @@ pub enum Cut {
     /// A contour of lines and arcs (written as one closed LWPOLYLINE).
     Contour(Contour),
     /// A round hole (written as a CIRCLE).
-    Circle { center: Point2, radius: f64 },
+    Circle {
+        /// Centre.
+        center: Point2,
+        /// Radius (mm).
+        radius: f64,
+    },
 }
 
 /// An engraving.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Engrave {
+    /// A straight engraved line.
     Line {
+        /// Start point.
         start: Point2,
+        /// End point.
         end: Point2,
     },
     /// Text centred (horizontally and vertically) on `at`.
     Text {
+        /// Centre of the text.
         at: Point2,
+        /// Letter height (mm).
         height: f64,
+        /// The text.
         text: String,
     },
 }
@@ -55,6 +66,7 @@ pub enum Engrave {
 pub struct Plate {
     /// "hub", "flange 1", "core", "flange 2".
     pub name: String,
+    /// Which layer of the stack the plate is.
     pub kind: LayerKind,
     /// Sheet thickness to cut it from (mm).
     pub thickness: f64,
@@ -62,13 +74,16 @@ pub struct Plate {
     pub center: Point2,
     /// The outside contour first, then the bore.
     pub cut: Vec<Cut>,
+    /// What is engraved on it (labels, marks).
     pub engrave: Vec<Engrave>,
 }
 
 /// All plates of one part.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Plates {
+    /// The design name, for the labels.
     pub name: String,
+    /// The plates, bottom to top.
     pub plates: Vec<Plate>,
 }
 

@@ -5,10 +5,11 @@
 use crate::geom::{Point2, dist};
 
 /// l_OPcp: distance from O of the intersection of line F P_{n−1} with the ray at polar angle
-/// 90° + Δθ, where P_{n−1} = (0, y_prev). ∞ when the ray misses the line.
-pub fn l_opcp(f: Point2, y_prev: f64, dtheta: f64) -> f64 {
+/// 90° + Δθ, where P_{n−1} = (0, y_prev), from cos Δθ and sin Δθ (computed once per run).
+/// ∞ when the ray misses the line.
+pub fn l_opcp(f: Point2, y_prev: f64, cos_dtheta: f64, sin_dtheta: f64) -> f64 {
     let a = -f.x;
-    let den = a * dtheta.cos() + (y_prev - f.y) * dtheta.sin();
+    let den = a * cos_dtheta + (y_prev - f.y) * sin_dtheta;
     if den <= 0.0 {
         return f64::INFINITY;
     }
@@ -115,8 +116,13 @@ mod tests {
             Point2::new(0.0, y_prev),
         )
         .expect("hit");
-        assert_near!(l_opcp(f, y_prev, dtheta), expected, 1e-12);
+        assert_near!(
+            l_opcp(f, y_prev, dtheta.cos(), dtheta.sin()),
+            expected,
+            1e-12
+        );
         // A ray parallel to the line or pointing away: no bound.
-        assert!(l_opcp(Point2::new(-45.0, 100.0), 27.9, 80f64.to_radians()).is_infinite());
+        let steep = 80f64.to_radians();
+        assert!(l_opcp(Point2::new(-45.0, 100.0), 27.9, steep.cos(), steep.sin()).is_infinite());
     }
 }

@@ -8,12 +8,12 @@
 //! O(y·Δθ²) wide, so the profile is fixed by F, B and E, and the reported error is the real
 //! length error of that profile rather than a quantity the method drives to zero.
 
-pub mod arc_bc;
-pub mod envelope;
-pub mod eq;
+pub(crate) mod arc_bc;
+pub(crate) mod envelope;
+pub(crate) mod eq;
 pub mod outline;
-pub mod paper;
-pub mod rounding;
+pub(crate) mod paper;
+pub(crate) mod rounding;
 
 pub use arc_bc::ArcBc;
 
@@ -25,7 +25,9 @@ use serde::Serialize;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Bound {
+    /// y_n = b_l.
     Lower,
+    /// y_n = min(b_u, l_OPcp).
     Upper,
 }
 
@@ -54,13 +56,16 @@ impl FailureReason {
 /// The step and constraint at which a set became unsatisfied.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub struct Failure {
+    /// The step n that failed.
     pub step: usize,
+    /// Which constraint failed.
     pub reason: FailureReason,
 }
 
 /// One step n of the synthesis (fixed frame unless said).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Step {
+    /// Step number n (1 … N).
     pub n: usize,
     /// y_n: the new F-side contact P_n = (0, y_n).
     pub y: f64,
@@ -68,6 +73,7 @@ pub struct Step {
     pub e_n: f64,
     /// Running error e_t(n) (eq. 21).
     pub e_t: f64,
+    /// Which bound held y_n; `None` when it lay between them.
     pub bound: Option<Bound>,
     /// Lower bound b_l.
     pub b_l: f64,
@@ -133,13 +139,16 @@ pub(crate) fn larger_magnitude(a: f64, b: f64) -> f64 {
 /// What a run gives without its per-step record: enough for the search.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RunSummary {
+    /// Where the run stopped; `None` when satisfied.
     pub failure: Option<Failure>,
+    /// Error figures over the steps computed.
     pub errors: ErrorFigures,
     /// Number of steps computed (N when satisfied).
     pub steps_done: usize,
 }
 
 impl RunSummary {
+    /// Whether every step found a contact point.
     pub fn satisfied(&self) -> bool {
         self.failure.is_none()
     }
@@ -148,18 +157,24 @@ impl RunSummary {
 /// A synthesised profile with its step record.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Profile {
+    /// The design solved.
     pub design: Design,
+    /// The solver switches used.
     pub options: SolverOptions,
+    /// Arc BC as discretised into N segments.
     pub arc_bc: ArcBc,
     /// P_1^(o) … P_n^(o), body frame (N points when satisfied; A = the last one).
     pub arc_ab: Vec<Point2>,
+    /// The step record, steps 1 … n.
     pub steps: Vec<Step>,
+    /// Outcome and error figures.
     pub summary: RunSummary,
     /// Diagnostics of the envelope method (`None` for the paper's method).
     pub envelope: Option<envelope::Diagnostics>,
 }
 
 impl Profile {
+    /// Whether every step found a contact point.
     pub fn satisfied(&self) -> bool {
         self.summary.satisfied()
     }

@@ -57,14 +57,19 @@ impl Section {
 pub enum Shape {
     /// Straight segments through the points, first to last (at least one point).
     Polyline(Vec<Point2>),
+    /// A straight segment.
     Line {
+        /// Start point.
         start: Point2,
+        /// End point.
         end: Point2,
     },
+    /// A circular arc.
     Arc(Arc),
 }
 
 impl Shape {
+    /// Where the shape starts.
     pub fn start(&self) -> Point2 {
         match self {
             Shape::Polyline(points) => points[0],
@@ -73,6 +78,7 @@ impl Shape {
         }
     }
 
+    /// Where the shape ends.
     pub fn end(&self) -> Point2 {
         match self {
             Shape::Polyline(points) => points[points.len() - 1],
@@ -94,7 +100,9 @@ impl Shape {
 /// One section of the outline and its geometry.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Piece {
+    /// Which section it is.
     pub part: Section,
+    /// Its geometry, in outline order.
     pub shape: Shape,
 }
 
@@ -113,9 +121,13 @@ pub struct Outline {
 /// The outline's corner points.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Corners {
+    /// End of Arc AB (on −x for a 90° range).
     pub a: Point2,
+    /// Where Arc BC meets Arc AB, on +y.
     pub b: Point2,
+    /// Start of Arc BC, on +x.
     pub c: Point2,
+    /// Where Line DA meets Arc CD.
     pub d: Point2,
 }
 
@@ -224,6 +236,7 @@ impl Outline {
 /// A, D) belongs to the parts of both its edges.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Polyline {
+    /// Vertices counter-clockwise from C.
     pub vertices: Vec<Point2>,
     /// Section of edge i.
     pub edge_parts: Vec<Section>,
@@ -272,10 +285,12 @@ impl Polyline {
         })
     }
 
+    /// Number of vertices (and of edges).
     pub fn len(&self) -> usize {
         self.vertices.len()
     }
 
+    /// Whether there is no vertex.
     pub fn is_empty(&self) -> bool {
         self.vertices.is_empty()
     }

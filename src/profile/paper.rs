@@ -214,19 +214,8 @@ fn bounds(f: Point2, p1: Point2, p2: Option<Point2>, y_prev: f64, t: &StepTables
     Bounds {
         b_l,
         b_u,
-        l_opcp: l_opcp(f, y_prev, t.cos_dtheta, t.sin_dtheta),
+        l_opcp: eq::l_opcp(f, y_prev, t.cos_dtheta, t.sin_dtheta),
     }
-}
-
-/// `eq::l_opcp` with cos Δθ and sin Δθ computed once per run: the same arithmetic.
-fn l_opcp(f: Point2, y_prev: f64, cos_dtheta: f64, sin_dtheta: f64) -> f64 {
-    let a = -f.x;
-    let den = a * cos_dtheta + (y_prev - f.y) * sin_dtheta;
-    if den <= 0.0 {
-        return f64::INFINITY;
-    }
-    let l = y_prev * a / den;
-    if l > 0.0 { l } else { f64::INFINITY }
 }
 
 /// The upper root of equation 12, or ∞ when it certainly lies above `upper`.
@@ -353,22 +342,6 @@ mod tests {
             assert_near!(p.steps[0].y, y1, 1e-6);
             assert_near!(p.steps[n - 1].y, yn, 1e-6);
             assert_eq!(p.arc_ab.len(), n);
-        }
-    }
-
-    /// The per-run l_OPcp is eq::l_opcp bit for bit.
-    #[test]
-    fn l_opcp_with_tabulated_trig_is_eq_l_opcp() {
-        for (fx, fy, y, n) in [
-            (-45.0, 2.0, 27.9, 90),
-            (-100.0, 10.0, 14.0, 450),
-            (-45.0, 100.0, 27.9, 2),
-        ] {
-            let f = Point2::new(fx, fy);
-            let t = StepTables::new(n, std::f64::consts::FRAC_PI_2);
-            let dtheta = std::f64::consts::FRAC_PI_2 / n as f64;
-            let a = l_opcp(f, y, t.cos_dtheta, t.sin_dtheta);
-            assert_eq!(a.to_bits(), eq::l_opcp(f, y, dtheta).to_bits());
         }
     }
 

@@ -12,11 +12,14 @@ use serde::Serialize;
 /// A closed range of one parameter.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Interval {
+    /// Lower end.
     pub min: f64,
+    /// Upper end.
     pub max: f64,
 }
 
 impl Interval {
+    /// The interval holding `v` only.
     pub fn point(v: f64) -> Self {
         Interval { min: v, max: v }
     }
@@ -34,7 +37,12 @@ impl Interval {
 #[derive(Clone, Debug, PartialEq)]
 pub enum ResolvedAxis {
     /// Ascending values; `step` is `None` for a fixed value.
-    Values { values: Vec<f64>, step: Option<f64> },
+    Values {
+        /// The values.
+        values: Vec<f64>,
+        /// Their step.
+        step: Option<f64>,
+    },
     /// Ex = l_oc of each set.
     FollowsLOc,
 }
@@ -48,6 +56,7 @@ impl ResolvedAxis {
         }
     }
 
+    /// Whether the axis has no value.
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }

@@ -11,8 +11,8 @@
 //! Every set is evaluated on its own (rayon over sets) and results are put back in grid order,
 //! so the outputs are the same bytes whatever the number of threads.
 
-pub mod grid;
-pub mod nelder_mead;
+pub(crate) mod grid;
+pub(crate) mod nelder_mead;
 pub mod pareto;
 mod raw;
 pub mod refine;
@@ -33,12 +33,19 @@ use std::cmp::Ordering;
 /// A searched parameter, in the order of the CSV columns and of the sorting tuple.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Param {
+    /// x of pin F.
     Fx,
+    /// y of pin F.
     Fy,
+    /// x of pin E.
     Ex,
+    /// y of pin E.
     Ey,
+    /// l_OC, the radius at C.
     LOc,
+    /// dc, the radius law slope (mm per degree).
     Dc,
+    /// r1, the joint pulley radius.
     R1,
 }
 
@@ -81,10 +88,12 @@ impl Param {
 pub struct ParamSet(pub [f64; PARAM_COUNT]);
 
 impl ParamSet {
+    /// The value of `p`.
     pub fn get(&self, p: Param) -> f64 {
         self.0[p.index()]
     }
 
+    /// Sets `p` to `v`.
     pub fn set(&mut self, p: Param, v: f64) {
         self.0[p.index()] = v;
     }
@@ -129,6 +138,7 @@ pub enum Metric {
 }
 
 impl Metric {
+    /// The name used in search specs and outputs.
     pub fn name(self) -> &'static str {
         match self {
             Metric::EMaxEq21 => "e_max_eq21",
@@ -153,24 +163,40 @@ pub fn clean_value(v: f64) -> f64 {
 /// Why a search could not run to its end.
 #[derive(Debug, thiserror::Error)]
 pub enum SearchError {
+    /// A stage takes its range from a stage that kept nothing.
     #[error(
         "stage {stage} ({name}) takes its {param} range from stage {previous}, which kept no set"
     )]
     NothingKept {
+        /// The stage (1-based).
         stage: usize,
+        /// Its name.
         name: String,
+        /// The parameter whose range is missing.
         param: &'static str,
+        /// The stage it takes the range from (1-based).
         previous: usize,
     },
+    /// A stage has more sets than `MAX_SETS`.
     #[error("stage {stage} ({name}) has {sets} parameter sets, more than the limit of {limit}")]
     TooManySets {
+        /// The stage (1-based).
         stage: usize,
+        /// Its name.
         name: String,
+        /// How many sets its grid has.
         sets: u128,
+        /// The limit.
         limit: usize,
     },
+    /// `pareto.stage` names a stage that does not exist.
     #[error("pareto.stage = {stage}: there are only {stages} stages")]
-    NoSuchStage { stage: usize, stages: usize },
+    NoSuchStage {
+        /// The stage asked for.
+        stage: usize,
+        /// How many there are.
+        stages: usize,
+    },
 }
 
 /// Receives progress of the long loops (the command draws a bar; the library never prints).
@@ -189,10 +215,13 @@ impl Progress for () {}
 /// Everything a search gives.
 #[derive(Clone, Debug)]
 pub struct SearchResult {
+    /// Every stage, in order.
     pub stages: Vec<StageResult>,
     /// The first kept set of the last stage, with its stage index (0-based) and outcome.
     pub best: Option<Evaluated>,
+    /// The continuous refinement, when asked for.
     pub refinement: Option<Refinement>,
+    /// The Pareto front, when asked for.
     pub pareto: Option<ParetoFront>,
 }
 

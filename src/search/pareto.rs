@@ -19,7 +19,9 @@ use rayon::prelude::*;
 /// One candidate solved at the front's N.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ParetoPoint {
+    /// The parameters.
     pub set: ParamSet,
+    /// Their error figures at the front's N.
     pub errors: ErrorFigures,
     /// Largest distance from O of Arc BC and Arc AB (mm).
     pub bounding_radius: f64,
@@ -41,6 +43,7 @@ impl ParetoPoint {
 pub struct ParetoFront {
     /// Stage (0-based) the candidates come from.
     pub stage: usize,
+    /// Solver steps N the candidates were solved at.
     pub steps: usize,
     /// Sets of that stage that were solved again.
     pub candidates: usize,

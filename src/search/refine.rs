@@ -20,7 +20,9 @@ use rayon::prelude::*;
 /// What the refinement found.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Refinement {
+    /// The figure minimised.
     pub metric: Metric,
+    /// Solver steps N of the objective.
     pub steps: usize,
     /// The parameters that were free, with their box.
     pub free: Vec<FreeParam>,
@@ -28,6 +30,7 @@ pub struct Refinement {
     pub grid_best: Evaluated,
     /// The best set found from any start.
     pub best: Evaluated,
+    /// Every start and where it ended.
     pub starts: Vec<RefineStart>,
 }
 
@@ -46,8 +49,11 @@ impl Refinement {
 /// One free parameter and its box.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FreeParam {
+    /// The parameter.
     pub param: Param,
+    /// Lower end of its box.
     pub min: f64,
+    /// Upper end of its box.
     pub max: f64,
     /// The last stage's grid step (the first simplex's edge).
     pub step: f64,
@@ -56,8 +62,11 @@ pub struct FreeParam {
 /// One start of the minimiser.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RefineStart {
+    /// The grid set it started from.
     pub from: Evaluated,
+    /// The best set it reached.
     pub to: Evaluated,
+    /// Objective evaluations it used.
     pub evaluations: usize,
 }
 

@@ -45,8 +45,11 @@ pub const MAX_SETS: usize = 20_000_000;
 pub struct SearchSpec {
     /// The base design: name, joint, pins, Arc BC, solver switches and part.
     pub base: Spec,
+    /// The stages, run in order.
     pub stages: Vec<StageSpec>,
+    /// The continuous refinement after the last stage, if any.
     pub refine: Option<RefineSpec>,
+    /// The Pareto front of one stage, if any.
     pub pareto: Option<ParetoSpec>,
 }
 
@@ -65,9 +68,19 @@ pub enum Axis {
     /// One value.
     Fixed(f64),
     /// min, min + step, … up to max (inclusive).
-    Range { min: f64, max: f64, step: f64 },
+    Range {
+        /// First value.
+        min: f64,
+        /// Last value (inclusive).
+        max: f64,
+        /// Step.
+        step: f64,
+    },
     /// The range the stage before passes on (the bounding box of what it kept), new step.
-    Previous { step: f64 },
+    Previous {
+        /// Step.
+        step: f64,
+    },
     /// Ex only: Ex = l_oc of each set (docs/method.md#frames-and-symbols: E straight below C).
     FollowsLOc,
 }
@@ -75,14 +88,17 @@ pub enum Axis {
 /// One stage of the search.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StageSpec {
+    /// Name, for outputs and messages.
     pub name: String,
     /// Solver steps N of this stage.
     pub steps: usize,
     /// Per parameter, in `Param::ALL` order.
     pub axes: [Axis; PARAM_COUNT],
+    /// Which sets pass on to ranking.
     pub filter: Filter,
     /// Sets are ranked by |rank| and then by the parameter tuple.
     pub rank: Metric,
+    /// How many ranked sets it keeps.
     pub keep: Keep,
 }
 
@@ -93,18 +109,23 @@ pub struct Filter {
     pub satisfied_only: bool,
     /// |metric| < bound, each.
     pub abs_below: Vec<(Metric, f64)>,
+    /// Parameter bounds, each.
     pub params: Vec<ParamBound>,
 }
 
 /// min ≤ parameter ≤ max (either may be open).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ParamBound {
+    /// The parameter.
     pub param: Param,
+    /// Lower bound, if any.
     pub min: Option<f64>,
+    /// Upper bound, if any.
     pub max: Option<f64>,
 }
 
 impl ParamBound {
+    /// Whether `v` lies within the bounds.
     pub fn holds(&self, v: f64) -> bool {
         self.min.is_none_or(|m| v >= m) && self.max.is_none_or(|m| v <= m)
     }
@@ -113,7 +134,9 @@ impl ParamBound {
 /// What a stage keeps of the ranked sets.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Keep {
+    /// Every ranked set.
     All,
+    /// The first n ranked sets.
     Best(usize),
 }
 

@@ -45,19 +45,25 @@ impl SetFailureReason {
 /// The step (0 for `geometry`) and reason of an unsatisfied set.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct SetFailure {
+    /// The step it failed at.
     pub step: usize,
+    /// Why it failed.
     pub reason: SetFailureReason,
 }
 
 /// One evaluated set; the errors cover the steps computed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Evaluated {
+    /// The parameters.
     pub set: ParamSet,
+    /// Error figures over the steps computed.
     pub errors: ErrorFigures,
+    /// Where it failed; `None` when satisfied.
     pub failure: Option<SetFailure>,
 }
 
 impl Evaluated {
+    /// Whether the set was solved to the end.
     pub fn satisfied(&self) -> bool {
         self.failure.is_none()
     }
@@ -66,12 +72,15 @@ impl Evaluated {
 /// What one stage gave.
 #[derive(Clone, Debug)]
 pub struct StageResult {
+    /// The stage's name.
     pub name: String,
+    /// Solver steps N.
     pub steps: usize,
     /// The values each parameter took.
     pub axes: [ResolvedAxis; PARAM_COUNT],
     /// Every set, sorted by the parameter tuple.
     pub sets: Vec<Evaluated>,
+    /// Sets solved to the end.
     pub satisfied: usize,
     /// Sets that passed every filter.
     pub passed: usize,

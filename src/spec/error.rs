@@ -7,7 +7,9 @@ use std::path::PathBuf;
 /// Where in the file a problem is (1-based).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct SpecLocation {
+    /// Line, from 1.
     pub line: u64,
+    /// Column, from 1.
     pub column: u64,
 }
 
@@ -25,6 +27,7 @@ impl SpecLocation {
 pub struct SpecProblem {
     /// Key path, e.g. `arc_bc.dc`.
     pub path: String,
+    /// Where the key is in the file, when known.
     pub location: Option<SpecLocation>,
     /// The value as written (or computed, for derived quantities).
     pub value: String,
@@ -48,22 +51,32 @@ impl fmt::Display for SpecProblem {
 /// Why a spec could not be loaded.
 #[derive(Debug, thiserror::Error)]
 pub enum SpecError {
+    /// The file could not be read.
     #[error("{file}: cannot read the spec")]
     Read {
+        /// The spec file.
         file: PathBuf,
+        /// The OS error.
         source: std::io::Error,
     },
+    /// The file is not YAML of the spec's shape.
     #[error("{file}: {}", syntax_text(.path, .location, .message))]
     Syntax {
+        /// The spec file.
         file: PathBuf,
         /// Key path where the parser was ("" at the top).
         path: String,
+        /// Where the parser stopped, when known.
         location: Option<SpecLocation>,
+        /// The parser's message.
         message: String,
     },
+    /// Values are out of range or inconsistent.
     #[error("{file}: {}", problems_text(.problems))]
     Invalid {
+        /// The spec file.
         file: PathBuf,
+        /// Every problem found, in file order.
         problems: Vec<SpecProblem>,
     },
 }

@@ -16,9 +16,9 @@ mod checker;
 mod design;
 pub mod emit;
 mod error;
-pub mod gt2;
+pub(crate) mod gt2;
 mod part;
-pub mod raw;
+pub(crate) mod raw;
 mod yaml;
 
 pub(crate) use checker::Checker;
@@ -40,12 +40,15 @@ pub const MAX_STEPS: i64 = 100_000;
 pub struct Spec {
     /// Names the output folder: `[A-Za-z0-9._-]`, not starting with '.'.
     pub name: String,
+    /// The design the solver takes (lengths in mm, angles in radians).
     pub design: Design,
     /// Whether pin E's x was given (false: Ex = l_OC).
     pub e_x_given: bool,
+    /// Solver switches.
     pub solver: SolverOptions,
     /// Radius of the upper joint's pulley, for the predicted coupling angle (mm).
     pub upper_pulley_radius: f64,
+    /// Part and export parameters.
     pub part: PartParams,
 }
 

@@ -24,6 +24,7 @@ use std::f64::consts::{FRAC_PI_2, TAU};
 /// How close one pin comes to the part.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct PinClearance {
+    /// Which pin.
     pub pin: Pin,
     /// Diameter of the pin (mm; 0 = a point, and then not written to JSON).
     #[serde(skip_serializing_if = "is_point")]
@@ -38,6 +39,7 @@ pub struct PinClearance {
     pub angle: f64,
     /// Part and polygon edge of the closest approach.
     pub part: Section,
+    /// Edge index in the exported polygon.
     pub edge: usize,
 }
 

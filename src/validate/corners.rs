@@ -31,10 +31,13 @@ pub const CORNER_DEPTH: f64 = 0.01;
 pub struct Corner {
     /// First and last vertex of the run (polygon indices, counter-clockwise).
     pub first: usize,
+    /// Last vertex of the run.
     pub last: usize,
     /// The vertex the rounded outline misses most, its part and position.
     pub vertex: usize,
+    /// Section the vertex belongs to.
     pub part: Section,
+    /// Position of the vertex (body frame).
     #[serde(serialize_with = "opt_point")]
     pub point: Option<Point2>,
     /// How far inside that vertex the rounded outline lies (mm).
@@ -61,6 +64,7 @@ pub struct CornerFigures {
     /// True e_peak of the outline as exported and of the rounded one (mm); `None` when the
     /// outline could not be rounded.
     pub e_peak: f64,
+    /// True e_peak of the rounded outline (mm).
     pub rounded_e_peak: Option<f64>,
     /// Why the outline could not be rounded.
     pub not_rounded: Option<String>,

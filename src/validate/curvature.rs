@@ -28,13 +28,16 @@ use serde::Serialize;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Region {
+    /// Arc BC, away from B.
     ArcBc,
     /// Within h of B: both arcs and the junction.
     AcrossB,
+    /// Arc AB, away from B.
     ArcAb,
 }
 
 impl Region {
+    /// The region in words, for messages.
     pub fn name(self) -> &'static str {
         match self {
             Region::ArcBc => "Arc BC",
@@ -47,6 +50,7 @@ impl Region {
 /// The tightest bend of one region.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Curvature {
+    /// Where it was measured.
     pub region: Region,
     /// Smallest radius of curvature (mm); ∞ (null in JSON) when the region is straight.
     #[serde(serialize_with = "finite_or_null")]

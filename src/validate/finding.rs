@@ -14,8 +14,11 @@ use std::cmp::Reverse;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Severity {
+    /// Worth knowing; nothing to fix.
     Info,
+    /// The part can be made but may not behave as designed.
     Warning,
+    /// The outline fails a check; exports are refused unless forced.
     Error,
 }
 
@@ -24,18 +27,26 @@ pub enum Severity {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Check {
+    /// The method found a contact point at every step.
     Solver,
+    /// The exported polygon is simple and convex.
     Convexity,
+    /// The independent rotation check of the length.
     Rotation,
+    /// The cable touches only Arc AB and Arc BC.
     Contact,
+    /// The pins stay clear of the turning part.
     PinClearance,
+    /// The tightest bend of the cable.
     Curvature,
+    /// Corners tighter than the cable's bend radius.
     Corners,
     /// The manufacturable part could not be made from the outline (added by the pipeline).
     Part,
 }
 
 impl Check {
+    /// The name used in messages and JSON.
     pub fn name(self) -> &'static str {
         match self {
             Check::Solver => "solver",
@@ -66,6 +77,7 @@ pub struct Location {
     /// Index of the vertex in the exported polygon (0 = C, counter-clockwise).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub vertex: Option<usize>,
+    /// Section of the vertex.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub part: Option<Section>,
     /// Body-frame point (mm).
@@ -74,6 +86,7 @@ pub struct Location {
 }
 
 impl Location {
+    /// At solver step `step`.
     pub fn at_step(step: usize) -> Self {
         Location {
             step: Some(step),
@@ -81,6 +94,7 @@ impl Location {
         }
     }
 
+    /// At joint angle `angle` (radians).
     pub fn at_angle(angle: f64) -> Self {
         Location {
             angle: Some(angle),
@@ -88,6 +102,7 @@ impl Location {
         }
     }
 
+    /// At polygon vertex `vertex` of `part`, at `point`.
     pub fn at_vertex(vertex: usize, part: Section, point: Point2) -> Self {
         Location {
             vertex: Some(vertex),
@@ -122,9 +137,13 @@ impl Location {
 /// One finding of one check.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Finding {
+    /// The check that made it.
     pub check: Check,
+    /// How bad it is.
     pub severity: Severity,
+    /// What was found, in words.
     pub message: String,
+    /// Where it is.
     pub location: Location,
 }
 

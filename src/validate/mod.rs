@@ -99,12 +99,15 @@ impl Default for Limits {
 pub struct Figures {
     /// Vertices of the exported polygon.
     pub vertices: usize,
+    /// Chord tolerance the polygon was made with (mm).
     pub chord_tolerance: f64,
     /// Simple and convex.
     pub convex: bool,
     /// Smallest and largest turning angle at a vertex (degrees; > 0 turns left).
     pub min_turn_deg: f64,
+    /// Largest turning angle at a vertex (degrees).
     pub max_turn_deg: f64,
+    /// How close each pin comes to the part.
     pub pins: Vec<PinClearance>,
     /// Smallest radius of curvature per cable part (Arc BC, Arc AB and across B).
     pub curvature: Vec<Curvature>,
@@ -117,11 +120,14 @@ pub struct Figures {
 /// Everything the validator found.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Validation {
+    /// The limits the checks measured against.
     pub limits: Limits,
     /// Sorted by severity (errors first), then check; within one check in the order it made
     /// them. Added through `push` only.
     findings: Vec<Finding>,
+    /// The rotation check, the source of the true error figures.
     pub rotation: RotationCheck,
+    /// The numbers behind the findings.
     pub figures: Figures,
 }
 
@@ -151,6 +157,7 @@ impl Validation {
         self.count(Severity::Error) == 0
     }
 
+    /// How many findings have `severity`.
     pub fn count(&self, severity: Severity) -> usize {
         self.findings
             .iter()

@@ -21,7 +21,9 @@ pub enum FigureSource {
 /// The error figures reported for the exported outline.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Reported {
+    /// The figures.
     pub errors: ErrorFigures,
+    /// Which computation they come from.
     pub source: FigureSource,
 }
 

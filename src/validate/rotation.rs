@@ -34,6 +34,7 @@ pub enum Pin {
 }
 
 impl Pin {
+    /// "F" or "E".
     pub fn name(self) -> &'static str {
         match self {
             Pin::F => "F",
@@ -125,6 +126,7 @@ impl RotationCheck {
 /// The cable at one angle, for drawings: world frame.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CablePath {
+    /// Joint angle θ (radians).
     pub angle: f64,
     /// Polygon vertex where the cable from F meets the pulley.
     pub f_contact: usize,

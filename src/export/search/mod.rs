@@ -3,8 +3,8 @@
 //! data and gives bytes or text; `export::files` says which file each becomes.
 
 pub mod csv;
-pub mod json;
-pub mod plot;
+pub(crate) mod json;
+pub(crate) mod plot;
 
 use crate::search::Evaluated;
 
