@@ -50,17 +50,22 @@ mod tests {
     use super::*;
     use crate::part::mesh::Point3;
 
-    #[test]
-    fn tetrahedron_round_trips_through_stl_io() {
-        let mesh = Mesh {
+    /// The tetrahedron with corners O, (x, 0, 0), (0, y, 0) and (0, 0, z), faces outward.
+    fn tetrahedron(x: f64, y: f64, z: f64) -> Mesh {
+        Mesh {
             vertices: vec![
                 Point3::new(0.0, 0.0, 0.0),
-                Point3::new(1.0, 0.0, 0.0),
-                Point3::new(0.0, 1.0, 0.0),
-                Point3::new(0.0, 0.0, 1.0),
+                Point3::new(x, 0.0, 0.0),
+                Point3::new(0.0, y, 0.0),
+                Point3::new(0.0, 0.0, z),
             ],
             triangles: vec![[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]],
-        };
+        }
+    }
+
+    #[test]
+    fn tetrahedron_round_trips_through_stl_io() {
+        let mesh = tetrahedron(1.0, 1.0, 1.0);
         assert!((mesh.volume() - 1.0 / 6.0).abs() < 1e-15);
         let mut bytes = Vec::new();
         write(&mesh, &mut bytes).expect("write");
@@ -75,15 +80,7 @@ mod tests {
 
     #[test]
     fn body_is_stl_io_s() {
-        let mesh = Mesh {
-            vertices: vec![
-                Point3::new(0.0, 0.0, 0.0),
-                Point3::new(2.0, 0.0, 0.0),
-                Point3::new(0.0, 3.0, 0.0),
-                Point3::new(0.0, 0.0, 1.5),
-            ],
-            triangles: vec![[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]],
-        };
+        let mesh = tetrahedron(2.0, 3.0, 1.5);
         let mut ours = Vec::new();
         write(&mesh, &mut ours).expect("write");
         let read = stl_io::read_stl(&mut std::io::Cursor::new(&ours)).expect("read");
