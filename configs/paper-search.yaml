@@ -1,5 +1,4 @@
-# The staged search of the reference paper (section 3.1, Tables 1–3), as
-# docs/method.md#staged-search states it.
+# The staged search of the reference paper (section 3.1, Tables 1–3): docs/method.md#staged-search.
 # `pulleygen optimize configs/paper-search.yaml` reproduces: 27 720 / 32 175 / 8 640 sets;
 # 13 874 satisfied in stage 1; the ranges of Tables 2 and 3; the optimum Fx −45, Fy 2, Ey −20,
 # l_oc 36, dc −0.09 with e_peak 0.113497 mm at N = 450.
