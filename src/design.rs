@@ -1,7 +1,7 @@
 //! The physical parameters of one pulley design and the solver's switches.
 //!
 //! This is what the spec loader gives and what the solvers and the search take. Lengths in mm,
-//! angles in radians, `dc` in mm per degree (the paper's unit, ALGORITHM.md).
+//! angles in radians, `dc` in mm per degree (the paper's unit, docs/method.md#arc-bc).
 
 use crate::geom::Point2;
 use serde::{Deserialize, Serialize};
@@ -47,7 +47,7 @@ impl Design {
         }
     }
 
-    /// Every frame rule of the method (ALGORITHM.md "Frames and symbols") the design breaks, in
+    /// Every frame rule of the method (docs/method.md#frames-and-symbols) the design breaks, in
     /// this order: not finite, |OC| ≤ 0, the radius law, r1 ≤ 0, the pins' sides, pins inside
     /// the pulley. With a non-finite l_OC or dc, or a radius law that is not positive, nothing
     /// after it is checked (those rules need the radii of Arc BC).
@@ -96,7 +96,9 @@ impl Design {
 /// One of the two guide pins.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum GuidePin {
+    /// The incoming pin, left of O.
     F,
+    /// The outgoing pin, below O.
     E,
 }
 
@@ -108,15 +110,21 @@ pub enum FrameProblem {
     /// |OC| ≤ 0.
     ArcStartNotPositive,
     /// r(90°) = l_OC + 90·dc ≤ 0: the radius law turns non-positive over Arc BC.
-    RadiusLawNotPositive { radius_b: f64 },
+    RadiusLawNotPositive {
+        /// r(90°) (mm).
+        radius_b: f64,
+    },
     /// r1 ≤ 0.
     PulleyRadiusNotPositive,
     /// Fx ≥ 0 (pin F must be left of O) or Ey ≥ 0 (pin E must be below O).
     WrongSide(GuidePin),
     /// A pin no farther from O than the largest Arc BC radius `r_max`.
     PinInside {
+        /// Which pin.
         pin: GuidePin,
+        /// Its distance from O (mm).
         distance: f64,
+        /// The largest Arc BC radius (mm).
         r_max: f64,
     },
 }
@@ -125,9 +133,10 @@ pub enum FrameProblem {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Method {
-    /// The step-by-step method of the reference paper (ALGORITHM.md).
+    /// The step-by-step method of the reference paper (docs/method.md#one-step).
     Paper,
-    /// Envelope synthesis: Arc AB bounded by the cable lines that cancel r1 (issue 6).
+    /// Envelope synthesis: Arc AB bounded by the cable lines that cancel r1
+    /// (docs/method.md#envelope-method).
     Envelope,
 }
 
@@ -166,10 +175,13 @@ pub enum Unsolvable {
 /// Solver switches.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct SolverOptions {
+    /// Which solver synthesises Arc AB.
     pub method: Method,
     /// N: number of steps over the joint range and of segments of Arc BC.
     pub steps: usize,
+    /// The point before B for the first step's convexity bound.
     pub first_convexity_point: FirstConvexityPoint,
+    /// What a step does when equation 12 has no root.
     pub unsolvable: Unsolvable,
 }
 
@@ -265,10 +277,12 @@ impl Default for PartParams {
 }
 
 impl PartParams {
+    /// Half the cable diameter (mm).
     pub fn cable_radius(&self) -> f64 {
         0.5 * self.cable_diameter
     }
 
+    /// Half the pin diameter (mm; 0 for point pins).
     pub fn pin_radius(&self) -> f64 {
         0.5 * self.pin_diameter
     }

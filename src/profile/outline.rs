@@ -1,5 +1,5 @@
-//! Closing a solved profile into the full outline of the pulley (ALGORITHM.md "Closing the
-//! outline").
+//! Closing a solved profile into the full outline of the pulley
+//! (docs/method.md#closing-the-outline).
 //!
 //! Takes a `Profile`; gives an `Outline`: counter-clockwise from C, Arc BC (C → B), Arc AB
 //! (B → A), Line DA (A → D) and Arc CD (D → C), where Arc CD is a true circular arc about O of
@@ -57,14 +57,19 @@ impl Section {
 pub enum Shape {
     /// Straight segments through the points, first to last (at least one point).
     Polyline(Vec<Point2>),
+    /// A straight segment.
     Line {
+        /// Start point.
         start: Point2,
+        /// End point.
         end: Point2,
     },
+    /// A circular arc.
     Arc(Arc),
 }
 
 impl Shape {
+    /// Where the shape starts.
     pub fn start(&self) -> Point2 {
         match self {
             Shape::Polyline(points) => points[0],
@@ -73,6 +78,7 @@ impl Shape {
         }
     }
 
+    /// Where the shape ends.
     pub fn end(&self) -> Point2 {
         match self {
             Shape::Polyline(points) => points[points.len() - 1],
@@ -94,7 +100,9 @@ impl Shape {
 /// One section of the outline and its geometry.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Piece {
+    /// Which section it is.
     pub part: Section,
+    /// Its geometry, in outline order.
     pub shape: Shape,
 }
 
@@ -105,7 +113,7 @@ pub struct Outline {
     /// ends at the start of the first.
     pub pieces: [Piece; 4],
     /// The bend radius the outline was rounded to (`profile::rounding`), or `None` for the
-    /// solver's own outline. A rounded outline is no longer the method's: its error figures are
+    /// solver's own outline. A rounded outline is not the method's: its error figures are
     /// the rotation check's.
     pub rounded_to: Option<f64>,
 }
@@ -113,9 +121,13 @@ pub struct Outline {
 /// The outline's corner points.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Corners {
+    /// End of Arc AB (on −x for a 90° range).
     pub a: Point2,
+    /// Where Arc BC meets Arc AB, on +y.
     pub b: Point2,
+    /// Start of Arc BC, on +x.
     pub c: Point2,
+    /// Where Line DA meets Arc CD.
     pub d: Point2,
 }
 
@@ -224,6 +236,7 @@ impl Outline {
 /// A, D) belongs to the parts of both its edges.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Polyline {
+    /// Vertices counter-clockwise from C.
     pub vertices: Vec<Point2>,
     /// Section of edge i.
     pub edge_parts: Vec<Section>,
@@ -272,10 +285,12 @@ impl Polyline {
         })
     }
 
+    /// Number of vertices (and of edges).
     pub fn len(&self) -> usize {
         self.vertices.len()
     }
 
+    /// Whether there is no vertex.
     pub fn is_empty(&self) -> bool {
         self.vertices.is_empty()
     }
@@ -358,6 +373,8 @@ mod tests {
             assert_eq!(here.end(), next.start(), "piece {k}");
             assert_eq!(outline.pieces[k].part, Section::ALL[k]);
         }
+        // C = (l_OC, 0), B = (0, r(90°)) = (0, 36 − 0.09·90), and A = P_N turned back by 90°,
+        // (−y_N, 0) with y_N = 14.894764556 at N = 90 (docs/method.md#reference-figures).
         let c = outline.corners();
         assert_near!(c.c.x, 36.0, 1e-12);
         assert_near!(c.b.y, 27.9, 1e-12);

@@ -1,4 +1,4 @@
-//! The reference paper's step-by-step synthesis, exactly as ALGORITHM.md states it.
+//! The reference paper's step-by-step synthesis, exactly as docs/method.md states it.
 //!
 //! Takes a `Design` and `SolverOptions`; gives a `Profile` (`solve`) or just its `RunSummary`
 //! (`evaluate`, no allocation per step, for the search). Each step n rotates the pulley
@@ -132,7 +132,8 @@ impl EContact {
     }
 }
 
-/// Right-hand tangent point seen from E on Arc BC rotated by `rot` (step 1 of ALGORITHM.md).
+/// Right-hand tangent point seen from E on Arc BC rotated by `rot` (step 1 of
+/// docs/method.md#one-step).
 /// Starts at `from` and walks towards B while the signed angle against E→O strictly falls;
 /// the index moves monotonically, so this finds the global minimum of the full scan.
 fn e_contact(arc: &ArcBc, e: Point2, rot: &Rotation, from: usize) -> EContact {
@@ -213,19 +214,8 @@ fn bounds(f: Point2, p1: Point2, p2: Option<Point2>, y_prev: f64, t: &StepTables
     Bounds {
         b_l,
         b_u,
-        l_opcp: l_opcp(f, y_prev, t.cos_dtheta, t.sin_dtheta),
+        l_opcp: eq::l_opcp(f, y_prev, t.cos_dtheta, t.sin_dtheta),
     }
-}
-
-/// `eq::l_opcp` with cos Δθ and sin Δθ computed once per run: the same arithmetic.
-fn l_opcp(f: Point2, y_prev: f64, cos_dtheta: f64, sin_dtheta: f64) -> f64 {
-    let a = -f.x;
-    let den = a * cos_dtheta + (y_prev - f.y) * sin_dtheta;
-    if den <= 0.0 {
-        return f64::INFINITY;
-    }
-    let l = y_prev * a / den;
-    if l > 0.0 { l } else { f64::INFINITY }
 }
 
 /// The upper root of equation 12, or ∞ when it certainly lies above `upper`.
@@ -243,7 +233,7 @@ fn upper_root(f: Point2, p: Point2, target: f64, upper: f64) -> Option<f64> {
     eq::ellipse_axis_root(f, p, target)
 }
 
-/// The step loop (ALGORITHM.md "One step n").
+/// The step loop (docs/method.md#one-step).
 ///
 /// `tables` must have been made for `options.steps` and `design.range`, and `arc` at its angles.
 fn run(
@@ -339,7 +329,7 @@ mod tests {
         }
     }
 
-    /// ALGORITHM.md reference table.
+    /// The reference table (docs/method.md#reference-figures).
     #[test]
     fn paper_optimum_reference_table() {
         for (n, e_peak, y1, yn) in [
@@ -352,22 +342,6 @@ mod tests {
             assert_near!(p.steps[0].y, y1, 1e-6);
             assert_near!(p.steps[n - 1].y, yn, 1e-6);
             assert_eq!(p.arc_ab.len(), n);
-        }
-    }
-
-    /// The per-run l_OPcp is eq::l_opcp bit for bit.
-    #[test]
-    fn l_opcp_with_tabulated_trig_is_eq_l_opcp() {
-        for (fx, fy, y, n) in [
-            (-45.0, 2.0, 27.9, 90),
-            (-100.0, 10.0, 14.0, 450),
-            (-45.0, 100.0, 27.9, 2),
-        ] {
-            let f = Point2::new(fx, fy);
-            let t = StepTables::new(n, std::f64::consts::FRAC_PI_2);
-            let dtheta = std::f64::consts::FRAC_PI_2 / n as f64;
-            let a = l_opcp(f, y, t.cos_dtheta, t.sin_dtheta);
-            assert_eq!(a.to_bits(), eq::l_opcp(f, y, dtheta).to_bits());
         }
     }
 
@@ -404,6 +378,9 @@ mod tests {
         );
     }
 
+    /// A circular Arc BC is solved to the end, and the search's `evaluate` gives the figures of
+    /// `solve`; their value is checked against the closed form of the running error in
+    /// tests/method_identity.rs (circle_arc_bc_error_from_the_closed_form).
     #[test]
     fn circle_arc_bc() {
         let design = Design {
@@ -412,7 +389,7 @@ mod tests {
         };
         let s = evaluate(&design, &options(90));
         assert!(s.satisfied());
-        assert_near!(s.errors.e_peak, -2.819, 1e-3);
+        assert_eq!(s, solve(&design, &options(90)).summary);
     }
 
     #[test]

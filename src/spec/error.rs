@@ -6,14 +6,16 @@ use std::path::PathBuf;
 
 /// Where in the file a problem is (1-based).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Location {
+pub struct SpecLocation {
+    /// Line, from 1.
     pub line: u64,
+    /// Column, from 1.
     pub column: u64,
 }
 
-impl Location {
+impl SpecLocation {
     pub(crate) fn of(loc: &serde_saphyr::Location) -> Option<Self> {
-        (loc.line() > 0).then(|| Location {
+        (loc.line() > 0).then(|| SpecLocation {
             line: loc.line(),
             column: loc.column(),
         })
@@ -22,17 +24,18 @@ impl Location {
 
 /// One value that is out of range or inconsistent.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Problem {
+pub struct SpecProblem {
     /// Key path, e.g. `arc_bc.dc`.
     pub path: String,
-    pub location: Option<Location>,
+    /// Where the key is in the file, when known.
+    pub location: Option<SpecLocation>,
     /// The value as written (or computed, for derived quantities).
     pub value: String,
     /// What is allowed.
     pub expected: String,
 }
 
-impl fmt::Display for Problem {
+impl fmt::Display for SpecProblem {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         if let Some(l) = self.location {
             write!(f, "line {} column {}: ", l.line, l.column)?;
@@ -48,23 +51,33 @@ impl fmt::Display for Problem {
 /// Why a spec could not be loaded.
 #[derive(Debug, thiserror::Error)]
 pub enum SpecError {
+    /// The file could not be read.
     #[error("{file}: cannot read the spec")]
     Read {
+        /// The spec file.
         file: PathBuf,
+        /// The OS error.
         source: std::io::Error,
     },
+    /// The file is not YAML of the spec's shape.
     #[error("{file}: {}", syntax_text(.path, .location, .message))]
     Syntax {
+        /// The spec file.
         file: PathBuf,
         /// Key path where the parser was ("" at the top).
         path: String,
-        location: Option<Location>,
+        /// Where the parser stopped, when known.
+        location: Option<SpecLocation>,
+        /// The parser's message.
         message: String,
     },
+    /// Values are out of range or inconsistent.
     #[error("{file}: {}", problems_text(.problems))]
     Invalid {
+        /// The spec file.
         file: PathBuf,
-        problems: Vec<Problem>,
+        /// Every problem found, in file order.
+        problems: Vec<SpecProblem>,
     },
 }
 
@@ -79,7 +92,7 @@ impl SpecError {
     }
 }
 
-fn syntax_text(path: &str, location: &Option<Location>, message: &str) -> String {
+fn syntax_text(path: &str, location: &Option<SpecLocation>, message: &str) -> String {
     let mut s = String::new();
     if let Some(l) = location {
         s.push_str(&format!("line {} column {}: ", l.line, l.column));
@@ -91,7 +104,7 @@ fn syntax_text(path: &str, location: &Option<Location>, message: &str) -> String
     s
 }
 
-fn problems_text(problems: &[Problem]) -> String {
+fn problems_text(problems: &[SpecProblem]) -> String {
     match problems {
         [one] => one.to_string(),
         many => {

@@ -25,6 +25,7 @@
 //! record's or the rotation check's). Each check lives in its own file and gives its findings
 //! and figures; none edits another's.
 
+mod cables;
 mod clearance;
 mod contact;
 mod convexity;
@@ -35,6 +36,7 @@ mod hull;
 mod reported;
 pub(crate) mod rotation;
 
+pub use cables::{CableAt, cable_paths};
 pub use clearance::PinClearance;
 pub use corners::{CORNER_DEPTH, Corner, CornerFigures, round_to_bend};
 pub use curvature::{Curvature, Region};
@@ -44,6 +46,7 @@ pub use rotation::{CablePath, CurvePoint, Pin, RotationCheck, cable_path};
 
 use crate::design::PartParams;
 use crate::geom::Point2;
+use crate::geom::format::norm_zero;
 use crate::profile::Profile;
 use crate::profile::outline::{Outline, Polyline};
 use crate::profile::rounding::{Rounded, RoundingError};
@@ -96,12 +99,15 @@ impl Default for Limits {
 pub struct Figures {
     /// Vertices of the exported polygon.
     pub vertices: usize,
+    /// Chord tolerance the polygon was made with (mm).
     pub chord_tolerance: f64,
     /// Simple and convex.
     pub convex: bool,
     /// Smallest and largest turning angle at a vertex (degrees; > 0 turns left).
     pub min_turn_deg: f64,
+    /// Largest turning angle at a vertex (degrees).
     pub max_turn_deg: f64,
+    /// How close each pin comes to the part.
     pub pins: Vec<PinClearance>,
     /// Smallest radius of curvature per cable part (Arc BC, Arc AB and across B).
     pub curvature: Vec<Curvature>,
@@ -114,11 +120,14 @@ pub struct Figures {
 /// Everything the validator found.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Validation {
+    /// The limits the checks measured against.
     pub limits: Limits,
     /// Sorted by severity (errors first), then check; within one check in the order it made
     /// them. Added through `push` only.
     findings: Vec<Finding>,
+    /// The rotation check, the source of the true error figures.
     pub rotation: RotationCheck,
+    /// The numbers behind the findings.
     pub figures: Figures,
 }
 
@@ -148,6 +157,7 @@ impl Validation {
         self.count(Severity::Error) == 0
     }
 
+    /// How many findings have `severity`.
     pub fn count(&self, severity: Severity) -> usize {
         self.findings
             .iter()
@@ -294,11 +304,6 @@ fn solver_findings(profile: &Profile) -> Vec<Finding> {
     }
 }
 
-/// −0 becomes 0 (for messages).
-fn norm_zero(v: f64) -> f64 {
-    if v == 0.0 { 0.0 } else { v }
-}
-
 fn as_degrees<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
     s.serialize_f64(norm_zero(v.to_degrees()))
 }
@@ -390,9 +395,8 @@ mod tests {
         let p = paper(450);
         let o = outline::close(&p);
         let v = run(&p, &o, &Limits::default());
+        // The turns themselves are computed by trigonometry in tests/pin_turn.rs.
         let (f, e) = v.rotation.pin_swing;
-        assert!((f.to_degrees() - 13.93).abs() < 0.01, "{}", f.to_degrees());
-        assert!((e.to_degrees() - 22.05).abs() < 0.01, "{}", e.to_degrees());
         let about = |v: &Validation| {
             v.findings()
                 .iter()
@@ -408,11 +412,9 @@ mod tests {
         let with_pins = run(&p, &o, &limits);
         let finding = about(&with_pins);
         assert_eq!(finding.severity, Severity::Warning);
-        assert!(
-            finding.message.contains("by up to 0.3140 mm"),
-            "{}",
-            finding.message
-        );
+        // A round pin of radius r adds r times the span's turn at each pin.
+        let added = format!("by up to {:.4} mm", limits.pin_radius * (f + e));
+        assert!(finding.message.contains(&added), "{}", finding.message);
     }
 
     /// The limits follow every field of the part they are made from.

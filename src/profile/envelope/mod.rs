@@ -2,9 +2,10 @@
 //! cancels the joint pulley's lengthening, up to a limit that can be computed.
 //!
 //! Takes a `Design` and `SolverOptions`; gives a `Profile` (`solve`), the same without the
-//! diagnostics (`solve_outline`, what a search validates), its outline alone (`solve_shape`,
-//! for a search's screening rotation check) or its `RunSummary` (`evaluate`). Arc BC (discretised into N segments exactly as for the paper's
-//! method) and the pins are the paper's (ALGORITHM.md); only Arc AB differs.
+//! diagnostics (`solve_outline`, what a search validates), its outline alone (`solve_shape`, for
+//! a search's screening rotation check) or its `RunSummary` (`evaluate`). Arc BC (discretised
+//! into N segments exactly as for the paper's method) and the pins are the paper's
+//! (docs/method.md#arc-bc); only Arc AB differs.
 //!
 //! **The law** (`law`). A convex pulley turning clockwise by θ changes the length of the cable
 //! route F → pulley → E at dL/dθ = p_F − p_E, where p_F and p_E are the distances from O of the
