@@ -4,6 +4,7 @@
 //! angles in radians, `dc` in mm per degree (the paper's unit, docs/method.md#arc-bc).
 
 use crate::geom::Point2;
+use crate::guide::Guides;
 use serde::{Deserialize, Serialize};
 
 /// The geometry the solver needs: joint, pins and the predefined Arc BC.
@@ -21,6 +22,8 @@ pub struct Design {
     pub l_oc: f64,
     /// Radius change of Arc BC in mm per degree of β.
     pub dc: f64,
+    /// Round guides at F and E (`Guides::POINTS`: both pins are points, as in the paper).
+    pub guides: Guides,
 }
 
 impl Design {
@@ -206,6 +209,7 @@ impl Design {
             e: Point2::new(36.0, -20.0),
             l_oc: 36.0,
             dc: -0.09,
+            guides: crate::guide::Guides::POINTS,
         }
     }
 }
@@ -220,9 +224,9 @@ pub struct PartParams {
     pub cable_min_bend_radius: f64,
     /// Clearance: pins beyond the cable radius; groove width beyond the cable diameter.
     pub clearance: f64,
-    /// Diameter of pins F and E; 0 = points. A pin's centre must stay pin radius + cable radius
-    /// + clearance from the turning part.
-    pub pin_diameter: f64,
+    /// Coefficient of friction μ of the cable on guides and pulley, for the capstan tension
+    /// ratio e^(μ·wrap) (0.15: steel or Dyneema cable on aluminium or POM).
+    pub cable_friction: f64,
     /// Groove width (axial), ≥ cable diameter + clearance.
     pub groove_width: f64,
     /// Flange height beyond the profile (radial).
@@ -258,7 +262,7 @@ impl Default for PartParams {
             cable_diameter: 1.0,
             cable_min_bend_radius: 2.0,
             clearance: 0.3,
-            pin_diameter: 0.0,
+            cable_friction: 0.15,
             groove_width: 1.5,
             flange_height: 3.0,
             flange_thickness: 2.0,
@@ -280,11 +284,6 @@ impl PartParams {
     /// Half the cable diameter (mm).
     pub fn cable_radius(&self) -> f64 {
         0.5 * self.cable_diameter
-    }
-
-    /// Half the pin diameter (mm; 0 for point pins).
-    pub fn pin_radius(&self) -> f64 {
-        0.5 * self.pin_diameter
     }
 }
 

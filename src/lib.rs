@@ -15,11 +15,13 @@ pub mod design;
 pub mod diff;
 pub mod export;
 pub mod geom;
+pub mod guide;
 pub mod part;
 pub mod pipeline;
 pub mod profile;
 pub mod search;
 pub mod spec;
+pub mod tolerance;
 pub mod validate;
 
 pub use design::{Design, FirstConvexityPoint, Method, SolverOptions, Unsolvable};

@@ -180,7 +180,7 @@ fn refinement_goes_below_the_grid_inside_the_last_ranges() {
     // The refined set solves to what the refinement says.
     let check = stage::evaluate_set(
         &r.best.set,
-        s.base.design.range,
+        &s.base.design,
         &pulleygen::SolverOptions {
             steps: 450,
             ..s.base.solver
@@ -252,16 +252,21 @@ fn envelope_sets_are_validated_with_the_spec_part() {
     use pulleygen::search::stage::SetFailureReason;
     let optimum = spec::load(&config("envelope-optimal.yaml")).expect("loads");
     let set = ParamSet::of_design(&optimum.design);
-    let evaluate = |pin_diameter: f64| {
-        let part = pulleygen::design::PartParams {
-            pin_diameter,
-            ..optimum.part
-        };
+    let evaluate = |post_diameter: f64| {
+        let mut base = optimum.design;
+        if post_diameter > 0.0 {
+            base.guides.f = Some(pulleygen::guide::Guide {
+                diameter: post_diameter,
+                wrap_radius: 0.5 * (post_diameter + optimum.part.cable_diameter),
+                sense: pulleygen::guide::Sense::Ccw,
+                travel: 0.0,
+            });
+        }
         stage::evaluate_set(
             &set,
-            optimum.design.range,
+            &base,
             &optimum.solver,
-            &pulleygen::validate::Limits::from_part(&part),
+            &pulleygen::validate::Limits::from_part(&optimum.part),
         )
     };
     let point = evaluate(0.0);

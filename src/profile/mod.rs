@@ -195,10 +195,13 @@ impl Profile {
     }
 
     /// Whether the step record (e_n, running e_t) describes `outline`: the paper's method on
-    /// its own, unrounded outline. Otherwise (the envelope method's design law, or a rounded
-    /// outline) the true figures are the rotation check's.
+    /// its own, unrounded outline with point pins. Otherwise (the envelope method's design law, a
+    /// rounded outline, or round guides the paper's steps do not see) the true figures are the
+    /// rotation check's.
     pub fn record_describes(&self, outline: &outline::Outline) -> bool {
-        self.options.method == Method::Paper && outline.rounded_to.is_none()
+        self.options.method == Method::Paper
+            && outline.rounded_to.is_none()
+            && self.design.guides.are_points()
     }
 }
 

@@ -104,15 +104,17 @@ impl ParamSet {
         ParamSet([d.f.x, d.f.y, d.e.x, d.e.y, d.l_oc, d.dc, d.r1])
     }
 
-    /// The design of these parameters over the joint range `range` (radians).
-    pub fn design(&self, range: f64) -> Design {
+    /// The design of these parameters on `base`'s joint range and guides (each guide keeps its
+    /// diameter, wrap and travel; its centre is the set's pin).
+    pub fn design(&self, base: &Design) -> Design {
         Design {
-            range,
+            range: base.range,
             r1: self.get(Param::R1),
             f: Point2::new(self.get(Param::Fx), self.get(Param::Fy)),
             e: Point2::new(self.get(Param::Ex), self.get(Param::Ey)),
             l_oc: self.get(Param::LOc),
             dc: self.get(Param::Dc),
+            guides: base.guides,
         }
     }
 
@@ -254,7 +256,7 @@ pub fn spec_of(spec: &SearchSpec, set: &ParamSet, steps: usize, suffix: &str) ->
     let keep = 100usize.saturating_sub(suffix.len());
     let stem: String = s.name.chars().take(keep).collect();
     s.name = format!("{stem}{suffix}");
-    s.design = set.design(spec.base.design.range);
+    s.design = set.design(&spec.base.design);
     s.e_x_given = !spec.ex_follows_l_oc();
     s.solver.steps = steps;
     s
@@ -274,7 +276,7 @@ mod tests {
     #[test]
     fn param_set_round_trips_a_design() {
         let d = Design::paper_optimum();
-        assert_eq!(ParamSet::of_design(&d).design(d.range), d);
+        assert_eq!(ParamSet::of_design(&d).design(&d), d);
     }
 
     #[test]

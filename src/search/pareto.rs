@@ -88,14 +88,14 @@ pub fn front(
         steps: p.steps,
         ..spec.base.solver
     };
-    let range = spec.base.design.range;
+    let base = spec.base.design;
     progress.start(&format!("pareto front, N = {}", p.steps), candidates.len());
     let solved: Vec<Vec<Option<ParetoPoint>>> = candidates
         .par_chunks(64)
         .map(|chunk| {
             let out = chunk
                 .iter()
-                .map(|s| solve_point(s, range, &options))
+                .map(|s| solve_point(s, &base, &options))
                 .collect();
             progress.advance(chunk.len());
             out
@@ -113,8 +113,12 @@ pub fn front(
     })
 }
 
-fn solve_point(set: &ParamSet, range: f64, options: &SolverOptions) -> Option<ParetoPoint> {
-    let design = set.design(range);
+fn solve_point(
+    set: &ParamSet,
+    base: &crate::design::Design,
+    options: &SolverOptions,
+) -> Option<ParetoPoint> {
+    let design = set.design(base);
     if geometry_problem(&design).is_some() {
         return None;
     }

@@ -86,7 +86,7 @@ pub fn refine(
         ..spec.base.solver
     };
     let problem = Problem {
-        range: spec.base.design.range,
+        base: spec.base.design,
         solver,
         limits: Limits::from_part(&spec.base.part),
         stage: last_spec,
@@ -151,7 +151,8 @@ fn free_params(stage: &StageResult) -> Vec<FreeParam> {
 }
 
 struct Problem<'a> {
-    range: f64,
+    /// The base spec's design: joint range and guides.
+    base: crate::design::Design,
     solver: SolverOptions,
     /// The validator's limits (the base spec's part), for envelope sets.
     limits: Limits,
@@ -174,7 +175,7 @@ impl Problem<'_> {
     }
 
     fn evaluate(&self, set: &ParamSet) -> (Evaluated, f64) {
-        let e = stage::evaluate_set(set, self.range, &self.solver, &self.limits);
+        let e = stage::evaluate_set(set, &self.base, &self.solver, &self.limits);
         let value = if stage::passes(&self.stage.filter, &e) && e.satisfied() {
             self.stage.rank.of(&e.errors).abs()
         } else {

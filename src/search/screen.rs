@@ -57,11 +57,11 @@ const BATCH: usize = 64;
 /// The set solved and checked at the step angles only; `failure` is `Screened`.
 pub fn step_check(
     set: &ParamSet,
-    range: f64,
+    base: &crate::design::Design,
     options: &SolverOptions,
     limits: &Limits,
 ) -> Evaluated {
-    let design = set.design(range);
+    let design = set.design(base);
     let p = profile::envelope::solve_shape(&design, options);
     let poly = outline::close(&p).polyline(limits.chord_tolerance);
     let check = rotation::sweep(&poly, &p, 1).check(&p);
@@ -85,7 +85,7 @@ pub fn bound(e: &Evaluated, rank: Metric) -> f64 {
 #[allow(clippy::too_many_arguments)]
 pub fn evaluate(
     sets: &[ParamSet],
-    range: f64,
+    base: &crate::design::Design,
     options: &SolverOptions,
     limits: &Limits,
     filter: &Filter,
@@ -99,10 +99,10 @@ pub fn evaluate(
             let part: Vec<Evaluated> = chunk
                 .iter()
                 .map(|s| {
-                    if stage::geometry_problem(&s.design(range)).is_some() {
-                        stage::evaluate_set(s, range, options, limits)
+                    if stage::geometry_problem(&s.design(base)).is_some() {
+                        stage::evaluate_set(s, base, options, limits)
                     } else {
-                        step_check(s, range, options, limits)
+                        step_check(s, base, options, limits)
                     }
                 })
                 .collect();
@@ -133,7 +133,7 @@ pub fn evaluate(
         }
         let batch: Vec<Evaluated> = order[next..end]
             .par_iter()
-            .map(|&(_, i)| stage::evaluate_set(&sets[i], range, options, limits))
+            .map(|&(_, i)| stage::evaluate_set(&sets[i], base, options, limits))
             .collect();
         for (&(_, i), e) in order[next..end].iter().zip(batch) {
             out[i] = e;
@@ -200,16 +200,16 @@ mod tests {
     #[test]
     fn bound_is_a_lower_bound_for_every_set() {
         let limits = Limits::default();
-        let range = std::f64::consts::FRAC_PI_2;
+        let base = &crate::design::Design::paper_optimum();
         let mut screened = 0;
         for steps in [90, 450] {
             let options = options(steps);
             for set in sets().iter().step_by(if steps == 90 { 1 } else { 7 }) {
-                if stage::geometry_problem(&set.design(range)).is_some() {
+                if stage::geometry_problem(&set.design(base)).is_some() {
                     continue;
                 }
-                let full = stage::evaluate_set(set, range, &options, &limits);
-                let step = step_check(set, range, &options, &limits);
+                let full = stage::evaluate_set(set, base, &options, &limits);
+                let step = step_check(set, base, &options, &limits);
                 screened += 1;
                 for rank in [Metric::EPeak, Metric::EMaxEq21] {
                     let (b, f) = (bound(&step, rank), rank.of(&full.errors).abs());
@@ -257,15 +257,15 @@ mod tests {
     #[test]
     fn screening_keeps_what_the_full_evaluation_keeps() {
         let limits = Limits::default();
-        let range = std::f64::consts::FRAC_PI_2;
+        let base = &crate::design::Design::paper_optimum();
         let options = options(90);
         let sets = sets();
-        let full = stage::evaluate_all(&sets, range, &options, &limits, &());
+        let full = stage::evaluate_all(&sets, base, &options, &limits, &());
         for satisfied_only in [true, false] {
             for k in [1, 3, 20, 200] {
                 let spec = stage_spec(Keep::Best(k), satisfied_only);
                 let (filter, rank) = (&spec.filter, spec.rank);
-                let screened = evaluate(&sets, range, &options, &limits, filter, rank, k, &());
+                let screened = evaluate(&sets, base, &options, &limits, filter, rank, k, &());
                 let axes = std::array::from_fn(|_| crate::search::ResolvedAxis::FollowsLOc);
                 let a = select(&spec, axes.clone(), full.clone());
                 let b = select(&spec, axes, screened.clone());

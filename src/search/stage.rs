@@ -116,15 +116,15 @@ pub fn geometry_problem(d: &Design) -> Option<&'static str> {
     Some(reason)
 }
 
-/// Solves one set at `options` (range from `range`).
+/// Solves one set at `options` (joint range and guides from `base`).
 /// `limits` are the validator's (the base spec's part), used by the envelope method's sets.
 pub fn evaluate_set(
     set: &ParamSet,
-    range: f64,
+    base: &Design,
     options: &SolverOptions,
     limits: &Limits,
 ) -> Evaluated {
-    let design = set.design(range);
+    let design = set.design(base);
     if geometry_problem(&design).is_some() {
         return Evaluated {
             set: *set,
@@ -197,7 +197,7 @@ pub fn passes(filter: &Filter, e: &Evaluated) -> bool {
 /// Evaluates `sets` in parallel; the result is in the order of `sets`.
 pub fn evaluate_all(
     sets: &[ParamSet],
-    range: f64,
+    base: &Design,
     options: &SolverOptions,
     limits: &Limits,
     progress: &dyn Progress,
@@ -207,7 +207,7 @@ pub fn evaluate_all(
         .map(|chunk| {
             let out: Vec<Evaluated> = chunk
                 .iter()
-                .map(|s| evaluate_set(s, range, options, limits))
+                .map(|s| evaluate_set(s, base, options, limits))
                 .collect();
             progress.advance(chunk.len());
             out
@@ -250,11 +250,11 @@ pub fn run_one(
         sets.len(),
     );
     let limits = Limits::from_part(&spec.base.part);
-    let range = spec.base.design.range;
+    let base = &spec.base.design;
     let sets = match screened_keep(spec, index, stage) {
         Some(keep) => super::screen::evaluate(
             &sets,
-            range,
+            base,
             &options,
             &limits,
             &stage.filter,
@@ -262,7 +262,7 @@ pub fn run_one(
             keep,
             progress,
         ),
-        None => evaluate_all(&sets, range, &options, &limits, progress),
+        None => evaluate_all(&sets, base, &options, &limits, progress),
     };
     progress.finish();
     Ok(select(stage, axes, sets))

@@ -12,15 +12,13 @@ use crate::geom::Point2;
 use serde_saphyr::Spanned;
 use std::fmt;
 
-/// The range a number must lie in, shown in messages as `in (0, 20]`, `in [0, 1]` or `≥ 0`.
+/// The range a number must lie in, shown in messages as `in (0, 20]` or `in [0, 1]`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum Allowed {
     /// (0, hi].
     PositiveUpTo(f64),
     /// [lo, hi].
     Between(f64, f64),
-    /// [lo, ∞).
-    AtLeast(f64),
 }
 
 impl Allowed {
@@ -29,7 +27,6 @@ impl Allowed {
         match self {
             Allowed::PositiveUpTo(hi) => v > 0.0 && v <= hi,
             Allowed::Between(lo, hi) => (lo..=hi).contains(&v),
-            Allowed::AtLeast(lo) => v >= lo,
         }
     }
 }
@@ -39,7 +36,6 @@ impl fmt::Display for Allowed {
         match self {
             Allowed::PositiveUpTo(hi) => write!(f, "in (0, {hi}]"),
             Allowed::Between(lo, hi) => write!(f, "in [{lo}, {hi}]"),
-            Allowed::AtLeast(lo) => write!(f, "≥ {lo}"),
         }
     }
 }
@@ -184,7 +180,6 @@ mod tests {
             rule(Allowed::Between(-100.0, 100.0)).expected(),
             "a size in [-100, 100] mm"
         );
-        assert_eq!(rule(Allowed::AtLeast(0.0)).expected(), "a size ≥ 0 mm");
     }
 
     #[test]
@@ -195,7 +190,5 @@ mod tests {
         assert!(Allowed::Between(0.0, 2.0).holds(0.0));
         assert!(Allowed::Between(0.0, 2.0).holds(2.0));
         assert!(!Allowed::Between(0.0, 2.0).holds(-1e-12));
-        assert!(Allowed::AtLeast(0.0).holds(0.0));
-        assert!(!Allowed::AtLeast(0.0).holds(f64::NAN));
     }
 }

@@ -39,9 +39,13 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
         num(spec.upper_pulley_radius)
     );
     s.push_str("pins:\n");
-    let _ = writeln!(s, "  f: [{}, {}]", num(d.f.x), num(d.f.y));
-    if spec.e_x_given {
-        let _ = writeln!(s, "  e: [{}, {}]", num(d.e.x), num(d.e.y));
+    let _ = writeln!(s, "  f: {}", pin_text(d.f, d.guides.f.as_ref(), true));
+    if spec.e_x_given || d.guides.e.is_some() {
+        let _ = writeln!(
+            s,
+            "  e: {}",
+            pin_text(d.e, d.guides.e.as_ref(), spec.e_x_given)
+        );
     } else {
         let _ = writeln!(
             s,
@@ -69,12 +73,12 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
     s.push_str("part:\n");
     let _ = writeln!(
         s,
-        "  cable: {{diameter: {}, min_bend_radius: {}}}",
+        "  cable: {{diameter: {}, min_bend_radius: {}, friction: {}}}",
         num(p.cable_diameter),
-        num(p.cable_min_bend_radius)
+        num(p.cable_min_bend_radius),
+        num(p.cable_friction)
     );
     let _ = writeln!(s, "  clearance: {}", num(p.clearance));
-    let _ = writeln!(s, "  pin_diameter: {}", num(p.pin_diameter));
     let _ = writeln!(s, "  groove: {{width: {}}}", num(p.groove_width));
     let _ = writeln!(
         s,
@@ -105,6 +109,29 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
     );
     let _ = writeln!(s, "  round_corners: {}", p.round_corners);
     s
+}
+
+/// A pin: `[x, y]` for a point; for a round guide `{at: [x, y], …}` (or `{y: …, …}` when x is
+/// arc_bc.l_oc, `at_given` false).
+fn pin_text(
+    at: crate::geom::Point2,
+    guide: Option<&crate::guide::Guide>,
+    at_given: bool,
+) -> String {
+    let Some(g) = guide else {
+        return format!("[{}, {}]", num(at.x), num(at.y));
+    };
+    let position = if at_given {
+        format!("at: [{}, {}]", num(at.x), num(at.y))
+    } else {
+        format!("y: {}", num(at.y))
+    };
+    format!(
+        "{{{position}, diameter: {}, wrap: {}, travel_deg: {}}}",
+        num(g.diameter),
+        g.sense.word(),
+        num(g.travel.to_degrees())
+    )
 }
 
 /// Shortest form that reads back as the same f64 (−0 as 0).
@@ -167,6 +194,7 @@ mod tests {
                 e: Point2::new(33.3, -17.25),
                 l_oc: 33.0 + 1.0 / 3.0,
                 dc: -0.0812345,
+                guides: crate::guide::Guides::POINTS,
             },
             e_x_given: true,
             solver: SolverOptions {
@@ -183,7 +211,7 @@ mod tests {
                 hub_teeth: 24,
                 kerf: 0.15,
                 round_corners: true,
-                pin_diameter: 2.5,
+                cable_friction: 0.2,
                 ..PartParams::default()
             },
         };

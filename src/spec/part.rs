@@ -32,7 +32,7 @@ const fn mm(noun: &'static str, allowed: Allowed) -> Rule {
     }
 }
 
-use Allowed::{AtLeast, Between, PositiveUpTo};
+use Allowed::{Between, PositiveUpTo};
 
 /// The plain numbers of `part:`, in the order their problems are reported.
 const PART_NUMBERS: [PartNumber; 13] = [
@@ -55,13 +55,13 @@ const PART_NUMBERS: [PartNumber; 13] = [
         rule: mm("a clearance", Between(0.0, 10.0)),
     },
     PartNumber {
-        path: "part.pin_diameter",
-        raw: |r| r.pin_diameter.as_ref(),
-        field: |p| &mut p.pin_diameter,
+        path: "part.cable.friction",
+        raw: |r| r.cable.as_ref()?.friction.as_ref(),
+        field: |p| &mut p.cable_friction,
         rule: Rule {
-            noun: "a diameter",
-            allowed: AtLeast(0.0),
-            unit: "mm (0 = pins as points)",
+            noun: "a coefficient of friction",
+            allowed: Between(0.0, 1.0),
+            unit: "(μ)",
         },
     },
     PartNumber {
@@ -134,6 +134,16 @@ pub(super) fn part_params(raw: Option<&RawPart>, c: &mut Checker) -> PartParams 
     }
     if let Some(v) = &raw.round_corners {
         p.round_corners = c.flag("part.round_corners", v);
+    }
+    if let Some(v) = &raw.pin_diameter {
+        c.report(
+            "part.pin_diameter",
+            &v.referenced,
+            v.value,
+            "nothing: a pin's size is now its own, e.g. `pins: {f: {at: [x, y], diameter: 3, \
+             wrap: ccw, travel_deg: 0}, …}` (a round guide; [x, y] stays a point the cable \
+             passes through)",
+        );
     }
     let (bore, hub) = (raw.bore.as_ref(), raw.hub.as_ref());
     if let Some(v) = bore.and_then(|x| x.d_flat.as_ref()) {

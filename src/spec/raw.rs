@@ -90,22 +90,37 @@ pub struct RawJoint {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawPins {
-    pub f: Spanned<[f64; 2]>,
-    pub e: Spanned<RawPinE>,
+    pub f: Spanned<RawPin>,
+    pub e: Spanned<RawPin>,
 }
 
-/// Pin E: `[x, y]`, or `{y: …}` with x = arc_bc.l_oc.
+/// A pin: `[x, y]` (a point the cable passes through), or a mapping: `{y: …}` for pin E below
+/// C (x = arc_bc.l_oc), or a round guide `{at: [x, y] | y: …, diameter, wrap, travel_deg}`.
+/// Inside an untagged enum values lose their own locations; the loader reports problems at the
+/// pin's.
 #[derive(Debug, Deserialize)]
 #[serde(untagged)]
-pub enum RawPinE {
+pub enum RawPin {
     Xy([f64; 2]),
-    BelowC(RawPinEBelowC),
+    Map(RawPinMap),
 }
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct RawPinEBelowC {
-    pub y: f64,
+pub struct RawPinMap {
+    #[serde(default)]
+    pub at: Option<[f64; 2]>,
+    #[serde(default)]
+    pub y: Option<f64>,
+    /// Post or roller diameter (mm).
+    #[serde(default)]
+    pub diameter: Option<f64>,
+    /// `cw` or `ccw`.
+    #[serde(default)]
+    pub wrap: Option<String>,
+    /// Direction of the cable's far-side run (degrees, fixed frame).
+    #[serde(default)]
+    pub travel_deg: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -135,6 +150,7 @@ pub struct RawPart {
     #[serde(default)]
     pub clearance: Option<Num>,
     #[serde(default)]
+    /// Replaced by the pins' own `diameter`; kept only to say so.
     pub pin_diameter: Option<Num>,
     #[serde(default)]
     pub groove: Option<RawGroove>,
@@ -157,6 +173,9 @@ pub struct RawCable {
     pub diameter: Option<Num>,
     #[serde(default)]
     pub min_bend_radius: Option<Num>,
+    /// Coefficient of friction μ of the cable on the guides and the pulley (capstan figures).
+    #[serde(default)]
+    pub friction: Option<Num>,
 }
 
 #[derive(Debug, Deserialize)]

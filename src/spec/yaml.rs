@@ -88,8 +88,10 @@ fn clean_message(message: &str) -> String {
         .split(", set DuplicateKeyPolicy")
         .next()
         .unwrap_or(first);
-    if first.contains("did not match any variant of untagged enum RawPinE") {
-        return "expected [x, y] or {y: value} (x = arc_bc.l_oc)".into();
+    if first.contains("did not match any variant of untagged enum RawPin") {
+        return "expected [x, y] or {y: value} (pin E, x = arc_bc.l_oc), or a round guide \
+                {at: [x, y] (or y: value for pin E), diameter: mm, wrap: cw|ccw, travel_deg: angle}"
+            .into();
     }
     first.to_string()
 }

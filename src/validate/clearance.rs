@@ -1,6 +1,6 @@
 //! Do the pins clear the turning part? The smallest distance from each pin's centre to the
 //! exported polygon over the whole joint range must be at least pin radius + cable radius +
-//! clearance (pin radius 0: pins as points).
+//! clearance (pin radius: half a round guide's diameter; 0 for a point pin).
 //!
 //! The minimum over the range is exact, not sampled: in the body frame the pin runs along an arc
 //! of radius ρ = |O pin|, and the distance from that arc to a point p is |ρ − |p|| when p lies in
@@ -114,24 +114,24 @@ fn is_point(pin_diameter: &f64) -> bool {
     *pin_diameter == 0.0
 }
 
-/// Both pins of the design, each a disc of `limits.pin_radius` (mm, 0 = a point), against
-/// `poly` over the joint range.
+/// Both pins of the design, each a disc of its guide's diameter (a point without a guide),
+/// against `poly` over the joint range.
 pub(crate) fn check(
     poly: &Polyline,
     profile: &Profile,
     limits: &super::Limits,
 ) -> Vec<PinClearance> {
-    let pin_radius = limits.pin_radius;
-    let required = pin_radius + limits.cable_radius + limits.clearance;
-    [(Pin::F, profile.design.f), (Pin::E, profile.design.e)]
+    let d = &profile.design;
+    [(Pin::F, d.f, d.guides.f), (Pin::E, d.e, d.guides.e)]
         .into_iter()
-        .map(|(pin, x)| {
-            let c = closest(poly, x, profile.design.range);
+        .map(|(pin, x, guide)| {
+            let pin_radius = guide.map_or(0.0, |g| 0.5 * g.diameter);
+            let c = closest(poly, x, d.range);
             PinClearance {
                 pin,
                 pin_diameter: 2.0 * pin_radius,
                 clearance: c.distance,
-                required,
+                required: pin_radius + limits.cable_radius + limits.clearance,
                 angle: c.angle,
                 part: poly.edge_parts[c.edge],
                 edge: c.edge,
@@ -358,11 +358,17 @@ pub(crate) mod tests {
         assert_eq!(point.finding().severity, Severity::Info);
         assert!(point.finding().message.starts_with("pin E clears"));
         // A 10 mm pin (radius 5) needs 5 + 0.5 + 0.3 mm.
-        let with_pin = |pin_radius| Limits {
-            pin_radius,
-            ..limits
+        let with_pin = |pin_radius: f64| {
+            let mut q = p.clone();
+            q.design.guides.e = Some(crate::guide::Guide {
+                diameter: 2.0 * pin_radius,
+                wrap_radius: pin_radius + 0.5,
+                sense: crate::guide::Sense::Cw,
+                travel: -FRAC_PI_2,
+            });
+            q
         };
-        let thick = check(&poly, &p, &with_pin(5.0))[1];
+        let thick = check(&poly, &with_pin(5.0), &limits)[1];
         assert_eq!(thick.clearance, point.clearance);
         assert_near!(thick.required, 5.8, 1e-12);
         let finding = thick.finding();
@@ -375,7 +381,7 @@ pub(crate) mod tests {
             assert!(finding.message.contains(words), "{}", finding.message);
         }
         // A 12 mm pin overlaps the part.
-        let collides = check(&poly, &p, &with_pin(6.0))[1].finding();
+        let collides = check(&poly, &with_pin(6.0), &limits)[1].finding();
         assert_eq!(collides.severity, Severity::Error);
         assert!(
             collides.message.contains("(diameter 12.000 mm) collides"),
@@ -388,11 +394,16 @@ pub(crate) mod tests {
     fn point_pins_write_no_diameter_to_json() {
         let (p, poly) = paper_n90();
         let json = |pin_radius: f64| {
-            let limits = Limits {
-                pin_radius,
-                ..Limits::default()
-            };
-            serde_json::to_value(check(&poly, &p, &limits)[0]).expect("serialisable")
+            let mut q = p.clone();
+            if pin_radius > 0.0 {
+                q.design.guides.f = Some(crate::guide::Guide {
+                    diameter: 2.0 * pin_radius,
+                    wrap_radius: pin_radius + 0.5,
+                    sense: crate::guide::Sense::Ccw,
+                    travel: 0.0,
+                });
+            }
+            serde_json::to_value(check(&poly, &q, &Limits::default())[0]).expect("serialisable")
         };
         assert!(json(0.0).get("pin_diameter").is_none());
         assert_eq!(json(1.5)["pin_diameter"], 3.0);

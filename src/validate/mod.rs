@@ -35,6 +35,7 @@ mod finding;
 mod hull;
 mod reported;
 pub(crate) mod rotation;
+pub(crate) mod wrap;
 
 pub use cables::{CableAt, cable_paths};
 pub use clearance::PinClearance;
@@ -42,7 +43,9 @@ pub use corners::{CORNER_DEPTH, Corner, CornerFigures, round_to_bend};
 pub use curvature::{Curvature, Region};
 pub use finding::{Check, Finding, Location, Severity};
 pub use reported::{FigureSource, Reported};
-pub use rotation::{CablePath, CurvePoint, Pin, RotationCheck, cable_path};
+pub use rotation::{
+    CablePath, CurvePoint, LiftOff, Pin, RotationCheck, WrapSpan, Wraps, cable_path,
+};
 
 use crate::design::PartParams;
 use crate::geom::Point2;
@@ -59,8 +62,6 @@ pub struct Limits {
     pub cable_radius: f64,
     /// Required gap between the pin's cable and the part, beyond the cable radius.
     pub clearance: f64,
-    /// Radius of the pins F and E (0: points).
-    pub pin_radius: f64,
     /// The cable's smallest allowed bend radius.
     pub min_bend_radius: f64,
     /// Sagitta tolerance of true arcs in the exported polygon (as the DXF exporter gets it).
@@ -78,7 +79,6 @@ impl Limits {
         Limits {
             cable_radius: part.cable_radius(),
             clearance: part.clearance,
-            pin_radius: part.pin_radius(),
             min_bend_radius: part.cable_min_bend_radius,
             chord_tolerance: part.chord_tolerance,
             substeps: 10,
@@ -239,6 +239,10 @@ fn checks(
     // The step record describes the outline only when the method's own outline is exported.
     let other_record = if outline.rounded_to.is_some() {
         Some("the method's running e_t (of its sharp outline)")
+    } else if !profile.design.guides.are_points()
+        && profile.options.method == crate::design::Method::Paper
+    {
+        Some("the paper method's running e_t (which takes the pins as points)")
     } else if profile.options.method == crate::design::Method::Envelope {
         Some("the design law's predicted e_t")
     } else {
@@ -248,7 +252,7 @@ fn checks(
         &rotation,
         profile.steps.len(),
         other_record,
-        limits.pin_radius,
+        &profile.design.guides,
     );
     let contact = contact::check(poly, &sweep);
     let pins = clearance::check(poly, profile, limits);
@@ -304,7 +308,7 @@ fn solver_findings(profile: &Profile) -> Vec<Finding> {
     }
 }
 
-fn as_degrees<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
+pub(crate) fn as_degrees<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
     s.serialize_f64(norm_zero(v.to_degrees()))
 }
 
@@ -388,15 +392,12 @@ mod tests {
         }
     }
 
-    /// Pins with a diameter: the length change of the wrap on them is flagged when it exceeds
-    /// the true error (the model's pins are points).
+    /// Point pins get a note on how far the cable's direction turns there; with round guides
+    /// the wraps are modelled and the note gives their ranges instead.
     #[test]
-    fn round_pins_warn_about_their_wrap() {
+    fn pin_swing_note_for_points_and_wrap_ranges_for_guides() {
         let p = paper(450);
         let o = outline::close(&p);
-        let v = run(&p, &o, &Limits::default());
-        // The turns themselves are computed by trigonometry in tests/pin_turn.rs.
-        let (f, e) = v.rotation.pin_swing;
         let about = |v: &Validation| {
             v.findings()
                 .iter()
@@ -404,17 +405,31 @@ mod tests {
                 .cloned()
                 .expect("a pin swing finding")
         };
-        assert_eq!(about(&v).severity, Severity::Info);
-        let limits = Limits {
-            pin_radius: 0.5,
-            ..Limits::default()
+        let points = run(&p, &o, &Limits::default());
+        assert_eq!(about(&points).severity, Severity::Info);
+        assert!(about(&points).message.contains("(eyelets)"));
+        let mut guided = p.clone();
+        guided.design.guides = crate::guide::Guides {
+            f: Some(crate::guide::Guide {
+                diameter: 0.0,
+                wrap_radius: 0.5,
+                sense: crate::guide::Sense::Ccw,
+                travel: 0.0,
+            }),
+            e: None,
         };
-        let with_pins = run(&p, &o, &limits);
-        let finding = about(&with_pins);
-        assert_eq!(finding.severity, Severity::Warning);
-        // A round pin of radius r adds r times the span's turn at each pin.
-        let added = format!("by up to {:.4} mm", limits.pin_radius * (f + e));
-        assert!(finding.message.contains(&added), "{}", finding.message);
+        let v = run(&guided, &o, &Limits::default());
+        let note = about(&v);
+        assert_eq!(note.severity, Severity::Info);
+        assert!(note.message.contains("guide F"), "{}", note.message);
+        assert!(
+            note.message.contains("guide E — (a point)"),
+            "{}",
+            note.message
+        );
+        let wraps = v.rotation.wraps.expect("wraps with a guide");
+        assert!(wraps.guide_f.expect("guide F").min > 0.0);
+        assert!(wraps.lift_off.is_empty());
     }
 
     /// The limits follow every field of the part they are made from.
@@ -424,7 +439,6 @@ mod tests {
             cable_diameter: 1.6,
             cable_min_bend_radius: 3.5,
             clearance: 0.25,
-            pin_diameter: 4.0,
             chord_tolerance: 0.002,
             ..PartParams::default()
         };
@@ -432,7 +446,6 @@ mod tests {
         assert_eq!(limits.cable_radius, 0.8);
         assert_eq!(limits.min_bend_radius, 3.5);
         assert_eq!(limits.clearance, 0.25);
-        assert_eq!(limits.pin_radius, 2.0);
         assert_eq!(limits.chord_tolerance, 0.002);
     }
 

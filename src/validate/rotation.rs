@@ -16,9 +16,11 @@
 //! Layout: the public figures, the sweep, the check and its findings, then `cable_path`.
 
 use super::hull::Hull;
+use super::wrap;
 use super::{Check, Finding, Location, Severity, as_degrees};
 use crate::design::Design;
 use crate::geom::{Point2, cross, dist, rotation_ccw, rotation_cw};
+use crate::guide::Guides;
 use crate::profile::Profile;
 use crate::profile::outline::Polyline;
 use serde::Serialize;
@@ -75,7 +77,107 @@ pub struct RotationCheck {
     /// or roller of radius r there would change the length by about r times this.
     #[serde(serialize_with = "swing_degrees")]
     pub pin_swing: (f64, f64),
+    /// With round guides: the wrap angles over the range and the lift-offs (the report writes
+    /// them at its top level).
+    #[serde(skip)]
+    pub wraps: Option<Wraps>,
 }
+
+/// Smallest and largest of a wrap angle over the checked angles (radians; degrees in JSON).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct WrapSpan {
+    #[serde(rename = "min_deg", serialize_with = "as_degrees")]
+    pub min: f64,
+    #[serde(rename = "max_deg", serialize_with = "as_degrees")]
+    pub max: f64,
+}
+
+/// Joint angles where a guide's wrap would be negative: the cable lifts off it.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct LiftOff {
+    pub pin: Pin,
+    #[serde(rename = "from_deg", serialize_with = "as_degrees")]
+    pub from: f64,
+    #[serde(rename = "to_deg", serialize_with = "as_degrees")]
+    pub to: f64,
+    /// The most negative wrap in the interval.
+    #[serde(rename = "least_wrap_deg", serialize_with = "as_degrees")]
+    pub least_wrap: f64,
+}
+
+/// The cable's wraps with round guides: on guide F, on the pulley and on guide E (`None` for a
+/// point pin), at θ = 0 and θ = Θ and over the range.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Wraps {
+    pub guide_f: Option<WrapSpan>,
+    pub pulley: WrapSpan,
+    pub guide_e: Option<WrapSpan>,
+    /// Total wrap (guides and pulley) at θ = 0 and at θ = Θ (radians; degrees in JSON).
+    #[serde(rename = "total_at_start_deg", serialize_with = "as_degrees")]
+    pub total_at_start: f64,
+    #[serde(rename = "total_at_end_deg", serialize_with = "as_degrees")]
+    pub total_at_end: f64,
+    pub lift_off: Vec<LiftOff>,
+}
+
+impl Wraps {
+    /// From the guided sweep's samples (`None` when no sample wrapped).
+    fn of(samples: &[Sample], guides: &Guides) -> Option<Wraps> {
+        let wrapped: Vec<(f64, [f64; 3])> = samples
+            .iter()
+            .filter_map(|s| Some((s.angle, s.wraps?)))
+            .collect();
+        let (first, last) = (wrapped.first()?, wrapped.last()?);
+        let span = |k: usize| WrapSpan {
+            min: wrapped.iter().fold(f64::INFINITY, |m, w| m.min(w.1[k])),
+            max: wrapped.iter().fold(f64::NEG_INFINITY, |m, w| m.max(w.1[k])),
+        };
+        let mut lift_off = Vec::new();
+        for (k, pin, has) in [
+            (0, Pin::F, guides.f.is_some()),
+            (2, Pin::E, guides.e.is_some()),
+        ] {
+            if !has {
+                continue;
+            }
+            let mut run: Option<LiftOff> = None;
+            for &(angle, w) in &wrapped {
+                if w[k] < -LIFT_OFF_TOLERANCE {
+                    let r = run.get_or_insert(LiftOff {
+                        pin,
+                        from: angle,
+                        to: angle,
+                        least_wrap: w[k],
+                    });
+                    r.to = angle;
+                    r.least_wrap = r.least_wrap.min(w[k]);
+                } else if let Some(r) = run.take() {
+                    lift_off.push(r);
+                }
+            }
+            lift_off.extend(run);
+        }
+        Some(Wraps {
+            guide_f: guides.f.map(|_| span(0)),
+            pulley: span(1),
+            guide_e: guides.e.map(|_| span(2)),
+            total_at_start: first.1.iter().sum(),
+            total_at_end: last.1.iter().sum(),
+            lift_off,
+        })
+    }
+
+    /// The capstan tension ratio e^(μ·total wrap) at θ = 0 and at θ = Θ.
+    pub fn capstan(&self, friction: f64) -> (f64, f64) {
+        (
+            (friction * self.total_at_start).exp(),
+            (friction * self.total_at_end).exp(),
+        )
+    }
+}
+
+/// A guide wrap below −this (radians) is a lift-off; above it, rounding.
+const LIFT_OFF_TOLERANCE: f64 = 1e-9;
 
 fn swing_degrees<S: serde::Serializer>(v: &(f64, f64), s: S) -> Result<S::Ok, S::Error> {
     use serde::ser::SerializeStruct;
@@ -161,6 +263,9 @@ pub(crate) struct Sample {
     pub directions: (f64, f64),
     /// Cable length without r1·θ (mm); the straight F–E distance when there is no path.
     pub length: f64,
+    /// With round guides: the cable's turns on guide F, on the pulley and on guide E (radians;
+    /// a negative guide turn is a lift-off). `None` for point pins or no wrapped path.
+    pub wraps: Option<[f64; 3]>,
 }
 
 /// The full sweep: every sample and the hull it was laid on.
@@ -218,6 +323,9 @@ pub(crate) fn sweep(poly: &Polyline, profile: &Profile, substeps: usize) -> Swee
     let substeps = substeps.max(1);
     let hull = Hull::new(&poly.vertices);
     let design = &profile.design;
+    if !design.guides.are_points() {
+        return guided_sweep(&hull, design, angles(profile, substeps), substeps);
+    }
     let mut cursor = Cursor::default();
     let mut samples = Vec::with_capacity(profile.options.steps * substeps + 1);
     for (i, angle) in angles(profile, substeps).enumerate() {
@@ -246,8 +354,56 @@ pub(crate) fn sweep(poly: &Polyline, profile: &Profile, substeps: usize) -> Swee
             lay,
             length,
             directions,
+            wraps: None,
         });
     }
+    Sweep { samples, substeps }
+}
+
+/// The sweep with round guides: the cable wraps each guide circle (wrap model of
+/// `super::wrap`); the samples carry the wrap angles.
+fn guided_sweep(
+    hull: &Hull,
+    design: &Design,
+    angles: impl Iterator<Item = f64>,
+    substeps: usize,
+) -> Sweep {
+    let (f, e) = (
+        wrap::FixedPin::of(design, true),
+        wrap::FixedPin::of(design, false),
+    );
+    let samples = wrap::lay_all(hull, &f, &e, angles)
+        .into_iter()
+        .map(|(angle, guided)| {
+            let straight = (f.at(angle).circle.centre - e.at(angle).circle.centre).norm();
+            match guided {
+                wrap::GuidedLay::Wrapped(w) => Sample {
+                    angle,
+                    lay: Lay::Wrapped {
+                        f: hull.source[w.f],
+                        e: hull.source[w.e],
+                    },
+                    length: w.length,
+                    directions: (w.psi_f - angle, w.psi_e - angle),
+                    wraps: Some([w.wrap_f, w.wrap_pulley, w.wrap_e]),
+                },
+                wrap::GuidedLay::Straight => Sample {
+                    angle,
+                    lay: Lay::Straight,
+                    length: straight,
+                    directions: (f64::NAN, f64::NAN),
+                    wraps: None,
+                },
+                wrap::GuidedLay::Inside { f_side } => Sample {
+                    angle,
+                    lay: Lay::PinInside(if f_side { Pin::F } else { Pin::E }),
+                    length: straight,
+                    directions: (f64::NAN, f64::NAN),
+                    wraps: None,
+                },
+            }
+        })
+        .collect();
     Sweep { samples, substeps }
 }
 
@@ -293,6 +449,11 @@ impl Sweep {
             swing(self.samples.iter().map(|s| s.directions.1)),
         );
         RotationCheck {
+            wraps: if profile.design.guides.are_points() {
+                None
+            } else {
+                Wraps::of(&self.samples, &profile.design.guides)
+            },
             pin_swing,
             substeps: self.substeps,
             curve,
@@ -316,7 +477,7 @@ pub(crate) fn findings(
     check: &RotationCheck,
     steps_done: usize,
     other_record: Option<&str>,
-    pin_radius: f64,
+    guides: &Guides,
 ) -> Vec<Finding> {
     let mut out = vec![Finding {
         check: Check::Rotation,
@@ -333,7 +494,7 @@ pub(crate) fn findings(
         ),
         location: Location::at_angle(check.peak.angle),
     }];
-    out.push(pin_swing_finding(check, pin_radius));
+    out.extend(pin_swing_findings(check, guides));
     if let (true, Some(record)) = (steps_done > 0, other_record) {
         out.push(Finding {
             check: Check::Rotation,
@@ -373,46 +534,61 @@ pub(crate) fn findings(
     out
 }
 
-/// The model's pins are points the cable passes through (eyelets). A post or roller of radius
-/// r at a pin changes the cable's length by r times the turn of the free span there, which is
-/// not in the figures: a note with the turns for point pins, a warning when the spec's pins
-/// have a diameter and that change is larger than the true e_peak.
-fn pin_swing_finding(check: &RotationCheck, pin_radius: f64) -> Finding {
+/// How far the cable's direction turns at the pins. With point pins the figures take F and E
+/// as points the cable passes through (eyelets), and a post of radius r there would change the
+/// length by about r times that turn: a note. With round guides the wraps are in the figures:
+/// a note with the wrap ranges, and an error for every angle range where a guide's wrap would
+/// be negative (the cable lifts off it).
+fn pin_swing_findings(check: &RotationCheck, guides: &Guides) -> Vec<Finding> {
     let (f, e) = check.pin_swing;
     let words = format!(
         "over the joint range the cable's direction turns {:.2}° at F and {:.2}° at E",
         f.to_degrees(),
         e.to_degrees()
     );
-    let added = pin_radius * (f + e);
-    let (severity, message) = if pin_radius > 0.0 && added > check.peak.error.abs() {
-        (
-            Severity::Warning,
-            format!(
-                "{words}: round pins of diameter {:.3} mm change the cable length by up to \
-                 {added:.4} mm on top of the true e_peak {:+.6} mm (the model takes F and E as \
-                 points); use eyelets or a smaller pin diameter",
-                2.0 * pin_radius,
-                check.peak.error
-            ),
-        )
-    } else {
-        (
-            Severity::Info,
-            format!(
+    let note = |message| Finding {
+        check: Check::Rotation,
+        severity: Severity::Info,
+        message,
+        location: Location::default(),
+    };
+    let Some(wraps) = &check.wraps else {
+        if guides.are_points() {
+            return vec![note(format!(
                 "{words}; the figures take F and E as points the cable passes through \
                  (eyelets): posts or rollers of radius r there would change the length by up to \
                  about {:.4}·r",
                 f + e
-            ),
-        )
+            ))];
+        }
+        return Vec::new();
     };
-    Finding {
-        check: Check::Rotation,
-        severity,
-        message,
-        location: Location::default(),
+    let span = |s: &WrapSpan| format!("{:.2}–{:.2}°", s.min.to_degrees(), s.max.to_degrees());
+    let mut out = vec![note(format!(
+        "{words}; the cable wraps the round guides and the figures include it: guide F {}, \
+         pulley {}, guide E {}",
+        wraps.guide_f.as_ref().map_or("— (a point)".into(), span),
+        span(&wraps.pulley),
+        wraps.guide_e.as_ref().map_or("— (a point)".into(), span),
+    ))];
+    for lift in &wraps.lift_off {
+        out.push(Finding {
+            check: Check::Rotation,
+            severity: Severity::Error,
+            message: format!(
+                "the cable lifts off guide {} from {:.3}° to {:.3}°: its wrap there would be \
+                 {:.3}° (negative), so the guide no longer leads it; move the guide, or wrap it \
+                 the other way (pins.{}.wrap) with a matching travel_deg",
+                lift.pin.name(),
+                lift.from.to_degrees(),
+                lift.to.to_degrees(),
+                lift.least_wrap.to_degrees(),
+                lift.pin.name().to_lowercase()
+            ),
+            location: Location::at_angle(lift.from),
+        });
     }
+    out
 }
 
 /// The cable at `angle`, computed from scratch (for drawings; the check uses `sweep`).

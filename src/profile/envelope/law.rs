@@ -79,6 +79,11 @@ pub enum LawError {
     PinF,
 }
 
+/// s·ρ of a guide (0 for a point pin).
+fn offset(guide: Option<crate::guide::Guide>) -> f64 {
+    guide.map_or(0.0, |g| g.sense.sign() * g.wrap_radius)
+}
+
 /// The law of one design.
 #[derive(Clone, Debug)]
 pub struct Law {
@@ -88,6 +93,10 @@ pub struct Law {
     exported: ArcPolygon,
     f: Point2,
     e: Point2,
+    /// Signed offsets s·ρ of the guide circles at F and E (0 for point pins): a line tangent to
+    /// a guide has moment arm n·P − s·ρ (PHYSICS.md "Guides").
+    f_offset: f64,
+    e_offset: f64,
     r1: f64,
     f_norm: f64,
     phi_f: f64,
@@ -101,6 +110,8 @@ impl Law {
             exported: ArcPolygon::new(&arc_bc.points),
             f: design.f,
             e: design.e,
+            f_offset: offset(design.guides.f),
+            e_offset: offset(design.guides.e),
             r1: design.r1,
             f_norm: design.f.coords.norm(),
             // F is left of O: its polar angle is taken in (π/2, 3π/2), not across ±π.
@@ -113,30 +124,42 @@ impl Law {
         let turn = rotation_ccw(theta);
         let e = self
             .exported
-            .e_tangent(self.e, theta, &turn)
+            .e_tangent(self.e, self.e_offset, theta, &turn)
             .ok_or(LawError::PinE)?;
         let low = self
             .exported
-            .f_tangent(self.f, theta, &turn)
+            .f_tangent(self.f, self.f_offset, theta, &turn)
             .ok_or(LawError::PinF)?;
         Ok(self.point(theta, e, low))
     }
 
     /// The law at `theta` against the continuous Arc BC (smooth in θ, for derivatives).
     pub fn at_continuous(&self, theta: f64) -> Result<LawPoint, LawError> {
-        let e = self.arc.e_tangent(self.e, theta).ok_or(LawError::PinE)?;
-        let low = self.arc.f_tangent(self.f, theta).ok_or(LawError::PinF)?;
+        let e = self
+            .arc
+            .e_tangent(self.e, self.e_offset, theta)
+            .ok_or(LawError::PinE)?;
+        let low = self
+            .arc
+            .f_tangent(self.f, self.f_offset, theta)
+            .ok_or(LawError::PinF)?;
         Ok(self.point(theta, e, low))
     }
 
-    /// Normal through F of the line at distance `p`, passing over the top: φ_F − acos(p/|F|).
+    /// Normal of the F-side line at distance `p` tangent to guide F (through F for a point
+    /// pin), passing over the top: n·F − s·ρ = p, so φ_F − acos((p + s·ρ)/|F|).
     fn normal_at(&self, p: f64) -> f64 {
-        self.phi_f - (p / self.f_norm).clamp(-1.0, 1.0).acos()
+        self.phi_f - ((p + self.f_offset) / self.f_norm).clamp(-1.0, 1.0).acos()
+    }
+
+    /// The farthest F-side line from O that guide F allows: |F| − s·ρ.
+    fn p_max(&self) -> f64 {
+        self.f_norm - self.f_offset
     }
 
     fn point(&self, theta: f64, e: Tangent, low: Tangent) -> LawPoint {
         let target = e.p - self.r1;
-        let design = target.max(low.p).min(self.f_norm);
+        let design = target.max(low.p).min(self.p_max());
         let design_normal = self.normal_at(design);
         let blocked_by = self.arc.psi_b() - (design_normal + theta);
         let (p, phi) = if blocked_by > 0.0 {
@@ -151,7 +174,7 @@ impl Law {
             p,
             phi,
             forced_by: low.p - target,
-            unreachable_by: target - self.f_norm,
+            unreachable_by: target - self.p_max(),
             blocked_by,
             rate: self.r1 + p - e.p,
         }

@@ -144,24 +144,26 @@ impl ArcSupport {
         }
     }
 
-    /// The tangent line through `pin` (fixed frame) to the hull turned clockwise by `theta`,
-    /// with normal ψ in [lo, hi]: the root of g(ψ) = n(ψ)·pin − h(ψ + θ), whose signs at the two
-    /// ends differ. Newton steps (g′ = n′(ψ)·(pin − contact)) kept inside a shrinking bracket.
-    /// `None` when the ends do not bracket a root.
-    fn tangent(&self, pin: Point2, theta: f64, lo: f64, hi: f64) -> Option<Tangent> {
+    /// The tangent line to the hull turned clockwise by `theta` that is also tangent to the
+    /// guide circle about `pin` (fixed frame) with signed offset `offset` = s·ρ (0 for a point
+    /// pin: the line through it), with normal ψ in [lo, hi]: the root of
+    /// g(ψ) = n(ψ)·pin − s·ρ − h(ψ + θ), whose signs at the two ends differ. Newton steps
+    /// (g′ = n′(ψ)·(pin − contact)) kept inside a shrinking bracket. `None` when the ends do not
+    /// bracket a root.
+    fn tangent(&self, pin: Point2, offset: f64, theta: f64, lo: f64, hi: f64) -> Option<Tangent> {
         let eval = |psi: f64| {
             let (s, c) = psi.sin_cos();
             let (h, touch) = self.support(psi + theta);
             // The contact turned clockwise by θ, i.e. in the pin's frame.
             let x = crate::geom::rot_cw(self.touch_point(touch), theta);
-            let g = c * pin.x + s * pin.y - h;
+            let g = c * pin.x + s * pin.y - offset - h;
             let dg = -s * (pin.x - x.x) + c * (pin.y - x.y);
             (g, dg, touch)
         };
         let (g_lo, g_hi) = (eval(lo).0, eval(hi).0);
         if g_lo == 0.0 || g_hi == 0.0 {
             let psi = if g_lo == 0.0 { lo } else { hi };
-            return Some(self.tangent_at(pin, theta, psi));
+            return Some(self.tangent_at(pin, offset, theta, psi));
         }
         if (g_lo > 0.0) == (g_hi > 0.0) {
             return None;
@@ -192,31 +194,31 @@ impl ArcSupport {
                 break;
             }
         }
-        Some(self.tangent_at(pin, theta, psi))
+        Some(self.tangent_at(pin, offset, theta, psi))
     }
 
-    fn tangent_at(&self, pin: Point2, theta: f64, psi: f64) -> Tangent {
+    fn tangent_at(&self, pin: Point2, offset: f64, theta: f64, psi: f64) -> Tangent {
         let (s, c) = psi.sin_cos();
         Tangent {
             normal: psi,
-            p: c * pin.x + s * pin.y,
+            p: c * pin.x + s * pin.y - offset,
             touch: self.support(psi + theta).1,
         }
     }
 
     /// The E side: the cable line from E (fixed frame) to the arc turned by `theta`, normal in
     /// (φ_E, φ_E + π/2]; p is p_E.
-    pub fn e_tangent(&self, e: Point2, theta: f64) -> Option<Tangent> {
+    pub fn e_tangent(&self, e: Point2, offset: f64, theta: f64) -> Option<Tangent> {
         let phi = angle_of(e.coords);
-        self.tangent(e, theta, phi, phi + FRAC_PI_2)
+        self.tangent(e, offset, theta, phi, phi + FRAC_PI_2)
     }
 
     /// The F side: the lowest line through F (fixed frame) that does not cut the arc turned by
     /// `theta`, normal in [φ_F − π/2, φ_F]; its p is p_low.
-    pub fn f_tangent(&self, f: Point2, theta: f64) -> Option<Tangent> {
+    pub fn f_tangent(&self, f: Point2, offset: f64, theta: f64) -> Option<Tangent> {
         // F is left of O: its polar angle is taken in [0, 2π), not across ±π.
         let phi = wrap_tau(angle_of(f.coords));
-        self.tangent(f, theta, phi - FRAC_PI_2, phi)
+        self.tangent(f, offset, theta, phi - FRAC_PI_2, phi)
     }
 }
 
@@ -283,6 +285,51 @@ impl ArcPolygon {
         j
     }
 
+    /// The extreme vertex seen from the guide circle about `centre` (body frame) with signed
+    /// offset s·ρ, walked on from `start`, and the line's tangent point on the circle. F side
+    /// (`ccw`): the line leaves the circle towards the vertex; E side: it comes from the vertex.
+    fn extreme_from_circle(
+        &self,
+        centre: Point2,
+        offset: f64,
+        ccw: bool,
+        start: usize,
+    ) -> Option<(usize, Point2)> {
+        let circle = crate::guide::Circle {
+            centre,
+            radius: offset.abs(),
+            sign: offset.signum(),
+        };
+        let touch = |j: usize| {
+            let q = self.points[j];
+            let (psi, _) = if ccw {
+                circle.line_to(q)
+            } else {
+                circle.line_from(q)
+            }?;
+            Some(circle.tangent_point(psi))
+        };
+        let len = self.points.len();
+        let mut j = start;
+        let mut t = touch(j)?;
+        for _ in 0..len {
+            let beats = |v: usize| {
+                let turn = crate::geom::cross(self.points[j] - t, self.points[v] - t);
+                if ccw { turn > 0.0 } else { turn < 0.0 }
+            };
+            let (next, prev) = ((j + 1) % len, (j + len - 1) % len);
+            if beats(next) {
+                j = next;
+            } else if beats(prev) {
+                j = prev;
+            } else {
+                break;
+            }
+            t = touch(j)?;
+        }
+        Some((j, t))
+    }
+
     /// The extreme by a full scan (what the walk must find).
     #[cfg(test)]
     fn extreme_by_scan(&self, pin: Point2, ccw: bool) -> usize {
@@ -298,39 +345,66 @@ impl ArcPolygon {
 
     /// The line from a pin touching the polygon turned clockwise by `theta`, on the side `ccw`;
     /// `body_pin` is the pin turned counter-clockwise by `theta` (the body frame); the normal is
-    /// given in the fixed frame, within π of `near`.
-    fn tangent(&self, body_pin: Point2, theta: f64, ccw: bool, near: f64) -> Option<Tangent> {
-        let index = self.extreme(body_pin, ccw);
+    /// given in the fixed frame, within π of `near`. With a guide circle about the pin (signed
+    /// offset s·ρ ≠ 0) the line is also tangent to the circle: the point pin's extreme vertex
+    /// is walked on to the one whose circle tangent has every vertex on its inner side.
+    fn tangent(
+        &self,
+        body_pin: Point2,
+        offset: f64,
+        theta: f64,
+        ccw: bool,
+        near: f64,
+    ) -> Option<Tangent> {
+        let mut index = self.extreme(body_pin, ccw);
+        let mut from = body_pin;
+        if offset != 0.0 {
+            (index, from) = self.extreme_from_circle(body_pin, offset, ccw, index)?;
+        }
         let q = self.points[index];
-        let d = q - body_pin;
+        let d = q - from;
         let len = d.norm();
         if len.is_nan() || len <= 0.0 {
             return None;
         }
         let mut normal = crate::geom::Vec2::new(d.y, -d.x) / len;
-        if normal.dot(&body_pin.coords) < 0.0 {
+        if normal.dot(&from.coords) < 0.0 {
             normal = -normal;
         }
         let fixed = angle_of(normal) - theta;
         Some(Tangent {
             normal: near + (fixed - near + PI).rem_euclid(TAU) - PI,
-            p: normal.dot(&body_pin.coords),
+            p: normal.dot(&from.coords),
             touch: self.touch(index),
         })
     }
 
     /// The E-side cable line (p_E): from E to the clockwise-most point seen from E.
-    /// `turn` is the rotation counter-clockwise by `theta` (shared with the F side).
-    pub fn e_tangent(&self, e: Point2, theta: f64, turn: &Rotation) -> Option<Tangent> {
+    /// `turn` is the rotation counter-clockwise by `theta` (shared with the F side); `offset`
+    /// is guide E's s·ρ (0 for a point pin).
+    pub fn e_tangent(
+        &self,
+        e: Point2,
+        offset: f64,
+        theta: f64,
+        turn: &Rotation,
+    ) -> Option<Tangent> {
         let phi = angle_of(e.coords);
-        self.tangent(turn * e, theta, false, phi + FRAC_PI_2 * 0.5)
+        self.tangent(turn * e, offset, theta, false, phi + FRAC_PI_2 * 0.5)
     }
 
-    /// The lowest F line that does not cut the exported Arc BC (p_low); `turn` as for E.
-    pub fn f_tangent(&self, f: Point2, theta: f64, turn: &Rotation) -> Option<Tangent> {
+    /// The lowest F line that does not cut the exported Arc BC (p_low); `turn` as for E,
+    /// `offset` guide F's s·ρ.
+    pub fn f_tangent(
+        &self,
+        f: Point2,
+        offset: f64,
+        theta: f64,
+        turn: &Rotation,
+    ) -> Option<Tangent> {
         // F is left of O: its polar angle is taken in [0, 2π), not across ±π.
         let phi = wrap_tau(angle_of(f.coords));
-        self.tangent(turn * f, theta, true, phi - FRAC_PI_2 * 0.5)
+        self.tangent(turn * f, offset, theta, true, phi - FRAC_PI_2 * 0.5)
     }
 }
 
@@ -384,11 +458,11 @@ mod tests {
     fn tangents_at_rest() {
         let d = Design::paper_optimum();
         let s = arc();
-        let e = s.e_tangent(d.e, 0.0).expect("E tangent");
+        let e = s.e_tangent(d.e, 0.0, 0.0).expect("E tangent");
         assert_near!(e.normal, 0.0, 1e-12);
         assert_near!(e.p, 36.0, 1e-12);
         assert_eq!(e.touch, Touch::CornerC);
-        let f = s.f_tangent(d.f, 0.0).expect("F tangent");
+        let f = s.f_tangent(d.f, 0.0, 0.0).expect("F tangent");
         assert_eq!(f.touch, Touch::CornerB);
         // Distance from O of line F B.
         let b = s.b();

@@ -1,0 +1,482 @@
+//! The error a built part will show: the tolerance budget, the backlash loop and the rate trim
+//! (PHYSICS.md "Tolerance model" of the project brief, restated in docs/method.md).
+//!
+//! Takes a `Model` (the exact cable-length model of one design, able to move its pins, offset
+//! its outline and change r1 and the cable) and the spec's `Tolerances`; gives a `Budget`:
+//! - the one-at-a-time table: each source's first-order term max_θ |Δ(+t) − Δ(−t)| / 2 and its
+//!   kind (*design*: pins, outline, phase — a pulley shape can make the error immune to them;
+//!   *rig*: joint pulley radius, cable diameter — the same for every design);
+//! - the Monte Carlo of every source at once (uniform in ±t, independent, seeded per sample so
+//!   that the result does not depend on the thread count): p50, p95 and max of |e_peak| for the
+//!   design sources and for all (backlash apart), and the p5–p95 band of Δ(θ) for the drawing;
+//! - the backlash loop (the return branch's pulley lags by b) and its width;
+//! - the rate trim: the slope that best removes a linear error, for the nominal part and for
+//!   each sampled part (what a calibrated feed-forward or a slotted pin can take out).
+//!
+//! Layout: `stats` (percentiles, the rate trim); this file (sources, the sampler, the budget).
+
+pub mod stats;
+
+use crate::geom::Vec2;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// Tolerances of the built rig (mm and radians inside; the spec gives degrees).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Tolerances {
+    /// Each pin coordinate, ± mm.
+    pub pins: f64,
+    /// Outline offset (kerf, print), ± mm.
+    pub outline: f64,
+    /// Joint pulley cable-centreline radius r1, ± mm.
+    pub pulley_radius: f64,
+    /// Phase between pulley and joint (belt), ± radians.
+    pub phase: f64,
+    /// Backlash of the drive (radians).
+    pub backlash: f64,
+    /// Cable diameter, ± mm.
+    pub cable_diameter: f64,
+    /// Monte Carlo samples.
+    pub samples: usize,
+    /// Seed of the sampler.
+    pub seed: u64,
+}
+
+impl Default for Tolerances {
+    /// ISO 9013 range 1 gives ±0.1 mm for thin laser-cut parts (pins placed in the same sheet or
+    /// by a drilled jig, and the outline's kerf); r1 known to ±0.05 mm, the cable to ±0.05 mm;
+    /// a GT2 belt drive's phase error and backlash about 0.5°.
+    fn default() -> Self {
+        Tolerances {
+            pins: 0.1,
+            outline: 0.1,
+            pulley_radius: 0.05,
+            phase: 0.5f64.to_radians(),
+            backlash: 0.5f64.to_radians(),
+            cable_diameter: 0.05,
+            samples: 1000,
+            seed: 1,
+        }
+    }
+}
+
+/// How the built rig departs from the spec.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Deviation {
+    /// Pin F's real position minus the spec's (mm).
+    pub pin_f: Vec2,
+    /// Pin E's (mm).
+    pub pin_e: Vec2,
+    /// Uniform outline offset, + outward (mm).
+    pub outline: f64,
+    /// Pulley angle minus joint angle at the start (radians).
+    pub phase: f64,
+    /// r1 change (mm).
+    pub pulley_radius: f64,
+    /// Cable diameter change (mm): the centreline moves out by half of it on the pulley, on the
+    /// joint pulley and on round guides.
+    pub cable_diameter: f64,
+}
+
+/// The exact cable-length model of one design.
+pub trait Model: Sync {
+    /// The joint angles at which the error is evaluated (radians, from 0 to Θ).
+    fn angles(&self) -> &[f64];
+    /// The joint pulley's radius r1 (mm).
+    fn pulley_radius(&self) -> f64;
+    /// The cable length (up to a constant) with the pulley at each of `pulley_angles`, for the
+    /// rig deviated by `d` (r1 is not part of it). `None` when the deviated rig has no cable
+    /// path at some angle (a pin inside the pulley).
+    fn lengths(&self, d: &Deviation, pulley_angles: &[f64]) -> Option<Vec<f64>>;
+}
+
+/// Whether a source is set by the pulley design or by the rig.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Kind {
+    /// Pins, outline, phase: a design can be made immune to them.
+    Design,
+    /// Joint pulley radius, cable diameter: the same for every design.
+    Rig,
+}
+
+/// One source of the one-at-a-time table.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Term {
+    /// `pin_f_x`, `pin_f_y`, `pin_e_x`, `pin_e_y`, `outline`, `phase`, `pulley_radius`,
+    /// `cable_diameter`.
+    pub source: &'static str,
+    /// ± tolerance (mm; degrees for the phase).
+    pub tolerance: f64,
+    /// max over θ of |Δ(+t) − Δ(−t)| / 2 (mm).
+    pub term_mm: f64,
+    /// Share of the RSS: term² / Σ term².
+    pub share: f64,
+    pub kind: Kind,
+}
+
+/// p50, p95 and max of |e_peak| over the Monte Carlo samples (mm).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct Spread {
+    pub p50: f64,
+    pub p95: f64,
+    pub max: f64,
+}
+
+/// The Monte Carlo of every source at once.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct MonteCarlo {
+    /// Samples drawn.
+    pub samples: usize,
+    /// Samples whose rig had a cable path at every angle (the figures are over these).
+    pub feasible: usize,
+    /// Pins, outline and phase only.
+    pub design: Spread,
+    /// Every source but backlash.
+    pub all: Spread,
+}
+
+/// The p5 and p95 of Δ at one joint angle over the all-source samples.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct BandPoint {
+    #[serde(rename = "angle_deg", serialize_with = "crate::validate::as_degrees")]
+    pub angle: f64,
+    pub p5: f64,
+    pub p95: f64,
+}
+
+/// The backlash hysteresis loop.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Backlash {
+    #[serde(serialize_with = "crate::validate::as_degrees")]
+    pub backlash_deg: f64,
+    /// Largest gap between the return branch and the forward branch (mm).
+    pub loop_mm: f64,
+    /// Smallest gap over the angles where the return branch still lags by the whole backlash.
+    pub loop_min_mm: f64,
+    /// Δ on the forward branch and on the return branch (pulley angle min(θ + b, Θ)) (mm).
+    #[serde(skip)]
+    pub forward: Vec<f64>,
+    #[serde(skip)]
+    pub back: Vec<f64>,
+}
+
+/// What a rate trim (linear feed-forward, slotted pin) leaves.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Trim {
+    /// The nominal part's best slope (mm of cable per degree of joint).
+    pub mm_per_deg: f64,
+    /// The same as upper-joint degrees per lower-joint degree (÷ the upper pulley radius).
+    pub upper_deg_per_deg: f64,
+    /// The nominal part's |e_peak| after it (mm).
+    pub nominal_after_mm: f64,
+    /// p95 over the all-source samples of |e_peak| after each part's own best trim (mm).
+    pub p95_after_mm: f64,
+    /// p95 of |each sampled part's slope − the nominal slope| (mm per degree): how far a
+    /// calibration must reach.
+    pub p95_slope_spread_mm_per_deg: f64,
+}
+
+/// The whole budget of one design.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Budget {
+    /// The nominal part's |e_peak| (mm) in this model.
+    pub nominal_mm: f64,
+    pub first_order: Vec<Term>,
+    /// √Σ term² over all sources (mm).
+    pub rss_mm: f64,
+    /// Σ term (mm).
+    pub worst_case_mm: f64,
+    pub monte_carlo: MonteCarlo,
+    pub backlash: Backlash,
+    pub trim: Trim,
+    /// p5–p95 of Δ(θ), all sources but backlash.
+    pub band: Vec<BandPoint>,
+}
+
+/// Why no budget could be made.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum BudgetError {
+    #[error("the nominal rig has no cable path at some angle")]
+    Nominal,
+    #[error("with {name} at {sign}{tolerance} the rig has no cable path at some angle")]
+    Source {
+        name: &'static str,
+        sign: char,
+        tolerance: f64,
+    },
+}
+
+/// One source: its name, kind, tolerance in its file unit and the deviation at +1 of it.
+struct Source {
+    name: &'static str,
+    kind: Kind,
+    tolerance: f64,
+    shown: f64,
+    at: fn(f64) -> Deviation,
+}
+
+fn sources(t: &Tolerances) -> [Source; 8] {
+    let s = |name, kind, tolerance: f64, shown, at| Source {
+        name,
+        kind,
+        tolerance,
+        shown,
+        at,
+    };
+    [
+        s("pin_f_x", Kind::Design, t.pins, t.pins, |v| Deviation {
+            pin_f: Vec2::new(v, 0.0),
+            ..Default::default()
+        }),
+        s("pin_f_y", Kind::Design, t.pins, t.pins, |v| Deviation {
+            pin_f: Vec2::new(0.0, v),
+            ..Default::default()
+        }),
+        s("pin_e_x", Kind::Design, t.pins, t.pins, |v| Deviation {
+            pin_e: Vec2::new(v, 0.0),
+            ..Default::default()
+        }),
+        s("pin_e_y", Kind::Design, t.pins, t.pins, |v| Deviation {
+            pin_e: Vec2::new(0.0, v),
+            ..Default::default()
+        }),
+        s("outline", Kind::Design, t.outline, t.outline, |v| {
+            Deviation {
+                outline: v,
+                ..Default::default()
+            }
+        }),
+        s("phase", Kind::Design, t.phase, t.phase.to_degrees(), |v| {
+            Deviation {
+                phase: v,
+                ..Default::default()
+            }
+        }),
+        s(
+            "pulley_radius",
+            Kind::Rig,
+            t.pulley_radius,
+            t.pulley_radius,
+            |v| Deviation {
+                pulley_radius: v,
+                ..Default::default()
+            },
+        ),
+        s(
+            "cable_diameter",
+            Kind::Rig,
+            t.cable_diameter,
+            t.cable_diameter,
+            |v| Deviation {
+                cable_diameter: v,
+                ..Default::default()
+            },
+        ),
+    ]
+}
+
+/// Δ(θ) of the rig deviated by `d`: L(θ + φ0) − L(φ0) + (r1 + δr1 + δc/2)·θ.
+pub fn error_curve(model: &dyn Model, d: &Deviation) -> Option<Vec<f64>> {
+    let angles = model.angles();
+    let mut pulley: Vec<f64> = angles.iter().map(|t| t + d.phase).collect();
+    pulley.push(d.phase);
+    let lengths = model.lengths(d, &pulley)?;
+    let base = lengths[angles.len()];
+    let r1 = model.pulley_radius() + d.pulley_radius + d.cable_diameter / 2.0;
+    Some(
+        angles
+            .iter()
+            .zip(&lengths)
+            .map(|(t, l)| l - base + r1 * t)
+            .collect(),
+    )
+}
+
+/// The whole budget of `model` under `t`; `upper_radius` converts the trim to upper-joint
+/// degrees.
+pub fn budget(model: &dyn Model, t: &Tolerances, upper_radius: f64) -> Result<Budget, BudgetError> {
+    let nominal = error_curve(model, &Deviation::default()).ok_or(BudgetError::Nominal)?;
+    let first_order = first_order(model, t)?;
+    let sum_sq: f64 = first_order.iter().map(|x| x.term_mm * x.term_mm).sum();
+    let monte = monte_carlo(model, t);
+    let trim = trim(model, &nominal, &monte, upper_radius);
+    Ok(Budget {
+        nominal_mm: stats::peak_abs(&nominal),
+        rss_mm: sum_sq.sqrt(),
+        worst_case_mm: first_order.iter().map(|x| x.term_mm).sum(),
+        first_order,
+        band: band(model.angles(), &monte.all_curves),
+        monte_carlo: monte.figures,
+        backlash: backlash(model, &nominal, t.backlash)?,
+        trim,
+    })
+}
+
+fn first_order(model: &dyn Model, t: &Tolerances) -> Result<Vec<Term>, BudgetError> {
+    let mut terms = Vec::new();
+    for s in sources(t) {
+        let curve = |sign: f64| {
+            error_curve(model, &(s.at)(sign * s.tolerance)).ok_or(BudgetError::Source {
+                name: s.name,
+                sign: if sign > 0.0 { '+' } else { '-' },
+                tolerance: s.shown,
+            })
+        };
+        let (plus, minus) = (curve(1.0)?, curve(-1.0)?);
+        let term = plus
+            .iter()
+            .zip(&minus)
+            .fold(0.0f64, |m, (p, q)| m.max((p - q).abs() / 2.0));
+        terms.push(Term {
+            source: s.name,
+            tolerance: s.shown,
+            term_mm: term,
+            share: 0.0,
+            kind: s.kind,
+        });
+    }
+    let sum_sq: f64 = terms.iter().map(|x| x.term_mm * x.term_mm).sum();
+    for x in &mut terms {
+        x.share = if sum_sq > 0.0 {
+            x.term_mm * x.term_mm / sum_sq
+        } else {
+            0.0
+        };
+    }
+    Ok(terms)
+}
+
+/// A sample's deviations: design sources first, then the rig's, each uniform in ±t. Sample `i`
+/// draws from its own ChaCha8 stream, so the draw does not depend on the order of evaluation.
+fn draw(t: &Tolerances, i: usize) -> (Deviation, Deviation) {
+    let mut rng = ChaCha8Rng::seed_from_u64(t.seed);
+    rng.set_stream(i as u64);
+    let mut u = |tol: f64| {
+        if tol > 0.0 {
+            rng.random_range(-tol..=tol)
+        } else {
+            0.0
+        }
+    };
+    let design = Deviation {
+        pin_f: Vec2::new(u(t.pins), u(t.pins)),
+        pin_e: Vec2::new(u(t.pins), u(t.pins)),
+        outline: u(t.outline),
+        phase: u(t.phase),
+        ..Default::default()
+    };
+    let all = Deviation {
+        pulley_radius: u(t.pulley_radius),
+        cable_diameter: u(t.cable_diameter),
+        ..design
+    };
+    (design, all)
+}
+
+struct Sampled {
+    figures: MonteCarlo,
+    all_curves: Vec<Vec<f64>>,
+}
+
+fn monte_carlo(model: &dyn Model, t: &Tolerances) -> Sampled {
+    let runs: Vec<Option<(f64, Vec<f64>)>> = (0..t.samples)
+        .into_par_iter()
+        .map(|i| {
+            let (design, all) = draw(t, i);
+            let d = error_curve(model, &design)?;
+            let a = error_curve(model, &all)?;
+            Some((stats::peak_abs(&d), a))
+        })
+        .collect();
+    let ok: Vec<&(f64, Vec<f64>)> = runs.iter().flatten().collect();
+    let design: Vec<f64> = ok.iter().map(|r| r.0).collect();
+    let all: Vec<f64> = ok.iter().map(|r| stats::peak_abs(&r.1)).collect();
+    let spread = |v: &[f64]| Spread {
+        p50: stats::percentile(v, 0.5),
+        p95: stats::percentile(v, 0.95),
+        max: v.iter().fold(0.0f64, |m, x| m.max(*x)),
+    };
+    Sampled {
+        figures: MonteCarlo {
+            samples: t.samples,
+            feasible: ok.len(),
+            design: spread(&design),
+            all: spread(&all),
+        },
+        all_curves: ok.into_iter().map(|r| r.1.clone()).collect(),
+    }
+}
+
+fn band(angles: &[f64], curves: &[Vec<f64>]) -> Vec<BandPoint> {
+    (0..angles.len())
+        .map(|k| {
+            let at: Vec<f64> = curves.iter().map(|c| c[k]).collect();
+            BandPoint {
+                angle: angles[k],
+                p5: stats::percentile(&at, 0.05),
+                p95: stats::percentile(&at, 0.95),
+            }
+        })
+        .collect()
+}
+
+fn backlash(model: &dyn Model, forward: &[f64], b: f64) -> Result<Backlash, BudgetError> {
+    let angles = model.angles();
+    let range = angles.last().copied().unwrap_or(0.0);
+    let mut pulley: Vec<f64> = angles.iter().map(|t| (t + b).min(range)).collect();
+    pulley.push(0.0);
+    let lengths = model
+        .lengths(&Deviation::default(), &pulley)
+        .ok_or(BudgetError::Nominal)?;
+    let base = lengths[angles.len()];
+    let r1 = model.pulley_radius();
+    let back: Vec<f64> = angles
+        .iter()
+        .zip(&lengths)
+        .map(|(t, l)| l - base + r1 * t)
+        .collect();
+    let gaps: Vec<(f64, f64)> = angles
+        .iter()
+        .zip(forward.iter().zip(&back))
+        .map(|(t, (f, k))| (*t, (k - f).abs()))
+        .collect();
+    let loop_mm = gaps.iter().fold(0.0f64, |m, g| m.max(g.1));
+    let loop_min_mm = gaps
+        .iter()
+        .filter(|g| g.0 + b <= range)
+        .fold(f64::INFINITY, |m, g| m.min(g.1));
+    Ok(Backlash {
+        backlash_deg: b,
+        loop_mm,
+        loop_min_mm: if loop_min_mm.is_finite() {
+            loop_min_mm
+        } else {
+            0.0
+        },
+        forward: forward.to_vec(),
+        back,
+    })
+}
+
+fn trim(model: &dyn Model, nominal: &[f64], monte: &Sampled, upper_radius: f64) -> Trim {
+    let angles = model.angles();
+    let (a, nominal_after) = stats::rate_trim(angles, nominal);
+    let per_part: Vec<(f64, f64)> = monte
+        .all_curves
+        .par_iter()
+        .map(|c| stats::rate_trim(angles, c))
+        .collect();
+    let after: Vec<f64> = per_part.iter().map(|p| p.1).collect();
+    let spread: Vec<f64> = per_part.iter().map(|p| (p.0 - a).abs()).collect();
+    let per_deg = |mm_per_rad: f64| mm_per_rad * std::f64::consts::PI / 180.0;
+    Trim {
+        mm_per_deg: per_deg(a),
+        upper_deg_per_deg: a / upper_radius,
+        nominal_after_mm: nominal_after,
+        p95_after_mm: stats::percentile(&after, 0.95),
+        p95_slope_spread_mm_per_deg: per_deg(stats::percentile(&spread, 0.95)),
+    }
+}

@@ -1,0 +1,203 @@
+//! The taut cable with round guides: fixed run → wrap on guide F → free tangent → clockwise wrap
+//! on the pulley's hull → free tangent → wrap on guide E → fixed run (PHYSICS.md "Guides").
+//!
+//! Takes the hull (body frame) and the two guide circles and far-side directions already turned
+//! into the body frame for one angle; gives the contacts, the free lines' directions, the wrap
+//! angles and the cable length (up to a constant: the fixed runs' projections do not change as
+//! the pulley turns, because their entry points on the guides are fixed in the fixed frame).
+//! With point pins (ρ = 0) the length is the paper's: |F X_F| + hull chain + |X_E E|.
+//!
+//! The tangent points on the hull are walked on from the previous angle, as for point pins, so
+//! a sweep costs O(angles + vertices).
+
+use super::hull::Hull;
+use crate::geom::{Point2, cross};
+use crate::guide::{Circle, turn};
+
+/// A guide at one angle, body frame: its circle and its far-side direction (radians; unused for
+/// a point pin).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct GuideAt {
+    pub circle: Circle,
+    pub travel: f64,
+}
+
+/// How the cable lies with guides at one angle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum GuidedLay {
+    /// It wraps the pulley between hull vertices `f` and `e` (hull indices).
+    Wrapped(Wrapped),
+    /// The free line between the guides misses the pulley.
+    Straight,
+    /// A guide's circle reaches a hull vertex: no tangent exists (`true` for F).
+    Inside { f_side: bool },
+}
+
+/// The cable wrapped on the pulley, body frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Wrapped {
+    /// Hull vertices where the cable meets and leaves the pulley.
+    pub f: usize,
+    pub e: usize,
+    /// Direction angles of the free lines (F guide → pulley, pulley → E guide), body frame.
+    pub psi_f: f64,
+    pub psi_e: f64,
+    /// Turns of the cable on guide F, on the pulley (clockwise) and on guide E (radians; a
+    /// negative guide turn is a lift-off; 0 for a point pin).
+    pub wrap_f: f64,
+    pub wrap_pulley: f64,
+    pub wrap_e: f64,
+    /// Cable length up to the constant of the fixed runs (mm).
+    pub length: f64,
+}
+
+/// Lays the cable from guide `f` over the hull to guide `e`, walking the hull tangent points
+/// on from `cursor` (hull indices of the F and E contacts, updated).
+pub(crate) fn lay(hull: &Hull, f: &GuideAt, e: &GuideAt, cursor: &mut (usize, usize)) -> GuidedLay {
+    let Some((tf, psi_f, free_f)) = walk(hull, cursor.0, |v| f.circle.line_to(v)) else {
+        return GuidedLay::Inside { f_side: true };
+    };
+    let Some((te, psi_e, free_e)) = walk(hull, cursor.1, |v| e.circle.line_from(v)) else {
+        return GuidedLay::Inside { f_side: false };
+    };
+    *cursor = (tf, te);
+    let wrap_pulley = turn(psi_f, psi_e, -1.0);
+    if wrap_pulley < 0.0 {
+        return GuidedLay::Straight;
+    }
+    let on_guide = |g: &GuideAt, from: f64, to: f64| {
+        if g.circle.radius > 0.0 {
+            turn(from, to, g.circle.sign)
+        } else {
+            0.0
+        }
+    };
+    let wrap_f = on_guide(f, f.travel, psi_f);
+    let wrap_e = on_guide(e, psi_e, e.travel);
+    let length =
+        f.circle.radius * wrap_f + free_f + hull.chain(te, tf) + free_e + e.circle.radius * wrap_e;
+    GuidedLay::Wrapped(Wrapped {
+        f: tf,
+        e: te,
+        psi_f,
+        psi_e,
+        wrap_f,
+        wrap_pulley,
+        wrap_e,
+        length,
+    })
+}
+
+/// Distance from a free line below which a hull vertex counts as on it (mm).
+const COLLINEAR: f64 = 1e-9;
+
+/// Walks from `start` to the hull vertex whose tangent line (`line(v)`: direction angle and
+/// free span) has every hull vertex on its right; among collinear vertices the one with the
+/// shorter free span. `None` when a vertex is not outside the guide circle or the walk does not
+/// settle (the guide overlaps the hull).
+fn walk(
+    hull: &Hull,
+    start: usize,
+    line: impl Fn(Point2) -> Option<(f64, f64)>,
+) -> Option<(usize, f64, f64)> {
+    let n = hull.len();
+    if n == 0 {
+        return None;
+    }
+    let mut t = start % n;
+    let (mut psi, mut free) = line(hull.points[t])?;
+    for _ in 0..=2 * n {
+        let dir = crate::geom::Vec2::new(psi.cos(), psi.sin());
+        // Vertices within COLLINEAR of the line count as on it (the line through one of them
+        // is recomputed from the circle, so exact ties would flip with rounding); among those
+        // the one nearer the guide wins, which makes the walk settle.
+        let better = |k: usize| -> Option<bool> {
+            let c = cross(dir, hull.points[k] - hull.points[t]);
+            Some(c > COLLINEAR || (c.abs() <= COLLINEAR && line(hull.points[k])?.1 < free))
+        };
+        let (next, prev) = ((t + 1) % n, (t + n - 1) % n);
+        let step = if better(next)? {
+            next
+        } else if better(prev)? {
+            prev
+        } else {
+            return Some((t, psi, free));
+        };
+        t = step;
+        (psi, free) = line(hull.points[t])?;
+    }
+    None
+}
+
+/// A pin in the fixed frame: its centre and its round guide (`None`: a point).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct FixedPin {
+    pub centre: Point2,
+    pub guide: Option<crate::guide::Guide>,
+}
+
+impl FixedPin {
+    /// Pin F or E of `design`.
+    pub fn of(design: &crate::design::Design, f_side: bool) -> FixedPin {
+        let (centre, guide) = if f_side {
+            (design.f, design.guides.f)
+        } else {
+            (design.e, design.guides.e)
+        };
+        FixedPin { centre, guide }
+    }
+
+    /// The pin in the body frame with the pulley turned clockwise by `angle`: centre and
+    /// far-side direction turned counter-clockwise by it.
+    pub fn at(&self, angle: f64) -> GuideAt {
+        let centre = crate::geom::rotation_ccw(angle) * self.centre;
+        match self.guide {
+            None => GuideAt {
+                circle: Circle::point(centre),
+                travel: f64::NAN,
+            },
+            Some(g) => GuideAt {
+                circle: Circle {
+                    centre,
+                    radius: g.wrap_radius,
+                    sign: g.sense.sign(),
+                },
+                travel: g.travel + angle,
+            },
+        }
+    }
+}
+
+/// The cable at every one of `angles` (pulley turned clockwise by each), the hull tangents
+/// walked on from one angle to the next.
+pub(crate) fn lay_all(
+    hull: &Hull,
+    f: &FixedPin,
+    e: &FixedPin,
+    angles: impl IntoIterator<Item = f64>,
+) -> Vec<(f64, GuidedLay)> {
+    let mut cursor = None;
+    angles
+        .into_iter()
+        .map(|angle| {
+            let (fa, ea) = (f.at(angle), e.at(angle));
+            let c = cursor.get_or_insert_with(|| {
+                (
+                    nearest(hull, fa.circle.centre),
+                    nearest(hull, ea.circle.centre),
+                )
+            });
+            (angle, lay(hull, &fa, &ea, c))
+        })
+        .collect()
+}
+
+fn nearest(hull: &Hull, x: Point2) -> usize {
+    (0..hull.len())
+        .min_by(|&a, &b| {
+            (hull.points[a] - x)
+                .norm()
+                .total_cmp(&(hull.points[b] - x).norm())
+        })
+        .unwrap_or(0)
+}
