@@ -115,6 +115,46 @@ impl Circle {
         -sin * self.centre.x + cos * self.centre.y - self.sign * self.radius
     }
 
+    /// The directed line that leaves this circle (in its sense) and passes through `x`, found
+    /// without trigonometry: with d = x − P, L = √(|d|² − ρ²), the line's direction is
+    /// t = (L·d − s·ρ·d⊥)/|d|² (d⊥ = d turned +90°) and its tangent point x − L·t. `None` when
+    /// `x` is not outside the circle.
+    pub fn leaving_to(&self, x: Point2) -> Option<Span> {
+        let d = x - self.centre;
+        let dd = d.norm_squared();
+        let rr = self.radius * self.radius;
+        if dd <= rr {
+            return None;
+        }
+        let free = (dd - rr).sqrt();
+        let sr = self.sign * self.radius;
+        let dir = Vec2::new(free * d.x - sr * d.y, sr * d.x + free * d.y) / dd;
+        Some(Span {
+            dir,
+            touch: x - dir * free,
+            free,
+        })
+    }
+
+    /// The directed line from `x` that arrives tangentially at this circle (to turn round it in
+    /// its sense): with d = P − x, t = (L·d + s·ρ·d⊥)/|d|², tangent point x + L·t.
+    pub fn arriving_from(&self, x: Point2) -> Option<Span> {
+        let d = self.centre - x;
+        let dd = d.norm_squared();
+        let rr = self.radius * self.radius;
+        if dd <= rr {
+            return None;
+        }
+        let free = (dd - rr).sqrt();
+        let sr = self.sign * self.radius;
+        let dir = Vec2::new(free * d.x + sr * d.y, -sr * d.x + free * d.y) / dd;
+        Some(Span {
+            dir,
+            touch: x + dir * free,
+            free,
+        })
+    }
+
     /// Direction angle of the directed line that leaves this circle (in its sense) and passes
     /// through `x`, and the length of its free span from the tangent point to `x`. `None` when
     /// `x` is not outside the circle.
@@ -150,6 +190,15 @@ impl Circle {
     }
 }
 
+/// A free span between a guide circle and a point: its unit direction of travel, its tangent
+/// point on the circle and its length (mm).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Span {
+    pub dir: Vec2,
+    pub touch: Point2,
+    pub free: f64,
+}
+
 /// The turn from direction `from` to direction `to` (radians) in the sense `sign`, taken in
 /// [−π/2, 3π/2): a guide can be wrapped by more than half a turn, and a small negative turn is
 /// a lift-off to report, not a near-full turn.
@@ -172,6 +221,12 @@ mod tests {
                 sign,
             };
             let x = Point2::new(10.0, 25.0);
+            let (leave, arrive) = (c.leaving_to(x).unwrap(), c.arriving_from(x).unwrap());
+            for (span, (psi, _)) in [(leave, c.line_to(x).unwrap()), (arrive, c.line_from(x).unwrap())] {
+                assert_near!(span.dir.x, psi.cos(), 1e-12);
+                assert_near!(span.dir.y, psi.sin(), 1e-12);
+                assert_near!((span.touch - c.tangent_point(psi)).norm(), 0.0, 1e-12);
+            }
             for (psi, free) in [c.line_to(x).unwrap(), c.line_from(x).unwrap()] {
                 let nu = Vec2::new(-psi.sin(), psi.cos());
                 // x lies on the line ν·x = c, and the circle's centre is ρ from it.

@@ -209,6 +209,7 @@ pub fn render_report(a: &Analysis) -> std::io::Result<Vec<u8>> {
         outline: Some(&outline),
         validation: Some(&a.validation),
         methods: Some(&a.methods),
+        wraps: a.validation.rotation.wraps.as_ref(),
     };
     export::report::write(
         &a.spec,

@@ -97,6 +97,56 @@ struct ReportOut<'a, V: Serialize> {
     /// Both methods on the same pins.
     #[serde(skip_serializing_if = "Option::is_none")]
     methods: Option<MethodsOut<'a>>,
+    /// Pins F and E: points or round guides.
+    pins: [PinOut; 2],
+    /// With round guides: the wrap angles and the capstan tension ratios.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    wraps: Option<WrapsOut<'a>>,
+}
+
+/// One pin as built: a point the cable passes through, or a round guide it wraps.
+#[derive(Serialize)]
+struct PinOut {
+    pin: &'static str,
+    /// `point` or `guide`.
+    kind: &'static str,
+    centre: [f64; 2],
+    /// Post or roller diameter (mm; guides only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    diameter: Option<f64>,
+    /// (diameter + cable diameter) / 2: where the cable centreline wraps (mm; guides only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    wrap_radius: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    wrap: Option<crate::guide::Sense>,
+    /// Direction of the fixed far-side run (degrees; guides only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    travel_deg: Option<f64>,
+}
+
+impl PinOut {
+    fn of(pin: &'static str, centre: &Point2, guide: Option<crate::guide::Guide>) -> Self {
+        PinOut {
+            pin,
+            kind: if guide.is_some() { "guide" } else { "point" },
+            centre: xy(centre),
+            diameter: guide.map(|g| g.diameter),
+            wrap_radius: guide.map(|g| g.wrap_radius),
+            wrap: guide.map(|g| g.sense),
+            travel_deg: guide.map(|g| norm_zero(g.travel.to_degrees())),
+        }
+    }
+}
+
+/// The wraps and e^(μ·total wrap) at θ = 0 and θ = Θ.
+#[derive(Serialize)]
+struct WrapsOut<'a> {
+    #[serde(flatten)]
+    wraps: &'a crate::validate::Wraps,
+    /// μ of part.cable.friction.
+    friction: f64,
+    capstan_ratio_at_start: f64,
+    capstan_ratio_at_end: f64,
 }
 
 #[derive(Serialize)]
@@ -131,6 +181,8 @@ pub struct ReportSections<'a, V> {
     pub validation: Option<&'a V>,
     /// Both methods on the same pins.
     pub methods: Option<&'a Comparison>,
+    /// The cable's wraps with round guides (the rotation check's).
+    pub wraps: Option<&'a crate::validate::Wraps>,
 }
 
 impl<V> Default for ReportSections<'_, V> {
@@ -139,6 +191,7 @@ impl<V> Default for ReportSections<'_, V> {
             outline: None,
             validation: None,
             methods: None,
+            wraps: None,
         }
     }
 }
@@ -198,6 +251,19 @@ pub fn write<V: Serialize>(
         methods: sections.methods.map(|comparison| MethodsOut {
             comparison,
             advice: comparison.advice(),
+        }),
+        pins: [
+            PinOut::of("f", &d.f, d.guides.f),
+            PinOut::of("e", &d.e, d.guides.e),
+        ],
+        wraps: extras.wraps.map(|wraps| {
+            let (start, end) = wraps.capstan(spec.part.cable_friction);
+            WrapsOut {
+                wraps,
+                friction: spec.part.cable_friction,
+                capstan_ratio_at_start: start,
+                capstan_ratio_at_end: end,
+            }
         }),
     };
     serde_json::to_writer_pretty(w, &out).map_err(io::Error::other)

@@ -12,7 +12,8 @@
 
 use super::hull::Hull;
 use crate::geom::{Point2, cross};
-use crate::guide::{Circle, turn};
+use crate::geom::angle_of;
+use crate::guide::{Circle, Span, turn};
 
 /// A guide at one angle, body frame: its circle and its far-side direction (radians; unused for
 /// a point pin).
@@ -54,12 +55,14 @@ pub(crate) struct Wrapped {
 /// Lays the cable from guide `f` over the hull to guide `e`, walking the hull tangent points
 /// on from `cursor` (hull indices of the F and E contacts, updated).
 pub(crate) fn lay(hull: &Hull, f: &GuideAt, e: &GuideAt, cursor: &mut (usize, usize)) -> GuidedLay {
-    let Some((tf, psi_f, free_f)) = walk(hull, cursor.0, |v| f.circle.line_to(v)) else {
+    let Some((tf, span_f)) = walk(hull, cursor.0, |v| f.circle.leaving_to(v)) else {
         return GuidedLay::Inside { f_side: true };
     };
-    let Some((te, psi_e, free_e)) = walk(hull, cursor.1, |v| e.circle.line_from(v)) else {
+    let Some((te, span_e)) = walk(hull, cursor.1, |v| e.circle.arriving_from(v)) else {
         return GuidedLay::Inside { f_side: false };
     };
+    let (psi_f, free_f) = (angle_of(span_f.dir), span_f.free);
+    let (psi_e, free_e) = (angle_of(span_e.dir), span_e.free);
     *cursor = (tf, te);
     let wrap_pulley = turn(psi_f, psi_e, -1.0);
     if wrap_pulley < 0.0 {
@@ -95,25 +98,20 @@ const COLLINEAR: f64 = 1e-9;
 /// free span) has every hull vertex on its right; among collinear vertices the one with the
 /// shorter free span. `None` when a vertex is not outside the guide circle or the walk does not
 /// settle (the guide overlaps the hull).
-fn walk(
-    hull: &Hull,
-    start: usize,
-    line: impl Fn(Point2) -> Option<(f64, f64)>,
-) -> Option<(usize, f64, f64)> {
+fn walk(hull: &Hull, start: usize, line: impl Fn(Point2) -> Option<Span>) -> Option<(usize, Span)> {
     let n = hull.len();
     if n == 0 {
         return None;
     }
     let mut t = start % n;
-    let (mut psi, mut free) = line(hull.points[t])?;
+    let mut span = line(hull.points[t])?;
     for _ in 0..=2 * n {
-        let dir = crate::geom::Vec2::new(psi.cos(), psi.sin());
         // Vertices within COLLINEAR of the line count as on it (the line through one of them
         // is recomputed from the circle, so exact ties would flip with rounding); among those
         // the one nearer the guide wins, which makes the walk settle.
         let better = |k: usize| -> Option<bool> {
-            let c = cross(dir, hull.points[k] - hull.points[t]);
-            Some(c > COLLINEAR || (c.abs() <= COLLINEAR && line(hull.points[k])?.1 < free))
+            let c = cross(span.dir, hull.points[k] - hull.points[t]);
+            Some(c > COLLINEAR || (c.abs() <= COLLINEAR && line(hull.points[k])?.free < span.free))
         };
         let (next, prev) = ((t + 1) % n, (t + n - 1) % n);
         let step = if better(next)? {
@@ -121,10 +119,10 @@ fn walk(
         } else if better(prev)? {
             prev
         } else {
-            return Some((t, psi, free));
+            return Some((t, span));
         };
         t = step;
-        (psi, free) = line(hull.points[t])?;
+        span = line(hull.points[t])?;
     }
     None
 }

@@ -234,6 +234,8 @@ pub struct ArcPolygon {
     points: Vec<Point2>,
     /// Last extreme index found, for the clockwise (E) and counter-clockwise (F) sides.
     hints: [std::cell::Cell<usize>; 2],
+    /// The same for the lines tangent to guide circles (`usize::MAX`: none yet).
+    circle_hints: [std::cell::Cell<usize>; 2],
 }
 
 impl ArcPolygon {
@@ -243,6 +245,7 @@ impl ArcPolygon {
         ArcPolygon {
             points,
             hints: Default::default(),
+            circle_hints: [std::cell::Cell::new(usize::MAX), std::cell::Cell::new(usize::MAX)],
         }
     }
 
@@ -302,15 +305,16 @@ impl ArcPolygon {
         };
         let touch = |j: usize| {
             let q = self.points[j];
-            let (psi, _) = if ccw {
-                circle.line_to(q)
+            let span = if ccw {
+                circle.leaving_to(q)
             } else {
-                circle.line_from(q)
+                circle.arriving_from(q)
             }?;
-            Some(circle.tangent_point(psi))
+            Some(span.touch)
         };
         let len = self.points.len();
-        let mut j = start;
+        let hint = &self.circle_hints[usize::from(ccw)];
+        let mut j = if hint.get() < len { hint.get() } else { start };
         let mut t = touch(j)?;
         for _ in 0..len {
             let beats = |v: usize| {
@@ -327,6 +331,7 @@ impl ArcPolygon {
             }
             t = touch(j)?;
         }
+        hint.set(j);
         Some((j, t))
     }
 
