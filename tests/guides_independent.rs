@@ -126,3 +126,79 @@ fn clockwise_chain(poly: &[(f64, f64)], centroid: (f64, f64), a: (f64, f64), b: 
     let _ = PI;
     run
 }
+
+fn spec_text(method: &str, f: (f64, f64), e: (f64, f64), posts: Option<(f64, &str, f64, &str, f64)>) -> String {
+    let pins = match posts {
+        None => format!("  f: [{}, {}]\n  e: [{}, {}]\n", f.0, f.1, e.0, e.1),
+        Some((d, wf, tf, we, te)) => format!(
+            "  f: {{at: [{}, {}], diameter: {d}, wrap: {wf}, travel_deg: {tf}}}\n  e: {{at: [{}, {}], diameter: {d}, wrap: {we}, travel_deg: {te}}}\n",
+            f.0, f.1, e.0, e.1
+        ),
+    };
+    format!(
+        "pulleygen: 1\nname: t\njoint: {{range_deg: 90, pulley_radius: 13}}\npins:\n{pins}arc_bc: {{l_oc: 36, dc: -0.09}}\nsolver: {{method: {method}, steps: 90}}\npart: {{cable: {{diameter: 1}}}}\n"
+    )
+}
+
+/// Compares the rotation check's curve with the independent length at every checked angle.
+fn compare(text: &str) -> Option<f64> {
+    let spec = pulleygen::spec::parse(text, std::path::Path::new("t.yaml")).expect("valid spec");
+    let d = spec.design;
+    let a = pulleygen::pipeline::analyse(spec);
+    if !a.profile.satisfied() {
+        return None;
+    }
+    let poly = a.outline.polyline(a.validation.limits.chord_tolerance);
+    let pts: Vec<(f64, f64)> = poly.vertices.iter().map(|p| (p.x, p.y)).collect();
+    let post = |c: pulleygen::geom::Point2, g: Option<pulleygen::guide::Guide>| Post {
+        centre: (c.x, c.y),
+        rho: g.map_or(0.0, |g| g.wrap_radius),
+        sense: g.map_or(1.0, |g| g.sense.sign()),
+        travel: g.map_or(0.0, |g| g.travel),
+    };
+    let (f, e) = (post(d.f, d.guides.f), post(d.e, d.guides.e));
+    let curve = &a.validation.rotation.curve;
+    let base = length(&pts, f, e, 0.0);
+    let mut worst: f64 = 0.0;
+    for p in curve.iter().step_by(7) {
+        let independent = length(&pts, f, e, p.angle) + d.r1 * p.angle - base;
+        worst = worst.max((independent - p.error).abs());
+    }
+    Some(worst)
+}
+
+/// Point pins, the paper's optimum: the independent length is the rotation check's.
+#[test]
+fn point_pins_agree() {
+    let worst = compare(&spec_text("paper", (-45.0, 2.0), (36.0, -20.0), None)).expect("solves");
+    assert!(worst <= 1e-6, "{worst:e} mm");
+}
+
+/// Random pins near the paper's optimum, random post diameters, both methods and both wrap
+/// senses at F (arriving +x and turning counter-clockwise, or arriving +y and turning
+/// clockwise) and at E (leaving −y clockwise, or leaving +x counter-clockwise): the rotation
+/// check agrees with the independent length to 1e-6 mm wherever the cable wraps.
+#[test]
+fn random_guided_designs_agree() {
+    // A small linear congruential generator: the designs are reproducible and need no crate.
+    let mut state: u64 = 12345;
+    let mut next = || {
+        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut compared = 0;
+    for k in 0..24 {
+        let f = (-45.0 - 10.0 * next(), 2.0 + 6.0 * next() - 3.0);
+        let e = (36.0 + 4.0 * next(), -20.0 - 8.0 * next());
+        let d = 0.5 + 3.0 * next();
+        let (wf, tf) = if k % 2 == 0 { ("ccw", 0.0) } else { ("cw", 90.0) };
+        let (we, te) = if k % 4 < 2 { ("cw", -90.0) } else { ("ccw", 0.0) };
+        let method = if k % 3 == 0 { "paper" } else { "envelope" };
+        let text = spec_text(method, f, e, Some((d, wf, tf, we, te)));
+        if let Some(worst) = compare(&text) {
+            assert!(worst <= 1e-6, "{worst:e} mm for\n{text}");
+            compared += 1;
+        }
+    }
+    assert!(compared >= 12, "only {compared} designs solved");
+}
