@@ -256,7 +256,7 @@ pub fn write<V: Serialize>(
             PinOut::of("f", &d.f, d.guides.f),
             PinOut::of("e", &d.e, d.guides.e),
         ],
-        wraps: extras.wraps.map(|wraps| {
+        wraps: sections.wraps.map(|wraps| {
             let (start, end) = wraps.capstan(spec.part.cable_friction);
             WrapsOut {
                 wraps,
