@@ -17,5 +17,5 @@ solver:
   steps: 450
   first_convexity_point: arc2
   unsolvable: clamp
-# expect: pins.f = [-inf, 2]
-# expect: finite
+# expect: pins.f
+# expect: non-finite

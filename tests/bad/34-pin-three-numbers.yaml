@@ -18,4 +18,4 @@ solver:
   first_convexity_point: arc2
   unsolvable: clamp
 # expect: pins.f
-# expect: invalid length 3
+# expect: expected [x, y]

@@ -1,5 +1,6 @@
-# The optimum of the reference paper (section 3.2): Fx −45, Fy 2, Ex 36, Ey −20, l_OC 36,
-# dc −0.09, r1 13, Θ 90°, N = 450. Expected: satisfied, e_peak 0.113497 mm.
+# The wrap sense is cw or ccw.
+# expect: pins.e.wrap = "left"
+# expect: cw or ccw
 pulleygen: 1
 name: optimal
 joint:
@@ -7,8 +8,8 @@ joint:
   pulley_radius: 13         # r1, radius of the joint pulley (Pulley 2)
   upper_pulley_radius: 15   # for the predicted upper-joint coupling angle
 pins:
-  f: [-45, 2]               # pin F (x, y), mm
-  e: [36, -20]              # pin E (x, y), mm
+  f: [-45, 2]
+  e: {at: [36, -20], diameter: 3, wrap: left, travel_deg: -90}
 arc_bc:
   l_oc: 36                  # |OC|, mm
   dc: -0.09                 # mm per degree: r(β) = l_oc + dc·β_deg
@@ -17,8 +18,3 @@ solver:
   steps: 450
   first_convexity_point: arc2
   unsolvable: clamp
-part:
-  pin_diameter: -1
-# expect: part.pin_diameter = -1
-# expect: line 21 column 17
-# expect: a diameter ≥ 0 mm

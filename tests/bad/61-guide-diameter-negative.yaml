@@ -1,0 +1,20 @@
+# A guide needs a positive diameter.
+# expect: pins.f.diameter = -2
+# expect: a diameter in (0, 100] mm
+pulleygen: 1
+name: optimal
+joint:
+  range_deg: 90             # joint range Θ
+  pulley_radius: 13         # r1, radius of the joint pulley (Pulley 2)
+  upper_pulley_radius: 15   # for the predicted upper-joint coupling angle
+pins:
+  f: {at: [-45, 2], diameter: -2, wrap: ccw, travel_deg: 0}
+  e: [36, -20]
+arc_bc:
+  l_oc: 36                  # |OC|, mm
+  dc: -0.09                 # mm per degree: r(β) = l_oc + dc·β_deg
+solver:
+  method: paper
+  steps: 450
+  first_convexity_point: arc2
+  unsolvable: clamp
