@@ -48,6 +48,17 @@ pub enum Command {
         #[arg(short, long, default_value = "out")]
         output: PathBuf,
     },
+    /// The error a built part will show: the tolerance budget of a spec (its `tolerances:`).
+    ///
+    /// Prints each source's first-order term, the Monte Carlo p50/p95/max for the design's
+    /// sources and for all, the backlash loop and what a rate trim leaves.
+    Tolerance {
+        /// Pulley spec (YAML).
+        spec: PathBuf,
+        /// Print the budget as JSON.
+        #[arg(long)]
+        json: bool,
+    },
     /// Compare two files of one kind (.json report, .stl, .dxf, .svg) by geometry.
     ///
     /// Exit 0 when they agree within the tolerance, 1 with what differs.

@@ -205,11 +205,13 @@ pub fn render(
 pub fn render_report(a: &Analysis) -> std::io::Result<Vec<u8>> {
     let mut bytes = Vec::new();
     let outline = a.outline.polyline(a.spec.part.chord_tolerance).vertices;
+    let budget = tolerance_budget(a);
     let sections = export::report::ReportSections {
         outline: Some(&outline),
         validation: Some(&a.validation),
         methods: Some(&a.methods),
         wraps: a.validation.rotation.wraps.as_ref(),
+        tolerance: budget.as_ref(),
     };
     export::report::write(
         &a.spec,
@@ -220,6 +222,28 @@ pub fn render_report(a: &Analysis) -> std::io::Result<Vec<u8>> {
     )?;
     bytes.push(b'\n');
     Ok(bytes)
+}
+
+/// Check angles per solver step of the tolerance budget (Δθ/2: its curves need less than the
+/// rotation check's Δθ/10, and its Monte Carlo lays each of them a thousand times).
+pub const BUDGET_ANGLES_PER_STEP: usize = 2;
+
+/// The tolerance budget of the exported outline with the spec's `tolerances:` (`None` when the
+/// profile is unsatisfied or the nominal rig has no cable path).
+pub fn tolerance_budget(a: &Analysis) -> Option<crate::tolerance::Budget> {
+    if !a.profile.satisfied() {
+        return None;
+    }
+    let tolerance = a.validation.limits.chord_tolerance;
+    let poly = a.outline.polyline(tolerance);
+    let model = crate::tolerance::RigModel::new(
+        &poly.vertices,
+        &a.spec.design,
+        a.spec.solver.steps,
+        BUDGET_ANGLES_PER_STEP,
+        tolerance,
+    );
+    crate::tolerance::budget(&model, &a.spec.tolerances, a.spec.upper_pulley_radius).ok()
 }
 
 fn built<'a>(a: &'a Analysis, what: &'static str) -> Result<&'a BuiltPart, RenderError> {
@@ -276,6 +300,7 @@ mod tests {
             },
             upper_pulley_radius: 15.0,
             part,
+            tolerances: Default::default(),
         }
     }
 

@@ -91,6 +91,9 @@ pub fn summary(a: &Analysis) -> String {
         "  predicted upper-joint coupling {:+.3}° (e_peak / {} mm upper pulley radius)\n",
         fig.coupling_angle_deg, spec.upper_pulley_radius
     );
+    if let Some(budget) = pipeline::tolerance_budget(a) {
+        s += &super::tolerance::line(&budget);
+    }
     s += &methods(a);
     s + &findings(a)
 }

@@ -5,6 +5,7 @@ mod build;
 mod check;
 mod diff;
 mod optimize;
+mod tolerance;
 
 use crate::cli::{Cli, Command};
 use std::process::ExitCode;
@@ -41,6 +42,7 @@ pub fn run(cli: Cli) -> anyhow::Result<Outcome> {
             build::run(&spec, &output, &formats, allow_invalid)
         }
         Command::Diff { a, b, tol } => diff::run(&a, &b, tol),
+        Command::Tolerance { spec, json } => tolerance::run(&spec, json),
         Command::Optimize { spec, output } => optimize::run(&spec, &output),
     }
 }

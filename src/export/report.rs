@@ -102,6 +102,9 @@ struct ReportOut<'a, V: Serialize> {
     /// With round guides: the wrap angles and the capstan tension ratios.
     #[serde(skip_serializing_if = "Option::is_none")]
     wraps: Option<WrapsOut<'a>>,
+    /// The error as built: first-order terms, Monte Carlo, backlash, trim.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    tolerance: Option<&'a crate::tolerance::Budget>,
 }
 
 /// One pin as built: a point the cable passes through, or a round guide it wraps.
@@ -183,6 +186,8 @@ pub struct ReportSections<'a, V> {
     pub methods: Option<&'a Comparison>,
     /// The cable's wraps with round guides (the rotation check's).
     pub wraps: Option<&'a crate::validate::Wraps>,
+    /// The tolerance budget of the built part.
+    pub tolerance: Option<&'a crate::tolerance::Budget>,
 }
 
 impl<V> Default for ReportSections<'_, V> {
@@ -192,6 +197,7 @@ impl<V> Default for ReportSections<'_, V> {
             validation: None,
             methods: None,
             wraps: None,
+            tolerance: None,
         }
     }
 }
@@ -256,6 +262,7 @@ pub fn write<V: Serialize>(
             PinOut::of("f", &d.f, d.guides.f),
             PinOut::of("e", &d.e, d.guides.e),
         ],
+        tolerance: sections.tolerance,
         wraps: sections.wraps.map(|wraps| {
             let (start, end) = wraps.capstan(spec.part.cable_friction);
             WrapsOut {

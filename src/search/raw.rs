@@ -21,6 +21,8 @@ pub struct RawSearchSpec {
     pub solver: RawSolver,
     #[serde(default)]
     pub part: Option<RawPart>,
+    #[serde(default)]
+    pub tolerances: Option<super::super::spec::raw::RawTolerances>,
     pub search: RawSearch,
 }
 
@@ -36,6 +38,7 @@ impl RawSearchSpec {
                 arc_bc: self.arc_bc,
                 solver: self.solver,
                 part: self.part,
+                tolerances: self.tolerances,
             },
             self.search,
         )

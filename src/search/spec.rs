@@ -205,6 +205,7 @@ fn stand_in_base() -> Spec {
         solver: Default::default(),
         upper_pulley_radius: 15.0,
         part: Default::default(),
+        tolerances: Default::default(),
     }
 }
 

@@ -86,6 +86,7 @@ pub(super) fn build(raw: &RawSpec, c: &mut Checker) -> Spec {
         solver: solver_options(raw, c),
         upper_pulley_radius: upper,
         part,
+        tolerances: super::tolerances::tolerances(raw.tolerances.as_ref(), c),
     }
 }
 

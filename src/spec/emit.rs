@@ -108,6 +108,20 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
         num(p.kerf)
     );
     let _ = writeln!(s, "  round_corners: {}", p.round_corners);
+    let t = &spec.tolerances;
+    let _ = writeln!(
+        s,
+        "tolerances: {{pins: {}, outline: {}, pulley_radius: {}, phase_deg: {}, backlash_deg: {}, \
+         cable_diameter: {}, samples: {}, seed: {}}}",
+        num(t.pins),
+        num(t.outline),
+        num(t.pulley_radius),
+        num(t.phase.to_degrees()),
+        num(t.backlash.to_degrees()),
+        num(t.cable_diameter),
+        t.samples,
+        t.seed
+    );
     s
 }
 
@@ -214,6 +228,7 @@ mod tests {
                 cable_friction: 0.2,
                 ..PartParams::default()
             },
+            tolerances: Default::default(),
         };
         round_trip(&spec);
         round_trip(&Spec {

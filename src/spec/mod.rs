@@ -19,6 +19,7 @@ mod error;
 pub(crate) mod gt2;
 mod part;
 pub(crate) mod raw;
+mod tolerances;
 mod yaml;
 
 pub(crate) use checker::Checker;
@@ -50,6 +51,8 @@ pub struct Spec {
     pub upper_pulley_radius: f64,
     /// Part and export parameters.
     pub part: PartParams,
+    /// Tolerances of the built rig, for the error budget.
+    pub tolerances: crate::design::Tolerances,
 }
 
 /// Reads and validates the spec at `path`.

@@ -76,6 +76,30 @@ pub struct RawSpec {
     pub solver: RawSolver,
     #[serde(default)]
     pub part: Option<RawPart>,
+    #[serde(default)]
+    pub tolerances: Option<RawTolerances>,
+}
+
+/// `tolerances:` — every key optional, defaults in `Tolerances::default()`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawTolerances {
+    #[serde(default)]
+    pub pins: Option<Num>,
+    #[serde(default)]
+    pub outline: Option<Num>,
+    #[serde(default)]
+    pub pulley_radius: Option<Num>,
+    #[serde(default)]
+    pub phase_deg: Option<Num>,
+    #[serde(default)]
+    pub backlash_deg: Option<Num>,
+    #[serde(default)]
+    pub cable_diameter: Option<Num>,
+    #[serde(default)]
+    pub samples: Option<Spanned<i64>>,
+    #[serde(default)]
+    pub seed: Option<Spanned<i64>>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -13,54 +13,21 @@
 //! - the rate trim: the slope that best removes a linear error, for the nominal part and for
 //!   each sampled part (what a calibrated feed-forward or a slotted pin can take out).
 //!
-//! Layout: `stats` (percentiles, the rate trim); this file (sources, the sampler, the budget).
+//! Layout: `model` (the exact cable-length model of a built design), `offset` (the exact
+//! parallel outline), `stats` (percentiles, the rate trim); this file (sources, sampler, budget).
 
+pub mod model;
+pub mod offset;
 pub mod stats;
+
+pub use model::RigModel;
 
 use crate::geom::Vec2;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
+pub use crate::design::Tolerances;
 use serde::Serialize;
-
-/// Tolerances of the built rig (mm and radians inside; the spec gives degrees).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct Tolerances {
-    /// Each pin coordinate, ± mm.
-    pub pins: f64,
-    /// Outline offset (kerf, print), ± mm.
-    pub outline: f64,
-    /// Joint pulley cable-centreline radius r1, ± mm.
-    pub pulley_radius: f64,
-    /// Phase between pulley and joint (belt), ± radians.
-    pub phase: f64,
-    /// Backlash of the drive (radians).
-    pub backlash: f64,
-    /// Cable diameter, ± mm.
-    pub cable_diameter: f64,
-    /// Monte Carlo samples.
-    pub samples: usize,
-    /// Seed of the sampler.
-    pub seed: u64,
-}
-
-impl Default for Tolerances {
-    /// ISO 9013 range 1 gives ±0.1 mm for thin laser-cut parts (pins placed in the same sheet or
-    /// by a drilled jig, and the outline's kerf); r1 known to ±0.05 mm, the cable to ±0.05 mm;
-    /// a GT2 belt drive's phase error and backlash about 0.5°.
-    fn default() -> Self {
-        Tolerances {
-            pins: 0.1,
-            outline: 0.1,
-            pulley_radius: 0.05,
-            phase: 0.5f64.to_radians(),
-            backlash: 0.5f64.to_radians(),
-            cable_diameter: 0.05,
-            samples: 1000,
-            seed: 1,
-        }
-    }
-}
 
 /// How the built rig departs from the spec.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -32,7 +32,7 @@ mod convexity;
 mod corners;
 mod curvature;
 mod finding;
-mod hull;
+pub(crate) mod hull;
 mod reported;
 pub(crate) mod rotation;
 pub(crate) mod wrap;

@@ -1,0 +1,80 @@
+//! The exact cable-length model of one built design (`tolerance::Model`): the exported polygon,
+//! the pins with their guides and the joint pulley, each movable by a `Deviation`.
+//!
+//! Takes an `Analysis` (the outline as exported and the design); gives lengths through the
+//! rotation check's wrap model (`validate::wrap`): the deviated outline (exact parallel offset),
+//! the moved pin centres and the guides' wrap radii grown by half the cable's change.
+
+use super::offset::offset_convex;
+use super::{Deviation, Model};
+use crate::design::Design;
+use crate::geom::Point2;
+use crate::validate::hull::Hull;
+use crate::validate::wrap::{self, FixedPin, GuidedLay};
+
+/// One design as built.
+pub struct RigModel {
+    vertices: Vec<Point2>,
+    hull: Hull,
+    design: Design,
+    angles: Vec<f64>,
+    tolerance: f64,
+}
+
+impl RigModel {
+    /// The model of `vertices` (the exported polygon, counter-clockwise) with `design`'s pins
+    /// and joint, evaluated at `angles_per_step` angles per solver step over the joint range
+    /// of `steps` steps; `tolerance` is the chord tolerance of offset arcs (mm).
+    pub fn new(vertices: &[Point2], design: &Design, steps: usize, angles_per_step: usize, tolerance: f64) -> Self {
+        let count = steps.max(1) * angles_per_step.max(1);
+        let angles = (0..=count)
+            .map(|i| design.range * i as f64 / count as f64)
+            .collect();
+        RigModel {
+            vertices: vertices.to_vec(),
+            hull: Hull::new(vertices),
+            design: *design,
+            angles,
+            tolerance,
+        }
+    }
+
+    fn pin(&self, f_side: bool, moved: crate::geom::Vec2, cable: f64) -> FixedPin {
+        let mut pin = FixedPin::of(&self.design, f_side);
+        pin.centre += moved;
+        if let Some(g) = pin.guide.as_mut() {
+            g.wrap_radius += cable / 2.0;
+        }
+        pin
+    }
+}
+
+impl Model for RigModel {
+    fn angles(&self) -> &[f64] {
+        &self.angles
+    }
+
+    fn pulley_radius(&self) -> f64 {
+        self.design.r1
+    }
+
+    fn lengths(&self, d: &Deviation, pulley_angles: &[f64]) -> Option<Vec<f64>> {
+        let grow = d.outline + d.cable_diameter / 2.0;
+        let offset;
+        let hull = if grow == 0.0 {
+            &self.hull
+        } else {
+            offset = Hull::new(&offset_convex(&self.vertices, grow, self.tolerance));
+            &offset
+        };
+        let f = self.pin(true, d.pin_f, d.cable_diameter);
+        let e = self.pin(false, d.pin_e, d.cable_diameter);
+        wrap::lay_all(hull, &f, &e, pulley_angles.iter().copied())
+            .into_iter()
+            .map(|(_, lay)| match lay {
+                GuidedLay::Wrapped(w) => Some(w.length),
+                _ => None,
+            })
+            .collect()
+    }
+}
