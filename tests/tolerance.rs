@@ -1,0 +1,102 @@
+//! The tolerance budget against figures computed another way: two first-order rows by moving
+//! the geometry itself and running the rotation check (a moved pin; an outline offset by a mitre
+//! rule written here), the joint-pulley row and the backlash loop from their closed forms, the
+//! Monte Carlo against the reference figures of the tolerance model (PHYSICS.md of the project
+//! brief, "Reference figures": p95 0.225 mm for the paper's optimum), and determinism across
+//! thread counts.
+
+mod common;
+use common::assert_near;
+use pulleygen::pipeline::{self, Analysis};
+use pulleygen::profile::outline::{Outline, Polyline};
+use pulleygen::validate::{self, Limits};
+use std::path::Path;
+
+fn optimal() -> Analysis {
+    let spec = pulleygen::spec::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/optimal.yaml"))
+        .expect("loads");
+    pipeline::analyse(spec)
+}
+
+/// The rotation check's error curve of `a`'s profile, with its pins moved by `dx`, `dy` (pin E)
+/// and the polygon replaced by `poly`.
+fn curve(a: &Analysis, poly: &Polyline, e_shift: (f64, f64)) -> Vec<f64> {
+    let mut p = a.profile.clone();
+    p.design.e.x += e_shift.0;
+    p.design.e.y += e_shift.1;
+    let outline = Outline::from_polyline(poly, None);
+    validate::run(&p, &outline, &Limits::from_part(&a.spec.part))
+        .rotation
+        .curve
+        .iter()
+        .map(|c| c.error)
+        .collect()
+}
+
+fn half_gap(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs() / 2.0))
+}
+
+/// Every vertex moved along its bisector so that both neighbouring edges move by `d` (the mitre
+/// offset; on the solver's fine polygon it departs from the exact parallel outline by
+/// d·(1/cos(turn/2) − 1), under 2e-3 mm at B's 20° corner).
+fn mitre(poly: &Polyline, d: f64) -> Polyline {
+    let v = &poly.vertices;
+    let n = v.len();
+    let normal = |a: pulleygen::geom::Point2, b: pulleygen::geom::Point2| {
+        let t = (b - a).normalize();
+        pulleygen::geom::Vec2::new(t.y, -t.x)
+    };
+    let moved = (0..n)
+        .map(|i| {
+            let (a, b) = (normal(v[(i + n - 1) % n], v[i]), normal(v[i], v[(i + 1) % n]));
+            let bis = (a + b).normalize();
+            v[i] + bis * (d / bis.dot(&a))
+        })
+        .collect();
+    Polyline::from_edges(moved, poly.edge_parts.clone()).expect("same parts")
+}
+
+#[test]
+fn first_order_rows_match_the_geometry_moved_directly() {
+    let a = optimal();
+    let budget = pipeline::tolerance_budget(&a).expect("a budget");
+    let term = |name: &str| {
+        budget
+            .first_order
+            .iter()
+            .find(|t| t.source == name)
+            .expect("the source")
+            .term_mm
+    };
+    let poly = a.outline.polyline(a.validation.limits.chord_tolerance);
+    let t = a.spec.tolerances;
+    let pin = half_gap(&curve(&a, &poly, (t.pins, 0.0)), &curve(&a, &poly, (-t.pins, 0.0)));
+    assert_near!(term("pin_e_x"), pin, 0.05 * pin);
+    let outline = half_gap(
+        &curve(&a, &mitre(&poly, t.outline), (0.0, 0.0)),
+        &curve(&a, &mitre(&poly, -t.outline), (0.0, 0.0)),
+    );
+    assert_near!(term("outline"), outline, 0.05 * outline);
+    // r1 ± δ changes the error by ±δ·θ: the term is δ·Θ exactly.
+    let r1_term = t.pulley_radius * a.spec.design.range;
+    assert_near!(term("pulley_radius"), r1_term, 1e-9);
+    // A backlash b lags the return branch by b, which the joint pulley turns into r1·b.
+    let loop_expected = a.spec.design.r1 * t.backlash;
+    assert_near!(budget.backlash.loop_mm, loop_expected, 0.05 * loop_expected);
+    // PHYSICS.md reference: all-source Monte Carlo p95 0.225 mm (within 10 %).
+    assert_near!(budget.monte_carlo.all.p95, 0.225, 0.0225);
+}
+
+#[test]
+fn the_budget_does_not_depend_on_the_thread_count() {
+    let a = optimal();
+    let on = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("pool")
+            .install(|| pipeline::tolerance_budget(&a).expect("a budget"))
+    };
+    assert_eq!(on(1), on(4));
+}
