@@ -36,11 +36,19 @@ fn impossible_guides_exit_1_and_say_why() {
             .lines()
             .filter_map(|l| l.strip_prefix("# expect: "))
             .collect();
-        assert!(!expected.is_empty(), "{} states no expectation", spec.display());
+        assert!(
+            !expected.is_empty(),
+            "{} states no expectation",
+            spec.display()
+        );
         let (code, out) = check(&spec);
         assert_eq!(code, 1, "{}: {out}", spec.display());
         for words in expected {
-            assert!(out.contains(words), "{}: {words:?} missing in:\n{out}", spec.display());
+            assert!(
+                out.contains(words),
+                "{}: {words:?} missing in:\n{out}",
+                spec.display()
+            );
         }
     }
 }

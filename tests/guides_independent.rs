@@ -127,7 +127,12 @@ fn clockwise_chain(poly: &[(f64, f64)], centroid: (f64, f64), a: (f64, f64), b: 
     run
 }
 
-fn spec_text(method: &str, f: (f64, f64), e: (f64, f64), posts: Option<(f64, &str, f64, &str, f64)>) -> String {
+fn spec_text(
+    method: &str,
+    f: (f64, f64),
+    e: (f64, f64),
+    posts: Option<(f64, &str, f64, &str, f64)>,
+) -> String {
     let pins = match posts {
         None => format!("  f: [{}, {}]\n  e: [{}, {}]\n", f.0, f.1, e.0, e.1),
         Some((d, wf, tf, we, te)) => format!(
@@ -183,7 +188,9 @@ fn random_guided_designs_agree() {
     // A small linear congruential generator: the designs are reproducible and need no crate.
     let mut state: u64 = 12345;
     let mut next = || {
-        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (state >> 11) as f64 / (1u64 << 53) as f64
     };
     let mut compared = 0;
@@ -191,8 +198,16 @@ fn random_guided_designs_agree() {
         let f = (-45.0 - 10.0 * next(), 2.0 + 6.0 * next() - 3.0);
         let e = (36.0 + 4.0 * next(), -20.0 - 8.0 * next());
         let d = 0.5 + 3.0 * next();
-        let (wf, tf) = if k % 2 == 0 { ("ccw", 0.0) } else { ("cw", 90.0) };
-        let (we, te) = if k % 4 < 2 { ("cw", -90.0) } else { ("ccw", 0.0) };
+        let (wf, tf) = if k % 2 == 0 {
+            ("ccw", 0.0)
+        } else {
+            ("cw", 90.0)
+        };
+        let (we, te) = if k % 4 < 2 {
+            ("cw", -90.0)
+        } else {
+            ("ccw", 0.0)
+        };
         let method = if k % 3 == 0 { "paper" } else { "envelope" };
         let text = spec_text(method, f, e, Some((d, wf, tf, we, te)));
         if let Some(worst) = compare(&text) {

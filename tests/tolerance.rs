@@ -13,8 +13,9 @@ use pulleygen::validate::{self, Limits};
 use std::path::Path;
 
 fn optimal() -> Analysis {
-    let spec = pulleygen::spec::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/optimal.yaml"))
-        .expect("loads");
+    let spec =
+        pulleygen::spec::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/optimal.yaml"))
+            .expect("loads");
     pipeline::analyse(spec)
 }
 
@@ -34,7 +35,9 @@ fn curve(a: &Analysis, poly: &Polyline, e_shift: (f64, f64)) -> Vec<f64> {
 }
 
 fn half_gap(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs() / 2.0))
+    a.iter()
+        .zip(b)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs() / 2.0))
 }
 
 /// Every vertex moved along its bisector so that both neighbouring edges move by `d` (the mitre
@@ -49,7 +52,10 @@ fn mitre(poly: &Polyline, d: f64) -> Polyline {
     };
     let moved = (0..n)
         .map(|i| {
-            let (a, b) = (normal(v[(i + n - 1) % n], v[i]), normal(v[i], v[(i + 1) % n]));
+            let (a, b) = (
+                normal(v[(i + n - 1) % n], v[i]),
+                normal(v[i], v[(i + 1) % n]),
+            );
             let bis = (a + b).normalize();
             v[i] + bis * (d / bis.dot(&a))
         })
@@ -71,7 +77,10 @@ fn first_order_rows_match_the_geometry_moved_directly() {
     };
     let poly = a.outline.polyline(a.validation.limits.chord_tolerance);
     let t = a.spec.tolerances;
-    let pin = half_gap(&curve(&a, &poly, (t.pins, 0.0)), &curve(&a, &poly, (-t.pins, 0.0)));
+    let pin = half_gap(
+        &curve(&a, &poly, (t.pins, 0.0)),
+        &curve(&a, &poly, (-t.pins, 0.0)),
+    );
     assert_near!(term("pin_e_x"), pin, 0.05 * pin);
     let outline = half_gap(
         &curve(&a, &mitre(&poly, t.outline), (0.0, 0.0)),

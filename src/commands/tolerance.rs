@@ -10,7 +10,10 @@ use std::path::Path;
 pub fn run(path: &Path, json: bool) -> anyhow::Result<Outcome> {
     let analysis = pipeline::analyse(spec::load(path)?);
     if !analysis.profile.satisfied() {
-        anyhow::bail!("{}: the design is unsatisfied; there is no part to budget", path.display());
+        anyhow::bail!(
+            "{}: the design is unsatisfied; there is no part to budget",
+            path.display()
+        );
     }
     let budget = pipeline::tolerance_budget(&analysis)
         .ok_or_else(|| anyhow::anyhow!("{}: the nominal rig has no cable path", path.display()))?;

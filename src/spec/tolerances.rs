@@ -29,8 +29,16 @@ pub(super) fn tolerances(raw: Option<&RawTolerances>, c: &mut Checker) -> Tolera
     let mm = [
         ("tolerances.pins", &raw.pins, &mut t.pins),
         ("tolerances.outline", &raw.outline, &mut t.outline),
-        ("tolerances.pulley_radius", &raw.pulley_radius, &mut t.pulley_radius),
-        ("tolerances.cable_diameter", &raw.cable_diameter, &mut t.cable_diameter),
+        (
+            "tolerances.pulley_radius",
+            &raw.pulley_radius,
+            &mut t.pulley_radius,
+        ),
+        (
+            "tolerances.cable_diameter",
+            &raw.cable_diameter,
+            &mut t.cable_diameter,
+        ),
     ];
     for (path, value, field) in mm {
         if let Some(v) = value {
@@ -44,7 +52,7 @@ pub(super) fn tolerances(raw: Option<&RawTolerances>, c: &mut Checker) -> Tolera
         t.backlash = c.num("tolerances.backlash_deg", v, DEG).to_radians();
     }
     if let Some(v) = &raw.samples {
-        t.samples = c.integer_in("tolerances.samples", v, 1..=100_000, "a sample count") as usize;
+        t.samples = c.integer_in("tolerances.samples", v, 1..=100_000, "a sample count");
     }
     if let Some(v) = &raw.seed {
         t.seed = c.integer_in("tolerances.seed", v, 0..=i64::MAX, "a seed") as u64;

@@ -22,11 +22,11 @@ pub mod stats;
 
 pub use model::RigModel;
 
+pub use crate::design::Tolerances;
 use crate::geom::Vec2;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
-pub use crate::design::Tolerances;
 use serde::Serialize;
 
 /// How the built rig departs from the spec.
@@ -81,14 +81,18 @@ pub struct Term {
     pub term_mm: f64,
     /// Share of the RSS: term² / Σ term².
     pub share: f64,
+    /// Design or rig.
     pub kind: Kind,
 }
 
 /// p50, p95 and max of |e_peak| over the Monte Carlo samples (mm).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct Spread {
+    /// Median (mm).
     pub p50: f64,
+    /// 95th percentile (mm).
     pub p95: f64,
+    /// Largest (mm).
     pub max: f64,
 }
 
@@ -109,8 +113,11 @@ pub struct MonteCarlo {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct BandPoint {
     #[serde(rename = "angle_deg", serialize_with = "crate::validate::as_degrees")]
+    /// Joint angle (radians; degrees in JSON).
     pub angle: f64,
+    /// 5th percentile of Δ (mm).
     pub p5: f64,
+    /// 95th percentile of Δ (mm).
     pub p95: f64,
 }
 
@@ -118,6 +125,7 @@ pub struct BandPoint {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Backlash {
     #[serde(serialize_with = "crate::validate::as_degrees")]
+    /// Backlash b (radians; degrees in JSON).
     pub backlash_deg: f64,
     /// Largest gap between the return branch and the forward branch (mm).
     pub loop_mm: f64,
@@ -127,6 +135,7 @@ pub struct Backlash {
     #[serde(skip)]
     pub forward: Vec<f64>,
     #[serde(skip)]
+    /// Δ on the return branch (mm).
     pub back: Vec<f64>,
 }
 
@@ -151,13 +160,17 @@ pub struct Trim {
 pub struct Budget {
     /// The nominal part's |e_peak| (mm) in this model.
     pub nominal_mm: f64,
+    /// One row per source.
     pub first_order: Vec<Term>,
     /// √Σ term² over all sources (mm).
     pub rss_mm: f64,
     /// Σ term (mm).
     pub worst_case_mm: f64,
+    /// Every source at once.
     pub monte_carlo: MonteCarlo,
+    /// The backlash loop.
     pub backlash: Backlash,
+    /// What a rate trim leaves.
     pub trim: Trim,
     /// p5–p95 of Δ(θ), all sources but backlash.
     pub band: Vec<BandPoint>,
@@ -167,11 +180,16 @@ pub struct Budget {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum BudgetError {
     #[error("the nominal rig has no cable path at some angle")]
+    /// The spec as given has no cable path.
     Nominal,
     #[error("with {name} at {sign}{tolerance} the rig has no cable path at some angle")]
+    /// A source at one end of its tolerance has no cable path.
     Source {
+        /// The source.
         name: &'static str,
+        /// `+` or `-`.
         sign: char,
+        /// Its tolerance.
         tolerance: f64,
     },
 }

@@ -25,7 +25,13 @@ impl RigModel {
     /// The model of `vertices` (the exported polygon, counter-clockwise) with `design`'s pins
     /// and joint, evaluated at `angles_per_step` angles per solver step over the joint range
     /// of `steps` steps; `tolerance` is the chord tolerance of offset arcs (mm).
-    pub fn new(vertices: &[Point2], design: &Design, steps: usize, angles_per_step: usize, tolerance: f64) -> Self {
+    pub fn new(
+        vertices: &[Point2],
+        design: &Design,
+        steps: usize,
+        angles_per_step: usize,
+        tolerance: f64,
+    ) -> Self {
         let count = steps.max(1) * angles_per_step.max(1);
         let angles = (0..=count)
             .map(|i| design.range * i as f64 / count as f64)

@@ -124,7 +124,11 @@ mod tests {
     #[test]
     fn square_offsets_have_the_parallel_areas() {
         let out = offset_convex(&square(10.0), 0.5, 1e-6);
-        assert_near!(signed_area(&out), 100.0 + 20.0 + std::f64::consts::PI * 0.25, 1e-5);
+        assert_near!(
+            signed_area(&out),
+            100.0 + 20.0 + std::f64::consts::PI * 0.25,
+            1e-5
+        );
         let inner = offset_convex(&square(10.0), -0.5, 1e-6);
         assert_near!(signed_area(&inner), 81.0, 1e-9);
     }

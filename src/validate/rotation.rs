@@ -87,18 +87,23 @@ pub struct RotationCheck {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct WrapSpan {
     #[serde(rename = "min_deg", serialize_with = "as_degrees")]
+    /// Smallest.
     pub min: f64,
     #[serde(rename = "max_deg", serialize_with = "as_degrees")]
+    /// Largest.
     pub max: f64,
 }
 
 /// Joint angles where a guide's wrap would be negative: the cable lifts off it.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct LiftOff {
+    /// Which guide.
     pub pin: Pin,
     #[serde(rename = "from_deg", serialize_with = "as_degrees")]
+    /// First joint angle of the lift-off.
     pub from: f64,
     #[serde(rename = "to_deg", serialize_with = "as_degrees")]
+    /// Last joint angle of it.
     pub to: f64,
     /// The most negative wrap in the interval.
     #[serde(rename = "least_wrap_deg", serialize_with = "as_degrees")]
@@ -109,14 +114,19 @@ pub struct LiftOff {
 /// point pin), at θ = 0 and θ = Θ and over the range.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Wraps {
+    /// On guide F (`None`: a point pin).
     pub guide_f: Option<WrapSpan>,
+    /// On the pulley (clockwise).
     pub pulley: WrapSpan,
+    /// On guide E.
     pub guide_e: Option<WrapSpan>,
     /// Total wrap (guides and pulley) at θ = 0 and at θ = Θ (radians; degrees in JSON).
     #[serde(rename = "total_at_start_deg", serialize_with = "as_degrees")]
     pub total_at_start: f64,
     #[serde(rename = "total_at_end_deg", serialize_with = "as_degrees")]
+    /// Total wrap at θ = Θ.
     pub total_at_end: f64,
+    /// Joint-angle ranges where the cable lifts off a guide.
     pub lift_off: Vec<LiftOff>,
 }
 

@@ -11,8 +11,8 @@
 //! a sweep costs O(angles + vertices).
 
 use super::hull::Hull;
-use crate::geom::{Point2, cross};
 use crate::geom::angle_of;
+use crate::geom::{Point2, cross};
 use crate::guide::{Circle, Span, turn};
 
 /// A guide at one angle, body frame: its circle and its far-side direction (radians; unused for

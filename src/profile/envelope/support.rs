@@ -245,7 +245,10 @@ impl ArcPolygon {
         ArcPolygon {
             points,
             hints: Default::default(),
-            circle_hints: [std::cell::Cell::new(usize::MAX), std::cell::Cell::new(usize::MAX)],
+            circle_hints: [
+                std::cell::Cell::new(usize::MAX),
+                std::cell::Cell::new(usize::MAX),
+            ],
         }
     }
 
