@@ -1,6 +1,7 @@
 //! `build` of configs/optimal.yaml with every format, in memory (target ≤ 0.2 s in release):
 //! load + solve + close + validate (rotation check) + part (solid, plates) + render
-//! DXF/STL/SVG/JSON. `cargo bench --bench build` prints the figures.
+//! DXF/STL/SVG/JSON (the report carries the tolerance budget), and the budget alone.
+//! `cargo bench --bench build` prints the figures.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use pulleygen::pipeline::{self, Format};
@@ -21,6 +22,9 @@ fn build(c: &mut Criterion) {
     let analysis = pipeline::analyse(pulleygen::spec::load(&path).expect("config loads"));
     group.bench_function("analyse only (solve, validate, make part)", |b| {
         b.iter(|| pipeline::analyse(black_box(analysis.spec.clone())))
+    });
+    group.bench_function("tolerance budget (N = 450, 1000 samples; target ≤ 2 s)", |b| {
+        b.iter(|| pipeline::tolerance_budget(black_box(&analysis)))
     });
     for format in Format::ALL {
         group.bench_function(format!("render {}", format.name()), |b| {

@@ -15,6 +15,7 @@ use std::time::{Duration, Instant};
 const CONFIGS: &[(&str, usize)] = &[
     ("configs/paper-search.yaml", 7),
     ("configs/envelope-search.yaml", 3),
+    ("configs/posts-search.yaml", 3),
 ];
 
 fn main() {
