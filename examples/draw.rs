@@ -42,6 +42,7 @@ fn main() -> std::io::Result<()> {
         cables: &cables,
         upper_pulley_radius: 15.0,
         methods: None,
+        friction: 0.15,
     };
     write(&input, BufWriter::new(std::fs::File::create(&out)?))?;
     let drawn = started.elapsed();

@@ -194,8 +194,11 @@ impl Circle {
 /// point on the circle and its length (mm).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Span {
+    /// Unit direction of travel.
     pub dir: Vec2,
+    /// Tangent point on the circle.
     pub touch: Point2,
+    /// Length of the free span (mm).
     pub free: f64,
 }
 
@@ -222,7 +225,10 @@ mod tests {
             };
             let x = Point2::new(10.0, 25.0);
             let (leave, arrive) = (c.leaving_to(x).unwrap(), c.arriving_from(x).unwrap());
-            for (span, (psi, _)) in [(leave, c.line_to(x).unwrap()), (arrive, c.line_from(x).unwrap())] {
+            for (span, (psi, _)) in [
+                (leave, c.line_to(x).unwrap()),
+                (arrive, c.line_from(x).unwrap()),
+            ] {
                 assert_near!(span.dir.x, psi.cos(), 1e-12);
                 assert_near!(span.dir.y, psi.sin(), 1e-12);
                 assert_near!((span.touch - c.tangent_point(psi)).norm(), 0.0, 1e-12);

@@ -254,6 +254,7 @@ fn render_svg(a: &Analysis) -> std::io::Result<Vec<u8>> {
         cables: &cables,
         upper_pulley_radius: a.spec.upper_pulley_radius,
         methods: Some(&a.methods),
+        friction: a.spec.part.cable_friction,
     };
     export::svg::write(&input, &mut bytes)?;
     Ok(bytes)

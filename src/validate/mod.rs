@@ -37,15 +37,13 @@ mod reported;
 pub(crate) mod rotation;
 pub(crate) mod wrap;
 
-pub use cables::{CableAt, cable_paths};
+pub use cables::{CableAt, CablePath, GuideArc, cable_path, cable_paths};
 pub use clearance::PinClearance;
 pub use corners::{CORNER_DEPTH, Corner, CornerFigures, round_to_bend};
 pub use curvature::{Curvature, Region};
 pub use finding::{Check, Finding, Location, Severity};
 pub use reported::{FigureSource, Reported};
-pub use rotation::{
-    CablePath, CurvePoint, LiftOff, Pin, RotationCheck, WrapSpan, Wraps, cable_path,
-};
+pub use rotation::{CurvePoint, LiftOff, Pin, RotationCheck, WrapSpan, Wraps};
 
 use crate::design::PartParams;
 use crate::geom::Point2;

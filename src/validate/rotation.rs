@@ -12,14 +12,15 @@
 //!
 //! Gives the `Sweep` (the cable's lay at every checked angle, which the contact and corner
 //! checks read), the `RotationCheck` made from it (true error curve, peak, agreement with the
-//! running e_t, pin swing, and `error_figures`), its findings, and `cable_path` for drawings.
-//! Layout: the public figures, the sweep, the check and its findings, then `cable_path`.
+//! running e_t, pin swing, and `error_figures`) and its findings; `super::cables` lays the cable
+//! at a few angles for drawings with this file's `lay`. Layout: the public figures, the sweep,
+//! the check and its findings.
 
 use super::hull::Hull;
 use super::wrap;
 use super::{Check, Finding, Location, Severity, as_degrees};
 use crate::design::Design;
-use crate::geom::{Point2, cross, dist, rotation_ccw, rotation_cw};
+use crate::geom::{Point2, cross, dist, rotation_ccw};
 use crate::guide::Guides;
 use crate::profile::Profile;
 use crate::profile::outline::Polyline;
@@ -86,8 +87,10 @@ pub struct RotationCheck {
 /// Smallest and largest of a wrap angle over the checked angles (radians; degrees in JSON).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct WrapSpan {
+    /// Smallest wrap (radians).
     #[serde(rename = "min_deg", serialize_with = "as_degrees")]
     pub min: f64,
+    /// Largest wrap (radians).
     #[serde(rename = "max_deg", serialize_with = "as_degrees")]
     pub max: f64,
 }
@@ -95,9 +98,12 @@ pub struct WrapSpan {
 /// Joint angles where a guide's wrap would be negative: the cable lifts off it.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct LiftOff {
+    /// The guide the cable lifts off.
     pub pin: Pin,
+    /// First joint angle of the interval (radians).
     #[serde(rename = "from_deg", serialize_with = "as_degrees")]
     pub from: f64,
+    /// Last joint angle of the interval (radians).
     #[serde(rename = "to_deg", serialize_with = "as_degrees")]
     pub to: f64,
     /// The most negative wrap in the interval.
@@ -109,14 +115,19 @@ pub struct LiftOff {
 /// point pin), at θ = 0 and θ = Θ and over the range.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Wraps {
+    /// Wrap on guide F over the range.
     pub guide_f: Option<WrapSpan>,
+    /// Wrap on the pulley over the range.
     pub pulley: WrapSpan,
+    /// Wrap on guide E over the range.
     pub guide_e: Option<WrapSpan>,
-    /// Total wrap (guides and pulley) at θ = 0 and at θ = Θ (radians; degrees in JSON).
+    /// Total wrap (guides and pulley) at θ = 0 (radians; degrees in JSON).
     #[serde(rename = "total_at_start_deg", serialize_with = "as_degrees")]
     pub total_at_start: f64,
+    /// Total wrap at θ = Θ (radians; degrees in JSON).
     #[serde(rename = "total_at_end_deg", serialize_with = "as_degrees")]
     pub total_at_end: f64,
+    /// The intervals where a guide's wrap is negative.
     pub lift_off: Vec<LiftOff>,
 }
 
@@ -225,21 +236,6 @@ impl RotationCheck {
     }
 }
 
-/// The cable at one angle, for drawings: world frame.
-#[derive(Clone, Debug, PartialEq)]
-pub struct CablePath {
-    /// Joint angle θ (radians).
-    pub angle: f64,
-    /// Polygon vertex where the cable from F meets the pulley.
-    pub f_contact: usize,
-    /// Polygon vertex where the cable leaves towards E.
-    pub e_contact: usize,
-    /// The touched vertices from the F contact to the E contact, rotated to the world frame.
-    pub wrap: Vec<Point2>,
-    /// Free spans + wrapped chain (mm), without r1·θ.
-    pub length: f64,
-}
-
 /// How the cable lies at one angle; contacts are polygon vertex indices.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum Lay {
@@ -276,13 +272,13 @@ pub(crate) struct Sweep {
 
 /// Hull positions of the two tangent points, kept from one angle to the next.
 #[derive(Clone, Copy, Default)]
-struct Cursor {
-    f: usize,
-    e: usize,
+pub(super) struct Cursor {
+    pub(super) f: usize,
+    pub(super) e: usize,
 }
 
 /// Lays the cable from `f` over the hull to `e` (both in the body frame).
-fn lay(hull: &Hull, f: Point2, e: Point2, cursor: &mut Cursor) -> (Lay, f64) {
+pub(super) fn lay(hull: &Hull, f: Point2, e: Point2, cursor: &mut Cursor) -> (Lay, f64) {
     let straight = dist(f, e);
     let Some(tf) = hull.tangent_from(f, cursor.f) else {
         return (Lay::PinInside(Pin::F), straight);
@@ -407,7 +403,7 @@ fn guided_sweep(
     Sweep { samples, substeps }
 }
 
-fn nearest(hull: &Hull, x: Point2) -> usize {
+pub(super) fn nearest(hull: &Hull, x: Point2) -> usize {
     (0..hull.len())
         .min_by(|&a, &b| dist(hull.points[a], x).total_cmp(&dist(hull.points[b], x)))
         .unwrap_or(0)
@@ -591,42 +587,9 @@ fn pin_swing_findings(check: &RotationCheck, guides: &Guides) -> Vec<Finding> {
     out
 }
 
-/// The cable at `angle`, computed from scratch (for drawings; the check uses `sweep`).
-/// `None` when a pin is inside the pulley or the cable does not touch it.
-pub fn cable_path(poly: &Polyline, design: &Design, angle: f64) -> Option<CablePath> {
-    let hull = Hull::new(&poly.vertices);
-    let rot = rotation_ccw(angle);
-    let (f, e) = (rot * design.f, rot * design.e);
-    let mut cursor = Cursor {
-        f: nearest(&hull, f),
-        e: nearest(&hull, e),
-    };
-    let (lay, length) = lay(&hull, f, e, &mut cursor);
-    let Lay::Wrapped {
-        f: f_contact,
-        e: e_contact,
-    } = lay
-    else {
-        return None;
-    };
-    let to_world = rotation_cw(angle);
-    let mut wrap: Vec<Point2> = hull
-        .walk(cursor.e, cursor.f)
-        .into_iter()
-        .map(|k| to_world * hull.points[k])
-        .collect();
-    wrap.reverse();
-    Some(CablePath {
-        angle,
-        f_contact,
-        e_contact,
-        wrap,
-        length,
-    })
-}
-
 #[cfg(test)]
 mod tests {
+    use super::super::cables::cable_path;
     use super::*;
     use crate::geom::tests::assert_near;
     use crate::profile::outline;

@@ -11,6 +11,8 @@
 //! - e_n and the running e_t against the joint angle with e_peak marked (the paper's Fig. 14),
 //!   and the rotation check's true length error over it;
 //! - the parameter table, the predicted upper-joint coupling angle and the validation summary;
+//! - with round guides: the posts with the cable wrapped on them in every view, and the wrap
+//!   table (wrap angles on the guides and the pulley, capstan ratios);
 //! - both methods on the same pins, when given.
 //!
 //! Serialiser only: the geometry comes from `profile`, `outline` and `validate` through the
@@ -19,11 +21,13 @@
 //!
 //! Layout: this file takes the input and puts the panels on the page; `sheet` fills the
 //! template's fields; `view` maps the model to the sheet and holds the small SVG builders every
-//! panel uses; then one file per panel: `profile_view` (the main view), `routing` (the three
-//! routing cells), `plot` (the error plot and its axes), `table` (parameter table and
-//! findings) and `compare` (both methods).
+//! panel uses; `guides` draws the cable's path and the round guides for both views; then one
+//! file per panel: `profile_view` (the main view), `routing` (the three routing cells), `plot`
+//! (the error plot and its axes), `table` (parameter table, wrap table and findings) and
+//! `compare` (both methods).
 
 mod compare;
+mod guides;
 mod plot;
 mod profile_view;
 mod routing;
@@ -61,6 +65,9 @@ pub struct DrawingInput<'a> {
     pub upper_pulley_radius: f64,
     /// Both methods on the same pins, for the comparison panel (left out when `None`).
     pub methods: Option<&'a Comparison>,
+    /// Coefficient of friction μ of the cable (spec `part.cable.friction`), for the capstan
+    /// ratios of the wrap table (drawn with round guides only).
+    pub friction: f64,
 }
 
 /// Writes the drawing as SVG.
@@ -86,6 +93,7 @@ pub fn render(drawing: &DrawingInput) -> String {
         table::findings_panel(drawing.validation),
     ]
     .into_iter()
+    .chain(table::wrap_table(drawing))
     .chain(methods)
     .collect::<Vec<Group>>()
     .iter()
@@ -139,6 +147,7 @@ mod tests {
             cables: &cables,
             upper_pulley_radius: 15.0,
             methods: m.as_ref(),
+            friction: 0.15,
         };
         let mut out = Vec::new();
         write(&input, &mut out).expect("writes to memory");

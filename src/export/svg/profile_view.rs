@@ -7,9 +7,10 @@
 //! puts the pieces in their order of drawing; one function per piece follows.
 
 use super::DrawingInput;
+use super::guides::{cable_d, extent, guide_marks, mark_radius};
 use super::view::{
-    Rect, SCALES, View, bounds, cable_d, coord, dot, label_away, line, outline_paths, pad,
-    part_class, path, scale_label, text,
+    Rect, SCALES, View, bounds, coord, dot, label_away, line, outline_paths, pad, part_class, path,
+    scale_label, text,
 };
 use crate::geom::Point2;
 use crate::geom::format::fixed_text;
@@ -38,7 +39,8 @@ pub(super) fn main_view(drawing: &DrawingInput, poly: &Polyline) -> MainView {
             poly.vertices
                 .iter()
                 .copied()
-                .chain([design.f, design.e, Point2::origin()]),
+                .chain([design.f, design.e, Point2::origin()])
+                .chain(extent(design)),
         ),
         6.0,
     );
@@ -60,7 +62,7 @@ pub(super) fn main_view(drawing: &DrawingInput, poly: &Polyline) -> MainView {
     // The cable first, as a wide translucent band, so that the parts stay visible on it.
     let at_zero = drawing.cables.iter().find(|c| c.angle == 0.0);
     if let Some(route) = at_zero.and_then(|c| c.path.as_ref()) {
-        g.append(path(cable_d(route, design.f, design.e, &view), "cable"));
+        g.append(path(cable_d(route, &view), "cable"));
     }
     g.append(outline_paths(drawing.outline, &view, 0.0));
     part_labels(&mut g, drawing, poly, &view);
@@ -68,15 +70,21 @@ pub(super) fn main_view(drawing: &DrawingInput, poly: &Polyline) -> MainView {
     rotation_arrow(&mut g, &view);
     corner_points(&mut g, drawing, &view);
     corner_flags(&mut g, drawing, &view);
+    if let Some(marks) = guide_marks(design, &view) {
+        g.append(marks);
+    }
     pins(&mut g, drawing, &view);
+    let guided = !design.guides.are_points();
+    let rows = if guided { 6.0 } else { 5.0 };
     legend(
         &mut g,
         Rect {
             x: MAIN.x + 2.0,
-            y: MAIN.y + MAIN.h - 16.0,
+            y: MAIN.y + MAIN.h - 1.0 - 3.0 * rows,
             w: 60.0,
-            h: 15.0,
+            h: 3.0 * rows,
         },
+        guided,
     );
     MainView {
         group: g,
@@ -134,23 +142,61 @@ fn corner_points(g: &mut Group, drawing: &DrawingInput, view: &View) {
     g.append(label.set("text-anchor", "end"));
 }
 
-/// The pins: the name beside, the coordinates under (E side) or over (F side) the pin.
+/// The pins: the name beside, the coordinates under (E side) or over (F side) the pin, both
+/// moved out by a round guide's radius (the guide itself is drawn by `guide_marks`).
 fn pins(g: &mut Group, drawing: &DrawingInput, view: &View) {
     let design = &drawing.profile.design;
-    for (name, p) in [("F", design.f), ("E", design.e)] {
+    for (name, p, guide) in [
+        ("F", design.f, design.guides.f),
+        ("E", design.e, design.guides.e),
+    ] {
         let s = view.map(p);
-        g.append(dot(s, 1.0, "pin"));
-        g.append(dot(s, 0.25, "point"));
+        let r = mark_radius(guide, view);
+        if guide.is_none() {
+            g.append(dot(s, 1.0, "pin"));
+            g.append(dot(s, 0.25, "point"));
+        }
         let left = p.x < 0.0;
+        let gap = 2.0 + r;
         g.append(
-            text(s.0 + if left { -2.0 } else { 2.0 }, s.1 + 1.2, name)
+            text(s.0 + if left { -gap } else { gap }, s.1 + 1.2, name)
                 .set("class", "h2")
                 .set("text-anchor", if left { "end" } else { "start" }),
         );
         let below = p.y < 0.0;
         let coordinates = format!("({}, {})", fixed_text(p.x, 3), fixed_text(p.y, 3));
-        let y = s.1 + if below { 4.2 } else { -4.0 };
-        g.append(text(s.0, y, coordinates).set("text-anchor", "middle"));
+        let y = s.1 + if below { 4.2 + r } else { -4.0 - r };
+        let (x, anchor) = beside_run(design, name == "F", below, s.0, r);
+        g.append(text(x, y, coordinates).set("text-anchor", anchor));
+    }
+}
+
+/// Where the pin's coordinates go across: centred under or over the pin, or, when a guide's
+/// far-side run leaves on that side (up or down), beside the run on the guide's other side.
+fn beside_run(
+    design: &crate::design::Design,
+    f_side: bool,
+    below: bool,
+    x: f64,
+    r: f64,
+) -> (f64, &'static str) {
+    let guide = if f_side {
+        design.guides.f
+    } else {
+        design.guides.e
+    };
+    let Some(g) = guide else {
+        return (x, "middle");
+    };
+    // The run's direction away from the guide, and the side of the centre it runs on.
+    let u = g.travel_vector() * if f_side { -1.0 } else { 1.0 };
+    // cos of the polar angle travel − s·π/2 of the run's tangent point: > 0 right of the centre.
+    let across = g.sense.sign() * g.travel.sin();
+    let on_side = (below && u.y < -0.5) || (!below && u.y > 0.5);
+    match on_side {
+        false => (x, "middle"),
+        true if across >= 0.0 => (x + r - 1.8, "end"),
+        true => (x - r + 1.8, "start"),
     }
 }
 
@@ -310,7 +356,8 @@ fn rotation_arrow(g: &mut Group, view: &View) {
     );
 }
 
-fn legend(g: &mut Group, at: Rect) {
+/// The line styles of the parts and the cable; with round guides a row for the posts.
+fn legend(g: &mut Group, at: Rect, guided: bool) {
     let rows: [(&str, &str); 5] = [
         ("arc-bc", "Arc BC: predefined, r = l_OC + dc·β, E side"),
         ("arc-ab", "Arc AB: synthesised P_n, F side"),
@@ -322,5 +369,11 @@ fn legend(g: &mut Group, at: Rect) {
         let y = at.y + 3.0 * k as f64;
         g.append(line((at.x, y - 0.8), (at.x + 8.0, y - 0.8), class));
         g.append(text(at.x + 10.0, y, *label).set("class", "small"));
+    }
+    if guided {
+        let y = at.y + 3.0 * rows.len() as f64;
+        g.append(dot((at.x + 4.0, y - 0.8), 1.1, "pin"));
+        let label = "round guide: post at its diameter, dashed: the cable centreline's wrap radius";
+        g.append(text(at.x + 10.0, y, label).set("class", "small"));
     }
 }

@@ -1,14 +1,16 @@
 //! The routing panel of the drawing: the pulley turned to each given joint angle in the fixed
-//! frame, with the pins, the cable as the validator lays it on the exported outline, its
-//! contacts and a caption naming the vertices it meets and the true length error there.
+//! frame, with the pins (round guides as posts with the cable wrapped on them), the cable as the
+//! validator lays it on the exported outline, its contacts and a caption naming the vertices it
+//! meets and the true length error there.
 //!
 //! Takes the drawing input (its `cables`, one cell each) and the outline's polyline; gives one
 //! group. Layout: `routing_angles` (which angles the pipeline lays the cable at), the panel,
 //! one cell, and the caption with the paper's vertex names.
 
 use super::DrawingInput;
+use super::guides::{cable_d, extent, guide_marks, mark_radius};
 use super::view::{
-    Rect, View, bounds, cable_d, dot, label_away, line, outline_paths, pad, path, rect, text, wrap,
+    Rect, View, bounds, dot, label_away, line, outline_paths, pad, path, rect, text, wrap,
 };
 use crate::geom::format::{fixed_text, signed};
 use crate::geom::{Point2, rotation_cw};
@@ -46,7 +48,8 @@ pub(super) fn routing_views(drawing: &DrawingInput, poly: &Polyline) -> Group {
                     let rot = rotation_cw(c.angle);
                     poly.vertices.iter().map(move |&p| rot * p)
                 })
-                .chain([design.f, design.e]),
+                .chain([design.f, design.e])
+                .chain(extent(design)),
         ),
         6.0,
     );
@@ -98,7 +101,7 @@ fn routing_cell(
     g.append(line((lo.0, o.1), (hi.0, o.1), "centre"));
     g.append(line((o.0, hi.1), (o.0, lo.1), "centre"));
     if let Some(route) = &cable.path {
-        g.append(path(cable_d(route, design.f, design.e, &view), "cable"));
+        g.append(path(cable_d(route, &view), "cable"));
     }
     g.append(outline_paths(drawing.outline, &view, angle));
     let (rot, corners) = (rotation_cw(angle), drawing.outline.corners());
@@ -112,10 +115,19 @@ fn routing_cell(
             g.append(dot(view.map(p), 0.5, "contact"));
         }
     }
-    for (name, p) in [("F", design.f), ("E", design.e)] {
+    if let Some(marks) = guide_marks(design, &view) {
+        g.append(marks);
+    }
+    for (name, p, guide) in [
+        ("F", design.f, design.guides.f),
+        ("E", design.e, design.guides.e),
+    ] {
         let s = view.map(p);
-        g.append(dot(s, 0.6, "pin"));
-        let label = text(s.0 - 1.0, s.1 - 1.2, name);
+        if guide.is_none() {
+            g.append(dot(s, 0.6, "pin"));
+        }
+        let r = mark_radius(guide, &view);
+        let label = text(s.0 - 1.0 - r, s.1 - 1.2 - r, name);
         g.append(label.set("class", "small").set("text-anchor", "end"));
     }
     let caption = cable_caption(drawing, poly, angle, cable.path.as_ref());

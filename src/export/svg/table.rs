@@ -2,14 +2,16 @@
 //!
 //! Takes the drawing input (the table: design, solver switches, error figures, the rotation
 //! check's agreement and the coupling angles) and the validation (the panel: verdict and
-//! findings, wrapped); gives one group each. Layout: the table's box and its two columns of
-//! rows, the table; the panel's box, the panel and one finding.
+//! findings, wrapped) and, with round guides, the wrap table (the rotation check's wraps and
+//! capstan ratios); gives one group each. Layout: the table's box and its two columns of rows,
+//! the table; the panel's box, the panel and one finding; the wrap table.
 
 use super::DrawingInput;
 use super::view::{Rect, line, text, wrap};
 use crate::geom::Point2;
 use crate::geom::format::{fixed_text, signed};
-use crate::validate::{Finding, Severity, Validation};
+use crate::guide::Guide;
+use crate::validate::{Finding, Severity, Validation, WrapSpan};
 use ::svg::Node;
 use ::svg::node::element::Group;
 
@@ -213,4 +215,63 @@ fn finding_text(g: &mut Group, severity: Severity, lines: &[String], y: f64, ste
 
 fn finding_lines(f: &Finding) -> Vec<String> {
     wrap(&format!("{}: {}", f.check.name(), f.message), 150)
+}
+
+const WRAPS: Rect = Rect {
+    x: 232.0,
+    y: 263.0,
+    w: 55.0,
+    h: 0.0,
+};
+
+/// With round guides: the cable's wrap on guide F, the pulley and guide E over the range
+/// (min–max), the total at θ = 0 and Θ and the capstan ratio e^(μ·total) there; in the corner
+/// left of the title block. `None` with point pins or no wrapped cable.
+pub(super) fn wrap_table(drawing: &DrawingInput) -> Option<Group> {
+    let wraps = drawing.validation.rotation.wraps.as_ref()?;
+    let design = &drawing.profile.design;
+    let deg = |v: f64, decimals| fixed_text(v.to_degrees(), decimals);
+    let span = |s: &WrapSpan| format!("{}–{}°", deg(s.min, 2), deg(s.max, 2));
+    let guide = |name: &str, g: Option<Guide>, s: Option<&WrapSpan>| match (g, s) {
+        (Some(g), Some(s)) => (
+            format!(
+                "{name} (⌀ {}, {})",
+                fixed_text(g.diameter, 3),
+                g.sense.word()
+            ),
+            span(s),
+        ),
+        _ => (format!("{name} (a point)"), "—".to_string()),
+    };
+    let (start, end) = wraps.capstan(drawing.friction);
+    let range = deg(design.range, 0);
+    let rows = [
+        guide("guide F", design.guides.f, wraps.guide_f.as_ref()),
+        ("pulley".to_string(), span(&wraps.pulley)),
+        guide("guide E", design.guides.e, wraps.guide_e.as_ref()),
+        (
+            format!("total at 0° / {range}°"),
+            format!(
+                "{}° / {}°",
+                deg(wraps.total_at_start, 1),
+                deg(wraps.total_at_end, 1)
+            ),
+        ),
+        (
+            format!("capstan e^(μ·total), μ {}", fixed_text(drawing.friction, 3)),
+            format!("{} / {}", fixed_text(start, 3), fixed_text(end, 3)),
+        ),
+    ];
+    let mut g = Group::new().set("id", "wraps");
+    let heading = format!("Cable wraps over 0–{range}°");
+    g.append(text(WRAPS.x, WRAPS.y - 3.2, heading).set("class", "small t-info"));
+    for (k, (name, value)) in rows.iter().enumerate() {
+        let y = WRAPS.y + 3.0 * k as f64 + 1.0;
+        g.append(text(WRAPS.x, y, name.as_str()).set("class", "small"));
+        let value = text(WRAPS.x + WRAPS.w - 2.0, y, value.as_str());
+        g.append(value.set("class", "small mono").set("text-anchor", "end"));
+        let rule = (WRAPS.x + WRAPS.w - 2.0, y + 0.9);
+        g.append(line((WRAPS.x, y + 0.9), rule, "rule"));
+    }
+    Some(g)
 }

@@ -3,13 +3,12 @@
 //! Takes model points (mm, y up) and sheet positions (mm, y down); gives SVG elements whose
 //! numbers are written by `coord` (three decimals, −0 as 0). Layout: `View` and `Rect` (the
 //! mapping and the boxes it maps into), the standard scales, bounding boxes; then the element
-//! builders (`text`, `line`, `path`, `dot`, `rect`), the outline and cable paths, and the text
+//! builders (`text`, `line`, `path`, `dot`, `rect`), the outline's paths, and the text
 //! helpers (`label_away`, `wrap`).
 
 use crate::geom::format::{self, fixed_text};
 use crate::geom::{Point2, rotation_cw};
 use crate::profile::outline::{Outline, Section, Shape};
-use crate::validate::CablePath;
 use ::svg::Node;
 use ::svg::node::element::{Circle, Group, Line, Path, Rectangle, Text};
 
@@ -174,16 +173,6 @@ pub(super) fn outline_paths(outline: &Outline, view: &View, angle: f64) -> Group
         g.append(path(d, part_class(piece.part)));
     }
     g
-}
-
-/// The cable at `angle`: pin F, the wrapped vertices, pin E (world frame).
-pub(super) fn cable_d(path: &CablePath, f: Point2, e: Point2, view: &View) -> String {
-    polyline_d(
-        std::iter::once(f)
-            .chain(path.wrap.iter().copied())
-            .chain(std::iter::once(e))
-            .map(|p| view.map(p)),
-    )
 }
 
 /// A label placed beside a point, away from O: anchored so that the text grows outwards.
