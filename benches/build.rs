@@ -23,9 +23,10 @@ fn build(c: &mut Criterion) {
     group.bench_function("analyse only (solve, validate, make part)", |b| {
         b.iter(|| pipeline::analyse(black_box(analysis.spec.clone())))
     });
-    group.bench_function("tolerance budget (N = 450, 1000 samples; target ≤ 2 s)", |b| {
-        b.iter(|| pipeline::tolerance_budget(black_box(&analysis)))
-    });
+    group.bench_function(
+        "tolerance budget (N = 450, 1000 samples; target ≤ 2 s)",
+        |b| b.iter(|| pipeline::tolerance_budget(black_box(&analysis))),
+    );
     for format in Format::ALL {
         group.bench_function(format!("render {}", format.name()), |b| {
             b.iter(|| pipeline::render(black_box(&analysis), &[format], true).expect("renders"))

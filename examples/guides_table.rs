@@ -25,7 +25,9 @@ fn posts(diameter: f64, cable: f64) -> Guides {
 }
 
 fn main() {
-    println!("| config | method | guides | point-designed outline, built with posts | designed for the posts |");
+    println!(
+        "| config | method | guides | point-designed outline, built with posts | designed for the posts |"
+    );
     println!("|---|---|---|---|---|");
     for config in ["optimal", "envelope-optimal"] {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("configs/{config}.yaml"));

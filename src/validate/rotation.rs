@@ -12,14 +12,16 @@
 //!
 //! Gives the `Sweep` (the cable's lay at every checked angle, which the contact and corner
 //! checks read), the `RotationCheck` made from it (true error curve, peak, agreement with the
-//! running e_t, pin swing, and `error_figures`), its findings, and `cable_path` for drawings.
-//! Layout: the public figures, the sweep, the check and its findings, then `cable_path`.
+//! running e_t, pin swing, and `error_figures`) and its findings; `super::cables` lays the cable
+//! at a few angles for drawings with this file's `lay`. Layout: the public figures, the sweep,
+//! the check and its findings.
 
 use super::hull::Hull;
 use super::wrap;
+pub use super::wraps::{LiftOff, WrapSpan, Wraps};
 use super::{Check, Finding, Location, Severity, as_degrees};
 use crate::design::Design;
-use crate::geom::{Point2, cross, dist, rotation_ccw, rotation_cw};
+use crate::geom::{Point2, cross, dist, rotation_ccw};
 use crate::guide::Guides;
 use crate::profile::Profile;
 use crate::profile::outline::Polyline;
@@ -83,112 +85,6 @@ pub struct RotationCheck {
     pub wraps: Option<Wraps>,
 }
 
-/// Smallest and largest of a wrap angle over the checked angles (radians; degrees in JSON).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct WrapSpan {
-    #[serde(rename = "min_deg", serialize_with = "as_degrees")]
-    /// Smallest.
-    pub min: f64,
-    #[serde(rename = "max_deg", serialize_with = "as_degrees")]
-    /// Largest.
-    pub max: f64,
-}
-
-/// Joint angles where a guide's wrap would be negative: the cable lifts off it.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct LiftOff {
-    /// Which guide.
-    pub pin: Pin,
-    #[serde(rename = "from_deg", serialize_with = "as_degrees")]
-    /// First joint angle of the lift-off.
-    pub from: f64,
-    #[serde(rename = "to_deg", serialize_with = "as_degrees")]
-    /// Last joint angle of it.
-    pub to: f64,
-    /// The most negative wrap in the interval.
-    #[serde(rename = "least_wrap_deg", serialize_with = "as_degrees")]
-    pub least_wrap: f64,
-}
-
-/// The cable's wraps with round guides: on guide F, on the pulley and on guide E (`None` for a
-/// point pin), at θ = 0 and θ = Θ and over the range.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Wraps {
-    /// On guide F (`None`: a point pin).
-    pub guide_f: Option<WrapSpan>,
-    /// On the pulley (clockwise).
-    pub pulley: WrapSpan,
-    /// On guide E.
-    pub guide_e: Option<WrapSpan>,
-    /// Total wrap (guides and pulley) at θ = 0 and at θ = Θ (radians; degrees in JSON).
-    #[serde(rename = "total_at_start_deg", serialize_with = "as_degrees")]
-    pub total_at_start: f64,
-    #[serde(rename = "total_at_end_deg", serialize_with = "as_degrees")]
-    /// Total wrap at θ = Θ.
-    pub total_at_end: f64,
-    /// Joint-angle ranges where the cable lifts off a guide.
-    pub lift_off: Vec<LiftOff>,
-}
-
-impl Wraps {
-    /// From the guided sweep's samples (`None` when no sample wrapped).
-    fn of(samples: &[Sample], guides: &Guides) -> Option<Wraps> {
-        let wrapped: Vec<(f64, [f64; 3])> = samples
-            .iter()
-            .filter_map(|s| Some((s.angle, s.wraps?)))
-            .collect();
-        let (first, last) = (wrapped.first()?, wrapped.last()?);
-        let span = |k: usize| WrapSpan {
-            min: wrapped.iter().fold(f64::INFINITY, |m, w| m.min(w.1[k])),
-            max: wrapped.iter().fold(f64::NEG_INFINITY, |m, w| m.max(w.1[k])),
-        };
-        let mut lift_off = Vec::new();
-        for (k, pin, has) in [
-            (0, Pin::F, guides.f.is_some()),
-            (2, Pin::E, guides.e.is_some()),
-        ] {
-            if !has {
-                continue;
-            }
-            let mut run: Option<LiftOff> = None;
-            for &(angle, w) in &wrapped {
-                if w[k] < -LIFT_OFF_TOLERANCE {
-                    let r = run.get_or_insert(LiftOff {
-                        pin,
-                        from: angle,
-                        to: angle,
-                        least_wrap: w[k],
-                    });
-                    r.to = angle;
-                    r.least_wrap = r.least_wrap.min(w[k]);
-                } else if let Some(r) = run.take() {
-                    lift_off.push(r);
-                }
-            }
-            lift_off.extend(run);
-        }
-        Some(Wraps {
-            guide_f: guides.f.map(|_| span(0)),
-            pulley: span(1),
-            guide_e: guides.e.map(|_| span(2)),
-            total_at_start: first.1.iter().sum(),
-            total_at_end: last.1.iter().sum(),
-            lift_off,
-        })
-    }
-
-    /// The capstan tension ratio e^(μ·total wrap) at θ = 0 and at θ = Θ.
-    pub fn capstan(&self, friction: f64) -> (f64, f64) {
-        (
-            (friction * self.total_at_start).exp(),
-            (friction * self.total_at_end).exp(),
-        )
-    }
-}
-
-/// A guide wrap below −this (radians) is a lift-off; above it, rounding.
-const LIFT_OFF_TOLERANCE: f64 = 1e-9;
-
 fn swing_degrees<S: serde::Serializer>(v: &(f64, f64), s: S) -> Result<S::Ok, S::Error> {
     use serde::ser::SerializeStruct;
     let mut out = s.serialize_struct("PinSwing", 2)?;
@@ -235,21 +131,6 @@ impl RotationCheck {
     }
 }
 
-/// The cable at one angle, for drawings: world frame.
-#[derive(Clone, Debug, PartialEq)]
-pub struct CablePath {
-    /// Joint angle θ (radians).
-    pub angle: f64,
-    /// Polygon vertex where the cable from F meets the pulley.
-    pub f_contact: usize,
-    /// Polygon vertex where the cable leaves towards E.
-    pub e_contact: usize,
-    /// The touched vertices from the F contact to the E contact, rotated to the world frame.
-    pub wrap: Vec<Point2>,
-    /// Free spans + wrapped chain (mm), without r1·θ.
-    pub length: f64,
-}
-
 /// How the cable lies at one angle; contacts are polygon vertex indices.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum Lay {
@@ -286,13 +167,13 @@ pub(crate) struct Sweep {
 
 /// Hull positions of the two tangent points, kept from one angle to the next.
 #[derive(Clone, Copy, Default)]
-struct Cursor {
-    f: usize,
-    e: usize,
+pub(super) struct Cursor {
+    pub(super) f: usize,
+    pub(super) e: usize,
 }
 
 /// Lays the cable from `f` over the hull to `e` (both in the body frame).
-fn lay(hull: &Hull, f: Point2, e: Point2, cursor: &mut Cursor) -> (Lay, f64) {
+pub(super) fn lay(hull: &Hull, f: Point2, e: Point2, cursor: &mut Cursor) -> (Lay, f64) {
     let straight = dist(f, e);
     let Some(tf) = hull.tangent_from(f, cursor.f) else {
         return (Lay::PinInside(Pin::F), straight);
@@ -417,7 +298,7 @@ fn guided_sweep(
     Sweep { samples, substeps }
 }
 
-fn nearest(hull: &Hull, x: Point2) -> usize {
+pub(super) fn nearest(hull: &Hull, x: Point2) -> usize {
     (0..hull.len())
         .min_by(|&a, &b| dist(hull.points[a], x).total_cmp(&dist(hull.points[b], x)))
         .unwrap_or(0)
@@ -601,42 +482,9 @@ fn pin_swing_findings(check: &RotationCheck, guides: &Guides) -> Vec<Finding> {
     out
 }
 
-/// The cable at `angle`, computed from scratch (for drawings; the check uses `sweep`).
-/// `None` when a pin is inside the pulley or the cable does not touch it.
-pub fn cable_path(poly: &Polyline, design: &Design, angle: f64) -> Option<CablePath> {
-    let hull = Hull::new(&poly.vertices);
-    let rot = rotation_ccw(angle);
-    let (f, e) = (rot * design.f, rot * design.e);
-    let mut cursor = Cursor {
-        f: nearest(&hull, f),
-        e: nearest(&hull, e),
-    };
-    let (lay, length) = lay(&hull, f, e, &mut cursor);
-    let Lay::Wrapped {
-        f: f_contact,
-        e: e_contact,
-    } = lay
-    else {
-        return None;
-    };
-    let to_world = rotation_cw(angle);
-    let mut wrap: Vec<Point2> = hull
-        .walk(cursor.e, cursor.f)
-        .into_iter()
-        .map(|k| to_world * hull.points[k])
-        .collect();
-    wrap.reverse();
-    Some(CablePath {
-        angle,
-        f_contact,
-        e_contact,
-        wrap,
-        length,
-    })
-}
-
 #[cfg(test)]
 mod tests {
+    use super::super::cables::cable_path;
     use super::*;
     use crate::geom::tests::assert_near;
     use crate::profile::outline;
