@@ -3,7 +3,7 @@
 use super::Outcome;
 use pulleygen::pipeline::{self, Analysis};
 use pulleygen::spec;
-use pulleygen::tolerance::{Budget, Kind};
+use pulleygen::tolerance::{Budget, SourceKind};
 use std::io::Write;
 use std::path::Path;
 
@@ -61,8 +61,8 @@ fn table(a: &Analysis, b: &Budget) -> String {
             term.term_mm,
             100.0 * term.share,
             match term.kind {
-                Kind::Design => "design",
-                Kind::Rig => "rig",
+                SourceKind::Design => "design",
+                SourceKind::Rig => "rig",
             }
         );
     }

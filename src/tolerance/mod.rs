@@ -62,7 +62,7 @@ pub trait Model: Sync {
 /// Whether a source is set by the pulley design or by the rig.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
-pub enum Kind {
+pub enum SourceKind {
     /// Pins, outline, phase: a design can be made immune to them.
     Design,
     /// Joint pulley radius, cable diameter: the same for every design.
@@ -82,7 +82,7 @@ pub struct Term {
     /// Share of the RSS: term² / Σ term².
     pub share: f64,
     /// Design or rig.
-    pub kind: Kind,
+    pub kind: SourceKind,
 }
 
 /// p50, p95 and max of |e_peak| over the Monte Carlo samples (mm).
@@ -195,16 +195,16 @@ pub enum BudgetError {
 }
 
 /// One source: its name, kind, tolerance in its file unit and the deviation at +1 of it.
-struct Source {
+struct BudgetSource {
     name: &'static str,
-    kind: Kind,
+    kind: SourceKind,
     tolerance: f64,
     shown: f64,
     at: fn(f64) -> Deviation,
 }
 
-fn sources(t: &Tolerances) -> [Source; 8] {
-    let s = |name, kind, tolerance: f64, shown, at| Source {
+fn sources(t: &Tolerances) -> [BudgetSource; 8] {
+    let s = |name, kind, tolerance: f64, shown, at| BudgetSource {
         name,
         kind,
         tolerance,
@@ -212,37 +212,49 @@ fn sources(t: &Tolerances) -> [Source; 8] {
         at,
     };
     [
-        s("pin_f_x", Kind::Design, t.pins, t.pins, |v| Deviation {
-            pin_f: Vec2::new(v, 0.0),
-            ..Default::default()
+        s("pin_f_x", SourceKind::Design, t.pins, t.pins, |v| {
+            Deviation {
+                pin_f: Vec2::new(v, 0.0),
+                ..Default::default()
+            }
         }),
-        s("pin_f_y", Kind::Design, t.pins, t.pins, |v| Deviation {
-            pin_f: Vec2::new(0.0, v),
-            ..Default::default()
+        s("pin_f_y", SourceKind::Design, t.pins, t.pins, |v| {
+            Deviation {
+                pin_f: Vec2::new(0.0, v),
+                ..Default::default()
+            }
         }),
-        s("pin_e_x", Kind::Design, t.pins, t.pins, |v| Deviation {
-            pin_e: Vec2::new(v, 0.0),
-            ..Default::default()
+        s("pin_e_x", SourceKind::Design, t.pins, t.pins, |v| {
+            Deviation {
+                pin_e: Vec2::new(v, 0.0),
+                ..Default::default()
+            }
         }),
-        s("pin_e_y", Kind::Design, t.pins, t.pins, |v| Deviation {
-            pin_e: Vec2::new(0.0, v),
-            ..Default::default()
+        s("pin_e_y", SourceKind::Design, t.pins, t.pins, |v| {
+            Deviation {
+                pin_e: Vec2::new(0.0, v),
+                ..Default::default()
+            }
         }),
-        s("outline", Kind::Design, t.outline, t.outline, |v| {
+        s("outline", SourceKind::Design, t.outline, t.outline, |v| {
             Deviation {
                 outline: v,
                 ..Default::default()
             }
         }),
-        s("phase", Kind::Design, t.phase, t.phase.to_degrees(), |v| {
-            Deviation {
+        s(
+            "phase",
+            SourceKind::Design,
+            t.phase,
+            t.phase.to_degrees(),
+            |v| Deviation {
                 phase: v,
                 ..Default::default()
-            }
-        }),
+            },
+        ),
         s(
             "pulley_radius",
-            Kind::Rig,
+            SourceKind::Rig,
             t.pulley_radius,
             t.pulley_radius,
             |v| Deviation {
@@ -252,7 +264,7 @@ fn sources(t: &Tolerances) -> [Source; 8] {
         ),
         s(
             "cable_diameter",
-            Kind::Rig,
+            SourceKind::Rig,
             t.cable_diameter,
             t.cable_diameter,
             |v| Deviation {

@@ -44,12 +44,12 @@ fn dilate(poly: &[Point2], r: f64, tolerance: f64) -> Vec<Point2> {
 
 /// A line n·x = c with outward normal n.
 #[derive(Clone, Copy)]
-struct Line {
+struct OffsetLine {
     n: Vec2,
     c: f64,
 }
 
-fn meet(a: &Line, b: &Line) -> Point2 {
+fn meet(a: &OffsetLine, b: &OffsetLine) -> Point2 {
     let det = cross(a.n, b.n);
     Point2::new(
         (a.c * b.n.y - b.c * a.n.y) / det,
@@ -59,12 +59,12 @@ fn meet(a: &Line, b: &Line) -> Point2 {
 
 fn erode(poly: &[Point2], r: f64) -> Vec<Point2> {
     let n = poly.len();
-    let mut lines: Vec<Line> = (0..n)
+    let mut lines: Vec<OffsetLine> = (0..n)
         .filter_map(|i| {
             let (a, b) = (poly[i], poly[(i + 1) % n]);
             ((b - a).norm() > 0.0).then(|| {
                 let nn = normal(a, b);
-                Line {
+                OffsetLine {
                     n: nn,
                     c: nn.dot(&a.coords) - r,
                 }

@@ -143,7 +143,7 @@ pub struct Diagnostics {
 
 /// Runs the method and keeps the step record, Arc AB and the diagnostics.
 pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
-    let (mut profile, built) = build(design, options, Record::Steps);
+    let (mut profile, built) = build(design, options, StepRecording::Steps);
     if let Some(built) = built {
         profile.envelope = Some(built.diagnostics(design, &profile.arc_ab));
     }
@@ -155,7 +155,7 @@ pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
 /// that validates each set does not pay for the intervals' bisections and the curvature's
 /// continuous tangents. Every other field is the same as `solve`'s.
 pub fn solve_outline(design: &Design, options: &SolverOptions) -> Profile {
-    build(design, options, Record::Steps).0
+    build(design, options, StepRecording::Steps).0
 }
 
 /// Arc BC and Arc AB only, for a rotation check of the outline: the design law is sampled and
@@ -163,12 +163,12 @@ pub fn solve_outline(design: &Design, options: &SolverOptions) -> Profile {
 /// `summary.errors` is zero and `summary.steps_done` is 0; `summary.failure` is `solve`'s.
 /// `arc_bc` and `arc_ab` are `solve`'s, bit for bit (the integration never feeds the outline).
 pub fn solve_shape(design: &Design, options: &SolverOptions) -> Profile {
-    build(design, options, Record::None).0
+    build(design, options, StepRecording::None).0
 }
 
 /// Whether `build` integrates the law into the step record.
 #[derive(Clone, Copy, PartialEq, Eq)]
-enum Record {
+enum StepRecording {
     Steps,
     None,
 }
@@ -208,14 +208,18 @@ impl Built {
 
 /// The profile (diagnostics left `None`) and, when the law could be sampled, what the
 /// diagnostics are computed from.
-fn build(design: &Design, options: &SolverOptions, record: Record) -> (Profile, Option<Built>) {
+fn build(
+    design: &Design,
+    options: &SolverOptions,
+    record: StepRecording,
+) -> (Profile, Option<Built>) {
     let n = options.steps.max(1);
     let arc_bc = ArcBc::new(design, n);
     let law = Law::new(design, &arc_bc);
     let sampled = sample(design, &law, n).map(|mut samples| {
         let (summary, steps) = match record {
-            Record::Steps => integrate_steps(&law, n, &mut samples),
-            Record::None => (
+            StepRecording::Steps => integrate_steps(&law, n, &mut samples),
+            StepRecording::None => (
                 RunSummary {
                     failure: None,
                     errors: ErrorFigures::default(),
