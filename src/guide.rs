@@ -116,19 +116,11 @@ impl Circle {
     }
 
     /// The directed line that leaves this circle (in its sense) and passes through `x`, found
-    /// without trigonometry: with d = x − P, L = √(|d|² − ρ²), the line's direction is
-    /// t = (L·d − s·ρ·d⊥)/|d|² (d⊥ = d turned +90°) and its tangent point x − L·t. `None` when
+    /// without trigonometry: with d = x − P and L = √(|d|² − ρ²), the line's direction is
+    /// t = (L·d + s·ρ·d⊥)/|d|² (d⊥ = d turned +90°) and its tangent point x − L·t. `None` when
     /// `x` is not outside the circle.
     pub fn leaving_to(&self, x: Point2) -> Option<Span> {
-        let d = x - self.centre;
-        let dd = d.norm_squared();
-        let rr = self.radius * self.radius;
-        if dd <= rr {
-            return None;
-        }
-        let free = (dd - rr).sqrt();
-        let sr = self.sign * self.radius;
-        let dir = Vec2::new(free * d.x - sr * d.y, sr * d.x + free * d.y) / dd;
+        let (dir, free) = self.direction(x - self.centre, self.sign * self.radius)?;
         Some(Span {
             dir,
             touch: x - dir * free,
@@ -137,22 +129,28 @@ impl Circle {
     }
 
     /// The directed line from `x` that arrives tangentially at this circle (to turn round it in
-    /// its sense): with d = P − x, t = (L·d + s·ρ·d⊥)/|d|², tangent point x + L·t.
+    /// its sense): with d = P − x, t = (L·d − s·ρ·d⊥)/|d|², tangent point x + L·t.
     pub fn arriving_from(&self, x: Point2) -> Option<Span> {
-        let d = self.centre - x;
+        let (dir, free) = self.direction(self.centre - x, -self.sign * self.radius)?;
+        Some(Span {
+            dir,
+            touch: x + dir * free,
+            free,
+        })
+    }
+
+    /// (L·d + k·d⊥)/|d|² and L = √(|d|² − ρ²); `None` when |d| ≤ ρ.
+    fn direction(&self, d: Vec2, k: f64) -> Option<(Vec2, f64)> {
         let dd = d.norm_squared();
         let rr = self.radius * self.radius;
         if dd <= rr {
             return None;
         }
         let free = (dd - rr).sqrt();
-        let sr = self.sign * self.radius;
-        let dir = Vec2::new(free * d.x + sr * d.y, -sr * d.x + free * d.y) / dd;
-        Some(Span {
-            dir,
-            touch: x + dir * free,
+        Some((
+            Vec2::new(free * d.x - k * d.y, k * d.x + free * d.y) / dd,
             free,
-        })
+        ))
     }
 
     /// Direction angle of the directed line that leaves this circle (in its sense) and passes
