@@ -43,6 +43,7 @@ fn main() -> std::io::Result<()> {
         upper_pulley_radius: 15.0,
         methods: None,
         friction: 0.15,
+        tolerance: None,
     };
     write(&input, BufWriter::new(std::fs::File::create(&out)?))?;
     let drawn = started.elapsed();

@@ -19,6 +19,7 @@ use crate::profile::outline::{self, Outline};
 use crate::profile::rounding::{Rounded, RoundingError};
 use crate::profile::{self, Profile};
 use crate::spec::Spec;
+use crate::tolerance::Budget;
 use crate::validate::{self, Check, Finding, Limits, Location, Reported, Severity, Validation};
 
 pub use crate::export::outputs::{Format, Rendered};
@@ -182,14 +183,17 @@ pub fn render(
     part_files: bool,
 ) -> Result<Vec<Rendered>, RenderError> {
     let mut out = Vec::new();
+    // The budget (~0.4 s) is made at most once, for the report and the drawing alike.
+    let made = std::cell::OnceCell::new();
+    let budget = || made.get_or_init(|| tolerance_budget(analysis)).as_ref();
     for format in Format::ALL.into_iter().filter(|f| formats.contains(f)) {
         if format != Format::Json && !part_files {
             continue;
         }
         let io = |e| RenderError::Io(format.name(), e);
         let bytes = match format {
-            Format::Json => render_report(analysis).map_err(io)?,
-            Format::Svg => render_svg(analysis).map_err(io)?,
+            Format::Json => report_with(analysis, budget()).map_err(io)?,
+            Format::Svg => render_svg(analysis, budget()).map_err(io)?,
             Format::Dxf => render_dxf(analysis)?,
             Format::Stl => render_stl(analysis)?,
         };
@@ -203,15 +207,19 @@ pub fn render(
 
 /// report.json of an analysis (what `check --json` prints and `build` writes).
 pub fn render_report(a: &Analysis) -> std::io::Result<Vec<u8>> {
+    report_with(a, tolerance_budget(a).as_ref())
+}
+
+/// report.json of an analysis with its tolerance budget already made.
+fn report_with(a: &Analysis, budget: Option<&Budget>) -> std::io::Result<Vec<u8>> {
     let mut bytes = Vec::new();
     let outline = a.outline.polyline(a.spec.part.chord_tolerance).vertices;
-    let budget = tolerance_budget(a);
     let sections = export::report::ReportSections {
         outline: Some(&outline),
         validation: Some(&a.validation),
         methods: Some(&a.methods),
         wraps: a.validation.rotation.wraps.as_ref(),
-        tolerance: budget.as_ref(),
+        tolerance: budget,
     };
     export::report::write(
         &a.spec,
@@ -230,7 +238,7 @@ pub const BUDGET_ANGLES_PER_STEP: usize = 2;
 
 /// The tolerance budget of the exported outline with the spec's `tolerances:` (`None` when the
 /// profile is unsatisfied or the nominal rig has no cable path).
-pub fn tolerance_budget(a: &Analysis) -> Option<crate::tolerance::Budget> {
+pub fn tolerance_budget(a: &Analysis) -> Option<Budget> {
     if !a.profile.satisfied() {
         return None;
     }
@@ -263,7 +271,7 @@ fn render_stl(a: &Analysis) -> Result<Vec<u8>, RenderError> {
     Ok(bytes)
 }
 
-fn render_svg(a: &Analysis) -> std::io::Result<Vec<u8>> {
+fn render_svg(a: &Analysis, budget: Option<&Budget>) -> std::io::Result<Vec<u8>> {
     let mut bytes = Vec::new();
     let poly = a.outline.polyline(a.validation.limits.chord_tolerance);
     let design = &a.profile.design;
@@ -279,6 +287,7 @@ fn render_svg(a: &Analysis) -> std::io::Result<Vec<u8>> {
         upper_pulley_radius: a.spec.upper_pulley_radius,
         methods: Some(&a.methods),
         friction: a.spec.part.cable_friction,
+        tolerance: budget,
     };
     export::svg::write(&input, &mut bytes)?;
     Ok(bytes)

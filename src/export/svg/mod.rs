@@ -9,11 +9,13 @@
 //! - the cable routing at 0°, 45° and 90° of joint rotation (or 0, Θ/2, Θ), as the validator's
 //!   rotation check lays it on the outline as exported;
 //! - e_n and the running e_t against the joint angle with e_peak marked (the paper's Fig. 14),
-//!   and the rotation check's true length error over it;
+//!   and the rotation check's true length error over it, behind them the as-built band (p5–p95
+//!   of the tolerance budget's Monte Carlo);
 //! - the parameter table, the predicted upper-joint coupling angle and the validation summary;
 //! - with round guides: the posts with the cable wrapped on them in every view, and the wrap
 //!   table (wrap angles on the guides and the pulley, capstan ratios);
-//! - both methods on the same pins, when given.
+//! - both methods on the same pins, when given;
+//! - the tolerance budget, when given: one bar per source and the as-built p95 figures.
 //!
 //! Serialiser only: the geometry comes from `profile`, `outline` and `validate` through the
 //! input; this module maps it to the sheet. Deterministic: every number has a fixed number of
@@ -23,9 +25,10 @@
 //! template's fields; `view` maps the model to the sheet and holds the small SVG builders every
 //! panel uses; `guides` draws the cable's path and the round guides for both views; then one
 //! file per panel: `profile_view` (the main view), `routing` (the three routing cells), `plot`
-//! (the error plot and its axes), `table` (parameter table, wrap table and findings) and
-//! `compare` (both methods).
+//! (the error plot and its axes), `table` (parameter table, wrap table and findings),
+//! `compare` (both methods) and `budget` (the tolerance budget's bars).
 
+mod budget;
 mod compare;
 mod guides;
 mod plot;
@@ -40,6 +43,7 @@ pub use routing::routing_angles;
 use crate::compare::Comparison;
 use crate::profile::outline::Outline;
 use crate::profile::{ErrorFigures, Profile};
+use crate::tolerance::Budget;
 use crate::validate::{CableAt, Severity, Validation};
 use ::svg::node::element::Group;
 use std::io::{self, Write};
@@ -68,6 +72,9 @@ pub struct DrawingInput<'a> {
     /// Coefficient of friction μ of the cable (spec `part.cable.friction`), for the capstan
     /// ratios of the wrap table (drawn with round guides only).
     pub friction: f64,
+    /// The tolerance budget of `outline` (`pipeline::tolerance_budget`): the band on the error
+    /// plot and the budget's bar chart (both left out when `None`).
+    pub tolerance: Option<&'a Budget>,
 }
 
 /// Writes the drawing as SVG.
@@ -85,16 +92,22 @@ pub fn render(drawing: &DrawingInput) -> String {
     let methods = drawing
         .methods
         .map(|m| compare::panel(m, design, design.range.to_degrees()));
+    let finding_chars = if drawing.tolerance.is_some() {
+        table::FINDING_CHARS_BESIDE_BUDGET
+    } else {
+        table::FINDING_CHARS
+    };
     let content: Vec<String> = [
         main.group,
         routing::routing_views(drawing, &poly),
         plot::error_plot(drawing),
         table::parameter_table(drawing),
-        table::findings_panel(drawing.validation),
+        table::findings_panel(drawing.validation, finding_chars),
     ]
     .into_iter()
     .chain(table::wrap_table(drawing))
     .chain(methods)
+    .chain(drawing.tolerance.map(budget::panel))
     .collect::<Vec<Group>>()
     .iter()
     .map(|g| g.to_string())
@@ -120,14 +133,16 @@ mod tests {
     use super::*;
     use crate::design::{Design, SolverOptions};
     use crate::profile::{self, outline};
+    use crate::tolerance::{RigModel, Tolerances};
     use crate::validate::{self, Limits};
 
     fn drawing_of(design: &Design, steps: usize) -> String {
-        drawing_with(design, steps, false)
+        drawing_with(design, steps, false, false)
     }
 
-    /// The drawing of `design` at N = `steps`, with the panel of both methods when asked.
-    fn drawing_with(design: &Design, steps: usize, both_methods: bool) -> String {
+    /// The drawing of `design` at N = `steps`, with the panel of both methods and the tolerance
+    /// budget (200 samples) when asked.
+    fn drawing_with(design: &Design, steps: usize, both_methods: bool, budget: bool) -> String {
         let options = SolverOptions {
             steps,
             ..SolverOptions::default()
@@ -138,6 +153,14 @@ mod tests {
         let m = both_methods.then(|| crate::compare::compare(design, &options, 0.005));
         let poly = o.polyline(v.limits.chord_tolerance);
         let cables = validate::cable_paths(&poly, design, &routing_angles(design.range));
+        let budget = budget.then(|| {
+            let model = RigModel::new(&poly.vertices, design, steps, 2, v.limits.chord_tolerance);
+            let t = Tolerances {
+                samples: 200,
+                ..Tolerances::default()
+            };
+            crate::tolerance::budget(&model, &t, 15.0).expect("the paper's rig has a cable path")
+        });
         let input = DrawingInput {
             name: "optimal",
             profile: &p,
@@ -148,6 +171,7 @@ mod tests {
             upper_pulley_radius: 15.0,
             methods: m.as_ref(),
             friction: 0.15,
+            tolerance: budget.as_ref(),
         };
         let mut out = Vec::new();
         write(&input, &mut out).expect("writes to memory");
@@ -190,7 +214,7 @@ mod tests {
 
     #[test]
     fn both_methods_panel() {
-        let s = drawing_with(&Design::paper_optimum(), 90, true);
+        let s = drawing_with(&Design::paper_optimum(), 90, true, false);
         for label in [
             "Both methods on the same pins",
             "paper: e_peak +0.1369 mm",
@@ -203,6 +227,33 @@ mod tests {
         ] {
             assert!(s.contains(label), "missing {label}");
         }
+    }
+
+    /// With a budget: the band behind the curves with its key row, and one bar per source in
+    /// the two colours with the as-built figures; without one, neither.
+    #[test]
+    fn tolerance_band_and_budget_bars() {
+        let s = drawing_with(&Design::paper_optimum(), 90, false, true);
+        for label in [
+            r#"class="band""#,
+            "as built: p5–p95 of 200 Monte Carlo samples (all sources but backlash)",
+            "Tolerance budget",
+            "pin F x ±0.10",
+            "phase ±0.50°",
+            "r1 ±0.05",
+            "0.0785",
+            "p95 design ",
+            "backlash loop ",
+        ] {
+            assert!(s.contains(label), "missing {label}");
+        }
+        assert_eq!(s.matches(r#"class="bar-design""#).count(), 6 + 1);
+        assert_eq!(s.matches(r#"class="bar-rig""#).count(), 2 + 1);
+        // The band is drawn before (behind) the curves.
+        let band = s.find(r#"class="band""#).expect("band");
+        assert!(band < s.find(r#"class="curve-check""#).expect("check curve"));
+        let plain = drawing_of(&Design::paper_optimum(), 90);
+        assert!(!plain.contains("Tolerance budget") && !plain.contains(r#"class="band""#));
     }
 
     #[test]

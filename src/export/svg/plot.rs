@@ -1,5 +1,7 @@
 //! The error plot of the drawing (the paper's Fig. 14): e_n and the running e_t against the
-//! joint angle with e_peak marked, and the rotation check's true length error over them.
+//! joint angle with e_peak marked, and the rotation check's true length error over them; behind
+//! them, when the drawing has a tolerance budget, the as-built band (p5–p95 of Δ(θ) over the
+//! budget's all-source Monte Carlo samples).
 //!
 //! Takes the drawing input; gives one group. `Axes` (ranges, ticks on `geom::format`'s rule,
 //! grid) also serves the curves of the both-methods panel. Layout: the plot's box, the
@@ -19,11 +21,13 @@ pub(super) const PLOT: Rect = Rect {
     h: 52.0,
 };
 
-/// The plotted curves, (angle in degrees, error in mm).
+/// The plotted curves, (angle in degrees, error in mm), and the band, (angle in degrees, p5,
+/// p95 in mm).
 struct ErrorCurves {
     e_t: Vec<(f64, f64)>,
     e_n: Vec<(f64, f64)>,
     check: Vec<(f64, f64)>,
+    band: Vec<(f64, f64, f64)>,
 }
 
 impl ErrorCurves {
@@ -44,6 +48,9 @@ impl ErrorCurves {
             e_n: steps.iter().map(|s| (at(s.n), s.e_n)).collect(),
             check: (drawing.validation.rotation.curve.iter())
                 .map(|p| (p.angle.to_degrees(), p.error))
+                .collect(),
+            band: (drawing.tolerance.iter().flat_map(|b| &b.band))
+                .map(|p| (p.angle.to_degrees(), p.p5, p.p95))
                 .collect(),
         }
     }
@@ -100,7 +107,8 @@ impl Axes {
 
     fn new(series: &ErrorCurves, range_deg: f64) -> Self {
         let all = series.e_t.iter().chain(&series.e_n).chain(&series.check);
-        Axes::fit(all.map(|p| p.1), range_deg, PLOT, 6.0)
+        let band = series.band.iter().flat_map(|p| [p.1, p.2]);
+        Axes::fit(all.map(|p| p.1).chain(band), range_deg, PLOT, 6.0)
     }
 
     pub(super) fn map(&self, (x, y): (f64, f64)) -> (f64, f64) {
@@ -176,6 +184,12 @@ pub(super) fn error_plot(drawing: &DrawingInput) -> Group {
     let title = "Length error during the motion (paper Fig. 14)";
     g.append(text(PLOT.x - 14.0, PLOT.y - 9.0, title).set("class", "h2"));
     axes.draw(&mut g);
+    if !series.band.is_empty() {
+        let upper = series.band.iter().map(|p| axes.map((p.0, p.2)));
+        let lower = series.band.iter().rev().map(|p| axes.map((p.0, p.1)));
+        let d = polyline_d(upper.chain(lower)) + " Z";
+        g.append(path(d, "band"));
+    }
     for (points, class) in [
         (&series.e_n, "curve-en"),
         (&series.e_t, "curve-et"),
@@ -191,13 +205,20 @@ pub(super) fn error_plot(drawing: &DrawingInput) -> Group {
             "E1 = {} mm (forced by the pins and Arc BC)",
             fixed_text(env.e1, 4)
         );
-        let t = text(PLOT.x + PLOT.w - 1.0, y - 0.8, label).set("class", "tiny");
+        // Away from the e_peak label, which sits above its point when e_peak < 0.
+        let below = drawing.errors.e_peak < 0.0;
+        let ty = if below { y + 2.2 } else { y - 0.8 };
+        let t = text(PLOT.x + PLOT.w - 1.0, ty, label).set("class", "tiny");
         g.append(t.set("text-anchor", "end"));
     }
+    let band_samples = (drawing.tolerance)
+        .filter(|_| !series.band.is_empty())
+        .map(|b| b.monte_carlo.feasible);
     plot_legend(
         &mut g,
         drawing.validation.rotation.curve.len(),
         !series.e_t.is_empty(),
+        band_samples,
     );
     g
 }
@@ -227,8 +248,9 @@ fn peak_marker(g: &mut Group, axes: &Axes, series: &ErrorCurves, e_peak: f64) {
     );
 }
 
-/// The key inside the plot's upper left corner.
-fn plot_legend(g: &mut Group, check_angles: usize, own_record: bool) {
+/// The key inside the plot's upper left corner; the band's row when it is drawn, over
+/// `band_samples` samples.
+fn plot_legend(g: &mut Group, check_angles: usize, own_record: bool, band_samples: Option<usize>) {
     let check = (
         "curve-check",
         format!("rotation check: true error, {check_angles} angles"),
@@ -242,13 +264,16 @@ fn plot_legend(g: &mut Group, check_angles: usize, own_record: bool) {
     } else {
         vec![check]
     };
+    let band = band_samples
+        .map(|n| format!("as built: p5–p95 of {n} Monte Carlo samples (all sources but backlash)"));
     let (lx, ly) = (PLOT.x + 3.0, PLOT.y + 4.0);
+    let count = rows.len() + usize::from(band.is_some());
     g.append(
         Rectangle::new()
             .set("x", coord(lx - 1.5))
             .set("y", coord(ly - 3.0))
-            .set("width", coord(70.0))
-            .set("height", coord(3.2 * rows.len() as f64 + 0.9))
+            .set("width", coord(if band.is_some() { 84.0 } else { 70.0 }))
+            .set("height", coord(3.2 * count as f64 + 0.9))
             .set("fill", "#fff")
             .set("fill-opacity", "0.85")
             .set("stroke", "#bbb")
@@ -258,5 +283,16 @@ fn plot_legend(g: &mut Group, check_angles: usize, own_record: bool) {
         let y = ly + 3.2 * k as f64;
         g.append(line((lx, y - 0.8), (lx + 7.0, y - 0.8), class));
         g.append(text(lx + 9.0, y, label.as_str()).set("class", "small"));
+    }
+    if let Some(label) = band {
+        let y = ly + 3.2 * rows.len() as f64;
+        let swatch = Rect {
+            x: lx,
+            y: y - 1.7,
+            w: 7.0,
+            h: 1.8,
+        };
+        g.append(rect(swatch, "band"));
+        g.append(text(lx + 9.0, y, label).set("class", "small"));
     }
 }

@@ -158,11 +158,18 @@ const FINDINGS: Rect = Rect {
     x: 232.0,
     y: 203.0,
     w: 171.0,
-    h: 52.0,
+    h: 56.0,
 };
 
-/// The validation verdict and as many findings as fit, errors first, with a count of the rest.
-pub(super) fn findings_panel(v: &Validation) -> Group {
+/// Characters per line of a finding: the panel's whole width, or its left part when the
+/// tolerance budget's bars stand beside it (`budget::PANEL`).
+pub(super) const FINDING_CHARS: usize = 150;
+/// Characters per line of a finding beside the budget's bars.
+pub(super) const FINDING_CHARS_BESIDE_BUDGET: usize = 96;
+
+/// The validation verdict and as many findings as fit, errors first, with a count of the rest;
+/// each finding wrapped at `chars` characters.
+pub(super) fn findings_panel(v: &Validation, chars: usize) -> Group {
     let mut g = Group::new().set("id", "validation");
     let (e, w, i) = (
         v.count(Severity::Error),
@@ -182,7 +189,7 @@ pub(super) fn findings_panel(v: &Validation) -> Group {
     let mut used = 0;
     let mut shown = 0;
     for finding in v.findings() {
-        let lines = finding_lines(finding);
+        let lines = finding_lines(finding, chars);
         if used + lines.len() > room {
             break;
         }
@@ -213,8 +220,8 @@ fn finding_text(g: &mut Group, severity: Severity, lines: &[String], y: f64, ste
     }
 }
 
-fn finding_lines(f: &Finding) -> Vec<String> {
-    wrap(&format!("{}: {}", f.check.name(), f.message), 150)
+fn finding_lines(f: &Finding, chars: usize) -> Vec<String> {
+    wrap(&format!("{}: {}", f.check.name(), f.message), chars)
 }
 
 const WRAPS: Rect = Rect {
