@@ -9,7 +9,7 @@
 
 use super::view::{Rect, line, rect, text};
 use crate::geom::format::fixed_text;
-use crate::tolerance::{Budget, Kind, Term};
+use crate::tolerance::{Budget, SourceKind, Term};
 use ::svg::Node;
 use ::svg::node::element::Group;
 
@@ -46,10 +46,10 @@ fn label(term: &Term) -> String {
     format!("{name} ±{}{unit}", fixed_text(term.tolerance, 2))
 }
 
-fn class(kind: Kind) -> &'static str {
+fn class(kind: SourceKind) -> &'static str {
     match kind {
-        Kind::Design => "bar-design",
-        Kind::Rig => "bar-rig",
+        SourceKind::Design => "bar-design",
+        SourceKind::Rig => "bar-rig",
     }
 }
 
@@ -98,8 +98,8 @@ pub(super) fn panel(budget: &Budget) -> Group {
 /// The key of the two colours, its swatches' tops at `y`.
 fn key(g: &mut Group, y: f64) {
     let entries = [
-        (Kind::Design, "design: pins, outline, phase", 0.0),
-        (Kind::Rig, "rig: r1, cable", 36.0),
+        (SourceKind::Design, "design: pins, outline, phase", 0.0),
+        (SourceKind::Rig, "rig: r1, cable", 36.0),
     ];
     for (kind, words, dx) in entries {
         let swatch = Rect {
