@@ -66,7 +66,7 @@ pub fn round(poly: &Polyline, radius: f64, tolerance: f64) -> Result<Rounded, Ro
         return Err(RoundingError::Radius(radius));
     }
     check_convex(poly)?;
-    let lines = moved_lines(poly, radius);
+    let lines = moved_lines(&poly.vertices, radius);
     let eroded = erode(&lines).ok_or(RoundingError::TooThin(radius))?;
     let (vertices, edge_parts) = dilate(poly, &lines, &eroded, radius, tolerance);
     let polyline =
@@ -95,12 +95,12 @@ fn check_convex(poly: &Polyline) -> Result<(), RoundingError> {
     Ok(())
 }
 
-/// Every edge of non-zero length as a line moved inwards by `radius`.
-fn moved_lines(poly: &Polyline, radius: f64) -> Vec<Line> {
-    let v = &poly.vertices;
-    (0..poly.len())
+/// Every edge of non-zero length of the closed polygon `v` as a line moved inwards by `radius`.
+fn moved_lines(v: &[Point2], radius: f64) -> Vec<Line> {
+    let n = v.len();
+    (0..n)
         .filter_map(|i| {
-            let t = v[poly.next(i)] - v[i];
+            let t = v[(i + 1) % n] - v[i];
             let length = t.norm();
             (length >= MIN_EDGE).then(|| {
                 let normal = Vec2::new(t.y, -t.x) / length;
@@ -112,6 +112,14 @@ fn moved_lines(poly: &Polyline, radius: f64) -> Vec<Line> {
             })
         })
         .collect()
+}
+
+/// The convex, counter-clockwise polygon `vertices` eroded by `radius` (mm): the intersection
+/// of its edges' half-planes moved inwards (step 1 of the opening, on its own). `None` when
+/// nothing is left.
+pub(crate) fn erode_convex(vertices: &[Point2], radius: f64) -> Option<Vec<Point2>> {
+    let eroded = erode(&moved_lines(vertices, radius))?;
+    Some(eroded.into_iter().map(|(p, _)| p).collect())
 }
 
 /// A vertex of the eroded polygon and the line (index into `lines`) its outgoing edge lies on.

@@ -1,7 +1,8 @@
 //! The exact parallel outline of a convex polygon, for the kerf/print tolerance (PHYSICS.md
 //! "Tolerance model"): outward, the Minkowski sum with a disc (every edge moved out, a circular
 //! arc about each vertex, sampled within a sagitta tolerance); inward, the intersection of the
-//! edges' half-planes moved in (edges that the move makes vanish are dropped).
+//! edges' half-planes moved in (`profile::rounding::erode_convex`, the erosion step of the
+//! corner rounding).
 //!
 //! Takes the vertices of a convex, counter-clockwise polygon (mm); gives the offset polygon's
 //! vertices. No I/O.
@@ -13,7 +14,7 @@ pub fn offset_convex(poly: &[Point2], delta: f64, tolerance: f64) -> Vec<Point2>
     if delta > 0.0 {
         dilate(poly, delta, tolerance)
     } else if delta < 0.0 {
-        erode(poly, -delta)
+        crate::profile::rounding::erode_convex(poly, -delta).unwrap_or_default()
     } else {
         poly.to_vec()
     }
@@ -40,69 +41,6 @@ fn dilate(poly: &[Point2], r: f64, tolerance: f64) -> Vec<Point2> {
         }
     }
     out
-}
-
-/// A line n·x = c with outward normal n.
-#[derive(Clone, Copy)]
-struct OffsetLine {
-    n: Vec2,
-    c: f64,
-}
-
-fn meet(a: &OffsetLine, b: &OffsetLine) -> Point2 {
-    let det = cross(a.n, b.n);
-    Point2::new(
-        (a.c * b.n.y - b.c * a.n.y) / det,
-        (a.n.x * b.c - b.n.x * a.c) / det,
-    )
-}
-
-fn erode(poly: &[Point2], r: f64) -> Vec<Point2> {
-    let n = poly.len();
-    let mut lines: Vec<OffsetLine> = (0..n)
-        .filter_map(|i| {
-            let (a, b) = (poly[i], poly[(i + 1) % n]);
-            ((b - a).norm() > 0.0).then(|| {
-                let nn = normal(a, b);
-                OffsetLine {
-                    n: nn,
-                    c: nn.dot(&a.coords) - r,
-                }
-            })
-        })
-        .collect();
-    // Drop the edges the move turns inside out, until every remaining edge keeps its direction.
-    loop {
-        let m = lines.len();
-        if m < 3 {
-            return Vec::new();
-        }
-        let vertex = |i: usize| meet(&lines[(i + m - 1) % m], &lines[i]);
-        let vanished: Vec<usize> = (0..m)
-            .filter(|&i| {
-                let (p, q) = (vertex(i), vertex((i + 1) % m));
-                let along = Vec2::new(-lines[i].n.y, lines[i].n.x);
-                (q - p).dot(&along) < 0.0
-            })
-            .collect();
-        if vanished.is_empty() {
-            return (0..m).map(vertex).collect();
-        }
-        let mut drop = vec![false; m];
-        // One at a time per run of neighbours, so that a pair of short edges is not both lost.
-        let mut last = usize::MAX;
-        for i in vanished {
-            if last == usize::MAX || i != last + 1 {
-                drop[i] = true;
-                last = i;
-            }
-        }
-        lines = lines
-            .into_iter()
-            .zip(drop)
-            .filter_map(|(l, d)| (!d).then_some(l))
-            .collect();
-    }
 }
 
 #[cfg(test)]
