@@ -4,7 +4,7 @@
 //! vertices sorted by polar angle about their centroid, and the guide wraps come from the free
 //! lines' directions. It must agree with the rotation check's curve to 1e-6 mm.
 
-use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use std::f64::consts::{FRAC_PI_2, TAU};
 
 /// A guide circle in the fixed frame (ρ = 0: a point pin).
 #[derive(Clone, Copy, Debug)]
@@ -123,7 +123,6 @@ fn clockwise_chain(poly: &[(f64, f64)], centroid: (f64, f64), a: (f64, f64), b: 
         run += ((p.0 - q.0).powi(2) + (p.1 - q.1).powi(2)).sqrt();
         k = next;
     }
-    let _ = PI;
     run
 }
 

@@ -181,21 +181,11 @@ pub(crate) fn lay_all(
             let (fa, ea) = (f.at(angle), e.at(angle));
             let c = cursor.get_or_insert_with(|| {
                 (
-                    nearest(hull, fa.circle.centre),
-                    nearest(hull, ea.circle.centre),
+                    super::rotation::nearest(hull, fa.circle.centre),
+                    super::rotation::nearest(hull, ea.circle.centre),
                 )
             });
             (angle, lay(hull, &fa, &ea, c))
         })
         .collect()
-}
-
-fn nearest(hull: &Hull, x: Point2) -> usize {
-    (0..hull.len())
-        .min_by(|&a, &b| {
-            (hull.points[a] - x)
-                .norm()
-                .total_cmp(&(hull.points[b] - x).norm())
-        })
-        .unwrap_or(0)
 }
