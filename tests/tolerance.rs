@@ -109,3 +109,17 @@ fn the_budget_does_not_depend_on_the_thread_count() {
     };
     assert_eq!(on(1), on(4));
 }
+
+/// The one-at-a-time model a robust search ranks by (`tolerance::design_p95`) against the
+/// budget's own Monte Carlo of the exact cable model, on a design whose spread is mostly the
+/// outline (the paper's optimum) and one whose spread is mostly the pins (the envelope optimum).
+#[test]
+fn the_search_model_of_the_design_spread_matches_the_monte_carlo() {
+    for config in ["optimal", "envelope-optimal"] {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("configs/{config}.yaml"));
+        let a = pipeline::analyse(pulleygen::spec::load(&path).expect("loads"));
+        let budget = pipeline::tolerance_budget(&a).expect("a budget");
+        let mc = budget.monte_carlo.design.p95;
+        assert_near!(budget.monte_carlo.design_model_p95, mc, 0.05 * mc);
+    }
+}

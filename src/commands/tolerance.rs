@@ -76,8 +76,9 @@ fn table(a: &Analysis, b: &Budget) -> String {
         mc.feasible, mc.samples
     );
     s += &format!(
-        "    design sources   p50 {:.6}  p95 {:.6}  max {:.6} mm\n",
-        mc.design.p50, mc.design.p95, mc.design.max
+        "    design sources   p50 {:.6}  p95 {:.6}  max {:.6} mm (one-at-a-time model, what \
+         rank: e_peak_p95 uses: p95 {:.6} mm)\n",
+        mc.design.p50, mc.design.p95, mc.design.max, mc.design_model_p95
     );
     s += &format!(
         "    all but backlash p50 {:.6}  p95 {:.6}  max {:.6} mm\n",

@@ -16,6 +16,7 @@ pub(crate) mod nelder_mead;
 pub mod pareto;
 mod raw;
 pub mod refine;
+pub mod robust;
 pub mod screen;
 pub mod spec;
 pub mod stage;

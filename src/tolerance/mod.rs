@@ -14,8 +14,11 @@
 //!   each sampled part (what a calibrated feed-forward or a slotted pin can take out).
 //!
 //! Layout: `model` (the exact cable-length model of a built design), `offset` (the exact
-//! parallel outline), `stats` (percentiles, the rate trim); this file (sources, sampler, budget).
+//! parallel outline), `stats` (percentiles, the rate trim), `linear` (the design sources' spread
+//! from the one-at-a-time curves alone: what a robust search ranks by, `design_p95`); this file
+//! (sources, sampler, budget).
 
+pub mod linear;
 pub mod model;
 pub mod offset;
 pub mod stats;
@@ -24,6 +27,7 @@ pub use model::RigModel;
 
 pub use crate::design::Tolerances;
 use crate::geom::Vec2;
+use linear::{LinearModel, SourceCurves};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
@@ -105,6 +109,9 @@ pub struct MonteCarlo {
     pub feasible: usize,
     /// Pins, outline and phase only.
     pub design: Spread,
+    /// The design sources' p95 as the one-at-a-time model predicts it over the same samples
+    /// (`linear`; what `rank: e_peak_p95` ranks by), to compare with `design.p95`.
+    pub design_model_p95: f64,
     /// Every source but backlash.
     pub all: Spread,
 }
@@ -296,9 +303,10 @@ pub fn error_curve(model: &dyn Model, d: &Deviation) -> Option<Vec<f64>> {
 /// degrees.
 pub fn budget(model: &dyn Model, t: &Tolerances, upper_radius: f64) -> Result<Budget, BudgetError> {
     let nominal = error_curve(model, &Deviation::default()).ok_or(BudgetError::Nominal)?;
-    let first_order = first_order(model, t)?;
+    let (first_order, curves) = first_order(model, t)?;
     let sum_sq: f64 = first_order.iter().map(|x| x.term_mm * x.term_mm).sum();
-    let monte = monte_carlo(model, t);
+    let mut monte = monte_carlo(model, t);
+    monte.figures.design_model_p95 = model_p95(&nominal, curves, t);
     let trim = trim(model, &nominal, &monte, upper_radius);
     Ok(Budget {
         nominal_mm: stats::peak_abs(&nominal),
@@ -312,17 +320,15 @@ pub fn budget(model: &dyn Model, t: &Tolerances, upper_radius: f64) -> Result<Bu
     })
 }
 
-fn first_order(model: &dyn Model, t: &Tolerances) -> Result<Vec<Term>, BudgetError> {
+/// The one-at-a-time table, and the ±t curves of the design sources for `linear`.
+fn first_order(
+    model: &dyn Model,
+    t: &Tolerances,
+) -> Result<(Vec<Term>, Vec<SourceCurves>), BudgetError> {
     let mut terms = Vec::new();
+    let mut curves = Vec::new();
     for s in sources(t) {
-        let curve = |sign: f64| {
-            error_curve(model, &(s.at)(sign * s.tolerance)).ok_or(BudgetError::Source {
-                name: s.name,
-                sign: if sign > 0.0 { '+' } else { '-' },
-                tolerance: s.shown,
-            })
-        };
-        let (plus, minus) = (curve(1.0)?, curve(-1.0)?);
+        let (plus, minus) = source_curves(model, &s)?;
         let term = plus
             .iter()
             .zip(&minus)
@@ -334,6 +340,13 @@ fn first_order(model: &dyn Model, t: &Tolerances) -> Result<Vec<Term>, BudgetErr
             share: 0.0,
             kind: s.kind,
         });
+        if s.kind == SourceKind::Design {
+            curves.push(SourceCurves {
+                plus,
+                minus,
+                tolerance: s.tolerance,
+            });
+        }
     }
     let sum_sq: f64 = terms.iter().map(|x| x.term_mm * x.term_mm).sum();
     for x in &mut terms {
@@ -343,7 +356,44 @@ fn first_order(model: &dyn Model, t: &Tolerances) -> Result<Vec<Term>, BudgetErr
             0.0
         };
     }
-    Ok(terms)
+    Ok((terms, curves))
+}
+
+/// Δ(θ) with source `s` at +t and at −t.
+fn source_curves(model: &dyn Model, s: &BudgetSource) -> Result<(Vec<f64>, Vec<f64>), BudgetError> {
+    let curve = |sign: f64| {
+        error_curve(model, &(s.at)(sign * s.tolerance)).ok_or(BudgetError::Source {
+            name: s.name,
+            sign: if sign > 0.0 { '+' } else { '-' },
+            tolerance: s.shown,
+        })
+    };
+    Ok((curve(1.0)?, curve(-1.0)?))
+}
+
+/// The `linear` model's p95 over the Monte Carlo's own design draws.
+fn model_p95(nominal: &[f64], curves: Vec<SourceCurves>, t: &Tolerances) -> f64 {
+    let curves: [SourceCurves; linear::DESIGN_SOURCES] = curves
+        .try_into()
+        .unwrap_or_else(|_| unreachable!("sources() lists six design sources"));
+    let model = LinearModel::new(nominal, &curves);
+    model.p95((0..t.samples).map(|i| draw(t, i).0))
+}
+
+/// The design sources' p95 of |e_peak| by the one-at-a-time model (`linear`): 13 error curves
+/// instead of a Monte Carlo. What a robust search ranks a set by.
+pub fn design_p95(model: &dyn Model, t: &Tolerances) -> Result<f64, BudgetError> {
+    let nominal = error_curve(model, &Deviation::default()).ok_or(BudgetError::Nominal)?;
+    let mut curves = Vec::new();
+    for s in sources(t).iter().filter(|s| s.kind == SourceKind::Design) {
+        let (plus, minus) = source_curves(model, s)?;
+        curves.push(SourceCurves {
+            plus,
+            minus,
+            tolerance: s.tolerance,
+        });
+    }
+    Ok(model_p95(&nominal, curves, t))
 }
 
 /// A sample's deviations: design sources first, then the rig's, each uniform in ±t. Sample `i`
@@ -401,6 +451,7 @@ fn monte_carlo(model: &dyn Model, t: &Tolerances) -> Sampled {
             samples: t.samples,
             feasible: ok.len(),
             design: spread(&design),
+            design_model_p95: f64::NAN,
             all: spread(&all),
         },
         all_curves: ok.into_iter().map(|r| r.1.clone()).collect(),
@@ -475,5 +526,27 @@ fn trim(model: &dyn Model, nominal: &[f64], monte: &Sampled, upper_radius: f64) 
         nominal_after_mm: nominal_after,
         p95_after_mm: stats::percentile(&after, 0.95),
         p95_slope_spread_mm_per_deg: per_deg(stats::percentile(&spread, 0.95)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `linear::coordinates` reads the design sources in the order `sources` lists them.
+    #[test]
+    fn design_sources_follow_the_model_coordinates() {
+        let t = Tolerances::default();
+        let design: Vec<BudgetSource> = sources(&t)
+            .into_iter()
+            .filter(|s| s.kind == SourceKind::Design)
+            .collect();
+        assert_eq!(design.len(), linear::DESIGN_SOURCES);
+        for (i, s) in design.iter().enumerate() {
+            let c = linear::coordinates(&(s.at)(1.0));
+            for (j, x) in c.iter().enumerate() {
+                assert_eq!(*x, if i == j { 1.0 } else { 0.0 }, "{} at {j}", s.name);
+            }
+        }
     }
 }

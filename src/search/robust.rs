@@ -1,0 +1,37 @@
+//! The robust figure of a search set, `e_peak_p95`: the p95 of |e_peak| over the design
+//! tolerances (pins, outline, phase) of the spec's `tolerances:`, by the one-at-a-time model
+//! (`tolerance::design_p95`, checked against the Monte Carlo in every budget as
+//! `monte_carlo.design_model_p95`).
+//!
+//! Takes a set, the search's base spec and the stage's solver options; gives the figure, or
+//! `None` when the set's profile is unsatisfied or a deviated rig has no cable path. A stage
+//! that ranks or filters by it computes it after the other filters, for the sets that passed
+//! them only (13 cable-length curves per set), from the set's sharp closed outline — the one its
+//! e_peak is checked on.
+
+use super::ParamSet;
+use crate::design::SolverOptions;
+use crate::pipeline::BUDGET_ANGLES_PER_STEP;
+use crate::profile::{self, outline};
+use crate::spec::Spec;
+use crate::tolerance::{self, RigModel};
+use crate::validate::Limits;
+
+/// `e_peak_p95` of `set` on `base` at `options` (module docs).
+pub fn e_peak_p95(set: &ParamSet, base: &Spec, options: &SolverOptions) -> Option<f64> {
+    let design = set.design(&base.design);
+    let p = profile::solve(&design, options);
+    if !p.satisfied() {
+        return None;
+    }
+    let tolerance = Limits::from_part(&base.part).chord_tolerance;
+    let poly = outline::close(&p).polyline(tolerance);
+    let model = RigModel::new(
+        &poly.vertices,
+        &design,
+        options.steps,
+        BUDGET_ANGLES_PER_STEP,
+        tolerance,
+    );
+    tolerance::design_p95(&model, &base.tolerances).ok()
+}
