@@ -1,13 +1,17 @@
 //! The README's round-guide table: for each config, the true e_peak of the outline designed for
 //! point pins but built with posts (the rotation check with the cable wrapped on them), and of
-//! the outline the same method designs for the posts. Posts at both pins, routing A (the cable
+//! the outline the same method designs for the posts, each with what it becomes when built (the
+//! tolerance budget's design-source and all-source Monte Carlo p95, the spec's `tolerances:`). Posts at both pins, routing A (the cable
 //! arrives at F travelling +x and turns counter-clockwise round it; turns clockwise round E and
 //! leaves travelling −y).
 //!
 //! `cargo run --release --example guides_table` prints it.
 
 use pulleygen::guide::{Guide, Guides, Sense};
-use pulleygen::profile::{self, outline};
+use pulleygen::pipeline::BUDGET_ANGLES_PER_STEP;
+use pulleygen::profile::{self, Profile, outline};
+use pulleygen::spec::Spec;
+use pulleygen::tolerance::{self, RigModel};
 use pulleygen::validate::{self, Limits};
 use std::path::Path;
 
@@ -24,7 +28,28 @@ fn posts(diameter: f64, cable: f64) -> Guides {
     }
 }
 
+/// "p95 design / all" of `outline_of`'s closed outline built with `design`'s guides.
+fn as_built(spec: &Spec, outline_of: &Profile, design: &pulleygen::Design) -> String {
+    let tolerance = Limits::from_part(&spec.part).chord_tolerance;
+    let poly = outline::close(outline_of).polyline(tolerance);
+    let model = RigModel::new(
+        &poly.vertices,
+        design,
+        spec.solver.steps,
+        BUDGET_ANGLES_PER_STEP,
+        tolerance,
+    );
+    match tolerance::budget(&model, &spec.tolerances, spec.upper_pulley_radius) {
+        Ok(b) => format!(
+            "p95 {:.4} / {:.4} mm",
+            b.monte_carlo.design.p95, b.monte_carlo.all.p95
+        ),
+        Err(e) => format!("no budget: {e}"),
+    }
+}
+
 fn main() {
+    println!("true e_peak; in brackets the design-source / all-source p95 as built\n");
     println!(
         "| config | method | guides | point-designed outline, built with posts | designed for the posts |"
     );
@@ -39,27 +64,27 @@ fn main() {
             let point = profile::solve(&spec.design, &spec.solver);
             let mut built = point.clone();
             built.design.guides = guides;
-            let as_built = validate::run(&built, &outline::close(&point), &limits);
+            let as_built_check = validate::run(&built, &outline::close(&point), &limits);
             let designed_design = pulleygen::Design {
                 guides,
                 ..spec.design
             };
             let designed = profile::solve(&designed_design, &spec.solver);
             let checked = validate::run(&designed, &outline::close(&designed), &limits);
-            let show = |v: &validate::Validation| {
+            let show = |v: &validate::Validation, built: String| {
                 let e = v.rotation.peak.error;
                 if v.passed() {
-                    format!("{e:+.6} mm")
+                    format!("{e:+.6} mm ({built})")
                 } else {
-                    format!("{e:+.6} mm (fails validation)")
+                    format!("{e:+.6} mm (fails validation; {built})")
                 }
             };
             println!(
                 "| {config} | {} | {diameter} mm post, {cable} mm cable (wrap radius {} mm) | {} | {} |",
                 spec.solver.method.name(),
                 0.5 * (diameter + cable),
-                show(&as_built),
-                show(&checked)
+                show(&as_built_check, as_built(&spec, &point, &designed_design)),
+                show(&checked, as_built(&spec, &designed, &designed_design))
             );
         }
     }
