@@ -101,7 +101,7 @@ fn summary(spec: &SearchSpec, r: &SearchResult) -> String {
         None => s += "  no set survived the last stage\n",
     }
     if let Some(f) = &r.refinement {
-        let grid = f.metric.of(&f.grid_best.errors).abs();
+        let grid = f.metric.of(&f.grid_best).abs();
         let pct = if grid > 0.0 {
             100.0 * f.improvement() / grid
         } else {

@@ -29,7 +29,6 @@ pub use stage::{Evaluated, SetFailure, SetFailureReason, StageResult};
 
 use crate::design::Design;
 use crate::geom::Point2;
-use crate::profile::ErrorFigures;
 use std::cmp::Ordering;
 
 /// A searched parameter, in the order of the CSV columns and of the sorting tuple.
@@ -139,6 +138,10 @@ pub enum Metric {
     /// Largest |e_n| or running |e_t| (stage 3, and the physically meaningful one).
     #[serde(rename = "e_peak")]
     EPeak,
+    /// p95 of |e_peak| over the design tolerances (pins, outline, phase) of the base spec's
+    /// `tolerances:` (`robust`): the error the built part will show, for robust designs.
+    #[serde(rename = "e_peak_p95")]
+    EPeakP95,
 }
 
 impl Metric {
@@ -147,14 +150,17 @@ impl Metric {
         match self {
             Metric::EMaxEq21 => "e_max_eq21",
             Metric::EPeak => "e_peak",
+            Metric::EPeakP95 => "e_peak_p95",
         }
     }
 
-    /// The signed figure.
-    pub fn of(self, e: &ErrorFigures) -> f64 {
+    /// The set's figure (signed for the error figures; NaN for `e_peak_p95` when the stage did
+    /// not compute it, which no filter passes).
+    pub fn of(self, e: &Evaluated) -> f64 {
         match self {
-            Metric::EMaxEq21 => e.e_max_eq21,
-            Metric::EPeak => e.e_peak,
+            Metric::EMaxEq21 => e.errors.e_max_eq21,
+            Metric::EPeak => e.errors.e_peak,
+            Metric::EPeakP95 => e.e_peak_p95.unwrap_or(f64::NAN),
         }
     }
 }

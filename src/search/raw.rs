@@ -159,6 +159,8 @@ pub struct RawAbsBelow {
     pub e_max_eq21: Option<Num>,
     #[serde(default)]
     pub e_peak: Option<Num>,
+    #[serde(default)]
+    pub e_peak_p95: Option<Num>,
 }
 
 #[derive(Debug, Deserialize)]

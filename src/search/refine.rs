@@ -37,7 +37,7 @@ pub struct Refinement {
 impl Refinement {
     /// |metric| of the grid optimum minus |metric| of the refined one (mm, ≥ 0).
     pub fn improvement(&self) -> f64 {
-        self.metric.of(&self.grid_best.errors).abs() - self.metric.of(&self.best.errors).abs()
+        self.metric.of(&self.grid_best).abs() - self.metric.of(&self.best).abs()
     }
 
     /// Objective evaluations over all starts.
@@ -86,6 +86,7 @@ pub fn refine(
         ..spec.base.solver
     };
     let problem = Problem {
+        spec: &spec.base,
         base: spec.base.design,
         solver,
         limits: Limits::from_part(&spec.base.part),
@@ -116,9 +117,9 @@ pub fn refine(
         .min_by(|a, b| {
             last_spec
                 .rank
-                .of(&a.errors)
+                .of(a)
                 .abs()
-                .total_cmp(&last_spec.rank.of(&b.errors).abs())
+                .total_cmp(&last_spec.rank.of(b).abs())
         })
         .unwrap_or(grid_best);
     Some(Refinement {
@@ -151,6 +152,8 @@ fn free_params(stage: &StageResult) -> Vec<FreeParam> {
 }
 
 struct Problem<'a> {
+    /// The base spec: its tolerances, for `e_peak_p95`.
+    spec: &'a crate::spec::Spec,
     /// The base spec's design: joint range and guides.
     base: crate::design::Design,
     solver: SolverOptions,
@@ -175,9 +178,13 @@ impl Problem<'_> {
     }
 
     fn evaluate(&self, set: &ParamSet) -> (Evaluated, f64) {
-        let e = stage::evaluate_set(set, &self.base, &self.solver, &self.limits);
+        let mut e = stage::evaluate_set(set, &self.base, &self.solver, &self.limits);
+        let robust = Metric::EPeakP95;
+        if self.stage.uses(robust) && stage::passes(&self.stage.filter.without(robust), &e) {
+            e.e_peak_p95 = super::robust::e_peak_p95(set, self.spec, &self.solver);
+        }
         let value = if stage::passes(&self.stage.filter, &e) && e.satisfied() {
-            self.stage.rank.of(&e.errors).abs()
+            self.stage.rank.of(&e).abs()
         } else {
             f64::INFINITY
         };

@@ -72,12 +72,13 @@ pub fn step_check(
             step: 0,
             reason: SetFailureReason::Screened,
         }),
+        e_peak_p95: None,
     }
 }
 
 /// A lower bound on |`rank` figure| of the full evaluation of the set `step_check` gave `e`.
 pub fn bound(e: &Evaluated, rank: Metric) -> f64 {
-    let b = rank.of(&e.errors).abs() - 2.0 * MARGIN;
+    let b = rank.of(e).abs() - 2.0 * MARGIN;
     if b.is_nan() { f64::NEG_INFINITY } else { b }
 }
 
@@ -153,7 +154,7 @@ fn threshold(sets: &[Evaluated], filter: &Filter, rank: Metric, keep: usize) -> 
     let mut figures: Vec<f64> = sets
         .iter()
         .filter(|e| stage::passes(filter, e))
-        .map(|e| rank.of(&e.errors).abs())
+        .map(|e| rank.of(e).abs())
         .collect();
     if keep == 0 || figures.len() < keep {
         return f64::INFINITY;
@@ -212,7 +213,7 @@ mod tests {
                 let step = step_check(set, base, &options, &limits);
                 screened += 1;
                 for rank in [Metric::EPeak, Metric::EMaxEq21] {
-                    let (b, f) = (bound(&step, rank), rank.of(&full.errors).abs());
+                    let (b, f) = (bound(&step, rank), rank.of(&full).abs());
                     assert!(
                         b <= f,
                         "{set:?} N {steps}: bound {b} > |{}| {f}",

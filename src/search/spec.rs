@@ -17,9 +17,11 @@
 //!         ex: l_oc                            # Ex = l_oc of each set
 //!       filter:
 //!         satisfied: true                     # drop unsatisfied sets (the default)
-//!         abs_below: {e_max_eq21: 0.1}        # |e_max_eq21| < 0.1 mm
+//!         abs_below: {e_max_eq21: 0.1}        # |e_max_eq21| < 0.1 mm (also e_peak, e_peak_p95)
 //!         params: {ey: {min: -30}}            # Ey ≥ −30 mm
-//!       rank: e_max_eq21                      # by |metric|, ties by the parameter tuple
+//!       rank: e_max_eq21                      # by |metric|, ties by the parameter tuple;
+//!                                             # e_peak, or e_peak_p95 (the p95 as built over
+//!                                             # the base spec's design tolerances, `robust`)
 //!       keep: all                             # or {best: 50}
 //!     - steps: 90
 //!       grid:
@@ -102,6 +104,13 @@ pub struct StageSpec {
     pub keep: Keep,
 }
 
+impl StageSpec {
+    /// Whether the stage ranks or filters by `metric`.
+    pub fn uses(&self, metric: Metric) -> bool {
+        self.rank == metric || self.filter.abs_below.iter().any(|(m, _)| *m == metric)
+    }
+}
+
 /// Which evaluated sets pass on to ranking.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Filter {
@@ -111,6 +120,21 @@ pub struct Filter {
     pub abs_below: Vec<(Metric, f64)>,
     /// Parameter bounds, each.
     pub params: Vec<ParamBound>,
+}
+
+impl Filter {
+    /// The same filter without its bounds on `metric`.
+    pub fn without(&self, metric: Metric) -> Filter {
+        Filter {
+            abs_below: self
+                .abs_below
+                .iter()
+                .copied()
+                .filter(|(m, _)| *m != metric)
+                .collect(),
+            ..self.clone()
+        }
+    }
 }
 
 /// min ≤ parameter ≤ max (either may be open).
@@ -432,6 +456,7 @@ fn filter(at: &str, raw: &RawFilter, c: &mut Checker) -> Filter {
         for (metric, v) in [
             (Metric::EMaxEq21, &below.e_max_eq21),
             (Metric::EPeak, &below.e_peak),
+            (Metric::EPeakP95, &below.e_peak_p95),
         ] {
             if let Some(v) = v {
                 let path = format!("{at}.filter.abs_below.{}", metric.name());

@@ -6,7 +6,7 @@
 
 use super::grid::{self, Interval, ResolvedAxis};
 use super::spec::{Filter, Keep, SearchSpec, StageSpec};
-use super::{PARAM_COUNT, Param, ParamSet, Progress, SearchError};
+use super::{Metric, PARAM_COUNT, Param, ParamSet, Progress, SearchError};
 use crate::design::{Design, FrameProblem, SolverOptions};
 use crate::profile::{self, ErrorFigures, FailureReason};
 use crate::validate::Limits;
@@ -64,6 +64,9 @@ pub struct Evaluated {
     pub errors: ErrorFigures,
     /// Where it failed; `None` when satisfied.
     pub failure: Option<SetFailure>,
+    /// p95 of |e_peak| over the design tolerances (`robust`), computed only in a stage that
+    /// ranks or filters by it and only for the sets that pass its other filters.
+    pub e_peak_p95: Option<f64>,
 }
 
 impl Evaluated {
@@ -92,6 +95,8 @@ pub struct StageResult {
     pub kept: Vec<usize>,
     /// Bounding box of the kept sets (what a later `range: previous` uses); `None` if none.
     pub ranges: Option<[Interval; PARAM_COUNT]>,
+    /// Whether the stage computed `e_peak_p95` (it ranks or filters by it).
+    pub robust: bool,
 }
 
 impl StageResult {
@@ -133,6 +138,7 @@ pub fn evaluate_set(
                 step: 0,
                 reason: SetFailureReason::Geometry,
             }),
+            e_peak_p95: None,
         };
     }
     if options.method == crate::design::Method::Envelope {
@@ -149,6 +155,7 @@ pub fn evaluate_set(
                 FailureReason::Unsolvable => SetFailureReason::Unsolvable,
             },
         }),
+        e_peak_p95: None,
     }
 }
 
@@ -177,6 +184,7 @@ fn evaluate_envelope(
         set: *set,
         errors: v.rotation.error_figures(),
         failure,
+        e_peak_p95: None,
     }
 }
 
@@ -190,7 +198,7 @@ pub fn passes(filter: &Filter, e: &Evaluated) -> bool {
         && filter
             .abs_below
             .iter()
-            .all(|(m, bound)| m.of(&e.errors).abs() < *bound)
+            .all(|(m, bound)| m.of(e).abs() < *bound)
         && filter.params.iter().all(|b| b.holds(e.set.get(b.param)))
 }
 
@@ -265,6 +273,11 @@ pub fn run_one(
         None => evaluate_all(&sets, base, &options, &limits, progress),
     };
     progress.finish();
+    let sets = if stage.uses(Metric::EPeakP95) {
+        with_p95(spec, stage, &options, sets, progress)
+    } else {
+        sets
+    };
     Ok(select(stage, axes, sets))
 }
 
@@ -276,6 +289,7 @@ pub fn run_one(
 pub fn screened_keep(spec: &SearchSpec, index: usize, stage: &StageSpec) -> Option<usize> {
     if spec.base.solver.method != crate::design::Method::Envelope
         || spec.pareto.as_ref().is_some_and(|p| p.stage == index)
+        || stage.uses(Metric::EPeakP95)
     {
         return None;
     }
@@ -287,6 +301,37 @@ pub fn screened_keep(spec: &SearchSpec, index: usize, stage: &StageSpec) -> Opti
         }
         Keep::All => None,
     }
+}
+
+/// `sets` with `e_peak_p95` computed (`robust`) for those that pass the stage's other filters.
+fn with_p95(
+    spec: &SearchSpec,
+    stage: &StageSpec,
+    options: &SolverOptions,
+    mut sets: Vec<Evaluated>,
+    progress: &dyn Progress,
+) -> Vec<Evaluated> {
+    let others = stage.filter.without(Metric::EPeakP95);
+    let todo: Vec<usize> = (0..sets.len())
+        .filter(|&i| passes(&others, &sets[i]))
+        .collect();
+    progress.start(
+        &format!("{}: e_peak_p95 of {} sets", stage.name, todo.len()),
+        todo.len(),
+    );
+    let p95: Vec<Option<f64>> = todo
+        .par_iter()
+        .map(|&i| {
+            let p = super::robust::e_peak_p95(&sets[i].set, &spec.base, options);
+            progress.advance(1);
+            p
+        })
+        .collect();
+    progress.finish();
+    for (&i, p) in todo.iter().zip(p95) {
+        sets[i].e_peak_p95 = p;
+    }
+    sets
 }
 
 /// Filters, ranks and keeps (docs/method.md#staged-search: ties broken by the parameter tuple).
@@ -302,8 +347,8 @@ pub fn select(
     let passed = ranked.len();
     // Stable sort over indices in tuple order: equal |metric| keeps tuple order.
     ranked.sort_by(|&a, &b| {
-        let ma = stage.rank.of(&sets[a].errors).abs();
-        let mb = stage.rank.of(&sets[b].errors).abs();
+        let ma = stage.rank.of(&sets[a]).abs();
+        let mb = stage.rank.of(&sets[b]).abs();
         ma.total_cmp(&mb)
     });
     if let Keep::Best(k) = stage.keep {
@@ -319,6 +364,7 @@ pub fn select(
         passed,
         kept: ranked,
         ranges,
+        robust: stage.uses(Metric::EPeakP95),
     }
 }
 
@@ -339,7 +385,6 @@ pub fn bounding_box<'a>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::search::Metric;
     use crate::search::spec::ParamBound;
 
     fn evaluated(fx: f64, e: f64, satisfied: bool) -> Evaluated {
@@ -354,6 +399,7 @@ mod tests {
                 step: 3,
                 reason: SetFailureReason::Bounds,
             }),
+            e_peak_p95: None,
         }
     }
 

@@ -132,6 +132,10 @@ mod tests {
             ..Default::default()
         };
         let want = stats::peak_abs(&exact(u));
-        assert!((model.peak(&d) - want).abs() < 1e-15, "{} vs {want}", model.peak(&d));
+        assert!(
+            (model.peak(&d) - want).abs() < 1e-15,
+            "{} vs {want}",
+            model.peak(&d)
+        );
     }
 }

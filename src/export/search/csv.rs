@@ -19,6 +19,10 @@ use std::io::{self, Write};
 pub const STAGE_HEADER: &str =
     "fx,fy,ex,ey,l_oc,dc,r1,status,failure_step,failure_reason,e_max_eq21,e_peak,e_final";
 
+/// The column a stage that ranks or filters by `e_peak_p95` adds (empty for the sets it did
+/// not compute it for: those that failed the stage's other filters).
+pub const ROBUST_COLUMN: &str = ",e_peak_p95";
+
 /// The header of the Pareto table.
 pub const PARETO_HEADER: &str =
     "fx,fy,ex,ey,l_oc,dc,r1,e_max_eq21,e_peak,e_final,abs_e_peak,bounding_radius,abs_ey";
@@ -40,13 +44,16 @@ pub fn stage_bytes(stage: &StageResult) -> Vec<u8> {
         .map(|rows| {
             let mut s = String::with_capacity(rows.len() * 112);
             for e in rows {
-                stage_row(&columns, e, &mut s);
+                stage_row(&columns, e, stage.robust, &mut s);
             }
             s
         })
         .collect();
     let mut bytes = Vec::with_capacity(parts.iter().map(String::len).sum::<usize>() + 128);
     bytes.extend_from_slice(STAGE_HEADER.as_bytes());
+    if stage.robust {
+        bytes.extend_from_slice(ROBUST_COLUMN.as_bytes());
+    }
     bytes.push(b'\n');
     for p in parts {
         bytes.extend_from_slice(p.as_bytes());
@@ -87,7 +94,7 @@ impl Columns {
     }
 }
 
-fn stage_row(columns: &Columns, e: &Evaluated, s: &mut String) {
+fn stage_row(columns: &Columns, e: &Evaluated, robust: bool, s: &mut String) {
     columns.write(&e.set, s);
     match e.failure {
         None => s.push_str("satisfied,,,"),
@@ -100,6 +107,12 @@ fn stage_row(columns: &Columns, e: &Evaluated, s: &mut String) {
     fixed(e.errors.e_peak, s);
     s.push(',');
     fixed(e.errors.e_final, s);
+    if robust {
+        s.push(',');
+        if let Some(p) = e.e_peak_p95 {
+            fixed(p, s);
+        }
+    }
     s.push('\n');
 }
 
@@ -175,12 +188,13 @@ mod tests {
                 step: 7,
                 reason: SetFailureReason::Bounds,
             }),
+            e_peak_p95: None,
         };
         let mut s = String::new();
         let columns = Columns {
             values: std::array::from_fn(|_| Vec::new()),
         };
-        stage_row(&columns, &e, &mut s);
+        stage_row(&columns, &e, false, &mut s);
         assert_eq!(
             s,
             "-45,2,36,-20,36,-0.09,13,unsatisfied,7,bounds,-0.200000000,0.100000000,0.000000000\n"

@@ -65,6 +65,8 @@ pub struct SetSummary {
     pub e_max_eq21: f64,
     pub e_peak: f64,
     pub e_final: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub e_peak_p95: Option<f64>,
 }
 
 impl SetSummary {
@@ -81,6 +83,7 @@ impl SetSummary {
             e_max_eq21: e.errors.e_max_eq21,
             e_peak: e.errors.e_peak,
             e_final: e.errors.e_final,
+            e_peak_p95: e.e_peak_p95,
         }
     }
 }
@@ -164,7 +167,7 @@ pub struct RefinementSummary {
 
 impl RefinementSummary {
     pub fn of(r: &Refinement) -> Self {
-        let grid = r.metric.of(&r.grid_best.errors).abs();
+        let grid = r.metric.of(&r.grid_best).abs();
         RefinementSummary {
             metric: r.metric.name(),
             steps: r.steps,

@@ -8,11 +8,16 @@ pub(crate) mod plot;
 
 use crate::search::Evaluated;
 
-/// A set's two error figures as one line of text ("e_peak +0.113497 mm, e_max_eq21 …"), for
-/// the comments of the spec files and the command's summary.
+/// A set's error figures as one line of text ("e_peak +0.113497 mm, e_max_eq21 …", then
+/// "e_peak_p95 …" when its stage computed it), for the comments of the spec files and the
+/// command's summary.
 pub fn figures(e: &Evaluated) -> String {
-    format!(
+    let mut s = format!(
         "e_peak {:+.6} mm, e_max_eq21 {:+.6} mm",
         e.errors.e_peak, e.errors.e_max_eq21
-    )
+    );
+    if let Some(p) = e.e_peak_p95 {
+        s += &format!(", e_peak_p95 {p:.6} mm (as built, design tolerances)");
+    }
+    s
 }

@@ -53,7 +53,7 @@ pub fn stage_error_against(
 ) -> String {
     let dot = |i: usize| {
         let e = &stage.sets[i];
-        (e.set.get(param), metric.of(&e.errors).abs())
+        (e.set.get(param), metric.of(e).abs())
     };
     let satisfied: Vec<(f64, f64)> = (0..stage.sets.len())
         .filter(|&i| stage.sets[i].satisfied())
