@@ -254,6 +254,37 @@ pub struct PartParams {
     /// Export the outline rounded to the cable's minimum bend radius (the path a real cable
     /// follows) instead of the solver's sharp-cornered one.
     pub round_corners: bool,
+    /// How the STL solid is placed and its groove shaped for 3D printing (`part.print`).
+    pub print: PrintParams,
+}
+
+/// Placement of the STL solid.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Orientation {
+    /// Turned over for printing: the wide flange's outer face on the bed (z = 0), the hub up,
+    /// the bounding box centred on x = y = 0.
+    Print,
+    /// The body frame: hub at z = 0, the axis through O.
+    Design,
+}
+
+/// `part.print`: the STL's placement and its groove flanks.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct PrintParams {
+    /// Placement of the solid.
+    pub orientation: Orientation,
+    /// Angle of the groove's flanks from the axis (radians); π/2 = flat flanges, no flank.
+    pub groove_flank: f64,
+}
+
+impl Default for PrintParams {
+    fn default() -> Self {
+        PrintParams {
+            orientation: Orientation::Print,
+            groove_flank: std::f64::consts::FRAC_PI_4,
+        }
+    }
 }
 
 impl Default for PartParams {
@@ -276,6 +307,7 @@ impl Default for PartParams {
             chord_tolerance: 0.005,
             kerf: 0.0,
             round_corners: false,
+            print: PrintParams::default(),
         }
     }
 }

@@ -22,7 +22,9 @@ pub(crate) mod contour;
 pub(crate) mod gt2;
 pub(crate) mod mesh;
 pub(crate) mod offset;
+pub mod overhang;
 pub(crate) mod plates;
+pub mod print;
 mod screw;
 mod solid;
 pub(crate) mod triangulate;
@@ -33,6 +35,7 @@ pub use contour::{Contour, Segment, Vertex};
 pub use gt2::Gt2;
 pub use mesh::Mesh;
 pub use plates::{Cut, Engrave, Plate, Plates, plates};
+pub use print::{PrintSummary, Stack};
 pub use solid::solid;
 
 use crate::design::PartParams;

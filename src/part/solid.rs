@@ -1,15 +1,17 @@
 //! The 3D solid of a part as one watertight triangle mesh.
 //!
-//! Takes a `Part`; gives one closed, consistently oriented (outward normals) `Mesh` in mm. Every
-//! layer of the stack is its 2D outside contour extruded (flattened to the chord tolerance);
-//! neighbouring layers are joined by annular caps at their common z; the bore is one tube from
-//! z = 0 to the top; the bottom and top caps are rings between the outermost contour and the
-//! bore. A set-screw hole, when asked for, is a polygonal prism (inscribed, chord tolerance)
+//! Takes a `Part`; gives one closed, consistently oriented (outward normals) `Mesh` in mm,
+//! placed as `part.params.print` asks (`print::Stack`). Every layer of the stack is its 2D
+//! outside contour extruded (flattened to the chord tolerance); neighbouring layers are joined
+//! by annular caps where they meet at one z, and by a groove flank (the hull zip of the two
+//! contours) where a gap lies between them; the bore is one tube from z = 0 to the top; the
+//! bottom and top caps are rings between the outermost contour and the bore. A set-screw hole, when asked for, is a polygonal prism (inscribed, chord tolerance)
 //! along a radial axis through the hub wall: the hub's and the bore's walls get a window cut in
 //! them and the prism's faces join the two (`screw`). Vertices are shared by index, so the
 //! mesh is watertight by construction; the tests check it with parry3d's half-edge topology.
 
 use super::mesh::{Column, Gap, Mesh};
+use super::print::Stack;
 use super::screw::Window;
 use super::triangulate;
 use super::{Contour, Part, PartError};
@@ -32,7 +34,7 @@ fn columns(bottom: &[u32], top: &[u32]) -> Vec<Column> {
 }
 
 /// A ring: the flattened contour, with long steps split so that caps can be zipped.
-fn ring_points(contour: &Contour, tolerance: f64) -> Vec<Point2> {
+pub(super) fn ring_points(contour: &Contour, tolerance: f64) -> Vec<Point2> {
     let flat = contour.flatten(tolerance);
     let n = flat.len();
     let mut out = Vec::with_capacity(n);
@@ -48,8 +50,9 @@ fn ring_points(contour: &Contour, tolerance: f64) -> Vec<Point2> {
 /// The watertight solid of `part`.
 pub fn solid(part: &Part) -> Result<Mesh, PartError> {
     let tol = part.params.chord_tolerance;
-    let layers = part.layers();
-    let height = part.height();
+    let stack = Stack::of(part)?;
+    let layers = stack.layers;
+    let height = layers[3].top;
     let mut hub = ring_points(&part.hub_contour, tol);
     let mut bore = ring_points(&part.bore.contour(), tol);
     let mut window = part
@@ -78,8 +81,9 @@ pub fn solid(part: &Part) -> Result<Mesh, PartError> {
         "bottom",
     )?;
 
-    // The layers above the hub, each joined to the one below by an annular step.
-    let mut below = (hub, hub_top);
+    // The layers above the hub, each joined to the one below by an annular step, or by a
+    // flank where the stack leaves a gap between them.
+    let mut below = (hub, hub_top, layers[0].top);
     for layer in &layers[1..] {
         let points = ring_points(part.contour(layer.kind), tol);
         let bottom = mesh.ring(&points, layer.bottom);
@@ -87,12 +91,17 @@ pub fn solid(part: &Part) -> Result<Mesh, PartError> {
         wall(&mut mesh, &columns(&bottom, &top), false);
         let lower = (&below.0[..], &below.1[..]);
         let upper = (&points[..], &bottom[..]);
-        if signed_area(&points) > signed_area(&below.0) {
-            cap(&mut mesh, upper, lower, true, "step between layers")?;
+        let (zip, what): (Zip, _) = if layer.bottom == below.2 {
+            (triangulate::annulus, "step between layers")
         } else {
-            cap(&mut mesh, lower, upper, false, "step between layers")?;
+            (triangulate::hull_zip, "groove flank")
+        };
+        if signed_area(&points) > signed_area(&below.0) {
+            join(&mut mesh, upper, lower, true, (zip, what))?;
+        } else {
+            join(&mut mesh, lower, upper, false, (zip, what))?;
         }
-        below = (points, top);
+        below = (points, top, layer.top);
     }
     cap(
         &mut mesh,
@@ -104,8 +113,14 @@ pub fn solid(part: &Part) -> Result<Mesh, PartError> {
     if let Some(w) = &window {
         w.faces(&mut mesh)?;
     }
+    for v in &mut mesh.vertices {
+        *v = stack.placement.apply(*v);
+    }
     Ok(mesh)
 }
+
+/// A triangulation of the region between two nested rings.
+type Zip = fn(&[Point2], &[Point2]) -> Option<Vec<[usize; 3]>>;
 
 /// The annulus between `outer` and `inner` (points and their vertex ids), facing −z when
 /// `down`.
@@ -116,7 +131,19 @@ fn cap(
     down: bool,
     what: &'static str,
 ) -> Result<(), PartError> {
-    let tris = triangulate::annulus(outer.0, inner.0).ok_or(PartError::Triangulation { what })?;
+    join(mesh, outer, inner, down, (triangulate::annulus, what))
+}
+
+/// The surface `zip` makes between `outer` and `inner` (points and their vertex ids, at one
+/// height or two), its normals turned down when `down`; `what` names it if that fails.
+fn join(
+    mesh: &mut Mesh,
+    outer: (&[Point2], &[u32]),
+    inner: (&[Point2], &[u32]),
+    down: bool,
+    (zip, what): (Zip, &'static str),
+) -> Result<(), PartError> {
+    let tris = zip(outer.0, inner.0).ok_or(PartError::Triangulation { what })?;
     let n = outer.0.len();
     let id = |k: usize| if k < n { outer.1[k] } else { inner.1[k - n] };
     for t in tris {

@@ -1,5 +1,7 @@
 //! Triangulating plane regions: simple polygons (ear clipping) and annuli between two nested
-//! polygons (a zip by polar angle, falling back to ear clipping through a bridge).
+//! polygons (a zip by polar angle, falling back to ear clipping through a bridge; or, for two
+//! convex polygons, a zip by edge direction whose triangles lifted to two heights are the side
+//! of the convex hull).
 //!
 //! Takes counter-clockwise polygons (mm); gives counter-clockwise triangles as index triples.
 //! Every triangulation returned has only strictly positive triangles, which together with its
@@ -57,6 +59,65 @@ pub fn strip(bottom: &[Point2], top: &[Point2]) -> Option<Vec<[usize; 3]>> {
 /// strictly inside `outer`). Indices 0..n are `outer`, n..n+m are `inner`.
 pub fn annulus(outer: &[Point2], inner: &[Point2]) -> Option<Vec<[usize; 3]>> {
     zip_by_angle(outer, inner).or_else(|| bridged(outer, inner))
+}
+
+/// Largest clockwise turn (radians) still taken for a straight continuation: rounding of points
+/// split along one segment.
+const STRAIGHT_TURN: f64 = 1e-9;
+
+/// Triangles between two convex polygons, `inner` strictly inside `outer`, zipped by edge
+/// direction: an edge of one polygon is joined to the vertex of the other that is extreme in
+/// the edge's outward normal direction. Lifting the polygons to two heights makes these
+/// triangles the side of the convex hull of both (the two contours joined by corresponding
+/// points along the outward normal). Indices 0..n are `outer`, n..n+m are `inner`. `None`
+/// unless both polygons are convex (up to `STRAIGHT_TURN`) and wind once.
+pub fn hull_zip(outer: &[Point2], inner: &[Point2]) -> Option<Vec<[usize; 3]>> {
+    let (n, m) = (outer.len(), inner.len());
+    if n < 3 || m < 3 {
+        return None;
+    }
+    let edge = |p: &[Point2], k: usize| p[(k + 1) % p.len()] - p[k];
+    let a0 = angle_of(edge(outer, 0));
+    let after = |k: usize| (angle_of(edge(inner, k)) - a0).rem_euclid(std::f64::consts::TAU);
+    let j0 = (0..m).min_by(|&i, &j| after(i).total_cmp(&after(j)))?;
+    let rotated: Vec<Point2> = (0..m).map(|k| inner[(j0 + k) % m]).collect();
+    let a = edge_directions(outer, a0)?;
+    let b = edge_directions(&rotated, a0 + after(j0))?;
+    let inner_index = |k: usize| n + (j0 + k) % m;
+    let mut triangles = Vec::with_capacity(n + m);
+    let (mut i, mut j) = (0, 0);
+    while i < n || j < m {
+        if j == m || (i < n && a[i] <= b[j]) {
+            triangles.push([i, (i + 1) % n, inner_index(j)]);
+            i += 1;
+        } else {
+            triangles.push([i % n, inner_index(j + 1), inner_index(j)]);
+            j += 1;
+        }
+    }
+    let at = |k: usize| if k < n { outer[k] } else { inner[k - n] };
+    triangles
+        .iter()
+        .all(|t| strictly_ccw(at(t[0]), at(t[1]), at(t[2])))
+        .then_some(triangles)
+}
+
+/// Cumulative directions of a polygon's edges, edge 0 at `first` (an angle close to its own);
+/// n + 1 values, the last one turn after the first. `None` unless no step turns clockwise by
+/// more than `STRAIGHT_TURN` and the polygon winds once.
+fn edge_directions(points: &[Point2], first: f64) -> Option<Vec<f64>> {
+    let n = points.len();
+    let edge = |k: usize| points[(k + 1) % n] - points[k % n];
+    let mut dirs = Vec::with_capacity(n + 1);
+    dirs.push(first);
+    for k in 1..=n {
+        let step = signed_angle(edge(k - 1), edge(k));
+        if step.is_nan() || step < -STRAIGHT_TURN {
+            return None;
+        }
+        dirs.push(dirs[k - 1] + step.max(0.0));
+    }
+    ((dirs[n] - first - std::f64::consts::TAU).abs() < 1e-6).then_some(dirs)
 }
 
 /// Cumulative polar angles of a polygon about O, starting at `first` (an angle close to the
@@ -229,8 +290,8 @@ fn is_ear(points: &[Point2], next: &[usize], a: usize, b: usize, c: usize) -> bo
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geom::signed_area;
     use crate::geom::tests::assert_near;
+    use crate::geom::{Vec2, signed_area};
 
     fn circle(r: f64, n: usize, phase: f64) -> Vec<Point2> {
         (0..n)
@@ -293,6 +354,56 @@ mod tests {
             signed_area(&outer) - signed_area(&inner),
             1e-9
         );
+    }
+
+    #[test]
+    fn hull_zip_joins_each_edge_to_the_extreme_vertex() {
+        // A square around a triangle: every square edge meets the triangle vertex farthest
+        // along its outward normal, every triangle edge the square corner farthest along its.
+        let outer: Vec<Point2> = [(-10.0, -10.0), (10.0, -10.0), (10.0, 10.0), (-10.0, 10.0)]
+            .iter()
+            .map(|&(x, y)| Point2::new(x, y))
+            .collect();
+        let inner = circle(2.0, 3, 0.3);
+        let tris = hull_zip(&outer, &inner).expect("zip");
+        assert_eq!(tris.len(), 7);
+        let at = |k: usize| if k < 4 { outer[k] } else { inner[k - 4] };
+        assert_near!(
+            area_of(&tris, at),
+            signed_area(&outer) - signed_area(&inner),
+            1e-9
+        );
+        for t in &tris {
+            let (two, one): (Vec<usize>, Vec<usize>) = if t.iter().filter(|&&k| k < 4).count() == 2
+            {
+                t.iter().partition(|&&k| k < 4)
+            } else {
+                t.iter().partition(|&&k| k >= 4)
+            };
+            // The two on one polygon, in its (counter-clockwise) order.
+            let (base, len) = if two[0] < 4 { (0, 4) } else { (4, 3) };
+            let (first, second) = if (two[0] - base + 1) % len == two[1] - base {
+                (two[0], two[1])
+            } else {
+                (two[1], two[0])
+            };
+            let (p, q) = (at(first), at(second));
+            let normal = Vec2::new(q.y - p.y, p.x - q.x);
+            let others: Vec<Point2> = if one[0] < 4 {
+                outer.clone()
+            } else {
+                inner.clone()
+            };
+            let best = others
+                .iter()
+                .map(|o| o.coords.dot(&normal))
+                .fold(f64::MIN, f64::max);
+            assert_near!(at(one[0]).coords.dot(&normal), best, 1e-9);
+        }
+        // A reflex vertex is refused.
+        let mut dented = outer.clone();
+        dented.insert(1, Point2::new(0.0, -5.0));
+        assert!(hull_zip(&dented, &inner).is_none());
     }
 
     #[test]

@@ -7,8 +7,8 @@
 
 use super::checker::{Allowed, Checker, Rule};
 use super::gt2;
-use super::raw::{Num, RawPart};
-use crate::design::PartParams;
+use super::raw::{Num, RawPart, RawPrint};
+use crate::design::{PartParams, PrintParams};
 use serde_saphyr::Spanned;
 
 /// Smallest wall left between the bore and the hub's tooth root (mm).
@@ -155,7 +155,28 @@ pub(super) fn part_params(raw: Option<&RawPart>, c: &mut Checker) -> PartParams 
     if let Some(t) = hub.and_then(|x| x.teeth.as_ref()) {
         p.hub_teeth = c.integer_in("part.hub.teeth", t, HUB_TEETH, "a GT2 tooth count") as u32;
     }
+    if let Some(print) = &raw.print {
+        p.print = print_params(print, c);
+    }
     check_consistency(raw, &p, c);
+    p
+}
+
+/// `part.print`, with defaults for what is not given. The flank angle is from the axis: 90° is
+/// a flat flange (no flank); below 15° the flank grows taller than about 4 × its radial depth.
+fn print_params(raw: &RawPrint, c: &mut Checker) -> PrintParams {
+    let mut p = PrintParams::default();
+    if let Some(v) = &raw.orientation {
+        p.orientation = v.value;
+    }
+    if let Some(v) = &raw.groove_flank_deg {
+        let rule = Rule {
+            noun: "an angle from the axis",
+            allowed: Between(15.0, 90.0),
+            unit: "degrees",
+        };
+        p.groove_flank = c.num("part.print.groove_flank_deg", v, rule).to_radians();
+    }
     p
 }
 

@@ -188,6 +188,18 @@ pub struct RawPart {
     pub export: Option<RawExport>,
     #[serde(default)]
     pub round_corners: Option<Spanned<RawBool>>,
+    #[serde(default)]
+    pub print: Option<RawPrint>,
+}
+
+/// `part.print`: the STL's placement and groove flanks.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPrint {
+    #[serde(default)]
+    pub orientation: Option<Spanned<crate::design::Orientation>>,
+    #[serde(default)]
+    pub groove_flank_deg: Option<Num>,
 }
 
 #[derive(Debug, Deserialize)]
