@@ -3,7 +3,8 @@
 # (folders are searched for *.stl, *.dxf and *.svg). Exits 1 when any check fails, 2 when a
 # validator is missing (scripts/install-validators.sh installs them).
 #   STL: admesh (its report parsed: it always exits 0), prusa-slicer --info (manifold = yes, no
-#        open or reversed edges), a prusa-slicer slice to G-code, trimesh/numpy-stl (check_stl.py).
+#        open or reversed edges), a prusa-slicer slice to G-code with support material off
+#        (--no-support-material, checked in the G-code's settings), trimesh/numpy-stl (check_stl.py).
 #   DXF: strict ezdxf read + audit with no errors and no fixes, R2000+, $INSUNITS = 4, closed
 #        cut contours that neither touch nor repeat (check_dxf.py); `ezdxf draw` to FILE.png.
 #   SVG: xmllint, rsvg-convert to FILE.png at 254 dpi (10 px per mm).
@@ -53,8 +54,9 @@ check_stl() {
   ! grep -qE '^(open_edges|facets_reversed|backwards_edges|degenerate_facets)' <<<"$out" || fail "prusa-slicer: repairs needed"
 
   local gcode="$work/$(basename "${f%.stl}").gcode"
-  if prusa-slicer --loglevel 1 --export-gcode -o "$gcode" "$f" >"$work/slice.log" 2>&1 && [[ -s $gcode ]]; then
-    echo "  prusa-slicer slice: $(grep -c '^;LAYER_CHANGE' "$gcode") layers, $(grep -c '^G1' "$gcode") G1 moves"
+  if prusa-slicer --loglevel 1 --no-support-material --export-gcode -o "$gcode" "$f" >"$work/slice.log" 2>&1 && [[ -s $gcode ]]; then
+    grep -q '^; support_material = 0' "$gcode" || fail "prusa-slicer: the slice has support material on"
+    echo "  prusa-slicer slice (supports off): $(grep -c '^;LAYER_CHANGE' "$gcode") layers, $(grep -c '^G1' "$gcode") G1 moves, $(grep -c '^;TYPE:Overhang perimeter' "$gcode") overhang-perimeter runs"
   else
     fail "prusa-slicer: slicing failed ($(tail -1 "$work/slice.log"))"
   fi

@@ -214,12 +214,17 @@ pub fn render_report(a: &Analysis) -> std::io::Result<Vec<u8>> {
 fn report_with(a: &Analysis, budget: Option<&Budget>) -> std::io::Result<Vec<u8>> {
     let mut bytes = Vec::new();
     let outline = a.outline.polyline(a.spec.part.chord_tolerance).vertices;
+    let print = a
+        .built
+        .as_ref()
+        .and_then(|b| part::print::summary(&b.part, &b.mesh).ok());
     let sections = export::report::ReportSections {
         outline: Some(&outline),
         validation: Some(&a.validation),
         methods: Some(&a.methods),
         wraps: a.validation.rotation.wraps.as_ref(),
         tolerance: budget,
+        print: print.as_ref(),
     };
     export::report::write(
         &a.spec,

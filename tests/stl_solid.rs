@@ -1,12 +1,24 @@
 //! The STL solid: watertight and oriented (parry3d half-edges, stl_io), with the volume of the
-//! stacked layers, for the paper's optimum and for variants of the part parameters.
+//! stacked layers and groove flanks, for the paper's optimum and for variants of the part
+//! parameters, printed (turned over, V-flanks) and as designed (flat flanges).
 
 mod common;
 mod part_support;
 use common::assert_near;
 use part_support::*;
-use pulleygen::design::PartParams;
+use pulleygen::design::{Orientation, PartParams, PrintParams};
 use pulleygen::part::{self, Part};
+
+/// `params` as designed: body frame, flat flanges (the stack of `Part::layers`).
+fn flat(params: PartParams) -> PartParams {
+    PartParams {
+        print: PrintParams {
+            orientation: Orientation::Design,
+            groove_flank: std::f64::consts::FRAC_PI_2,
+        },
+        ..params
+    }
+}
 
 /// Checks one part's solid end to end and returns (vertices, triangles).
 fn check_solid(part: &Part, euler: i64) -> (usize, usize) {
@@ -39,7 +51,8 @@ fn check_solid(part: &Part, euler: i64) -> (usize, usize) {
 
 #[test]
 fn paper_optimum_solid_is_watertight_with_the_layer_volume() {
-    let part = paper_part(450, &PartParams::default());
+    let part = paper_part(450, &flat(PartParams::default()));
+    assert_eq!(part::Stack::of(&part).expect("stack").flank, 0.0);
     // Genus 2 (bore and set-screw hole): χ = −2.
     let (v, f) = check_solid(&part, -2);
     assert!(v > 1000 && f > 2000, "{v} vertices, {f} triangles");
@@ -50,6 +63,76 @@ fn paper_optimum_solid_is_watertight_with_the_layer_volume() {
     let max_x = flange.iter().map(|p| p.x).fold(f64::MIN, f64::max);
     let min_y = flange.iter().map(|p| p.y).fold(f64::MAX, f64::min);
     assert_eq!((hi.x, lo.y), (max_x, min_y));
+}
+
+#[test]
+fn printed_solid_stands_on_its_flange_centred_with_flanks() {
+    let part = paper_part(450, &PartParams::default());
+    let (v, f) = check_solid(&part, -2);
+    assert!(v > 1000 && f > 2000, "{v} vertices, {f} triangles");
+    let mesh = part::solid(&part).expect("solid");
+    let (lo, hi) = mesh.bounds().expect("bounds");
+    // The flank rises at least the groove's radial depth (45°): cable radius + flange height.
+    let a = part::Stack::of(&part).expect("stack").flank;
+    assert!(a >= 3.5, "flank {a}");
+    assert_eq!(lo.z, 0.0);
+    assert_near!(hi.z, 12.5 + 2.0 * a, 1e-12);
+    // Turned over about x and centred: the flange's extent, mirrored in y, about x = y = 0.
+    let flange = part.flange.flatten(part.params.chord_tolerance);
+    let extent = |f: fn(&pulleygen::geom::Point2) -> f64| {
+        let v: Vec<f64> = flange.iter().map(f).collect();
+        let (a, b) = (
+            v.iter().cloned().fold(f64::MAX, f64::min),
+            v.iter().cloned().fold(f64::MIN, f64::max),
+        );
+        b - a
+    };
+    assert_near!(hi.x, 0.5 * extent(|p| p.x), 1e-9);
+    assert_near!(lo.x, -0.5 * extent(|p| p.x), 1e-9);
+    assert_near!(hi.y, 0.5 * extent(|p| p.y), 1e-9);
+    assert_near!(lo.y, -0.5 * extent(|p| p.y), 1e-9);
+    // The hub points up: the vertices at the top all lie within the hub's radius of the axis.
+    let axis = part::print::summary(&part, &mesh).expect("summary").axis_at;
+    let hub_r = 0.5 * part.hub.outside_diameter();
+    for p in mesh.vertices.iter().filter(|p| p.z == hi.z) {
+        assert!(((p.x - axis[0]).hypot(p.y - axis[1])) <= hub_r + 1e-9);
+    }
+}
+
+#[test]
+fn flank_angle_sets_the_flank_height() {
+    // 30° from the axis: the flank rises at least depth / tan 30°.
+    let params = PartParams {
+        print: PrintParams {
+            groove_flank: 30f64.to_radians(),
+            ..PrintParams::default()
+        },
+        ..PartParams::default()
+    };
+    let part = paper_part(90, &params);
+    check_solid(&part, -2);
+    let a = part::Stack::of(&part).expect("stack").flank;
+    assert!(a >= 3.5 / 30f64.to_radians().tan(), "flank {a}");
+    // Designed placement with flanks: the hub at z = 0 and the axis at O.
+    let designed = PartParams {
+        print: PrintParams {
+            orientation: Orientation::Design,
+            ..PrintParams::default()
+        },
+        ..PartParams::default()
+    };
+    let part = paper_part(90, &designed);
+    check_solid(&part, -2);
+    let mesh = part::solid(&part).expect("solid");
+    let summary = part::print::summary(&part, &mesh).expect("summary");
+    assert_eq!(summary.axis_at, [0.0, 0.0]);
+    // Upside down, the flank under the top flange faces down at 45°: it is not counted, but the
+    // flange/hub step (z = hub width) faces down flat and is.
+    assert!(
+        summary.down_facing.rest > 100.0,
+        "{:?}",
+        summary.down_facing
+    );
 }
 
 #[test]
@@ -102,6 +185,7 @@ fn variants_of_bore_screw_and_hub() {
     ];
     for (params, euler) in cases {
         check_solid(&paper_part(90, &params), euler);
+        check_solid(&paper_part(90, &flat(params)), euler);
     }
 }
 

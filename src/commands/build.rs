@@ -22,6 +22,26 @@ pub fn run(
     std::fs::create_dir_all(&dir)
         .with_context(|| format!("cannot create the output folder {}", dir.display()))?;
     eprint!("{}", super::check::summary(&analysis));
+    if let Some(b) = &analysis.built {
+        let s = pulleygen::part::print::summary(&b.part, &b.mesh)?;
+        let d = &s.down_facing;
+        let bridge = match d.set_screw_bridge_bound {
+            Some(bound) => format!(
+                "set-screw bridge {:.3} mm² (bound {bound:.3} mm²)",
+                d.set_screw_bridge
+            ),
+            None => "no set-screw hole".to_string(),
+        };
+        let placed = match s.orientation {
+            pulleygen::design::Orientation::Print => "placed for printing",
+            pulleygen::design::Orientation::Design => "in the body frame",
+        };
+        eprintln!(
+            "STL {placed}: down-facing area steeper than {}° above z = {} mm: {:.3} mm² to \
+             support, {bridge}",
+            d.overhang_deg, d.first_layer, d.rest
+        );
+    }
     for f in &files {
         let file = dir.join(&f.file_name);
         export::write_atomic(&file, &f.bytes)

@@ -105,6 +105,14 @@ struct ReportOut<'a, V: Serialize> {
     /// The error as built: first-order terms, Monte Carlo, backlash, trim.
     #[serde(skip_serializing_if = "Option::is_none")]
     tolerance: Option<&'a crate::tolerance::Budget>,
+    /// The built part: the printed solid's placement and steep down-facing area.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    part: Option<PartOut<'a>>,
+}
+
+#[derive(Serialize)]
+struct PartOut<'a> {
+    print: &'a crate::part::PrintSummary,
 }
 
 /// One pin as built: a point the cable passes through, or a round guide it wraps.
@@ -188,6 +196,8 @@ pub struct ReportSections<'a, V> {
     pub wraps: Option<&'a crate::validate::Wraps>,
     /// The tolerance budget of the built part.
     pub tolerance: Option<&'a crate::tolerance::Budget>,
+    /// The printed solid's summary.
+    pub print: Option<&'a crate::part::PrintSummary>,
 }
 
 impl<V> Default for ReportSections<'_, V> {
@@ -198,6 +208,7 @@ impl<V> Default for ReportSections<'_, V> {
             methods: None,
             wraps: None,
             tolerance: None,
+            print: None,
         }
     }
 }
@@ -263,6 +274,7 @@ pub fn write<V: Serialize>(
             PinOut::of("e", &d.e, d.guides.e),
         ],
         tolerance: sections.tolerance,
+        part: sections.print.map(|print| PartOut { print }),
         wraps: sections.wraps.map(|wraps| {
             let (start, end) = wraps.capstan(spec.part.cable_friction);
             WrapsOut {

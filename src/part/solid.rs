@@ -231,6 +231,10 @@ mod tests {
     fn plain_solid_is_closed_with_the_layer_volume() {
         let params = PartParams {
             set_screw_diameter: None,
+            print: crate::design::PrintParams {
+                orientation: crate::design::Orientation::Design,
+                groove_flank: std::f64::consts::FRAC_PI_2,
+            },
             ..PartParams::default()
         };
         let part = crate::part::tests::paper_part(90, &params);
@@ -251,6 +255,10 @@ mod tests {
         let part = crate::part::tests::paper_part(90, &PartParams::default());
         let mesh = solid(&part).expect("mesh");
         assert_closed_and_oriented(&mesh);
+        // The printed stack: two flanks of the same height between the flanges and the core.
+        let l = Stack::of(&part).expect("stack").layers;
+        assert_near!(l[2].bottom - l[1].top, l[3].bottom - l[2].top, 1e-12);
+        assert!(l[2].bottom - l[1].top > 0.0);
         // Euler characteristic of a solid with two through holes (bore, screw): V − E + F = −2.
         let v = mesh.vertices.len() as i64;
         let f = mesh.triangles.len() as i64;

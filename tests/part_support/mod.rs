@@ -39,8 +39,29 @@ pub fn shoelace(points: &[Point2]) -> f64 {
         .sum()
 }
 
+/// Mixed area V(K, L) = ½ Σ over the edges e of L of h_K(u_e)·|e| (h_K the support function
+/// of K, u_e the outward unit normal of e) of two convex counter-clockwise polygons: the area of
+/// (1 − t)·K + t·L is (1 − t)²·A(K) + 2t(1 − t)·V + t²·A(L).
+pub fn mixed_area(k: &[Point2], l: &[Point2]) -> f64 {
+    let m = l.len();
+    (0..m)
+        .map(|i| {
+            let e = l[(i + 1) % m] - l[i];
+            let normal = Vec2::new(e.y, -e.x); // |normal| = |e|
+            let support = k
+                .iter()
+                .map(|p| p.coords.dot(&normal))
+                .fold(f64::MIN, f64::max);
+            0.5 * support
+        })
+        .sum()
+}
+
 /// Volume of the stack from its layer areas (shoelace on the flattened contours) times their
-/// thickness, minus the set-screw hole integrated across its cross-section.
+/// thickness, plus the two groove flanks of height a (`part::Stack`) — each the hull of the
+/// flange and groove-bottom contours, whose sections have the area of the mixed-area
+/// quadratic, so a·(A_flange + V + A_core)/3 minus the bore —, minus the set-screw hole
+/// integrated across its cross-section.
 pub fn independent_volume(part: &Part) -> f64 {
     let tol = part.params.chord_tolerance;
     let bore = part.bore.contour().flatten(tol);
@@ -50,6 +71,10 @@ pub fn independent_volume(part: &Part) -> f64 {
         .iter()
         .map(|l| (shoelace(&part.contour(l.kind).flatten(tol)) - bore_area) * (l.top - l.bottom))
         .sum();
+    let a = part::Stack::of(part).expect("stack").flank;
+    let (flange, core) = (part.flange.flatten(tol), part.core.flatten(tol));
+    let hull = (shoelace(&flange) + mixed_area(&flange, &core) + shoelace(&core)) / 3.0;
+    let layers = layers + 2.0 * a * (hull - bore_area);
     let Some(screw) = part.set_screw else {
         return layers;
     };
