@@ -9,7 +9,8 @@
 //! for laser cutting. No I/O here; the exporters in `export` serialise the results.
 //!
 //! Axial stack (z, mm, from 0): hub (hub width) | flange (flange thickness) | core (groove
-//! width) | flange (flange thickness). The bore runs through everything; the set-screw hole is
+//! width) | flange (flange thickness); the plates are this stack. The solid adds a V-flank
+//! between the core and each flange and is placed for printing (`print`). The bore runs through everything; the set-screw hole is
 //! radial through the hub wall at mid-height. The set screw, the D-flat it bears on and the
 //! middle of one hub land all face −y (towards D), away from the cable's working arcs.
 //!
