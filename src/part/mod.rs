@@ -9,7 +9,8 @@
 //! for laser cutting. No I/O here; the exporters in `export` serialise the results.
 //!
 //! Axial stack (z, mm, from 0): hub (hub width) | flange (flange thickness) | core (groove
-//! width) | flange (flange thickness). The bore runs through everything; the set-screw hole is
+//! width) | flange (flange thickness); the plates are this stack. The solid adds a V-flank
+//! between the core and each flange and is placed for printing (`print`). The bore runs through everything; the set-screw hole is
 //! radial through the hub wall at mid-height. The set screw, the D-flat it bears on and the
 //! middle of one hub land all face −y (towards D), away from the cable's working arcs.
 //!
@@ -22,7 +23,9 @@ pub(crate) mod contour;
 pub(crate) mod gt2;
 pub(crate) mod mesh;
 pub(crate) mod offset;
+pub mod overhang;
 pub(crate) mod plates;
+pub mod print;
 mod screw;
 mod solid;
 pub(crate) mod triangulate;
@@ -33,6 +36,7 @@ pub use contour::{Contour, Segment, Vertex};
 pub use gt2::Gt2;
 pub use mesh::Mesh;
 pub use plates::{Cut, Engrave, Plate, Plates, plates};
+pub use print::{PrintSummary, Stack};
 pub use solid::solid;
 
 use crate::design::PartParams;
