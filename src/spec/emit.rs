@@ -16,7 +16,7 @@
 //! fails them.
 
 use super::Spec;
-use crate::design::{FirstConvexityPoint, Unsolvable};
+use crate::design::{FirstConvexityPoint, Orientation, Unsolvable};
 use crate::geom::format::norm_zero;
 use std::fmt::Write as _;
 
@@ -108,6 +108,15 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
         num(p.kerf)
     );
     let _ = writeln!(s, "  round_corners: {}", p.round_corners);
+    let _ = writeln!(
+        s,
+        "  print: {{orientation: {}, groove_flank_deg: {}}}",
+        match p.print.orientation {
+            Orientation::Print => "print",
+            Orientation::Design => "design",
+        },
+        num(p.print.groove_flank.to_degrees())
+    );
     let t = &spec.tolerances;
     let _ = writeln!(
         s,
@@ -226,6 +235,10 @@ mod tests {
                 kerf: 0.15,
                 round_corners: true,
                 cable_friction: 0.2,
+                print: crate::design::PrintParams {
+                    orientation: Orientation::Design,
+                    groove_flank: 30f64.to_radians(),
+                },
                 ..PartParams::default()
             },
             tolerances: Default::default(),
