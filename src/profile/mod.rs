@@ -9,6 +9,7 @@
 //! length error of that profile rather than a quantity the method drives to zero.
 
 pub(crate) mod arc_bc;
+pub(crate) mod closure;
 pub(crate) mod envelope;
 pub(crate) mod eq;
 pub mod outline;

@@ -2,11 +2,21 @@
 //! (docs/method.md#closing-the-outline).
 //!
 //! Takes a `Profile`; gives an `Outline`: counter-clockwise from C, Arc BC (C → B), Arc AB
-//! (B → A), Line DA (A → D) and Arc CD (D → C), where Arc CD is a true circular arc about O of
-//! radius l_OC from D = (0, −l_OC) to C. Arc BC and Arc AB stay the polylines of the solver's
-//! points; Arc CD stays an arc so that the DXF exporter can write it as a bulge. `Outline::polyline`
-//! gives the closed polygon *as exported* (the arc sampled to a chord tolerance), which is what the
-//! validator rotates and what the drawing shows. The cable never touches Line DA or Arc CD.
+//! (B → A), Line DA (A → D) and Arc CD (D → C). Arc BC and Arc AB stay the polylines of the
+//! solver's points. The closure (Line DA and Arc CD) is the part no cable may touch:
+//!
+//! - the paper's method always gets the default closure: Line DA straight from A to
+//!   D = (0, −l_OC), Arc CD the true circular arc about O of radius l_OC from D to C;
+//! - any other method gets the default closure too when it is convex and inside every cable line
+//!   of the range, and otherwise the cut closure of `profile::closure`: Line DA the straight
+//!   edges from A to D, the first point where the closure meets the circle about O of radius
+//!   l_OC, and Arc CD what follows, a true arc when it runs on that circle to C (else a polyline,
+//!   the arcs in it sampled to `ARC_SAMPLING`; and when no part of the circle survives, D is the
+//!   vertex before C and Arc CD the last straight edge).
+//!
+//! A true Arc CD stays an arc so that the DXF exporter can write it as a bulge.
+//! `Outline::polyline` gives the closed polygon *as exported* (the arc sampled to a chord
+//! tolerance), which is what the validator rotates and what the drawing shows.
 //!
 //! The four named stretches are `Section`s (the manufactured part is `part::Part`). Fields and
 //! methods that take a section say `part` (`Piece::part`, `Polyline::edge_parts`,
@@ -14,9 +24,15 @@
 //! kernel's `geom::Arc`.
 
 use super::Profile;
+use super::closure::{self, Closure, Outcome};
+use crate::design::Method;
 use crate::geom::{Arc, Point2, angle_of, wrap_tau};
 use serde::Serialize;
-use std::f64::consts::FRAC_PI_2;
+use std::f64::consts::{FRAC_PI_2, TAU};
+
+/// Chord tolerance (mm) of the arcs of a cut closure that ends off the circle about O, where
+/// Arc CD is a polyline.
+pub const ARC_SAMPLING: f64 = 0.001;
 
 /// The four sections of the outline, in counter-clockwise order from C.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
@@ -28,7 +44,8 @@ pub enum Section {
     ArcAb,
     /// The straight closure A → D.
     LineDa,
-    /// The circular closure D → C about O, radius l_OC.
+    /// The circular closure D → C about O, radius l_OC (the rest of a cut closure; see the
+    /// module docs).
     ArcCd,
 }
 
@@ -131,29 +148,48 @@ pub struct Corners {
     pub d: Point2,
 }
 
-/// Closes `profile` with the default closure: Line DA straight, Arc CD about O of radius l_OC.
+/// Closes `profile`: the default closure for the paper's method, or for another method when it
+/// is convex and clear of every cable line; otherwise the cut closure (see the module docs).
 ///
 /// For an unsatisfied profile Arc AB holds the points computed before the failure (A is the
 /// last of them, or B when there is none); the outline still closes and the validator reports it.
 pub fn close(profile: &Profile) -> Outline {
+    if profile.options.method != Method::Paper
+        && let Outcome::Cut(cut) = closure::outcome(profile)
+    {
+        return close_with(profile, &cut);
+    }
+    close_default(profile)
+}
+
+/// Arc BC and Arc AB of `profile` as pieces.
+fn cable_pieces(profile: &Profile) -> [Piece; 2] {
+    let mut arc_ab = Vec::with_capacity(profile.arc_ab.len() + 1);
+    arc_ab.push(profile.arc_bc.b());
+    arc_ab.extend_from_slice(&profile.arc_ab);
+    [
+        Piece {
+            part: Section::ArcBc,
+            shape: Shape::Polyline(profile.arc_bc.points.clone()),
+        },
+        Piece {
+            part: Section::ArcAb,
+            shape: Shape::Polyline(arc_ab),
+        },
+    ]
+}
+
+/// The default closure: Line DA straight, Arc CD about O of radius l_OC.
+fn close_default(profile: &Profile) -> Outline {
     let l_oc = profile.design.l_oc;
     let c = profile.arc_bc.c();
-    let b = profile.arc_bc.b();
     let d = Point2::new(0.0, -l_oc);
-    let mut arc_ab = Vec::with_capacity(profile.arc_ab.len() + 1);
-    arc_ab.push(b);
-    arc_ab.extend_from_slice(&profile.arc_ab);
-    let a = arc_ab[arc_ab.len() - 1];
+    let [arc_bc, arc_ab] = cable_pieces(profile);
+    let a = arc_ab.shape.end();
     Outline {
         pieces: [
-            Piece {
-                part: Section::ArcBc,
-                shape: Shape::Polyline(profile.arc_bc.points.clone()),
-            },
-            Piece {
-                part: Section::ArcAb,
-                shape: Shape::Polyline(arc_ab),
-            },
+            arc_bc,
+            arc_ab,
             Piece {
                 part: Section::LineDa,
                 shape: Shape::Line { start: a, end: d },
@@ -172,6 +208,70 @@ pub fn close(profile: &Profile) -> Outline {
             },
         ],
         rounded_to: None,
+    }
+}
+
+/// The outline with the cut closure `cut` (A … C).
+fn close_with(profile: &Profile, cut: &Closure) -> Outline {
+    let nodes = &cut.nodes;
+    let last = nodes.len() - 1;
+    // D: the start of the first arc edge, else the vertex before C.
+    let d = nodes[..last]
+        .iter()
+        .position(|n| n.arc)
+        .unwrap_or(last.saturating_sub(1));
+    let line: Vec<Point2> = nodes[..=d].iter().map(|n| n.at).collect();
+    let line_da = match line.as_slice() {
+        [start, end] => Shape::Line {
+            start: *start,
+            end: *end,
+        },
+        _ => Shape::Polyline(line),
+    };
+    let arc = |i: usize| circle_arc(nodes[i].at, nodes[i + 1].at, cut.radius);
+    let arc_cd = if d + 1 == last && nodes[d].arc {
+        Shape::Arc(arc(d))
+    } else {
+        let mut points = Vec::new();
+        for (i, node) in nodes.iter().enumerate().take(last).skip(d) {
+            if node.arc {
+                let sampled = arc(i).sample(ARC_SAMPLING);
+                points.extend_from_slice(&sampled[..sampled.len() - 1]);
+            } else {
+                points.push(node.at);
+            }
+        }
+        points.push(nodes[last].at);
+        Shape::Polyline(points)
+    };
+    let [arc_bc, arc_ab] = cable_pieces(profile);
+    Outline {
+        pieces: [
+            arc_bc,
+            arc_ab,
+            Piece {
+                part: Section::LineDa,
+                shape: line_da,
+            },
+            Piece {
+                part: Section::ArcCd,
+                shape: arc_cd,
+            },
+        ],
+        rounded_to: None,
+    }
+}
+
+/// The counter-clockwise arc about O of radius `radius` from `start` to `end`.
+fn circle_arc(start: Point2, end: Point2, radius: f64) -> Arc {
+    let start_angle = angle_of(start.coords);
+    Arc {
+        center: Point2::origin(),
+        radius,
+        start,
+        end,
+        start_angle,
+        sweep: (angle_of(end.coords) - start_angle).rem_euclid(TAU),
     }
 }
 

@@ -33,8 +33,10 @@
 //! in order from B towards A, so its length is not N. **A** is the point where the last design
 //! line (θ = Θ) meets the ray from O at polar angle π/2 + Θ (on −x for Θ = 90°, where the paper's
 //! A is), or the last vertex when that lies beyond the ray already; the F cable at θ = Θ runs
-//! along the last line into A. The closure (`outline::close`) joins A to D as for the paper;
-//! `Diagnostics::closure_convex` says whether that keeps the outline convex.
+//! along the last line into A. The closure (`outline::close`, `profile::closure`) joins A back to
+//! C: the paper's (Line DA to D = (0, −l_OC), Arc CD about O) when that is convex and clear of
+//! every cable line of the range, else that outline cut by the cable lines' half-planes and made
+//! convex; `Diagnostics::closure_convex` says whether one of the two could be had.
 //!
 //! **The error figures.** `steps[n].e_n` and `e_t` and the summary's `errors` are the *design
 //! law's* figures: the integral of r1 + p − p_E over each step (zero where free). They do not see
@@ -134,10 +136,12 @@ pub struct Diagnostics {
     pub min_curvature: Option<MinCurvature>,
     /// Design lines that bound Arc AB, of the N + 1.
     pub lines_used: usize,
-    /// Whether the default closure (Line DA to D = (0, −l_OC), then Arc CD) turns the outline the
-    /// right way at A and at D: D lies inside every line that bounds Arc AB and A is not below D.
-    /// When not, the validator reports a concave outline (the F cable at the end of the range
-    /// passes closer to O than D allows, or Arc AB runs below the pulley).
+    /// Whether the closure `outline::close` gives keeps the outline convex and every cable line
+    /// of the range clear of it: the default closure (Line DA to D = (0, −l_OC), then Arc CD) when
+    /// that is, else the default cut by the cable lines' half-planes (`profile::closure`). False
+    /// when neither can be had: A or C lies outside a cable line, or the turn at A or C is concave
+    /// whatever the closure (with dc > 0 Arc BC leaves C turning right from Arc CD); the default
+    /// closure is then kept and the validator reports it.
     pub closure_convex: bool,
 }
 
@@ -145,7 +149,8 @@ pub struct Diagnostics {
 pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
     let (mut profile, built) = build(design, options, StepRecording::Steps);
     if let Some(built) = built {
-        profile.envelope = Some(built.diagnostics(design, &profile.arc_ab));
+        let diagnostics = built.diagnostics(&profile);
+        profile.envelope = Some(diagnostics);
     }
     profile
 }
@@ -183,7 +188,7 @@ struct Built {
 }
 
 impl Built {
-    fn diagnostics(&self, design: &Design, arc_ab: &[Point2]) -> Diagnostics {
+    fn diagnostics(&self, profile: &Profile) -> Diagnostics {
         let (law, samples, bounded) = (&self.law, &self.samples, &self.bounded);
         Diagnostics {
             e1: samples.e1,
@@ -201,7 +206,7 @@ impl Built {
                 .iter()
                 .filter(|l| matches!(l.source, Source::Design(_)))
                 .count(),
-            closure_convex: closure_convex(bounded, arc_ab, design.l_oc),
+            closure_convex: super::closure::outcome(profile) != super::closure::Outcome::Failed,
         }
     }
 }
@@ -499,15 +504,6 @@ fn arc_ab(chain: &chain::LineChain, b: Point2, range: f64) -> Vec<Point2> {
         }
     }
     out
-}
-
-/// See `Diagnostics::closure_convex`.
-fn closure_convex(chain: &chain::LineChain, arc_ab: &[Point2], l_oc: f64) -> bool {
-    let d_inside = chain
-        .lines
-        .iter()
-        .all(|l| -l_oc * l.normal.sin() <= l.p + MERGE_DISTANCE);
-    d_inside && arc_ab.last().is_none_or(|a| a.y >= -l_oc)
 }
 
 /// Vertices that join lines other than two consecutive design lines.
