@@ -233,6 +233,43 @@ mod tests {
         assert!(screened > 200, "{screened} sets checked");
     }
 
+    /// The step check's outline is the full solve's, bit for bit (what the bound rests on),
+    /// with point pins and with the 2 mm guides of configs/posts-search.yaml.
+    #[test]
+    fn step_check_solves_the_same_outline() {
+        let guide = |sense, travel: f64| crate::guide::Guide {
+            diameter: 3.0,
+            wrap_radius: 2.0,
+            sense,
+            travel: travel.to_radians(),
+        };
+        let posts = crate::guide::Guides {
+            f: Some(guide(crate::guide::Sense::Ccw, 0.0)),
+            e: Some(guide(crate::guide::Sense::Cw, -90.0)),
+        };
+        let mut solved = 0;
+        for guides in [crate::guide::Guides::POINTS, posts] {
+            let base = &crate::design::Design {
+                guides,
+                ..crate::design::Design::paper_optimum()
+            };
+            for (k, set) in sets().iter().enumerate() {
+                let options = options(if k % 9 == 0 { 450 } else { 90 });
+                let design = set.design(base);
+                if stage::geometry_problem(&design).is_some() {
+                    continue;
+                }
+                let shape = profile::envelope::solve_shape(&design, &options);
+                let full = profile::envelope::solve_outline(&design, &options);
+                assert_eq!(shape.arc_bc, full.arc_bc);
+                assert_eq!(shape.arc_ab, full.arc_ab, "{set:?}");
+                assert_eq!(shape.summary.failure, full.summary.failure, "{set:?}");
+                solved += 1;
+            }
+        }
+        assert!(solved > 400, "{solved} sets solved");
+    }
+
     fn stage_spec(keep: Keep, satisfied_only: bool) -> StageSpec {
         StageSpec {
             name: "t".into(),

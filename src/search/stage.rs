@@ -13,7 +13,7 @@ use crate::validate::Limits;
 use rayon::prelude::*;
 
 /// Sets evaluated between two progress reports.
-pub(super) const CHUNK: usize = 256;
+pub(super) const CHUNK: usize = 32;
 
 /// Why a set is unsatisfied.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -33,29 +33,44 @@ pub enum Source {
 }
 
 impl DesignLine {
-    fn value(&self, x: Point2) -> f64 {
-        let (s, c) = self.normal.sin_cos();
-        c * x.x + s * x.y - self.p
-    }
-
-    /// Intersection with `other`; `None` when they are parallel.
-    pub fn meet(&self, other: &DesignLine) -> Option<Point2> {
-        let (s1, c1) = self.normal.sin_cos();
-        let (s2, c2) = other.normal.sin_cos();
-        let det = c1 * s2 - s1 * c2;
-        if det == 0.0 {
-            return None;
-        }
-        Some(Point2::new(
-            (self.p * s2 - other.p * s1) / det,
-            (c1 * other.p - c2 * self.p) / det,
-        ))
-    }
-
     /// Unit direction along the line, counter-clockwise about the region.
     pub fn direction(&self) -> crate::geom::Vec2 {
         let (s, c) = self.normal.sin_cos();
         crate::geom::Vec2::new(-s, c)
+    }
+}
+
+/// A line with the sine and cosine of its normal, computed once: `bound` meets each line with
+/// several others.
+#[derive(Clone, Copy)]
+struct Trig {
+    line: DesignLine,
+    s: f64,
+    c: f64,
+}
+
+impl Trig {
+    fn new(line: DesignLine) -> Self {
+        let (s, c) = line.normal.sin_cos();
+        Trig { line, s, c }
+    }
+
+    fn value(&self, x: Point2) -> f64 {
+        self.c * x.x + self.s * x.y - self.line.p
+    }
+
+    /// Intersection with `other`; `None` when they are parallel.
+    fn meet(&self, other: &Trig) -> Option<Point2> {
+        let (s1, c1, s2, c2) = (self.s, self.c, other.s, other.c);
+        let det = c1 * s2 - s1 * c2;
+        if det == 0.0 {
+            return None;
+        }
+        let (p1, p2) = (self.line.p, other.line.p);
+        Some(Point2::new(
+            (p1 * s2 - p2 * s1) / det,
+            (c1 * p2 - c2 * p1) / det,
+        ))
     }
 }
 
@@ -69,8 +84,9 @@ pub struct LineChain {
 
 /// The boundary of ⋂ {n·x ≤ p} over `lines` (sorted by strictly increasing normal).
 pub fn bound(lines: &[DesignLine], tolerance: f64) -> LineChain {
-    let mut kept: Vec<DesignLine> = Vec::with_capacity(lines.len());
+    let mut kept: Vec<Trig> = Vec::with_capacity(lines.len());
     for &line in lines {
+        let line = Trig::new(line);
         while kept.len() >= 2 {
             let (before, top) = (kept[kept.len() - 2], kept[kept.len() - 1]);
             match before.meet(&line) {
@@ -84,7 +100,7 @@ pub fn bound(lines: &[DesignLine], tolerance: f64) -> LineChain {
     }
     let vertices = kept.windows(2).filter_map(|w| w[0].meet(&w[1])).collect();
     LineChain {
-        lines: kept,
+        lines: kept.iter().map(|t| t.line).collect(),
         vertices,
     }
 }

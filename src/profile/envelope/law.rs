@@ -100,6 +100,8 @@ pub struct Law {
     r1: f64,
     f_norm: f64,
     phi_f: f64,
+    /// E's polar angle, `angle_of(e)`.
+    phi_e: f64,
 }
 
 impl Law {
@@ -116,6 +118,7 @@ impl Law {
             f_norm: design.f.coords.norm(),
             // F is left of O: its polar angle is taken in (π/2, 3π/2), not across ±π.
             phi_f: wrap_tau(angle_of(design.f.coords)),
+            phi_e: angle_of(design.e.coords),
         }
     }
 
@@ -124,13 +127,44 @@ impl Law {
         let turn = rotation_ccw(theta);
         let e = self
             .exported
-            .e_tangent(self.e, self.e_offset, theta, &turn)
+            .e_tangent(self.e, self.e_offset, theta, &turn, self.phi_e)
             .ok_or(LawError::PinE)?;
         let low = self
             .exported
-            .f_tangent(self.f, self.f_offset, theta, &turn)
+            .f_tangent(self.f, self.f_offset, theta, &turn, self.phi_f)
             .ok_or(LawError::PinF)?;
         Ok(self.point(theta, e, low))
+    }
+
+    /// The E-side line of `at(theta)` alone, for a sampling that reads only the E side at some
+    /// angles: `e` and `theta` are `at`'s, bit for bit, and so is the error (the F tangent is
+    /// walked to as `at` does, so later calls find the same tangent vertices); `low.touch` is
+    /// `at`'s and every other field is NaN.
+    pub fn e_only_at(&self, theta: f64) -> Result<LawPoint, LawError> {
+        let turn = rotation_ccw(theta);
+        let e = self
+            .exported
+            .e_tangent(self.e, self.e_offset, theta, &turn, self.phi_e)
+            .ok_or(LawError::PinE)?;
+        let touch = self
+            .exported
+            .f_touch(self.f, self.f_offset, &turn)
+            .ok_or(LawError::PinF)?;
+        Ok(LawPoint {
+            theta,
+            e,
+            low: Tangent {
+                normal: f64::NAN,
+                p: f64::NAN,
+                touch,
+            },
+            p: f64::NAN,
+            phi: f64::NAN,
+            forced_by: f64::NAN,
+            unreachable_by: f64::NAN,
+            blocked_by: f64::NAN,
+            rate: f64::NAN,
+        })
     }
 
     /// The law at `theta` against the continuous Arc BC (smooth in θ, for derivatives).
@@ -247,6 +281,81 @@ mod tests {
         let b = law.arc.b();
         let (s, c) = at0.phi.sin_cos();
         assert_near!(c * b.x + s * b.y, at0.p, 1e-9);
+    }
+
+    /// The guides of configs/posts-search.yaml: 2 mm wrap radius, F counter-clockwise, E
+    /// clockwise.
+    fn posts() -> crate::guide::Guides {
+        let guide = |sense, travel: f64| crate::guide::Guide {
+            diameter: 3.0,
+            wrap_radius: 2.0,
+            sense,
+            travel: travel.to_radians(),
+        };
+        crate::guide::Guides {
+            f: Some(guide(crate::guide::Sense::Ccw, 0.0)),
+            e: Some(guide(crate::guide::Sense::Cw, -90.0)),
+        }
+    }
+
+    /// A sampling that takes `e_only_at` at three angles of four gives `at`'s E lines and
+    /// errors at every angle and `at`'s points, bit for bit, at the others (the tangent walks
+    /// are left where `at` leaves them), with point pins and with guides.
+    #[test]
+    fn e_only_sampling_agrees_with_at() {
+        let mut designs = Vec::new();
+        for guides in [crate::guide::Guides::POINTS, posts()] {
+            for (fx, fy, ey, dc) in [
+                (-36.0, 2.0, -20.0, -0.09),
+                (-55.0, -6.0, -40.0, -0.08),
+                (-100.0, 10.0, -10.0, 0.0),
+                (-40.0, -20.0, -40.0, -0.2),
+                (-30.0, 0.0, -30.0, -0.05),
+            ] {
+                let base = Design::paper_optimum();
+                designs.push(Design {
+                    f: Point2::new(fx, fy),
+                    e: Point2::new(base.l_oc, ey),
+                    dc,
+                    guides,
+                    ..base
+                });
+            }
+        }
+        let (mut compared, mut failed) = (0, 0);
+        for design in designs {
+            let arc_bc = ArcBc::new(&design, 90);
+            let (all, mixed) = (Law::new(&design, &arc_bc), Law::new(&design, &arc_bc));
+            for i in 0..=360 {
+                let theta = i as f64 * design.range / 360.0;
+                let full = all.at(theta);
+                let part = if i % 4 == 0 {
+                    mixed.at(theta)
+                } else {
+                    mixed.e_only_at(theta)
+                };
+                match (full, part) {
+                    (Ok(f), Ok(p)) if i % 4 == 0 => {
+                        assert_eq!(f, p, "{design:?} θ {theta}");
+                        compared += 1;
+                    }
+                    (Ok(f), Ok(p)) => {
+                        assert_eq!((f.theta, f.e, f.low.touch), (p.theta, p.e, p.low.touch));
+                        assert!(p.p.is_nan() && p.low.p.is_nan());
+                        compared += 1;
+                    }
+                    (Err(f), Err(p)) => {
+                        assert_eq!(f, p);
+                        failed += 1;
+                    }
+                    (f, p) => panic!("{design:?} θ {theta}: {f:?} vs {p:?}"),
+                }
+            }
+        }
+        assert!(
+            compared > 3000,
+            "{compared} angles compared, {failed} failed"
+        );
     }
 
     #[test]

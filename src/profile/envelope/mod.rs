@@ -216,7 +216,7 @@ fn build(
     let n = options.steps.max(1);
     let arc_bc = ArcBc::new(design, n);
     let law = Law::new(design, &arc_bc);
-    let sampled = sample(design, &law, n).map(|mut samples| {
+    let sampled = sample(design, &law, n, record).map(|mut samples| {
         let (summary, steps) = match record {
             StepRecording::Steps => integrate_steps(&law, n, &mut samples),
             StepRecording::None => (
@@ -271,7 +271,7 @@ fn build(
 pub fn evaluate(design: &Design, options: &SolverOptions) -> RunSummary {
     let n = options.steps.max(1);
     let law = Law::new(design, &ArcBc::new(design, n));
-    match sample(design, &law, n) {
+    match sample(design, &law, n, StepRecording::Steps) {
         Ok(mut samples) => integrate_steps(&law, n, &mut samples).0,
         Err(failed) => failed,
     }
@@ -298,12 +298,25 @@ fn sample_angle(i: usize, dtheta: f64) -> f64 {
     }
 }
 
-/// Samples the law at SUBSTEPS points per step (E1 left at 0 for `integrate_steps`).
-fn sample(design: &Design, law: &Law, n: usize) -> Result<Samples, RunSummary> {
+/// Samples the law at SUBSTEPS points per step (E1 left at 0 for `integrate_steps`). Without
+/// a step record only the step points and every point's E line are read (`lines`), so the
+/// other points are `Law::e_only_at`'s.
+fn sample(
+    design: &Design,
+    law: &Law,
+    n: usize,
+    record: StepRecording,
+) -> Result<Samples, RunSummary> {
     let dtheta = design.range / n as f64;
     let mut points = Vec::with_capacity(n * SUBSTEPS + 1);
     for i in 0..=n * SUBSTEPS {
-        match law.at(sample_angle(i, dtheta)) {
+        let theta = sample_angle(i, dtheta);
+        let point = if record == StepRecording::None && i % SUBSTEPS != 0 {
+            law.e_only_at(theta)
+        } else {
+            law.at(theta)
+        };
+        match point {
             Ok(p) => points.push(p),
             // Only a pin inside the hull of Arc BC and O gets here, which the spec rules out.
             Err(_) => {

@@ -292,14 +292,14 @@ impl ArcPolygon {
     }
 
     /// The extreme vertex seen from the guide circle about `centre` (body frame) with signed
-    /// offset s·ρ, walked on from `start`, and the line's tangent point on the circle. F side
-    /// (`ccw`): the line leaves the circle towards the vertex; E side: it comes from the vertex.
+    /// offset s·ρ, walked on from the last one found (from the point pin's extreme on the first
+    /// call), and the line's tangent point on the circle. F side (`ccw`): the line leaves the
+    /// circle towards the vertex; E side: it comes from the vertex.
     fn extreme_from_circle(
         &self,
         centre: Point2,
         offset: f64,
         ccw: bool,
-        start: usize,
     ) -> Option<(usize, Point2)> {
         let circle = crate::guide::Circle {
             centre,
@@ -317,7 +317,13 @@ impl ArcPolygon {
         };
         let len = self.points.len();
         let hint = &self.circle_hints[usize::from(ccw)];
-        let mut j = if hint.get() < len { hint.get() } else { start };
+        // The point pin's walk (`extreme`) is needed only to start the first walk: its hint
+        // feeds nothing else, so it is not kept up once this side has a hint of its own.
+        let mut j = if hint.get() < len {
+            hint.get()
+        } else {
+            self.extreme(centre, ccw)
+        };
         let mut t = touch(j)?;
         for _ in 0..len {
             let beats = |v: usize| {
@@ -351,11 +357,32 @@ impl ArcPolygon {
         best
     }
 
-    /// The line from a pin touching the polygon turned clockwise by `theta`, on the side `ccw`;
-    /// `body_pin` is the pin turned counter-clockwise by `theta` (the body frame); the normal is
-    /// given in the fixed frame, within π of `near`. With a guide circle about the pin (signed
-    /// offset s·ρ ≠ 0) the line is also tangent to the circle: the point pin's extreme vertex
-    /// is walked on to the one whose circle tangent has every vertex on its inner side.
+    /// The vertex the line from a pin touches on the side `ccw` (`body_pin`: the pin in the
+    /// body frame), the point the line leaves from (the pin, or its tangent point on the guide
+    /// circle with signed offset s·ρ ≠ 0) and the vector between; `None` when there is no such
+    /// line. With a guide the point pin's extreme vertex is walked on to the one whose circle
+    /// tangent has every vertex on its inner side.
+    fn contact(&self, body_pin: Point2, offset: f64, ccw: bool) -> Option<Contact> {
+        let (index, from) = if offset != 0.0 {
+            self.extreme_from_circle(body_pin, offset, ccw)?
+        } else {
+            (self.extreme(body_pin, ccw), body_pin)
+        };
+        let d = self.points[index] - from;
+        let len = d.norm();
+        if len.is_nan() || len <= 0.0 {
+            return None;
+        }
+        Some(Contact {
+            index,
+            from,
+            d,
+            len,
+        })
+    }
+
+    /// The line from a pin touching the polygon turned clockwise by `theta`, on the side `ccw`
+    /// (`contact`); the normal is given in the fixed frame, within π of `near`.
     fn tangent(
         &self,
         body_pin: Point2,
@@ -364,24 +391,19 @@ impl ArcPolygon {
         ccw: bool,
         near: f64,
     ) -> Option<Tangent> {
-        let mut index = self.extreme(body_pin, ccw);
-        let mut from = body_pin;
-        if offset != 0.0 {
-            (index, from) = self.extreme_from_circle(body_pin, offset, ccw, index)?;
-        }
-        let q = self.points[index];
-        let d = q - from;
-        let len = d.norm();
-        if len.is_nan() || len <= 0.0 {
-            return None;
-        }
+        let Contact {
+            index,
+            from,
+            d,
+            len,
+        } = self.contact(body_pin, offset, ccw)?;
         let mut normal = crate::geom::Vec2::new(d.y, -d.x) / len;
         if normal.dot(&from.coords) < 0.0 {
             normal = -normal;
         }
         let fixed = angle_of(normal) - theta;
         Some(Tangent {
-            normal: near + (fixed - near + PI).rem_euclid(TAU) - PI,
+            normal: near + rem_tau(fixed - near + PI) - PI,
             p: normal.dot(&from.coords),
             touch: self.touch(index),
         })
@@ -389,30 +411,60 @@ impl ArcPolygon {
 
     /// The E-side cable line (p_E): from E to the clockwise-most point seen from E.
     /// `turn` is the rotation counter-clockwise by `theta` (shared with the F side); `offset`
-    /// is guide E's s·ρ (0 for a point pin).
+    /// is guide E's s·ρ (0 for a point pin); `phi_e` is E's polar angle, `angle_of(e)`.
     pub fn e_tangent(
         &self,
         e: Point2,
         offset: f64,
         theta: f64,
         turn: &Rotation,
+        phi_e: f64,
     ) -> Option<Tangent> {
-        let phi = angle_of(e.coords);
-        self.tangent(turn * e, offset, theta, false, phi + FRAC_PI_2 * 0.5)
+        self.tangent(turn * e, offset, theta, false, phi_e + FRAC_PI_2 * 0.5)
     }
 
     /// The lowest F line that does not cut the exported Arc BC (p_low); `turn` as for E,
-    /// `offset` guide F's s·ρ.
+    /// `offset` guide F's s·ρ, `phi_f` F's polar angle in [0, 2π), `wrap_tau(angle_of(f))`.
     pub fn f_tangent(
         &self,
         f: Point2,
         offset: f64,
         theta: f64,
         turn: &Rotation,
+        phi_f: f64,
     ) -> Option<Tangent> {
-        // F is left of O: its polar angle is taken in [0, 2π), not across ±π.
-        let phi = wrap_tau(angle_of(f.coords));
-        self.tangent(turn * f, offset, theta, true, phi - FRAC_PI_2 * 0.5)
+        self.tangent(turn * f, offset, theta, true, phi_f - FRAC_PI_2 * 0.5)
+    }
+
+    /// Where the F line of `f_tangent` touches, without its normal and distance; `None`
+    /// exactly when `f_tangent` is. It walks to the tangent vertex as `f_tangent` does, so the
+    /// calls after it find the same vertices as after an `f_tangent`.
+    pub fn f_touch(&self, f: Point2, offset: f64, turn: &Rotation) -> Option<Touch> {
+        let c = self.contact(turn * f, offset, true)?;
+        Some(self.touch(c.index))
+    }
+}
+
+/// What `ArcPolygon::contact` finds.
+struct Contact {
+    /// The tangent vertex.
+    index: usize,
+    /// The point the line leaves from: the pin or its tangent point on the guide.
+    from: Point2,
+    /// From `from` to the vertex, and its length (> 0).
+    d: crate::geom::Vec2,
+    len: f64,
+}
+
+/// `x.rem_euclid(TAU)`, bit for bit, without the division when |x| < 2π (where `x % TAU` is
+/// `x` itself, so the remainder is x or x + 2π).
+fn rem_tau(x: f64) -> f64 {
+    if (0.0..TAU).contains(&x) {
+        x
+    } else if x > -TAU && x < 0.0 {
+        x + TAU
+    } else {
+        x.rem_euclid(TAU)
     }
 }
 
@@ -476,6 +528,36 @@ mod tests {
         let b = s.b();
         let fb = b - d.f;
         assert_near!(f.p, (d.f.x * fb.y - d.f.y * fb.x).abs() / fb.norm(), 1e-12);
+    }
+
+    /// `rem_tau` is `rem_euclid(TAU)` bit for bit, at the edges of its short cuts and beyond.
+    #[test]
+    fn rem_tau_is_rem_euclid() {
+        let below = |x: f64| f64::from_bits(x.to_bits() - 1);
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            TAU,
+            -TAU,
+            below(TAU),
+            -below(TAU),
+            PI,
+            -PI,
+            1e-300,
+        ];
+        xs.extend([
+            -1e-300,
+            20.0,
+            -20.0,
+            1e9,
+            f64::NAN,
+            f64::INFINITY,
+            f64::MIN_POSITIVE,
+        ]);
+        xs.extend((0..2000).map(|i| -7.0 + 14.0 * i as f64 / 1999.0));
+        for x in xs {
+            assert_eq!(rem_tau(x).to_bits(), x.rem_euclid(TAU).to_bits(), "{x:e}");
+        }
     }
 
     /// The walk from the last tangent point finds the tangent line of a full scan, for pins and
