@@ -15,9 +15,9 @@
 //! - *unreachable*: p_E − r1 > |F| (no line through F is that far from O); the line is held at
 //!   |F| and the error falls at r1 + |F| − p_E.
 
-use super::support::{ArcPolygon, ArcSupport, Tangent, Touch};
+use super::support::{self, ArcPolygon, ArcSupport, Tangent, Touch};
 use crate::design::Design;
-use crate::geom::{Point2, angle_of, rotation_ccw, wrap_tau};
+use crate::geom::{Point2, Vec2, angle_of, rotation_ccw, wrap_tau};
 use crate::profile::ArcBc;
 
 /// The cable lines of the law at one joint angle (fixed frame unless said).
@@ -136,35 +136,55 @@ impl Law {
         Ok(self.point(theta, e, low))
     }
 
-    /// The E-side line of `at(theta)` alone, for a sampling that reads only the E side at some
-    /// angles: `e` and `theta` are `at`'s, bit for bit, and so is the error (the F tangent is
-    /// walked to as `at` does, so later calls find the same tangent vertices); `low.touch` is
-    /// `at`'s and every other field is NaN.
-    pub fn e_only_at(&self, theta: f64) -> Result<LawPoint, LawError> {
+    /// The E side of `at(theta)` alone, for a sampling that reads the F side only at some
+    /// angles and the E side only for its largest body normal (`settle_e_normals`): `theta`,
+    /// `e.touch` and `low.touch` are `at`'s and so is the error (both tangents are walked to as
+    /// `at` does, so later calls find the same tangent vertices); every other field is NaN, and
+    /// the E line's body-frame unit normal comes beside, for `settle_e_normals`.
+    pub fn e_only_at(&self, theta: f64) -> Result<(LawPoint, Vec2), LawError> {
         let turn = rotation_ccw(theta);
-        let e = self
+        let (normal, e_touch) = self
             .exported
-            .e_tangent(self.e, self.e_offset, theta, &turn, self.phi_e)
+            .e_unit_normal(self.e, self.e_offset, &turn)
             .ok_or(LawError::PinE)?;
         let touch = self
             .exported
             .f_touch(self.f, self.f_offset, &turn)
             .ok_or(LawError::PinF)?;
-        Ok(LawPoint {
+        let unknown = |touch| Tangent {
+            normal: f64::NAN,
+            p: f64::NAN,
+            touch,
+        };
+        let point = LawPoint {
             theta,
-            e,
-            low: Tangent {
-                normal: f64::NAN,
-                p: f64::NAN,
-                touch,
-            },
+            e: unknown(e_touch),
+            low: unknown(touch),
             p: f64::NAN,
             phi: f64::NAN,
             forced_by: f64::NAN,
             unreachable_by: f64::NAN,
             blocked_by: f64::NAN,
             rate: f64::NAN,
-        })
+        };
+        Ok((point, normal))
+    }
+
+    /// Gives `points[k]` (an `e_only_at` point with E unit normal `normal`, for each `(k,
+    /// normal)` of `deferred`) `at`'s E normal, bit for bit, unless its body normal is
+    /// certainly below the largest body normal of the other points (which `f64::max` folds
+    /// skip while NaN): then the largest E body normal over `points` is `at`'s.
+    pub fn settle_e_normals(&self, points: &mut [LawPoint], deferred: &[(usize, Vec2)]) {
+        let known = points
+            .iter()
+            .map(LawPoint::e_body_normal)
+            .fold(f64::NEG_INFINITY, f64::max);
+        for &(k, normal) in deferred {
+            let theta = points[k].theta;
+            if !(support::e_body_normal_above(normal, theta, self.phi_e) < known) {
+                points[k].e.normal = support::e_normal_angle(normal, theta, self.phi_e);
+            }
+        }
     }
 
     /// The law at `theta` against the continuous Arc BC (smooth in θ, for derivatives).
@@ -298,9 +318,10 @@ mod tests {
         }
     }
 
-    /// A sampling that takes `e_only_at` at three angles of four gives `at`'s E lines and
-    /// errors at every angle and `at`'s points, bit for bit, at the others (the tangent walks
-    /// are left where `at` leaves them), with point pins and with guides.
+    /// A sampling that takes `e_only_at` at three angles of four gives `at`'s errors at every
+    /// angle and `at`'s points, bit for bit, at the others (the tangent walks are left where
+    /// `at` leaves them); settled, the E normals it fills in are `at`'s and its largest E body
+    /// normal is `at`'s. Point pins and guides, rest angle on a corner and not.
     #[test]
     fn e_only_sampling_agrees_with_at() {
         let mut designs = Vec::new();
@@ -322,39 +343,66 @@ mod tests {
                 });
             }
         }
-        let (mut compared, mut failed) = (0, 0);
+        let (mut settled, mut sub_steps, mut compared) = (0, 0, 0);
         for design in designs {
             let arc_bc = ArcBc::new(&design, 90);
             let (all, mixed) = (Law::new(&design, &arc_bc), Law::new(&design, &arc_bc));
+            let (mut full, mut part, mut deferred) = (Vec::new(), Vec::new(), Vec::new());
             for i in 0..=360 {
                 let theta = i as f64 * design.range / 360.0;
-                let full = all.at(theta);
-                let part = if i % 4 == 0 {
+                let f = all.at(theta);
+                let p = if i % 4 == 0 {
                     mixed.at(theta)
                 } else {
-                    mixed.e_only_at(theta)
+                    mixed.e_only_at(theta).map(|(p, normal)| {
+                        deferred.push((part.len(), normal));
+                        p
+                    })
                 };
-                match (full, part) {
-                    (Ok(f), Ok(p)) if i % 4 == 0 => {
-                        assert_eq!(f, p, "{design:?} θ {theta}");
-                        compared += 1;
-                    }
+                match (f, p) {
                     (Ok(f), Ok(p)) => {
-                        assert_eq!((f.theta, f.e, f.low.touch), (p.theta, p.e, p.low.touch));
-                        assert!(p.p.is_nan() && p.low.p.is_nan());
-                        compared += 1;
+                        if i % 4 == 0 {
+                            assert_eq!(f, p, "{design:?} θ {theta}");
+                        } else {
+                            assert_eq!((f.e.touch, f.low.touch), (p.e.touch, p.low.touch));
+                            assert!(p.p.is_nan() && p.low.p.is_nan() && p.e.normal.is_nan());
+                        }
+                        full.push(f);
+                        part.push(p);
                     }
                     (Err(f), Err(p)) => {
                         assert_eq!(f, p);
-                        failed += 1;
+                        break;
                     }
                     (f, p) => panic!("{design:?} θ {theta}: {f:?} vs {p:?}"),
                 }
             }
+            mixed.settle_e_normals(&mut part, &deferred);
+            for &(k, _) in &deferred {
+                if !part[k].e.normal.is_nan() {
+                    assert_eq!(full[k].e.normal.to_bits(), part[k].e.normal.to_bits());
+                    settled += 1;
+                }
+            }
+            sub_steps += deferred.len();
+            let largest = |points: &[LawPoint]| {
+                points
+                    .iter()
+                    .map(LawPoint::e_body_normal)
+                    .fold(f64::NEG_INFINITY, f64::max)
+            };
+            assert_eq!(
+                largest(&full).to_bits(),
+                largest(&part).to_bits(),
+                "{design:?}"
+            );
+            compared += full.len();
         }
+        assert!(compared > 3000, "{compared} angles compared");
+        // Most sub-step normals are certainly below the largest, but not all.
         assert!(
-            compared > 3000,
-            "{compared} angles compared, {failed} failed"
+            settled > 0 && settled < sub_steps / 4,
+            "{settled} of {sub_steps}"
         );
     }
 

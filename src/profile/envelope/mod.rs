@@ -299,8 +299,8 @@ fn sample_angle(i: usize, dtheta: f64) -> f64 {
 }
 
 /// Samples the law at SUBSTEPS points per step (E1 left at 0 for `integrate_steps`). Without
-/// a step record only the step points and every point's E line are read (`lines`), so the
-/// other points are `Law::e_only_at`'s.
+/// a step record only the step points and the largest E body normal are read (`lines`), so the
+/// other points are `Law::e_only_at`'s, settled by `Law::settle_e_normals`.
 fn sample(
     design: &Design,
     law: &Law,
@@ -309,10 +309,14 @@ fn sample(
 ) -> Result<Samples, RunSummary> {
     let dtheta = design.range / n as f64;
     let mut points = Vec::with_capacity(n * SUBSTEPS + 1);
+    let mut deferred = Vec::new();
     for i in 0..=n * SUBSTEPS {
         let theta = sample_angle(i, dtheta);
         let point = if record == StepRecording::None && i % SUBSTEPS != 0 {
-            law.e_only_at(theta)
+            law.e_only_at(theta).map(|(p, normal)| {
+                deferred.push((points.len(), normal));
+                p
+            })
         } else {
             law.at(theta)
         };
@@ -331,6 +335,7 @@ fn sample(
             }
         }
     }
+    law.settle_e_normals(&mut points, &deferred);
     Ok(Samples { points, e1: 0.0 })
 }
 

@@ -12,7 +12,7 @@
 //! B (r_B·sin ψ), whichever reaches further.
 
 use crate::design::Design;
-use crate::geom::{Point2, Rotation, angle_of, wrap_tau};
+use crate::geom::{Point2, Rotation, Vec2, angle_of, wrap_tau};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 /// Where the supporting line with a given normal touches Arc BC.
@@ -391,21 +391,12 @@ impl ArcPolygon {
         ccw: bool,
         near: f64,
     ) -> Option<Tangent> {
-        let Contact {
-            index,
-            from,
-            d,
-            len,
-        } = self.contact(body_pin, offset, ccw)?;
-        let mut normal = crate::geom::Vec2::new(d.y, -d.x) / len;
-        if normal.dot(&from.coords) < 0.0 {
-            normal = -normal;
-        }
-        let fixed = angle_of(normal) - theta;
+        let c = self.contact(body_pin, offset, ccw)?;
+        let normal = c.unit_normal();
         Some(Tangent {
-            normal: near + rem_tau(fixed - near + PI) - PI,
-            p: normal.dot(&from.coords),
-            touch: self.touch(index),
+            normal: fixed_angle(normal, theta, near),
+            p: normal.dot(&c.from.coords),
+            touch: self.touch(c.index),
         })
     }
 
@@ -420,7 +411,14 @@ impl ArcPolygon {
         turn: &Rotation,
         phi_e: f64,
     ) -> Option<Tangent> {
-        self.tangent(turn * e, offset, theta, false, phi_e + FRAC_PI_2 * 0.5)
+        self.tangent(turn * e, offset, theta, false, e_near(phi_e))
+    }
+
+    /// The body-frame unit normal and the contact of `e_tangent`'s line, without its angle;
+    /// `None` exactly when `e_tangent` is, and it walks as `e_tangent` does.
+    pub fn e_unit_normal(&self, e: Point2, offset: f64, turn: &Rotation) -> Option<(Vec2, Touch)> {
+        let c = self.contact(turn * e, offset, false)?;
+        Some((c.unit_normal(), self.touch(c.index)))
     }
 
     /// The lowest F line that does not cut the exported Arc BC (p_low); `turn` as for E,
@@ -452,8 +450,77 @@ struct Contact {
     /// The point the line leaves from: the pin or its tangent point on the guide.
     from: Point2,
     /// From `from` to the vertex, and its length (> 0).
-    d: crate::geom::Vec2,
+    d: Vec2,
     len: f64,
+}
+
+impl Contact {
+    /// The line's outward unit normal (body frame): `d` turned −90°, away from O.
+    fn unit_normal(&self) -> Vec2 {
+        let normal = Vec2::new(self.d.y, -self.d.x) / self.len;
+        if normal.dot(&self.from.coords) < 0.0 {
+            -normal
+        } else {
+            normal
+        }
+    }
+}
+
+/// The angle E-side normals are taken near (within π): φ_E + π/4.
+fn e_near(phi_e: f64) -> f64 {
+    phi_e + FRAC_PI_2 * 0.5
+}
+
+/// Fixed-frame angle within π of `near` of the body-frame unit normal `normal` of the body
+/// turned clockwise by `theta`.
+fn fixed_angle(normal: Vec2, theta: f64, near: f64) -> f64 {
+    let fixed = angle_of(normal) - theta;
+    near + rem_tau(fixed - near + PI) - PI
+}
+
+/// `e_tangent`'s fixed-frame normal, from `e_unit_normal`'s normal at `theta`.
+pub fn e_normal_angle(normal: Vec2, theta: f64, phi_e: f64) -> f64 {
+    fixed_angle(normal, theta, e_near(phi_e))
+}
+
+/// Largest error of `atan2_rough` as an angle (radians), with room for rounding: the
+/// approximation's error is below 0.0039 rad (tested in `atan2_rough_error`).
+pub const ATAN2_ROUGH_ERROR: f64 = 0.005;
+
+/// atan2(y, x) to within `ATAN2_ROUGH_ERROR` as an angle (the result may be on the other side
+/// of ±π): atan t ≈ t·(π/4 + 0.273·(1 − t)) on [0, 1] (Rajan et al., "Efficient
+/// approximations for the arctangent function", IEEE Signal Processing Magazine 23(3), 2006),
+/// reflected into the octants. NaN at (0, 0).
+pub fn atan2_rough(y: f64, x: f64) -> f64 {
+    let (ax, ay) = (x.abs(), y.abs());
+    let (t, steep) = if ax >= ay {
+        (ay / ax, false)
+    } else {
+        (ax / ay, true)
+    };
+    let mut a = t * (FRAC_PI_2 * 0.5 + 0.273 * (1.0 - t));
+    if steep {
+        a = FRAC_PI_2 - a;
+    }
+    if x < 0.0 {
+        a = PI - a;
+    }
+    if y < 0.0 { -a } else { a }
+}
+
+/// An angle below which `e_normal_angle(normal, theta, phi_e) + theta` certainly lies, when
+/// the rough arctangent can tell (else NaN): the same sum with `atan2_rough`, plus its error.
+/// Where the remainder in `fixed_angle` is within 2·ATAN2_ROUGH_ERROR of its wrap (0 or 2π),
+/// the rough and exact angles might wrap differently, so nothing is claimed.
+pub fn e_body_normal_above(normal: Vec2, theta: f64, phi_e: f64) -> f64 {
+    let near = e_near(phi_e);
+    let r = rem_tau(atan2_rough(normal.y, normal.x) - theta - near + PI);
+    let m = ATAN2_ROUGH_ERROR;
+    if (2.0 * m..=TAU - 2.0 * m).contains(&r) {
+        near + r - PI + theta + m + 1e-9
+    } else {
+        f64::NAN
+    }
 }
 
 /// `x.rem_euclid(TAU)`, bit for bit, without the division when |x| < 2π (where `x % TAU` is
@@ -528,6 +595,25 @@ mod tests {
         let b = s.b();
         let fb = b - d.f;
         assert_near!(f.p, (d.f.x * fb.y - d.f.y * fb.x).abs() / fb.norm(), 1e-12);
+    }
+
+    /// `atan2_rough` is within 0.0039 rad of atan2 as an angle, all round the circle (the
+    /// error's derivative in the angle lies within ±1.2, so between samples 1e-6 rad apart
+    /// it exceeds its sampled maximum by less than 1e-6).
+    #[test]
+    fn atan2_rough_error() {
+        let mut worst: f64 = 0.0;
+        for i in 0..=6_283_186 {
+            let a = -PI + i as f64 * 1e-6;
+            for r in [1.0, 37.5e-3] {
+                let (y, x) = (r * a.sin(), r * a.cos());
+                let d = (atan2_rough(y, x) - y.atan2(x)).rem_euclid(TAU);
+                worst = worst.max(d.min(TAU - d));
+            }
+        }
+        assert!(worst + 1e-6 < 0.0039, "{worst}");
+        assert!(worst + 1e-6 < ATAN2_ROUGH_ERROR);
+        assert!(atan2_rough(0.0, 0.0).is_nan());
     }
 
     /// `rem_tau` is `rem_euclid(TAU)` bit for bit, at the edges of its short cuts and beyond.
