@@ -181,7 +181,9 @@ impl Law {
             .fold(f64::NEG_INFINITY, f64::max);
         for &(k, normal) in deferred {
             let theta = points[k].theta;
-            if !(support::e_body_normal_above(normal, theta, self.phi_e) < known) {
+            // False when the bound is NaN (nothing certain).
+            let below = support::e_body_normal_above(normal, theta, self.phi_e) < known;
+            if !below {
                 points[k].e.normal = support::e_normal_angle(normal, theta, self.phi_e);
             }
         }
