@@ -221,7 +221,7 @@ fn build(
     let n = options.steps.max(1);
     let arc_bc = ArcBc::new(design, n);
     let law = Law::new(design, &arc_bc);
-    let sampled = sample(design, &law, n).map(|mut samples| {
+    let sampled = sample(design, &law, n, record).map(|mut samples| {
         let (summary, steps) = match record {
             StepRecording::Steps => integrate_steps(&law, n, &mut samples),
             StepRecording::None => (
@@ -276,7 +276,7 @@ fn build(
 pub fn evaluate(design: &Design, options: &SolverOptions) -> RunSummary {
     let n = options.steps.max(1);
     let law = Law::new(design, &ArcBc::new(design, n));
-    match sample(design, &law, n) {
+    match sample(design, &law, n, StepRecording::Steps) {
         Ok(mut samples) => integrate_steps(&law, n, &mut samples).0,
         Err(failed) => failed,
     }
@@ -303,12 +303,29 @@ fn sample_angle(i: usize, dtheta: f64) -> f64 {
     }
 }
 
-/// Samples the law at SUBSTEPS points per step (E1 left at 0 for `integrate_steps`).
-fn sample(design: &Design, law: &Law, n: usize) -> Result<Samples, RunSummary> {
+/// Samples the law at SUBSTEPS points per step (E1 left at 0 for `integrate_steps`). Without
+/// a step record only the step points and the largest E body normal are read (`lines`), so the
+/// other points are `Law::e_only_at`'s, settled by `Law::settle_e_normals`.
+fn sample(
+    design: &Design,
+    law: &Law,
+    n: usize,
+    record: StepRecording,
+) -> Result<Samples, RunSummary> {
     let dtheta = design.range / n as f64;
     let mut points = Vec::with_capacity(n * SUBSTEPS + 1);
+    let mut deferred = Vec::new();
     for i in 0..=n * SUBSTEPS {
-        match law.at(sample_angle(i, dtheta)) {
+        let theta = sample_angle(i, dtheta);
+        let point = if record == StepRecording::None && i % SUBSTEPS != 0 {
+            law.e_only_at(theta).map(|(p, normal)| {
+                deferred.push((points.len(), normal));
+                p
+            })
+        } else {
+            law.at(theta)
+        };
+        match point {
             Ok(p) => points.push(p),
             // Only a pin inside the hull of Arc BC and O gets here, which the spec rules out.
             Err(_) => {
@@ -323,6 +340,7 @@ fn sample(design: &Design, law: &Law, n: usize) -> Result<Samples, RunSummary> {
             }
         }
     }
+    law.settle_e_normals(&mut points, &deferred);
     Ok(Samples { points, e1: 0.0 })
 }
 

@@ -12,7 +12,7 @@
 //! B (r_B·sin ψ), whichever reaches further.
 
 use crate::design::Design;
-use crate::geom::{Point2, Rotation, angle_of, wrap_tau};
+use crate::geom::{Point2, Rotation, Vec2, angle_of, wrap_tau};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 /// Where the supporting line with a given normal touches Arc BC.
@@ -292,14 +292,14 @@ impl ArcPolygon {
     }
 
     /// The extreme vertex seen from the guide circle about `centre` (body frame) with signed
-    /// offset s·ρ, walked on from `start`, and the line's tangent point on the circle. F side
-    /// (`ccw`): the line leaves the circle towards the vertex; E side: it comes from the vertex.
+    /// offset s·ρ, walked on from the last one found (from the point pin's extreme on the first
+    /// call), and the line's tangent point on the circle. F side (`ccw`): the line leaves the
+    /// circle towards the vertex; E side: it comes from the vertex.
     fn extreme_from_circle(
         &self,
         centre: Point2,
         offset: f64,
         ccw: bool,
-        start: usize,
     ) -> Option<(usize, Point2)> {
         let circle = crate::guide::Circle {
             centre,
@@ -317,7 +317,13 @@ impl ArcPolygon {
         };
         let len = self.points.len();
         let hint = &self.circle_hints[usize::from(ccw)];
-        let mut j = if hint.get() < len { hint.get() } else { start };
+        // The point pin's walk (`extreme`) is needed only to start the first walk: its hint
+        // feeds nothing else, so it is not kept up once this side has a hint of its own.
+        let mut j = if hint.get() < len {
+            hint.get()
+        } else {
+            self.extreme(centre, ccw)
+        };
         let mut t = touch(j)?;
         for _ in 0..len {
             let beats = |v: usize| {
@@ -351,11 +357,32 @@ impl ArcPolygon {
         best
     }
 
-    /// The line from a pin touching the polygon turned clockwise by `theta`, on the side `ccw`;
-    /// `body_pin` is the pin turned counter-clockwise by `theta` (the body frame); the normal is
-    /// given in the fixed frame, within π of `near`. With a guide circle about the pin (signed
-    /// offset s·ρ ≠ 0) the line is also tangent to the circle: the point pin's extreme vertex
-    /// is walked on to the one whose circle tangent has every vertex on its inner side.
+    /// The vertex the line from a pin touches on the side `ccw` (`body_pin`: the pin in the
+    /// body frame), the point the line leaves from (the pin, or its tangent point on the guide
+    /// circle with signed offset s·ρ ≠ 0) and the vector between; `None` when there is no such
+    /// line. With a guide the point pin's extreme vertex is walked on to the one whose circle
+    /// tangent has every vertex on its inner side.
+    fn contact(&self, body_pin: Point2, offset: f64, ccw: bool) -> Option<Contact> {
+        let (index, from) = if offset != 0.0 {
+            self.extreme_from_circle(body_pin, offset, ccw)?
+        } else {
+            (self.extreme(body_pin, ccw), body_pin)
+        };
+        let d = self.points[index] - from;
+        let len = d.norm();
+        if len.is_nan() || len <= 0.0 {
+            return None;
+        }
+        Some(Contact {
+            index,
+            from,
+            d,
+            len,
+        })
+    }
+
+    /// The line from a pin touching the polygon turned clockwise by `theta`, on the side `ccw`
+    /// (`contact`); the normal is given in the fixed frame, within π of `near`.
     fn tangent(
         &self,
         body_pin: Point2,
@@ -364,55 +391,147 @@ impl ArcPolygon {
         ccw: bool,
         near: f64,
     ) -> Option<Tangent> {
-        let mut index = self.extreme(body_pin, ccw);
-        let mut from = body_pin;
-        if offset != 0.0 {
-            (index, from) = self.extreme_from_circle(body_pin, offset, ccw, index)?;
-        }
-        let q = self.points[index];
-        let d = q - from;
-        let len = d.norm();
-        if len.is_nan() || len <= 0.0 {
-            return None;
-        }
-        let mut normal = crate::geom::Vec2::new(d.y, -d.x) / len;
-        if normal.dot(&from.coords) < 0.0 {
-            normal = -normal;
-        }
-        let fixed = angle_of(normal) - theta;
+        let c = self.contact(body_pin, offset, ccw)?;
+        let normal = c.unit_normal();
         Some(Tangent {
-            normal: near + (fixed - near + PI).rem_euclid(TAU) - PI,
-            p: normal.dot(&from.coords),
-            touch: self.touch(index),
+            normal: fixed_angle(normal, theta, near),
+            p: normal.dot(&c.from.coords),
+            touch: self.touch(c.index),
         })
     }
 
     /// The E-side cable line (p_E): from E to the clockwise-most point seen from E.
     /// `turn` is the rotation counter-clockwise by `theta` (shared with the F side); `offset`
-    /// is guide E's s·ρ (0 for a point pin).
+    /// is guide E's s·ρ (0 for a point pin); `phi_e` is E's polar angle, `angle_of(e)`.
     pub fn e_tangent(
         &self,
         e: Point2,
         offset: f64,
         theta: f64,
         turn: &Rotation,
+        phi_e: f64,
     ) -> Option<Tangent> {
-        let phi = angle_of(e.coords);
-        self.tangent(turn * e, offset, theta, false, phi + FRAC_PI_2 * 0.5)
+        self.tangent(turn * e, offset, theta, false, e_near(phi_e))
+    }
+
+    /// The body-frame unit normal and the contact of `e_tangent`'s line, without its angle;
+    /// `None` exactly when `e_tangent` is, and it walks as `e_tangent` does.
+    pub fn e_unit_normal(&self, e: Point2, offset: f64, turn: &Rotation) -> Option<(Vec2, Touch)> {
+        let c = self.contact(turn * e, offset, false)?;
+        Some((c.unit_normal(), self.touch(c.index)))
     }
 
     /// The lowest F line that does not cut the exported Arc BC (p_low); `turn` as for E,
-    /// `offset` guide F's s·ρ.
+    /// `offset` guide F's s·ρ, `phi_f` F's polar angle in [0, 2π), `wrap_tau(angle_of(f))`.
     pub fn f_tangent(
         &self,
         f: Point2,
         offset: f64,
         theta: f64,
         turn: &Rotation,
+        phi_f: f64,
     ) -> Option<Tangent> {
-        // F is left of O: its polar angle is taken in [0, 2π), not across ±π.
-        let phi = wrap_tau(angle_of(f.coords));
-        self.tangent(turn * f, offset, theta, true, phi - FRAC_PI_2 * 0.5)
+        self.tangent(turn * f, offset, theta, true, phi_f - FRAC_PI_2 * 0.5)
+    }
+
+    /// Where the F line of `f_tangent` touches, without its normal and distance; `None`
+    /// exactly when `f_tangent` is. It walks to the tangent vertex as `f_tangent` does, so the
+    /// calls after it find the same vertices as after an `f_tangent`.
+    pub fn f_touch(&self, f: Point2, offset: f64, turn: &Rotation) -> Option<Touch> {
+        let c = self.contact(turn * f, offset, true)?;
+        Some(self.touch(c.index))
+    }
+}
+
+/// What `ArcPolygon::contact` finds.
+struct Contact {
+    /// The tangent vertex.
+    index: usize,
+    /// The point the line leaves from: the pin or its tangent point on the guide.
+    from: Point2,
+    /// From `from` to the vertex, and its length (> 0).
+    d: Vec2,
+    len: f64,
+}
+
+impl Contact {
+    /// The line's outward unit normal (body frame): `d` turned −90°, away from O.
+    fn unit_normal(&self) -> Vec2 {
+        let normal = Vec2::new(self.d.y, -self.d.x) / self.len;
+        if normal.dot(&self.from.coords) < 0.0 {
+            -normal
+        } else {
+            normal
+        }
+    }
+}
+
+/// The angle E-side normals are taken near (within π): φ_E + π/4.
+fn e_near(phi_e: f64) -> f64 {
+    phi_e + FRAC_PI_2 * 0.5
+}
+
+/// Fixed-frame angle within π of `near` of the body-frame unit normal `normal` of the body
+/// turned clockwise by `theta`.
+fn fixed_angle(normal: Vec2, theta: f64, near: f64) -> f64 {
+    let fixed = angle_of(normal) - theta;
+    near + rem_tau(fixed - near + PI) - PI
+}
+
+/// `e_tangent`'s fixed-frame normal, from `e_unit_normal`'s normal at `theta`.
+pub fn e_normal_angle(normal: Vec2, theta: f64, phi_e: f64) -> f64 {
+    fixed_angle(normal, theta, e_near(phi_e))
+}
+
+/// Largest error of `atan2_rough` as an angle (radians), with room for rounding: the
+/// approximation's error is below 0.0039 rad (tested in `atan2_rough_error`).
+pub const ATAN2_ROUGH_ERROR: f64 = 0.005;
+
+/// atan2(y, x) to within `ATAN2_ROUGH_ERROR` as an angle (the result may be on the other side
+/// of ±π): atan t ≈ t·(π/4 + 0.273·(1 − t)) on [0, 1] (Rajan et al., "Efficient
+/// approximations for the arctangent function", IEEE Signal Processing Magazine 23(3), 2006),
+/// reflected into the octants. NaN at (0, 0).
+pub fn atan2_rough(y: f64, x: f64) -> f64 {
+    let (ax, ay) = (x.abs(), y.abs());
+    let (t, steep) = if ax >= ay {
+        (ay / ax, false)
+    } else {
+        (ax / ay, true)
+    };
+    let mut a = t * (FRAC_PI_2 * 0.5 + 0.273 * (1.0 - t));
+    if steep {
+        a = FRAC_PI_2 - a;
+    }
+    if x < 0.0 {
+        a = PI - a;
+    }
+    if y < 0.0 { -a } else { a }
+}
+
+/// An angle below which `e_normal_angle(normal, theta, phi_e) + theta` certainly lies, when
+/// the rough arctangent can tell (else NaN): the same sum with `atan2_rough`, plus its error.
+/// Where the remainder in `fixed_angle` is within 2·ATAN2_ROUGH_ERROR of its wrap (0 or 2π),
+/// the rough and exact angles might wrap differently, so nothing is claimed.
+pub fn e_body_normal_above(normal: Vec2, theta: f64, phi_e: f64) -> f64 {
+    let near = e_near(phi_e);
+    let r = rem_tau(atan2_rough(normal.y, normal.x) - theta - near + PI);
+    let m = ATAN2_ROUGH_ERROR;
+    if (2.0 * m..=TAU - 2.0 * m).contains(&r) {
+        near + r - PI + theta + m + 1e-9
+    } else {
+        f64::NAN
+    }
+}
+
+/// `x.rem_euclid(TAU)`, bit for bit, without the division when |x| < 2π (where `x % TAU` is
+/// `x` itself, so the remainder is x or x + 2π).
+fn rem_tau(x: f64) -> f64 {
+    if (0.0..TAU).contains(&x) {
+        x
+    } else if x > -TAU && x < 0.0 {
+        x + TAU
+    } else {
+        x.rem_euclid(TAU)
     }
 }
 
@@ -476,6 +595,55 @@ mod tests {
         let b = s.b();
         let fb = b - d.f;
         assert_near!(f.p, (d.f.x * fb.y - d.f.y * fb.x).abs() / fb.norm(), 1e-12);
+    }
+
+    /// `atan2_rough` is within 0.0039 rad of atan2 as an angle, all round the circle (the
+    /// error's derivative in the angle lies within ±1.2, so between samples 1e-6 rad apart
+    /// it exceeds its sampled maximum by less than 1e-6).
+    #[test]
+    fn atan2_rough_error() {
+        let mut worst: f64 = 0.0;
+        for i in 0..=6_283_186 {
+            let a = -PI + i as f64 * 1e-6;
+            for r in [1.0, 37.5e-3] {
+                let (y, x) = (r * a.sin(), r * a.cos());
+                let d = (atan2_rough(y, x) - y.atan2(x)).rem_euclid(TAU);
+                worst = worst.max(d.min(TAU - d));
+            }
+        }
+        assert!(worst + 1e-6 < 0.0039, "{worst}");
+        assert!(worst + 1e-6 < ATAN2_ROUGH_ERROR);
+        assert!(atan2_rough(0.0, 0.0).is_nan());
+    }
+
+    /// `rem_tau` is `rem_euclid(TAU)` bit for bit, at the edges of its short cuts and beyond.
+    #[test]
+    fn rem_tau_is_rem_euclid() {
+        let below = |x: f64| f64::from_bits(x.to_bits() - 1);
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            TAU,
+            -TAU,
+            below(TAU),
+            -below(TAU),
+            PI,
+            -PI,
+            1e-300,
+        ];
+        xs.extend([
+            -1e-300,
+            20.0,
+            -20.0,
+            1e9,
+            f64::NAN,
+            f64::INFINITY,
+            f64::MIN_POSITIVE,
+        ]);
+        xs.extend((0..2000).map(|i| -7.0 + 14.0 * i as f64 / 1999.0));
+        for x in xs {
+            assert_eq!(rem_tau(x).to_bits(), x.rem_euclid(TAU).to_bits(), "{x:e}");
+        }
     }
 
     /// The walk from the last tangent point finds the tangent line of a full scan, for pins and
