@@ -25,8 +25,8 @@ pub enum Command {
     },
     /// Solve and validate a spec and write its files to DIR/<name>/.
     ///
-    /// Writes <name>.dxf (laser cutting), <name>.stl (3D printing), <name>.svg (drawing) and
-    /// report.json. A design that fails gets only its report, unless --allow-invalid.
+    /// Writes <name>.dxf (laser cutting), <name>.stl (3D printing), <name>.svg (drawing),
+    /// report.json, <name>.3mf (slicers) and <name>-cut.svg (laser cutting from SVG). A design that fails gets only its report, unless --allow-invalid.
     Build {
         /// Pulley spec (YAML).
         spec: PathBuf,
@@ -34,7 +34,11 @@ pub enum Command {
         #[arg(short, long, default_value = "out")]
         output: PathBuf,
         /// Outputs to write, comma-separated.
-        #[arg(long, value_delimiter = ',', default_value = "dxf,stl,svg,json")]
+        #[arg(
+            long,
+            value_delimiter = ',',
+            default_value = "dxf,stl,svg,json,3mf,cut-svg"
+        )]
         format: Vec<FormatArg>,
         /// Write the part files even when validation found errors (never for unsatisfied sets).
         #[arg(long)]
@@ -59,7 +63,7 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Compare two files of one kind (.json report, .stl, .dxf, .svg) by geometry.
+    /// Compare two files of one kind (.json report, .stl, .dxf, .svg, .3mf) by geometry.
     ///
     /// Exit 0 when they agree within the tolerance, 1 with what differs.
     Diff {
@@ -78,6 +82,9 @@ pub enum FormatArg {
     Stl,
     Svg,
     Json,
+    #[value(name = "3mf")]
+    ThreeMf,
+    CutSvg,
 }
 
 impl From<FormatArg> for pulleygen::pipeline::Format {
@@ -88,6 +95,8 @@ impl From<FormatArg> for pulleygen::pipeline::Format {
             FormatArg::Stl => Format::Stl,
             FormatArg::Svg => Format::Svg,
             FormatArg::Json => Format::Json,
+            FormatArg::ThreeMf => Format::ThreeMf,
+            FormatArg::CutSvg => Format::CutSvg,
         }
     }
 }

@@ -196,6 +196,8 @@ pub fn render(
             Format::Svg => render_svg(analysis, budget()).map_err(io)?,
             Format::Dxf => render_dxf(analysis)?,
             Format::Stl => render_stl(analysis)?,
+            Format::ThreeMf => render_3mf(analysis)?,
+            Format::CutSvg => render_cut_svg(analysis)?,
         };
         out.push(Rendered {
             file_name: format.file_name(&analysis.spec.name),
@@ -268,6 +270,20 @@ fn render_stl(a: &Analysis) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
     export::stl::write(&built(a, "stl")?.mesh, &mut bytes)
         .map_err(|e| RenderError::Io("stl", e))?;
+    Ok(bytes)
+}
+
+fn render_3mf(a: &Analysis) -> Result<Vec<u8>, RenderError> {
+    let mut bytes = Vec::new();
+    export::threemf::write(&built(a, "3mf")?.mesh, &a.spec.name, &mut bytes)
+        .map_err(|e| RenderError::Io("3mf", e))?;
+    Ok(bytes)
+}
+
+fn render_cut_svg(a: &Analysis) -> Result<Vec<u8>, RenderError> {
+    let mut bytes = Vec::new();
+    export::cut_svg::write(&built(a, "cut-svg")?.plates, &mut bytes)
+        .map_err(|e| RenderError::Io("cut-svg", e))?;
     Ok(bytes)
 }
 

@@ -1,4 +1,4 @@
-//! Geometry diff of two output files of one kind (report JSON, STL, DXF, SVG).
+//! Geometry diff of two output files of one kind (report JSON, STL, DXF, SVG, 3MF).
 //!
 //! Takes two paths and a tolerance (mm); gives a `Diff`: the largest geometric distance found
 //! and every difference beyond the tolerance, in words. Files are parsed and compared as
@@ -9,6 +9,7 @@ mod json;
 mod polyline;
 mod stl;
 mod svg;
+mod threemf;
 
 use std::path::{Path, PathBuf};
 
@@ -21,8 +22,10 @@ pub enum Kind {
     Stl,
     /// A DXF drawing (`.dxf`).
     Dxf,
-    /// An SVG drawing (`.svg`).
+    /// An SVG drawing (`.svg`, also the laser cut file `-cut.svg`).
     Svg,
+    /// A 3MF package's mesh (`.3mf`).
+    ThreeMf,
 }
 
 impl Kind {
@@ -33,6 +36,7 @@ impl Kind {
             "stl" => Some(Kind::Stl),
             "dxf" => Some(Kind::Dxf),
             "svg" => Some(Kind::Svg),
+            "3mf" => Some(Kind::ThreeMf),
             _ => None,
         }
     }
@@ -74,7 +78,7 @@ pub enum DiffError {
     #[error("{0}: not a valid {1} file: {2}")]
     Parse(PathBuf, &'static str, String),
     /// The two files are not of one known kind.
-    #[error("{a} and {b} are not files of one known kind (.json, .stl, .dxf, .svg)")]
+    #[error("{a} and {b} are not files of one known kind (.json, .stl, .dxf, .svg, .3mf)")]
     Kinds {
         /// The first file.
         a: PathBuf,
@@ -100,6 +104,7 @@ pub fn compare(a: &Path, b: &Path, tol: f64) -> Result<Diff, DiffError> {
         Kind::Stl => stl::compare(a, b, tol),
         Kind::Dxf => dxf::compare(a, b, tol),
         Kind::Svg => svg::compare(a, b, tol),
+        Kind::ThreeMf => threemf::compare(a, b, tol),
     }
 }
 

@@ -1,4 +1,4 @@
-//! STL: triangle count, volume, surface area, bounding box and the largest distance of any
+//! STL (and the 3MF's mesh, `threemf`): triangle count, volume, surface area, bounding box and the largest distance of any
 //! vertex of one mesh from the surface of the other (parry3d-f64 point queries).
 
 use super::{Diff, DiffError};
@@ -7,9 +7,11 @@ use parry3d_f64::query::PointQuery;
 use parry3d_f64::shape::TriMesh;
 use std::path::Path;
 
-struct StlMesh {
-    vertices: Vec<[f64; 3]>,
-    triangles: Vec<[u32; 3]>,
+/// An indexed triangle mesh as read from a file (mm).
+#[derive(Debug)]
+pub(super) struct StlMesh {
+    pub(super) vertices: Vec<[f64; 3]>,
+    pub(super) triangles: Vec<[u32; 3]>,
 }
 
 fn parse(path: &Path) -> Result<StlMesh, DiffError> {
@@ -94,7 +96,11 @@ fn one_sided(a: &StlMesh, b: &TriMesh) -> f64 {
 }
 
 pub fn compare(pa: &Path, pb: &Path, tol: f64) -> Result<Diff, DiffError> {
-    let (a, b) = (parse(pa)?, parse(pb)?);
+    Ok(compare_meshes(&parse(pa)?, &parse(pb)?, tol))
+}
+
+/// Triangle counts, volumes, bounding boxes and vertex-to-surface distances of two meshes.
+pub(super) fn compare_meshes(a: &StlMesh, b: &StlMesh, tol: f64) -> Diff {
     let mut diff = Diff::default();
     if a.triangles.len() != b.triangles.len() {
         diff.note(format!(
@@ -119,7 +125,7 @@ pub fn compare(pa: &Path, pb: &Path, tol: f64) -> Result<Diff, DiffError> {
     }
     match (a.trimesh(), b.trimesh()) {
         (Some(ma), Some(mb)) => {
-            let d = one_sided(&a, &mb).max(one_sided(&b, &ma));
+            let d = one_sided(a, &mb).max(one_sided(b, &ma));
             diff.distance(d);
             if super::beyond(d, tol) {
                 diff.note(format!("largest vertex distance {d:.6} mm"));
@@ -127,5 +133,5 @@ pub fn compare(pa: &Path, pb: &Path, tol: f64) -> Result<Diff, DiffError> {
         }
         _ => diff.note("a mesh has no triangles or is degenerate".into()),
     }
-    Ok(diff)
+    diff
 }

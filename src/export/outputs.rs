@@ -3,8 +3,10 @@
 //!
 //! `build SPEC` writes into `DIR/<name>/` (`Format`): `report.json` always (`export::report`),
 //! and when the part could be made and passed validation `<name>.dxf` (`export::dxf`, the
-//! plates), `<name>.stl` (`export::stl`, the solid) and `<name>.svg` (`export::svg`, the
-//! drawing); `pipeline::render` turns an analysis into these.
+//! plates), `<name>.stl` (`export::stl`, the solid), `<name>.svg` (`export::svg`, the
+//! drawing), `<name>.3mf` (`export::threemf`, the same solid for slicers) and `<name>-cut.svg`
+//! (`export::cut_svg`, the DXF's plates as a laser cut SVG); `pipeline::render` turns an
+//! analysis into these.
 //!
 //! `optimize SEARCH` writes into `DIR/<name>/` (`search_files`): per stage `stage-N.csv`,
 //! `stage-N-l_oc.svg` and `stage-N-dc.svg`; `summary.json`; `best.yaml` when a set survived
@@ -47,11 +49,22 @@ pub enum Format {
     Svg,
     /// `report.json`: the report (written whatever the validation found).
     Json,
+    /// `<name>.3mf`: the solid as a 3MF package (mm, the object named after the design).
+    ThreeMf,
+    /// `<name>-cut.svg`: the plates as a 1:1 laser cut SVG.
+    CutSvg,
 }
 
 impl Format {
     /// Every format, in the order `build` renders them.
-    pub const ALL: [Format; 4] = [Format::Dxf, Format::Stl, Format::Svg, Format::Json];
+    pub const ALL: [Format; 6] = [
+        Format::Dxf,
+        Format::Stl,
+        Format::Svg,
+        Format::Json,
+        Format::ThreeMf,
+        Format::CutSvg,
+    ];
 
     /// The format's name on the command line and in messages.
     pub fn name(self) -> &'static str {
@@ -60,6 +73,8 @@ impl Format {
             Format::Stl => "stl",
             Format::Svg => "svg",
             Format::Json => "json",
+            Format::ThreeMf => "3mf",
+            Format::CutSvg => "cut-svg",
         }
     }
 
@@ -67,6 +82,7 @@ impl Format {
     pub fn file_name(self, name: &str) -> String {
         match self {
             Format::Json => "report.json".into(),
+            Format::CutSvg => format!("{name}-cut.svg"),
             other => format!("{name}.{}", other.name()),
         }
     }

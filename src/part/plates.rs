@@ -22,7 +22,7 @@ const LABEL_HEIGHT: f64 = 2.5;
 const LETTER_HEIGHT: f64 = 1.5;
 /// Width of a character relative to its height, used to keep text clear of the cuts (an
 /// upper bound for the usual CAD fonts).
-const CHAR_WIDTH: f64 = 0.8;
+pub(crate) const CHAR_WIDTH: f64 = 0.8;
 /// Clearance between engravings and cut lines (mm).
 const CLEAR: f64 = 0.6;
 
