@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # Runs real-world validators on pulleygen's outputs. Usage: scripts/validate.sh FILE|DIR...
-# (folders are searched for *.stl, *.dxf and *.svg). Exits 1 when any check fails, 2 when a
+# (folders are searched for *.stl, *.dxf, *.svg and *.3mf). Exits 1 when any check fails, 2 when a
 # validator is missing (scripts/install-validators.sh installs them).
 #   STL: admesh (its report parsed: it always exits 0), prusa-slicer --info (manifold = yes, no
 #        open or reversed edges), a prusa-slicer slice to G-code, trimesh/numpy-stl (check_stl.py).
 #   DXF: strict ezdxf read + audit with no errors and no fixes, R2000+, $INSUNITS = 4, closed
 #        cut contours that neither touch nor repeat (check_dxf.py); `ezdxf draw` to FILE.png.
 #   SVG: xmllint, rsvg-convert to FILE.png at 254 dpi (10 px per mm).
+#   cut SVG (*-cut.svg): as SVG, then its size: width/height in mm equal to the viewBox (1 unit =
+#        1 mm) and the 254 dpi PNG's pixel size equal to 10 × the mm size (±1 px).
+#   3MF: the package's model in millimetres with a named object (python zipfile), prusa-slicer
+#        --info (manifold = yes, one part, no repairs) and a slice to G-code.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 
@@ -19,7 +23,7 @@ python3 -c "import ezdxf, trimesh, scipy, stl" 2>/dev/null ||
 files=()
 for arg in "$@"; do
   if [[ -d $arg ]]; then
-    while IFS= read -r f; do files+=("$f"); done < <(find "$arg" -type f \( -name '*.stl' -o -name '*.dxf' -o -name '*.svg' \) | sort)
+    while IFS= read -r f; do files+=("$f"); done < <(find "$arg" -type f \( -name '*.stl' -o -name '*.dxf' -o -name '*.svg' -o -name '*.3mf' \) | sort)
   elif [[ -f $arg ]]; then
     files+=("$arg")
   else
@@ -27,7 +31,7 @@ for arg in "$@"; do
     exit 2
   fi
 done
-((${#files[@]})) || { echo "validate: no STL, DXF or SVG files in: $*" >&2; exit 2; }
+((${#files[@]})) || { echo "validate: no STL, DXF, SVG or 3MF files in: $*" >&2; exit 2; }
 
 failed=()
 work=$(mktemp -d)
@@ -85,12 +89,64 @@ check_svg() {
   fi
 }
 
+check_cut_svg() {
+  local f=$1 out
+  out=$(python3 - "$f" "$f.png" <<'PY'
+import re, struct, sys
+svg, png = open(sys.argv[1], encoding="utf-8").read(), open(sys.argv[2], "rb").read(24)
+root = re.search(r"<svg\b[^>]*>", svg).group(0)
+attr = lambda k: re.search(k + r'="([^"]*)"', root).group(1)
+w, h = (float(attr(k).removesuffix("mm")) for k in ("width", "height"))
+vb = [float(v) for v in attr("viewBox").split()]
+px = struct.unpack(">II", png[16:24])
+ok = attr("width").endswith("mm") and vb == [0, 0, w, h] and all(abs(p - 10 * m) <= 1 for p, m in zip(px, (w, h)))
+print(f"{'ok' if ok else 'BAD'}: {w} x {h} mm, viewBox {vb}, {px[0]} x {px[1]} px at 254 dpi")
+sys.exit(0 if ok else 1)
+PY
+)
+  local rc=$?
+  echo "  cut size: $out"
+  ((rc == 0)) || fail "cut SVG is not 1:1 in mm"
+}
+
+check_3mf() {
+  local f=$1 out
+  out=$(python3 - "$f" <<'PY'
+import re, sys, zipfile
+z = zipfile.ZipFile(sys.argv[1])
+names = z.namelist()
+model = z.read("3D/3dmodel.model").decode("utf-8")
+unit = re.search(r'<model\b[^>]*\bunit="([^"]*)"', model)
+name = re.search(r'<object\b[^>]*\bname="([^"]*)"', model)
+ok = "[Content_Types].xml" in names and "_rels/.rels" in names and unit and unit.group(1) == "millimeter" and name
+print(f"{'ok' if ok else 'BAD'}: parts {names}, unit {unit and unit.group(1)}, object {name and name.group(1)}")
+sys.exit(0 if ok else 1)
+PY
+)
+  local rc=$?
+  echo "  package: $out"
+  ((rc == 0)) || fail "3MF package"
+  out=$(prusa-slicer --loglevel 1 --info "$f" 2>&1)
+  echo "  prusa-slicer --info: $(grep -E '^(manifold|open_edges|facets_reversed|backwards_edges|number_of_parts|volume)' <<<"$out" | tr -s ' ' | tr '\n' ' ')"
+  grep -q '^manifold = yes' <<<"$out" || fail "prusa-slicer: not manifold"
+  grep -qE '^number_of_parts = +1$' <<<"$out" || fail "prusa-slicer: not one part"
+  ! grep -qE '^(open_edges|facets_reversed|backwards_edges|degenerate_facets)' <<<"$out" || fail "prusa-slicer: repairs needed"
+  local gcode="$work/$(basename "${f%.3mf}")-3mf.gcode"
+  if prusa-slicer --loglevel 1 --export-gcode -o "$gcode" "$f" >"$work/slice.log" 2>&1 && [[ -s $gcode ]]; then
+    echo "  prusa-slicer slice: $(grep -c '^;LAYER_CHANGE' "$gcode") layers, $(grep -c '^G1' "$gcode") G1 moves"
+  else
+    fail "prusa-slicer: slicing failed ($(tail -1 "$work/slice.log"))"
+  fi
+}
+
 for current in "${files[@]}"; do
   echo "=== $current"
   case "$current" in
     *.stl) check_stl "$current" ;;
     *.dxf) check_dxf "$current" ;;
+    *-cut.svg) check_svg "$current"; check_cut_svg "$current" ;;
     *.svg) check_svg "$current" ;;
+    *.3mf) check_3mf "$current" ;;
   esac
 done
 

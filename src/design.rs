@@ -254,6 +254,32 @@ pub struct PartParams {
     /// Export the outline rounded to the cable's minimum bend radius (the path a real cable
     /// follows) instead of the solver's sharp-cornered one.
     pub round_corners: bool,
+    /// Bolt holes through the stacked plates (`part.plates.bolts`); `None` = no holes.
+    pub bolts: Option<Bolts>,
+}
+
+/// The bolt holes that fasten the laser-cut plates into one stack (`part::plates` places them).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Bolts {
+    /// Number of holes, evenly spaced on the circle.
+    pub count: u32,
+    /// Hole diameter (mm; 3.2 is the ISO 273 medium clearance hole for M3).
+    pub diameter: f64,
+    /// Radius of the bolt circle about O (mm); `None` = chosen automatically.
+    pub circle: Option<f64>,
+    /// True when the spec asked for the holes: no room for them is then an error; the default
+    /// pattern is left out instead.
+    pub required: bool,
+}
+
+impl Bolts {
+    /// The default pattern: 3 × M3 clearance holes (3.2 mm) where they fit.
+    pub const DEFAULT: Bolts = Bolts {
+        count: 3,
+        diameter: 3.2,
+        circle: None,
+        required: false,
+    };
 }
 
 impl Default for PartParams {
@@ -276,6 +302,7 @@ impl Default for PartParams {
             chord_tolerance: 0.005,
             kerf: 0.0,
             round_corners: false,
+            bolts: Some(Bolts::DEFAULT),
         }
     }
 }

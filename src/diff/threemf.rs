@@ -122,6 +122,45 @@ mod tests {
         );
     }
 
+    fn package(dir: &Path, name: &str, x: f64) -> std::path::PathBuf {
+        use crate::part::mesh::Point3;
+        let mesh = crate::part::Mesh {
+            vertices: vec![
+                Point3::new(0.0, 0.0, 0.0),
+                Point3::new(x, 0.0, 0.0),
+                Point3::new(0.0, 1.0, 0.0),
+                Point3::new(0.0, 0.0, 1.0),
+            ],
+            triangles: vec![[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]],
+        };
+        let path = dir.join(format!("{name}.3mf"));
+        let mut bytes = Vec::new();
+        crate::export::threemf::write(&mesh, name, &mut bytes).expect("write");
+        std::fs::write(&path, bytes).expect("save");
+        path
+    }
+
+    #[test]
+    fn packages_compare_by_their_mesh() {
+        let dir = tempfile::tempdir().expect("tmp");
+        let a = package(dir.path(), "a", 1.5);
+        let same = package(dir.path(), "b", 1.5);
+        let moved = package(dir.path(), "c", 1.5 + 1e-3);
+        assert!(
+            compare(&a, &same, 1e-6)
+                .expect("compare")
+                .within_tolerance()
+        );
+        let d = compare(&a, &moved, 1e-6).expect("compare");
+        assert!(!d.within_tolerance());
+        assert!(d.largest > 1e-4, "{d:?}");
+        assert!(
+            compare(&a, &moved, 1e-2)
+                .expect("compare")
+                .within_tolerance()
+        );
+    }
+
     #[test]
     fn refuses_other_units_and_bad_indices() {
         let inch = CUBE_CORNER.replace("millimeter", "inch");

@@ -13,8 +13,8 @@
 //! layers by colour; Inkscape draws it as a thin line (its own hairline style is the
 //! `-inkscape-stroke:hairline` property). Numbers have 6 decimals, −0 printed as 0.
 
-use crate::geom::Point2;
 use crate::geom::format::fixed;
+use crate::geom::{Point2, Vec2};
 use crate::part::{Contour, Cut, Engrave, Plates};
 use std::io::{self, Write};
 use svg::Document;
@@ -167,7 +167,8 @@ fn sheet_bounds(plates: &Plates) -> (Point2, Point2) {
             match c {
                 Cut::Contour(contour) => points.extend(contour.flatten(BOUNDS_TOLERANCE)),
                 Cut::Circle { center, radius } => {
-                    points.extend(Contour::circle(*center, *radius).flatten(BOUNDS_TOLERANCE))
+                    let r = Vec2::new(*radius, *radius);
+                    points.extend([center - r, center + r]);
                 }
             }
         }
@@ -205,6 +206,7 @@ mod tests {
                 cut: cuts,
                 engrave: vec![],
             }],
+            bolts: None,
         }
     }
 
@@ -217,7 +219,10 @@ mod tests {
         // The sheet is the 10 mm circle plus the margin each side.
         let side = fixed(10.0 + 2.0 * MARGIN, 6);
         assert!(svg.contains(&format!("width=\"{side}mm\"")), "{svg}");
-        assert!(svg.contains(&format!("viewBox=\"0 0 {side} {side}\"")));
+        assert!(
+            svg.contains(&format!("viewBox=\"0 0 {side} {side}\"")),
+            "{svg}"
+        );
         // Starts at the rightmost point (x = 12 → 10 + margin; y = 5 → margin + 5).
         let d = "M12.000000 7.000000 A5.000000 5.000000 0 0 0 2.000000 7.000000 \
                  A5.000000 5.000000 0 0 0 12.000000 7.000000 Z";

@@ -17,6 +17,7 @@
 //! arcs here; the solver's points (Arc BC, Arc AB) stay the polyline they are. Chord tolerance
 //! (`PartParams::chord_tolerance`) applies wherever an arc becomes chords.
 
+pub(crate) mod bolts;
 pub(crate) mod bore;
 pub(crate) mod contour;
 pub(crate) mod gt2;
@@ -28,6 +29,7 @@ mod solid;
 pub(crate) mod triangulate;
 
 pub use crate::geom::Arc;
+pub use bolts::{BoltPattern, MIN_WALL as MIN_BOLT_WALL, NUT_DIAMETER_RATIO};
 pub use bore::Bore;
 pub use contour::{Contour, Segment, Vertex};
 pub use gt2::Gt2;
@@ -94,6 +96,14 @@ pub enum PartError {
         /// Hole diameter (mm).
         diameter: f64,
         /// Why.
+        reason: String,
+    },
+    /// The bolt holes asked for do not fit the plates.
+    #[error("{field}: {reason}")]
+    Bolts {
+        /// The spec field at fault.
+        field: &'static str,
+        /// What does not fit, and the room there is.
         reason: String,
     },
     /// Triangulating a face failed.

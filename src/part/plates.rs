@@ -1,13 +1,16 @@
 //! The plates that stack into the part when it is cut from sheet stock, laid out side by side.
 //!
 //! Takes a `Part` and the design's name; gives `Plates`: hub (GT2), flange, core (groove
-//! bottom) and flange, in stack order, left to right with a gap, each with its bore. Cut
-//! contours get the kerf compensation (outside contours outward by kerf/2, holes inward by
-//! kerf/2). Engravings: a centre cross (four ticks on the x and y axes just outside the bore —
+//! bottom) and flange, in stack order, left to right with a gap, each with its bore and the
+//! bolt holes of `bolts::pattern` (on every plate, or on the flanges and core only when the
+//! hub is too small for them). Cut contours get the kerf compensation (outside contours
+//! outward by kerf/2, holes inward by kerf/2). Engravings: a centre cross (four ticks on the x and y axes just outside the bore —
 //! the centre itself is cut away), index marks with the letters C and B on the profile plates
 //! (radial ticks inside the edge on +x and +y, to line the plates up when stacking), and the
-//! plate's name and thickness, inside the plate where it fits, else below it on the sheet.
+//! plate's name and thickness, inside the plate where it fits clear of the bolt holes, else below
+//! it on the sheet.
 
+use super::bolts::{self, BoltPattern};
 use super::contour::Contour;
 use super::offset::offset;
 use super::{LayerKind, Part, PartError};
@@ -72,7 +75,7 @@ pub struct Plate {
     pub thickness: f64,
     /// Where the part's axis O lies on the sheet.
     pub center: Point2,
-    /// The outside contour first, then the bore.
+    /// The outside contour first, then the bore, then the bolt holes.
     pub cut: Vec<Cut>,
     /// What is engraved on it (labels, marks).
     pub engrave: Vec<Engrave>,
@@ -85,6 +88,8 @@ pub struct Plates {
     pub name: String,
     /// The plates, bottom to top.
     pub plates: Vec<Plate>,
+    /// The bolt holes' pattern about O, when there is one.
+    pub bolts: Option<BoltPattern>,
 }
 
 /// The plates of `part`, named after the design `name`.
@@ -99,6 +104,7 @@ pub fn plates(part: &Part, name: &str) -> Result<Plates, PartError> {
     } else {
         Cut::Contour(offset(&part.bore.contour(), -half_kerf, tol)?)
     };
+    let pattern = bolts::pattern(part, part.params.bolts)?;
     let mut plates = Vec::with_capacity(4);
     let mut cursor = 0.0;
     let mut flange_count = 0;
@@ -114,7 +120,20 @@ pub fn plates(part: &Part, name: &str) -> Result<Plates, PartError> {
         let outside = offset(part.contour(layer.kind), half_kerf, tol)?;
         let thickness = layer.top - layer.bottom;
         let label = format!("{name} {name_of} t{thickness:.2}");
-        let plate = layout(part, layer.kind, &outside, &bore_cut, &label, tol);
+        let holes: Vec<Cut> = pattern
+            .as_ref()
+            .filter(|p| p.through_hub || layer.kind != LayerKind::Hub)
+            .map(|p| {
+                p.centers
+                    .iter()
+                    .map(|&center| Cut::Circle {
+                        center,
+                        radius: 0.5 * p.diameter - half_kerf,
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
+        let plate = layout(part, layer.kind, &outside, &bore_cut, &holes, &label, tol);
         let (lo, hi) = plate.bounds;
         let shift = Vec2::new(cursor - lo.x, 0.0);
         cursor += hi.x - lo.x + GAP;
@@ -123,10 +142,11 @@ pub fn plates(part: &Part, name: &str) -> Result<Plates, PartError> {
             kind: layer.kind,
             thickness,
             center: Point2::origin() + shift,
-            cut: vec![
-                Cut::Contour(outside.translated(shift)),
-                translate_cut(&bore_cut, shift),
-            ],
+            cut: [Cut::Contour(outside.clone()), bore_cut.clone()]
+                .iter()
+                .chain(&holes)
+                .map(|c| translate_cut(c, shift))
+                .collect(),
             engrave: plate
                 .engrave
                 .iter()
@@ -137,6 +157,7 @@ pub fn plates(part: &Part, name: &str) -> Result<Plates, PartError> {
     Ok(Plates {
         name: name.to_string(),
         plates,
+        bolts: pattern,
     })
 }
 
@@ -151,6 +172,7 @@ fn layout(
     kind: LayerKind,
     outside: &Contour,
     bore: &Cut,
+    holes: &[Cut],
     label: &str,
     tol: f64,
 ) -> Layout {
@@ -160,7 +182,12 @@ fn layout(
         Cut::Circle { radius, .. } => *radius,
         Cut::Contour(_) => part.bore.radius,
     };
-    let room = clearance(&poly);
+    let circles = circles_of(holes);
+    let nearest_hole = circles
+        .iter()
+        .map(|(c, r)| c.coords.norm() - r)
+        .fold(f64::INFINITY, f64::min);
+    let room = clearance(&poly).min(nearest_hole);
     let mut engrave = Vec::new();
     // Centre cross: ticks from just outside the bore, as long as the material allows.
     let (t0, t1) = (bore_radius + CLEAR, (bore_radius + 2.0).min(room - CLEAR));
@@ -190,7 +217,7 @@ fn layout(
         }
     }
     let width = CHAR_WIDTH * LABEL_HEIGHT * label.chars().count() as f64;
-    let at = label_spot(&poly, bore_radius, width).unwrap_or_else(|| {
+    let at = label_spot(&poly, bore_radius, width, &circles).unwrap_or_else(|| {
         let at = Point2::new(0.5 * (lo.x + hi.x), lo.y - CLEAR - LABEL_HEIGHT);
         lo = Point2::new(lo.x.min(at.x - 0.5 * width), at.y - 0.5 * LABEL_HEIGHT);
         hi = Point2::new(hi.x.max(at.x + 0.5 * width), hi.y);
@@ -241,9 +268,32 @@ fn span_at(poly: &[Point2], y: f64) -> Option<(f64, f64)> {
     (xs.len() == 2 && lo < hi).then_some((lo, hi))
 }
 
-/// A centre for a label of `width` inside the (convex) plate below the bore, clear of the cuts
-/// and the index marks; `None` when it does not fit.
-fn label_spot(poly: &[Point2], bore_radius: f64, width: f64) -> Option<Point2> {
+/// Centres and radii of the round holes among `cuts`.
+fn circles_of(cuts: &[Cut]) -> Vec<(Point2, f64)> {
+    cuts.iter()
+        .filter_map(|c| match c {
+            Cut::Circle { center, radius } => Some((*center, *radius)),
+            Cut::Contour(_) => None,
+        })
+        .collect()
+}
+
+/// True when the box `lo..hi` comes within `CLEAR` of one of the `holes`.
+fn box_meets_holes(lo: Point2, hi: Point2, holes: &[(Point2, f64)]) -> bool {
+    holes.iter().any(|(c, r)| {
+        let nearest = Point2::new(c.x.clamp(lo.x, hi.x), c.y.clamp(lo.y, hi.y));
+        (nearest - c).norm() < r + CLEAR
+    })
+}
+
+/// A centre for a label of `width` inside the (convex) plate below the bore, clear of the cuts,
+/// the bolt `holes` and the index marks; `None` when it does not fit.
+fn label_spot(
+    poly: &[Point2],
+    bore_radius: f64,
+    width: f64,
+    holes: &[(Point2, f64)],
+) -> Option<Point2> {
     if !is_ccw(poly) {
         return None;
     }
@@ -257,7 +307,14 @@ fn label_spot(poly: &[Point2], bore_radius: f64, width: f64) -> Option<Point2> {
             let (x0, x1) = (a0.max(b0) + CLEAR, a1.min(b1) - CLEAR);
             if x1 - x0 >= width {
                 let x = (0.0f64).clamp(x0 + 0.5 * width, x1 - 0.5 * width);
-                return Some(Point2::new(x, y));
+                let h = 0.5 * LABEL_HEIGHT;
+                let (lo, hi) = (
+                    Point2::new(x - 0.5 * width, y - h),
+                    Point2::new(x + 0.5 * width, y + h),
+                );
+                if !box_meets_holes(lo, hi, holes) {
+                    return Some(Point2::new(x, y));
+                }
             }
         }
         y -= 0.5 * LABEL_HEIGHT;

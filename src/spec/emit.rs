@@ -20,6 +20,21 @@ use crate::design::{FirstConvexityPoint, Unsolvable};
 use crate::geom::format::norm_zero;
 use std::fmt::Write as _;
 
+/// `part.plates.bolts` as written, `None` for the default (left out, as in files without it).
+fn bolts_line(bolts: Option<crate::design::Bolts>) -> Option<String> {
+    match bolts {
+        None => Some("none".to_string()),
+        Some(b) if b == crate::design::Bolts::DEFAULT => None,
+        Some(b) => Some(format!(
+            "{{count: {}, diameter: {}{}}}",
+            b.count,
+            num(b.diameter),
+            b.circle
+                .map_or(String::new(), |r| format!(", circle: {}", num(r)))
+        )),
+    }
+}
+
 /// The spec as YAML; `comment` lines (without `#`) go at the top.
 pub fn to_yaml(spec: &Spec, comment: &str) -> String {
     let mut s = String::new();
@@ -108,6 +123,9 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
         num(p.kerf)
     );
     let _ = writeln!(s, "  round_corners: {}", p.round_corners);
+    if let Some(plates) = bolts_line(p.bolts) {
+        let _ = writeln!(s, "  plates: {{bolts: {plates}}}");
+    }
     let t = &spec.tolerances;
     let _ = writeln!(
         s,
@@ -243,6 +261,20 @@ mod tests {
             },
             ..spec.clone()
         });
+        for bolts in [
+            None,
+            Some(crate::design::Bolts {
+                count: 4,
+                diameter: 2.5,
+                circle: Some(10.5),
+                required: true,
+            }),
+        ] {
+            round_trip(&Spec {
+                part: PartParams { bolts, ..spec.part },
+                ..spec.clone()
+            });
+        }
     }
 
     #[test]

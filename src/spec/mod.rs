@@ -12,6 +12,7 @@
 //! `gt2` the GT2 belt dimensions the bore check and the hub share; `emit` writes a `Spec` back
 //! as YAML. The search spec (`search::spec`) reuses `yaml`, `raw` and the `Checker`.
 
+mod bolts;
 mod checker;
 mod design;
 pub mod emit;

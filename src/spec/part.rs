@@ -155,6 +155,9 @@ pub(super) fn part_params(raw: Option<&RawPart>, c: &mut Checker) -> PartParams 
     if let Some(t) = hub.and_then(|x| x.teeth.as_ref()) {
         p.hub_teeth = c.integer_in("part.hub.teeth", t, HUB_TEETH, "a GT2 tooth count") as u32;
     }
+    if let Some(plates) = &raw.plates {
+        p.bolts = super::bolts::bolts(plates, c);
+    }
     check_consistency(raw, &p, c);
     p
 }

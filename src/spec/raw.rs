@@ -188,6 +188,8 @@ pub struct RawPart {
     pub export: Option<RawExport>,
     #[serde(default)]
     pub round_corners: Option<Spanned<RawBool>>,
+    #[serde(default)]
+    pub plates: Option<super::bolts::RawPlates>,
 }
 
 #[derive(Debug, Deserialize)]
