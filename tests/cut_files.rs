@@ -224,3 +224,29 @@ fn cut_svg_is_one_to_one_in_mm_with_closed_paths_and_the_bore_measures_right() {
         );
     }
 }
+
+#[test]
+fn bolts_none_in_a_spec_leaves_the_holes_out() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let spec = optimal_with("solver:\n", "part:\n  plates: {bolts: none}\nsolver:\n");
+    let path = tmp.path().join("none.yaml");
+    std::fs::write(&path, spec).expect("spec");
+    let o = run_in(
+        tmp.path(),
+        &[
+            "build",
+            path.to_str().expect("utf8"),
+            "-o",
+            ".",
+            "--format",
+            "dxf",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let dxf = std::fs::read_to_string(tmp.path().join("optimal/optimal.dxf")).expect("dxf");
+    // configs/optimal.yaml has a D-flat bore (a polyline): its only CIRCLEs are bolt holes.
+    assert!(!dxf.contains("\r\nCIRCLE\r\n"), "no bolt holes");
+    let golden = std::fs::read_to_string(root().join("tests/golden/optimal/optimal.dxf"))
+        .expect("golden dxf");
+    assert_eq!(golden.matches("\r\nCIRCLE\r\n").count(), 9);
+}

@@ -62,7 +62,7 @@ impl<'de> serde::de::Visitor<'de> for RawBoltsVisitor {
     }
 
     fn visit_str<E>(self, v: &str) -> Result<RawBolts, E> {
-        Ok(RawBolts::Word(v.to_string()))
+        Ok(RawBolts::Word(format!("{v:?}")))
     }
 
     fn visit_bool<E>(self, v: bool) -> Result<RawBolts, E> {
@@ -95,7 +95,7 @@ pub(super) fn bolts(raw: &RawPlates, c: &mut Checker) -> Option<Bolts> {
         return Some(Bolts::DEFAULT);
     };
     let pattern = match &v.value {
-        RawBolts::Word(w) if w == "none" => return None,
+        RawBolts::Word(w) if w == "\"none\"" => return None,
         RawBolts::Word(w) => {
             c.report(
                 "part.plates.bolts",
