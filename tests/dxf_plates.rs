@@ -169,9 +169,16 @@ fn kerf_moves_outside_contours_out_and_holes_in() {
             _ => None,
         })
         .collect();
-    assert_eq!(circles.len(), 4, "round bores are CIRCLEs");
-    for r in circles {
+    // Four round bores and the default bolt pattern's 3 holes on each pulley plate, all CIRCLEs
+    // made smaller by half the kerf.
+    let (bores, bolts): (Vec<f64>, Vec<f64>) = circles.iter().partition(|&&r| r > 2.0);
+    assert_eq!(bores.len(), 4, "round bores are CIRCLEs");
+    for r in bores {
         assert_near!(r, 2.55 - 0.1, 1e-12);
+    }
+    assert_eq!(bolts.len(), 9, "bolt holes are CIRCLEs");
+    for r in bolts {
+        assert_near!(r, 1.6 - 0.1, 1e-12);
     }
     for (a, b) in plain.plates.iter().zip(&cut.plates) {
         let (Cut::Contour(a), Cut::Contour(b)) = (&a.cut[0], &b.cut[0]) else {

@@ -69,10 +69,11 @@ fn no_output_file_holds_nan_or_infinity() {
     let out = dir.path().join("out");
     let files = files_under(&out);
     assert!(files.len() >= 4 * (specs.len() - 1), "{files:?}");
-    for f in files
-        .iter()
-        .filter(|f| !f.to_string_lossy().ends_with(".stl"))
-    {
+    let binary = |f: &&std::path::PathBuf| {
+        let name = f.to_string_lossy();
+        name.ends_with(".stl") || name.ends_with(".3mf")
+    };
+    for f in files.iter().filter(|f| !binary(f)) {
         let text = std::fs::read_to_string(out.join(f)).expect("text output");
         let hits = non_finite_tokens(&text);
         assert!(
@@ -82,6 +83,20 @@ fn no_output_file_holds_nan_or_infinity() {
             hits.first()
                 .map(|&i| &text[i.saturating_sub(40)..(i + 20).min(text.len())])
         );
+    }
+    for f in files
+        .iter()
+        .filter(|f| f.to_string_lossy().ends_with(".3mf"))
+    {
+        let bytes = std::fs::read(out.join(f)).expect("3mf");
+        let mut zip = zip::ZipArchive::new(std::io::Cursor::new(bytes)).expect("zip");
+        let mut text = String::new();
+        std::io::Read::read_to_string(
+            &mut zip.by_name("3D/3dmodel.model").expect("model"),
+            &mut text,
+        )
+        .expect("utf8 model");
+        assert!(non_finite_tokens(&text).is_empty(), "{}", f.display());
     }
     for f in files
         .iter()
