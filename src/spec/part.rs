@@ -158,6 +158,9 @@ pub(super) fn part_params(raw: Option<&RawPart>, c: &mut Checker) -> PartParams 
     if let Some(print) = &raw.print {
         p.print = print_params(print, c);
     }
+    if let Some(plates) = &raw.plates {
+        p.bolts = super::bolts::bolts(plates, c);
+    }
     check_consistency(raw, &p, c);
     p
 }

@@ -190,6 +190,8 @@ pub struct RawPart {
     pub round_corners: Option<Spanned<RawBool>>,
     #[serde(default)]
     pub print: Option<RawPrint>,
+    #[serde(default)]
+    pub plates: Option<super::bolts::RawPlates>,
 }
 
 /// `part.print`: the STL's placement and groove flanks.
