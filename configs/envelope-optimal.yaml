@@ -1,8 +1,9 @@
 # The winner of `pulleygen optimize configs/envelope-search.yaml` (stages ranked by the rotation
-# check of each set's exported outline; sets failing validation dropped): Fx −40, Fy 0, Ex 39,
-# Ey −40, l_oc 39, dc −0.05, r1 13, Θ 90°, N = 450. Expected: rotation-checked e_peak
-# +0.000622 mm, E1 0.000610 mm (the paper's optimum: 0.11350 mm; the envelope method on the
-# paper's pins 0.08347 mm); outline radius 39 mm, |Ey| 40 mm.
+# check of each set's exported outline; sets failing validation dropped): Fx −45, Fy −16, Ex 35,
+# Ey −40, l_oc 35, dc −0.03, r1 13, Θ 90°, N = 450. Expected: rotation-checked e_peak
+# −0.000176 mm, E1 0.000011 mm (the paper's optimum: 0.11350 mm; the envelope method on the
+# paper's pins 0.08347 mm); outline radius 35 mm, |Ey| 40 mm. Its closure is cut to clear the
+# cable lines (docs/method.md, "Closing the outline").
 pulleygen: 1
 name: envelope-optimal
 joint:
@@ -10,11 +11,11 @@ joint:
   pulley_radius: 13
   upper_pulley_radius: 15
 pins:
-  f: [-40, 0]
+  f: [-45, -16]
   e: {y: -40}             # x = arc_bc.l_oc
 arc_bc:
-  l_oc: 39
-  dc: -0.05
+  l_oc: 35
+  dc: -0.03
 solver:
   method: envelope
   steps: 450

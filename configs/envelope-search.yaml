@@ -38,7 +38,7 @@ search:
         satisfied: true
         params: {ey: {min: -40}, l_oc: {max: 40}}   # part no larger than the paper's
       rank: e_peak
-      keep: {best: 50}
+      keep: {best: 100}
     # The 50 best sets' ranges, finer steps.
     - name: narrow
       steps: 90

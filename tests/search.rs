@@ -245,12 +245,17 @@ fn the_paper_spec_states_the_papers_stages() {
     assert_eq!(s.stages[0].filter.abs_below, vec![(Metric::EMaxEq21, 0.1)]);
 }
 
-/// Envelope sets are validated against the base spec's part: the envelope optimum's pin F clears
-/// the pulley by 1.0 mm, enough for a point pin but not for a 3 mm one.
+/// Envelope sets are validated against the base spec's part: with pin F at (−40, 0), l_oc 39,
+/// dc −0.05, Ey −40 (a good point-pin design of envelope-search's grid) pin F clears the turning
+/// pulley by 1.0 mm, enough for a point pin but not for a 3 mm post.
 #[test]
 fn envelope_sets_are_validated_with_the_spec_part() {
     use pulleygen::search::stage::SetFailureReason;
-    let optimum = spec::load(&config("envelope-optimal.yaml")).expect("loads");
+    let mut optimum = spec::load(&config("envelope-optimal.yaml")).expect("loads");
+    optimum.design.f = pulleygen::geom::Point2::new(-40.0, 0.0);
+    optimum.design.e = pulleygen::geom::Point2::new(39.0, -40.0);
+    optimum.design.l_oc = 39.0;
+    optimum.design.dc = -0.05;
     let set = ParamSet::of_design(&optimum.design);
     let evaluate = |post_diameter: f64| {
         let mut base = optimum.design;
