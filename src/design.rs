@@ -176,7 +176,7 @@ pub enum Unsolvable {
 }
 
 /// Solver switches.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SolverOptions {
     /// Which solver synthesises Arc AB.
     pub method: Method,
@@ -186,6 +186,10 @@ pub struct SolverOptions {
     pub first_convexity_point: FirstConvexityPoint,
     /// What a step does when equation 12 has no root.
     pub unsolvable: Unsolvable,
+    /// Envelope method: Arc AB is synthesised over the joint range widened by this much at both
+    /// ends (radians; 0 = the range alone), so that a belt phase error or backlash up to it
+    /// keeps the F contact on the synthesised arc. The error figures stay those of the range.
+    pub margin: f64,
 }
 
 impl Default for SolverOptions {
@@ -195,6 +199,7 @@ impl Default for SolverOptions {
             steps: 450,
             first_convexity_point: FirstConvexityPoint::Arc2,
             unsolvable: Unsolvable::Clamp,
+            margin: 0.0,
         }
     }
 }

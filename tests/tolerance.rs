@@ -123,3 +123,19 @@ fn the_search_model_of_the_design_spread_matches_the_monte_carlo() {
         assert_near!(budget.monte_carlo.design_model_p95, mc, 0.05 * mc);
     }
 }
+
+/// configs/robust-optimal.yaml (the winner of configs/robust-search.yaml) meets the robust
+/// design's goal of the tolerance model: design-source p95 ≤ 0.001 mm by the Monte Carlo of the
+/// exact cable model, validation passed and a part made.
+#[test]
+fn the_robust_optimum_does_not_care_about_the_design_tolerances() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/robust-optimal.yaml");
+    let a = pipeline::analyse(pulleygen::spec::load(&path).expect("loads"));
+    assert!(a.validation.passed());
+    assert!(a.built.is_some());
+    let budget = pipeline::tolerance_budget(&a).expect("a budget");
+    let p95 = budget.monte_carlo.design.p95;
+    assert!(p95 <= 0.001, "{p95}");
+    // What is left is the rig's: within 5 % of r1's exact term δr1·Θ (the cable's adds to it).
+    assert!(budget.monte_carlo.all.p95 >= 0.95 * 0.05 * a.spec.design.range);
+}

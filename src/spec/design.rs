@@ -293,8 +293,40 @@ fn solver_options(raw: &RawSpec, c: &mut Checker) -> SolverOptions {
             .unsolvable
             .as_ref()
             .map_or(defaults.unsolvable, |v| v.value),
+        margin: s
+            .margin_deg
+            .as_ref()
+            .map_or(defaults.margin, |v| margin(s, v, c)),
     }
 }
+
+/// `solver.margin_deg` in radians: the envelope method's only (the paper's method is the
+/// paper's, ALGORITHM.md).
+fn margin(s: &super::raw::RawSolver, v: &super::raw::Num, c: &mut Checker) -> f64 {
+    let deg = c.num(
+        "solver.margin_deg",
+        v,
+        Rule {
+            noun: "a synthesis margin",
+            allowed: Allowed::Between(0.0, MAX_MARGIN_DEG),
+            unit: "degrees",
+        },
+    );
+    if s.method.value == crate::design::Method::Paper && deg != 0.0 {
+        c.report_at(
+            "solver.margin_deg",
+            Some(&v.referenced),
+            v.value,
+            "0 with method: paper (a synthesis margin is the envelope method's; the paper's \
+             method synthesises the joint range only)",
+        );
+    }
+    deg.to_radians()
+}
+
+/// Largest `solver.margin_deg`: far more than any belt phase error or backlash, small enough
+/// that the widened range stays well short of a half turn.
+const MAX_MARGIN_DEG: f64 = 10.0;
 
 fn fmt_point(p: Point2) -> String {
     format!("[{}, {}]", p.x, p.y)

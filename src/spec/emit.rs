@@ -85,6 +85,9 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
         Unsolvable::Fail => "fail",
     };
     let _ = writeln!(s, "  unsolvable: {unsolvable}");
+    if spec.solver.margin != 0.0 {
+        let _ = writeln!(s, "  margin_deg: {}", num(spec.solver.margin.to_degrees()));
+    }
     s.push_str("part:\n");
     let _ = writeln!(
         s,

@@ -163,6 +163,8 @@ pub struct RawSolver {
     pub first_convexity_point: Option<Spanned<FirstConvexityPoint>>,
     #[serde(default)]
     pub unsolvable: Option<Spanned<Unsolvable>>,
+    #[serde(default)]
+    pub margin_deg: Option<Num>,
 }
 
 /// `part:` — every key optional, defaults in `PartParams::default()`.

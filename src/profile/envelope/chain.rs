@@ -30,6 +30,21 @@ pub enum Source {
     ELimitAtB,
     /// The design line of joint angle θ_j = j·Θ/N.
     Design(usize),
+    /// A design line of the margin outside the range (`SolverOptions::margin`): index k < 0
+    /// before θ = 0, k > N after Θ, each side in K equal steps of margin / K (K = ⌈margin / Δθ⌉),
+    /// so that consecutive indices are neighbouring lines.
+    Margin(i64),
+}
+
+impl Source {
+    /// The line's place in the sequence of design and margin lines, if it is one.
+    pub fn sequence(self) -> Option<i64> {
+        match self {
+            Source::Design(j) => Some(j as i64),
+            Source::Margin(k) => Some(k),
+            Source::TangentAtB | Source::ELimitAtB => None,
+        }
+    }
 }
 
 impl DesignLine {

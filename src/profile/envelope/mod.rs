@@ -250,9 +250,9 @@ fn build(
             return (profile, None);
         }
     };
-    let profile_lines = lines(&law, &samples, n);
+    let profile_lines = lines(&law, &samples, n, design.range, options.margin);
     let bounded = chain::bound(&profile_lines.lines, MERGE_DISTANCE);
-    let arc_ab = arc_ab(&bounded, law.arc.b(), design.range);
+    let arc_ab = arc_ab(&bounded, law.arc.b(), design.range + options.margin);
     let profile = Profile {
         design: *design,
         options: *options,
@@ -453,7 +453,7 @@ struct ProfileLines {
     e_max_normal: f64,
 }
 
-fn lines(law: &Law, samples: &Samples, n: usize) -> ProfileLines {
+fn lines(law: &Law, samples: &Samples, n: usize, range: f64, margin: f64) -> ProfileLines {
     let b = law.arc.b();
     let through_b = |normal: f64, source| DesignLine {
         normal,
@@ -468,8 +468,7 @@ fn lines(law: &Law, samples: &Samples, n: usize) -> ProfileLines {
         .fold(f64::NEG_INFINITY, f64::max);
     let mut lines = vec![through_b(psi_b, Source::TangentAtB)];
     let mut last = psi_b;
-    for j in 0..=n {
-        let at = samples.at_step(j);
+    let mut push = |at: &LawPoint, source| {
         let normal = at.body_normal();
         // Past ψ_B + π the half-planes would close the region (the F cable would wrap more than
         // half the pulley, only for joint ranges well past 90°): such lines are left out.
@@ -477,10 +476,20 @@ fn lines(law: &Law, samples: &Samples, n: usize) -> ProfileLines {
             lines.push(DesignLine {
                 normal,
                 p: at.p,
-                source: Source::Design(j),
+                source,
             });
             last = normal;
         }
+    };
+    let margin_lines = margin_points(law, n, range, margin);
+    for (k, at) in margin_lines.iter().filter(|(k, _)| *k < 0) {
+        push(at, Source::Margin(*k));
+    }
+    for j in 0..=n {
+        push(samples.at_step(j), Source::Design(j));
+    }
+    for (k, at) in margin_lines.iter().filter(|(k, _)| *k > 0) {
+        push(at, Source::Margin(*k));
     }
     if e_max_normal > psi_b && e_max_normal < psi_b + HALF_TURN {
         let limit = through_b(e_max_normal, Source::ELimitAtB);
@@ -498,6 +507,22 @@ fn lines(law: &Law, samples: &Samples, n: usize) -> ProfileLines {
         lines,
         e_max_normal,
     }
+}
+
+/// The law at the margin's angles (`Source::Margin`), in order; angles where the law has no
+/// tangent (a pin inside the turned pulley) are left out.
+fn margin_points(law: &Law, n: usize, range: f64, margin: f64) -> Vec<(i64, LawPoint)> {
+    if margin <= 0.0 {
+        return Vec::new();
+    }
+    let count = (margin / (range / n as f64)).ceil().max(1.0) as i64;
+    let step = margin / count as f64;
+    let before = (1..=count).rev().map(|i| (-i, -(i as f64) * step));
+    let after = (1..=count).map(|i| (n as i64 + i, range + i as f64 * step));
+    before
+        .chain(after)
+        .filter_map(|(k, theta)| law.at(theta).ok().map(|at| (k, at)))
+        .collect()
 }
 
 /// The vertices after B, ending at A (see the module docs).
@@ -530,7 +555,7 @@ fn corners(chain: &chain::LineChain) -> Vec<Kink> {
         .lines
         .windows(2)
         .zip(&chain.vertices)
-        .filter(|(w, _)| !matches!((w[0].source, w[1].source), (Source::Design(i), Source::Design(j)) if j == i + 1))
+        .filter(|(w, _)| !matches!((w[0].source.sequence(), w[1].source.sequence()), (Some(i), Some(j)) if j == i + 1))
         .map(|(w, &position)| Kink {
             position,
             turn: w[1].normal - w[0].normal,
