@@ -4,7 +4,10 @@
 # model the tolerance budget checks against its Monte Carlo. Envelope method with dc = 0 (Arc BC
 # a circle about O, so p_E = l_OC and Arc AB the concentric arc of radius l_OC − r1: compensation
 # that does not care where the pins are), pin F low so that its cable clears B.
-# Outline radius ≤ 40 mm, |Ey| ≤ 40. Goal: design-source p95 ≤ 0.001 mm.
+# Outline radius ≤ 40 mm, |Ey| ≤ 40. Goal: design-source p95 ≤ 0.001 mm. Smaller pulleys do
+# better (what is left is the E contact running past B when the belt's phase turns the pulley
+# past Θ, which grows with l_OC); l_OC ≥ 20 keeps Arc AB's radius l_OC − r1 ≥ 7 mm, room for the
+# 5 mm bore, its set screw and the GT2 hub beside the groove.
 pulleygen: 1
 name: robust-search
 joint:
