@@ -55,9 +55,11 @@ pub fn stage_error_against(
         let e = &stage.sets[i];
         (e.set.get(param), metric.of(e).abs())
     };
+    // A set without the figure (e_peak_p95 where a deviated rig had no cable path) is not drawn.
     let satisfied: Vec<(f64, f64)> = (0..stage.sets.len())
         .filter(|&i| stage.sets[i].satisfied())
         .map(dot)
+        .filter(|d| d.1.is_finite())
         .collect();
     let kept: Vec<(f64, f64)> = stage.kept.iter().map(|&i| dot(i)).collect();
     let chart = Chart {
