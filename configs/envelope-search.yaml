@@ -6,8 +6,8 @@
 # The envelope's e_peak must be the rotation-checked one (its design law alone does not see the
 # lines the half-plane intersection cuts away, nor F-side contact on Arc BC): the search must
 # solve, close and validate each envelope set, drop those that fail validation and rank by the
-# rotation check. Checked that way (examples/envelope_explore.rs) this grid's best is
-# configs/envelope-optimal.yaml: e_peak −0.00210 mm at N = 450, E1 0.00165 mm, radius 39 mm.
+# rotation check. Its winner is configs/envelope-optimal.yaml: Fx −45, Fy −16, l_oc 35,
+# dc −0.03, e_peak −0.000176 mm at N = 450, E1 0.000011 mm, radius 35 mm.
 pulleygen: 1
 name: envelope-search
 joint:
@@ -39,13 +39,14 @@ search:
         params: {ey: {min: -40}, l_oc: {max: 40}}   # part no larger than the paper's
       rank: e_peak
       keep: {best: 100}
-    # The 50 best sets' ranges, finer steps.
+    # The 100 best sets' ranges, finer steps (Ey stays on the 10 mm grid: the best sets all
+    # sit at Ey −40).
     - name: narrow
       steps: 90
       grid:
         fx: {range: previous, step: 5}
         fy: {range: previous, step: 2}
-        ey: {range: previous, step: 5}
+        ey: {range: previous, step: 10}
         l_oc: {range: previous, step: 1}
         dc: {range: previous, step: 0.01}
       filter:
