@@ -39,8 +39,8 @@ search:
         params: {ey: {min: -40}, l_oc: {max: 40}}   # part no larger than the paper's
       rank: e_peak
       keep: {best: 100}
-    # The 100 best sets' ranges, finer steps (Ey stays on the 10 mm grid: the best sets all
-    # sit at Ey −40).
+    # The 100 best sets' ranges, finer steps; Ey stays on the 10 mm grid (12 960 sets instead
+    # of 22 680 with 5 mm steps, and the same winner).
     - name: narrow
       steps: 90
       grid:
