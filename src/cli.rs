@@ -37,7 +37,7 @@ pub enum Command {
         #[arg(
             long,
             value_delimiter = ',',
-            default_value = "dxf,stl,svg,json,3mf,cut-svg"
+            default_value = "dxf,stl,svg,json,step,3mf,cut-svg"
         )]
         format: Vec<FormatArg>,
         /// Write the part files even when validation found errors (never for unsatisfied sets).
@@ -82,6 +82,7 @@ pub enum FormatArg {
     Stl,
     Svg,
     Json,
+    Step,
     #[value(name = "3mf")]
     ThreeMf,
     CutSvg,
@@ -95,6 +96,7 @@ impl From<FormatArg> for pulleygen::pipeline::Format {
             FormatArg::Stl => Format::Stl,
             FormatArg::Svg => Format::Svg,
             FormatArg::Json => Format::Json,
+            FormatArg::Step => Format::Step,
             FormatArg::ThreeMf => Format::ThreeMf,
             FormatArg::CutSvg => Format::CutSvg,
         }

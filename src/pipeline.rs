@@ -196,6 +196,7 @@ pub fn render(
             Format::Svg => render_svg(analysis, budget()).map_err(io)?,
             Format::Dxf => render_dxf(analysis)?,
             Format::Stl => render_stl(analysis)?,
+            Format::Step => render_step(analysis)?,
             Format::ThreeMf => render_3mf(analysis)?,
             Format::CutSvg => render_cut_svg(analysis)?,
         };
@@ -275,6 +276,13 @@ fn render_stl(a: &Analysis) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
     export::stl::write(&built(a, "stl")?.mesh, &mut bytes)
         .map_err(|e| RenderError::Io("stl", e))?;
+    Ok(bytes)
+}
+
+fn render_step(a: &Analysis) -> Result<Vec<u8>, RenderError> {
+    let mut bytes = Vec::new();
+    export::step::write(&built(a, "step")?.mesh, &a.spec.name, &mut bytes)
+        .map_err(|e| RenderError::Io("step", e))?;
     Ok(bytes)
 }
 

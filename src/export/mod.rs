@@ -1,7 +1,7 @@
 //! Serialisers of finished results: each takes validated data and a writer, no geometry here.
 //!
 //! Layout: one module per output of `build` (`dxf` the plates, `stl` the solid, `svg` the
-//! drawing, `report` report.json, `threemf` the solid for slicers, `cut_svg` the plates as a
+//! drawing, `report` report.json, `threemf` the solid for slicers, `step` the solid for CAD, `cut_svg` the plates as a
 //! laser cut SVG), `search` for the outputs of `optimize`, and `outputs`, the
 //! list of what each command writes. `write_atomic` puts a file in place only once it is
 //! complete (temporary file + rename), so a killed process leaves the old file or none.
@@ -12,6 +12,7 @@ pub mod dxf;
 pub mod outputs;
 pub mod report;
 pub mod search;
+pub mod step;
 pub mod stl;
 pub mod svg;
 pub mod threemf;

@@ -4,7 +4,7 @@
 //! `build SPEC` writes into `DIR/<name>/` (`Format`): `report.json` always (`export::report`),
 //! and when the part could be made and passed validation `<name>.dxf` (`export::dxf`, the
 //! plates), `<name>.stl` (`export::stl`, the solid), `<name>.svg` (`export::svg`, the
-//! drawing), `<name>.3mf` (`export::threemf`, the same solid for slicers) and `<name>-cut.svg`
+//! drawing), `<name>.step` (`export::step`, the solid for CAD), `<name>.3mf` (`export::threemf`, the same solid for slicers) and `<name>-cut.svg`
 //! (`export::cut_svg`, the DXF's plates as a laser cut SVG); `pipeline::render` turns an
 //! analysis into these.
 //!
@@ -49,6 +49,8 @@ pub enum Format {
     Svg,
     /// `report.json`: the report (written whatever the validation found).
     Json,
+    /// `<name>.step`: the solid as a STEP AP214 B-rep (planar faces).
+    Step,
     /// `<name>.3mf`: the solid as a 3MF package (mm, the object named after the design).
     ThreeMf,
     /// `<name>-cut.svg`: the plates as a 1:1 laser cut SVG.
@@ -57,11 +59,12 @@ pub enum Format {
 
 impl Format {
     /// Every format, in the order `build` renders them.
-    pub const ALL: [Format; 6] = [
+    pub const ALL: [Format; 7] = [
         Format::Dxf,
         Format::Stl,
         Format::Svg,
         Format::Json,
+        Format::Step,
         Format::ThreeMf,
         Format::CutSvg,
     ];
@@ -73,6 +76,7 @@ impl Format {
             Format::Stl => "stl",
             Format::Svg => "svg",
             Format::Json => "json",
+            Format::Step => "step",
             Format::ThreeMf => "3mf",
             Format::CutSvg => "cut-svg",
         }
