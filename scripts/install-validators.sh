@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the external validators scripts/validate.sh runs: admesh, prusa-slicer, xmllint and
 # rsvg-convert (Debian packages) and ezdxf, matplotlib, trimesh (with scipy and networkx, which
-# its topology checks import), numpy-stl (PyPI). Installs only what is missing.
+# its topology checks import), numpy-stl and cadquery-ocp (OpenCascade's Python bindings, module
+# OCP) (PyPI). Installs only what is missing.
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 
@@ -18,10 +19,10 @@ if ((${#missing_apt[@]})); then
 fi
 
 missing_pip=()
-for pair in ezdxf:ezdxf matplotlib:matplotlib trimesh:trimesh scipy:scipy networkx:networkx stl:numpy-stl; do
+for pair in ezdxf:ezdxf matplotlib:matplotlib trimesh:trimesh scipy:scipy networkx:networkx stl:numpy-stl OCP:cadquery-ocp; do
   python3 -c "import ${pair%%:*}" 2>/dev/null || missing_pip+=("${pair##*:}")
 done
 if ((${#missing_pip[@]})); then
   python3 -m pip install -q "${missing_pip[@]}"
 fi
-echo "validators: admesh $(admesh --version 2>&1 | head -1 | awk '{print $NF}'), $(prusa-slicer --help 2>/dev/null | grep -m1 -o "PrusaSlicer-[0-9.a-z+-]*"), ezdxf $(python3 -c 'import ezdxf; print(ezdxf.__version__)'), trimesh $(python3 -c 'import trimesh; print(trimesh.__version__)')"
+echo "validators: admesh $(admesh --version 2>&1 | head -1 | awk '{print $NF}'), $(prusa-slicer --help 2>/dev/null | grep -m1 -o "PrusaSlicer-[0-9.a-z+-]*"), ezdxf $(python3 -c 'import ezdxf; print(ezdxf.__version__)'), trimesh $(python3 -c 'import trimesh; print(trimesh.__version__)'), OCP $(python3 -c 'import OCP; print(OCP.__version__)')"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs real-world validators on pulleygen's outputs. Usage: scripts/validate.sh FILE|DIR...
-# (folders are searched for *.stl, *.dxf, *.svg and *.3mf). Exits 1 when any check fails, 2 when a
-# validator is missing (scripts/install-validators.sh installs them).
+# (folders are searched for *.stl, *.dxf, *.svg, *.3mf and *.step). Exits 1 when any check fails,
+# 2 when a validator is missing (scripts/install-validators.sh installs them).
 #   STL: admesh (its report parsed: it always exits 0), prusa-slicer --info (manifold = yes, no
 #        open or reversed edges), a prusa-slicer slice to G-code with support material off
 #        (--no-support-material, checked in the G-code's settings), trimesh/numpy-stl (check_stl.py).
@@ -12,19 +12,22 @@
 #        1 mm) and the 254 dpi PNG's pixel size equal to 10 × the mm size (±1 px).
 #   3MF: the package's model in millimetres with a named object (python zipfile), prusa-slicer
 #        --info (manifold = yes, one part, no repairs) and a slice to G-code.
+#   STEP: OpenCascade (cadquery-ocp, check_step.py): STEPControl_Reader reads one solid,
+#        BRepCheck_Analyzer valid, shell closed with no free edges, volume within 0.5 % of the
+#        STL's beside it (trimesh).
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 
 for tool in admesh prusa-slicer python3 xmllint rsvg-convert; do
   command -v "$tool" >/dev/null || { echo "validate: $tool not found: run scripts/install-validators.sh" >&2; exit 2; }
 done
-python3 -c "import ezdxf, trimesh, scipy, stl" 2>/dev/null ||
+python3 -c "import ezdxf, trimesh, scipy, stl, OCP" 2>/dev/null ||
   { echo "validate: python modules missing: run scripts/install-validators.sh" >&2; exit 2; }
 
 files=()
 for arg in "$@"; do
   if [[ -d $arg ]]; then
-    while IFS= read -r f; do files+=("$f"); done < <(find "$arg" -type f \( -name '*.stl' -o -name '*.dxf' -o -name '*.svg' -o -name '*.3mf' \) | sort)
+    while IFS= read -r f; do files+=("$f"); done < <(find "$arg" -type f \( -name '*.stl' -o -name '*.dxf' -o -name '*.svg' -o -name '*.3mf' -o -name '*.step' \) | sort)
   elif [[ -f $arg ]]; then
     files+=("$arg")
   else
@@ -32,7 +35,7 @@ for arg in "$@"; do
     exit 2
   fi
 done
-((${#files[@]})) || { echo "validate: no STL, DXF, SVG or 3MF files in: $*" >&2; exit 2; }
+((${#files[@]})) || { echo "validate: no STL, DXF, SVG, 3MF or STEP files in: $*" >&2; exit 2; }
 
 failed=()
 work=$(mktemp -d)
@@ -141,6 +144,13 @@ PY
   fi
 }
 
+check_step() {
+  local f=$1 stl="${1%.step}.stl"
+  [[ -f $stl ]] || { fail "no STL beside it ($stl) to compare the volume with"; return; }
+  python3 "$here/check_step.py" "$f" "$stl" | sed 's/^/  /'
+  ((PIPESTATUS[0] == 0)) || fail "OpenCascade checks"
+}
+
 for current in "${files[@]}"; do
   echo "=== $current"
   case "$current" in
@@ -149,6 +159,7 @@ for current in "${files[@]}"; do
     *-cut.svg) check_svg "$current"; check_cut_svg "$current" ;;
     *.svg) check_svg "$current" ;;
     *.3mf) check_3mf "$current" ;;
+    *.step) check_step "$current" ;;
   esac
 done
 

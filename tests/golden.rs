@@ -16,6 +16,13 @@ fn tolerance(file: &Path) -> f64 {
     }
 }
 
+/// Whether an output has a golden file. The STEP has none: it is the STL's mesh written as
+/// faces (the STL and 3MF goldens pin that geometry, tests/step.rs checks each STEP against the
+/// STL built beside it), and its golden would add 6–11 MB per case at every bless.
+fn has_golden(file: &Path) -> bool {
+    file.extension().is_none_or(|e| e != "step")
+}
+
 fn bless() -> bool {
     std::env::var_os("PULLEYGEN_BLESS").is_some_and(|v| v == "1")
 }
@@ -34,7 +41,10 @@ fn check_case(case: &str) -> Vec<String> {
         stderr(&o)
     );
     let built_dir = tmp.path().join(case);
-    let built = files_under(&built_dir);
+    let built: Vec<_> = files_under(&built_dir)
+        .into_iter()
+        .filter(|f| has_golden(f))
+        .collect();
     let mut problems = Vec::new();
     if bless() {
         std::fs::create_dir_all(&golden).expect("golden dir");

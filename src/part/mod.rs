@@ -320,7 +320,7 @@ impl Part {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::design::{Design, SolverOptions};
     use crate::geom::signed_area;

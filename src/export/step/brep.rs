@@ -230,3 +230,99 @@ fn face(vertices: &[Point3], loops: Vec<Vec<u32>>) -> Face {
         loops,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::design::{Orientation, PartParams, PrintParams};
+
+    #[test]
+    fn flat_rings_of_a_plain_part_are_one_face_each_with_the_bore_as_hole() {
+        let params = PartParams {
+            set_screw_diameter: None,
+            print: PrintParams {
+                orientation: Orientation::Design,
+                groove_flank: std::f64::consts::FRAC_PI_2,
+            },
+            ..PartParams::default()
+        };
+        let part = crate::part::tests::paper_part(90, &params);
+        let mesh = crate::part::solid(&part).expect("mesh");
+        let brep = Brep::of(&mesh);
+        // Flat flanges, body frame: up-facing rings are the flange/core step and the top cap,
+        // down-facing ones the bottom cap, the hub/flange and the core/flange steps.
+        let facing = |z: f64| -> Vec<&Face> {
+            brep.faces
+                .iter()
+                .filter(|f| (f.normal.z - z).abs() < 1e-12)
+                .collect()
+        };
+        let (up, down) = (facing(1.0), facing(-1.0));
+        assert_eq!((up.len(), down.len()), (2, 3));
+        assert!(up.iter().chain(&down).all(|f| f.loops.len() == 2));
+        // The outer loop winds counter-clockwise about the outward normal, the hole clockwise.
+        for f in up.iter().chain(&down) {
+            let outer = newell(&brep.vertices, &f.loops[0]);
+            let hole = newell(&brep.vertices, &f.loops[1]);
+            assert!(outer.dot(&f.normal) > 0.0 && hole.dot(&f.normal) < 0.0);
+        }
+        // Every other face is a wall: vertical, one loop, fewer faces than triangles.
+        let walls = brep.faces.len() - 5;
+        assert!(brep.faces.iter().filter(|f| f.normal.z.abs() < 1e-12).count() == walls);
+        assert!(brep.faces.len() < mesh.triangles.len() / 2);
+    }
+
+    #[test]
+    fn a_straight_run_between_two_faces_is_one_edge() {
+        // A unit cube whose bottom face is split at the midpoints of two opposite edges: the
+        // midpoints lie on two faces only, along straight edges, and are dropped.
+        let p = |x: f64, y: f64, z: f64| Point3::new(x, y, z);
+        let vertices = vec![
+            p(0., 0., 0.),
+            p(1., 0., 0.),
+            p(1., 1., 0.),
+            p(0., 1., 0.),
+            p(0., 0., 1.),
+            p(1., 0., 1.),
+            p(1., 1., 1.),
+            p(0., 1., 1.),
+            p(0.5, 0., 0.),
+            p(0.5, 1., 0.),
+        ];
+        let triangles = vec![
+            // bottom (−z), split at x = 0.5 (8, 9)
+            [0, 9, 8],
+            [0, 3, 9],
+            [8, 2, 1],
+            [8, 9, 2],
+            // top
+            [4, 5, 6],
+            [4, 6, 7],
+            // y = 0 (through 8)
+            [0, 8, 4],
+            [8, 5, 4],
+            [8, 1, 5],
+            // y = 1 (through 9)
+            [3, 7, 9],
+            [9, 7, 6],
+            [9, 6, 2],
+            // x = 0, x = 1
+            [0, 4, 7],
+            [0, 7, 3],
+            [1, 2, 6],
+            [1, 6, 5],
+        ];
+        let mesh = Mesh {
+            vertices,
+            triangles,
+        };
+        assert!(mesh.volume() > 0.999 && mesh.volume() < 1.001);
+        let brep = Brep::of(&mesh);
+        assert_eq!(brep.faces.len(), 6);
+        for f in &brep.faces {
+            assert_eq!(f.loops.len(), 1);
+            assert_eq!(f.loops[0].len(), 4, "{:?}", f.loops[0]);
+            assert!(f.loops[0].iter().all(|&v| v < 8));
+        }
+    }
+}

@@ -42,8 +42,20 @@ const DIRECTION_DECIMALS: usize = 12;
 pub const TIME_STAMP: &str = "1970-01-01T00:00:00";
 
 /// Writes `mesh` as a STEP file whose product is called `name` to `w`.
+/// Fails (invalid data) when a face has no direction (a degenerate face).
 pub fn write(mesh: &Mesh, name: &str, mut w: impl Write) -> io::Result<()> {
-    w.write_all(text(&Brep::of(mesh), name).as_bytes())?;
+    let brep = Brep::of(mesh);
+    if brep
+        .faces
+        .iter()
+        .any(|f| !f.normal.iter().all(|c| c.is_finite()))
+    {
+        return Err(io::Error::new(
+            io::ErrorKind::InvalidData,
+            "a face of the solid is degenerate (no normal)",
+        ));
+    }
+    w.write_all(text(&brep, name).as_bytes())?;
     w.flush()
 }
 
@@ -155,10 +167,10 @@ impl Entities {
         for face in &brep.faces {
             for ring in &face.loops {
                 for &v in ring {
-                    if !vertex_ids.contains_key(&v) {
+                    if let std::collections::hash_map::Entry::Vacant(slot) = vertex_ids.entry(v) {
                         let p = self.point(brep.vertices[v as usize]);
                         let id = self.add(format!("VERTEX_POINT('',#{p})"));
-                        vertex_ids.insert(v, (p, id));
+                        slot.insert((p, id));
                     }
                 }
             }
