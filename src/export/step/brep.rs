@@ -268,7 +268,8 @@ mod tests {
         }
         // Every other face is a wall: vertical, one loop, fewer faces than triangles.
         let walls = brep.faces.len() - 5;
-        assert!(brep.faces.iter().filter(|f| f.normal.z.abs() < 1e-12).count() == walls);
+        let vertical = brep.faces.iter().filter(|f| f.normal.z.abs() < 1e-12);
+        assert_eq!(vertical.count(), walls);
         assert!(brep.faces.len() < mesh.triangles.len() / 2);
     }
 
