@@ -76,7 +76,7 @@ def main(path, stl):
     print(
         f"OCP: roots={roots} solids={solids} shells={shells} faces={faces} edges={edges} "
         f"valid={valid} closed={closed} free_edges={free} volume={volume:.4f} "
-        f"stl_volume={mesh.volume:.4f} diff={100 * diff:+.5f} %"
+        f"stl_volume={mesh.volume:.4f} diff={100 * diff:+.1e} %"
     )
     if solids != 1 or shells != 1:
         problems.append(f"{solids} solids, {shells} shells (one of each expected)")
