@@ -15,6 +15,10 @@
 //! (inscribed prisms). The solid is the STL's solid, vertex for vertex, so their volumes agree
 //! to rounding. Coordinates are written with 9 decimals (1e-9 mm), directions with 12.
 //!
+//! Written here rather than through truck-stepio: that crate writes shapes built with
+//! truck-modeling (not those made by its set operations) and brings ~120k lines of
+//! dependencies, while planar faces with straight edges need only the entities below.
+//!
 //! The bytes depend on the mesh and the name alone: the header's time stamp is fixed at
 //! 1970-01-01T00:00:00, entities are numbered in the order written (context, points and
 //! vertices, edges, faces, shell, solid), edges in the order the faces first use them.
