@@ -4,7 +4,7 @@
 
 mod common;
 mod part_support;
-use common::{root, run_in, stderr};
+use common::{pulley_configs, run_in, stderr};
 use part_support::*;
 use pulleygen::part::Part;
 
@@ -82,14 +82,7 @@ fn in_hole(h: &Hole, c: [f64; 3]) -> bool {
 
 #[test]
 fn every_config_prints_without_supports() {
-    let mut paths: Vec<_> = std::fs::read_dir(root().join("configs"))
-        .expect("configs/")
-        .flatten()
-        .map(|e| e.path())
-        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
-        .filter(|p| !p.to_string_lossy().contains("search"))
-        .collect();
-    paths.sort();
+    let paths = pulley_configs();
     assert!(paths.len() >= 5);
     let dir = tempfile::tempdir().expect("tmp");
     let steep = -std::f64::consts::FRAC_PI_4.cos();

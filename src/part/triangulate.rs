@@ -83,23 +83,7 @@ pub fn hull_zip(outer: &[Point2], inner: &[Point2]) -> Option<Vec<[usize; 3]>> {
     let rotated: Vec<Point2> = (0..m).map(|k| inner[(j0 + k) % m]).collect();
     let a = edge_directions(outer, a0)?;
     let b = edge_directions(&rotated, a0 + after(j0))?;
-    let inner_index = |k: usize| n + (j0 + k) % m;
-    let mut triangles = Vec::with_capacity(n + m);
-    let (mut i, mut j) = (0, 0);
-    while i < n || j < m {
-        if j == m || (i < n && a[i] <= b[j]) {
-            triangles.push([i, (i + 1) % n, inner_index(j)]);
-            i += 1;
-        } else {
-            triangles.push([i % n, inner_index(j + 1), inner_index(j)]);
-            j += 1;
-        }
-    }
-    let at = |k: usize| if k < n { outer[k] } else { inner[k - n] };
-    triangles
-        .iter()
-        .all(|t| strictly_ccw(at(t[0]), at(t[1]), at(t[2])))
-        .then_some(triangles)
+    merge_by_key(outer, inner, j0, &a, &b, 0)
 }
 
 /// Cumulative directions of a polygon's edges, edge 0 at `first` (an angle close to its own);
@@ -151,12 +135,28 @@ fn zip_by_angle(outer: &[Point2], inner: &[Point2]) -> Option<Vec<[usize; 3]>> {
     let rotated: Vec<Point2> = (0..m).map(|k| inner[(j0 + k) % m]).collect();
     let a = unwrapped_angles(outer, a0)?;
     let b = unwrapped_angles(&rotated, a0 + wrapped(inner[j0]))?;
+    merge_by_key(outer, inner, j0, &a, &b, 1)
+}
+
+/// Triangles between `outer` and `inner` (its vertex `j0` first) merged by a key per vertex:
+/// outer vertex i has key `a[i + lead]`, inner vertex j (counted from `j0`) `b[j + lead]`, and
+/// each triangle advances the polygon whose key comes first (the outer one on a tie). Indices
+/// 0..n are `outer`, n..n+m are `inner`. `None` unless every triangle turns strictly
+/// counter-clockwise.
+fn merge_by_key(
+    outer: &[Point2],
+    inner: &[Point2],
+    j0: usize,
+    a: &[f64],
+    b: &[f64],
+    lead: usize,
+) -> Option<Vec<[usize; 3]>> {
+    let (n, m) = (outer.len(), inner.len());
     let inner_index = |k: usize| n + (j0 + k) % m;
     let mut triangles = Vec::with_capacity(n + m);
     let (mut i, mut j) = (0, 0);
     while i < n || j < m {
-        let advance_outer = j == m || (i < n && a[i + 1] <= b[j + 1]);
-        if advance_outer {
+        if j == m || (i < n && a[i + lead] <= b[j + lead]) {
             triangles.push([i, (i + 1) % n, inner_index(j)]);
             i += 1;
         } else {

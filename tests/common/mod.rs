@@ -111,3 +111,16 @@ pub fn valid_design(ranges: DesignRanges) -> impl Strategy<Value = Design> {
             d.frame_problems().is_empty()
         })
 }
+
+/// The pulley specs under configs/ (every `*.yaml` but the search specs), sorted.
+pub fn pulley_configs() -> Vec<PathBuf> {
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(root().join("configs"))
+        .expect("configs/")
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
+        .filter(|p| !p.to_string_lossy().contains("search"))
+        .collect();
+    paths.sort();
+    paths
+}
