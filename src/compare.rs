@@ -88,6 +88,11 @@ impl Comparison {
     }
 }
 
+/// Whether the paper's method takes `design`: it puts B on +y, so Arc BC must span 90°.
+pub fn paper_can_run(design: &Design) -> bool {
+    design.span == std::f64::consts::FRAC_PI_2
+}
+
 /// Solves `design` with both methods (the other options as given) and checks each outline.
 pub fn compare(design: &Design, options: &SolverOptions, chord_tolerance: f64) -> Comparison {
     let p = profile::solve(design, options);

@@ -8,12 +8,24 @@ use crate::guide::Guides;
 use serde::{Deserialize, Serialize};
 
 /// The geometry the solver needs: joint, pins and the predefined Arc BC.
+///
+/// `range` and `r1` are the joint's; the pulley turns `turn()` = k·Θ over the range and must
+/// take up `rate()` = r1/k of cable per radian of its own turn (docs/method.md#range-levers).
+/// The solvers, checks and error curves work in the pulley's angle θ; labels for people use
+/// `joint_angle`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Design {
     /// Joint range Θ (radians).
     pub range: f64,
     /// r1: radius of the joint pulley (Pulley 2).
     pub r1: f64,
+    /// Belt ratio k = pulley turn / joint turn = joint timing-pulley teeth / hub teeth (1 in
+    /// the paper).
+    pub ratio: f64,
+    /// The robot's joint angle at θ = 0 (radians; 0 in the paper). Labels only.
+    pub home: f64,
+    /// Span of Arc BC: B is at polar angle `span` (radians; π/2 in the paper).
+    pub span: f64,
     /// Guide pin F on the incoming side (Fx < 0).
     pub f: Point2,
     /// Guide pin E on the outgoing side (Ey < 0).
@@ -32,9 +44,45 @@ impl Design {
         self.l_oc + self.dc * beta.to_degrees()
     }
 
-    /// Radius at B, r(90°).
+    /// Radius at B, r(span).
     pub fn radius_b(&self) -> f64 {
-        self.arc_radius(std::f64::consts::FRAC_PI_2)
+        self.arc_radius(self.span)
+    }
+
+    /// B = R(span), exactly (0, r(90°)) for the paper's span.
+    pub fn point_b(&self) -> Point2 {
+        let r = self.radius_b();
+        if self.span == std::f64::consts::FRAC_PI_2 {
+            Point2::new(0.0, r)
+        } else {
+            let (s, c) = self.span.sin_cos();
+            Point2::new(r * c, r * s)
+        }
+    }
+
+    /// The pulley's turn over the joint range, k·Θ (radians).
+    pub fn turn(&self) -> f64 {
+        self.ratio * self.range
+    }
+
+    /// Cable the pulley must take up per radian of its own turn, r1/k (mm).
+    pub fn rate(&self) -> f64 {
+        self.r1 / self.ratio
+    }
+
+    /// The robot's joint angle (radians) at pulley angle `theta`: home + θ/k.
+    pub fn joint_angle(&self, theta: f64) -> f64 {
+        let joint = theta / self.ratio;
+        if self.home == 0.0 {
+            joint
+        } else {
+            self.home + joint
+        }
+    }
+
+    /// Whether the joint is the paper's: 1:1 belt, home 0, Arc BC over 90°.
+    pub fn is_paper_joint(&self) -> bool {
+        self.ratio == 1.0 && self.home == 0.0 && self.span == std::f64::consts::FRAC_PI_2
     }
 
     /// Largest radius of Arc BC (the pins must stay outside it).
@@ -112,9 +160,9 @@ pub enum FrameProblem {
     NotFinite,
     /// |OC| ≤ 0.
     ArcStartNotPositive,
-    /// r(90°) = l_OC + 90·dc ≤ 0: the radius law turns non-positive over Arc BC.
+    /// r(span) = l_OC + span_deg·dc ≤ 0: the radius law turns non-positive over Arc BC.
     RadiusLawNotPositive {
-        /// r(90°) (mm).
+        /// r(span) (mm).
         radius_b: f64,
     },
     /// r1 ≤ 0.
@@ -210,6 +258,9 @@ impl Design {
         Design {
             range: std::f64::consts::FRAC_PI_2,
             r1: 13.0,
+            ratio: 1.0,
+            home: 0.0,
+            span: std::f64::consts::FRAC_PI_2,
             f: Point2::new(-45.0, 2.0),
             e: Point2::new(36.0, -20.0),
             l_oc: 36.0,

@@ -39,8 +39,9 @@ pub struct Analysis {
     pub validation: Validation,
     /// The manufacturable part (`None` when unsatisfied or when it could not be made).
     pub built: Option<BuiltPart>,
-    /// Both methods on the same pins, each on its own sharp outline.
-    pub methods: Comparison,
+    /// Both methods on the same pins, each on its own sharp outline; `None` when the paper's
+    /// method cannot take the design (an Arc BC span other than 90°).
+    pub methods: Option<Comparison>,
 }
 
 /// The part and what the exporters serialise: the 3D solid and the sheet plates.
@@ -71,12 +72,14 @@ pub fn analyse(spec: Spec) -> Analysis {
     let sharp_poly = sharp.polyline(limits.chord_tolerance);
     let rounding = validate::round_to_bend(&sharp_poly, &limits);
     let mut validation = validate::run_sharp(&profile, &sharp, &rounding, &limits);
-    let methods = compare::compare_with(
-        &profile,
-        &sharp_poly,
-        &validation.rotation,
-        limits.chord_tolerance,
-    );
+    let methods = compare::paper_can_run(&spec.design).then(|| {
+        compare::compare_with(
+            &profile,
+            &sharp_poly,
+            &validation.rotation,
+            limits.chord_tolerance,
+        )
+    });
     let outline = if spec.part.round_corners && profile.satisfied() {
         export_rounded(&profile, sharp, rounding, &limits, &mut validation)
     } else {
@@ -143,6 +146,10 @@ fn export_rounded(
 /// promising that every exporter succeeds.
 fn make_part(outline: &Outline, spec: &Spec, validation: &mut Validation) -> Option<BuiltPart> {
     let made = part::build(outline, &spec.part).and_then(|part| {
+        let part = Part {
+            b_angle: spec.design.span,
+            ..part
+        };
         let mesh = part::solid(&part)?;
         let plates = part::plates(&part, &spec.name)?;
         Ok(BuiltPart { part, mesh, plates })
@@ -224,7 +231,7 @@ fn report_with(a: &Analysis, budget: Option<&Budget>) -> std::io::Result<Vec<u8>
     let sections = export::report::ReportSections {
         outline: Some(&outline),
         validation: Some(&a.validation),
-        methods: Some(&a.methods),
+        methods: a.methods.as_ref(),
         wraps: a.validation.rotation.wraps.as_ref(),
         tolerance: budget,
         print: print.as_ref(),
@@ -304,7 +311,7 @@ fn render_svg(a: &Analysis, budget: Option<&Budget>) -> std::io::Result<Vec<u8>>
     let mut bytes = Vec::new();
     let poly = a.outline.polyline(a.validation.limits.chord_tolerance);
     let design = &a.profile.design;
-    let angles = export::svg::routing_angles(design.range);
+    let angles = export::svg::routing_angles(design);
     let cables = validate::cable_paths(&poly, design, &angles);
     let input = export::svg::DrawingInput {
         name: &a.spec.name,
@@ -314,7 +321,7 @@ fn render_svg(a: &Analysis, budget: Option<&Budget>) -> std::io::Result<Vec<u8>>
         validation: &a.validation,
         cables: &cables,
         upper_pulley_radius: a.spec.upper_pulley_radius,
-        methods: Some(&a.methods),
+        methods: a.methods.as_ref(),
         friction: a.spec.part.cable_friction,
         tolerance: budget,
     };

@@ -70,6 +70,9 @@ fn paper_like_design() -> impl Strategy<Value = Design> {
         (-0.2..0.0f64, 8.0..16.0f64),
     )
         .prop_map(|((fx, fy), (ey, l_oc), (dc, r1))| Design {
+            ratio: 1.0,
+            home: 0.0,
+            span: std::f64::consts::FRAC_PI_2,
             range: std::f64::consts::FRAC_PI_2,
             r1,
             f: Point2::new(fx, fy),

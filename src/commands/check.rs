@@ -40,12 +40,15 @@ pub fn summary(a: &Analysis) -> String {
         spec.solver.method.name(),
         spec.solver.steps
     );
+    s += &levers(&spec.design, spec.part.hub_teeth);
     if let Some(f) = profile.summary.failure {
         s += &format!(
             "  failed at step {} of {} (joint angle {:.3}°): {}\n",
             f.step,
             spec.solver.steps,
-            (f.step as f64 * profile.step_angle()).to_degrees(),
+            spec.design
+                .joint_angle(f.step as f64 * profile.step_angle())
+                .to_degrees(),
             f.reason.describe()
         );
         s += &format!("  figures below cover steps 1..{}\n", f.step - 1);
@@ -76,7 +79,7 @@ pub fn summary(a: &Analysis) -> String {
     s += &format!(
         "  rotation check  peak {:+.6} mm at {:.3}°, |check − e_t| ≤ {:.1e} mm\n",
         rot.peak.error,
-        rot.peak.angle.to_degrees(),
+        spec.design.joint_angle(rot.peak.angle).to_degrees(),
         rot.max_disagreement
     );
     s += &format!(
@@ -98,9 +101,29 @@ pub fn summary(a: &Analysis) -> String {
     s + &findings(a)
 }
 
+/// The range levers, one line, when any is not the paper's.
+fn levers(d: &pulleygen::Design, hub_teeth: u32) -> String {
+    if d.is_paper_joint() {
+        return String::new();
+    }
+    let joint_teeth = (d.ratio * hub_teeth as f64).round();
+    format!(
+        "  joint           {:.3}° from {:.3}°, belt {joint_teeth}:{hub_teeth} (k = {:.4}): pulley turns {:.3}°, r1/k = {:.4} mm; Arc BC span {:.3}°\n",
+        d.range.to_degrees(),
+        d.home.to_degrees(),
+        d.ratio,
+        d.turn().to_degrees(),
+        d.rate(),
+        d.span.to_degrees()
+    )
+}
+
 /// Both methods on the same pins, and which to use.
 fn methods(a: &Analysis) -> String {
-    let m = &a.methods;
+    let Some(m) = &a.methods else {
+        return "  both methods on these pins: the paper's method needs an Arc BC span of 90°\n"
+            .to_string();
+    };
     let mut s = String::from(
         "  both methods on these pins (true e_peak, sharp outlines):
 ",

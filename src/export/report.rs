@@ -60,6 +60,37 @@ struct SpecEcho {
     steps: usize,
     first_convexity_point: FirstConvexityPoint,
     unsolvable: Unsolvable,
+    /// The range levers, when any is not the paper's (docs/method.md#range-levers).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    joint: Option<JointEcho>,
+}
+
+/// The joint as the pulley sees it: belt, home angle and Arc BC span. Step angles in the report
+/// are the joint's (home + θ/k); the rotation check's curve angles are the pulley's θ.
+#[derive(Serialize)]
+struct JointEcho {
+    home_deg: f64,
+    joint_teeth: u32,
+    hub_teeth: u32,
+    belt_ratio: f64,
+    pulley_turn_deg: f64,
+    rate_mm_per_rad: f64,
+    arc_bc_span_deg: f64,
+}
+
+impl JointEcho {
+    fn of(spec: &Spec) -> Option<Self> {
+        let d = &spec.design;
+        (!d.is_paper_joint()).then(|| JointEcho {
+            home_deg: d.home.to_degrees(),
+            joint_teeth: (d.ratio * spec.part.hub_teeth as f64).round() as u32,
+            hub_teeth: spec.part.hub_teeth,
+            belt_ratio: d.ratio,
+            pulley_turn_deg: d.turn().to_degrees(),
+            rate_mm_per_rad: d.rate(),
+            arc_bc_span_deg: d.span.to_degrees(),
+        })
+    }
 }
 
 #[derive(Serialize)]
@@ -238,6 +269,7 @@ pub fn write<V: Serialize>(
             steps: spec.solver.steps,
             first_convexity_point: spec.solver.first_convexity_point,
             unsolvable: spec.solver.unsolvable,
+            joint: JointEcho::of(spec),
         },
         status: status_word(profile),
         failure: profile.summary.failure,
@@ -250,7 +282,7 @@ pub fn write<V: Serialize>(
             .iter()
             .map(|s| StepOut {
                 n: s.n,
-                angle_deg: norm_zero((s.n as f64 * dtheta).to_degrees()),
+                angle_deg: norm_zero(d.joint_angle(s.n as f64 * dtheta).to_degrees()),
                 y: norm_zero(s.y),
                 e_n: norm_zero(s.e_n),
                 e_t: norm_zero(s.e_t),

@@ -170,6 +170,9 @@ pub struct Part {
     pub bore: Bore,
     /// The set-screw hole, when the spec asks for one.
     pub set_screw: Option<SetScrew>,
+    /// Polar angle of B, where the plates mark it (radians): the design's Arc BC span, π/2 as
+    /// `build` makes it (the caller sets the design's).
+    pub b_angle: f64,
 }
 
 /// The outline as a contour: solver points as straight segments, Arc CD as a true arc.
@@ -269,6 +272,7 @@ pub fn build(outline: &Outline, params: &PartParams) -> Result<Part, PartError> 
         hub_contour,
         bore,
         set_screw,
+        b_angle: std::f64::consts::FRAC_PI_2,
     })
 }
 

@@ -202,7 +202,7 @@ fn layout(
         }
     }
     if kind != LayerKind::Hub {
-        for (letter, a) in [("C", 0.0), ("B", std::f64::consts::FRAC_PI_2)] {
+        for (letter, a) in [("C", 0.0), ("B", part.b_angle)] {
             let u = Vec2::new(f64::cos(a), f64::sin(a));
             let edge = ray_radius(&poly, u);
             engrave.push(Engrave::Line {

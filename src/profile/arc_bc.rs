@@ -1,11 +1,11 @@
-//! Arc BC: the predefined part of the profile in the first quadrant (body frame).
+//! Arc BC: the predefined part of the profile, from C on +x counterclockwise over its span to B
+//! (the first quadrant in the paper; body frame).
 //!
 //! Takes a `Design` and N; gives the N+1 points R_0 = C … R_N = B and the chord lengths
 //! cumulated from C (equation 9 of the paper, docs/method.md#arc-bc).
 
 use crate::design::Design;
 use crate::geom::Point2;
-use std::f64::consts::FRAC_PI_2;
 
 /// The discretised Arc BC, C first.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -16,20 +16,21 @@ pub struct ArcBc {
     pub cumulative: Vec<f64>,
 }
 
-/// The angles β_m = m·(π/2)/N of an N-segment Arc BC: what every design with that N shares.
+/// The angles β_m = m·span/N of an N-segment Arc BC: what every design with that N and span
+/// shares.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ArcAngles {
     /// (sin β_m, cos β_m), m = 0 … N.
     sin_cos: Vec<(f64, f64)>,
     /// β_m in degrees.
     degrees: Vec<f64>,
-    /// cos(π/(2N)), for the chords (eq. 9).
+    /// cos(span/N), for the chords (eq. 9; cos(π/(2N)) in the paper).
     cos_step: f64,
 }
 
 impl ArcAngles {
-    pub fn new(n: usize) -> Self {
-        let step = FRAC_PI_2 / n as f64;
+    pub fn new(n: usize, span: f64) -> Self {
+        let step = span / n as f64;
         let beta = |m: usize| m as f64 * step;
         ArcAngles {
             sin_cos: (0..=n).map(|m| beta(m).sin_cos()).collect(),
@@ -51,7 +52,7 @@ impl ArcBc {
             points: Vec::new(),
             cumulative: Vec::new(),
         };
-        arc.fill(design, &ArcAngles::new(n));
+        arc.fill(design, &ArcAngles::new(n, design.span));
         arc
     }
 
@@ -66,7 +67,7 @@ impl ArcBc {
             let (s, c) = angles.sin_cos[m];
             Point2::new(radius(m) * c, radius(m) * s)
         }));
-        self.points[n] = Point2::new(0.0, design.radius_b());
+        self.points[n] = design.point_b();
         self.cumulative.clear();
         self.cumulative.push(0.0);
         let mut total = 0.0;
@@ -91,7 +92,7 @@ impl ArcBc {
         self.points[0]
     }
 
-    /// B, the end on +y.
+    /// B, the end at polar angle span (on +y in the paper).
     pub fn b(&self) -> Point2 {
         self.points[self.last()]
     }
@@ -101,6 +102,7 @@ impl ArcBc {
 mod tests {
     use super::*;
     use crate::geom::tests::assert_near;
+    use std::f64::consts::FRAC_PI_2;
 
     #[test]
     fn circle_chords_sum_to_the_polygon_perimeter() {
@@ -124,7 +126,7 @@ mod tests {
                 dc,
                 ..Design::paper_optimum()
             };
-            arc.fill(&design, &ArcAngles::new(n));
+            arc.fill(&design, &ArcAngles::new(n, FRAC_PI_2));
             let step = FRAC_PI_2 / n as f64;
             assert_eq!(arc.last(), n);
             for m in 0..n {

@@ -78,7 +78,7 @@ pub fn cable_lines(profile: &Profile) -> Vec<CableLine> {
     let design = &profile.design;
     let (f, e) = (FixedPin::of(design, true), FixedPin::of(design, false));
     let n = profile.options.steps.max(1);
-    let dtheta = design.range / n as f64;
+    let dtheta = design.turn() / n as f64;
     let mut lines = Vec::with_capacity(2 * (n + 1));
     for (_, lay) in lay_all(&hull, &f, &e, (0..=n).map(|j| j as f64 * dtheta)) {
         if let GuidedLay::Wrapped(w) = lay {

@@ -190,9 +190,9 @@ impl Profile {
         )
     }
 
-    /// Step angle Δθ (radians).
+    /// Step angle Δθ of the pulley (radians): its turn kΘ over N.
     pub fn step_angle(&self) -> f64 {
-        self.design.range / self.options.steps as f64
+        self.design.turn() / self.options.steps as f64
     }
 
     /// Whether the step record (e_n, running e_t) describes `outline`: the paper's method on

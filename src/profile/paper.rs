@@ -15,7 +15,7 @@ use std::cell::RefCell;
 
 /// Runs the method and keeps every step and the body-frame Arc AB.
 pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
-    let tables = StepTables::new(options.steps, design.range);
+    let tables = StepTables::new(options.steps, design);
     let mut arc_bc = ArcBc::default();
     arc_bc.fill(design, &tables.angles);
     let mut record = Record::default();
@@ -40,12 +40,12 @@ pub fn evaluate(design: &Design, options: &SolverOptions) -> RunSummary {
         let mut slot = cell.borrow_mut();
         if !slot
             .as_ref()
-            .is_some_and(|w| w.tables.fits(options.steps, design.range))
+            .is_some_and(|w| w.tables.fits(options.steps, design))
         {
             *slot = None;
         }
         let w = slot.get_or_insert_with(|| Workspace {
-            tables: StepTables::new(options.steps, design.range),
+            tables: StepTables::new(options.steps, design),
             arc: ArcBc::default(),
         });
         w.arc.fill(design, &w.tables.angles);
@@ -53,10 +53,11 @@ pub fn evaluate(design: &Design, options: &SolverOptions) -> RunSummary {
     })
 }
 
-/// What every run with the same N and Θ shares.
+/// What every run with the same N, pulley turn and Arc BC span shares.
 struct StepTables {
     steps: usize,
-    range_bits: u64,
+    turn_bits: u64,
+    span_bits: u64,
     /// Rotation clockwise by n·Δθ, n = 1 … N (index n − 1), and its inverse.
     cw: Vec<Rotation>,
     ccw: Vec<Rotation>,
@@ -66,22 +67,25 @@ struct StepTables {
 }
 
 impl StepTables {
-    fn new(steps: usize, range: f64) -> Self {
-        let dtheta = range / steps as f64;
+    fn new(steps: usize, design: &Design) -> Self {
+        let dtheta = design.turn() / steps as f64;
         let angle = |n: usize| n as f64 * dtheta;
         StepTables {
             steps,
-            range_bits: range.to_bits(),
+            turn_bits: design.turn().to_bits(),
+            span_bits: design.span.to_bits(),
             cw: (1..=steps).map(|n| rotation_cw(angle(n))).collect(),
             ccw: (1..=steps).map(|n| rotation_ccw(angle(n))).collect(),
             cos_dtheta: dtheta.cos(),
             sin_dtheta: dtheta.sin(),
-            angles: ArcAngles::new(steps),
+            angles: ArcAngles::new(steps, design.span),
         }
     }
 
-    fn fits(&self, steps: usize, range: f64) -> bool {
-        self.steps == steps && self.range_bits == range.to_bits()
+    fn fits(&self, steps: usize, design: &Design) -> bool {
+        self.steps == steps
+            && self.turn_bits == design.turn().to_bits()
+            && self.span_bits == design.span.to_bits()
     }
 }
 
@@ -235,7 +239,7 @@ fn upper_root(f: Point2, p: Point2, target: f64, upper: f64) -> Option<f64> {
 
 /// The step loop (docs/method.md#one-step).
 ///
-/// `tables` must have been made for `options.steps` and `design.range`, and `arc` at its angles.
+/// `tables` must have been made for `options.steps` and `design`, and `arc` at its angles.
 fn run(
     design: &Design,
     options: &SolverOptions,
@@ -244,8 +248,8 @@ fn run(
     sink: &mut impl Sink,
 ) -> RunSummary {
     let n_steps = options.steps;
-    let dtheta = design.range / n_steps as f64;
-    let dl_i1 = design.r1 * dtheta;
+    let dtheta = design.turn() / n_steps as f64;
+    let dl_i1 = design.rate() * dtheta;
     let (f, e) = (design.f, design.e);
     let mut contact = EContact::new(0, arc.c(), e);
     let mut tail = initial_tail(arc, options.first_convexity_point);
@@ -355,7 +359,7 @@ mod tests {
         };
         let fresh = |d: &Design, n: usize| {
             let arc = ArcBc::new(d, n);
-            run(d, &options(n), &arc, &StepTables::new(n, d.range), &mut ())
+            run(d, &options(n), &arc, &StepTables::new(n, d), &mut ())
         };
         for (design, n) in [(d, 90), (d, 450), (wide, 90), (d, 90), (wide, 90)] {
             assert_eq!(evaluate(&design, &options(n)), fresh(&design, n));

@@ -110,6 +110,9 @@ impl ParamSet {
         Design {
             range: base.range,
             r1: self.get(Param::R1),
+            ratio: base.ratio,
+            home: base.home,
+            span: base.span,
             f: Point2::new(self.get(Param::Fx), self.get(Param::Fy)),
             e: Point2::new(self.get(Param::Ex), self.get(Param::Ey)),
             l_oc: self.get(Param::LOc),

@@ -63,12 +63,37 @@ pub(super) fn build(raw: &RawSpec, c: &mut Checker) -> Spec {
             unit: "mm per degree",
         },
     );
+    let span_deg = raw.arc_bc.span_deg.as_ref().map_or(90.0, |v| {
+        c.num(
+            "arc_bc.span_deg",
+            v,
+            Rule {
+                noun: "an Arc BC span",
+                allowed: Allowed::Between(MIN_SPAN_DEG, MAX_SPAN_DEG),
+                unit: "degrees",
+            },
+        )
+    });
+    let home_deg = raw.joint.home_deg.as_ref().map_or(0.0, |v| {
+        c.num(
+            "joint.home_deg",
+            v,
+            Rule {
+                noun: "a joint angle",
+                allowed: Allowed::Between(-360.0, 360.0),
+                unit: "degrees",
+            },
+        )
+    });
     let pin_f = pin(&raw.pins.f, "pins.f", None, c);
     let pin_e = pin(&raw.pins.e, "pins.e", Some(l_oc), c);
     let part = super::part::part_params(raw.part.as_ref(), c);
     let design = Design {
         range: range_deg.to_radians(),
         r1,
+        ratio: belt_ratio(raw, part.hub_teeth, c),
+        home: home_deg.to_radians(),
+        span: degrees_to_radians(span_deg),
         f: pin_f.at,
         e: pin_e.at,
         l_oc,
@@ -79,11 +104,13 @@ pub(super) fn build(raw: &RawSpec, c: &mut Checker) -> Spec {
         },
     };
     check_geometry(raw, &design, c);
+    let solver = solver_options(raw, c);
+    check_levers(raw, &design, &solver, c);
     Spec {
         name: raw.name.value.clone(),
         design,
         e_x_given: pin_e.x_given,
-        solver: solver_options(raw, c),
+        solver,
         upper_pulley_radius: upper,
         part,
         tolerances: super::tolerances::tolerances(raw.tolerances.as_ref(), c),
@@ -250,8 +277,9 @@ fn check_geometry(raw: &RawSpec, d: &Design, c: &mut Checker) {
                 &raw.arc_bc.dc.referenced,
                 d.dc,
                 &format!(
-                    "a radius law that stays positive over Arc BC: r(90°) = l_oc + 90·dc = {radius_b:.4} mm, so dc > {:.6}",
-                    -d.l_oc / 90.0
+                    "a radius law that stays positive over Arc BC: r({span}°) = l_oc + {span}·dc = {radius_b:.4} mm, so dc > {:.6}",
+                    -d.l_oc / d.span.to_degrees(),
+                    span = d.span.to_degrees()
                 ),
             ),
             FrameProblem::WrongSide(pin) => {
@@ -278,6 +306,86 @@ fn check_geometry(raw: &RawSpec, d: &Design, c: &mut Checker) {
         }
     }
 }
+
+/// `joint.belt.joint_teeth` / `part.hub.teeth`: the belt ratio k (1 without a belt).
+fn belt_ratio(raw: &RawSpec, hub_teeth: u32, c: &mut Checker) -> f64 {
+    let Some(belt) = &raw.joint.belt else {
+        return 1.0;
+    };
+    let teeth = c.integer_in(
+        "joint.belt.joint_teeth",
+        &belt.value.joint_teeth,
+        super::part::HUB_TEETH,
+        "a GT2 tooth count",
+    );
+    teeth as f64 / hub_teeth as f64
+}
+
+/// Arc BC spans and belt ratios the method can take (docs/method.md#range-levers): a span other
+/// than 90° is the envelope method's only, and Arc BC, Arc AB (the pulley's turn and the margin)
+/// and Line DA must fit in one turn, A before D at 270°.
+fn check_levers(raw: &RawSpec, d: &Design, solver: &SolverOptions, c: &mut Checker) {
+    let span_deg = d.span.to_degrees();
+    let Some(span) = &raw.arc_bc.span_deg else {
+        return check_turn(raw, d, solver, c);
+    };
+    if solver.method == crate::design::Method::Paper && span_deg != 90.0 {
+        c.report(
+            "arc_bc.span_deg",
+            &span.referenced,
+            span.value,
+            "90 with method: paper (the paper's method puts B on +y; another span is the \
+             envelope method's)",
+        );
+        return;
+    }
+    check_turn(raw, d, solver, c);
+}
+
+/// Envelope method: the polar angle of A (span + pulley turn + margin) before D at 270°.
+fn check_turn(raw: &RawSpec, d: &Design, solver: &SolverOptions, c: &mut Checker) {
+    if solver.method != crate::design::Method::Envelope {
+        return;
+    }
+    let a_deg = (d.span + d.turn() + solver.margin).to_degrees();
+    if a_deg.is_finite() && a_deg >= MAX_A_DEG {
+        c.report(
+            "joint.range_deg",
+            &raw.joint.range_deg.referenced,
+            raw.joint.range_deg.value,
+            &format!(
+                "a pulley turn that leaves room for the closure: Arc BC span {} + pulley turn {} \
+                 (belt ratio {} x range) + margin {} = {}° must stay below {MAX_A_DEG}° \
+                 (A before D); reduce the range, the span or the belt ratio",
+                fixed(d.span.to_degrees()),
+                fixed(d.turn().to_degrees()),
+                fixed(d.ratio),
+                fixed(solver.margin.to_degrees()),
+                fixed(a_deg)
+            ),
+        );
+    }
+}
+
+fn fixed(v: f64) -> String {
+    crate::geom::format::fixed(v, 3)
+}
+
+/// `deg` in radians, exactly π/2 for 90 (the paper's span, so that B lies on +y to the bit).
+fn degrees_to_radians(deg: f64) -> f64 {
+    if deg == 90.0 {
+        std::f64::consts::FRAC_PI_2
+    } else {
+        deg.to_radians()
+    }
+}
+
+/// Smallest and largest `arc_bc.span_deg`.
+const MIN_SPAN_DEG: f64 = 10.0;
+const MAX_SPAN_DEG: f64 = 180.0;
+
+/// A lies on the ray at polar angle span + turn + margin; D, where Line DA ends, at 270°.
+const MAX_A_DEG: f64 = 270.0;
 
 fn solver_options(raw: &RawSpec, c: &mut Checker) -> SolverOptions {
     let s = &raw.solver;

@@ -53,6 +53,16 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
         "  upper_pulley_radius: {}",
         num(spec.upper_pulley_radius)
     );
+    if d.home != 0.0 {
+        let _ = writeln!(s, "  home_deg: {}", num(range_deg(d.home)));
+    }
+    if d.ratio != 1.0 {
+        let teeth = (d.ratio * p.hub_teeth as f64).round();
+        let _ = writeln!(
+            s,
+            "  belt: {{joint_teeth: {teeth}}}   # k = joint teeth / hub teeth"
+        );
+    }
     s.push_str("pins:\n");
     let _ = writeln!(s, "  f: {}", pin_text(d.f, d.guides.f.as_ref(), true));
     if spec.e_x_given || d.guides.e.is_some() {
@@ -71,6 +81,9 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
     s.push_str("arc_bc:\n");
     let _ = writeln!(s, "  l_oc: {}", num(d.l_oc));
     let _ = writeln!(s, "  dc: {}", num(d.dc));
+    if d.span != std::f64::consts::FRAC_PI_2 {
+        let _ = writeln!(s, "  span_deg: {}", num(range_deg(d.span)));
+    }
     s.push_str("solver:\n");
     let _ = writeln!(s, "  method: {}", spec.solver.method.name());
     let _ = writeln!(s, "  steps: {}", spec.solver.steps);
@@ -234,6 +247,9 @@ mod tests {
             design: Design {
                 range: 120f64.to_radians(),
                 r1: 12.345678901234567,
+                ratio: 36.0 / 24.0,
+                home: (-37.5f64).to_radians(),
+                span: std::f64::consts::FRAC_PI_2,
                 f: Point2::new(-51.123456789, 0.1 + 0.2),
                 e: Point2::new(33.3, -17.25),
                 l_oc: 33.0 + 1.0 / 3.0,
@@ -274,6 +290,18 @@ mod tests {
             solver: SolverOptions {
                 first_convexity_point: FirstConvexityPoint::None,
                 ..spec.solver
+            },
+            ..spec.clone()
+        });
+        round_trip(&Spec {
+            design: Design {
+                span: 115f64.to_radians(),
+                ..spec.design
+            },
+            solver: SolverOptions {
+                method: crate::design::Method::Envelope,
+                margin: 1f64.to_radians(),
+                ..SolverOptions::default()
             },
             ..spec.clone()
         });

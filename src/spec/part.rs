@@ -121,7 +121,7 @@ const PART_NUMBERS: [PartNumber; 13] = [
 ];
 
 /// Smallest and largest GT2 tooth count of the hub.
-const HUB_TEETH: std::ops::RangeInclusive<i64> = 10..=200;
+pub(super) const HUB_TEETH: std::ops::RangeInclusive<i64> = 10..=200;
 
 /// `part:` with defaults for whatever is not given.
 pub(super) fn part_params(raw: Option<&RawPart>, c: &mut Checker) -> PartParams {

@@ -109,6 +109,17 @@ pub struct RawJoint {
     pub pulley_radius: Num,
     #[serde(default)]
     pub upper_pulley_radius: Option<Num>,
+    #[serde(default)]
+    pub home_deg: Option<Num>,
+    #[serde(default)]
+    pub belt: Option<Spanned<RawBelt>>,
+}
+
+/// `joint.belt`: the timing pulley on the joint that drives the hub.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawBelt {
+    pub joint_teeth: Spanned<i64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -152,6 +163,8 @@ pub struct RawPinMap {
 pub struct RawArcBc {
     pub l_oc: Num,
     pub dc: Num,
+    #[serde(default)]
+    pub span_deg: Option<Num>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -53,10 +53,13 @@ pub struct Deviation {
 
 /// The exact cable-length model of one design.
 pub trait Model: Sync {
-    /// The joint angles at which the error is evaluated (radians, from 0 to Θ).
+    /// The pulley angles at which the error is evaluated (radians, from 0 to kΘ).
     fn angles(&self) -> &[f64];
     /// The joint pulley's radius r1 (mm).
     fn pulley_radius(&self) -> f64;
+    /// The belt ratio k: the joint turns θ/k while the pulley turns θ, so the joint pulley pays
+    /// out (r1 + δr1 + δc/2)/k per radian of the pulley.
+    fn belt_ratio(&self) -> f64;
     /// The cable length (up to a constant) with the pulley at each of `pulley_angles`, for the
     /// rig deviated by `d` (r1 is not part of it). `None` when the deviated rig has no cable
     /// path at some angle (a pin inside the pulley).
@@ -282,14 +285,16 @@ fn sources(t: &Tolerances) -> [BudgetSource; 8] {
     ]
 }
 
-/// Δ(θ) of the rig deviated by `d`: L(θ + φ0) − L(φ0) + (r1 + δr1 + δc/2)·θ.
+/// Δ(θ) of the rig deviated by `d`: L(θ + φ0) − L(φ0) + (r1 + δr1 + δc/2)·θ/k (θ the
+/// pulley's angle, k the belt ratio).
 pub fn error_curve(model: &dyn Model, d: &Deviation) -> Option<Vec<f64>> {
     let angles = model.angles();
     let mut pulley: Vec<f64> = angles.iter().map(|t| t + d.phase).collect();
     pulley.push(d.phase);
     let lengths = model.lengths(d, &pulley)?;
     let base = lengths[angles.len()];
-    let r1 = model.pulley_radius() + d.pulley_radius + d.cable_diameter / 2.0;
+    let r1 =
+        (model.pulley_radius() + d.pulley_radius + d.cable_diameter / 2.0) / model.belt_ratio();
     Some(
         angles
             .iter()
@@ -480,7 +485,7 @@ fn backlash(model: &dyn Model, forward: &[f64], b: f64) -> Result<Backlash, Budg
         .lengths(&Deviation::default(), &pulley)
         .ok_or(BudgetError::Nominal)?;
     let base = lengths[angles.len()];
-    let r1 = model.pulley_radius();
+    let r1 = model.pulley_radius() / model.belt_ratio();
     let back: Vec<f64> = angles
         .iter()
         .zip(&lengths)

@@ -23,7 +23,7 @@ pub struct RigModel {
 
 impl RigModel {
     /// The model of `vertices` (the exported polygon, counter-clockwise) with `design`'s pins
-    /// and joint, evaluated at `angles_per_step` angles per solver step over the joint range
+    /// and joint, evaluated at `angles_per_step` angles per solver step over the pulley's turn
     /// of `steps` steps; `tolerance` is the chord tolerance of offset arcs (mm).
     pub fn new(
         vertices: &[Point2],
@@ -34,7 +34,7 @@ impl RigModel {
     ) -> Self {
         let count = steps.max(1) * angles_per_step.max(1);
         let angles = (0..=count)
-            .map(|i| design.range * i as f64 / count as f64)
+            .map(|i| design.turn() * i as f64 / count as f64)
             .collect();
         RigModel {
             vertices: vertices.to_vec(),
@@ -62,6 +62,10 @@ impl Model for RigModel {
 
     fn pulley_radius(&self) -> f64 {
         self.design.r1
+    }
+
+    fn belt_ratio(&self) -> f64 {
+        self.design.ratio
     }
 
     fn lengths(&self, d: &Deviation, pulley_angles: &[f64]) -> Option<Vec<f64>> {

@@ -126,7 +126,7 @@ pub(crate) fn check(
         .into_iter()
         .map(|(pin, x, guide)| {
             let pin_radius = guide.map_or(0.0, |g| 0.5 * g.diameter);
-            let c = closest(poly, x, d.range);
+            let c = closest(poly, x, d.turn());
             PinClearance {
                 pin,
                 pin_diameter: 2.0 * pin_radius,

@@ -195,11 +195,11 @@ pub(super) fn lay(hull: &Hull, f: Point2, e: Point2, cursor: &mut Cursor) -> (La
     (lay, length)
 }
 
-/// The angles of the check: `substeps` per solver step over [0, Θ]; step angles are computed
+/// The pulley angles of the check: `substeps` per solver step over [0, kΘ]; step angles are computed
 /// exactly as the solver does (n·Δθ) so that the comparison is not blurred by rounding.
 fn angles(profile: &Profile, substeps: usize) -> impl Iterator<Item = f64> {
     let steps = profile.options.steps.max(1);
-    let dtheta = profile.design.range / steps as f64;
+    let dtheta = profile.design.turn() / steps as f64;
     (0..=steps * substeps).map(move |i| {
         if i % substeps == 0 {
             (i / substeps) as f64 * dtheta
@@ -307,7 +307,7 @@ pub(super) fn nearest(hull: &Hull, x: Point2) -> usize {
 impl Sweep {
     /// The error curve and its comparison with the method's running e_t.
     pub fn check(&self, profile: &Profile) -> RotationCheck {
-        let r1 = profile.design.r1;
+        let r1 = profile.design.rate();
         let base = self.samples.first().map_or(0.0, |s| s.length);
         let curve: Vec<CurvePoint> = self
             .samples

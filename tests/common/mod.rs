@@ -101,6 +101,9 @@ pub fn valid_design(ranges: DesignRanges) -> impl Strategy<Value = Design> {
         .prop_map(|((fx, fy), (ex, ey), (l_oc, dc), (r1, range_deg))| Design {
             range: range_deg.to_radians(),
             r1,
+            ratio: 1.0,
+            home: 0.0,
+            span: std::f64::consts::FRAC_PI_2,
             f: Point2::new(fx, fy),
             e: Point2::new(ex, ey),
             l_oc,

@@ -42,7 +42,7 @@ fn class_of(method: Method) -> &'static str {
     }
 }
 
-pub(super) fn panel(m: &Comparison, design: &Design, range_deg: f64) -> Group {
+pub(super) fn panel(m: &Comparison, design: &Design) -> Group {
     let mut g = Group::new().set("id", "methods");
     let title = "Both methods on the same pins (sharp outlines, true error)";
     g.append(text(PANEL.x, PANEL.y, title).set("class", "h2"));
@@ -54,7 +54,7 @@ pub(super) fn panel(m: &Comparison, design: &Design, range_deg: f64) -> Group {
         g.append(text(PANEL.x, y, l.as_str()).set("class", "tiny"));
     }
     g.append(profiles(m, design));
-    g.append(curves(m, range_deg));
+    g.append(curves(m, design));
     g
 }
 
@@ -100,14 +100,15 @@ fn profiles(m: &Comparison, design: &Design) -> Group {
 }
 
 /// The two runs' true error curves on one axis, with E1.
-fn curves(m: &Comparison, range_deg: f64) -> Group {
+fn curves(m: &Comparison, design: &Design) -> Group {
     let mut g = Group::new();
     let runs = [&m.paper, &m.envelope];
     let values = runs
         .iter()
         .flat_map(|r| r.curve.iter().map(|p| p.error))
         .chain([m.e1]);
-    let axes = Axes::fit(values, range_deg, CURVES, 4.0);
+    let axes = Axes::fit(values, design.range.to_degrees(), CURVES, 4.0)
+        .labelled_from(design.home.to_degrees());
     axes.draw_grid(&mut g, &CURVE_TICKS);
     let e1 = axes.map((0.0, m.e1)).1;
     g.append(line((CURVES.x, e1), (CURVES.x + CURVES.w, e1), "cmp-e1"));
@@ -116,7 +117,7 @@ fn curves(m: &Comparison, range_deg: f64) -> Group {
         let points = run
             .curve
             .iter()
-            .map(|p| axes.map((p.angle.to_degrees(), p.error)));
+            .map(|p| axes.map(((p.angle / design.ratio).to_degrees(), p.error)));
         g.append(path(polyline_d(points), class_of(run.method)));
     }
     let x_title = text(

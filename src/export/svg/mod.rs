@@ -89,9 +89,7 @@ pub fn render(drawing: &DrawingInput) -> String {
         .polyline(drawing.validation.limits.chord_tolerance);
     let main = profile_view::main_view(drawing, &poly);
     let design = &drawing.profile.design;
-    let methods = drawing
-        .methods
-        .map(|m| compare::panel(m, design, design.range.to_degrees()));
+    let methods = drawing.methods.map(|m| compare::panel(m, design));
     let finding_chars = if drawing.tolerance.is_some() {
         table::FINDING_CHARS_BESIDE_BUDGET
     } else {
@@ -152,7 +150,7 @@ mod tests {
         let v = validate::run(&p, &o, &Limits::default());
         let m = both_methods.then(|| crate::compare::compare(design, &options, 0.005));
         let poly = o.polyline(v.limits.chord_tolerance);
-        let cables = validate::cable_paths(&poly, design, &routing_angles(design.range));
+        let cables = validate::cable_paths(&poly, design, &routing_angles(design));
         let budget = budget.then(|| {
             let model = RigModel::new(&poly.vertices, design, steps, 2, v.limits.chord_tolerance);
             let t = Tolerances {

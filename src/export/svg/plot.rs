@@ -38,7 +38,9 @@ impl ErrorCurves {
     fn new(drawing: &DrawingInput) -> Self {
         let profile = drawing.profile;
         let dtheta = profile.step_angle();
-        let at = |n: usize| (n as f64 * dtheta).to_degrees();
+        // x is the joint's travel: the pulley's angle over the belt ratio.
+        let k = profile.design.ratio;
+        let at = |n: usize| (n as f64 * dtheta / k).to_degrees();
         let own_record = profile.record_describes(drawing.outline);
         let steps = if own_record { &profile.steps[..] } else { &[] };
         ErrorCurves {
@@ -47,10 +49,10 @@ impl ErrorCurves {
                 .collect(),
             e_n: steps.iter().map(|s| (at(s.n), s.e_n)).collect(),
             check: (drawing.validation.rotation.curve.iter())
-                .map(|p| (p.angle.to_degrees(), p.error))
+                .map(|p| ((p.angle / k).to_degrees(), p.error))
                 .collect(),
             band: (drawing.tolerance.iter().flat_map(|b| &b.band))
-                .map(|p| (p.angle.to_degrees(), p.p5, p.p95))
+                .map(|p| ((p.angle / k).to_degrees(), p.p5, p.p95))
                 .collect(),
         }
     }
@@ -60,6 +62,9 @@ impl ErrorCurves {
 /// `map` takes (degrees, mm) to the sheet.
 pub(super) struct Axes {
     rect: Rect,
+    /// Added to the x tick labels: the joint's home angle (degrees), so that x runs over the
+    /// joint's travel 0 … Θ and the labels read the robot's joint angles.
+    x_label_offset: f64,
     x_hi: f64,
     x_step: f64,
     y_lo: f64,
@@ -97,6 +102,7 @@ impl Axes {
         let y_hi = ((hi / y_step).ceil() * y_step).max(y_lo + y_step);
         Axes {
             rect,
+            x_label_offset: 0.0,
             x_hi: range_deg.max(1e-9),
             x_step: tick_step(range_deg, 6.0, FINE_STEPS),
             y_lo,
@@ -105,10 +111,33 @@ impl Axes {
         }
     }
 
-    fn new(series: &ErrorCurves, range_deg: f64) -> Self {
+    fn new(series: &ErrorCurves, design: &crate::design::Design) -> Self {
         let all = series.e_t.iter().chain(&series.e_n).chain(&series.check);
         let band = series.band.iter().flat_map(|p| [p.1, p.2]);
-        Axes::fit(all.map(|p| p.1).chain(band), range_deg, PLOT, 6.0)
+        let axes = Axes::fit(
+            all.map(|p| p.1).chain(band),
+            design.range.to_degrees(),
+            PLOT,
+            6.0,
+        );
+        axes.labelled_from(design.home.to_degrees())
+    }
+
+    /// The same axes with x labels that start at `home_deg` (the joint's angle at x = 0).
+    pub(super) fn labelled_from(self, home_deg: f64) -> Self {
+        Axes {
+            x_label_offset: home_deg,
+            ..self
+        }
+    }
+
+    fn x_label(&self, x: f64) -> String {
+        let x = if self.x_label_offset == 0.0 {
+            x
+        } else {
+            x + self.x_label_offset
+        };
+        fixed_text(x, decimals_for(self.x_step))
     }
 
     pub(super) fn map(&self, (x, y): (f64, f64)) -> (f64, f64) {
@@ -127,11 +156,7 @@ impl Axes {
             let x = k as f64 * self.x_step;
             let (sx, _) = self.map((x, 0.0));
             g.append(line((sx, r.y), (sx, r.y + r.h), "grid"));
-            let label = text(
-                sx,
-                r.y + r.h + labels.below,
-                fixed_text(x, decimals_for(self.x_step)),
-            );
+            let label = text(sx, r.y + r.h + labels.below, self.x_label(x));
             g.append(
                 label
                     .set("class", labels.class)
@@ -179,7 +204,7 @@ impl Axes {
 /// The error plot: the curves over the axes, e_peak marked, E1 when the envelope method gave it.
 pub(super) fn error_plot(drawing: &DrawingInput) -> Group {
     let series = ErrorCurves::new(drawing);
-    let axes = Axes::new(&series, drawing.profile.design.range.to_degrees());
+    let axes = Axes::new(&series, &drawing.profile.design);
     let mut g = Group::new().set("id", "error-plot");
     let title = "Length error during the motion (paper Fig. 14)";
     g.append(text(PLOT.x - 14.0, PLOT.y - 9.0, title).set("class", "h2"));

@@ -26,8 +26,9 @@ const ROUTING: Rect = Rect {
     h: 78.0,
 };
 
-/// The joint angles of the routing cells: 0°, 45° and 90° for a 90° range, else 0, Θ/2, Θ.
-pub fn routing_angles(range: f64) -> [f64; 3] {
+/// The pulley angles of the routing cells: 0°, 45° and 90° for a 90° turn, else 0, kΘ/2, kΘ.
+pub fn routing_angles(design: &crate::design::Design) -> [f64; 3] {
+    let range = design.turn();
     if (range - std::f64::consts::FRAC_PI_2).abs() < 1e-12 {
         [0.0, std::f64::consts::FRAC_PI_4, range]
     } else {
@@ -94,7 +95,10 @@ fn routing_cell(
         h: cell.h + 18.0,
     };
     g.append(rect(frame, "box"));
-    let title = format!("θ = {}°", fixed_text(angle.to_degrees(), 1));
+    let title = format!(
+        "θ = {}°",
+        fixed_text(design.joint_angle(angle).to_degrees(), 1)
+    );
     g.append(text(cell.x + 1.5, cell.y - 2.2, title).set("class", "h2"));
     let o = view.map(Point2::origin());
     let (lo, hi) = (view.map(min), view.map(max));

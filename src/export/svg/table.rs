@@ -33,11 +33,8 @@ fn design_rows(drawing: &DrawingInput) -> Vec<Row> {
     let mm = |v: f64| format!("{} mm", fixed_text(v, 3));
     let point = |v: Point2| format!("({}, {}) mm", fixed_text(v.x, 3), fixed_text(v.y, 3));
     let o = &p.options;
-    vec![
-        (
-            "joint range Θ",
-            format!("{}°", fixed_text(d.range.to_degrees(), 3)),
-        ),
+    let mut rows = vec![
+        ("joint range Θ", joint_range(d)),
         (
             "steps N (Δθ)",
             format!(
@@ -61,7 +58,40 @@ fn design_rows(drawing: &DrawingInput) -> Vec<Row> {
             )
             .to_lowercase(),
         ),
-    ]
+    ];
+    rows.splice(2..2, lever_rows(d));
+    rows
+}
+
+/// "90°", or with a home angle "90° (−45° … 45°)".
+fn joint_range(d: &crate::design::Design) -> String {
+    let range = format!("{}°", fixed_text(d.range.to_degrees(), 3));
+    if d.home == 0.0 {
+        return range;
+    }
+    let ends = [d.joint_angle(0.0), d.joint_angle(d.turn())].map(|a| fixed_text(a.to_degrees(), 3));
+    format!("{range} ({}° … {}°)", ends[0], ends[1])
+}
+
+/// The belt ratio and the Arc BC span, when they are not the paper's.
+fn lever_rows(d: &crate::design::Design) -> Vec<Row> {
+    let mut rows = Vec::new();
+    if d.ratio != 1.0 {
+        let turn = fixed_text(d.turn().to_degrees(), 3);
+        let rate = fixed_text(d.rate(), 3);
+        let text = format!(
+            "k = {}: pulley turns {turn}°, takes up r1/k = {rate} mm/rad",
+            fixed_text(d.ratio, 4)
+        );
+        rows.push(("belt ratio", text));
+    }
+    if d.span != std::f64::consts::FRAC_PI_2 {
+        rows.push((
+            "Arc BC span",
+            format!("{}°", fixed_text(d.span.to_degrees(), 3)),
+        ));
+    }
+    rows
 }
 
 /// The outcome: status, error figures, the check's agreement and the coupling angles.
@@ -101,7 +131,7 @@ fn figure_rows(drawing: &DrawingInput) -> Vec<Row> {
             format!(
                 "{} mm at {}°",
                 signed(rotation.peak.error, 4),
-                fixed_text(rotation.peak.angle.to_degrees(), 2)
+                fixed_text(p.design.joint_angle(rotation.peak.angle).to_degrees(), 2)
             ),
         ),
         (record_is, format!("≤ {:.1e} mm", rotation.max_disagreement)),

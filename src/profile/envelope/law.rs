@@ -97,6 +97,8 @@ pub struct Law {
     /// a guide has moment arm n·P − s·ρ (PHYSICS.md "Guides").
     f_offset: f64,
     e_offset: f64,
+    /// The rate the pulley must take up per radian of its turn, r1/k (`Design::rate`): "r1"
+    /// in the formulas here.
     r1: f64,
     f_norm: f64,
     phi_f: f64,
@@ -109,12 +111,12 @@ impl Law {
     pub fn new(design: &Design, arc_bc: &ArcBc) -> Self {
         Law {
             arc: ArcSupport::new(design),
-            exported: ArcPolygon::new(&arc_bc.points),
+            exported: ArcPolygon::new(&arc_bc.points, design.span),
             f: design.f,
             e: design.e,
             f_offset: offset(design.guides.f),
             e_offset: offset(design.guides.e),
-            r1: design.r1,
+            r1: design.rate(),
             f_norm: design.f.coords.norm(),
             // F is left of O: its polar angle is taken in (π/2, 3π/2), not across ±π.
             phi_f: wrap_tau(angle_of(design.f.coords)),
@@ -247,7 +249,7 @@ impl Law {
             Touch::CornerC | Touch::Axis => 0,
             Touch::CornerB => n,
             Touch::Arc(beta) => {
-                let j = (beta / std::f64::consts::FRAC_PI_2 * n as f64).round();
+                let j = (beta / self.arc.span() * n as f64).round();
                 (j.max(0.0) as usize).min(n)
             }
         }

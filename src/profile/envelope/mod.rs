@@ -31,8 +31,8 @@
 //! the F cable then bears on the corner and the error departs from the law (the rotation check
 //! shows by how much). `arc_ab` holds the polygon's vertices after B (B itself is not repeated),
 //! in order from B towards A, so its length is not N. **A** is the point where the last design
-//! line (θ = Θ) meets the ray from O at polar angle π/2 + Θ (on −x for Θ = 90°, where the paper's
-//! A is), or the last vertex when that lies beyond the ray already; the F cable at θ = Θ runs
+//! line (θ = kΘ, the pulley's turn) meets the ray from O at polar angle σ + kΘ (σ the Arc BC
+//! span; π/2 + Θ, on −x for Θ = 90°, where the paper's A is), or the last vertex when that lies beyond the ray already; the F cable at θ = Θ runs
 //! along the last line into A. The closure (`outline::close`, `profile::closure`) joins A back to
 //! C: the paper's (Line DA to D = (0, −l_OC), Arc CD about O) when that is convex and clear of
 //! every cable line of the range, else that outline cut by the cable lines' half-planes and made
@@ -250,9 +250,10 @@ fn build(
             return (profile, None);
         }
     };
-    let profile_lines = lines(&law, &samples, n, design.range, options.margin);
+    let profile_lines = lines(&law, &samples, n, design.turn(), options.margin);
     let bounded = chain::bound(&profile_lines.lines, MERGE_DISTANCE);
-    let arc_ab = arc_ab(&bounded, law.arc.b(), design.range + options.margin);
+    let a_polar = design.span + (design.turn() + options.margin);
+    let arc_ab = arc_ab(&bounded, law.arc.b(), a_polar);
     let profile = Profile {
         design: *design,
         options: *options,
@@ -312,7 +313,7 @@ fn sample(
     n: usize,
     record: StepRecording,
 ) -> Result<Samples, RunSummary> {
-    let dtheta = design.range / n as f64;
+    let dtheta = design.turn() / n as f64;
     let mut points = Vec::with_capacity(n * SUBSTEPS + 1);
     let mut deferred = Vec::new();
     for i in 0..=n * SUBSTEPS {
@@ -525,8 +526,8 @@ fn margin_points(law: &Law, n: usize, range: f64, margin: f64) -> Vec<(i64, LawP
         .collect()
 }
 
-/// The vertices after B, ending at A (see the module docs).
-fn arc_ab(chain: &chain::LineChain, b: Point2, range: f64) -> Vec<Point2> {
+/// The vertices after B, ending at A on the ray at polar angle `a_polar` (see the module docs).
+fn arc_ab(chain: &chain::LineChain, b: Point2, a_polar: f64) -> Vec<Point2> {
     let mut out: Vec<Point2> = Vec::with_capacity(chain.vertices.len() + 1);
     for &v in &chain.vertices {
         let previous = out.last().copied().unwrap_or(b);
@@ -536,7 +537,7 @@ fn arc_ab(chain: &chain::LineChain, b: Point2, range: f64) -> Vec<Point2> {
     }
     if let Some(last_line) = chain.lines.last() {
         let end = out.last().copied().unwrap_or(b);
-        let (s, c) = (std::f64::consts::FRAC_PI_2 + range).sin_cos();
+        let (s, c) = a_polar.sin_cos();
         let (ns, nc) = last_line.normal.sin_cos();
         let towards = nc * c + ns * s;
         if towards > 0.0 {

@@ -4,12 +4,12 @@
 //! Arc BC and O with outward normal n(ψ) = (cos ψ, sin ψ) (body frame), and the tangent lines from the
 //! pins F and E to that hull turned clockwise by θ, whose distances from O are p_low and p_E.
 //!
-//! Arc BC is r(β) = l_OC − k·β with k = −dc·180/π (mm per radian), β ∈ [0, π/2]. The outward
-//! normal at R(β) makes the angle β + atan(k/r(β)) with +x, which increases with β (its
-//! derivative is 1 + k²/(r² + k²)), so each normal between ψ_C = atan(k/l_OC) and
-//! ψ_B = π/2 + atan(k/r_B) has exactly one contact point on the arc, where h = r²/√(r² + k²).
+//! Arc BC is r(β) = l_OC − k·β with k = −dc·180/π (mm per radian), β ∈ [0, σ] (σ the span, π/2
+//! in the paper). The outward normal at R(β) makes the angle β + atan(k/r(β)) with +x, which
+//! increases with β (its derivative is 1 + k²/(r² + k²)), so each normal between
+//! ψ_C = atan(k/l_OC) and ψ_B = σ + atan(k/r_B) has exactly one contact point on the arc, where h = r²/√(r² + k²).
 //! Outside that range the hull's support point is one of the ends: C (l_OC·cos ψ) or
-//! B (r_B·sin ψ), whichever reaches further.
+//! B (n(ψ)·B), whichever reaches further.
 
 use crate::design::Design;
 use crate::geom::{Point2, Rotation, Vec2, angle_of, wrap_tau};
@@ -22,7 +22,7 @@ pub enum Touch {
     CornerC,
     /// The arc's interior, at polar angle β (radians).
     Arc(f64),
-    /// The corner B = R(π/2).
+    /// The corner B = R(σ).
     CornerB,
     /// O itself: the pulley holds its axis, so no supporting line passes on the far side of O.
     Axis,
@@ -45,7 +45,9 @@ pub struct ArcSupport {
     l_oc: f64,
     /// Radius decrease per radian of β (mm).
     k: f64,
-    r_b: f64,
+    /// The span σ (radians).
+    span: f64,
+    b: Point2,
     psi_c: f64,
     psi_b: f64,
 }
@@ -56,13 +58,14 @@ const ANGLE_TOLERANCE: f64 = 1e-15;
 impl ArcSupport {
     pub fn new(design: &Design) -> Self {
         let k = -design.dc.to_degrees();
-        let r_b = design.l_oc - k * FRAC_PI_2;
+        let r_b = design.l_oc - k * design.span;
         ArcSupport {
             l_oc: design.l_oc,
             k,
-            r_b,
+            span: design.span,
+            b: design.point_b(),
             psi_c: (k / design.l_oc).atan(),
-            psi_b: FRAC_PI_2 + (k / r_b).atan(),
+            psi_b: design.span + (k / r_b).atan(),
         }
     }
 
@@ -71,9 +74,14 @@ impl ArcSupport {
         self.psi_b
     }
 
-    /// B = (0, r_B).
+    /// The span σ (radians).
+    pub fn span(&self) -> f64 {
+        self.span
+    }
+
+    /// B = R(σ): (0, r_B) in the paper.
     pub fn b(&self) -> Point2 {
-        Point2::new(0.0, self.r_b)
+        self.b
     }
 
     fn radius(&self, beta: f64) -> f64 {
@@ -91,12 +99,12 @@ impl ArcSupport {
     /// β + atan(k/r(β)) = ψ, started from the linear interpolation between the ends.
     fn beta_of_normal(&self, psi: f64) -> f64 {
         let span = self.psi_b - self.psi_c;
-        let mut beta = FRAC_PI_2 * (psi - self.psi_c) / span;
+        let mut beta = self.span * (psi - self.psi_c) / span;
         for _ in 0..50 {
             let r = self.radius(beta);
             let f = beta + (self.k / r).atan() - psi;
             let df = 1.0 + self.k * self.k / (r * r + self.k * self.k);
-            let next = (beta - f / df).clamp(0.0, FRAC_PI_2);
+            let next = (beta - f / df).clamp(0.0, self.span);
             let done = (next - beta).abs() <= ANGLE_TOLERANCE;
             beta = next;
             if done {
@@ -126,7 +134,7 @@ impl ArcSupport {
             return (r * r / (r * r + self.k * self.k).sqrt(), Touch::Arc(beta));
         }
         let (s, c) = psi.sin_cos();
-        let (at_c, at_b) = (self.l_oc * c, self.r_b * s);
+        let (at_c, at_b) = (self.l_oc * c, self.b.x * c + self.b.y * s);
         if at_c >= at_b {
             (at_c, Touch::CornerC)
         } else {
@@ -232,6 +240,8 @@ impl ArcSupport {
 #[derive(Clone, Debug, PartialEq)]
 pub struct ArcPolygon {
     points: Vec<Point2>,
+    /// The span σ (radians), for the polar angles of the vertices.
+    span: f64,
     /// Last extreme index found, for the clockwise (E) and counter-clockwise (F) sides.
     hints: [std::cell::Cell<usize>; 2],
     /// The same for the lines tangent to guide circles (`usize::MAX`: none yet).
@@ -239,11 +249,13 @@ pub struct ArcPolygon {
 }
 
 impl ArcPolygon {
-    pub fn new(points: &[Point2]) -> Self {
+    /// The polygon of Arc BC's `points` (C … B, spanning `span`) and O.
+    pub fn new(points: &[Point2], span: f64) -> Self {
         let mut points = points.to_vec();
         points.push(Point2::origin());
         ArcPolygon {
             points,
+            span,
             hints: Default::default(),
             circle_hints: [
                 std::cell::Cell::new(usize::MAX),
@@ -263,7 +275,7 @@ impl ArcPolygon {
             0 => Touch::CornerC,
             j if j == n => Touch::CornerB,
             j if j > n => Touch::Axis,
-            j => Touch::Arc(FRAC_PI_2 * j as f64 / n as f64),
+            j => Touch::Arc(self.span * j as f64 / n as f64),
         }
     }
 
@@ -656,7 +668,7 @@ mod tests {
                 ..Design::paper_optimum()
             };
             let arc = crate::profile::ArcBc::new(&design, 90);
-            let poly = ArcPolygon::new(&arc.points);
+            let poly = ArcPolygon::new(&arc.points, FRAC_PI_2);
             for i in [0usize, 17, 3, 89, 45, 90, 1, 60, 33] {
                 let theta = i as f64 * FRAC_PI_2 / 90.0;
                 for (pin, ccw) in [(design.e, false), (design.f, true)] {
