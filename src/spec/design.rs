@@ -325,10 +325,13 @@ fn belt_ratio(raw: &RawSpec, hub_teeth: u32, c: &mut Checker) -> f64 {
 /// than 90° is the envelope method's only, and Arc BC, Arc AB (the pulley's turn and the margin)
 /// and Line DA must fit in one turn, A before D at 270°.
 fn check_levers(raw: &RawSpec, d: &Design, solver: &SolverOptions, c: &mut Checker) {
-    let span_deg = d.span.to_degrees();
     let Some(span) = &raw.arc_bc.span_deg else {
         return check_turn(raw, d, solver, c);
     };
+    let span_deg = span.value;
+    if !(MIN_SPAN_DEG..=MAX_SPAN_DEG).contains(&span_deg) {
+        return; // reported with its range
+    }
     if solver.method == crate::design::Method::Paper && span_deg != 90.0 {
         c.report(
             "arc_bc.span_deg",
@@ -380,9 +383,10 @@ fn degrees_to_radians(deg: f64) -> f64 {
     }
 }
 
-/// Smallest and largest `arc_bc.span_deg`.
+/// Smallest and largest `arc_bc.span_deg`: past 150° the hull of Arc BC and O (the envelope's
+/// support body) nears a half-plane and its normals a half turn.
 const MIN_SPAN_DEG: f64 = 10.0;
-const MAX_SPAN_DEG: f64 = 180.0;
+const MAX_SPAN_DEG: f64 = 150.0;
 
 /// A lies on the ray at polar angle span + turn + margin; D, where Line DA ends, at 270°.
 const MAX_A_DEG: f64 = 270.0;

@@ -247,7 +247,7 @@ mod tests {
             design: Design {
                 range: 120f64.to_radians(),
                 r1: 12.345678901234567,
-                ratio: 36.0 / 24.0,
+                ratio: 30.0 / 24.0,
                 home: (-37.5f64).to_radians(),
                 span: std::f64::consts::FRAC_PI_2,
                 f: Point2::new(-51.123456789, 0.1 + 0.2),
