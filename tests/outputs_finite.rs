@@ -29,11 +29,7 @@ fn the_scanner_finds_non_finite_numbers() {
 #[test]
 fn no_output_file_holds_nan_or_infinity() {
     let dir = tempfile::tempdir().expect("tmp");
-    let mut specs: Vec<std::path::PathBuf> = std::fs::read_dir(root().join("configs"))
-        .expect("configs")
-        .map(|e| e.expect("entry").path())
-        .filter(|p| !p.to_string_lossy().contains("search"))
-        .collect();
+    let mut specs = pulley_configs();
     let steep = dir.path().join("steep.yaml");
     std::fs::write(
         &steep,
