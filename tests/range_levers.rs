@@ -140,3 +140,63 @@ fn a_span_as_wide_as_the_range_compensates_a_120_degree_joint() {
         a.reported.errors.e_peak
     );
 }
+
+/// A search over `span_deg` (one small stage): the table gains the span column after r1, every
+/// row carries one of the grid's spans, and the winner's spec (best.yaml) gives, when checked,
+/// the e_peak the table ranked it by. A table without a span keeps its seven parameter columns
+/// (configs/*-search.yaml, compared byte for byte by the golden and search tests).
+#[test]
+fn a_search_can_vary_the_span() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let spec = dir.path().join("span-search.yaml");
+    let text =
+        std::fs::read_to_string(root().join("configs/range/120-1to1-points.yaml")).expect("config");
+    let head = text.split("search:").next().expect("base");
+    let search = "search:
+  stages:
+    - name: spans
+      steps: 450
+      grid:
+        fx: -30
+        fy: -40
+        ey: -25
+        l_oc: 36
+        dc: 0
+        span_deg: {range: [100, 120], step: 10}
+      filter:
+        satisfied: true
+      rank: e_peak
+      keep: all
+";
+    std::fs::write(&spec, format!("{head}{search}")).expect("write");
+    let out = run_in(dir.path(), &["optimize", "span-search.yaml", "-o", "out"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let folder = dir.path().join("out/range-120-1to1-points");
+    let csv = std::fs::read_to_string(folder.join("stage-1.csv")).expect("csv");
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    assert_eq!(
+        &header[..8],
+        ["fx", "fy", "ex", "ey", "l_oc", "dc", "r1", "span_deg"]
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let spans: Vec<&str> = rows.iter().map(|r| r[7]).collect();
+    assert_eq!(spans, ["100", "110", "120"]);
+    let e_peak_col = header.iter().position(|h| *h == "e_peak").expect("e_peak");
+    let best = rows
+        .iter()
+        .min_by(|a, b| {
+            let v = |r: &Vec<&str>| r[e_peak_col].parse::<f64>().expect("number").abs();
+            v(a).total_cmp(&v(b))
+        })
+        .expect("a row");
+    let best_yaml = std::fs::read_to_string(folder.join("best.yaml")).expect("best.yaml");
+    assert!(
+        best_yaml.contains(&format!("span_deg: {}", best[7])),
+        "{best_yaml}"
+    );
+    let checked = run_in(&folder, &["check", "--json", "best.yaml"]);
+    let report: serde_json::Value = serde_json::from_str(&stdout(&checked)).expect("json");
+    let table: f64 = best[e_peak_col].parse().expect("number");
+    assert_near!(report["e_peak"].as_f64().expect("e_peak"), table, 1e-9);
+}

@@ -82,7 +82,7 @@ fn ranges_passed_on_are_tables_2_and_3() {
 fn the_optimum_is_the_papers() {
     let best = paper_stages()[2].best().expect("a best set");
     assert!(best.satisfied());
-    let expected = ParamSet([-45.0, 2.0, 36.0, -20.0, 36.0, -0.09, 13.0]);
+    let expected = ParamSet([-45.0, 2.0, 36.0, -20.0, 36.0, -0.09, 13.0, 90.0]);
     assert_eq!(best.set, expected);
     // docs/method.md "Reference figures": the paper's optimum at N = 450.
     assert_near!(best.errors.e_peak, 0.113497387, 1e-6);

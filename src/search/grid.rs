@@ -139,6 +139,7 @@ pub fn sets(axes: &[ResolvedAxis; PARAM_COUNT]) -> Vec<ParamSet> {
             Param::Ey,
             Param::Dc,
             Param::R1,
+            Param::Span,
         ]
     } else {
         Param::ALL.to_vec()
@@ -201,6 +202,7 @@ mod tests {
             v(vec![34.0, 36.0]),
             v(vec![-0.1]),
             v(vec![13.0]),
+            v(vec![90.0]),
         ];
         let sets = sets(&axes);
         assert_eq!(sets.len(), 16);

@@ -48,10 +48,15 @@ pub enum Param {
     Dc,
     /// r1, the joint pulley radius.
     R1,
+    /// The Arc BC span (degrees; envelope method only, 90 in the paper).
+    Span,
 }
 
 /// Number of searched parameters.
-pub const PARAM_COUNT: usize = 7;
+pub const PARAM_COUNT: usize = 8;
+
+/// The Arc BC span of the paper (degrees): outputs leave out a span column that only holds it.
+pub const PAPER_SPAN_DEG: f64 = 90.0;
 
 impl Param {
     /// All parameters in tuple order.
@@ -63,6 +68,7 @@ impl Param {
         Param::LOc,
         Param::Dc,
         Param::R1,
+        Param::Span,
     ];
 
     /// The name used in search specs and CSV headers.
@@ -75,6 +81,7 @@ impl Param {
             Param::LOc => "l_oc",
             Param::Dc => "dc",
             Param::R1 => "r1",
+            Param::Span => "span_deg",
         }
     }
 
@@ -84,7 +91,8 @@ impl Param {
     }
 }
 
-/// One set of the seven parameters (mm; dc in mm per degree), in `Param::ALL` order.
+/// One set of the eight parameters (mm; dc in mm per degree, the span in degrees), in
+/// `Param::ALL` order.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ParamSet(pub [f64; PARAM_COUNT]);
 
@@ -101,7 +109,12 @@ impl ParamSet {
 
     /// The parameters of a design.
     pub fn of_design(d: &Design) -> Self {
-        ParamSet([d.f.x, d.f.y, d.e.x, d.e.y, d.l_oc, d.dc, d.r1])
+        let span = if d.span == std::f64::consts::FRAC_PI_2 {
+            PAPER_SPAN_DEG
+        } else {
+            d.span.to_degrees()
+        };
+        ParamSet([d.f.x, d.f.y, d.e.x, d.e.y, d.l_oc, d.dc, d.r1, span])
     }
 
     /// The design of these parameters on `base`'s joint range and guides (each guide keeps its
@@ -112,7 +125,10 @@ impl ParamSet {
             r1: self.get(Param::R1),
             ratio: base.ratio,
             home: base.home,
-            span: base.span,
+            span: match self.get(Param::Span) {
+                PAPER_SPAN_DEG => std::f64::consts::FRAC_PI_2,
+                deg => deg.to_radians(),
+            },
             f: Point2::new(self.get(Param::Fx), self.get(Param::Fy)),
             e: Point2::new(self.get(Param::Ex), self.get(Param::Ey)),
             l_oc: self.get(Param::LOc),
@@ -121,7 +137,7 @@ impl ParamSet {
         }
     }
 
-    /// Lexicographic order of the tuple (fx, fy, ex, ey, l_oc, dc, r1): the tie-breaker.
+    /// Lexicographic order of the tuple (fx, fy, ex, ey, l_oc, dc, r1, span): the tie-breaker.
     pub fn cmp_tuple(&self, other: &ParamSet) -> Ordering {
         self.0
             .iter()
@@ -291,7 +307,7 @@ mod tests {
 
     #[test]
     fn tuple_order_is_lexicographic() {
-        let a = ParamSet([-45.0, 2.0, 36.0, -20.0, 36.0, -0.09, 13.0]);
+        let a = ParamSet([-45.0, 2.0, 36.0, -20.0, 36.0, -0.09, 13.0, 90.0]);
         let mut b = a;
         b.set(Param::R1, 14.0);
         assert_eq!(a.cmp_tuple(&b), Ordering::Less);

@@ -167,7 +167,7 @@ mod tests {
 
     fn point(e: f64, r: f64, ey: f64) -> ParetoPoint {
         ParetoPoint {
-            set: ParamSet([-45.0, 2.0, 36.0, -ey, 36.0, -0.09, 13.0]),
+            set: ParamSet([-45.0, 2.0, 36.0, -ey, 36.0, -0.09, 13.0, 90.0]),
             errors: ErrorFigures {
                 e_peak: e,
                 e_max_eq21: e,

@@ -87,6 +87,8 @@ pub struct RawGrid {
     pub dc: Option<Spanned<RawAxis>>,
     #[serde(default)]
     pub r1: Option<Spanned<RawAxis>>,
+    #[serde(default)]
+    pub span_deg: Option<Spanned<RawAxis>>,
 }
 
 impl RawGrid {
@@ -99,6 +101,7 @@ impl RawGrid {
             Param::LOc => self.l_oc.as_ref(),
             Param::Dc => self.dc.as_ref(),
             Param::R1 => self.r1.as_ref(),
+            Param::Span => self.span_deg.as_ref(),
         }
     }
 }
@@ -180,6 +183,8 @@ pub struct RawParamBounds {
     pub dc: Option<Spanned<RawBounds>>,
     #[serde(default)]
     pub r1: Option<Spanned<RawBounds>>,
+    #[serde(default)]
+    pub span_deg: Option<Spanned<RawBounds>>,
 }
 
 impl RawParamBounds {
@@ -192,6 +197,7 @@ impl RawParamBounds {
             Param::LOc => self.l_oc.as_ref(),
             Param::Dc => self.dc.as_ref(),
             Param::R1 => self.r1.as_ref(),
+            Param::Span => self.span_deg.as_ref(),
         }
     }
 }

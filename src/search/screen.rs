@@ -179,7 +179,7 @@ mod tests {
                 for ey in [-40.0, -20.0] {
                     for l_oc in [30.0, 36.0, 39.0] {
                         for dc in [-0.2, -0.08, 0.0] {
-                            out.push(ParamSet([fx, fy, l_oc, ey, l_oc, dc, 13.0]));
+                            out.push(ParamSet([fx, fy, l_oc, ey, l_oc, dc, 13.0, 90.0]));
                         }
                     }
                 }

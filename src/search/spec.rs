@@ -359,7 +359,62 @@ fn axis(
         }
     };
     check_sign(&path, loc, p, &axis, c);
+    if p == Param::Span
+        && base.solver.method == crate::design::Method::Paper
+        && axis != Axis::Fixed(super::PAPER_SPAN_DEG)
+    {
+        c.report_at(
+            &path,
+            loc,
+            raw_text(&raw.value),
+            "90 with method: paper (the paper's method puts B on +y; another span is the \
+             envelope method's)",
+        );
+    }
+    if p == Param::Span {
+        check_span_room(&path, loc, &axis, base, c);
+    }
     axis
+}
+
+/// Every span of the axis leaves A before D: span + pulley turn + margin < 270°.
+fn check_span_room(
+    path: &str,
+    loc: Option<&serde_saphyr::Location>,
+    axis: &Axis,
+    base: &Spec,
+    c: &mut Checker,
+) {
+    let hi = match *axis {
+        Axis::Fixed(v) => v,
+        Axis::Range { max, .. } => max,
+        Axis::Previous { .. } | Axis::FollowsLOc => return,
+    };
+    let rest = (base.design.turn() + base.solver.margin).to_degrees();
+    if base.solver.method == crate::design::Method::Envelope && hi + rest >= 270.0 {
+        c.report_at(
+            path,
+            loc,
+            hi,
+            &format!(
+                "spans below {:.3}° (span + pulley turn {:.3}° + margin must stay below 270°, A before D)",
+                270.0 - rest,
+                base.design.turn().to_degrees()
+            ),
+        );
+    }
+}
+
+/// A grid entry as the user wrote it, for messages.
+fn raw_text(raw: &RawAxis) -> String {
+    match raw {
+        RawAxis::Fixed(v) => v.to_string(),
+        RawAxis::Word(_) => "l_oc".to_string(),
+        RawAxis::Grid(g) => match g.range {
+            RawRange::Previous(_) => format!("{{range: previous, step: {}}}", g.step),
+            RawRange::Bounds([a, b]) => format!("{{range: [{a}, {b}], step: {}}}", g.step),
+        },
+    }
 }
 
 fn range_axis(
@@ -416,6 +471,10 @@ fn check_sign(
         ),
         Param::LOc => (lo > 0.0, "l_oc > 0 for every set"),
         Param::R1 => (lo > 0.0, "r1 > 0 for every set"),
+        Param::Span => (
+            (10.0..=150.0).contains(&lo) && (10.0..=150.0).contains(&hi),
+            "an Arc BC span in [10, 150] degrees for every set",
+        ),
         Param::Fy | Param::Ex | Param::Dc => (true, ""),
     };
     if !ok && lo.is_finite() && hi.is_finite() {

@@ -389,7 +389,7 @@ mod tests {
 
     fn evaluated(fx: f64, e: f64, satisfied: bool) -> Evaluated {
         Evaluated {
-            set: ParamSet([fx, 2.0, 36.0, -20.0, 36.0, -0.09, 13.0]),
+            set: ParamSet([fx, 2.0, 36.0, -20.0, 36.0, -0.09, 13.0, 90.0]),
             errors: ErrorFigures {
                 e_peak: e,
                 e_max_eq21: e,

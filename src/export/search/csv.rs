@@ -6,11 +6,13 @@
 //! (`geom::format::write_fixed`); −0 is written as 0. Rows are rendered in parallel chunks and
 //! joined in order, so the bytes do not depend on the thread count. Layout: the headers, the
 //! stage table (with its per-column cache of formatted grid values), the Pareto table, then
-//! the cell formats.
+//! the cell formats. The span column (`span_deg`, after `r1`) is written only when some set
+//! has a span other than the paper's 90°, so the tables of a search without one keep their
+//! shape.
 
 use crate::geom::format::{norm_zero, write_fixed};
 use crate::search::stage::{Evaluated, StageResult};
-use crate::search::{PARAM_COUNT, Param, ParamSet, ParetoFront};
+use crate::search::{PAPER_SPAN_DEG, PARAM_COUNT, Param, ParamSet, ParetoFront};
 use rayon::prelude::*;
 use std::fmt::Write as _;
 use std::io::{self, Write};
@@ -18,6 +20,23 @@ use std::io::{self, Write};
 /// The header of a stage table.
 pub const STAGE_HEADER: &str =
     "fx,fy,ex,ey,l_oc,dc,r1,status,failure_step,failure_reason,e_max_eq21,e_peak,e_final";
+
+/// The span column, inserted after `r1` when a table has one.
+const SPAN_COLUMN: &str = ",span_deg";
+
+/// `header` with the span column after `r1` when `with_span`.
+fn header(header: &str, with_span: bool) -> String {
+    if with_span {
+        header.replacen(",r1,", &format!(",r1{SPAN_COLUMN},"), 1)
+    } else {
+        header.to_string()
+    }
+}
+
+/// Whether any of `sets` has a span other than the paper's.
+fn has_span<'a>(mut sets: impl Iterator<Item = &'a ParamSet>) -> bool {
+    sets.any(|s| s.get(Param::Span) != PAPER_SPAN_DEG)
+}
 
 /// The column a stage that ranks or filters by `e_peak_p95` adds (empty for the sets it did
 /// not compute it for: those that failed the stage's other filters).
@@ -50,7 +69,7 @@ pub fn stage_bytes(stage: &StageResult) -> Vec<u8> {
         })
         .collect();
     let mut bytes = Vec::with_capacity(parts.iter().map(String::len).sum::<usize>() + 128);
-    bytes.extend_from_slice(STAGE_HEADER.as_bytes());
+    bytes.extend_from_slice(header(STAGE_HEADER, columns.with_span).as_bytes());
     if stage.robust {
         bytes.extend_from_slice(ROBUST_COLUMN.as_bytes());
     }
@@ -64,6 +83,8 @@ pub fn stage_bytes(stage: &StageResult) -> Vec<u8> {
 /// Each parameter's grid values already formatted: a grid has few values per parameter.
 struct Columns {
     values: [Vec<(u64, String)>; PARAM_COUNT],
+    /// Whether the table has the span column.
+    with_span: bool,
 }
 
 impl Columns {
@@ -81,11 +102,17 @@ impl Columns {
         let l_oc = stage.axes[Param::LOc.index()].values().unwrap_or(&[]);
         Columns {
             values: Param::ALL.map(|p| format(stage.axes[p.index()].values().unwrap_or(l_oc))),
+            with_span: has_span(stage.sets.iter().map(|e| &e.set)),
         }
     }
 
     fn write(&self, set: &ParamSet, s: &mut String) {
-        for (column, v) in self.values.iter().zip(set.0) {
+        let count = if self.with_span {
+            PARAM_COUNT
+        } else {
+            Param::Span.index()
+        };
+        for (column, v) in self.values.iter().zip(set.0).take(count) {
             match column.iter().find(|(bits, _)| *bits == v.to_bits()) {
                 Some((_, text)) => s.push_str(text),
                 None => param(v, s),
@@ -119,11 +146,12 @@ fn stage_row(columns: &Columns, e: &Evaluated, robust: bool, s: &mut String) {
 /// Writes the Pareto front's table (front members only, best |e_peak| first).
 pub fn write_pareto(front: &ParetoFront, out: &mut impl Write) -> io::Result<()> {
     let mut s = String::with_capacity(front.front.len() * 128 + 128);
-    s.push_str(PARETO_HEADER);
+    let with_span = has_span(front.front.iter().map(|&i| &front.points[i].set));
+    s.push_str(&header(PARETO_HEADER, with_span));
     s.push('\n');
     for &i in &front.front {
         let p = &front.points[i];
-        params(&p.set, &mut s);
+        params(&p.set, with_span, &mut s);
         for v in [
             p.errors.e_max_eq21,
             p.errors.e_peak,
@@ -142,8 +170,13 @@ pub fn write_pareto(front: &ParetoFront, out: &mut impl Write) -> io::Result<()>
 }
 
 /// The seven parameters, each followed by a comma.
-fn params(set: &ParamSet, s: &mut String) {
-    for v in set.0 {
+fn params(set: &ParamSet, with_span: bool, s: &mut String) {
+    let count = if with_span {
+        PARAM_COUNT
+    } else {
+        Param::Span.index()
+    };
+    for &v in set.0.iter().take(count) {
         param(v, s);
     }
 }
@@ -178,7 +211,7 @@ mod tests {
     #[test]
     fn rows_have_the_columns_of_the_header() {
         let e = Evaluated {
-            set: ParamSet([-45.0, 2.0, 36.0, -20.0, 36.0, -0.09, 13.0]),
+            set: ParamSet([-45.0, 2.0, 36.0, -20.0, 36.0, -0.09, 13.0, 90.0]),
             errors: ErrorFigures {
                 e_peak: 0.1,
                 e_max_eq21: -0.2,
@@ -193,6 +226,7 @@ mod tests {
         let mut s = String::new();
         let columns = Columns {
             values: std::array::from_fn(|_| Vec::new()),
+            with_span: false,
         };
         stage_row(&columns, &e, false, &mut s);
         assert_eq!(

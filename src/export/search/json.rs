@@ -11,7 +11,7 @@ use crate::search::pareto::ParetoFront;
 use crate::search::refine::Refinement;
 use crate::search::spec::{Keep, SearchSpec};
 use crate::search::stage::{Evaluated, StageResult};
-use crate::search::{Metric, PARAM_COUNT, Param, ParamSet, SearchResult};
+use crate::search::{Metric, PAPER_SPAN_DEG, PARAM_COUNT, Param, ParamSet, SearchResult};
 use serde::Serialize;
 use std::io::{self, Write};
 
@@ -25,11 +25,40 @@ pub struct PerParam<T> {
     pub l_oc: T,
     pub dc: T,
     pub r1: T,
+    /// The Arc BC span, only when it is not the paper's 90°.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub span_deg: Option<T>,
 }
 
-impl<T: Clone> PerParam<T> {
+/// Whether a per-parameter value is only the paper's span (and so left out of the file).
+pub trait PaperSpan {
+    /// True when the value says "90°, the paper's span" and nothing else.
+    fn is_paper_span(&self) -> bool;
+}
+
+impl PaperSpan for f64 {
+    fn is_paper_span(&self) -> bool {
+        *self == PAPER_SPAN_DEG
+    }
+}
+
+impl PaperSpan for [f64; 2] {
+    fn is_paper_span(&self) -> bool {
+        self.iter().all(|v| *v == PAPER_SPAN_DEG)
+    }
+}
+
+impl PaperSpan for AxisSummary {
+    fn is_paper_span(&self) -> bool {
+        matches!(self, AxisSummary::Values { min, max, .. } if *min == PAPER_SPAN_DEG && *max == PAPER_SPAN_DEG)
+    }
+}
+
+impl<T: Clone + PaperSpan> PerParam<T> {
     pub fn from_fn(mut f: impl FnMut(Param) -> T) -> Self {
+        let span = f(Param::Span);
         PerParam {
+            span_deg: (!span.is_paper_span()).then_some(span),
             fx: f(Param::Fx),
             fy: f(Param::Fy),
             ex: f(Param::Ex),

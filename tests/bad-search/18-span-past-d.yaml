@@ -1,0 +1,35 @@
+# An Arc BC span grid that runs A past D (and past the span's limit).
+pulleygen: 1
+name: bad-p95
+joint:
+  range_deg: 90
+  pulley_radius: 13           # r1 (not searched)
+  upper_pulley_radius: 15
+pins:
+  f: [-55, -6]
+  e: {y: -40}                 # Ex = l_oc of each set
+arc_bc:
+  l_oc: 39
+  dc: -0.08
+solver:
+  method: envelope
+  steps: 450
+search:
+  stages:
+    - name: robust
+      steps: 450
+      grid:
+        fx: {range: [-45, -40], step: 5}
+        fy: {range: [-2, 2], step: 2}
+        ey: {range: [-40, -35], step: 5}
+        l_oc: {range: [38, 39], step: 1}
+        dc: -0.05
+        span_deg: {range: [100, 190], step: 10}
+      filter:
+        satisfied: true
+        abs_below: {e_peak_p95: 0.05}
+      rank: e_peak
+      keep: all
+# expect: search.stages[0].grid.span_deg
+# expect: an Arc BC span in [10, 150] degrees for every set
+# expect: span + pulley turn
