@@ -63,6 +63,50 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Compare bench runs of a built part with the spec's prediction and fit what explains
+    /// the difference; write DIR/<name>/measured.svg and measured.json.
+    ///
+    /// Each RUN is a CSV log: joint_deg, length_mm and/or upper_joint_deg, optional direction
+    /// (+1/-1); `#` comment lines. length_mm is measured from the first row of the first run.
+    Measured {
+        /// Pulley spec (YAML).
+        spec: PathBuf,
+        /// Run logs (CSV), one or more.
+        #[arg(required = true)]
+        runs: Vec<PathBuf>,
+        /// Output folder.
+        #[arg(short, long, default_value = "out")]
+        output: PathBuf,
+        /// Deviations to fit, comma-separated: pin_f, pin_e (both coordinates), pin_f_dx, …,
+        /// outline_offset, pulley_radius, phase, backlash, length_offset, linear (default: a
+        /// well-conditioned set, stated in the output).
+        #[arg(long, value_delimiter = ',')]
+        fit: Option<Vec<String>>,
+    },
+    /// Write a synthetic bench log: the spec's rig deviated by --perturb, run through the exact
+    /// cable-length model forward and back, with seeded Gaussian noise.
+    SimulateRun {
+        /// Pulley spec (YAML).
+        spec: PathBuf,
+        /// Deviations, e.g. 'pin_f=+0.2,-0.1;phase=0.3;backlash=0.4' (mm, degrees).
+        #[arg(long, default_value = "", allow_hyphen_values = true)]
+        perturb: String,
+        /// Noise σ of the readings (mm).
+        #[arg(long, default_value_t = 0.0)]
+        noise: f64,
+        /// RNG seed (the same seed gives the same file).
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Joint step between rows (degrees).
+        #[arg(long, default_value_t = 1.0)]
+        step_deg: f64,
+        /// Only the forward run (no way back).
+        #[arg(long)]
+        forward_only: bool,
+        /// Output file (default: standard output).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
     /// Compare two files of one kind (.json report, .stl, .dxf, .svg, .3mf) by geometry.
     ///
     /// Exit 0 when they agree within the tolerance, 1 with what differs.

@@ -4,6 +4,7 @@
 mod build;
 mod check;
 mod diff;
+mod measured;
 mod optimize;
 mod tolerance;
 
@@ -44,5 +45,30 @@ pub fn run(cli: Cli) -> anyhow::Result<Outcome> {
         Command::Diff { a, b, tol } => diff::run(&a, &b, tol),
         Command::Tolerance { spec, json } => tolerance::run(&spec, json),
         Command::Optimize { spec, output } => optimize::run(&spec, &output),
+        Command::Measured {
+            spec,
+            runs,
+            output,
+            fit,
+        } => measured::run(&spec, &runs, &output, fit.as_deref()),
+        Command::SimulateRun {
+            spec,
+            perturb,
+            noise,
+            seed,
+            step_deg,
+            forward_only,
+            output,
+        } => measured::simulate(
+            &spec,
+            &measured::SimulateArgs {
+                perturb,
+                noise,
+                seed,
+                step_deg,
+                both_ways: !forward_only,
+            },
+            output.as_deref(),
+        ),
     }
 }

@@ -1,0 +1,186 @@
+//! `pulleygen measured SPEC RUN.csv… [-o DIR] [--fit …]`: bench runs against the spec's
+//! prediction, written as DIR/<name>/measured.svg and measured.json (both rendered in memory
+//! first, then each written atomically); `pulleygen simulate-run SPEC …`: a synthetic log.
+
+use super::Outcome;
+use anyhow::Context;
+use pulleygen::export;
+use pulleygen::measured::compare::{self, Comparison};
+use pulleygen::measured::simulate::{self, Simulation};
+use pulleygen::measured::{Log, Param, Rig, json, log, svg};
+use pulleygen::pipeline::{self, Analysis};
+use pulleygen::spec;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+fn rig(path: &Path) -> anyhow::Result<(Analysis, Rig)> {
+    let analysis = pipeline::analyse(spec::load(path)?);
+    let rig = Rig::of(&analysis).with_context(|| path.display().to_string())?;
+    Ok((analysis, rig))
+}
+
+/// The deviations `--fit` names, or what was expected.
+fn fit_params(names: &[String]) -> anyhow::Result<Vec<Param>> {
+    let mut out = Vec::new();
+    for name in names {
+        let params = Param::parse_name(name.trim()).with_context(|| {
+            format!(
+                "--fit {}: `{name}` is not a deviation: expected one of {}",
+                names.join(","),
+                Param::names()
+            )
+        })?;
+        out.extend(params);
+    }
+    Ok(out)
+}
+
+pub fn run(
+    spec_path: &Path,
+    runs: &[PathBuf],
+    output: &Path,
+    fit: Option<&[String]>,
+) -> anyhow::Result<Outcome> {
+    let asked = fit.map(fit_params).transpose()?;
+    let (analysis, rig) = rig(spec_path)?;
+    let range = analysis.spec.design.range;
+    let runs: Vec<_> = runs
+        .iter()
+        .map(|p| log::read(p, range))
+        .collect::<Result<_, _>>()?;
+    let c = compare::compare(&rig, Log { runs }, range, asked.as_deref())
+        .with_context(|| format!("{}: cannot compare the runs", spec_path.display()))?;
+    let title = format!(
+        "{}: measured against predicted ({} run{})",
+        analysis.spec.name,
+        c.log.runs.len(),
+        if c.log.runs.len() == 1 { "" } else { "s" }
+    );
+    let files = [
+        ("measured.svg", svg::to_string(&c, &title)),
+        ("measured.json", json::to_string(&c)),
+    ];
+    let dir = output.join(&analysis.spec.name);
+    std::fs::create_dir_all(&dir)
+        .with_context(|| format!("cannot create the output folder {}", dir.display()))?;
+    let mut out = std::io::stdout().lock();
+    write!(out, "{}", summary(&analysis, &c))?;
+    for (name, text) in &files {
+        let file = dir.join(name);
+        export::write_atomic(&file, text.as_bytes())
+            .with_context(|| format!("cannot write {}", file.display()))?;
+        eprintln!("wrote {}", file.display());
+    }
+    Ok(Outcome::Success)
+}
+
+fn summary(a: &Analysis, c: &Comparison) -> String {
+    let row = |label: &str, s: &pulleygen::measured::stats::Stats| {
+        format!(
+            "  {label:<10} max |e| {:.4}  mean |e| {:.4}  RMS {:.4}  final {:+.4}  hysteresis {} mm\n",
+            s.max_abs_mm,
+            s.mean_abs_mm,
+            s.rms_mm,
+            s.final_mm,
+            s.hysteresis_mm.map_or("-".into(), |h| format!("{h:.4}"))
+        )
+    };
+    let mut s = format!(
+        "{}: {} rows in {} run(s) ({} with length, {} with upper joint)\n",
+        a.spec.name,
+        c.observed.len(),
+        c.log.runs.len(),
+        c.readings.0,
+        c.readings.1
+    );
+    s += &row("measured", &c.measured);
+    s += &row("predicted", &c.predicted_stats);
+    s += &row("difference", &c.difference);
+    let k = &c.coupling;
+    s += &format!(
+        "  coupling   measured {}, from the length {}, predicted {:.3}° (circular pulley {:.2}°)\n",
+        k.measured_deg
+            .map_or("not logged".into(), |d| format!("{d:.3}°")),
+        k.from_length_deg.map_or("-".into(), |d| format!("{d:.3}°")),
+        k.predicted_deg,
+        k.uncompensated_deg
+    );
+    let f = &c.fit;
+    let asked: Vec<&str> = f.asked.iter().map(|p| p.name()).collect();
+    s += &format!(
+        "  fit ({}{}): rank {}, condition number {}, residual RMS {:.5} mm, σ̂ {:.5} mm{}\n",
+        asked.join(","),
+        if c.default_fit {
+            ", the default set"
+        } else {
+            ""
+        },
+        f.rank,
+        f.condition_number.map_or("∞".into(), |k| format!("{k:.1}")),
+        f.residual_rms_mm,
+        f.sigma_mm,
+        if f.trustworthy {
+            ""
+        } else {
+            "; NOT trustworthy"
+        }
+    );
+    for p in Param::ALL {
+        if let Some(e) = f.estimates[p as usize] {
+            s += &format!(
+                "    {:<20} {:+.5} ± {:.5} {}\n",
+                p.key(),
+                e.value,
+                e.std_error,
+                p.unit()
+            );
+        }
+    }
+    for d in &f.degeneracies {
+        s += &format!("  degeneracy: {d}\n");
+    }
+    for n in &f.notes {
+        s += &format!("  note: {n}\n");
+    }
+    s
+}
+
+/// The settings of `simulate-run`.
+pub struct SimulateArgs {
+    pub perturb: String,
+    pub noise: f64,
+    pub seed: u64,
+    pub step_deg: f64,
+    pub both_ways: bool,
+}
+
+pub fn simulate(
+    spec_path: &Path,
+    args: &SimulateArgs,
+    output: Option<&Path>,
+) -> anyhow::Result<Outcome> {
+    let truth = simulate::parse_perturb(&args.perturb)?;
+    let (analysis, rig) = rig(spec_path)?;
+    let sim = Simulation {
+        truth,
+        noise_mm: args.noise,
+        seed: args.seed,
+        step_deg: args.step_deg,
+        both_ways: args.both_ways,
+    };
+    let title = format!(
+        "pulleygen simulate-run of {} ({}): a synthetic log, not a measurement",
+        spec_path.display(),
+        analysis.spec.name
+    );
+    let text = simulate::simulate(&rig, analysis.spec.design.range, &sim, &title)?;
+    match output {
+        Some(file) => {
+            export::write_atomic(file, text.as_bytes())
+                .with_context(|| format!("cannot write {}", file.display()))?;
+            eprintln!("wrote {}", file.display());
+        }
+        None => std::io::stdout().lock().write_all(text.as_bytes())?,
+    }
+    Ok(Outcome::Success)
+}
