@@ -19,7 +19,7 @@ const RIGHT: f64 = 30.0;
 const PANEL: f64 = 240.0;
 const GAP: f64 = 70.0;
 const TOP: f64 = 70.0;
-const NOTES: f64 = 150.0;
+const NOTES: f64 = 190.0;
 const COLORS: [&str; 6] = [
     "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
 ];
@@ -211,11 +211,16 @@ fn summary(c: &Comparison) -> Vec<String> {
             ));
         }
     }
-    lines.push(format!(
-        "fit{}: {}",
-        if c.default_fit { " (default set)" } else { "" },
-        fitted.join(", ")
-    ));
+    for (i, chunk) in fitted.chunks(3).enumerate() {
+        let head = if i > 0 {
+            "      ".to_string()
+        } else if c.default_fit {
+            "fit (default set): ".to_string()
+        } else {
+            "fit: ".to_string()
+        };
+        lines.push(format!("{head}{}", chunk.join(", ")));
+    }
     lines.push(format!(
         "residual RMS after the fit {} mm; rank {} of {}, condition number {}; {}",
         mm(c.fit.residual_rms_mm),
