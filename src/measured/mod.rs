@@ -234,6 +234,8 @@ pub struct Rig {
     pub model: RigModel,
     /// r1 (mm).
     pub r1: f64,
+    /// The belt ratio k: the pulley turns k·θ while the joint turns θ.
+    pub ratio: f64,
     /// The upper joint's pulley radius (mm), for the coupling angle.
     pub upper_radius: f64,
     /// The spec's pin F centre (mm).
@@ -272,20 +274,27 @@ impl Rig {
                 tolerance,
             ),
             r1: design.r1,
+            ratio: design.ratio,
             upper_radius: a.spec.upper_pulley_radius,
             pin_f: design.f,
             pin_e: design.e,
         })
     }
 
-    /// The pulley angle (radians) of a row for the rig deviated by `p`. With a belt ratio k the
-    /// joint term becomes k·joint (and k·turn); this is the 1:1 drive.
-    pub fn pulley_angle(s: &Sample, p: &Params) -> f64 {
+    /// The pulley angle (radians) of a row for the rig deviated by `p`: k·joint + phase going
+    /// forward, k·joint + phase + backlash coming back, held at the turning point until the
+    /// backlash is taken up (k the belt ratio; phase and backlash are the pulley's angles).
+    pub fn pulley_angle(&self, s: &Sample, p: &Params) -> f64 {
         let phase = p.get(Param::Phase).to_radians();
+        let (joint, turn) = if self.ratio == 1.0 {
+            (s.joint, s.turn)
+        } else {
+            (self.ratio * s.joint, self.ratio * s.turn)
+        };
         match s.direction {
-            Direction::Forward => s.joint + phase,
+            Direction::Forward => joint + phase,
             Direction::Back => {
-                (s.joint + phase + p.get(Param::Backlash).to_radians()).min(s.turn + phase)
+                (joint + phase + p.get(Param::Backlash).to_radians()).min(turn + phase)
             }
         }
     }
@@ -294,8 +303,8 @@ impl Rig {
     /// `reference` (mm): L(ψ) − L(ψ_ref) + (r1 + δr1)·(θ − θ_ref) + offset + linear·(θ − θ_ref)°.
     /// `None` when the deviated rig has no cable path at some row.
     pub fn predict(&self, samples: &[Sample], reference: &Sample, p: &Params) -> Option<Vec<f64>> {
-        let mut angles: Vec<f64> = samples.iter().map(|s| Self::pulley_angle(s, p)).collect();
-        angles.push(Self::pulley_angle(reference, p));
+        let mut angles: Vec<f64> = samples.iter().map(|s| self.pulley_angle(s, p)).collect();
+        angles.push(self.pulley_angle(reference, p));
         let lengths = self.model.lengths(&p.deviation(), &angles)?;
         let base = lengths[samples.len()];
         let r1 = self.r1 + p.get(Param::PulleyRadius);
