@@ -63,6 +63,23 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// The designer in the browser: a local web page over SPEC (editor, live profile view with
+    /// draggable pins, error curves, findings, downloads and a search around the design).
+    ///
+    /// Prints the address; serves until Ctrl-C. Binds 127.0.0.1 unless --host says otherwise.
+    Serve {
+        /// Pulley spec (YAML) the page opens with (configs/optimal.yaml when left out).
+        spec: Option<PathBuf>,
+        /// TCP port (0: any free port).
+        #[arg(long, default_value_t = 8080)]
+        port: u16,
+        /// Address to bind; anything but loopback is reachable from other machines.
+        #[arg(long, default_value = "127.0.0.1")]
+        host: String,
+        /// Open the page in the default browser (xdg-open).
+        #[arg(long)]
+        open: bool,
+    },
     /// Compare two files of one kind (.json report, .stl, .dxf, .svg, .3mf) by geometry.
     ///
     /// Exit 0 when they agree within the tolerance, 1 with what differs.

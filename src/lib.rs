@@ -20,6 +20,7 @@ pub mod part;
 pub mod pipeline;
 pub mod profile;
 pub mod search;
+pub mod serve;
 pub mod spec;
 pub mod tolerance;
 pub mod validate;

@@ -214,7 +214,7 @@ pub fn render_report(a: &Analysis) -> std::io::Result<Vec<u8>> {
 }
 
 /// report.json of an analysis with its tolerance budget already made.
-fn report_with(a: &Analysis, budget: Option<&Budget>) -> std::io::Result<Vec<u8>> {
+pub fn report_with(a: &Analysis, budget: Option<&Budget>) -> std::io::Result<Vec<u8>> {
     let mut bytes = Vec::new();
     let outline = a.outline.polyline(a.spec.part.chord_tolerance).vertices;
     let print = a

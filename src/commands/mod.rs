@@ -5,6 +5,7 @@ mod build;
 mod check;
 mod diff;
 mod optimize;
+mod serve;
 mod tolerance;
 
 use crate::cli::{Cli, Command};
@@ -44,5 +45,11 @@ pub fn run(cli: Cli) -> anyhow::Result<Outcome> {
         Command::Diff { a, b, tol } => diff::run(&a, &b, tol),
         Command::Tolerance { spec, json } => tolerance::run(&spec, json),
         Command::Optimize { spec, output } => optimize::run(&spec, &output),
+        Command::Serve {
+            spec,
+            port,
+            host,
+            open,
+        } => serve::run(spec.as_deref(), &host, port, open),
     }
 }
