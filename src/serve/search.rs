@@ -65,7 +65,7 @@ pub struct Status {
     pub done: usize,
     /// Sets in this stage.
     pub total: usize,
-    /// Time since the start (ms).
+    /// Time since the start, or from the start to the end (ms).
     pub elapsed_ms: u128,
     /// Why it failed.
     pub message: Option<String>,
@@ -116,7 +116,9 @@ impl Job {
     /// Its status now.
     pub fn status(&self) -> Status {
         let mut s = self.lock().clone();
-        s.elapsed_ms = self.started.elapsed().as_millis();
+        if matches!(s.state, State::Running) {
+            s.elapsed_ms = self.started.elapsed().as_millis();
+        }
         s
     }
 
@@ -126,6 +128,7 @@ impl Job {
         let mut s = self.lock();
         if matches!(s.state, State::Running) {
             s.state = State::Cancelled;
+            s.elapsed_ms = self.started.elapsed().as_millis();
         }
     }
 
@@ -152,6 +155,7 @@ impl Job {
         let mut s = self.lock();
         if matches!(s.state, State::Running) {
             s.state = state;
+            s.elapsed_ms = self.started.elapsed().as_millis();
             s.message = message;
             s.best = best;
         }
