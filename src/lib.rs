@@ -2,8 +2,8 @@
 //!
 //! The pipeline: YAML spec (`spec`) → profile solver (`profile`) → validation (`validate`) →
 //! part (`part`) → exports (`export`); `pipeline` runs it for one spec, `compare` solves the same
-//! pins with both methods, `search` runs the staged parameter search and `diff` compares outputs
-//! by geometry.
+//! pins with both methods, `search` runs the staged parameter search, `serve` is the designer in
+//! the browser and `diff` compares outputs by geometry.
 //!
 //! Units: millimetres and degrees in files and on the command line; millimetres and radians
 //! inside. The spec loader converts degrees to radians once; exporters convert back.
