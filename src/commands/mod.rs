@@ -6,6 +6,7 @@ mod check;
 mod diff;
 mod measured;
 mod optimize;
+mod serve;
 mod tolerance;
 
 use crate::cli::{Cli, Command};
@@ -70,5 +71,11 @@ pub fn run(cli: Cli) -> anyhow::Result<Outcome> {
             },
             output.as_deref(),
         ),
+        Command::Serve {
+            spec,
+            port,
+            host,
+            open,
+        } => serve::run(spec.as_deref(), &host, port, open),
     }
 }
