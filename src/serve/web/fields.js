@@ -11,6 +11,7 @@ const FIELDS = [
   { path: "joint.range_deg", label: "Θ range", unit: "°", step: 1 },
   { path: "joint.pulley_radius", label: "r1", unit: "mm", step: 0.5 },
   { path: "joint.upper_pulley_radius", label: "upper r", unit: "mm", step: 0.5 },
+  { path: "joint.home_deg", label: "home", unit: "°", step: 5 },
   { path: "pins.f.x", label: "F x", unit: "mm", step: 0.5 },
   { path: "pins.f.y", label: "F y", unit: "mm", step: 0.5 },
   { path: "pins.e.x", label: "E x", unit: "mm", step: 0.5 },
@@ -19,6 +20,7 @@ const FIELDS = [
   { path: "pins.e.diameter", label: "guide E ⌀", unit: "mm", step: 0.5 },
   { path: "arc_bc.l_oc", label: "l_OC", unit: "mm", step: 0.5 },
   { path: "arc_bc.dc", label: "dc", unit: "mm/°", step: 0.01 },
+  { path: "arc_bc.span_deg", label: "Arc BC span", unit: "°", step: 5 },
   { path: "solver.steps", label: "N", unit: "", step: 10 },
   { path: "solver.method", label: "method", choices: ["paper", "envelope"] },
 ];
