@@ -7,12 +7,21 @@ one solid (and one shell), BRepCheck_Analyzer finds it valid, its shell is close
 (BRepGProp.VolumeProperties_s) is positive and within 0.5 % of the STL's next to it (the same
 name with .stl, or the second argument; its volume from trimesh). Prints the figures and exits
 non-zero on any failure.
+
+It also counts the faces by surface type (plane / cylinder / other) and the edges by curve type
+(line / circle / B-spline / other), and checks that the bore is exact: at least one face is a
+cylinder about a vertical axis, facing that axis (a hole), and running the solid's whole height.
 """
 import os
 import sys
 
 import trimesh
 from OCP.BRep import BRep_Tool
+from OCP.BRepAdaptor import BRepAdaptor_Curve, BRepAdaptor_Surface
+from OCP.BRepBndLib import BRepBndLib
+from OCP.Bnd import Bnd_Box
+from OCP.GeomAbs import GeomAbs_BSplineCurve, GeomAbs_Circle, GeomAbs_Cylinder, GeomAbs_Line, GeomAbs_Plane
+from OCP.TopAbs import TopAbs_REVERSED
 from OCP.BRepCheck import BRepCheck_Analyzer
 from OCP.BRepGProp import BRepGProp
 from OCP.GProp import GProp_GProps
@@ -54,6 +63,68 @@ def free_edges(shape):
     return count(bounds.GetClosedWires(), TopAbs_EDGE) + count(bounds.GetOpenWires(), TopAbs_EDGE)
 
 
+def each(shape, kind):
+    """Distinct sub-shapes of one kind, in the explorer's order."""
+    seen, out = set(), []
+    explorer = TopExp_Explorer(shape, kind)
+    while explorer.More():
+        current = explorer.Current()
+        key = hash(current.Oriented(TopAbs_FORWARD))
+        if key not in seen:
+            seen.add(key)
+            out.append(current)
+        explorer.Next()
+    return out
+
+
+def z_extent(shape):
+    box = Bnd_Box()
+    box.SetGap(0.0)
+    BRepBndLib.Add_s(shape, box, False)
+    return box.GetZMin(), box.GetZMax()
+
+
+def surface_census(shape):
+    """Faces by surface type, and the radii of the bore's faces: vertical cylinders that face
+    their axis (a hole) and run the solid's whole height."""
+    kinds = {"plane": 0, "cylinder": 0, "other": 0}
+    bore = []
+    z0, z1 = z_extent(shape)
+    for face in each(shape, TopAbs_FACE):
+        face = TopoDS.Face(face)
+        surface = BRepAdaptor_Surface(face)
+        kind = surface.GetType()
+        if kind == GeomAbs_Plane:
+            kinds["plane"] += 1
+        elif kind == GeomAbs_Cylinder:
+            kinds["cylinder"] += 1
+            cylinder = surface.Cylinder()
+            axis = cylinder.Axis().Direction()
+            fz0, fz1 = z_extent(face)
+            vertical = abs(abs(axis.Z()) - 1.0) < 1e-9
+            # A forward face on a cylinder faces away from its axis; reversed, towards it.
+            hole = face.Orientation() == TopAbs_REVERSED
+            whole = abs(fz0 - z0) < 1e-6 and abs(fz1 - z1) < 1e-6
+            if vertical and hole and whole:
+                bore.append(cylinder.Radius())
+        else:
+            kinds["other"] += 1
+    return kinds, bore
+
+
+def curve_census(shape):
+    """Edges by curve type, and the largest edge tolerance the reader gave (mm)."""
+    kinds = {"line": 0, "circle": 0, "bspline": 0, "other": 0}
+    names = {GeomAbs_Line: "line", GeomAbs_Circle: "circle", GeomAbs_BSplineCurve: "bspline"}
+    tolerance = 0.0
+    for edge in each(shape, TopAbs_EDGE):
+        edge = TopoDS.Edge(edge)
+        kind = BRepAdaptor_Curve(edge).GetType()
+        kinds[names.get(kind, "other")] += 1
+        tolerance = max(tolerance, BRep_Tool.Tolerance_s(edge))
+    return kinds, tolerance
+
+
 def main(path, stl):
     problems = []
     reader = STEPControl_Reader()
@@ -78,6 +149,18 @@ def main(path, stl):
         f"valid={valid} closed={closed} free_edges={free} volume={volume:.4f} "
         f"stl_volume={mesh.volume:.4f} diff={100 * diff:+.1e} %"
     )
+    surfaces, bore = surface_census(shape)
+    curves, tolerance = curve_census(shape)
+    radii = ",".join(sorted({f"{r:.4f}" for r in bore})) or "none"
+    print(
+        "OCP faces by surface: "
+        + " ".join(f"{k}={v}" for k, v in surfaces.items())
+        + "; edges by curve: "
+        + " ".join(f"{k}={v}" for k, v in curves.items())
+        + f"; bore cylinder faces={len(bore)} radius={radii}; largest edge tolerance={tolerance:.1e} mm"
+    )
+    if not bore:
+        problems.append("no exact bore: no vertical cylinder facing its axis over the whole height")
     if solids != 1 or shells != 1:
         problems.append(f"{solids} solids, {shells} shells (one of each expected)")
     if not valid:

@@ -281,7 +281,8 @@ fn render_stl(a: &Analysis) -> Result<Vec<u8>, RenderError> {
 
 fn render_step(a: &Analysis) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
-    export::step::write(&built(a, "step")?.mesh, &a.spec.name, &mut bytes)
+    let b = built(a, "step")?;
+    export::step::write(&b.part, &b.mesh, &a.spec.name, &mut bytes)
         .map_err(|e| RenderError::Io("step", e))?;
     Ok(bytes)
 }

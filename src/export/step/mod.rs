@@ -1,35 +1,41 @@
 //! STEP (ISO 10303-21, AP214 "automotive design") of a part's solid, for CAD assemblies.
 //!
-//! Takes a `part::Mesh` (the solid the STL writes: closed, outward counter-clockwise
-//! triangles, in mm, in the print placement) and the design's name; gives one
+//! Takes a `Part` and the `part::Mesh` of its solid (the solid the STL writes: closed, outward
+//! counter-clockwise triangles, in mm, in the print placement) and the design's name; gives one
 //! MANIFOLD_SOLID_BREP in an ADVANCED_BREP_SHAPE_REPRESENTATION, in millimetres, under one
 //! PRODUCT named after the design.
 //!
-//! What is exact and what is faceted: every face is a PLANE bounded by straight edges (LINE),
-//! the mesh's coplanar triangles merged into one polygon face (`brep`). So the faces that are
-//! planar in the part are exact and whole: each cap and step ring between two layers (one face
-//! with its inner loop), each straight piece of an extruded wall, the flat of a D-bore, the
-//! set-screw window's planar sides. The curved surfaces are faceted within the chord tolerance,
-//! as in the STL: the walls along the profile's arcs and curves (one planar quad per chord),
-//! the groove flanks (the hull zip's planar triangles), the round bore and the set-screw hole
-//! (inscribed prisms). The solid is the STL's solid, vertex for vertex, so their volumes agree
-//! to rounding. Coordinates are written with 9 decimals (1e-9 mm), directions with 12.
+//! What is exact and what is faceted (`exact`): the hub and the bore are built from the part's
+//! contours (`wall`): every arc of the GT2 hub and of the bore is a CYLINDRICAL_SURFACE, a D-flat
+//! a PLANE, their rims CIRCLE arcs; the set-screw hole is a cylinder, cut along its exact
+//! intersection with the bore and the hub (a CIRCLE on a D-flat, elsewhere a polyline through
+//! points of the intersection, written as a degree-1 B_SPLINE_CURVE_WITH_KNOTS, its chords within
+//! a tenth of the chord tolerance of both surfaces). The rest is the mesh's, coplanar triangles
+//! merged into planar faces (`brep`): the planar faces are exact and whole (each cap and step
+//! ring, each straight piece of an extruded wall), and the walls along the profile's arcs and
+//! curves and the groove flanks are planar facets within the chord tolerance, as in the STL. So
+//! the volume is the STL's but for the chords of the hub and the bore (−0.004 % on
+//! configs/optimal.yaml). Coordinates are written with 9 decimals (1e-9 mm), directions with 12.
 //!
 //! Written here rather than through truck-stepio: that crate writes shapes built with
 //! truck-modeling (not those made by its set operations) and brings ~120k lines of
-//! dependencies, while planar faces with straight edges need only the entities below.
+//! dependencies, while these faces need only the entities below.
 //!
-//! The bytes depend on the mesh and the name alone: the header's time stamp is fixed at
-//! 1970-01-01T00:00:00, entities are numbered in the order written (context, points and
-//! vertices, edges, faces, shell, solid), edges in the order the faces first use them.
+//! The bytes depend on the part, the mesh and the name alone: the header's time stamp is fixed at
+//! 1970-01-01T00:00:00, entities are numbered in the order written (context, vertices, then per
+//! face its edges as first used, its loops and its surface; the shell, the solid).
 
 mod brep;
+mod exact;
+mod shell;
+mod wall;
 
 pub use brep::{Brep, Face, PLANE_TOLERANCE, newell};
+pub use shell::{Curve, Shell, ShellEdge, ShellFace, Surface};
 
 use crate::geom::format::write_fixed;
-use crate::part::Mesh;
 use crate::part::mesh::Point3;
+use crate::part::{Mesh, Part};
 use nalgebra::Vector3;
 use std::collections::HashMap;
 use std::fmt::Write as _;
@@ -45,26 +51,27 @@ const DIRECTION_DECIMALS: usize = 12;
 /// The fixed header time stamp.
 pub const TIME_STAMP: &str = "1970-01-01T00:00:00";
 
-/// Writes `mesh` as a STEP file whose product is called `name` to `w`.
-/// Fails (invalid data) when a face has no direction (a degenerate face).
-pub fn write(mesh: &Mesh, name: &str, mut w: impl Write) -> io::Result<()> {
-    let brep = Brep::of(mesh);
-    if brep
-        .faces
-        .iter()
-        .any(|f| !f.normal.iter().all(|c| c.is_finite()))
-    {
-        return Err(io::Error::new(
-            io::ErrorKind::InvalidData,
-            "a face of the solid is degenerate (no normal)",
+/// Writes the solid of `part` (its mesh `mesh`) as a STEP file whose product is called `name`
+/// to `w`. Fails (invalid data) when the exact boundary cannot be made or a face has no
+/// direction (a degenerate face).
+pub fn write(part: &Part, mesh: &Mesh, name: &str, mut w: impl Write) -> io::Result<()> {
+    let invalid = |e: String| io::Error::new(io::ErrorKind::InvalidData, e);
+    let shell = exact::shell(part, mesh).map_err(invalid)?;
+    let degenerate = shell.faces.iter().any(|f| match &f.surface {
+        Surface::Plane { normal, .. } => !normal.iter().all(|c| c.is_finite()),
+        Surface::Cylinder { radius, .. } => !(radius.is_finite() && *radius > 0.0),
+    });
+    if degenerate {
+        return Err(invalid(
+            "a face of the solid is degenerate (no normal)".into(),
         ));
     }
-    w.write_all(text(&brep, name).as_bytes())?;
+    w.write_all(text(&shell, name).as_bytes())?;
     w.flush()
 }
 
-/// The whole STEP file of `brep`.
-pub fn text(brep: &Brep, name: &str) -> String {
+/// The whole STEP file of `shell`.
+pub fn text(shell: &Shell, name: &str) -> String {
     let name = escape(name);
     let mut out = Entities::default();
     out.s.push_str("ISO-10303-21;\nHEADER;\n");
@@ -75,7 +82,7 @@ pub fn text(brep: &Brep, name: &str) -> String {
          FILE_SCHEMA(('AUTOMOTIVE_DESIGN {{ 1 0 10303 214 1 1 1 1 }}'));\nENDSEC;\nDATA;"
     );
     let context = out.context();
-    let solid = out.solid(brep, &name);
+    let solid = out.solid(shell, &name);
     let origin = out.placement(Point3::origin(), Vector3::z(), Vector3::x());
     let shape = out.add(format!(
         "ADVANCED_BREP_SHAPE_REPRESENTATION('{name}',(#{origin},#{solid}),#{context})"
@@ -166,39 +173,36 @@ impl Entities {
     }
 
     /// Vertices, edges, faces, the closed shell and the solid; returns the solid.
-    fn solid(&mut self, brep: &Brep, name: &str) -> usize {
-        let mut vertex_ids: HashMap<u32, (usize, usize)> = HashMap::new();
-        for face in &brep.faces {
-            for ring in &face.loops {
-                for &v in ring {
+    fn solid(&mut self, shell: &Shell, name: &str) -> usize {
+        let mut vertex_ids: HashMap<u32, usize> = HashMap::new();
+        for face in &shell.faces {
+            for &(e, _) in face.loops.iter().flatten() {
+                let edge = &shell.edges[e];
+                for v in [edge.start, edge.end] {
                     if let std::collections::hash_map::Entry::Vacant(slot) = vertex_ids.entry(v) {
-                        let p = self.point(brep.vertices[v as usize]);
-                        let id = self.add(format!("VERTEX_POINT('',#{p})"));
-                        slot.insert((p, id));
+                        let p = self.point(shell.vertices[v as usize]);
+                        slot.insert(self.add(format!("VERTEX_POINT('',#{p})")));
                     }
                 }
             }
         }
-        let mut edges: HashMap<(u32, u32), usize> = HashMap::new();
-        let mut faces = Vec::with_capacity(brep.faces.len());
-        for face in &brep.faces {
+        let mut edges: HashMap<usize, usize> = HashMap::new();
+        let mut faces = Vec::with_capacity(shell.faces.len());
+        for face in &shell.faces {
             let mut bounds = Vec::with_capacity(face.loops.len());
             for (k, ring) in face.loops.iter().enumerate() {
                 let mut oriented = Vec::with_capacity(ring.len());
-                for i in 0..ring.len() {
-                    let (a, b) = (ring[i], ring[(i + 1) % ring.len()]);
-                    let forward = a < b;
-                    let key = if forward { (a, b) } else { (b, a) };
-                    let edge = match edges.get(&key) {
-                        Some(&e) => e,
+                for &(e, forward) in ring {
+                    let id = match edges.get(&e) {
+                        Some(&id) => id,
                         None => {
-                            let e = self.edge(brep, &vertex_ids, key);
-                            edges.insert(key, e);
-                            e
+                            let id = self.edge(shell, &vertex_ids, e);
+                            edges.insert(e, id);
+                            id
                         }
                     };
                     let sense = if forward { ".T." } else { ".F." };
-                    oriented.push(self.add(format!("ORIENTED_EDGE('',*,*,#{edge},{sense})")));
+                    oriented.push(self.add(format!("ORIENTED_EDGE('',*,*,#{id},{sense})")));
                 }
                 let lp = self.add(format!("EDGE_LOOP('',({}))", refs(&oriented)));
                 let kind = if k == 0 {
@@ -208,13 +212,10 @@ impl Entities {
                 };
                 bounds.push(self.add(format!("{kind}('',#{lp},.T.)")));
             }
-            let at = brep.vertices[face.loops[0][0] as usize];
-            let first = brep.vertices[face.loops[0][1] as usize] - at;
-            let x = first - face.normal * first.dot(&face.normal);
-            let axis = self.placement(at, face.normal, x / x.norm());
-            let plane = self.add(format!("PLANE('',#{axis})"));
+            let surface = self.surface(&face.surface);
+            let sense = if face.sense { ".T." } else { ".F." };
             faces.push(self.add(format!(
-                "ADVANCED_FACE('',({}),#{plane},.T.)",
+                "ADVANCED_FACE('',({}),#{surface},{sense})",
                 refs(&bounds)
             )));
         }
@@ -222,27 +223,103 @@ impl Entities {
         self.add(format!("MANIFOLD_SOLID_BREP('{name}',#{shell})"))
     }
 
-    /// The straight edge from vertex `a` to vertex `b` (`ids`: each vertex's point and
-    /// VERTEX_POINT).
-    fn edge(
-        &mut self,
-        brep: &Brep,
-        ids: &HashMap<u32, (usize, usize)>,
-        (a, b): (u32, u32),
-    ) -> usize {
-        let d = brep.vertices[b as usize] - brep.vertices[a as usize];
-        let p = ids[&a].0;
-        let dir = self.direction(d / d.norm());
-        let vector = self.add(format!(
-            "VECTOR('',#{dir},{})",
-            real(d.norm(), POINT_DECIMALS)
-        ));
-        let line = self.add(format!("LINE('',#{p},#{vector})"));
+    fn surface(&mut self, surface: &Surface) -> usize {
+        match surface {
+            Surface::Plane {
+                origin,
+                normal,
+                reference,
+            } => {
+                let axis = self.placement(*origin, *normal, *reference);
+                self.add(format!("PLANE('',#{axis})"))
+            }
+            Surface::Cylinder {
+                origin,
+                axis,
+                reference,
+                radius,
+            } => {
+                let at = self.placement(*origin, *axis, *reference);
+                self.add(format!(
+                    "CYLINDRICAL_SURFACE('',#{at},{})",
+                    real(*radius, POINT_DECIMALS)
+                ))
+            }
+        }
+    }
+
+    /// Edge `e` of `shell` (`ids`: each vertex's VERTEX_POINT).
+    fn edge(&mut self, shell: &Shell, ids: &HashMap<u32, usize>, e: usize) -> usize {
+        let edge = &shell.edges[e];
+        let (a, b) = (
+            shell.vertices[edge.start as usize],
+            shell.vertices[edge.end as usize],
+        );
+        let curve = match &edge.curve {
+            Curve::Line => {
+                let d = b - a;
+                let p = self.point(a);
+                let dir = self.direction(d / d.norm());
+                let vector = self.add(format!(
+                    "VECTOR('',#{dir},{})",
+                    real(d.norm(), POINT_DECIMALS)
+                ));
+                self.add(format!("LINE('',#{p},#{vector})"))
+            }
+            Curve::Circle {
+                centre,
+                axis,
+                radius,
+            } => {
+                let at = self.placement(*centre, *axis, perpendicular(*axis));
+                self.add(format!(
+                    "CIRCLE('',#{at},{})",
+                    real(*radius, POINT_DECIMALS)
+                ))
+            }
+            Curve::Polyline(points) => {
+                let ps: Vec<usize> = points.iter().map(|&p| self.point(p)).collect();
+                let n = ps.len();
+                let mults: Vec<String> = (0..n)
+                    .map(|k| if k == 0 || k + 1 == n { "2" } else { "1" }.to_string())
+                    .collect();
+                // Knots at the cumulative chord lengths: the parameter runs with arc length.
+                let mut length = 0.0;
+                let knots: Vec<String> = (0..n)
+                    .map(|k| {
+                        if k > 0 {
+                            length += (points[k] - points[k - 1]).norm();
+                        }
+                        real(length, POINT_DECIMALS)
+                    })
+                    .collect();
+                self.add(format!(
+                    "B_SPLINE_CURVE_WITH_KNOTS('',1,({}),.POLYLINE_FORM.,.F.,.F.,({}),({}),.UNSPECIFIED.)",
+                    refs(&ps),
+                    mults.join(","),
+                    knots.join(",")
+                ))
+            }
+        };
         self.add(format!(
-            "EDGE_CURVE('',#{},#{},#{line},.T.)",
-            ids[&a].1, ids[&b].1
+            "EDGE_CURVE('',#{},#{},#{curve},.T.)",
+            ids[&edge.start], ids[&edge.end]
         ))
     }
+}
+
+/// A unit direction normal to `axis` (the world axis least along it, crossed with it).
+fn perpendicular(axis: Vector3<f64>) -> Vector3<f64> {
+    let a = axis.map(f64::abs);
+    let world = if a.x <= a.y && a.x <= a.z {
+        Vector3::x()
+    } else if a.y <= a.z {
+        Vector3::y()
+    } else {
+        Vector3::z()
+    };
+    let p = axis.cross(&world);
+    p / p.norm()
 }
 
 /// `#a,#b,…`
