@@ -174,14 +174,15 @@ impl Entities {
 
     /// Vertices, edges, faces, the closed shell and the solid; returns the solid.
     fn solid(&mut self, shell: &Shell, name: &str) -> usize {
-        let mut vertex_ids: HashMap<u32, usize> = HashMap::new();
+        let mut vertex_ids: HashMap<u32, (usize, usize)> = HashMap::new();
         for face in &shell.faces {
             for &(e, _) in face.loops.iter().flatten() {
                 let edge = &shell.edges[e];
                 for v in [edge.start, edge.end] {
                     if let std::collections::hash_map::Entry::Vacant(slot) = vertex_ids.entry(v) {
                         let p = self.point(shell.vertices[v as usize]);
-                        slot.insert(self.add(format!("VERTEX_POINT('',#{p})")));
+                        let id = self.add(format!("VERTEX_POINT('',#{p})"));
+                        slot.insert((p, id));
                     }
                 }
             }
@@ -248,8 +249,8 @@ impl Entities {
         }
     }
 
-    /// Edge `e` of `shell` (`ids`: each vertex's VERTEX_POINT).
-    fn edge(&mut self, shell: &Shell, ids: &HashMap<u32, usize>, e: usize) -> usize {
+    /// Edge `e` of `shell` (`ids`: each vertex's point and VERTEX_POINT).
+    fn edge(&mut self, shell: &Shell, ids: &HashMap<u32, (usize, usize)>, e: usize) -> usize {
         let edge = &shell.edges[e];
         let (a, b) = (
             shell.vertices[edge.start as usize],
@@ -258,7 +259,7 @@ impl Entities {
         let curve = match &edge.curve {
             Curve::Line => {
                 let d = b - a;
-                let p = self.point(a);
+                let p = ids[&edge.start].0;
                 let dir = self.direction(d / d.norm());
                 let vector = self.add(format!(
                     "VECTOR('',#{dir},{})",
@@ -303,7 +304,7 @@ impl Entities {
         };
         self.add(format!(
             "EDGE_CURVE('',#{},#{},#{curve},.T.)",
-            ids[&edge.start], ids[&edge.end]
+            ids[&edge.start].1, ids[&edge.end].1
         ))
     }
 }
