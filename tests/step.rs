@@ -1,8 +1,11 @@
 //! The STEP file `build` writes, read back by a small Part 21 reader written here: every
-//! reference resolves, the product and solid structure is there, every face loop is closed and
-//! lies on its plane, every edge is used by exactly two faces in opposite directions, the
-//! Euler characteristic is the STL's, and the volume from the faces equals the STL mesh's
-//! (read from the STL written beside it) to 0.1 %. The bytes are the same on a second build,
+//! reference resolves, the product and solid structure is there, every face loop is closed,
+//! every edge lies on the surfaces of its faces (its points within 1e-7 mm, a line's or a
+//! polyline's chords within the 0.005 mm chord tolerance), every edge is used by exactly two
+//! faces in opposite directions, the Euler characteristic is the STL's, the bore, the hub's arcs
+//! and the set-screw hole are cylinders of the spec's radii, and the volume from the faces (planes
+//! and cylinders, by the divergence theorem) equals the STL mesh's (read from the STL written
+//! beside it) to 0.1 %. The bytes are the same on a second build,
 //! with the fixed time stamp. OpenCascade reads the same files in scripts/check_step.py.
 
 mod common;
@@ -97,11 +100,179 @@ fn cross(a: V3, b: V3) -> V3 {
     ]
 }
 
-/// What the topology checks found.
+fn norm(a: V3) -> f64 {
+    dot(a, a).sqrt()
+}
+
+fn scale(a: V3, k: f64) -> V3 {
+    [a[0] * k, a[1] * k, a[2] * k]
+}
+
+fn add(a: V3, b: V3) -> V3 {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+/// The reals of `s` after its last `#n` reference (a radius, a length).
+fn last_real(s: &str) -> f64 {
+    let tail = &s[s.rfind(',').expect(",") + 1..];
+    tail.trim_end_matches(')').trim().parse().expect("real")
+}
+
+/// A face's surface as the file states it.
+enum Surf {
+    Plane {
+        origin: V3,
+        normal: V3,
+    },
+    Cylinder {
+        origin: V3,
+        axis: V3,
+        x: V3,
+        radius: f64,
+    },
+}
+
+impl Surf {
+    /// Distance of `p` from the surface (mm).
+    fn off(&self, p: V3) -> f64 {
+        match *self {
+            Surf::Plane { origin, normal } => dot(sub(p, origin), normal).abs(),
+            Surf::Cylinder {
+                origin,
+                axis,
+                radius,
+                ..
+            } => {
+                let v = sub(p, origin);
+                (norm(sub(v, scale(axis, dot(v, axis)))) - radius).abs()
+            }
+        }
+    }
+}
+
+/// What the topology and geometry checks found.
 struct Solid {
     volume: f64,
     euler: i64,
     faces: usize,
+    /// Radius and axis of every cylindrical face.
+    cylinders: Vec<(f64, V3)>,
+}
+
+/// Points along an edge's curve from its start to its end, and whether its chords are the curve
+/// (a line or a polyline) rather than an inscribed approximation (a circle).
+fn edge_points(
+    e: &HashMap<usize, Entity>,
+    edge: usize,
+    point: &dyn Fn(usize) -> V3,
+) -> (Vec<V3>, bool) {
+    let r = refs(&e[&edge].args);
+    let (a, b, curve) = (point(r[0]), point(r[1]), r[2]);
+    let c = &e[&curve];
+    match c.kind.as_str() {
+        "LINE" => (vec![a, b], true),
+        "CIRCLE" => {
+            let at = refs(&e[&refs(&c.args)[0]].args);
+            let (centre, n) = (triple(&e[&at[0]].args), triple(&e[&at[1]].args));
+            let radius = last_real(&c.args);
+            for p in [a, b] {
+                let v = sub(p, centre);
+                assert!(
+                    (norm(v) - radius).abs() < 1e-6,
+                    "circle #{curve}: an end is off it"
+                );
+                assert!(
+                    dot(v, n).abs() < 1e-6,
+                    "circle #{curve}: an end is off its plane"
+                );
+            }
+            let x = scale(sub(a, centre), 1.0 / radius);
+            let y = cross(n, x);
+            let v = sub(b, centre);
+            let mut sweep = dot(v, y).atan2(dot(v, x));
+            if sweep <= 1e-12 {
+                sweep += std::f64::consts::TAU;
+            }
+            let k = (sweep / std::f64::consts::TAU * 256.0).ceil().max(2.0) as usize;
+            let pts = (0..=k)
+                .map(|i| {
+                    let t = sweep * i as f64 / k as f64;
+                    add(
+                        centre,
+                        scale(add(scale(x, t.cos()), scale(y, t.sin())), radius),
+                    )
+                })
+                .collect();
+            (pts, false)
+        }
+        "B_SPLINE_CURVE_WITH_KNOTS" => {
+            assert!(c.args.starts_with("('',1,"), "#{curve}: degree 1 expected");
+            let pts: Vec<V3> = refs(&c.args).iter().map(|&q| triple(&e[&q].args)).collect();
+            let ends = [pts[0], pts[pts.len() - 1]];
+            assert!(
+                norm(sub(ends[0], a)) < 1e-9 && norm(sub(ends[1], b)) < 1e-9,
+                "#{curve}: ends"
+            );
+            (pts, true)
+        }
+        other => panic!("edge #{edge}: unexpected curve {other}"),
+    }
+}
+
+/// One face's share of the volume, (1/3)∫ p·n dA, from its loops (closed polylines run
+/// counter-clockwise about the outward normal, holes clockwise). On a plane p·n is constant; on
+/// a cylinder (r, axis A, x X, y Y = A × X, o·X = a, o·Y = b) p·n_r = r + a cos θ + b sin θ over
+/// dA = r dθ dh, which Green's theorem turns into (r/3)∮ (rθ + a sin θ − b cos θ) dh, whatever
+/// way the face's normal points.
+fn volume_share(surface: &Surf, sense: bool, loops: &[Vec<V3>]) -> f64 {
+    match *surface {
+        Surf::Plane { origin, normal } => {
+            let n = if sense { normal } else { scale(normal, -1.0) };
+            let area: f64 = loops
+                .iter()
+                .map(|pts| {
+                    let mut a = [0.0; 3];
+                    for k in 1..pts.len() - 1 {
+                        a = add(a, cross(sub(pts[k], pts[0]), sub(pts[k + 1], pts[0])));
+                    }
+                    0.5 * dot(a, n)
+                })
+                .sum();
+            dot(origin, n) * area / 3.0
+        }
+        Surf::Cylinder {
+            origin,
+            axis,
+            x,
+            radius,
+        } => {
+            let y = cross(axis, x);
+            let (a, b) = (dot(origin, x), dot(origin, y));
+            let f = |t: f64| radius * t + a * t.sin() - b * t.cos();
+            let mut sum = 0.0;
+            for pts in loops {
+                let chart: Vec<(f64, f64)> = pts
+                    .iter()
+                    .map(|&p| {
+                        let v = sub(p, origin);
+                        (dot(v, y).atan2(dot(v, x)), dot(v, axis))
+                    })
+                    .collect();
+                let mut theta = chart[0].0;
+                let mut prev = chart[0];
+                for k in 1..=chart.len() {
+                    let next = chart[k % chart.len()];
+                    let step = (next.0 - prev.0 + std::f64::consts::PI)
+                        .rem_euclid(std::f64::consts::TAU)
+                        - std::f64::consts::PI;
+                    sum += 0.5 * (f(theta) + f(theta + step)) * (next.1 - prev.1);
+                    theta += step;
+                    prev = next;
+                }
+            }
+            radius * sum / 3.0
+        }
+    }
 }
 
 /// Checks the B-rep of a STEP file and gives its volume and Euler characteristic.
@@ -145,29 +316,41 @@ fn check_brep(text: &str) -> Solid {
         assert_eq!(e[&p].kind, "CARTESIAN_POINT");
         triple(&e[&p].args)
     };
-    // Directed uses of each edge: (edge, forward).
+    // Directed uses of each edge (edge, forward with the face's outward side) and its faces.
     let mut uses: HashMap<usize, Vec<bool>> = HashMap::new();
     let mut vertices: HashMap<usize, ()> = HashMap::new();
     let (mut volume, mut loops) = (0.0, 0i64);
+    let mut cylinders = Vec::new();
     for &f in &faces {
         let face = &e[&f];
         assert_eq!(face.kind, "ADVANCED_FACE");
         let r = refs(&face.args);
         let (bounds, surface) = (&r[..r.len() - 1], r[r.len() - 1]);
-        assert_eq!(e[&surface].kind, "PLANE");
-        let axis = refs(&e[&surface].args)[0];
-        let a = refs(&e[&axis].args);
-        let (origin, normal) = (triple(&e[&a[0]].args), triple(&e[&a[1]].args));
-        let face_sense = flag(&face.args);
+        let at = refs(&e[&refs(&e[&surface].args)[0]].args);
+        let (origin, normal) = (triple(&e[&at[0]].args), triple(&e[&at[1]].args));
+        let surf = match e[&surface].kind.as_str() {
+            "PLANE" => Surf::Plane { origin, normal },
+            "CYLINDRICAL_SURFACE" => {
+                let radius = last_real(&e[&surface].args);
+                cylinders.push((radius, normal));
+                Surf::Cylinder {
+                    origin,
+                    axis: normal,
+                    x: triple(&e[&at[2]].args),
+                    radius,
+                }
+            }
+            other => panic!("face #{f}: unexpected surface {other}"),
+        };
+        let mut rings: Vec<Vec<V3>> = Vec::new();
         for &b in bounds {
             assert!(e[&b].kind == "FACE_OUTER_BOUND" || e[&b].kind == "FACE_BOUND");
             let bound_sense = flag(&e[&b].args);
             let lp = refs(&e[&b].args)[0];
             assert_eq!(e[&lp].kind, "EDGE_LOOP");
             loops += 1;
-            // The loop's vertices in the direction it runs with the face's outward side.
-            let mut ring: Vec<usize> = Vec::new();
             let mut ends: Vec<(usize, usize)> = Vec::new();
+            let mut ring: Vec<V3> = Vec::new();
             for oe in refs(&e[&lp].args) {
                 assert_eq!(e[&oe].kind, "ORIENTED_EDGE");
                 let edge = refs(&e[&oe].args)[0];
@@ -180,10 +363,24 @@ fn check_brep(text: &str) -> Solid {
                     (er[1], er[0])
                 };
                 ends.push((s, t));
-                uses.entry(edge)
-                    .or_default()
-                    .push(forward == (bound_sense == face_sense));
+                uses.entry(edge).or_default().push(forward == bound_sense);
                 vertices.insert(s, ());
+                let (mut pts, chords) = edge_points(&e, edge, &point);
+                for p in &pts {
+                    let off = surf.off(*p);
+                    assert!(off < 1e-7, "face #{f}: edge #{edge} lies {off:e} mm off it");
+                }
+                if chords {
+                    // Between its points a straight chord stays within the chord tolerance.
+                    for w in pts.windows(2) {
+                        let off = surf.off(scale(add(w[0], w[1]), 0.5));
+                        assert!(off < 5e-3, "face #{f}: edge #{edge} strays {off:e} mm");
+                    }
+                }
+                if !forward {
+                    pts.reverse();
+                }
+                ring.extend_from_slice(&pts[..pts.len() - 1]);
             }
             for k in 0..ends.len() {
                 assert_eq!(
@@ -192,22 +389,12 @@ fn check_brep(text: &str) -> Solid {
                     "loop #{lp} is open"
                 );
             }
-            ring.extend(ends.iter().map(|x| x.0));
-            if bound_sense != face_sense {
+            if !bound_sense {
                 ring.reverse();
             }
-            let pts: Vec<V3> = ring.iter().map(|&v| point(v)).collect();
-            for p in &pts {
-                let off = dot(sub(*p, origin), normal);
-                assert!(
-                    off.abs() < 1e-7,
-                    "face #{f}: a vertex lies {off:e} mm off its plane"
-                );
-            }
-            for k in 1..pts.len() - 1 {
-                volume += dot(pts[0], cross(pts[k], pts[k + 1])) / 6.0;
-            }
+            rings.push(ring);
         }
+        volume += volume_share(&surf, flag(&face.args), &rings);
     }
     for (edge, u) in &uses {
         assert_eq!(u.len(), 2, "edge #{edge} used by {} faces", u.len());
@@ -219,6 +406,7 @@ fn check_brep(text: &str) -> Solid {
         // V − E + F − (L − F): each face with holes counts as a face with L − 1 ring handles.
         euler: v - ed + 2 * f - loops,
         faces: faces.len(),
+        cylinders,
     }
 }
 
@@ -271,7 +459,15 @@ fn build(dir: &Path, spec: &Path, name: &str, formats: &str) -> (String, Vec<u8>
     (step, stl)
 }
 
-fn check_config(spec: &Path, name: &str, euler: i64) {
+/// What a config's part is made of, from its spec: the bore radius ((diameter + fit
+/// clearance) / 2), the set-screw hole's radius, the GT2 hub's teeth.
+struct Exact {
+    bore: f64,
+    screw: Option<f64>,
+    teeth: usize,
+}
+
+fn check_config(spec: &Path, name: &str, euler: i64, exact: Exact) {
     let tmp = tempfile::tempdir().expect("tmp");
     let (step, stl) = build(tmp.path(), spec, name, "stl,step");
     let solid = check_brep(&step);
@@ -287,12 +483,45 @@ fn check_config(spec: &Path, name: &str, euler: i64) {
         "{} faces, {triangles} triangles",
         solid.faces
     );
+    // The bore is a cylinder about the vertical axis; the hub, whose GT2 contour is arcs only
+    // (six per tooth: two fillets, two flanks, the bottom, the land), one cylinder per arc at
+    // least; the set-screw hole a cylinder about a horizontal axis.
+    let vertical = |a: V3| (a[2].abs() - 1.0).abs() < 1e-12;
+    let of = |r: f64, up: bool| {
+        solid
+            .cylinders
+            .iter()
+            .filter(|(radius, axis)| (radius - r).abs() < 1e-9 && vertical(*axis) == up)
+            .count()
+    };
+    assert!(
+        of(exact.bore, true) >= 1,
+        "no bore cylinder of radius {}",
+        exact.bore
+    );
+    let hub = solid.cylinders.iter().filter(|c| vertical(c.1)).count();
+    assert!(hub >= 6 * exact.teeth, "{hub} vertical cylinders");
+    match exact.screw {
+        Some(r) => assert_eq!(of(r, false), 2, "the set-screw hole: two half cylinders"),
+        None => assert!(solid.cylinders.iter().all(|c| vertical(c.1))),
+    }
 }
 
 #[test]
 fn step_of_a_part_with_set_screw_and_d_bore_is_a_closed_solid_with_the_stl_volume() {
-    // Genus 2 (bore and set-screw hole): χ = −2.
-    check_config(&root().join("configs/optimal-n90.yaml"), "optimal-n90", -2);
+    // Genus 2 (bore and set-screw hole): χ = −2. The defaults: a 5 mm shaft with 0.1 mm fit
+    // clearance, an M3 set screw (3 mm hole), 20 teeth.
+    let exact = Exact {
+        bore: 2.55,
+        screw: Some(1.5),
+        teeth: 20,
+    };
+    check_config(
+        &root().join("configs/optimal-n90.yaml"),
+        "optimal-n90",
+        -2,
+        exact,
+    );
 }
 
 #[test]
@@ -301,11 +530,16 @@ fn step_of_a_plain_part_as_designed_is_a_closed_solid_with_the_stl_volume() {
     let text = std::fs::read_to_string(root().join("configs/optimal-n90.yaml")).expect("config");
     let spec = tmp.path().join("plain.yaml");
     let plain = text.replace("name: optimal-n90", "name: plain")
-        + "part:\n  bore: {diameter: 5, d_flat: null}\n  hub: {teeth: 20, width: 7, set_screw: null}\n  \
+        + "part:\n  bore: {diameter: 5, fit_clearance: 0, d_flat: null}\n  hub: {teeth: 20, width: 7, set_screw: null}\n  \
            print: {orientation: design, groove_flank_deg: 90}\n";
     std::fs::write(&spec, plain).expect("spec");
     // Genus 1 (the bore): χ = 0.
-    check_config(&spec, "plain", 0);
+    let exact = Exact {
+        bore: 2.5,
+        screw: None,
+        teeth: 20,
+    };
+    check_config(&spec, "plain", 0, exact);
 }
 
 #[test]

@@ -4,10 +4,9 @@
 //! Takes faces one by one (`Shell::add_face`) with loops of oriented edges; gives what the
 //! writer walks. A loop runs counter-clockwise about the solid's outward normal when it is a
 //! face's first (outer) loop and clockwise when it is a hole; `sense` says whether the
-//! surface's own normal is the outward one. `Shell::planar` takes the planar-faced `Brep` of a
-//! mesh, each straight edge made once from its two vertex ids (`line`).
+//! surface's own normal is the outward one. A straight edge between two vertex ids is made once
+//! and shared (`line`), so the mesh's planar faces (`brep`) join up by their vertex ids.
 
-use super::brep::Brep;
 use crate::part::mesh::Point3;
 use nalgebra::Vector3;
 use std::collections::HashMap;
@@ -146,17 +145,6 @@ impl Shell {
             vertices,
             ..Shell::default()
         }
-    }
-
-    /// Every face of `brep` as a planar face bounded by straight edges.
-    pub fn planar(brep: &Brep) -> Shell {
-        let mut shell = Shell::with_vertices(brep.vertices.clone());
-        for face in &brep.faces {
-            let loops = face.loops.iter().map(|r| shell.ring(r)).collect();
-            let surface = plane_of(&brep.vertices, &face.loops[0], face.normal);
-            shell.add_face(surface, true, loops);
-        }
-        shell
     }
 }
 
