@@ -30,6 +30,19 @@ impl Bore {
         self.radius - self.flat_depth.unwrap_or(0.0)
     }
 
+    /// How far (radians, either way) a centred D-shaft of `shaft_radius` with the same flat
+    /// depth turns in this bore before its flat's corners touch the bore's flat: the angular
+    /// play that registers a plate on the shaft. A corner of the shaft's flat lies at
+    /// α = acos(s_shaft / r) from the flat's normal; turned by φ it reaches the bore's flat at
+    /// distance s_bore when r·cos(α − φ) = s_bore. `None` for a round bore, or when the bore's
+    /// flat lies outside the shaft (it never engages).
+    pub fn play_on_shaft(&self, shaft_radius: f64) -> Option<f64> {
+        let depth = self.flat_depth?;
+        let (r, s_bore) = (shaft_radius, self.flat_distance());
+        let s_shaft = r - depth;
+        (s_bore < r && s_shaft <= s_bore).then(|| (s_shaft / r).acos() - (s_bore / r).acos())
+    }
+
     /// The bore's contour, counter-clockwise.
     pub fn contour(&self) -> Contour {
         let Some(depth) = self.flat_depth else {
@@ -56,6 +69,52 @@ mod tests {
     use super::*;
     use crate::geom::tests::assert_near;
     use std::f64::consts::PI;
+
+    /// Largest turn (by a scan in 1e-5 rad steps) at which the centred D-shaft's outline stays
+    /// inside the bore: no point beyond the bore's flat or its circle.
+    fn scanned_play(bore: &Bore, r: f64) -> f64 {
+        let shaft = Bore { radius: r, ..*bore };
+        let outline = shaft.contour().flatten(1e-7);
+        let d = Vec2::new(bore.flat_angle.cos(), bore.flat_angle.sin());
+        let inside = |phi: f64| {
+            let (s, c) = phi.sin_cos();
+            outline.iter().all(|p| {
+                let q = Vec2::new(c * p.x - s * p.y, s * p.x + c * p.y);
+                q.dot(&d) <= bore.flat_distance() + 1e-12 && q.norm() <= bore.radius + 1e-12
+            })
+        };
+        let mut phi = 0.0;
+        while inside(phi + 1e-5) {
+            phi += 1e-5;
+        }
+        phi
+    }
+
+    #[test]
+    fn play_on_a_d_shaft_is_what_turning_the_shaft_finds() {
+        // The default fit: a 5 mm shaft in a 5.1 mm bore, both with a 0.5 mm flat.
+        let bore = Bore {
+            radius: 2.55,
+            flat_depth: Some(0.5),
+            flat_angle: -0.5 * PI,
+        };
+        let play = bore.play_on_shaft(2.5).expect("a D-bore");
+        assert_near!(play, scanned_play(&bore, 2.5), 2e-5);
+        // No clearance: no play.
+        let snug = Bore {
+            radius: 2.5,
+            ..bore
+        };
+        assert_near!(snug.play_on_shaft(2.5).expect("a D-bore"), 0.0, 1e-15);
+        assert_eq!(
+            Bore {
+                flat_depth: None,
+                ..bore
+            }
+            .play_on_shaft(2.5),
+            None
+        );
+    }
 
     #[test]
     fn d_flat_area() {
