@@ -17,8 +17,9 @@ fn tolerance(file: &Path) -> f64 {
 }
 
 /// Whether an output has a golden file. The STEP has none: it is the STL's mesh written as
-/// faces (the STL and 3MF goldens pin that geometry, tests/step.rs checks each STEP against the
-/// STL built beside it), and its golden would add 6–11 MB per case at every bless.
+/// faces, with the hub and the bore from the part's contours (the STL and 3MF goldens pin that
+/// geometry, tests/step.rs checks each STEP against the STL built beside it and the spec's
+/// radii), and its golden would add 2–12 MB per case at every bless.
 fn has_golden(file: &Path) -> bool {
     file.extension().is_none_or(|e| e != "step")
 }
