@@ -228,7 +228,7 @@ fn volume_share(surface: &Surf, sense: bool, loops: &[Vec<V3>]) -> f64 {
     match *surface {
         Surf::Plane { origin, normal } => {
             let n = if sense { normal } else { scale(normal, -1.0) };
-            let area: f64 = loops
+            let areas: Vec<f64> = loops
                 .iter()
                 .map(|pts| {
                     let mut a = [0.0; 3];
@@ -237,7 +237,13 @@ fn volume_share(surface: &Surf, sense: bool, loops: &[Vec<V3>]) -> f64 {
                     }
                     0.5 * dot(a, n)
                 })
-                .sum();
+                .collect();
+            // The outer loop runs counter-clockwise about the outward normal.
+            assert!(
+                areas[0] > 0.0,
+                "a plane's outer loop runs against its normal"
+            );
+            let area: f64 = areas.iter().sum();
             dot(origin, n) * area / 3.0
         }
         Surf::Cylinder {
@@ -250,7 +256,8 @@ fn volume_share(surface: &Surf, sense: bool, loops: &[Vec<V3>]) -> f64 {
             let (a, b) = (dot(origin, x), dot(origin, y));
             let f = |t: f64| radius * t + a * t.sin() - b * t.cos();
             let mut sum = 0.0;
-            for pts in loops {
+            for (k, pts) in loops.iter().enumerate() {
+                let mut chart_area = 0.0;
                 let chart: Vec<(f64, f64)> = pts
                     .iter()
                     .map(|&p| {
@@ -266,8 +273,18 @@ fn volume_share(surface: &Surf, sense: bool, loops: &[Vec<V3>]) -> f64 {
                         .rem_euclid(std::f64::consts::TAU)
                         - std::f64::consts::PI;
                     sum += 0.5 * (f(theta) + f(theta + step)) * (next.1 - prev.1);
+                    chart_area += (theta + 0.5 * step) * (next.1 - prev.1);
                     theta += step;
                     prev = next;
+                }
+                // In the (θ, h) chart, whose normal points away from the axis, the outer loop
+                // runs counter-clockwise when the face's outward side is that normal's.
+                if k == 0 {
+                    assert_eq!(
+                        chart_area > 0.0,
+                        sense,
+                        "a cylinder's loop and sense disagree"
+                    );
                 }
             }
             radius * sum / 3.0
@@ -540,6 +557,23 @@ fn step_of_a_plain_part_as_designed_is_a_closed_solid_with_the_stl_volume() {
         teeth: 20,
     };
     check_config(&spec, "plain", 0, exact);
+}
+
+#[test]
+fn step_of_a_round_bore_with_set_screw_on_a_30_tooth_hub_is_a_closed_solid() {
+    // The hole meets the round bore along a curve (a B-spline, not the D-flat's circle).
+    let tmp = tempfile::tempdir().expect("tmp");
+    let text = std::fs::read_to_string(root().join("configs/optimal-n90.yaml")).expect("config");
+    let spec = tmp.path().join("round.yaml");
+    let round = text.replace("name: optimal-n90", "name: round")
+        + "part:\n  bore: {diameter: 6, fit_clearance: 0.1, d_flat: null}\n  hub: {teeth: 30, width: 8, set_screw: 4}\n";
+    std::fs::write(&spec, round).expect("spec");
+    let exact = Exact {
+        bore: 3.05,
+        screw: Some(2.0),
+        teeth: 30,
+    };
+    check_config(&spec, "round", -2, exact);
 }
 
 #[test]
