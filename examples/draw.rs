@@ -44,6 +44,7 @@ fn main() -> std::io::Result<()> {
         methods: None,
         friction: 0.15,
         tolerance: None,
+        pair: None,
     };
     write(&input, BufWriter::new(std::fs::File::create(&out)?))?;
     let drawn = started.elapsed();

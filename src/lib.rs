@@ -16,6 +16,7 @@ pub mod diff;
 pub mod export;
 pub mod geom;
 pub mod guide;
+pub mod pair;
 pub mod part;
 pub mod pipeline;
 pub mod profile;

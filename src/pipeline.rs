@@ -182,6 +182,26 @@ pub fn render(
     formats: &[Format],
     part_files: bool,
 ) -> Result<Vec<Rendered>, RenderError> {
+    render_with(analysis, formats, part_files, None)
+}
+
+/// What an antagonistic pair adds to its first groove's outputs: the drawing's pair panel and
+/// the report's `partner` section (its part is the analysis's).
+#[derive(Clone, Copy, Debug)]
+pub struct PairOutputs<'a> {
+    /// Both grooves for the drawing.
+    pub drawing: &'a export::svg::PairPanel<'a>,
+    /// The report's `partner` value.
+    pub report: &'a serde_json::Value,
+}
+
+/// `render`, with a pair's additions when `pair` is given.
+pub fn render_with(
+    analysis: &Analysis,
+    formats: &[Format],
+    part_files: bool,
+    pair: Option<PairOutputs>,
+) -> Result<Vec<Rendered>, RenderError> {
     let mut out = Vec::new();
     // The budget (~0.4 s) is made at most once, for the report and the drawing alike.
     let made = std::cell::OnceCell::new();
@@ -192,8 +212,14 @@ pub fn render(
         }
         let io = |e| RenderError::Io(format.name(), e);
         let bytes = match format {
-            Format::Json => report_with(analysis, budget()).map_err(io)?,
-            Format::Svg => render_svg(analysis, budget()).map_err(io)?,
+            Format::Json => {
+                let bytes = report_with(analysis, budget()).map_err(io)?;
+                match pair {
+                    Some(p) => with_section(bytes, "partner", p.report).map_err(io)?,
+                    None => bytes,
+                }
+            }
+            Format::Svg => render_svg(analysis, budget(), pair.map(|p| p.drawing)).map_err(io)?,
             Format::Dxf => render_dxf(analysis)?,
             Format::Stl => render_stl(analysis)?,
             Format::Step => render_step(analysis)?,
@@ -206,6 +232,27 @@ pub fn render(
         });
     }
     Ok(out)
+}
+
+/// A pretty-printed JSON object's bytes (as `report_with` gives them) with `key: value` added
+/// as its last member, indented like the others.
+pub fn with_section(
+    mut bytes: Vec<u8>,
+    key: &str,
+    value: &serde_json::Value,
+) -> std::io::Result<Vec<u8>> {
+    while bytes.last().is_some_and(|b| b.is_ascii_whitespace()) {
+        bytes.pop();
+    }
+    if bytes.pop() != Some(b'}') {
+        return Err(std::io::Error::other("the report is not a JSON object"));
+    }
+    while bytes.last().is_some_and(|b| b.is_ascii_whitespace()) {
+        bytes.pop();
+    }
+    let body = serde_json::to_string_pretty(value)?.replace('\n', "\n  ");
+    bytes.extend_from_slice(format!(",\n  \"{key}\": {body}\n}}\n").as_bytes());
+    Ok(bytes)
 }
 
 /// report.json of an analysis (what `check --json` prints and `build` writes).
@@ -300,7 +347,11 @@ fn render_cut_svg(a: &Analysis) -> Result<Vec<u8>, RenderError> {
     Ok(bytes)
 }
 
-fn render_svg(a: &Analysis, budget: Option<&Budget>) -> std::io::Result<Vec<u8>> {
+fn render_svg(
+    a: &Analysis,
+    budget: Option<&Budget>,
+    pair: Option<&export::svg::PairPanel>,
+) -> std::io::Result<Vec<u8>> {
     let mut bytes = Vec::new();
     let poly = a.outline.polyline(a.validation.limits.chord_tolerance);
     let design = &a.profile.design;
@@ -317,6 +368,7 @@ fn render_svg(a: &Analysis, budget: Option<&Budget>) -> std::io::Result<Vec<u8>>
         methods: Some(&a.methods),
         friction: a.spec.part.cable_friction,
         tolerance: budget,
+        pair,
     };
     export::svg::write(&input, &mut bytes)?;
     Ok(bytes)
@@ -340,6 +392,7 @@ mod tests {
             upper_pulley_radius: 15.0,
             part,
             tolerances: Default::default(),
+            partner: None,
         }
     }
 

@@ -5,7 +5,6 @@
 use super::Outcome;
 use anyhow::Context;
 use pulleygen::export::{self, outputs::Format};
-use pulleygen::pipeline;
 use pulleygen::spec;
 use std::path::Path;
 
@@ -15,13 +14,14 @@ pub fn run(
     formats: &[Format],
     allow_invalid: bool,
 ) -> anyhow::Result<Outcome> {
-    let analysis = pipeline::analyse(spec::load(path)?);
-    let part_files = analysis.built.is_some() && (analysis.passed() || allow_invalid);
-    let files = pipeline::render(&analysis, formats, part_files)?;
+    let job = super::pair::Job::analyse(spec::load(path)?);
+    let analysis = job.first();
+    let part_files = analysis.built.is_some() && (job.passed() || allow_invalid);
+    let files = job.render(formats, part_files)?;
     let dir = output.join(&analysis.spec.name);
     std::fs::create_dir_all(&dir)
         .with_context(|| format!("cannot create the output folder {}", dir.display()))?;
-    eprint!("{}", super::check::summary(&analysis));
+    eprint!("{}", job.summary());
     if let Some(b) = &analysis.built {
         let s = pulleygen::part::print::summary(&b.part, &b.mesh)?;
         let d = &s.down_facing;
@@ -49,7 +49,7 @@ pub fn run(
         eprintln!("wrote {}", file.display());
     }
     if !part_files {
-        let why = if !analysis.profile.satisfied() {
+        let why = if !job.satisfied() {
             "the design is unsatisfied"
         } else if analysis.built.is_none() {
             "the part cannot be made (the part error above says why)"
@@ -58,5 +58,5 @@ pub fn run(
         };
         eprintln!("no part files written: {why} (report.json has every finding)");
     }
-    Ok(super::check::outcome(&analysis))
+    Ok(job.outcome())
 }

@@ -9,23 +9,14 @@ use std::io::Write;
 use std::path::Path;
 
 pub fn run(path: &Path, json: bool) -> anyhow::Result<Outcome> {
-    let analysis = pipeline::analyse(spec::load(path)?);
+    let job = super::pair::Job::analyse(spec::load(path)?);
     let mut out = std::io::stdout().lock();
     if json {
-        out.write_all(&pipeline::render_report(&analysis)?)?;
+        out.write_all(&job.report()?)?;
     } else {
-        write!(out, "{}", summary(&analysis))?;
+        write!(out, "{}", job.summary())?;
     }
-    Ok(outcome(&analysis))
-}
-
-/// Exit status of a solved and validated spec.
-pub fn outcome(a: &Analysis) -> Outcome {
-    if a.passed() {
-        Outcome::Success
-    } else {
-        Outcome::Failure
-    }
+    Ok(job.outcome())
 }
 
 /// The human summary of a solved and validated spec.

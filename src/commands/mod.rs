@@ -5,6 +5,7 @@ mod build;
 mod check;
 mod diff;
 mod optimize;
+mod pair;
 mod tolerance;
 
 use crate::cli::{Cli, Command};

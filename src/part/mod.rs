@@ -25,6 +25,7 @@ pub(crate) mod gt2;
 pub(crate) mod mesh;
 pub(crate) mod offset;
 pub mod overhang;
+pub mod pair;
 pub(crate) mod plates;
 pub mod print;
 mod screw;
@@ -138,6 +139,19 @@ pub enum LayerKind {
     Flange,
     /// The core plate the cable lies on.
     Core,
+    /// The flange between the two grooves of a pair part.
+    Separator,
+    /// The core plate of a pair part's second groove (the partner cable's).
+    PartnerCore,
+    /// The outer flange beyond a pair part's second groove.
+    PartnerFlange,
+}
+
+impl LayerKind {
+    /// True for a layer the cable lies on.
+    pub fn is_core(self) -> bool {
+        matches!(self, LayerKind::Core | LayerKind::PartnerCore)
+    }
 }
 
 /// One layer of the stack: its kind and its z range (mm).
@@ -170,6 +184,8 @@ pub struct Part {
     pub bore: Bore,
     /// The set-screw hole, when the spec asks for one.
     pub set_screw: Option<SetScrew>,
+    /// The second groove of a pair part (`pair::with_partner`), above the first.
+    pub partner: Option<pair::PartnerGroove>,
 }
 
 /// The outline as a contour: solver points as straight segments, Arc CD as a true arc.
@@ -269,44 +285,63 @@ pub fn build(outline: &Outline, params: &PartParams) -> Result<Part, PartError> 
         hub_contour,
         bore,
         set_screw,
+        partner: None,
     })
 }
 
 impl Part {
-    /// The stack, bottom to top: hub, flange, core, flange.
-    pub fn layers(&self) -> [Layer; 4] {
+    /// The kinds of the stack's layers, bottom to top: hub, flange, core, flange; a pair part:
+    /// hub, flange, core, separator, partner core, partner flange.
+    pub fn kinds(&self) -> Vec<LayerKind> {
+        use LayerKind::*;
+        match self.partner {
+            None => vec![Hub, Flange, Core, Flange],
+            Some(_) => vec![Hub, Flange, Core, Separator, PartnerCore, PartnerFlange],
+        }
+    }
+
+    /// The axial thickness of a layer of `kind`.
+    pub fn thickness(&self, kind: LayerKind) -> f64 {
         let p = &self.params;
-        let z1 = p.hub_width;
-        let z2 = z1 + p.flange_thickness;
-        let z3 = z2 + p.groove_width;
-        let z4 = z3 + p.flange_thickness;
-        [
-            Layer {
-                kind: LayerKind::Hub,
-                bottom: 0.0,
-                top: z1,
-            },
-            Layer {
-                kind: LayerKind::Flange,
-                bottom: z1,
-                top: z2,
-            },
-            Layer {
-                kind: LayerKind::Core,
-                bottom: z2,
-                top: z3,
-            },
-            Layer {
-                kind: LayerKind::Flange,
-                bottom: z3,
-                top: z4,
-            },
-        ]
+        match kind {
+            LayerKind::Hub => p.hub_width,
+            LayerKind::Core | LayerKind::PartnerCore => p.groove_width,
+            _ => p.flange_thickness,
+        }
+    }
+
+    /// The stack, bottom to top, layers touching (flat flanges).
+    pub fn layers(&self) -> Vec<Layer> {
+        let mut z = 0.0;
+        self.kinds()
+            .into_iter()
+            .map(|kind| {
+                let bottom = z;
+                z += self.thickness(kind);
+                Layer {
+                    kind,
+                    bottom,
+                    top: z,
+                }
+            })
+            .collect()
     }
 
     /// Total height of the stack.
     pub fn height(&self) -> f64 {
-        self.layers()[3].top
+        self.layers().last().map_or(0.0, |l| l.top)
+    }
+
+    /// Where a groove flank between layers `a` and `b` ends when one of them is the separator
+    /// of a pair part: the groove's own flange (the rest of the separator's face is a flat
+    /// step). `None` for every other pair of layers.
+    pub fn foot(&self, a: LayerKind, b: LayerKind) -> Option<&Contour> {
+        let p = self.partner.as_ref()?;
+        match (a, b) {
+            (LayerKind::Core, LayerKind::Separator) => Some(&self.flange),
+            (LayerKind::Separator, LayerKind::PartnerCore) => Some(&p.flange),
+            _ => None,
+        }
     }
 
     /// The outside contour of a layer.
@@ -315,6 +350,17 @@ impl Part {
             LayerKind::Hub => &self.hub_contour,
             LayerKind::Flange => &self.flange,
             LayerKind::Core => &self.core,
+            LayerKind::Separator | LayerKind::PartnerCore | LayerKind::PartnerFlange => {
+                let p = self
+                    .partner
+                    .as_ref()
+                    .expect("invariant: only a pair part has the partner's layers");
+                match kind {
+                    LayerKind::Separator => &p.separator,
+                    LayerKind::PartnerCore => &p.core,
+                    _ => &p.flange,
+                }
+            }
         }
     }
 }
@@ -414,8 +460,8 @@ pub(crate) mod tests {
         let part = paper_part(90, &PartParams::default());
         let l = part.layers();
         assert_eq!(
-            l.map(|l| l.kind),
-            [
+            l.iter().map(|l| l.kind).collect::<Vec<_>>(),
+            vec![
                 LayerKind::Hub,
                 LayerKind::Flange,
                 LayerKind::Core,

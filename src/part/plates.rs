@@ -105,14 +105,18 @@ pub fn plates(part: &Part, name: &str) -> Result<Plates, PartError> {
         Cut::Contour(offset(&part.bore.contour(), -half_kerf, tol)?)
     };
     let pattern = bolts::pattern(part, part.params.bolts)?;
+    super::pair::check_bolts(part, pattern.as_ref())?;
     let mut plates = Vec::with_capacity(4);
     let mut cursor = 0.0;
     let mut flange_count = 0;
     for layer in part.layers() {
         let name_of = match layer.kind {
             LayerKind::Hub => "hub".to_string(),
+            LayerKind::Core if part.partner.is_some() => "core 1".to_string(),
             LayerKind::Core => "core".to_string(),
-            LayerKind::Flange => {
+            LayerKind::Separator => "separator".to_string(),
+            LayerKind::PartnerCore => "core 2".to_string(),
+            LayerKind::Flange | LayerKind::PartnerFlange => {
                 flange_count += 1;
                 format!("flange {flange_count}")
             }

@@ -70,11 +70,12 @@ impl Placement {
 }
 
 /// The axial stack of the solid and its placement.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Stack {
-    /// Hub, flange, groove bottom (core), flange, bottom to top in the body frame; a flank
-    /// fills the gap between the flange and the core on either side.
-    pub layers: [Layer; 4],
+    /// Hub, flange, groove bottom (core), flange (a pair part: hub, flange, core, separator,
+    /// partner core, partner flange), bottom to top in the body frame; a flank fills the gap
+    /// between a flange and a core.
+    pub layers: Vec<Layer>,
     /// Height of each flank (mm; 0 for flat flanges).
     pub flank: f64,
     /// Where the body frame goes.
@@ -82,30 +83,52 @@ pub struct Stack {
 }
 
 impl Stack {
-    /// The stack of `part`: flank height from its contours at the chord tolerance.
+    /// The stack of `part`: flank height from its contours at the chord tolerance (the
+    /// larger of its two grooves' for a pair part).
     pub fn of(part: &Part) -> Result<Stack, PartError> {
         let tol = part.params.chord_tolerance;
-        let flange = ring_points(&part.flange, tol);
-        let core = ring_points(&part.core, tol);
-        let flank = flank_height(&flange, &core, part.params.print.groove_flank).ok_or(
-            PartError::Triangulation {
-                what: "groove flank",
-            },
-        )?;
-        let p = &part.params;
-        let z1 = p.hub_width;
-        let z2 = z1 + p.flange_thickness;
-        let z3 = z2 + flank;
-        let z4 = z3 + p.groove_width;
-        let z5 = z4 + flank;
-        let z6 = z5 + p.flange_thickness;
-        let layer = |kind, bottom, top| Layer { kind, bottom, top };
-        let layers = [
-            layer(LayerKind::Hub, 0.0, z1),
-            layer(LayerKind::Flange, z1, z2),
-            layer(LayerKind::Core, z3, z4),
-            layer(LayerKind::Flange, z5, z6),
-        ];
+        let ring = |kind| ring_points(part.contour(kind), tol);
+        let pairs: &[(LayerKind, LayerKind)] = match part.partner {
+            None => &[(LayerKind::Flange, LayerKind::Core)],
+            // The flanks beside the separator end on the groove's own flange (`Part::foot`).
+            Some(_) => &[
+                (LayerKind::Flange, LayerKind::Core),
+                (LayerKind::PartnerFlange, LayerKind::PartnerCore),
+            ],
+        };
+        let mut flank: f64 = 0.0;
+        for &(outer, inner) in pairs {
+            let h = flank_height(&ring(outer), &ring(inner), part.params.print.groove_flank)
+                .ok_or(PartError::Triangulation {
+                    what: "groove flank",
+                })?;
+            flank = flank.max(h);
+        }
+        let flange = ring(match part.partner {
+            None => LayerKind::Flange,
+            Some(_) => LayerKind::Separator,
+        });
+        let mut z = 0.0;
+        let mut below_core = false;
+        let layers: Vec<Layer> = part
+            .kinds()
+            .into_iter()
+            .enumerate()
+            .map(|(k, kind)| {
+                if k > 0 && (kind.is_core() || below_core) {
+                    z += flank;
+                }
+                below_core = kind.is_core();
+                let bottom = z;
+                z += part.thickness(kind);
+                Layer {
+                    kind,
+                    bottom,
+                    top: z,
+                }
+            })
+            .collect();
+        let height = z;
         let (lo, hi) = flange.iter().fold(
             (
                 Point2::new(f64::MAX, f64::MAX),
@@ -114,9 +137,9 @@ impl Stack {
             |(lo, hi), p| (lo.inf(p), hi.sup(p)),
         );
         let placement = Placement {
-            orientation: p.print.orientation,
+            orientation: part.params.print.orientation,
             centre: Point2::new(0.5 * (lo.x + hi.x), 0.5 * (lo.y + hi.y)),
-            height: z6,
+            height,
         };
         Ok(Stack {
             layers,

@@ -52,7 +52,7 @@ pub fn solid(part: &Part) -> Result<Mesh, PartError> {
     let tol = part.params.chord_tolerance;
     let stack = Stack::of(part)?;
     let layers = stack.layers;
-    let height = layers[3].top;
+    let height = layers.last().map_or(0.0, |l| l.top);
     let mut hub = ring_points(&part.hub_contour, tol);
     let mut bore = ring_points(&part.bore.contour(), tol);
     let mut window = part
@@ -83,7 +83,7 @@ pub fn solid(part: &Part) -> Result<Mesh, PartError> {
 
     // The layers above the hub, each joined to the one below by an annular step, or by a
     // flank where the stack leaves a gap between them.
-    let mut below = (hub, hub_top, layers[0].top);
+    let mut below = (hub, hub_top, layers[0].top, layers[0].kind);
     for layer in &layers[1..] {
         let points = ring_points(part.contour(layer.kind), tol);
         let bottom = mesh.ring(&points, layer.bottom);
@@ -96,12 +96,28 @@ pub fn solid(part: &Part) -> Result<Mesh, PartError> {
         } else {
             (triangulate::hull_zip, "groove flank")
         };
-        if signed_area(&points) > signed_area(&below.0) {
-            join(&mut mesh, upper, lower, true, (zip, what))?;
-        } else {
-            join(&mut mesh, lower, upper, false, (zip, what))?;
+        let up = signed_area(&points) > signed_area(&below.0);
+        match part.foot(below.3, layer.kind) {
+            Some(foot) if layer.bottom != below.2 => {
+                // A groove beside the separator: the flank runs to the groove's own flange, an
+                // annular step from there to the separator's edge.
+                let foot = ring_points(foot, tol);
+                let at = if up { layer.bottom } else { below.2 };
+                let ids = mesh.ring(&foot, at);
+                let foot = (&foot[..], &ids[..]);
+                let step = (triangulate::annulus as Zip, "step to the separator");
+                if up {
+                    join(&mut mesh, foot, lower, true, (zip, what))?;
+                    join(&mut mesh, upper, foot, true, step)?;
+                } else {
+                    join(&mut mesh, foot, upper, false, (zip, what))?;
+                    join(&mut mesh, lower, foot, false, step)?;
+                }
+            }
+            _ if up => join(&mut mesh, upper, lower, true, (zip, what))?,
+            _ => join(&mut mesh, lower, upper, false, (zip, what))?,
         }
-        below = (points, top, layer.top);
+        below = (points, top, layer.top, layer.kind);
     }
     cap(
         &mut mesh,

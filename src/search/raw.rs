@@ -39,6 +39,7 @@ impl RawSearchSpec {
                 solver: self.solver,
                 part: self.part,
                 tolerances: self.tolerances,
+                partner: None,
             },
             self.search,
         )

@@ -230,6 +230,7 @@ fn stand_in_base() -> Spec {
         upper_pulley_radius: 15.0,
         part: Default::default(),
         tolerances: Default::default(),
+        partner: None,
     }
 }
 

@@ -79,6 +79,7 @@ pub(super) fn build(raw: &RawSpec, c: &mut Checker) -> Spec {
         },
     };
     check_geometry(raw, &design, c);
+    let partner = super::partner::partner(raw, &design, part.cable_diameter, c);
     Spec {
         name: raw.name.value.clone(),
         design,
@@ -87,6 +88,7 @@ pub(super) fn build(raw: &RawSpec, c: &mut Checker) -> Spec {
         upper_pulley_radius: upper,
         part,
         tolerances: super::tolerances::tolerances(raw.tolerances.as_ref(), c),
+        partner,
     }
 }
 
@@ -109,14 +111,14 @@ fn check_name(name: &Spanned<String>, c: &mut Checker) {
 
 /// A pin as the spec gives it: its centre and, for a round guide, the post diameter, the wrap
 /// sense and the far-side direction (radians). The wrap radius needs the cable diameter.
-struct PinInput {
-    at: Point2,
+pub(super) struct PinInput {
+    pub(super) at: Point2,
     x_given: bool,
     guide: Option<(f64, Sense, f64)>,
 }
 
 impl PinInput {
-    fn guide(&self, cable_diameter: f64) -> Option<Guide> {
+    pub(super) fn guide(&self, cable_diameter: f64) -> Option<Guide> {
         self.guide.map(|(diameter, sense, travel)| Guide {
             diameter,
             wrap_radius: 0.5 * (diameter + cable_diameter),
@@ -128,7 +130,12 @@ impl PinInput {
 
 /// Pin `key`: `[x, y]`, `{y: …}` below C (pin E only, x = `l_oc`), or a mapping with `at` (or
 /// `y`) and, for a round guide, `diameter`, `wrap` and `travel_deg`, all three required.
-fn pin(raw: &Spanned<RawPin>, key: &str, l_oc: Option<f64>, c: &mut Checker) -> PinInput {
+pub(super) fn pin(
+    raw: &Spanned<RawPin>,
+    key: &str,
+    l_oc: Option<f64>,
+    c: &mut Checker,
+) -> PinInput {
     let loc = &raw.referenced;
     let map = match &raw.value {
         RawPin::Xy(xy) => {

@@ -152,6 +152,19 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
         t.samples,
         t.seed
     );
+    if let Some(partner) = &spec.partner {
+        s.push_str("partner:\n  pins:\n");
+        let _ = writeln!(
+            s,
+            "    f: {}",
+            pin_text(partner.f, partner.guides.f.as_ref(), true)
+        );
+        let _ = writeln!(
+            s,
+            "    e: {}",
+            pin_text(partner.e, partner.guides.e.as_ref(), true)
+        );
+    }
     s
 }
 
@@ -263,6 +276,7 @@ mod tests {
                 ..PartParams::default()
             },
             tolerances: Default::default(),
+            partner: None,
         };
         round_trip(&spec);
         round_trip(&Spec {
@@ -291,6 +305,14 @@ mod tests {
                 ..spec.clone()
             });
         }
+        round_trip(&Spec {
+            partner: Some(crate::pair::Partner {
+                f: Point2::new(40.5, 3.25),
+                e: Point2::new(-30.0, -22.0),
+                guides: crate::guide::Guides::POINTS,
+            }),
+            ..spec.clone()
+        });
     }
 
     #[test]

@@ -19,6 +19,7 @@ pub mod emit;
 mod error;
 pub(crate) mod gt2;
 mod part;
+mod partner;
 pub(crate) mod raw;
 mod tolerances;
 mod yaml;
@@ -54,6 +55,8 @@ pub struct Spec {
     pub part: PartParams,
     /// Tolerances of the built rig, for the error budget.
     pub tolerances: crate::design::Tolerances,
+    /// The second cable of an antagonistic pair (`partner:`), when the spec has one.
+    pub partner: Option<crate::pair::Partner>,
 }
 
 /// Reads and validates the spec at `path`.

@@ -78,6 +78,17 @@ pub struct RawSpec {
     pub part: Option<RawPart>,
     #[serde(default)]
     pub tolerances: Option<RawTolerances>,
+    #[serde(default)]
+    pub partner: Option<Spanned<RawPartner>>,
+}
+
+/// `partner:` — the second cable of an antagonistic pair; `{}` takes the mirror image of the
+/// first cable's pins about the y axis.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPartner {
+    #[serde(default)]
+    pub pins: Option<RawPins>,
 }
 
 /// `tolerances:` — every key optional, defaults in `Tolerances::default()`.

@@ -31,6 +31,7 @@
 mod budget;
 mod compare;
 mod guides;
+mod pair;
 mod plot;
 mod profile_view;
 mod routing;
@@ -38,6 +39,7 @@ mod sheet;
 mod table;
 mod view;
 
+pub use pair::{PairGroove, PairPanel};
 pub use routing::routing_angles;
 
 use crate::compare::Comparison;
@@ -75,6 +77,8 @@ pub struct DrawingInput<'a> {
     /// The tolerance budget of `outline` (`pipeline::tolerance_budget`): the band on the error
     /// plot and the budget's bar chart (both left out when `None`).
     pub tolerance: Option<&'a Budget>,
+    /// Both grooves of an antagonistic pair: drawn in place of the panel of both methods.
+    pub pair: Option<&'a PairPanel<'a>>,
 }
 
 /// Writes the drawing as SVG.
@@ -89,9 +93,12 @@ pub fn render(drawing: &DrawingInput) -> String {
         .polyline(drawing.validation.limits.chord_tolerance);
     let main = profile_view::main_view(drawing, &poly);
     let design = &drawing.profile.design;
-    let methods = drawing
-        .methods
-        .map(|m| compare::panel(m, design, design.range.to_degrees()));
+    let methods = match drawing.pair {
+        Some(p) => Some(pair::panel(p, design.range.to_degrees())),
+        None => drawing
+            .methods
+            .map(|m| compare::panel(m, design, design.range.to_degrees())),
+    };
     let finding_chars = if drawing.tolerance.is_some() {
         table::FINDING_CHARS_BESIDE_BUDGET
     } else {
@@ -172,6 +179,7 @@ mod tests {
             methods: m.as_ref(),
             friction: 0.15,
             tolerance: budget.as_ref(),
+            pair: None,
         };
         let mut out = Vec::new();
         write(&input, &mut out).expect("writes to memory");

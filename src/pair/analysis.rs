@@ -1,0 +1,129 @@
+//! Both grooves of a pair solved, checked and made into one part.
+//!
+//! Takes a `Spec` with its `Partner`; gives a `PairAnalysis`: the first cable's `Analysis`
+//! (whose `built` part is the pair part with both grooves, and whose validation also holds the
+//! pair's own findings: each cable against the other's pins, the pair part), and the partner's:
+//! its standard problem analysed by the same pipeline (every check of a single groove; they are
+//! unchanged by the mirror and the turn that take it to the partner), its exported outline in
+//! the part's frame and its true error curve e_p(θ) = e_std(Θ − θ) − e_std(Θ).
+
+use super::clearance::{self, PinToCable};
+use super::{Partner, transform};
+use crate::geom::Point2;
+use crate::part::{self, Part};
+use crate::pipeline::{self, Analysis, BuiltPart};
+use crate::spec::Spec;
+use crate::validate::{Check, CurvePoint, Finding, Location, Severity, Validation};
+
+/// A solved and checked pair.
+#[derive(Clone, Debug)]
+pub struct PairAnalysis {
+    /// The first cable's analysis; its part is the pair part.
+    pub first: Analysis,
+    /// The partner cable's.
+    pub partner: PartnerAnalysis,
+    /// Each pin's least distance to the other cable (empty when a groove is unsatisfied).
+    pub clearance: Vec<PinToCable>,
+}
+
+/// The partner groove.
+#[derive(Clone, Debug)]
+pub struct PartnerAnalysis {
+    /// Its pins.
+    pub partner: Partner,
+    /// Its standard problem (the mirrored pins), analysed as a single groove.
+    pub standard: Analysis,
+    /// The exported outline in the part's frame at θ = 0, counter-clockwise.
+    pub outline: Vec<Point2>,
+    /// Its true error over the range (route change less r1·θ; θ = 0 first).
+    pub curve: Vec<CurvePoint>,
+    /// The signed point of largest magnitude of `curve`.
+    pub peak: CurvePoint,
+}
+
+impl PairAnalysis {
+    /// True when both grooves are satisfied and neither validation found an error.
+    pub fn passed(&self) -> bool {
+        self.first.passed() && self.partner.standard.passed()
+    }
+}
+
+/// The standard spec of the partner of `spec`: named `<name>-partner`, its pins mirrored.
+pub fn standard_spec(spec: &Spec, partner: &Partner) -> Spec {
+    Spec {
+        name: format!("{}-partner", spec.name),
+        design: transform::standard_design(&spec.design, partner),
+        e_x_given: true,
+        partner: None,
+        ..spec.clone()
+    }
+}
+
+/// Solves and checks both grooves of `spec` and `partner` and makes the pair part.
+pub fn analyse(spec: Spec, partner: Partner) -> PairAnalysis {
+    let standard = pipeline::analyse(standard_spec(&spec, &partner));
+    let mut first = pipeline::analyse(spec);
+    let range = first.profile.design.range;
+    let tol = first.validation.limits.chord_tolerance;
+    let std_poly = standard.outline.polyline(tol);
+    let outline = transform::polygon_to_partner(&std_poly.vertices, range);
+    let curve = transform::partner_curve(&standard.validation.rotation.curve, range);
+    let peak = transform::peak(&curve);
+    let mut pins = Vec::new();
+    if first.profile.satisfied() && standard.profile.satisfied() {
+        let poly = first.outline.polyline(tol);
+        pins = clearance::pins_to_cables(
+            (&poly, &first.profile.design),
+            (&std_poly, &standard.profile.design),
+            &first.spec.part,
+        );
+        for f in clearance::findings(&pins) {
+            first.validation.push(f);
+        }
+    }
+    first.built = match (first.built.take(), &standard.built) {
+        (Some(one), Some(two)) => pair_part(one.part, &two.part, &first.spec.name, range)
+            .map_err(|e| part_error(&mut first.validation, e))
+            .ok(),
+        _ => None,
+    };
+    PairAnalysis {
+        first,
+        partner: PartnerAnalysis {
+            partner,
+            standard,
+            outline,
+            curve,
+            peak,
+        },
+        clearance: pins,
+    }
+}
+
+/// The pair part: `one` with the groove of `standard` turned into the partner's frame.
+fn pair_part(
+    one: Part,
+    standard: &Part,
+    name: &str,
+    range: f64,
+) -> Result<BuiltPart, part::PartError> {
+    let to = |c| transform::contour_to_partner(c, range);
+    let part = part::pair::with_partner(
+        one,
+        to(&standard.pitch),
+        to(&standard.core),
+        to(&standard.flange),
+    )?;
+    let mesh = part::solid(&part)?;
+    let plates = part::plates(&part, name)?;
+    Ok(BuiltPart { part, mesh, plates })
+}
+
+fn part_error(validation: &mut Validation, e: part::PartError) {
+    validation.push(Finding {
+        check: Check::Part,
+        severity: Severity::Error,
+        message: format!("the pair part cannot be made: {e}"),
+        location: Location::default(),
+    });
+}

@@ -1,0 +1,157 @@
+//! The partner transform: a partner cable as the standard design problem, and back.
+//!
+//! Mirror M: (x, y) → (−x, y). The partner's geometry at its clockwise turn θ is the mirror of
+//! the standard geometry at the clockwise turn ψ = Θ − θ, when the partner's outline at θ = 0 is
+//! Q = M(R_cw(Θ)·P), P the standard outline in its body frame, and the standard pins are the
+//! mirrored partner pins: R_cw(θ)·M = M·R_ccw(θ), so R_cw(θ)·Q = M·R_cw(Θ − θ)·P. Lengths are
+//! kept by M, hence L_p(θ) = L_std(Θ − θ) and the partner's error (route change less r1·θ)
+//! is e_p(θ) = e_std(Θ − θ) − e_std(Θ).
+//!
+//! Takes and gives mm and radians. M reverses orientation, so every closed curve mapped here is
+//! also reversed to stay counter-clockwise.
+
+use super::Partner;
+use crate::design::Design;
+use crate::geom::{Point2, rot_cw};
+use crate::guide::{Guide, Guides, Sense};
+use crate::part::{Contour, Vertex};
+use crate::validate::CurvePoint;
+
+/// M: the mirror image about the y axis.
+pub fn mirror(p: Point2) -> Point2 {
+    Point2::new(-p.x, p.y)
+}
+
+/// A round guide mirrored: the cable turns round it the other way and its far-side run is
+/// mirrored (direction ψ → π − ψ, kept in (−π, π]).
+pub fn mirror_guide(g: Guide) -> Guide {
+    Guide {
+        sense: match g.sense {
+            Sense::Cw => Sense::Ccw,
+            Sense::Ccw => Sense::Cw,
+        },
+        travel: crate::geom::wrap_pi(std::f64::consts::PI - g.travel),
+        ..g
+    }
+}
+
+/// Both pins' guides mirrored.
+pub fn mirror_guides(g: Guides) -> Guides {
+    Guides {
+        f: g.f.map(mirror_guide),
+        e: g.e.map(mirror_guide),
+    }
+}
+
+/// The standard design problem whose solution is the partner's groove: `first`'s joint and
+/// Arc BC with the partner's pins mirrored.
+pub fn standard_design(first: &Design, partner: &Partner) -> Design {
+    Design {
+        f: mirror(partner.f),
+        e: mirror(partner.e),
+        guides: mirror_guides(partner.guides),
+        ..*first
+    }
+}
+
+/// A point of the standard body frame in the partner's body frame at θ = 0: M(R_cw(Θ)·p).
+pub fn to_partner(p: Point2, range: f64) -> Point2 {
+    mirror(rot_cw(p, range))
+}
+
+/// A closed counter-clockwise polygon of the standard frame in the partner's frame, still
+/// counter-clockwise (reversed).
+pub fn polygon_to_partner(points: &[Point2], range: f64) -> Vec<Point2> {
+    points.iter().rev().map(|&p| to_partner(p, range)).collect()
+}
+
+/// A counter-clockwise contour of the standard frame in the partner's frame, still
+/// counter-clockwise: reversing a segment negates its bulge and mirroring negates it again, so
+/// the segment from M(v₍ᵢ₊₁₎) to M(vᵢ) keeps vᵢ's bulge.
+pub fn contour_to_partner(c: &Contour, range: f64) -> Contour {
+    let n = c.vertices.len();
+    let vertices = (0..n)
+        .rev()
+        .map(|i| Vertex {
+            point: to_partner(c.vertices[(i + 1) % n].point, range),
+            bulge: c.vertices[i].bulge,
+        })
+        .collect();
+    Contour { vertices }
+}
+
+/// The partner's true error curve from the standard one, sampled evenly over [0, Θ] (θ = 0
+/// first): e_p(θ) = e_std(Θ − θ) − e_std(Θ).
+pub fn partner_curve(standard: &[CurvePoint], range: f64) -> Vec<CurvePoint> {
+    let last = standard.last().map_or(0.0, |p| p.error);
+    standard
+        .iter()
+        .rev()
+        .map(|p| CurvePoint {
+            angle: crate::geom::format::norm_zero(range - p.angle).max(0.0),
+            error: p.error - last,
+        })
+        .collect()
+}
+
+/// The signed point of largest magnitude of a curve.
+pub fn peak(curve: &[CurvePoint]) -> CurvePoint {
+    curve
+        .iter()
+        .copied()
+        .fold(CurvePoint::default(), |best, p| {
+            if p.error.abs() > best.error.abs() {
+                p
+            } else {
+                best
+            }
+        })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::tests::assert_near;
+
+    #[test]
+    fn the_partner_at_theta_is_the_mirrored_standard_at_range_less_theta() {
+        let range = 1.3;
+        let p = Point2::new(3.0, 7.0);
+        for theta in [0.0, 0.4, 1.3] {
+            let partner = rot_cw(to_partner(p, range), theta);
+            let standard = mirror(rot_cw(p, range - theta));
+            assert_near!((partner - standard).norm(), 0.0, 1e-12);
+        }
+    }
+
+    #[test]
+    fn contours_stay_counter_clockwise_with_their_area() {
+        let c = Contour::circle(Point2::new(2.0, 1.0), 3.0);
+        let m = contour_to_partner(&c, 0.7);
+        assert_near!(m.area(), c.area(), 1e-9);
+        let centre = to_partner(Point2::new(2.0, 1.0), 0.7);
+        for q in m.flatten(0.01) {
+            assert_near!((q - centre).norm(), 3.0, 1e-9);
+        }
+    }
+
+    #[test]
+    fn the_curve_runs_the_other_way_from_zero() {
+        let curve: Vec<CurvePoint> = [0.0, 0.1, 0.3]
+            .iter()
+            .enumerate()
+            .map(|(k, &e)| CurvePoint {
+                angle: k as f64 * 0.5,
+                error: e,
+            })
+            .collect();
+        let p = partner_curve(&curve, 1.0);
+        let got: Vec<(f64, f64)> = p.iter().map(|c| (c.angle, c.error)).collect();
+        assert_eq!(got.len(), 3);
+        assert_near!(got[0].1, 0.0, 1e-15);
+        assert_near!(got[1].1, 0.1 - 0.3, 1e-15);
+        assert_near!(got[2].1, -0.3, 1e-15);
+        assert_near!(got[2].0, 1.0, 1e-15);
+        assert_near!(peak(&p).error, -0.3, 1e-15);
+    }
+}

@@ -1,0 +1,135 @@
+//! The part of an antagonistic pair: two grooves on one hub.
+//!
+//! Takes the first cable's `Part` and the partner's groove contours in the part's frame (the
+//! partner's pitch outline, groove bottom and flange, registered at θ = 0 by
+//! `pair::transform`); gives the pair `Part`: hub | flange | core | separator | partner core |
+//! partner flange. The separator is the convex hull of both flanges (and a small margin), so that each groove has a
+//! flange at least the flange height beyond its profile on both sides. The bore, hub and set
+//! screw are the first part's. `with_partner` refuses a partner groove bottom the bore or the
+//! bolt holes do not clear.
+
+use super::bolts::MIN_WALL;
+use super::contour::{Contour, Vertex};
+use super::{Part, PartError};
+use crate::geom::{Point2, clearance, cross};
+
+/// How far the separator reaches beyond the hull of both flanges (mm), so that each flange lies
+/// strictly inside it and the step between them is a proper ring.
+pub const SEPARATOR_MARGIN: f64 = 0.2;
+
+/// The second groove of a pair part, in the part's frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PartnerGroove {
+    /// The outline the partner cable's centre line runs on.
+    pub pitch: Contour,
+    /// Its groove bottom.
+    pub core: Contour,
+    /// The outer flange beyond it.
+    pub flange: Contour,
+    /// The flange between the two grooves: the convex hull of both flanges, `SEPARATOR_MARGIN`
+    /// beyond it.
+    pub separator: Contour,
+}
+
+/// `first` with the partner's groove (`pitch`, `core`, `flange`, part frame) above it.
+pub fn with_partner(
+    first: Part,
+    pitch: Contour,
+    core: Contour,
+    flange: Contour,
+) -> Result<Part, PartError> {
+    let tol = first.params.chord_tolerance;
+    let room = clearance(&core.flatten(tol));
+    if first.bore.radius >= room {
+        return Err(PartError::DoesNotFit {
+            what: "the bore radius",
+            size: first.bore.radius,
+            inside: "the partner groove bottom's nearest radius",
+            room,
+        });
+    }
+    let mut all = first.flange.flatten(tol);
+    all.extend(flange.flatten(tol));
+    let hull = Contour {
+        vertices: hull(&all)
+            .into_iter()
+            .map(|point| Vertex { point, bulge: 0.0 })
+            .collect(),
+    };
+    let separator = super::offset::offset(&hull, SEPARATOR_MARGIN, tol)?;
+    Ok(Part {
+        partner: Some(PartnerGroove {
+            pitch,
+            core,
+            flange,
+            separator,
+        }),
+        ..first
+    })
+}
+
+/// The bolt holes of `pattern` must keep the wall from the partner's groove bottom too (the
+/// pattern is placed against the first groove's).
+pub fn check_bolts(part: &Part, pattern: Option<&super::BoltPattern>) -> Result<(), PartError> {
+    let (Some(p), Some(partner)) = (pattern, &part.partner) else {
+        return Ok(());
+    };
+    let room = clearance(&partner.core.flatten(part.params.chord_tolerance));
+    let reach = p.circle + 0.5 * p.diameter + MIN_WALL;
+    if reach > room {
+        return Err(PartError::Bolts {
+            field: "part.plates.bolts",
+            reason: format!(
+                "the holes reach {reach:.3} mm from O with their {MIN_WALL} mm wall, past the \
+                 partner groove bottom's nearest radius {room:.3} mm; choose a smaller circle \
+                 or `bolts: none`"
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// Convex hull, counter-clockwise, collinear points dropped (Andrew's monotone chain).
+fn hull(points: &[Point2]) -> Vec<Point2> {
+    let mut sorted = points.to_vec();
+    sorted.sort_by(|p, q| p.x.total_cmp(&q.x).then(p.y.total_cmp(&q.y)));
+    let mut out: Vec<Point2> = Vec::with_capacity(sorted.len() + 1);
+    for pass in [sorted.clone(), sorted.into_iter().rev().collect()] {
+        let floor = out.len();
+        for p in pass {
+            while out.len() >= floor + 2
+                && cross(
+                    out[out.len() - 1] - out[out.len() - 2],
+                    p - out[out.len() - 2],
+                ) <= 0.0
+            {
+                out.pop();
+            }
+            out.push(p);
+        }
+        out.pop();
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hull_of_two_squares() {
+        let pts = [
+            (0.0, 0.0),
+            (2.0, 0.0),
+            (2.0, 2.0),
+            (0.0, 2.0),
+            (1.0, 1.0),
+            (3.0, 1.0),
+        ]
+        .map(|(x, y)| Point2::new(x, y));
+        let h = hull(&pts);
+        assert_eq!(h.len(), 5);
+        assert!(crate::geom::signed_area(&h) > 0.0);
+        crate::geom::tests::assert_near!(crate::geom::signed_area(&h), 5.0, 1e-12);
+    }
+}
