@@ -52,6 +52,15 @@ pub enum Command {
         #[arg(short, long, default_value = "out")]
         output: PathBuf,
     },
+    /// Design every pulley pair of a robot spec and write them, the shafts' stacks, robot.json
+    /// (the coupling matrices) and robot.svg to DIR/<robot>/.
+    Robot {
+        /// Robot spec (YAML): joints, cable pairs and one passing spec per joint a cable passes.
+        spec: PathBuf,
+        /// Output folder.
+        #[arg(short, long, default_value = "out")]
+        output: PathBuf,
+    },
     /// The error a built part will show: the tolerance budget of a spec (its `tolerances:`).
     ///
     /// Prints each source's first-order term, the Monte Carlo p50/p95/max for the design's

@@ -20,6 +20,7 @@ pub mod pair;
 pub mod part;
 pub mod pipeline;
 pub mod profile;
+pub mod robot;
 pub mod search;
 pub mod spec;
 pub mod tolerance;

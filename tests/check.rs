@@ -358,7 +358,7 @@ fn every_config_loads() {
             .expect("name")
             .to_string_lossy()
             .into_owned();
-        if !name.ends_with(".yaml") || name.contains("search") {
+        if !name.ends_with(".yaml") || name.contains("search") || name.starts_with("robot-") {
             continue;
         }
         pulleygen::spec::load(&path).unwrap_or_else(|e| panic!("{e}"));

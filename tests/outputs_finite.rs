@@ -33,6 +33,7 @@ fn no_output_file_holds_nan_or_infinity() {
         .expect("configs")
         .map(|e| e.expect("entry").path())
         .filter(|p| !p.to_string_lossy().contains("search"))
+        .filter(|p| p.extension().is_some_and(|x| x == "yaml") && !common::is_robot(p))
         .collect();
     let steep = dir.path().join("steep.yaml");
     std::fs::write(

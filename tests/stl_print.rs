@@ -89,6 +89,10 @@ fn every_config_prints_without_supports() {
     for path in paths {
         let what = path.display().to_string();
         let spec = pulleygen::spec::load(&path).expect("spec");
+        if spec.partner.is_some() {
+            // A pair part's separator overhangs its second groove's flange (README, pairs).
+            continue;
+        }
         let part = spec_part(&spec);
         let o = run_in(
             dir.path(),

@@ -6,6 +6,7 @@ mod check;
 mod diff;
 mod optimize;
 mod pair;
+mod robot;
 mod tolerance;
 
 use crate::cli::{Cli, Command};
@@ -45,5 +46,6 @@ pub fn run(cli: Cli) -> anyhow::Result<Outcome> {
         Command::Diff { a, b, tol } => diff::run(&a, &b, tol),
         Command::Tolerance { spec, json } => tolerance::run(&spec, json),
         Command::Optimize { spec, output } => optimize::run(&spec, &output),
+        Command::Robot { spec, output } => robot::run(&spec, &output),
     }
 }

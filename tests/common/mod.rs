@@ -113,6 +113,12 @@ pub fn valid_design(ranges: DesignRanges) -> impl Strategy<Value = Design> {
 }
 
 /// The pulley specs under configs/ (every `*.yaml` but the search specs), sorted.
+/// A robot spec (`configs/robot-*.yaml`), not a pulley spec.
+pub fn is_robot(path: &Path) -> bool {
+    path.file_name()
+        .is_some_and(|n| n.to_string_lossy().starts_with("robot-"))
+}
+
 pub fn pulley_configs() -> Vec<PathBuf> {
     let mut paths: Vec<PathBuf> = std::fs::read_dir(root().join("configs"))
         .expect("configs/")
@@ -120,6 +126,7 @@ pub fn pulley_configs() -> Vec<PathBuf> {
         .map(|e| e.path())
         .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
         .filter(|p| !p.to_string_lossy().contains("search"))
+        .filter(|p| !is_robot(p))
         .collect();
     paths.sort();
     paths
