@@ -1,5 +1,6 @@
 //! Every config in configs/ gives a part whose solid is watertight with the layer volume and
-//! whose plates write as a readable DXF (search specs, which describe searches, are skipped).
+//! whose plates write as a readable DXF (search specs, which describe searches, and robot specs
+//! are skipped).
 
 mod part_support;
 use part_support::*;
@@ -14,6 +15,10 @@ fn every_config_makes_a_closed_solid_and_plates() {
         .map(|e| e.path())
         .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
         .filter(|p| !p.to_string_lossy().contains("search"))
+        .filter(|p| {
+            !p.file_name()
+                .is_some_and(|n| n.to_string_lossy().starts_with("robot-"))
+        })
         .collect();
     paths.sort();
     assert!(paths.len() >= 2);

@@ -2,7 +2,8 @@
 //!
 //! Takes a `Spec` with its `Partner`; gives a `PairAnalysis`: the first cable's `Analysis`
 //! (whose `built` part is the pair part with both grooves, and whose validation also holds the
-//! pair's own findings: each cable against the other's pins, the pair part), and the partner's:
+//! pair's own findings: each cable against the other's pins, the pair part, the partner groove's
+//! errors), and the partner's:
 //! its standard problem analysed by the same pipeline (every check of a single groove; they are
 //! unchanged by the mirror and the turn that take it to the partner), its exported outline in
 //! the part's frame and its true error curve e_p(θ) = e_std(Θ − θ) − e_std(Θ).
@@ -69,6 +70,13 @@ pub fn analyse(spec: Spec, partner: Partner) -> PairAnalysis {
     let outline = transform::polygon_to_partner(&std_poly.vertices, range);
     let curve = transform::partner_curve(&standard.validation.rotation.curve, range);
     let peak = transform::peak(&curve);
+    // The partner's errors count against the part: its drawing and exit status say so.
+    for f in standard.validation.at_least(Severity::Error) {
+        first.validation.push(Finding {
+            message: format!("partner groove: {}", f.message),
+            ..f.clone()
+        });
+    }
     let mut pins = Vec::new();
     if first.profile.satisfied() && standard.profile.satisfied() {
         let poly = first.outline.polyline(tol);

@@ -34,7 +34,7 @@ fn text(out: &mut String, x: f64, y: f64, class: &str, s: &str) {
 fn cell(v: Option<f64>, decimals: usize) -> String {
     match v {
         None => "drives".to_string(),
-        Some(x) if x == 0.0 => "—".to_string(),
+        Some(0.0) => "—".to_string(),
         Some(x) => crate::geom::format::signed(x, decimals),
     }
 }
