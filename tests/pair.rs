@@ -87,14 +87,60 @@ fn peak(route: impl Fn(f64) -> f64, r1: f64, range: f64, sign: f64, samples: usi
 }
 
 fn report() -> Value {
+    report_of(&root().join("configs/pair.yaml"))
+}
+
+fn report_of(cfg: &std::path::Path) -> Value {
     let dir = tempfile::tempdir().expect("tmp");
-    let cfg = root().join("configs/pair.yaml");
     let o = run_in(
         dir.path(),
         &["check", "--json", cfg.to_str().expect("utf8")],
     );
     assert_eq!(o.status.code(), Some(0), "{}", common::stderr(&o));
     serde_json::from_str(&stdout(&o)).expect("json")
+}
+
+/// Partner pins that are not the first cable's mirrored: the partner's own standard problem,
+/// turned and mirrored, still gives its real geometry's error (−0.169 mm for these pins, the
+/// same to 1e-6 by both computations).
+#[test]
+fn a_partner_with_its_own_pins_is_its_own_standard_problem() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let text = std::fs::read_to_string(root().join("configs/pair.yaml"))
+        .expect("pair.yaml")
+        .replace(
+            "    f: [45, -16]\n    e: [-35, -40]",
+            "    f: [50, -12]\n    e: [-30, -42]",
+        );
+    assert!(text.contains("[50, -12]"));
+    let cfg = dir.path().join("own.yaml");
+    std::fs::write(&cfg, text).expect("write");
+    let r = report_of(&cfg);
+    let r1 = r["spec"]["pulley_radius"].as_f64().expect("r1");
+    let range = r["spec"]["range_deg"].as_f64().expect("range").to_radians();
+    let partner = &r["partner"];
+    assert_eq!(
+        partner["standard_pins"]["f"],
+        serde_json::json!([-50.0, -12.0])
+    );
+    let two = points(&partner["outline"]);
+    let (pf, pe) = (pin(&partner["pins"]["f"]), pin(&partner["pins"]["e"]));
+    let samples = 10 * r["spec"]["steps"].as_u64().expect("N") as usize;
+    let second = peak(
+        |t| chain(&turned_cw(&two, t), pf, pe),
+        r1,
+        range,
+        -1.0,
+        samples,
+    );
+    eprintln!("own partner pins: e_peak {second:+.6} mm");
+    assert_near!(
+        second,
+        partner["e_peak"].as_f64().expect("partner e_peak"),
+        1e-6
+    );
+    // These pins are no optimum: what matters is that the two computations agree.
+    assert!(second.abs() > 0.01, "partner e_peak {second}");
 }
 
 #[test]
