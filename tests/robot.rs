@@ -1,7 +1,8 @@
 //! `pulleygen robot`: the arm3 example builds, its coupling matrix holds the joint pulleys' r·Θ
 //! before and each passing's own single-pulley figures after (`pulleygen check --json` of the
 //! passing's spec, or of its search's best.yaml); the bad-robot corpus exits 2 (bad input) or
-//! 1 (parts that collide) naming the file, the key, the line and column.
+//! 1 (parts that collide on a shaft or take different bores) naming the file, the key, the line
+//! and column.
 
 mod common;
 use common::{root, run_in, stderr, stdout};
@@ -39,7 +40,11 @@ fn bad_robots_exit_with_what_and_where() {
             &["robot", spec.to_str().expect("utf8"), "-o", "out"],
         );
         let err = stderr(&o);
-        let code = if name == "collide.yaml" { 1 } else { 2 };
+        let code = if name.starts_with(|c: char| c.is_ascii_digit()) {
+            2
+        } else {
+            1
+        };
         assert_eq!(o.status.code(), Some(code), "{name}: {err}");
         assert!(err.contains(&name), "{name} is not named: {err}");
         let needles = expectations(&spec);

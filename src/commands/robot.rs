@@ -40,6 +40,18 @@ pub fn run(path: &Path, output: &Path) -> anyhow::Result<Outcome> {
         eprintln!("pulleygen: error: {}: {c}", robot.file.display());
     }
     ok &= collisions.is_empty();
+    let bores: Vec<Option<f64>> = designed
+        .iter()
+        .map(|a| a.as_ref().map(|a| a.first.spec.part.bore_diameter))
+        .collect();
+    for (shaft, part, bore, first, first_bore) in layout::bore_mismatches(&shafts, &bores) {
+        eprintln!(
+            "pulleygen: error: {}: on the {shaft} shaft, {part} has a {bore} mm bore and {first} \
+             a {first_bore} mm one (part.bore.diameter): one shaft takes one bore",
+            robot.file.display()
+        );
+        ok = false;
+    }
     write_shafts(&shafts, &designed, &dir)?;
     let residuals: Vec<_> = designed
         .iter()

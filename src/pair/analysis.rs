@@ -64,11 +64,11 @@ pub fn standard_spec(spec: &Spec, partner: &Partner) -> Spec {
 pub fn analyse(spec: Spec, partner: Partner) -> PairAnalysis {
     let standard = pipeline::analyse(standard_spec(&spec, &partner));
     let mut first = pipeline::analyse(spec);
-    let range = first.profile.design.range;
+    let range = transform::pulley_turn(&first.profile.design);
     let tol = first.validation.limits.chord_tolerance;
     let std_poly = standard.outline.polyline(tol);
     let outline = transform::polygon_to_partner(&std_poly.vertices, range);
-    let curve = transform::partner_curve(&standard.validation.rotation.curve, range);
+    let curve = transform::partner_curve(&standard.validation.rotation.curve);
     let peak = transform::peak(&curve);
     // The partner's errors count against the part: its drawing and exit status say so.
     for f in standard.validation.at_least(Severity::Error) {

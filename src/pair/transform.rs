@@ -80,18 +80,24 @@ pub fn contour_to_partner(c: &Contour, range: f64) -> Contour {
     Contour { vertices }
 }
 
-/// The partner's true error curve from the standard one, sampled evenly over [0, Θ] (θ = 0
-/// first): e_p(θ) = e_std(Θ − θ) − e_std(Θ).
-pub fn partner_curve(standard: &[CurvePoint], range: f64) -> Vec<CurvePoint> {
-    let last = standard.last().map_or(0.0, |p| p.error);
+/// The partner's true error curve from the standard one, sampled evenly over the range (θ = 0
+/// first, the curve's last angle its end): e_p(θ) = e_std(Θ − θ) − e_std(Θ).
+pub fn partner_curve(standard: &[CurvePoint]) -> Vec<CurvePoint> {
+    let last = standard.last().copied().unwrap_or_default();
     standard
         .iter()
         .rev()
         .map(|p| CurvePoint {
-            angle: crate::geom::format::norm_zero(range - p.angle).max(0.0),
-            error: p.error - last,
+            angle: crate::geom::format::norm_zero(last.angle - p.angle).max(0.0),
+            error: p.error - last.error,
         })
         .collect()
+}
+
+/// The turn of the pulley over the joint range, by which the standard outline is turned into
+/// the partner's frame.
+pub fn pulley_turn(design: &Design) -> f64 {
+    design.range
 }
 
 /// The signed point of largest magnitude of a curve.
@@ -145,7 +151,7 @@ mod tests {
                 error: e,
             })
             .collect();
-        let p = partner_curve(&curve, 1.0);
+        let p = partner_curve(&curve);
         let got: Vec<(f64, f64)> = p.iter().map(|c| (c.angle, c.error)).collect();
         assert_eq!(got.len(), 3);
         assert_near!(got[0].1, 0.0, 1e-15);

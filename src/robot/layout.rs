@@ -4,7 +4,7 @@
 //! the bottom); gives one `Shaft` per joint that has parts: every part's axial span, placed at
 //! the robot file's `z` when it gives one, else stacked above the one before with
 //! `shaft_clearance` between them; and the `Collision`s: neighbours closer than the clearance.
-//! `assembly` joins the parts' solids, each in its body frame moved up to its span, into the
+//! `bore_mismatches` finds parts of one shaft made for another shaft diameter. `assembly` joins the parts' solids, each in its body frame moved up to its span, into the
 //! shaft's mesh (one closed body per part).
 
 use super::spec::Robot;
@@ -119,6 +119,27 @@ pub fn shafts(robot: &Robot, heights: &[Option<f64>]) -> (Vec<Shaft>, Vec<Collis
         });
     }
     (shafts, collisions)
+}
+
+/// The parts of one shaft whose bores differ from its first part's: (shaft, part, its bore,
+/// the first part, its bore), mm. `bores[i]` is passing i's bore diameter.
+pub fn bore_mismatches(
+    shafts: &[Shaft],
+    bores: &[Option<f64>],
+) -> Vec<(String, String, f64, String, f64)> {
+    let mut out = Vec::new();
+    for s in shafts {
+        let mut parts = s.parts.iter().filter_map(|p| Some((p, bores[p.passing]?)));
+        let Some((first, bore)) = parts.next() else {
+            continue;
+        };
+        for (p, b) in parts {
+            if b != bore {
+                out.push((s.joint.clone(), p.part.clone(), b, first.part.clone(), bore));
+            }
+        }
+    }
+    out
 }
 
 /// The body-frame solid of `part` (hub face at z = 0), whatever its print placement.

@@ -1,0 +1,16 @@
+# Two parts on the shoulder's shaft made for different shafts (exit 1).
+# expect: on the shoulder shaft, shoulder-wrist has a 6 mm bore and shoulder-elbow a 5 mm one (part.bore.diameter)
+pulleygen: 1
+robot: arm3
+joints:                      # base → tip
+  - {name: shoulder, pulley_radius: 13, range_deg: 90}
+  - {name: elbow,    pulley_radius: 10, range_deg: 90}
+  - {name: wrist,    pulley_radius: 8,  range_deg: 90}
+cables:                      # each drives one joint as a pair and passes every joint below
+  - {drives: elbow}
+  - {drives: wrist}
+passings:                    # one pulley design per (joint passed, cable)
+  - {joint: shoulder, cable: elbow, spec: arm/shoulder-elbow.yaml}
+  - {joint: shoulder, cable: wrist, spec: arm/shoulder-wrist-6mm.yaml}
+  - {joint: elbow,    cable: wrist, spec: arm/elbow-wrist.yaml}
+shaft_clearance: 1           # mm between neighbouring parts on a shaft
