@@ -6,6 +6,8 @@ mod check;
 mod diff;
 mod measured;
 mod optimize;
+mod pair;
+mod robot;
 mod serve;
 mod tolerance;
 
@@ -77,5 +79,6 @@ pub fn run(cli: Cli) -> anyhow::Result<Outcome> {
             host,
             open,
         } => serve::run(spec.as_deref(), &host, port, open),
+        Command::Robot { spec, output } => robot::run(&spec, &output),
     }
 }
