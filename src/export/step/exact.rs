@@ -30,7 +30,9 @@ const ON: f64 = 1e-3;
 pub fn shell(part: &Part, mesh: &Mesh) -> Result<Shell, String> {
     let stack = Stack::of(part).map_err(|e| e.to_string())?;
     let frame = Frame(stack.placement);
-    let (hub_top, height) = (stack.layers[0].top, stack.layers[3].top);
+    // The hub is the first layer; the bore runs to the top of the last (a pair part has six).
+    let height = stack.layers.last().map_or(0.0, |l| l.top);
+    let hub_top = stack.layers[0].top;
     let tolerance = part.params.chord_tolerance;
     let hole = part.set_screw.as_ref().map(Hole::of);
     let brep = Brep::of(mesh);
