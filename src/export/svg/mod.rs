@@ -94,7 +94,7 @@ pub fn render(drawing: &DrawingInput) -> String {
     let main = profile_view::main_view(drawing, &poly);
     let design = &drawing.profile.design;
     let methods = match drawing.pair {
-        Some(p) => Some(pair::panel(p, design.range.to_degrees())),
+        Some(p) => Some(pair::panel(p, design)),
         None => drawing.methods.map(|m| compare::panel(m, design)),
     };
     let finding_chars = if drawing.tolerance.is_some() {

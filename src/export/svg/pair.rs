@@ -63,12 +63,12 @@ const TICKS: TickLabels = TickLabels {
 };
 
 /// The whole panel.
-pub(super) fn panel(p: &PairPanel, range_deg: f64) -> Group {
+pub(super) fn panel(p: &PairPanel, design: &crate::design::Design) -> Group {
     let mut g = Group::new().set("id", "pair");
     let title = "Antagonistic pair: groove 1 (hub side) and groove 2 (partner), true error";
     g.append(text(PANEL.x, PANEL.y, title).set("class", "h2"));
     g.append(profiles(p));
-    g.append(curves(p, range_deg));
+    g.append(curves(p, design));
     g
 }
 
@@ -109,20 +109,21 @@ fn profiles(p: &PairPanel) -> Group {
     g
 }
 
-fn curves(p: &PairPanel, range_deg: f64) -> Group {
+fn curves(p: &PairPanel, design: &crate::design::Design) -> Group {
     let mut g = Group::new();
     let grooves = [&p.first, &p.partner];
     let values = grooves
         .iter()
         .flat_map(|gr| gr.curve.iter().map(|c| c.error));
-    let axes = Axes::fit(values, range_deg, CURVES, 4.0);
+    let axes = Axes::fit(values, design.range.to_degrees(), CURVES, 4.0)
+        .labelled_from(design.home.to_degrees());
     axes.draw_grid(&mut g, &TICKS);
     g.append(rect(CURVES, "box"));
     for (k, gr) in grooves.iter().enumerate() {
         let points = gr
             .curve
             .iter()
-            .map(|c| axes.map((c.angle.to_degrees(), c.error)));
+            .map(|c| axes.map(((c.angle / design.ratio).to_degrees(), c.error)));
         g.append(path(polyline_d(points), CLASSES[k]));
     }
     let x_title = text(
