@@ -16,9 +16,15 @@ fuzz_target!(|data: &[u8]| {
         return;
     }
     let u = |i| unit(data, i);
+    let range = (0.1 + 179.9 * u(0)).to_radians();
     let design = Design {
-        range: (0.1 + 179.9 * u(0)).to_radians(),
+        range,
         r1: 0.1 + 60.0 * u(1),
+        // Belt ratios of GT2 pulleys from 10:40 to 40:10 teeth, the pulley's turn within the
+        // loader's 180° for the paper's method; that method keeps B on +y.
+        ratio: (0.25 + 3.75 * u(9)).min(std::f64::consts::PI / range),
+        home: 0.0,
+        span: std::f64::consts::FRAC_PI_2,
         f: Point2::new(-300.0 * u(2) - 1e-3, -150.0 + 300.0 * u(3)),
         e: Point2::new(-150.0 + 300.0 * u(4), -300.0 * u(5) - 1e-3),
         l_oc: 0.5 + 100.0 * u(6),

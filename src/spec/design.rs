@@ -355,7 +355,7 @@ fn check_levers(raw: &RawSpec, d: &Design, solver: &SolverOptions, c: &mut Check
 /// Envelope method: the polar angle of A (span + pulley turn + margin) before D at 270°.
 fn check_turn(raw: &RawSpec, d: &Design, solver: &SolverOptions, c: &mut Checker) {
     if solver.method != crate::design::Method::Envelope {
-        return;
+        return check_paper_turn(raw, d, c);
     }
     let a_deg = (d.span + d.turn() + solver.margin).to_degrees();
     if a_deg.is_finite() && a_deg >= MAX_A_DEG {
@@ -376,6 +376,31 @@ fn check_turn(raw: &RawSpec, d: &Design, solver: &SolverOptions, c: &mut Checker
         );
     }
 }
+
+/// The paper's method: a pulley turn no larger than the joint ranges it takes (180°), so that a
+/// belt ratio does not run its steps past a half turn.
+fn check_paper_turn(raw: &RawSpec, d: &Design, c: &mut Checker) {
+    let (Some(belt), turn) = (&raw.joint.belt, d.turn().to_degrees()) else {
+        return;
+    };
+    if turn.is_finite() && turn > MAX_PAPER_TURN_DEG {
+        c.report(
+            "joint.belt.joint_teeth",
+            &belt.value.joint_teeth.referenced,
+            belt.value.joint_teeth.value,
+            &format!(
+                "a belt ratio that keeps the pulley's turn within {MAX_PAPER_TURN_DEG}° with method: paper \
+                 (belt ratio {} x range {}° = {}°)",
+                fixed(d.ratio),
+                fixed(d.range.to_degrees()),
+                fixed(turn)
+            ),
+        );
+    }
+}
+
+/// Largest pulley turn of the paper's method (degrees): its largest joint range.
+const MAX_PAPER_TURN_DEG: f64 = 180.0;
 
 fn fixed(v: f64) -> String {
     crate::geom::format::fixed(v, 3)
