@@ -9,9 +9,10 @@
 
 use super::compare::Comparison;
 use super::{Direction, Param};
-use crate::geom::format::{DECADE_STEPS, FINE_STEPS, decimals_for, fixed, norm_zero, tick_step};
+use crate::export::search::plot::{round2, text};
+use crate::geom::format::{DECADE_STEPS, FINE_STEPS, decimals_for, fixed, tick_step};
 use svg::Document;
-use svg::node::element::{Circle, Group, Line, Polyline, Rectangle, Text};
+use svg::node::element::{Circle, Group, Line, Polyline, Rectangle};
 
 const WIDTH: f64 = 900.0;
 const LEFT: f64 = 90.0;
@@ -327,13 +328,6 @@ fn series(s: &Series, sx: &dyn Fn(f64) -> f64, sy: &dyn Fn(f64) -> f64) -> Group
     g
 }
 
-fn text(x: f64, y: f64, anchor: &str, content: &str) -> Text {
-    Text::new(content)
-        .set("x", round2(x))
-        .set("y", round2(y))
-        .set("text-anchor", anchor.to_string())
-}
-
 /// Grid lines and labels along x (`horizontal`) or y.
 fn axis(
     lo: f64,
@@ -386,9 +380,4 @@ fn padded(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let span = (hi - lo).max(1e-3);
     let mid = (hi + lo) / 2.0;
     (mid - 0.56 * span, mid + 0.56 * span)
-}
-
-/// Rounded to 0.01 px, −0 as 0.
-fn round2(v: f64) -> f64 {
-    norm_zero((v * 100.0).round() / 100.0)
 }

@@ -248,7 +248,8 @@ pub fn render(chart: &Chart) -> String {
     out
 }
 
-fn text(x: f64, y: f64, anchor: &str, content: &str) -> Text {
+/// A text at (x, y) with `anchor`, coordinates rounded like every other (`round2`).
+pub(crate) fn text(x: f64, y: f64, anchor: &str, content: &str) -> Text {
     Text::new(content)
         .set("x", round2(x))
         .set("y", round2(y))
@@ -361,7 +362,7 @@ fn padded(values: impl Iterator<Item = f64>) -> (f64, f64) {
 }
 
 /// Rounded to 0.01 px, −0 as 0.
-fn round2(v: f64) -> f64 {
+pub(crate) fn round2(v: f64) -> f64 {
     norm_zero((v * 100.0).round() / 100.0)
 }
 

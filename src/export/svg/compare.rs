@@ -11,8 +11,8 @@ use crate::geom::format::{fixed_text, signed};
 use ::svg::Node;
 use ::svg::node::element::Group;
 
-/// The whole panel, below the main error plot.
-const PANEL: Rect = Rect {
+/// The whole panel, below the main error plot (the pair panel takes the same place).
+pub(super) const PANEL: Rect = Rect {
     x: 232.0,
     y: 92.0,
     w: 171.0,

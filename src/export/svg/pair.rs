@@ -2,6 +2,7 @@
 //! θ = 0 with both cables' pins, and both true error curves on one axis. It takes the place of
 //! the panel of both methods. Serialiser only: the numbers come from `pair`.
 
+use super::compare::PANEL;
 use super::plot::{Axes, TickLabels};
 use super::view::{Rect, View, bounds, dot, line, pad, path, polyline_d, rect, text};
 use crate::geom::Point2;
@@ -31,13 +32,6 @@ pub struct PairPanel<'a> {
     /// The partner's (lengthened by the pulley).
     pub partner: PairGroove<'a>,
 }
-
-const PANEL: Rect = Rect {
-    x: 232.0,
-    y: 92.0,
-    w: 171.0,
-    h: 47.0,
-};
 
 const PROFILES: Rect = Rect {
     x: 232.0,
