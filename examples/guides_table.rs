@@ -7,7 +7,7 @@
 //!
 //! `cargo run --release --example guides_table` prints it.
 
-use pulleygen::guide::{Guide, Guides, Sense};
+use pulleygen::model::guide::{Guide, Guides, Sense};
 use pulleygen::pipeline::BUDGET_ANGLES_PER_STEP;
 use pulleygen::profile::{self, Profile, outline};
 use pulleygen::spec::Spec;

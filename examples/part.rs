@@ -3,8 +3,8 @@
 //!
 //! `cargo run --release --example part [DIR]`
 
-use pulleygen::design::{Design, PartParams, SolverOptions};
 use pulleygen::export::{dxf, stl};
+use pulleygen::model::{Design, PartParams, SolverOptions};
 use pulleygen::part;
 use pulleygen::profile::{self, outline};
 use std::path::PathBuf;

@@ -10,8 +10,8 @@
 //! solved, closed and rotation-checked profile and solves only the other method. Each method's
 //! result is a `MethodRun`; `Comparison::advice` puts the choice in one sentence.
 
-use crate::design::{Design, Method, SolverOptions};
 use crate::geom::Point2;
+use crate::model::{Design, Method, SolverOptions};
 use crate::profile::outline::{self, Polyline};
 use crate::profile::{self, Failure, Profile};
 use crate::validate::rotation;

@@ -11,12 +11,11 @@
 #![warn(missing_docs)]
 
 pub mod compare;
-pub mod design;
 pub mod diff;
 pub mod export;
 pub mod geom;
-pub mod guide;
 pub mod measured;
+pub mod model;
 pub mod pair;
 pub mod part;
 pub mod pipeline;
@@ -28,6 +27,6 @@ pub mod spec;
 pub mod tolerance;
 pub mod validate;
 
-pub use design::{Design, FirstConvexityPoint, Method, SolverOptions, Unsolvable};
 pub use geom::{Point2, Vec2};
+pub use model::{Design, FirstConvexityPoint, Method, SolverOptions, Unsolvable};
 pub use profile::{Profile, RunSummary};

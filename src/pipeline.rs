@@ -385,7 +385,7 @@ fn render_svg(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::design::{Design, PartParams, SolverOptions};
+    use crate::model::{Design, PartParams, SolverOptions};
     use crate::validate::FigureSource;
 
     fn spec(part: PartParams) -> Spec {

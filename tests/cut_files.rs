@@ -6,8 +6,8 @@ mod common;
 mod part_support;
 use common::*;
 use part_support::*;
-use pulleygen::design::{Bolts, PartParams};
 use pulleygen::geom::{Point2, Vec2};
+use pulleygen::model::{Bolts, PartParams};
 use pulleygen::part::{self, Cut, LayerKind, MIN_BOLT_WALL, Plates};
 
 /// Distance from `p` to the closed polygon `poly`'s edges.

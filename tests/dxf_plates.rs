@@ -8,8 +8,8 @@ use dxf::Drawing;
 use dxf::entities::EntityType;
 use dxf::enums::{AcadVersion, Units};
 use part_support::*;
-use pulleygen::design::PartParams;
 use pulleygen::geom::Point2;
+use pulleygen::model::PartParams;
 use pulleygen::part::{self, Arc, Contour, Cut, Engrave, Plates, Vertex};
 
 fn sheet(params: &PartParams) -> (pulleygen::part::Part, Plates, Vec<u8>) {

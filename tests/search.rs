@@ -260,10 +260,10 @@ fn envelope_sets_are_validated_with_the_spec_part() {
     let evaluate = |post_diameter: f64| {
         let mut base = optimum.design;
         if post_diameter > 0.0 {
-            base.guides.f = Some(pulleygen::guide::Guide {
+            base.guides.f = Some(pulleygen::model::guide::Guide {
                 diameter: post_diameter,
                 wrap_radius: 0.5 * (post_diameter + optimum.part.cable_diameter),
-                sense: pulleygen::guide::Sense::Ccw,
+                sense: pulleygen::model::guide::Sense::Ccw,
                 travel: 0.0,
             });
         }

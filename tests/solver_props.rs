@@ -79,7 +79,7 @@ fn paper_like_design() -> impl Strategy<Value = Design> {
             e: Point2::new(l_oc, ey),
             l_oc,
             dc,
-            guides: pulleygen::guide::Guides::POINTS,
+            guides: pulleygen::model::guide::Guides::POINTS,
         })
 }
 

@@ -6,7 +6,7 @@ mod common;
 mod part_support;
 use common::assert_near;
 use part_support::*;
-use pulleygen::design::{Orientation, PartParams, PrintParams};
+use pulleygen::model::{Orientation, PartParams, PrintParams};
 use pulleygen::part::{self, Part};
 
 /// `params` as designed: body frame, flat flanges (the stack of `Part::layers`).

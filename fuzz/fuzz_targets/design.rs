@@ -29,7 +29,7 @@ fuzz_target!(|data: &[u8]| {
         e: Point2::new(-150.0 + 300.0 * u(4), -300.0 * u(5) - 1e-3),
         l_oc: 0.5 + 100.0 * u(6),
         dc: -1.0 + 2.0 * u(7),
-        guides: pulleygen::guide::Guides::POINTS,
+        guides: pulleygen::model::guide::Guides::POINTS,
     };
     if design.radius_b() <= 0.0
         || design.f.coords.norm() <= design.arc_max_radius()

@@ -33,8 +33,8 @@ pub fn run(
             None => "no set-screw hole".to_string(),
         };
         let placed = match s.orientation {
-            pulleygen::design::Orientation::Print => "placed for printing",
-            pulleygen::design::Orientation::Design => "in the body frame",
+            pulleygen::model::Orientation::Print => "placed for printing",
+            pulleygen::model::Orientation::Design => "in the body frame",
         };
         eprintln!(
             "STL {placed}: down-facing area steeper than {}° above z = {} mm: {:.3} mm² to \

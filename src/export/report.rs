@@ -4,9 +4,9 @@
 //! stable; numbers are printed by serde_json (shortest round-trip form) with −0 normalised.
 
 use crate::compare::Comparison;
-use crate::design::{FirstConvexityPoint, Method, Unsolvable};
 use crate::geom::Point2;
 use crate::geom::format::norm_zero;
+use crate::model::{FirstConvexityPoint, Method, Unsolvable};
 use crate::profile::{Bound, ErrorFigures, Failure, Profile};
 use crate::spec::Spec;
 use serde::Serialize;
@@ -160,14 +160,14 @@ struct PinOut {
     #[serde(skip_serializing_if = "Option::is_none")]
     wrap_radius: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    wrap: Option<crate::guide::Sense>,
+    wrap: Option<crate::model::guide::Sense>,
     /// Direction of the fixed far-side run (degrees; guides only).
     #[serde(skip_serializing_if = "Option::is_none")]
     travel_deg: Option<f64>,
 }
 
 impl PinOut {
-    fn of(pin: &'static str, centre: &Point2, guide: Option<crate::guide::Guide>) -> Self {
+    fn of(pin: &'static str, centre: &Point2, guide: Option<crate::model::guide::Guide>) -> Self {
         PinOut {
             pin,
             kind: if guide.is_some() { "guide" } else { "point" },

@@ -9,8 +9,8 @@
 //! what it needs: half the post diameter (0 for an eyelet) + the cable radius + the clearance.
 
 use super::transform::mirror;
-use crate::design::{Design, PartParams};
 use crate::geom::Point2;
+use crate::model::{Design, PartParams};
 use crate::profile::outline::Polyline;
 use crate::validate::{self, CablePath, Check, Finding, Location, Severity};
 
@@ -65,7 +65,7 @@ pub fn pins_to_cables(
     let (poly1, d1) = first;
     let (poly2, d2) = standard;
     let range = d1.turn();
-    let need = |g: Option<crate::guide::Guide>| {
+    let need = |g: Option<crate::model::guide::Guide>| {
         0.5 * g.map_or(0.0, |g| g.diameter) + part.cable_radius() + part.clearance
     };
     let pins = [

@@ -14,30 +14,4 @@ pub mod transform;
 
 pub use analysis::{PairAnalysis, PartnerAnalysis, analyse, standard_spec};
 
-use crate::design::Design;
-use crate::geom::Point2;
-use crate::guide::Guides;
-
-/// The partner cable's pins in the part's frame: F on the incoming side (right of O, Fx > 0),
-/// E on the outgoing side (below O, Ey < 0); the cable runs F → over the top → E, turning
-/// counter-clockwise about O.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Partner {
-    /// Pin F of the partner (Fx > 0).
-    pub f: Point2,
-    /// Pin E of the partner (Ey < 0).
-    pub e: Point2,
-    /// Round guides at its pins (`Guides::POINTS` for eyelets).
-    pub guides: Guides,
-}
-
-impl Partner {
-    /// The default partner of `first`: its pins mirrored about the y axis.
-    pub fn mirror_of(first: &Design) -> Partner {
-        Partner {
-            f: transform::mirror(first.f),
-            e: transform::mirror(first.e),
-            guides: transform::mirror_guides(first.guides),
-        }
-    }
-}
+pub use crate::model::Partner;

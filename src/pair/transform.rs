@@ -10,49 +10,11 @@
 //! Takes and gives mm and radians. M reverses orientation, so every closed curve mapped here is
 //! also reversed to stay counter-clockwise.
 
-use super::Partner;
-use crate::design::Design;
 use crate::geom::{Point2, rot_cw};
-use crate::guide::{Guide, Guides, Sense};
+use crate::model::Design;
+pub use crate::model::partner::{mirror, mirror_guide, mirror_guides, standard_design};
 use crate::part::{Contour, Vertex};
 use crate::validate::CurvePoint;
-
-/// M: the mirror image about the y axis.
-pub fn mirror(p: Point2) -> Point2 {
-    Point2::new(-p.x, p.y)
-}
-
-/// A round guide mirrored: the cable turns round it the other way and its far-side run is
-/// mirrored (direction ψ → π − ψ, kept in (−π, π]).
-pub fn mirror_guide(g: Guide) -> Guide {
-    Guide {
-        sense: match g.sense {
-            Sense::Cw => Sense::Ccw,
-            Sense::Ccw => Sense::Cw,
-        },
-        travel: crate::geom::wrap_pi(std::f64::consts::PI - g.travel),
-        ..g
-    }
-}
-
-/// Both pins' guides mirrored.
-pub fn mirror_guides(g: Guides) -> Guides {
-    Guides {
-        f: g.f.map(mirror_guide),
-        e: g.e.map(mirror_guide),
-    }
-}
-
-/// The standard design problem whose solution is the partner's groove: `first`'s joint and
-/// Arc BC with the partner's pins mirrored.
-pub fn standard_design(first: &Design, partner: &Partner) -> Design {
-    Design {
-        f: mirror(partner.f),
-        e: mirror(partner.e),
-        guides: mirror_guides(partner.guides),
-        ..*first
-    }
-}
 
 /// A point of the standard body frame in the partner's body frame at θ = 0: M(R_cw(Θ)·p).
 pub fn to_partner(p: Point2, range: f64) -> Point2 {

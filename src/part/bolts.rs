@@ -17,8 +17,8 @@
 //! No holes go into the 3D solid: it is one printed piece.
 
 use super::{Part, PartError, SET_SCREW_ANGLE};
-use crate::design::Bolts;
 use crate::geom::{Point2, Vec2, clearance};
+use crate::model::Bolts;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 /// Smallest material left between a bolt hole and any other cut edge (mm): about the sheet
@@ -157,8 +157,8 @@ fn ranges(part: &Part, b: &Bolts) -> (Range, Range) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::design::PartParams;
     use crate::geom::tests::assert_near;
+    use crate::model::PartParams;
 
     fn part(teeth: u32) -> Part {
         let params = PartParams {

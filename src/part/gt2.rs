@@ -25,7 +25,7 @@ use super::contour::{Contour, Segment};
 use super::offset::circle_circle;
 use crate::geom::Arc;
 use crate::geom::{Point2, Vec2};
-use crate::spec::gt2::{GROOVE_DEPTH, PITCH, PITCH_LINE_OFFSET};
+use crate::model::gt2::{GROOVE_DEPTH, PITCH, PITCH_LINE_OFFSET};
 use std::f64::consts::{PI, TAU};
 
 /// Radius of the belt tooth's tip arc (mm).

@@ -42,8 +42,8 @@ pub use plates::{Cut, Engrave, Plate, Plates, plates};
 pub use print::{PrintSummary, Stack};
 pub use solid::solid;
 
-use crate::design::PartParams;
 use crate::geom::{self, Point2};
+use crate::model::PartParams;
 use crate::profile::outline::{Outline, Shape};
 use thiserror::Error;
 
@@ -372,9 +372,9 @@ impl Part {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::design::{Design, SolverOptions};
     use crate::geom::signed_area;
     use crate::geom::tests::assert_near;
+    use crate::model::{Design, SolverOptions};
     use crate::profile::{self, outline};
 
     pub(crate) fn paper_part(steps: usize, params: &PartParams) -> Part {

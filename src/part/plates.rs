@@ -353,8 +353,8 @@ fn translate_engrave(e: &Engrave, by: Vec2) -> Engrave {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::design::PartParams;
     use crate::geom::tests::assert_near;
+    use crate::model::PartParams;
 
     #[test]
     fn four_plates_side_by_side_with_kerf() {

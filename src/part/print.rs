@@ -30,9 +30,9 @@ use super::overhang::{self, DownFacing, HoleRegion};
 use super::solid::ring_points;
 use super::triangulate::hull_zip;
 use super::{Layer, LayerKind, Part, PartError};
-use crate::design::Orientation;
 use crate::geom::Point2;
 use crate::geom::format::norm_zero;
+use crate::model::Orientation;
 use serde::Serialize;
 
 /// Relative height added to a flank so that f32 rounding in the STL never tips a facet past θ.

@@ -225,8 +225,8 @@ fn low_up(gap: Gap) -> (u32, u32) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::design::PartParams;
     use crate::geom::tests::assert_near;
+    use crate::model::PartParams;
     use std::collections::HashMap;
 
     /// Every directed edge appears once and its reverse once.
@@ -247,8 +247,8 @@ mod tests {
     fn plain_solid_is_closed_with_the_layer_volume() {
         let params = PartParams {
             set_screw_diameter: None,
-            print: crate::design::PrintParams {
-                orientation: crate::design::Orientation::Design,
+            print: crate::model::PrintParams {
+                orientation: crate::model::Orientation::Design,
                 groove_flank: std::f64::consts::FRAC_PI_2,
             },
             ..PartParams::default()

@@ -4,8 +4,8 @@
 //! Takes a `Design` and N; gives the N+1 points R_0 = C … R_N = B and the chord lengths
 //! cumulated from C (equation 9 of the paper, docs/method.md#arc-bc).
 
-use crate::design::Design;
 use crate::geom::Point2;
+use crate::model::Design;
 
 /// The discretised Arc BC, C first.
 #[derive(Clone, Debug, Default, PartialEq)]

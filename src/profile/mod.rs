@@ -18,8 +18,8 @@ pub(crate) mod rounding;
 
 pub use arc_bc::ArcBc;
 
-use crate::design::{Design, Method, SolverOptions};
 use crate::geom::Point2;
+use crate::model::{Design, Method, SolverOptions};
 use serde::Serialize;
 
 /// Which bound held y_n, if any.

@@ -25,8 +25,8 @@
 
 use super::Profile;
 use super::closure::{self, Closure, Outcome};
-use crate::design::Method;
 use crate::geom::{Arc, Point2, angle_of, wrap_tau};
+use crate::model::Method;
 use serde::Serialize;
 use std::f64::consts::{FRAC_PI_2, TAU};
 
@@ -458,8 +458,8 @@ impl Polyline {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::design::{Design, SolverOptions};
     use crate::geom::tests::assert_near;
+    use crate::model::{Design, SolverOptions};
     use crate::profile;
 
     use crate::profile::paper_optimum_at as paper;

@@ -7,10 +7,10 @@
 
 use super::arc_bc::ArcAngles;
 use super::{ArcBc, Bound, ErrorTracker, Failure, FailureReason, Profile, RunSummary, Step, eq};
-use crate::design::{Design, FirstConvexityPoint, SolverOptions, Unsolvable};
 use crate::geom::{
     Point2, Rotation, Vec2, cross, dist, rotation_ccw, rotation_cw, signed_angle, y_intercept,
 };
+use crate::model::{Design, FirstConvexityPoint, SolverOptions, Unsolvable};
 use std::cell::RefCell;
 
 /// Runs the method and keeps every step and the body-frame Arc AB.

@@ -322,8 +322,8 @@ fn segment_distance(x: Point2, a: Point2, b: Point2) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::design::{Design, Method, SolverOptions};
     use crate::geom::tests::assert_near;
+    use crate::model::{Design, Method, SolverOptions};
     use crate::profile::{self, outline};
 
     /// A square of side 20 about O, all edges Arc BC except one of each other part.

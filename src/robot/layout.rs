@@ -145,7 +145,7 @@ pub fn bore_mismatches(
 /// The body-frame solid of `part` (hub face at z = 0), whatever its print placement.
 pub fn body_frame_solid(part: &Part) -> Result<Mesh, PartError> {
     let mut body = part.clone();
-    body.params.print.orientation = crate::design::Orientation::Design;
+    body.params.print.orientation = crate::model::Orientation::Design;
     crate::part::solid(&body)
 }
 

@@ -27,8 +27,8 @@ pub use refine::Refinement;
 pub use spec::{Axis, Filter, Keep, ParamBound, ParetoSpec, RefineSpec, SearchSpec, StageSpec};
 pub use stage::{Evaluated, SetFailure, SetFailureReason, StageResult};
 
-use crate::design::Design;
 use crate::geom::Point2;
+use crate::model::Design;
 use std::cmp::Ordering;
 
 /// A searched parameter, in the order of the CSV columns and of the sorting tuple.

@@ -12,7 +12,7 @@
 use super::spec::{ParetoSpec, SearchSpec};
 use super::stage::{StageResult, geometry_problem};
 use super::{Param, ParamSet, Progress, SearchError};
-use crate::design::SolverOptions;
+use crate::model::SolverOptions;
 use crate::profile::{self, ErrorFigures, Profile};
 use rayon::prelude::*;
 
@@ -115,7 +115,7 @@ pub fn front(
 
 fn solve_point(
     set: &ParamSet,
-    base: &crate::design::Design,
+    base: &crate::model::Design,
     options: &SolverOptions,
 ) -> Option<ParetoPoint> {
     let design = set.design(base);

@@ -13,7 +13,7 @@ use super::nelder_mead::{self, Options};
 use super::spec::{RefineSpec, SearchSpec, StageSpec};
 use super::stage::{self, Evaluated, StageResult};
 use super::{Metric, Param, ParamSet, Progress};
-use crate::design::SolverOptions;
+use crate::model::SolverOptions;
 use crate::validate::Limits;
 use rayon::prelude::*;
 
@@ -155,7 +155,7 @@ struct Problem<'a> {
     /// The base spec: its tolerances, for `e_peak_p95`.
     spec: &'a crate::spec::Spec,
     /// The base spec's design: joint range and guides.
-    base: crate::design::Design,
+    base: crate::model::Design,
     solver: SolverOptions,
     /// The validator's limits (the base spec's part), for envelope sets.
     limits: Limits,

@@ -10,7 +10,7 @@
 //! e_peak is checked on.
 
 use super::ParamSet;
-use crate::design::SolverOptions;
+use crate::model::SolverOptions;
 use crate::pipeline::BUDGET_ANGLES_PER_STEP;
 use crate::profile::{self, outline};
 use crate::spec::Spec;

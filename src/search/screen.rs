@@ -43,7 +43,7 @@ use super::Metric;
 use super::spec::Filter;
 use super::stage::{self, Evaluated, SetFailure, SetFailureReason};
 use super::{ParamSet, Progress};
-use crate::design::SolverOptions;
+use crate::model::SolverOptions;
 use crate::profile::{self, outline};
 use crate::validate::{Limits, rotation};
 use rayon::prelude::*;
@@ -57,7 +57,7 @@ const BATCH: usize = 64;
 /// The set solved and checked at the step angles only; `failure` is `Screened`.
 pub fn step_check(
     set: &ParamSet,
-    base: &crate::design::Design,
+    base: &crate::model::Design,
     options: &SolverOptions,
     limits: &Limits,
 ) -> Evaluated {
@@ -86,7 +86,7 @@ pub fn bound(e: &Evaluated, rank: Metric) -> f64 {
 #[allow(clippy::too_many_arguments)]
 pub fn evaluate(
     sets: &[ParamSet],
-    base: &crate::design::Design,
+    base: &crate::model::Design,
     options: &SolverOptions,
     limits: &Limits,
     filter: &Filter,
@@ -191,7 +191,7 @@ mod tests {
     fn options(steps: usize) -> SolverOptions {
         SolverOptions {
             steps,
-            method: crate::design::Method::Envelope,
+            method: crate::model::Method::Envelope,
             ..SolverOptions::default()
         }
     }
@@ -201,7 +201,7 @@ mod tests {
     #[test]
     fn bound_is_a_lower_bound_for_every_set() {
         let limits = Limits::default();
-        let base = &crate::design::Design::paper_optimum();
+        let base = &crate::model::Design::paper_optimum();
         let mut screened = 0;
         for steps in [90, 450] {
             let options = options(steps);
@@ -238,21 +238,21 @@ mod tests {
     /// with point pins and with the 2 mm guides of configs/posts-search.yaml.
     #[test]
     fn step_check_solves_the_same_outline() {
-        let guide = |sense, travel: f64| crate::guide::Guide {
+        let guide = |sense, travel: f64| crate::model::guide::Guide {
             diameter: 3.0,
             wrap_radius: 2.0,
             sense,
             travel: travel.to_radians(),
         };
-        let posts = crate::guide::Guides {
-            f: Some(guide(crate::guide::Sense::Ccw, 0.0)),
-            e: Some(guide(crate::guide::Sense::Cw, -90.0)),
+        let posts = crate::model::guide::Guides {
+            f: Some(guide(crate::model::guide::Sense::Ccw, 0.0)),
+            e: Some(guide(crate::model::guide::Sense::Cw, -90.0)),
         };
         let mut solved = 0;
-        for guides in [crate::guide::Guides::POINTS, posts] {
-            let base = &crate::design::Design {
+        for guides in [crate::model::guide::Guides::POINTS, posts] {
+            let base = &crate::model::Design {
                 guides,
-                ..crate::design::Design::paper_optimum()
+                ..crate::model::Design::paper_optimum()
             };
             for (k, set) in sets().iter().enumerate() {
                 let options = options(if k % 9 == 0 { 450 } else { 90 });
@@ -295,7 +295,7 @@ mod tests {
     #[test]
     fn screening_keeps_what_the_full_evaluation_keeps() {
         let limits = Limits::default();
-        let base = &crate::design::Design::paper_optimum();
+        let base = &crate::model::Design::paper_optimum();
         let options = options(90);
         let sets = sets();
         let full = stage::evaluate_all(&sets, base, &options, &limits, &());

@@ -224,7 +224,7 @@ pub fn parse(text: &str, file: &Path) -> Result<SearchSpec, SpecError> {
 fn stand_in_base() -> Spec {
     Spec {
         name: String::new(),
-        design: crate::design::Design::paper_optimum(),
+        design: crate::model::Design::paper_optimum(),
         e_x_given: false,
         solver: Default::default(),
         upper_pulley_radius: 15.0,
@@ -361,7 +361,7 @@ fn axis(
     };
     check_sign(&path, loc, p, &axis, c);
     if p == Param::Span
-        && base.solver.method == crate::design::Method::Paper
+        && base.solver.method == crate::model::Method::Paper
         && axis != Axis::Fixed(super::PAPER_SPAN_DEG)
     {
         c.report_at(
@@ -392,7 +392,7 @@ fn check_span_room(
         Axis::Previous { .. } | Axis::FollowsLOc => return,
     };
     let rest = (base.design.turn() + base.solver.margin).to_degrees();
-    if base.solver.method == crate::design::Method::Envelope && hi + rest >= 270.0 {
+    if base.solver.method == crate::model::Method::Envelope && hi + rest >= 270.0 {
         c.report_at(
             path,
             loc,

@@ -7,7 +7,7 @@
 use super::grid::{self, Interval, ResolvedAxis};
 use super::spec::{Filter, Keep, SearchSpec, StageSpec};
 use super::{Metric, PARAM_COUNT, Param, ParamSet, Progress, SearchError};
-use crate::design::{Design, FrameProblem, SolverOptions};
+use crate::model::{Design, FrameProblem, SolverOptions};
 use crate::profile::{self, ErrorFigures, FailureReason};
 use crate::validate::Limits;
 use rayon::prelude::*;
@@ -141,7 +141,7 @@ pub fn evaluate_set(
             e_peak_p95: None,
         };
     }
-    if options.method == crate::design::Method::Envelope {
+    if options.method == crate::model::Method::Envelope {
         return evaluate_envelope(set, &design, options, limits);
     }
     let s = profile::evaluate(&design, options);
@@ -163,7 +163,7 @@ pub fn evaluate_set(
 /// rotation check of its closed outline, and one that fails validation is unsatisfied.
 fn evaluate_envelope(
     set: &ParamSet,
-    design: &crate::design::Design,
+    design: &crate::model::Design,
     options: &SolverOptions,
     limits: &Limits,
 ) -> Evaluated {
@@ -287,7 +287,7 @@ pub fn run_one(
 /// its K best; the last stage's `keep: all` is read only for the winner and the refinement's
 /// starts. `None`: evaluate every set in full.
 pub fn screened_keep(spec: &SearchSpec, index: usize, stage: &StageSpec) -> Option<usize> {
-    if spec.base.solver.method != crate::design::Method::Envelope
+    if spec.base.solver.method != crate::model::Method::Envelope
         || spec.pareto.as_ref().is_some_and(|p| p.stage == index)
         || stage.uses(Metric::EPeakP95)
     {

@@ -7,7 +7,7 @@
 
 use crate::compare::MethodRun;
 use crate::geom::Point2;
-use crate::guide::{Guide, Sense};
+use crate::model::guide::{Guide, Sense};
 use crate::pipeline::{self, Analysis};
 use crate::validate::{self, CableAt, GuideArc};
 use serde::Serialize;

@@ -9,7 +9,7 @@
 //! in all; sets are evaluated in chunks of `CHUNK` on the job's own one-thread pool (one core
 //! stays free for the page's analyses), and cancel or the time limit stop it between chunks.
 
-use crate::design::SolverOptions;
+use crate::model::SolverOptions;
 use crate::search::stage::{self, Evaluated};
 use crate::search::{self, Axis, Filter, Keep, Metric, PARAM_COUNT, Param, SearchSpec, StageSpec};
 use crate::spec::{Spec, emit};

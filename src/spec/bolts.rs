@@ -8,7 +8,7 @@
 
 use super::checker::{Allowed, Checker, Rule};
 use super::raw::Num;
-use crate::design::Bolts;
+use crate::model::Bolts;
 use serde::Deserialize;
 use serde_saphyr::Spanned;
 

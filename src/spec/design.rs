@@ -8,9 +8,9 @@
 use super::checker::{Allowed, Checker, Rule};
 use super::raw::{RawPin, RawPinMap, RawSpec};
 use super::{FORMAT_VERSION, Spec};
-use crate::design::{Design, FrameProblem, GuidePin, SolverOptions};
 use crate::geom::Point2;
-use crate::guide::{Guide, Guides, Sense};
+use crate::model::guide::{Guide, Guides, Sense};
+use crate::model::{Design, FrameProblem, GuidePin, SolverOptions};
 use serde_saphyr::Spanned;
 
 /// A radius in (0, 1000] mm (r1 and the upper joint's pulley).
@@ -339,7 +339,7 @@ fn check_levers(raw: &RawSpec, d: &Design, solver: &SolverOptions, c: &mut Check
     if !(MIN_SPAN_DEG..=MAX_SPAN_DEG).contains(&span_deg) {
         return; // reported with its range
     }
-    if solver.method == crate::design::Method::Paper && span_deg != 90.0 {
+    if solver.method == crate::model::Method::Paper && span_deg != 90.0 {
         c.report(
             "arc_bc.span_deg",
             &span.referenced,
@@ -354,7 +354,7 @@ fn check_levers(raw: &RawSpec, d: &Design, solver: &SolverOptions, c: &mut Check
 
 /// Envelope method: the polar angle of A (span + pulley turn + margin) before D at 270°.
 fn check_turn(raw: &RawSpec, d: &Design, solver: &SolverOptions, c: &mut Checker) {
-    if solver.method != crate::design::Method::Envelope {
+    if solver.method != crate::model::Method::Envelope {
         return check_paper_turn(raw, d, c);
     }
     let a_deg = (d.span + d.turn() + solver.margin).to_degrees();
@@ -456,7 +456,7 @@ fn margin(s: &super::raw::RawSolver, v: &super::raw::Num, c: &mut Checker) -> f6
             unit: "degrees",
         },
     );
-    if s.method.value == crate::design::Method::Paper && deg != 0.0 {
+    if s.method.value == crate::model::Method::Paper && deg != 0.0 {
         c.report_at(
             "solver.margin_deg",
             Some(&v.referenced),

@@ -16,15 +16,15 @@
 //! fails them.
 
 use super::Spec;
-use crate::design::{FirstConvexityPoint, Orientation, Unsolvable};
 use crate::geom::format::norm_zero;
+use crate::model::{FirstConvexityPoint, Orientation, Unsolvable};
 use std::fmt::Write as _;
 
 /// `part.plates.bolts` as written, `None` for the default (left out, as in files without it).
-fn bolts_line(bolts: Option<crate::design::Bolts>) -> Option<String> {
+fn bolts_line(bolts: Option<crate::model::Bolts>) -> Option<String> {
     match bolts {
         None => Some("none".to_string()),
-        Some(b) if b == crate::design::Bolts::DEFAULT => None,
+        Some(b) if b == crate::model::Bolts::DEFAULT => None,
         Some(b) => Some(format!(
             "{{count: {}, diameter: {}{}}}",
             b.count,
@@ -185,7 +185,7 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
 /// arc_bc.l_oc, `at_given` false).
 fn pin_text(
     at: crate::geom::Point2,
-    guide: Option<&crate::guide::Guide>,
+    guide: Option<&crate::model::guide::Guide>,
     at_given: bool,
 ) -> String {
     let Some(g) = guide else {
@@ -233,8 +233,8 @@ fn escape(s: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::design::{Design, PartParams, SolverOptions};
     use crate::geom::Point2;
+    use crate::model::{Design, PartParams, SolverOptions};
     use std::path::Path;
 
     fn round_trip(spec: &Spec) {
@@ -267,7 +267,7 @@ mod tests {
                 e: Point2::new(33.3, -17.25),
                 l_oc: 33.0 + 1.0 / 3.0,
                 dc: -0.0812345,
-                guides: crate::guide::Guides::POINTS,
+                guides: crate::model::guide::Guides::POINTS,
             },
             e_x_given: true,
             solver: SolverOptions {
@@ -285,7 +285,7 @@ mod tests {
                 kerf: 0.15,
                 round_corners: true,
                 cable_friction: 0.2,
-                print: crate::design::PrintParams {
+                print: crate::model::PrintParams {
                     orientation: Orientation::Design,
                     groove_flank: 30f64.to_radians(),
                 },
@@ -313,7 +313,7 @@ mod tests {
                 ..spec.design
             },
             solver: SolverOptions {
-                method: crate::design::Method::Envelope,
+                method: crate::model::Method::Envelope,
                 margin: 1f64.to_radians(),
                 ..SolverOptions::default()
             },
@@ -321,7 +321,7 @@ mod tests {
         });
         for bolts in [
             None,
-            Some(crate::design::Bolts {
+            Some(crate::model::Bolts {
                 count: 4,
                 diameter: 2.5,
                 circle: Some(10.5),
@@ -337,7 +337,7 @@ mod tests {
             partner: Some(crate::pair::Partner {
                 f: Point2::new(40.5, 3.25),
                 e: Point2::new(-30.0, -22.0),
-                guides: crate::guide::Guides::POINTS,
+                guides: crate::model::guide::Guides::POINTS,
             }),
             ..spec.clone()
         });

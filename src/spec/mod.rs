@@ -17,7 +17,7 @@ mod checker;
 mod design;
 pub mod emit;
 mod error;
-pub(crate) mod gt2;
+
 mod part;
 mod partner;
 pub(crate) mod raw;
@@ -29,7 +29,7 @@ pub use error::{SpecError, SpecLocation, SpecProblem};
 pub use part::MIN_HUB_WALL;
 pub use yaml::{parse_yaml, read_text};
 
-use crate::design::{Design, PartParams, SolverOptions};
+use crate::model::{Design, PartParams, SolverOptions};
 use raw::RawSpec;
 use std::path::Path;
 
@@ -54,9 +54,9 @@ pub struct Spec {
     /// Part and export parameters.
     pub part: PartParams,
     /// Tolerances of the built rig, for the error budget.
-    pub tolerances: crate::design::Tolerances,
+    pub tolerances: crate::model::Tolerances,
     /// The second cable of an antagonistic pair (`partner:`), when the spec has one.
-    pub partner: Option<crate::pair::Partner>,
+    pub partner: Option<crate::model::Partner>,
 }
 
 /// Reads and validates the spec at `path`.

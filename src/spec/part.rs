@@ -6,9 +6,9 @@
 //! D-flat against the bore, set screw against the hub width).
 
 use super::checker::{Allowed, Checker, Rule};
-use super::gt2;
 use super::raw::{Num, RawPart, RawPrint};
-use crate::design::{PartParams, PrintParams};
+use crate::model::gt2;
+use crate::model::{PartParams, PrintParams};
 use serde_saphyr::Spanned;
 
 /// Smallest wall left between the bore and the hub's tooth root (mm).

@@ -8,9 +8,10 @@
 
 use super::checker::Checker;
 use super::raw::RawSpec;
-use crate::design::{Design, FrameProblem, GuidePin};
-use crate::guide::Guides;
-use crate::pair::{Partner, transform};
+use crate::model::Partner;
+use crate::model::guide::Guides;
+use crate::model::partner as transform;
+use crate::model::{Design, FrameProblem, GuidePin};
 
 /// The partner of `raw`, if it has `partner:`.
 pub(super) fn partner(

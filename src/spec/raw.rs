@@ -2,7 +2,7 @@
 //!
 //! Nothing here is checked beyond its type; `spec::from_raw` turns a `RawSpec` into a `Spec`.
 
-use crate::design::{FirstConvexityPoint, Method, Unsolvable};
+use crate::model::{FirstConvexityPoint, Method, Unsolvable};
 use serde::Deserialize;
 use serde_saphyr::Spanned;
 
@@ -225,7 +225,7 @@ pub struct RawPart {
 #[serde(deny_unknown_fields)]
 pub struct RawPrint {
     #[serde(default)]
-    pub orientation: Option<Spanned<crate::design::Orientation>>,
+    pub orientation: Option<Spanned<crate::model::Orientation>>,
     #[serde(default)]
     pub groove_flank_deg: Option<Num>,
 }

@@ -6,7 +6,7 @@
 
 use super::checker::{Allowed, Checker, Rule};
 use super::raw::RawTolerances;
-use crate::design::Tolerances;
+use crate::model::Tolerances;
 
 /// A ± tolerance in mm.
 const MM: Rule = Rule {

@@ -25,8 +25,8 @@ pub mod stats;
 
 pub use model::RigModel;
 
-pub use crate::design::Tolerances;
 use crate::geom::Vec2;
+pub use crate::model::Tolerances;
 use linear::{LinearModel, SourceCurves};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;

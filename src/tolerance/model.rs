@@ -7,8 +7,8 @@
 
 use super::offset::offset_convex;
 use super::{Deviation, Model};
-use crate::design::Design;
 use crate::geom::Point2;
+use crate::model::Design;
 use crate::validate::hull::Hull;
 use crate::validate::wrap::{self, FixedPin, GuidedLay};
 

@@ -11,9 +11,9 @@
 use super::hull::Hull;
 use super::rotation::{Cursor, Lay, lay, nearest};
 use super::wrap::{self, FixedPin, GuidedLay, Wrapped};
-use crate::design::Design;
 use crate::geom::{Point2, rotation_ccw, rotation_cw};
-use crate::guide::{Circle, Sense};
+use crate::model::Design;
+use crate::model::guide::{Circle, Sense};
 use crate::profile::outline::Polyline;
 
 /// The cable at one joint angle, as the validator lays it on the exported outline; `path` is

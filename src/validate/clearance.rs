@@ -360,10 +360,10 @@ pub(crate) mod tests {
         // A 10 mm pin (radius 5) needs 5 + 0.5 + 0.3 mm.
         let with_pin = |pin_radius: f64| {
             let mut q = p.clone();
-            q.design.guides.e = Some(crate::guide::Guide {
+            q.design.guides.e = Some(crate::model::guide::Guide {
                 diameter: 2.0 * pin_radius,
                 wrap_radius: pin_radius + 0.5,
-                sense: crate::guide::Sense::Cw,
+                sense: crate::model::guide::Sense::Cw,
                 travel: -FRAC_PI_2,
             });
             q
@@ -396,10 +396,10 @@ pub(crate) mod tests {
         let json = |pin_radius: f64| {
             let mut q = p.clone();
             if pin_radius > 0.0 {
-                q.design.guides.f = Some(crate::guide::Guide {
+                q.design.guides.f = Some(crate::model::guide::Guide {
                     diameter: 2.0 * pin_radius,
                     wrap_radius: pin_radius + 0.5,
-                    sense: crate::guide::Sense::Ccw,
+                    sense: crate::model::guide::Sense::Ccw,
                     travel: 0.0,
                 });
             }

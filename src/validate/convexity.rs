@@ -214,7 +214,7 @@ fn finding(severity: Severity, message: String, location: Location) -> Finding {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::design::{Design, SolverOptions};
+    use crate::model::{Design, SolverOptions};
     use crate::profile::outline::{self, Section};
     use crate::profile::{self};
     use crate::validate::tests::hand_made;

@@ -280,7 +280,7 @@ fn findings(f: &CornerFigures) -> Vec<Finding> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::design::{Design, Method, SolverOptions};
+    use crate::model::{Design, Method, SolverOptions};
     use crate::profile::{self, outline};
 
     fn run(design: &Design, method: Method) -> (Polyline, CornerCheck) {

@@ -232,8 +232,8 @@ fn finding(poly: &Polyline, c: &Curvature, limits: &Limits) -> Finding {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::design::Design;
     use crate::geom::tests::assert_near;
+    use crate::model::Design;
     use crate::profile::{self, outline};
     use crate::validate::tests::hand_made;
 

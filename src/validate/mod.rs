@@ -46,9 +46,9 @@ pub use finding::{Check, Finding, Location, Severity};
 pub use reported::{FigureSource, Reported};
 pub use rotation::{CurvePoint, LiftOff, Pin, RotationCheck, WrapSpan, Wraps};
 
-use crate::design::PartParams;
 use crate::geom::Point2;
 use crate::geom::format::norm_zero;
+use crate::model::PartParams;
 use crate::profile::Profile;
 use crate::profile::outline::{Outline, Polyline};
 use crate::profile::rounding::{Rounded, RoundingError};
@@ -239,10 +239,10 @@ fn checks(
     let other_record = if outline.rounded_to.is_some() {
         Some("the method's running e_t (of its sharp outline)")
     } else if !profile.design.guides.are_points()
-        && profile.options.method == crate::design::Method::Paper
+        && profile.options.method == crate::model::Method::Paper
     {
         Some("the paper method's running e_t (which takes the pins as points)")
-    } else if profile.options.method == crate::design::Method::Envelope {
+    } else if profile.options.method == crate::model::Method::Envelope {
         Some("the design law's predicted e_t")
     } else {
         None
@@ -328,8 +328,8 @@ fn opt_point<S: Serializer>(v: &Option<Point2>, s: S) -> Result<S::Ok, S::Error>
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::design::{Design, SolverOptions};
     use crate::geom::Arc;
+    use crate::model::{Design, SolverOptions};
     use crate::profile::outline::{Piece, Section, Shape};
     use crate::profile::{self, outline};
 
@@ -408,11 +408,11 @@ mod tests {
         assert_eq!(about(&points).severity, Severity::Info);
         assert!(about(&points).message.contains("(eyelets)"));
         let mut guided = p.clone();
-        guided.design.guides = crate::guide::Guides {
-            f: Some(crate::guide::Guide {
+        guided.design.guides = crate::model::guide::Guides {
+            f: Some(crate::model::guide::Guide {
                 diameter: 0.0,
                 wrap_radius: 0.5,
-                sense: crate::guide::Sense::Ccw,
+                sense: crate::model::guide::Sense::Ccw,
                 travel: 0.0,
             }),
             e: None,

@@ -50,7 +50,7 @@ impl Reported {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::design::{Design, Method, SolverOptions};
+    use crate::model::{Design, Method, SolverOptions};
     use crate::profile::{self, outline};
     use crate::validate::{self, Limits};
 

@@ -13,7 +13,7 @@
 use super::hull::Hull;
 use crate::geom::angle_of;
 use crate::geom::{Point2, cross};
-use crate::guide::{Circle, Span, turn};
+use crate::model::guide::{Circle, Span, turn};
 
 /// A guide at one angle, body frame: its circle and its far-side direction (radians; unused for
 /// a point pin).
@@ -131,12 +131,12 @@ fn walk(hull: &Hull, start: usize, line: impl Fn(Point2) -> Option<Span>) -> Opt
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct FixedPin {
     pub centre: Point2,
-    pub guide: Option<crate::guide::Guide>,
+    pub guide: Option<crate::model::guide::Guide>,
 }
 
 impl FixedPin {
     /// Pin F or E of `design`.
-    pub fn of(design: &crate::design::Design, f_side: bool) -> FixedPin {
+    pub fn of(design: &crate::model::Design, f_side: bool) -> FixedPin {
         let (centre, guide) = if f_side {
             (design.f, design.guides.f)
         } else {

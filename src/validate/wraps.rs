@@ -6,7 +6,7 @@
 
 use super::as_degrees;
 use super::rotation::{Pin, Sample};
-use crate::guide::Guides;
+use crate::model::guide::Guides;
 use serde::Serialize;
 
 /// Smallest and largest of a wrap angle over the checked angles (radians; degrees in JSON).

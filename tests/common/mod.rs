@@ -108,7 +108,7 @@ pub fn valid_design(ranges: DesignRanges) -> impl Strategy<Value = Design> {
             e: Point2::new(ex, ey),
             l_oc,
             dc,
-            guides: pulleygen::guide::Guides::POINTS,
+            guides: pulleygen::model::guide::Guides::POINTS,
         })
         .prop_filter("valid spec: no frame problem", |d| {
             d.frame_problems().is_empty()

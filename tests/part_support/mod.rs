@@ -5,8 +5,8 @@
 use parry3d_f64::mass_properties::MassProperties;
 use parry3d_f64::math::Vector;
 use parry3d_f64::shape::{TriMesh, TriMeshFlags};
-use pulleygen::design::{Design, PartParams, SolverOptions};
 use pulleygen::geom::{Point2, Vec2};
+use pulleygen::model::{Design, PartParams, SolverOptions};
 use pulleygen::part::{self, Arc, Part};
 use pulleygen::profile::{self, outline};
 

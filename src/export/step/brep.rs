@@ -234,7 +234,7 @@ fn face(vertices: &[Point3], loops: Vec<Vec<u32>>) -> Face {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::design::{Orientation, PartParams, PrintParams};
+    use crate::model::{Orientation, PartParams, PrintParams};
 
     #[test]
     fn flat_rings_of_a_plain_part_are_one_face_each_with_the_bore_as_hole() {

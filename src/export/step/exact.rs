@@ -128,8 +128,8 @@ impl Zone {
     fn body(&self, p: Point3) -> Point3 {
         let placement = &self.stack.placement;
         match placement.orientation {
-            crate::design::Orientation::Design => p,
-            crate::design::Orientation::Print => Point3::new(
+            crate::model::Orientation::Design => p,
+            crate::model::Orientation::Print => Point3::new(
                 p.x + placement.centre.x,
                 placement.centre.y - p.y,
                 placement.height - p.z,

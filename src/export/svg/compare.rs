@@ -5,9 +5,9 @@
 use super::plot::{Axes, TickLabels};
 use super::view::{Rect, View, bounds, dot, line, pad, path, polyline_d, rect, text, wrap};
 use crate::compare::{Comparison, MethodRun};
-use crate::design::{Design, Method};
 use crate::geom::Point2;
 use crate::geom::format::{fixed_text, signed};
+use crate::model::{Design, Method};
 use ::svg::Node;
 use ::svg::node::element::Group;
 

@@ -136,7 +136,7 @@ pub fn render(drawing: &DrawingInput) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::design::{Design, SolverOptions};
+    use crate::model::{Design, SolverOptions};
     use crate::profile::{self, outline};
     use crate::tolerance::{RigModel, Tolerances};
     use crate::validate::{self, Limits};

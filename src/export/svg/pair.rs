@@ -57,7 +57,7 @@ const TICKS: TickLabels = TickLabels {
 };
 
 /// The whole panel.
-pub(super) fn panel(p: &PairPanel, design: &crate::design::Design) -> Group {
+pub(super) fn panel(p: &PairPanel, design: &crate::model::Design) -> Group {
     let mut g = Group::new().set("id", "pair");
     let title = "Antagonistic pair: groove 1 (hub side) and groove 2 (partner), true error";
     g.append(text(PANEL.x, PANEL.y, title).set("class", "h2"));
@@ -103,7 +103,7 @@ fn profiles(p: &PairPanel) -> Group {
     g
 }
 
-fn curves(p: &PairPanel, design: &crate::design::Design) -> Group {
+fn curves(p: &PairPanel, design: &crate::model::Design) -> Group {
     let mut g = Group::new();
     let grooves = [&p.first, &p.partner];
     let values = grooves

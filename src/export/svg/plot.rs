@@ -111,7 +111,7 @@ impl Axes {
         }
     }
 
-    fn new(series: &ErrorCurves, design: &crate::design::Design) -> Self {
+    fn new(series: &ErrorCurves, design: &crate::model::Design) -> Self {
         let all = series.e_t.iter().chain(&series.e_n).chain(&series.check);
         let band = series.band.iter().flat_map(|p| [p.1, p.2]);
         let axes = Axes::fit(

@@ -174,7 +174,7 @@ fn pins(g: &mut Group, drawing: &DrawingInput, view: &View) {
 /// Where the pin's coordinates go across: centred under or over the pin, or, when a guide's
 /// far-side run leaves on that side (up or down), beside the run on the guide's other side.
 fn beside_run(
-    design: &crate::design::Design,
+    design: &crate::model::Design,
     f_side: bool,
     below: bool,
     x: f64,

@@ -27,7 +27,7 @@ const ROUTING: Rect = Rect {
 };
 
 /// The pulley angles of the routing cells: 0°, 45° and 90° for a 90° turn, else 0, kΘ/2, kΘ.
-pub fn routing_angles(design: &crate::design::Design) -> [f64; 3] {
+pub fn routing_angles(design: &crate::model::Design) -> [f64; 3] {
     let range = design.turn();
     if (range - std::f64::consts::FRAC_PI_2).abs() < 1e-12 {
         [0.0, std::f64::consts::FRAC_PI_4, range]

@@ -10,7 +10,7 @@ use super::DrawingInput;
 use super::view::{Rect, line, text, wrap};
 use crate::geom::Point2;
 use crate::geom::format::{fixed_text, signed};
-use crate::guide::Guide;
+use crate::model::guide::Guide;
 use crate::validate::{Finding, Severity, Validation, WrapSpan};
 use ::svg::Node;
 use ::svg::node::element::Group;
@@ -64,7 +64,7 @@ fn design_rows(drawing: &DrawingInput) -> Vec<Row> {
 }
 
 /// "90°", or with a home angle "90° (−45° … 45°)".
-fn joint_range(d: &crate::design::Design) -> String {
+fn joint_range(d: &crate::model::Design) -> String {
     let range = format!("{}°", fixed_text(d.range.to_degrees(), 3));
     if d.home == 0.0 {
         return range;
@@ -74,7 +74,7 @@ fn joint_range(d: &crate::design::Design) -> String {
 }
 
 /// The belt ratio and the Arc BC span, when they are not the paper's.
-fn lever_rows(d: &crate::design::Design) -> Vec<Row> {
+fn lever_rows(d: &crate::model::Design) -> Vec<Row> {
     let mut rows = Vec::new();
     if d.ratio != 1.0 {
         let turn = fixed_text(d.turn().to_degrees(), 3);

@@ -16,8 +16,8 @@
 //!   |F| and the error falls at r1 + |F| − p_E.
 
 use super::support::{self, ArcPolygon, ArcSupport, Tangent, Touch};
-use crate::design::Design;
 use crate::geom::{Point2, Vec2, angle_of, rotation_ccw, wrap_tau};
+use crate::model::Design;
 use crate::profile::ArcBc;
 
 /// The cable lines of the law at one joint angle (fixed frame unless said).
@@ -80,7 +80,7 @@ pub enum LawError {
 }
 
 /// s·ρ of a guide (0 for a point pin).
-fn offset(guide: Option<crate::guide::Guide>) -> f64 {
+fn offset(guide: Option<crate::model::guide::Guide>) -> f64 {
     guide.map_or(0.0, |g| g.sense.sign() * g.wrap_radius)
 }
 
@@ -309,16 +309,16 @@ mod tests {
 
     /// The guides of configs/posts-search.yaml: 2 mm wrap radius, F counter-clockwise, E
     /// clockwise.
-    fn posts() -> crate::guide::Guides {
-        let guide = |sense, travel: f64| crate::guide::Guide {
+    fn posts() -> crate::model::guide::Guides {
+        let guide = |sense, travel: f64| crate::model::guide::Guide {
             diameter: 3.0,
             wrap_radius: 2.0,
             sense,
             travel: travel.to_radians(),
         };
-        crate::guide::Guides {
-            f: Some(guide(crate::guide::Sense::Ccw, 0.0)),
-            e: Some(guide(crate::guide::Sense::Cw, -90.0)),
+        crate::model::guide::Guides {
+            f: Some(guide(crate::model::guide::Sense::Ccw, 0.0)),
+            e: Some(guide(crate::model::guide::Sense::Cw, -90.0)),
         }
     }
 
@@ -329,7 +329,7 @@ mod tests {
     #[test]
     fn e_only_sampling_agrees_with_at() {
         let mut designs = Vec::new();
-        for guides in [crate::guide::Guides::POINTS, posts()] {
+        for guides in [crate::model::guide::Guides::POINTS, posts()] {
             for (fx, fy, ey, dc) in [
                 (-36.0, 2.0, -20.0, -0.09),
                 (-55.0, -6.0, -40.0, -0.08),

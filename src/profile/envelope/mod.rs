@@ -60,8 +60,8 @@ pub use chain::Source;
 pub use support::Touch;
 
 use super::{ArcBc, ErrorFigures, ErrorTracker, Failure, FailureReason, Profile, RunSummary, Step};
-use crate::design::{Design, SolverOptions};
 use crate::geom::{Point2, dist};
+use crate::model::{Design, SolverOptions};
 use chain::DesignLine;
 use law::{Law, LawPoint, bisect, gauss3};
 

@@ -11,8 +11,8 @@
 //! Outside that range the hull's support point is one of the ends: C (l_OC·cos ψ) or
 //! B (n(ψ)·B), whichever reaches further.
 
-use crate::design::Design;
 use crate::geom::{Point2, Rotation, Vec2, angle_of, wrap_tau};
+use crate::model::Design;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 /// Where the supporting line with a given normal touches Arc BC.
@@ -313,7 +313,7 @@ impl ArcPolygon {
         offset: f64,
         ccw: bool,
     ) -> Option<(usize, Point2)> {
-        let circle = crate::guide::Circle {
+        let circle = crate::model::guide::Circle {
             centre,
             radius: offset.abs(),
             sign: offset.signum(),

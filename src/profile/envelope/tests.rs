@@ -1,9 +1,9 @@
 //! The envelope method's reference figures (docs/method.md#envelope-method), the rate law and convexity, checked against the rotation check.
 
 use super::*;
-use crate::design::Method;
 use crate::geom::tests::assert_near;
 use crate::geom::{Vec2, cross, signed_angle};
+use crate::model::Method;
 use crate::profile::outline;
 use crate::validate::{self, cable_path};
 

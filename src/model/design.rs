@@ -4,7 +4,7 @@
 //! angles in radians, `dc` in mm per degree (the paper's unit, docs/method.md#arc-bc).
 
 use crate::geom::Point2;
-use crate::guide::Guides;
+use crate::model::guide::Guides;
 use serde::{Deserialize, Serialize};
 
 /// The geometry the solver needs: joint, pins and the predefined Arc BC.
@@ -265,7 +265,7 @@ impl Design {
             e: Point2::new(36.0, -20.0),
             l_oc: 36.0,
             dc: -0.09,
-            guides: crate::guide::Guides::POINTS,
+            guides: crate::model::guide::Guides::POINTS,
         }
     }
 }

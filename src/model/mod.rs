@@ -1,0 +1,14 @@
+//! What a spec becomes: the design (joint, pins, Arc BC, guides), the solver's switches, the
+//! part's parameters, the tolerances, an antagonistic pair's partner and the GT2 belt's
+//! constants. Plain data with the conventions of docs/method.md; no solving, no I/O.
+
+pub mod design;
+pub mod gt2;
+pub mod guide;
+pub mod partner;
+
+pub use design::{
+    Bolts, Design, FirstConvexityPoint, FrameProblem, GuidePin, Method, Orientation, PartParams,
+    PrintParams, SolverOptions, Tolerances, Unsolvable,
+};
+pub use partner::Partner;
