@@ -10,12 +10,13 @@
 //! solved, closed and rotation-checked profile and solves only the other method. Each method's
 //! result is a `MethodRun`; `Comparison::advice` puts the choice in one sentence.
 
+use crate::cable::CurvePoint;
 use crate::geom::Point2;
 use crate::model::{Design, Method, SolverOptions};
 use crate::profile::outline::{self, Polyline};
 use crate::profile::{self, Failure, Profile};
+use crate::validate::RotationCheck;
 use crate::validate::rotation;
-use crate::validate::{CurvePoint, RotationCheck};
 use serde::Serialize;
 
 /// One method's result on the pins.
@@ -97,7 +98,7 @@ pub fn paper_can_run(design: &Design) -> bool {
 pub fn compare(design: &Design, options: &SolverOptions, chord_tolerance: f64) -> Comparison {
     let p = profile::solve(design, options);
     let poly = outline::close(&p).polyline(chord_tolerance);
-    let check = rotation::sweep(&poly, &p, SUBSTEPS).check(&p);
+    let check = rotation::of(&poly, &p, SUBSTEPS);
     compare_with(&p, &poly, &check, chord_tolerance)
 }
 
@@ -120,9 +121,7 @@ pub fn compare_with(
     };
     let other = profile::solve(&profile.design, &options);
     let other_poly = outline::close(&other).polyline(chord_tolerance);
-    let other_curve = rotation::sweep(&other_poly, &other, SUBSTEPS)
-        .check(&other)
-        .curve;
+    let other_curve = rotation::of(&other_poly, &other, SUBSTEPS).curve;
     let other_run = run_of(&other, &other_poly, &other_curve);
     let e1 = [profile, &other]
         .iter()

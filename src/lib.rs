@@ -10,6 +10,7 @@
 
 #![warn(missing_docs)]
 
+pub mod cable;
 pub mod compare;
 pub mod diff;
 pub mod export;

@@ -364,7 +364,7 @@ fn render_svg(
     let poly = a.outline.polyline(a.validation.limits.chord_tolerance);
     let design = &a.profile.design;
     let angles = export::svg::routing_angles(design);
-    let cables = validate::cable_paths(&poly, design, &angles);
+    let cables = crate::cable::cable_paths(&poly.vertices, design, &angles);
     let input = export::svg::DrawingInput {
         name: &a.spec.name,
         profile: &a.profile,

@@ -184,7 +184,7 @@ impl PinOut {
 #[derive(Serialize)]
 struct WrapsOut<'a> {
     #[serde(flatten)]
-    wraps: &'a crate::validate::Wraps,
+    wraps: &'a crate::cable::Wraps,
     /// μ of part.cable.friction.
     friction: f64,
     capstan_ratio_at_start: f64,
@@ -224,7 +224,7 @@ pub struct ReportSections<'a, V> {
     /// Both methods on the same pins.
     pub methods: Option<&'a Comparison>,
     /// The cable's wraps with round guides (the rotation check's).
-    pub wraps: Option<&'a crate::validate::Wraps>,
+    pub wraps: Option<&'a crate::cable::Wraps>,
     /// The tolerance budget of the built part.
     pub tolerance: Option<&'a crate::tolerance::Budget>,
     /// The printed solid's summary.

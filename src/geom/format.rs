@@ -139,3 +139,8 @@ mod tests {
         assert_eq!(decimals_for(0.05), 2);
     }
 }
+
+/// Serialises radians as degrees with −0 as 0 (the `_deg` fields of the JSON outputs).
+pub fn as_degrees<S: serde::Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_f64(norm_zero(v.to_degrees()))
+}

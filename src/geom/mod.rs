@@ -15,6 +15,7 @@
 mod angle;
 mod arc;
 pub mod format;
+pub(crate) mod hull;
 mod line;
 mod point;
 mod polygon;

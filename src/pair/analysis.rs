@@ -10,11 +10,12 @@
 
 use super::clearance::{self, PinToCable};
 use super::{Partner, transform};
+use crate::cable::CurvePoint;
 use crate::geom::Point2;
 use crate::part::{self, Part};
 use crate::pipeline::{self, Analysis, BuiltPart};
 use crate::spec::Spec;
-use crate::validate::{Check, CurvePoint, Finding, Location, Severity, Validation};
+use crate::validate::{Check, Finding, Location, Severity, Validation};
 
 /// A solved and checked pair.
 #[derive(Clone, Debug)]

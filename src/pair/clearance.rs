@@ -4,15 +4,16 @@
 //! apart and never meet; a pin (an eyelet's or a post's axis, parallel to the shaft) may still
 //! stand in the other cable's way. Takes both cables' outlines and designs (the partner's as its
 //! standard problem, `pair::transform`) and the part parameters; lays each cable over the range
-//! (`validate::cable_path`; the partner's as the mirrored standard cable at Θ − θ) and gives,
+//! (`crate::cable::cable_path`; the partner's as the mirrored standard cable at Θ − θ) and gives,
 //! for each pin, the least distance in projection from its centre to the other cable, against
 //! what it needs: half the post diameter (0 for an eyelet) + the cable radius + the clearance.
 
 use super::transform::mirror;
+use crate::cable::CablePath;
 use crate::geom::Point2;
 use crate::model::{Design, PartParams};
 use crate::profile::outline::Polyline;
-use crate::validate::{self, CablePath, Check, Finding, Location, Severity};
+use crate::validate::{Check, Finding, Location, Severity};
 
 /// Angles laid over the range, ends included.
 pub const SAMPLES: usize = 91;
@@ -85,8 +86,9 @@ pub fn pins_to_cables(
         .collect();
     for k in 0..SAMPLES {
         let theta = range * k as f64 / (SAMPLES - 1) as f64;
-        let one = validate::cable_path(poly1, d1, theta).map(|p| route(&p, d1.f, d1.e));
-        let two = validate::cable_path(poly2, d2, range - theta).map(|p| {
+        let one =
+            crate::cable::cable_path(&poly1.vertices, d1, theta).map(|p| route(&p, d1.f, d1.e));
+        let two = crate::cable::cable_path(&poly2.vertices, d2, range - theta).map(|p| {
             route(&p, d2.f, d2.e)
                 .into_iter()
                 .map(mirror)

@@ -10,11 +10,11 @@
 //! Takes and gives mm and radians. M reverses orientation, so every closed curve mapped here is
 //! also reversed to stay counter-clockwise.
 
+use crate::cable::CurvePoint;
 use crate::geom::{Point2, rot_cw};
 use crate::model::Design;
 pub use crate::model::partner::{mirror, mirror_guide, mirror_guides, standard_design};
 use crate::part::{Contour, Vertex};
-use crate::validate::CurvePoint;
 
 /// A point of the standard body frame in the partner's body frame at θ = 0: M(R_cw(Θ)·p).
 pub fn to_partner(p: Point2, range: f64) -> Point2 {

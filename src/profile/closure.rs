@@ -23,9 +23,9 @@
 //! the default and the validator reports it.
 
 use super::Profile;
+use crate::cable::wrap::{FixedPin, GuidedLay, lay_all};
+use crate::geom::hull::Hull;
 use crate::geom::{Point2, Vec2, angle_of, cross, dist};
-use crate::validate::hull::Hull;
-use crate::validate::wrap::{FixedPin, GuidedLay, lay_all};
 use std::f64::consts::TAU;
 
 /// How far inside a cable line the closure is moved where a cut edge would lie on the line

@@ -64,7 +64,7 @@ pub fn step_check(
     let design = set.design(base);
     let p = profile::envelope::solve_shape(&design, options);
     let poly = outline::close(&p).polyline(limits.chord_tolerance);
-    let check = rotation::sweep(&poly, &p, 1).check(&p);
+    let check = rotation::of(&poly, &p, 1);
     Evaluated {
         set: *set,
         errors: check.error_figures(),

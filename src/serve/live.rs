@@ -5,11 +5,11 @@
 //!
 //! Takes an `Analysis`; gives the JSON bytes `{"report": …, "view": …}`.
 
+use crate::cable::{CableAt, GuideArc};
 use crate::compare::MethodRun;
 use crate::geom::Point2;
 use crate::model::guide::{Guide, Sense};
 use crate::pipeline::{self, Analysis};
-use crate::validate::{self, CableAt, GuideArc};
 use serde::Serialize;
 
 /// Joint angles the cable is laid at: 0, Θ/(n − 1), …, Θ.
@@ -98,7 +98,7 @@ pub fn view(a: &Analysis) -> View {
         .map(|i| design.turn() * i as f64 / (CABLE_ANGLES - 1) as f64)
         .collect();
     let cables = if a.profile.satisfied() {
-        validate::cable_paths(&poly, design, &angles)
+        crate::cable::cable_paths(&poly.vertices, design, &angles)
     } else {
         Vec::new()
     };

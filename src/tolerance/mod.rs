@@ -122,7 +122,10 @@ pub struct MonteCarlo {
 /// The p5 and p95 of Δ at one joint angle over the all-source samples.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct BandPoint {
-    #[serde(rename = "angle_deg", serialize_with = "crate::validate::as_degrees")]
+    #[serde(
+        rename = "angle_deg",
+        serialize_with = "crate::geom::format::as_degrees"
+    )]
     /// Joint angle (radians; degrees in JSON).
     pub angle: f64,
     /// 5th percentile of Δ (mm).
@@ -134,7 +137,7 @@ pub struct BandPoint {
 /// The backlash hysteresis loop.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Backlash {
-    #[serde(serialize_with = "crate::validate::as_degrees")]
+    #[serde(serialize_with = "crate::geom::format::as_degrees")]
     /// Backlash b (radians; degrees in JSON).
     pub backlash_deg: f64,
     /// Largest gap between the return branch and the forward branch (mm).

@@ -7,10 +7,10 @@
 
 use super::offset::offset_convex;
 use super::{Deviation, Model};
+use crate::cable::wrap::{self, FixedPin, GuidedLay};
 use crate::geom::Point2;
+use crate::geom::hull::Hull;
 use crate::model::Design;
-use crate::validate::hull::Hull;
-use crate::validate::wrap::{self, FixedPin, GuidedLay};
 
 /// One design as built.
 pub struct RigModel {

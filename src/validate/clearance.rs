@@ -13,8 +13,8 @@
 //! `PinClearance` per pin (its figures, and its finding through `PinClearance::finding`). Layout:
 //! `check`, then the distance helpers (`closest`, the wedge clipping, the arc crossings).
 
-use super::rotation::Pin;
 use super::{Check, Finding, Location, Severity, as_degrees};
+use crate::cable::Pin;
 use crate::geom::{Point2, Vec2, cross, rotation_ccw};
 use crate::profile::Profile;
 use crate::profile::outline::{Polyline, Section};

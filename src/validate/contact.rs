@@ -8,8 +8,8 @@
 //! findings and the number of checked angles with a fault. Layout: `faults` of one angle's lay,
 //! `check` grouping them into runs, `finding` wording a run.
 
-use super::rotation::{Lay, Pin, Sweep};
 use super::{Check, Finding, Location, Severity};
+use crate::cable::{Lay, Pin, Sweep};
 use crate::profile::outline::{Polyline, Section};
 
 pub(crate) struct ContactCheck {
@@ -174,7 +174,7 @@ mod tests {
     use super::*;
     use crate::geom::Point2;
     use crate::validate::clearance::tests::paper_n90;
-    use crate::validate::rotation::sweep;
+    use crate::validate::rotation::sweep_of as sweep;
     use crate::validate::tests::hand_made;
 
     #[test]

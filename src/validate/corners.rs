@@ -14,8 +14,9 @@
 //! span. The cost of rounding is measured, not estimated: the rotation check is laid again on
 //! the rounded polygon, and both true e_peaks are reported.
 
-use super::rotation::{self, Lay, Sweep};
+use super::rotation;
 use super::{Check, Finding, Limits, Location, Severity, opt_point};
+use crate::cable::{Lay, Sweep};
 use crate::geom::{Point2, cross, dist};
 use crate::profile::Profile;
 use crate::profile::outline::{Polyline, Section};
@@ -122,7 +123,7 @@ pub(crate) fn check(
         .map(|i| rounded.departure[i])
         .fold(0.0, f64::max);
     let substeps = sweep.substeps;
-    let rounded_check = rotation::sweep(&rounded.polyline, profile, substeps).check(profile);
+    let rounded_check = rotation::of(&rounded.polyline, profile, substeps);
     figures.rounded_e_peak = Some(rounded_check.peak.error);
     CornerCheck {
         findings: findings(&figures),
@@ -290,8 +291,8 @@ mod tests {
         };
         let p = profile::solve(design, &options);
         let poly = outline::close(&p).polyline(0.005);
-        let sweep = rotation::sweep(&poly, &p, 10);
-        let e_peak = sweep.check(&p).peak.error;
+        let sweep = rotation::sweep_of(&poly, &p, 10);
+        let e_peak = rotation::check(&sweep, &p).peak.error;
         let limits = Limits::default();
         let rounding = round_to_bend(&poly, &limits);
         let check = check(&poly, &rounding, &sweep, &p, e_peak, &limits);

@@ -25,29 +25,24 @@
 //! record's or the rotation check's). Each check lives in its own file and gives its findings
 //! and figures; none edits another's.
 
-mod cables;
 mod clearance;
 mod contact;
 mod convexity;
 mod corners;
 mod curvature;
 mod finding;
-pub(crate) mod hull;
 mod reported;
 pub(crate) mod rotation;
-pub(crate) mod wrap;
-mod wraps;
 
-pub use cables::{CableAt, CablePath, GuideArc, cable_path, cable_paths};
 pub use clearance::PinClearance;
 pub use corners::{CORNER_DEPTH, Corner, CornerFigures, round_to_bend};
 pub use curvature::{Curvature, Region};
 pub use finding::{Check, Finding, Location, Severity};
 pub use reported::{FigureSource, Reported};
-pub use rotation::{CurvePoint, LiftOff, Pin, RotationCheck, WrapSpan, Wraps};
+pub use rotation::RotationCheck;
 
 use crate::geom::Point2;
-use crate::geom::format::norm_zero;
+use crate::geom::format::{as_degrees, norm_zero};
 use crate::model::PartParams;
 use crate::profile::Profile;
 use crate::profile::outline::{Outline, Polyline};
@@ -233,8 +228,8 @@ fn checks(
     limits: &Limits,
 ) -> Validation {
     let shape = convexity::check(poly);
-    let sweep = rotation::sweep(poly, profile, limits.substeps.max(10));
-    let rotation = sweep.check(profile);
+    let sweep = rotation::sweep_of(poly, profile, limits.substeps.max(10));
+    let rotation = rotation::check(&sweep, profile);
     // The step record describes the outline only when the method's own outline is exported.
     let other_record = if outline.rounded_to.is_some() {
         Some("the method's running e_t (of its sharp outline)")
@@ -305,10 +300,6 @@ fn solver_findings(profile: &Profile) -> Vec<Finding> {
         }],
         None => Vec::new(),
     }
-}
-
-pub(crate) fn as_degrees<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
-    s.serialize_f64(norm_zero(v.to_degrees()))
 }
 
 fn opt_degrees<S: Serializer>(v: &Option<f64>, s: S) -> Result<S::Ok, S::Error> {

@@ -1,61 +1,16 @@
-//! The independent rotation check (docs/method.md#rotation-check).
+//! The independent rotation check (docs/method.md#rotation-check): the true length error of the
+//! exported polygon from the cable model's sweep (`cable::sweep`), against the method's running
+//! e_t.
 //!
-//! Takes the exported polygon and the design; rotates the pulley clockwise over the joint range
-//! in `substeps` sub-steps per solver step and, at each angle, lays the real cable: the tangent
-//! from F to the convex hull, the hull chain between the two tangent points over the top, the
-//! tangent to E. Its length plus r1·θ, less the same at θ = 0, is the true length error; at the
-//! step angles it must equal the method's running e_t.
-//!
-//! The hull is built once in the body frame and the pins are rotated the other way; the tangent
-//! points are walked on from the previous angle and the chain length comes from prefix sums, so
-//! the sweep costs O(angles + vertices).
-//!
-//! Gives the `Sweep` (the cable's lay at every checked angle, which the contact and corner
-//! checks read), the `RotationCheck` made from it (true error curve, peak, agreement with the
-//! running e_t, pin swing, and `error_figures`) and its findings; `super::cables` lays the cable
-//! at a few angles for drawings with this file's `lay`. Layout: the public figures, the sweep,
-//! the check and its findings.
+//! Takes the sweep and the profile; gives the `RotationCheck` (true error curve, peak,
+//! agreement with the running e_t, pin swing, and `error_figures`) and its findings.
 
-use super::hull::Hull;
-use super::wrap;
-pub use super::wraps::{LiftOff, WrapSpan, Wraps};
-use super::{Check, Finding, Location, Severity, as_degrees};
-use crate::geom::{Point2, cross, dist, rotation_ccw};
-use crate::model::Design;
+use super::{Check, Finding, Location, Severity};
+use crate::cable::{self, CurvePoint, Sweep, WrapSpan, Wraps};
 use crate::model::guide::Guides;
 use crate::profile::Profile;
 use crate::profile::outline::Polyline;
 use serde::Serialize;
-
-/// One pin of the cable route.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Pin {
-    /// The incoming side, before Arc AB.
-    F,
-    /// The outgoing side, after Arc BC.
-    E,
-}
-
-impl Pin {
-    /// "F" or "E".
-    pub fn name(self) -> &'static str {
-        match self {
-            Pin::F => "F",
-            Pin::E => "E",
-        }
-    }
-}
-
-/// The true length error at one angle.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
-pub struct CurvePoint {
-    /// Joint angle θ (radians; degrees in JSON).
-    #[serde(rename = "angle_deg", serialize_with = "as_degrees")]
-    pub angle: f64,
-    /// Cable length + r1·θ, less its value at θ = 0 (mm; > 0 is longer).
-    pub error: f64,
-}
 
 /// What the rotation check found (the curve and its figures).
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
@@ -131,185 +86,28 @@ impl RotationCheck {
     }
 }
 
-/// How the cable lies at one angle; contacts are polygon vertex indices.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) enum Lay {
-    Wrapped {
-        f: usize,
-        e: usize,
-    },
-    /// The straight line F → E misses the pulley.
-    Straight,
-    /// The pin is inside the pulley's hull: no cable path.
-    PinInside(Pin),
+/// The rotation check of `poly`: the cable swept over the range at `substeps` sub-steps per
+/// solver step, and its error curve compared with the method's running e_t.
+pub(crate) fn of(poly: &Polyline, profile: &Profile, substeps: usize) -> RotationCheck {
+    check(&sweep_of(poly, profile, substeps), profile)
 }
 
-/// One checked angle.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Sample {
-    pub angle: f64,
-    pub lay: Lay,
-    /// Directions (world frame, radians) of the free spans at F (pin → pulley) and at E
-    /// (pulley → pin); NaN when the cable does not wrap.
-    pub directions: (f64, f64),
-    /// Cable length without r1·θ (mm); the straight F–E distance when there is no path.
-    pub length: f64,
-    /// With round guides: the cable's turns on guide F, on the pulley and on guide E (radians;
-    /// a negative guide turn is a lift-off). `None` for point pins or no wrapped path.
-    pub wraps: Option<[f64; 3]>,
+/// The cable swept over `profile`'s range on `poly`.
+pub(crate) fn sweep_of(poly: &Polyline, profile: &Profile, substeps: usize) -> Sweep {
+    cable::sweep(
+        &poly.vertices,
+        &profile.design,
+        profile.options.steps,
+        substeps,
+    )
 }
 
-/// The full sweep: every sample and the hull it was laid on.
-pub(crate) struct Sweep {
-    pub samples: Vec<Sample>,
-    pub substeps: usize,
-}
-
-/// Hull positions of the two tangent points, kept from one angle to the next.
-#[derive(Clone, Copy, Default)]
-pub(super) struct Cursor {
-    pub(super) f: usize,
-    pub(super) e: usize,
-}
-
-/// Lays the cable from `f` over the hull to `e` (both in the body frame).
-pub(super) fn lay(hull: &Hull, f: Point2, e: Point2, cursor: &mut Cursor) -> (Lay, f64) {
-    let straight = dist(f, e);
-    let Some(tf) = hull.tangent_from(f, cursor.f) else {
-        return (Lay::PinInside(Pin::F), straight);
-    };
-    let Some(te) = hull.tangent_to(e, cursor.e) else {
-        return (Lay::PinInside(Pin::E), straight);
-    };
-    *cursor = Cursor { f: tf, e: te };
-    // The cable is routed over the top (the pulley on its right); it wraps unless the straight
-    // line F → E already has the whole pulley on its right.
-    if cross(e - f, hull.points[tf] - f) <= 0.0 {
-        return (Lay::Straight, straight);
-    }
-    let length = dist(f, hull.points[tf]) + hull.chain(te, tf) + dist(hull.points[te], e);
-    let lay = Lay::Wrapped {
-        f: hull.source[tf],
-        e: hull.source[te],
-    };
-    (lay, length)
-}
-
-/// The pulley angles of the check: `substeps` per solver step over [0, kΘ]; step angles are computed
-/// exactly as the solver does (n·Δθ) so that the comparison is not blurred by rounding.
-fn angles(profile: &Profile, substeps: usize) -> impl Iterator<Item = f64> {
-    let steps = profile.options.steps.max(1);
-    let dtheta = profile.design.turn() / steps as f64;
-    (0..=steps * substeps).map(move |i| {
-        if i % substeps == 0 {
-            (i / substeps) as f64 * dtheta
-        } else {
-            i as f64 * dtheta / substeps as f64
-        }
-    })
-}
-
-/// Rotates the polygon over the joint range and lays the cable at every angle.
-pub(crate) fn sweep(poly: &Polyline, profile: &Profile, substeps: usize) -> Sweep {
-    let substeps = substeps.max(1);
-    let hull = Hull::new(&poly.vertices);
-    let design = &profile.design;
-    if !design.guides.are_points() {
-        return guided_sweep(&hull, design, angles(profile, substeps), substeps);
-    }
-    let mut cursor = Cursor::default();
-    let mut samples = Vec::with_capacity(profile.options.steps * substeps + 1);
-    for (i, angle) in angles(profile, substeps).enumerate() {
-        let rot = rotation_ccw(angle);
-        let (f, e) = (rot * design.f, rot * design.e);
-        if i == 0 {
-            // Start the walk from the nearest hull vertices; any start gives the same tangent.
-            cursor = Cursor {
-                f: nearest(&hull, f),
-                e: nearest(&hull, e),
-            };
-        }
-        let (lay, length) = lay(&hull, f, e, &mut cursor);
-        let directions = match lay {
-            Lay::Wrapped { .. } => {
-                let world = |v: crate::geom::Vec2| v.y.atan2(v.x) - angle;
-                (
-                    world(hull.points[cursor.f] - f),
-                    world(e - hull.points[cursor.e]),
-                )
-            }
-            _ => (f64::NAN, f64::NAN),
-        };
-        samples.push(Sample {
-            angle,
-            lay,
-            length,
-            directions,
-            wraps: None,
-        });
-    }
-    Sweep { samples, substeps }
-}
-
-/// The sweep with round guides: the cable wraps each guide circle (wrap model of
-/// `super::wrap`); the samples carry the wrap angles.
-fn guided_sweep(
-    hull: &Hull,
-    design: &Design,
-    angles: impl Iterator<Item = f64>,
-    substeps: usize,
-) -> Sweep {
-    let (f, e) = (
-        wrap::FixedPin::of(design, true),
-        wrap::FixedPin::of(design, false),
-    );
-    let samples = wrap::lay_all(hull, &f, &e, angles)
-        .into_iter()
-        .map(|(angle, guided)| {
-            let straight = (f.at(angle).circle.centre - e.at(angle).circle.centre).norm();
-            match guided {
-                wrap::GuidedLay::Wrapped(w) => Sample {
-                    angle,
-                    lay: Lay::Wrapped {
-                        f: hull.source[w.f],
-                        e: hull.source[w.e],
-                    },
-                    length: w.length,
-                    directions: (w.psi_f - angle, w.psi_e - angle),
-                    wraps: Some([w.wrap_f, w.wrap_pulley, w.wrap_e]),
-                },
-                wrap::GuidedLay::Straight => Sample {
-                    angle,
-                    lay: Lay::Straight,
-                    length: straight,
-                    directions: (f64::NAN, f64::NAN),
-                    wraps: None,
-                },
-                wrap::GuidedLay::Inside { f_side } => Sample {
-                    angle,
-                    lay: Lay::PinInside(if f_side { Pin::F } else { Pin::E }),
-                    length: straight,
-                    directions: (f64::NAN, f64::NAN),
-                    wraps: None,
-                },
-            }
-        })
-        .collect();
-    Sweep { samples, substeps }
-}
-
-pub(super) fn nearest(hull: &Hull, x: Point2) -> usize {
-    (0..hull.len())
-        .min_by(|&a, &b| dist(hull.points[a], x).total_cmp(&dist(hull.points[b], x)))
-        .unwrap_or(0)
-}
-
-impl Sweep {
-    /// The error curve and its comparison with the method's running e_t.
-    pub fn check(&self, profile: &Profile) -> RotationCheck {
+/// The error curve of a sweep and its comparison with the method's running e_t.
+pub(crate) fn check(sweep: &Sweep, profile: &Profile) -> RotationCheck {
+    {
         let r1 = profile.design.rate();
-        let base = self.samples.first().map_or(0.0, |s| s.length);
-        let curve: Vec<CurvePoint> = self
+        let base = sweep.samples.first().map_or(0.0, |s| s.length);
+        let curve: Vec<CurvePoint> = sweep
             .samples
             .iter()
             .map(|s| CurvePoint {
@@ -322,11 +120,11 @@ impl Sweep {
         let peak = curve.iter().fold(CurvePoint::default(), larger);
         let peak_at_steps = curve
             .iter()
-            .step_by(self.substeps)
+            .step_by(sweep.substeps)
             .fold(CurvePoint::default(), larger);
         let (mut max_disagreement, mut max_disagreement_step) = (0.0, 0);
         for step in &profile.steps {
-            let Some(point) = curve.get(step.n * self.substeps) else {
+            let Some(point) = curve.get(step.n * sweep.substeps) else {
                 continue;
             };
             let d = (point.error - step.e_t).abs();
@@ -336,17 +134,17 @@ impl Sweep {
             }
         }
         let pin_swing = (
-            swing(self.samples.iter().map(|s| s.directions.0)),
-            swing(self.samples.iter().map(|s| s.directions.1)),
+            swing(sweep.samples.iter().map(|s| s.directions.0)),
+            swing(sweep.samples.iter().map(|s| s.directions.1)),
         );
         RotationCheck {
             wraps: if profile.design.guides.are_points() {
                 None
             } else {
-                Wraps::of(&self.samples, &profile.design.guides)
+                Wraps::of(&sweep.samples, &profile.design.guides)
             },
             pin_swing,
-            substeps: self.substeps,
+            substeps: sweep.substeps,
             curve,
             peak,
             peak_at_steps,
@@ -484,8 +282,8 @@ fn pin_swing_findings(check: &RotationCheck, guides: &Guides) -> Vec<Finding> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::cables::cable_path;
     use super::*;
+    use crate::cable::cable_path;
     use crate::geom::tests::assert_near;
     use crate::profile::outline;
 
@@ -498,7 +296,7 @@ mod tests {
         for steps in [90, 450] {
             let p = paper(steps);
             let poly = outline::close(&p).polyline(0.005);
-            let check = sweep(&poly, &p, 10).check(&p);
+            let check = of(&poly, &p, 10);
             assert_eq!(check.curve.len(), steps * 10 + 1);
             assert!(
                 check.max_disagreement <= 1e-8,
@@ -516,7 +314,7 @@ mod tests {
     fn cable_touches_b_and_c_at_rest() {
         let p = paper(90);
         let poly = outline::close(&p).polyline(0.005);
-        let path = cable_path(&poly, &p.design, 0.0).expect("wraps");
+        let path = cable_path(&poly.vertices, &p.design, 0.0).expect("wraps");
         assert_eq!(path.e_contact, 0);
         // B itself, or P_1 when it lies exactly on line F B (a collinear tie).
         assert!(
@@ -525,59 +323,10 @@ mod tests {
             path.f_contact
         );
         assert_near!(path.wrap[path.wrap.len() - 1].x, 36.0, 1e-12);
-        let at_end = cable_path(&poly, &p.design, p.design.range).expect("wraps");
+        let at_end = cable_path(&poly.vertices, &p.design, p.design.range).expect("wraps");
         // The last step's contact is A, on the +y axis after 90°.
         assert_eq!(at_end.f_contact, 180);
         assert_near!(at_end.wrap[0].x, 0.0, 1e-9);
         assert_near!(at_end.wrap[0].y, p.steps[89].y, 1e-9);
-    }
-
-    /// A pulley that looks the same after the rotation leaves the cable as it was: only r1·θ
-    /// remains. A regular 720-gon turned by whole vertex pitches is exactly such a pulley.
-    #[test]
-    fn symmetric_pulley_leaves_only_the_joint_pulley() {
-        let design = Design::paper_optimum();
-        let n = 720;
-        let pitch = std::f64::consts::TAU / n as f64;
-        let polygon: Vec<Point2> = (0..n)
-            .map(|k| {
-                let a = k as f64 * pitch;
-                Point2::new(30.0 * a.cos(), 30.0 * a.sin())
-            })
-            .collect();
-        let hull = Hull::new(&polygon);
-        assert_eq!(hull.len(), n);
-        let mut cursor = Cursor::default();
-        let (lay0, l0) = lay(&hull, design.f, design.e, &mut cursor);
-        assert!(matches!(lay0, Lay::Wrapped { .. }));
-        for k in [1, 7, 90, 180] {
-            let rot = rotation_ccw(k as f64 * pitch);
-            let (_, l) = lay(&hull, rot * design.f, rot * design.e, &mut cursor);
-            assert_near!(l, l0, 1e-9);
-        }
-    }
-
-    #[test]
-    fn pin_inside_and_straight_cable_are_told() {
-        let square = [
-            Point2::new(-1.0, -1.0),
-            Point2::new(1.0, -1.0),
-            Point2::new(1.0, 1.0),
-            Point2::new(-1.0, 1.0),
-        ];
-        let hull = Hull::new(&square);
-        let mut cursor = Cursor::default();
-        let inside = lay(
-            &hull,
-            Point2::new(0.5, 0.0),
-            Point2::new(5.0, -5.0),
-            &mut cursor,
-        );
-        assert_eq!(inside.0, Lay::PinInside(Pin::F));
-        // F and E both above the square: the cable, routed over the top, runs straight.
-        let (f, e) = (Point2::new(-5.0, 3.0), Point2::new(5.0, 3.0));
-        let straight = lay(&hull, f, e, &mut cursor);
-        assert_eq!(straight.0, Lay::Straight);
-        assert_near!(straight.1, 10.0, 1e-12);
     }
 }

@@ -7,10 +7,10 @@
 //! the centre. Layout: the far-side runs, `cable_d` and its arcs, then the marks.
 
 use super::view::{View, coord, dot, polyline_d};
+use crate::cable::{CablePath, GuideArc};
 use crate::geom::{Point2, Vec2};
 use crate::model::Design;
 use crate::model::guide::Guide;
-use crate::validate::{CablePath, GuideArc};
 use ::svg::Node;
 use ::svg::node::element::{Circle, Group};
 

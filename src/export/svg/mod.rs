@@ -42,11 +42,12 @@ mod view;
 pub use pair::{PairGroove, PairPanel};
 pub use routing::routing_angles;
 
+use crate::cable::CableAt;
 use crate::compare::Comparison;
 use crate::profile::outline::Outline;
 use crate::profile::{ErrorFigures, Profile};
 use crate::tolerance::Budget;
-use crate::validate::{CableAt, Severity, Validation};
+use crate::validate::{Severity, Validation};
 use ::svg::node::element::Group;
 use std::io::{self, Write};
 
@@ -157,7 +158,7 @@ mod tests {
         let v = validate::run(&p, &o, &Limits::default());
         let m = both_methods.then(|| crate::compare::compare(design, &options, 0.005));
         let poly = o.polyline(v.limits.chord_tolerance);
-        let cables = validate::cable_paths(&poly, design, &routing_angles(design));
+        let cables = crate::cable::cable_paths(&poly.vertices, design, &routing_angles(design));
         let budget = budget.then(|| {
             let model = RigModel::new(&poly.vertices, design, steps, 2, v.limits.chord_tolerance);
             let t = Tolerances {

@@ -5,9 +5,9 @@
 use super::compare::PANEL;
 use super::plot::{Axes, TickLabels};
 use super::view::{Rect, View, bounds, dot, line, pad, path, polyline_d, rect, text};
+use crate::cable::CurvePoint;
 use crate::geom::Point2;
 use crate::geom::format::signed;
-use crate::validate::CurvePoint;
 use ::svg::Node;
 use ::svg::node::element::Group;
 

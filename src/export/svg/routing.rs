@@ -12,10 +12,10 @@ use super::guides::{cable_d, extent, guide_marks, mark_radius};
 use super::view::{
     Rect, View, bounds, dot, label_away, line, outline_paths, pad, path, rect, text, wrap,
 };
+use crate::cable::{CableAt, CablePath};
 use crate::geom::format::{fixed_text, signed};
 use crate::geom::{Point2, rotation_cw};
 use crate::profile::outline::{Polyline, Section};
-use crate::validate::{CableAt, CablePath};
 use ::svg::Node;
 use ::svg::node::element::Group;
 

@@ -8,10 +8,11 @@
 
 use super::DrawingInput;
 use super::view::{Rect, line, text, wrap};
+use crate::cable::WrapSpan;
 use crate::geom::Point2;
 use crate::geom::format::{fixed_text, signed};
 use crate::model::guide::Guide;
-use crate::validate::{Finding, Severity, Validation, WrapSpan};
+use crate::validate::{Finding, Severity, Validation};
 use ::svg::Node;
 use ::svg::node::element::Group;
 

@@ -1,11 +1,12 @@
 //! The envelope method's reference figures (docs/method.md#envelope-method), the rate law and convexity, checked against the rotation check.
 
 use super::*;
+use crate::cable::cable_path;
 use crate::geom::tests::assert_near;
 use crate::geom::{Vec2, cross, signed_angle};
 use crate::model::Method;
 use crate::profile::outline;
-use crate::validate::{self, cable_path};
+use crate::validate::{self};
 
 fn options(steps: usize) -> SolverOptions {
     SolverOptions {
@@ -30,8 +31,7 @@ fn polygon(p: &Profile) -> outline::Polyline {
 
 /// The rotation check of the validator: the signed true error of largest magnitude.
 fn checked_peak(p: &Profile) -> f64 {
-    validate::rotation::sweep(&polygon(p), p, CHECK_SUBSTEPS)
-        .check(p)
+    validate::rotation::of(&polygon(p), p, CHECK_SUBSTEPS)
         .peak
         .error
 }
@@ -119,7 +119,7 @@ fn rate_law_holds_on_the_rotation_check() {
             }
             let poly = polygon(&p);
             let span = p.steps.len() as f64 * p.step_angle();
-            let path = |t: f64| cable_path(&poly, &design, t).expect("the cable wraps");
+            let path = |t: f64| cable_path(&poly.vertices, &design, t).expect("the cable wraps");
             for k in 1..8 {
                 let theta = span * (k as f64 + 0.37) / 8.5;
                 let length = |t: f64| path(t).length + design.r1 * t;
@@ -148,7 +148,7 @@ fn exported_profile_follows_the_law() {
     let poly = polygon(&p);
     for step in p.steps.iter().step_by(37) {
         let theta = step.n as f64 * p.step_angle();
-        let at = cable_path(&poly, &design, theta).expect("the cable wraps");
+        let at = cable_path(&poly.vertices, &design, theta).expect("the cable wraps");
         let (first, last) = (at.wrap[0], at.wrap[at.wrap.len() - 1]);
         let law_at = law.at(theta).expect("law");
         assert_near!(line_distance(last, design.e), law_at.e.p, 1e-9);

@@ -8,13 +8,12 @@
 //! Layout: the public types (`CableAt`, `CablePath`, `GuideArc`), `cable_paths`, `cable_path`
 //! and its two lays (point pins, guides), then the guide arcs.
 
-use super::hull::Hull;
-use super::rotation::{Cursor, Lay, lay, nearest};
 use super::wrap::{self, FixedPin, GuidedLay, Wrapped};
+use super::{Cursor, Lay, lay, nearest};
+use crate::geom::hull::Hull;
 use crate::geom::{Point2, rotation_ccw, rotation_cw};
 use crate::model::Design;
 use crate::model::guide::{Circle, Sense};
-use crate::profile::outline::Polyline;
 
 /// The cable at one joint angle, as the validator lays it on the exported outline; `path` is
 /// `None` when a pin is inside the pulley or the cable misses it.
@@ -77,8 +76,9 @@ impl GuideArc {
     }
 }
 
-/// The cable over `poly` at each of `angles`, in their order.
-pub fn cable_paths(poly: &Polyline, design: &Design, angles: &[f64]) -> Vec<CableAt> {
+/// The cable over the polygon `poly` (its vertices, body frame) at each of `angles`, in their
+/// order.
+pub fn cable_paths(poly: &[Point2], design: &Design, angles: &[f64]) -> Vec<CableAt> {
     angles
         .iter()
         .map(|&angle| CableAt {
@@ -90,8 +90,8 @@ pub fn cable_paths(poly: &Polyline, design: &Design, angles: &[f64]) -> Vec<Cabl
 
 /// The cable at `angle`, computed from scratch (for drawings; the check uses its sweep).
 /// `None` when a pin is inside the pulley or the cable does not touch it.
-pub fn cable_path(poly: &Polyline, design: &Design, angle: f64) -> Option<CablePath> {
-    let hull = Hull::new(&poly.vertices);
+pub fn cable_path(poly: &[Point2], design: &Design, angle: f64) -> Option<CablePath> {
+    let hull = Hull::new(poly);
     if design.guides.are_points() {
         point_path(&hull, design, angle)
     } else {
@@ -215,7 +215,7 @@ mod tests {
         let p = crate::profile::solve(&spec.design, &spec.solver);
         let poly = crate::profile::outline::close(&p).polyline(0.005);
         for angle in [0.0, 0.5, spec.design.range] {
-            let path = cable_path(&poly, &spec.design, angle).expect("the cable wraps");
+            let path = cable_path(&poly.vertices, &spec.design, angle).expect("the cable wraps");
             let (fa, ea) = (path.f_arc.expect("guide F"), path.e_arc.expect("guide E"));
             assert_near!((fa.point(fa.end) - path.f_touch).norm(), 0.0, 1e-9);
             assert_near!((ea.point(ea.start) - path.e_touch).norm(), 0.0, 1e-9);

@@ -4,8 +4,8 @@
 //! Takes the guided sweep's samples (`rotation::Sample::wraps`); gives `Wraps`, which the
 //! rotation check carries and the report and drawing show.
 
-use super::as_degrees;
-use super::rotation::{Pin, Sample};
+use super::{Pin, Sample};
+use crate::geom::format::as_degrees;
 use crate::model::guide::Guides;
 use serde::Serialize;
 

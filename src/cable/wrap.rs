@@ -10,8 +10,8 @@
 //! The tangent points on the hull are walked on from the previous angle, as for point pins, so
 //! a sweep costs O(angles + vertices).
 
-use super::hull::Hull;
 use crate::geom::angle_of;
+use crate::geom::hull::Hull;
 use crate::geom::{Point2, cross};
 use crate::model::guide::{Circle, Span, turn};
 
@@ -181,8 +181,8 @@ pub(crate) fn lay_all(
             let (fa, ea) = (f.at(angle), e.at(angle));
             let c = cursor.get_or_insert_with(|| {
                 (
-                    super::rotation::nearest(hull, fa.circle.centre),
-                    super::rotation::nearest(hull, ea.circle.centre),
+                    super::nearest(hull, fa.circle.centre),
+                    super::nearest(hull, ea.circle.centre),
                 )
             });
             (angle, lay(hull, &fa, &ea, c))
