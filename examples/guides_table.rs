@@ -8,9 +8,9 @@
 //! `cargo run --release --example guides_table` prints it.
 
 use pulleygen::model::guide::{Guide, Guides, Sense};
-use pulleygen::pipeline::BUDGET_ANGLES_PER_STEP;
 use pulleygen::profile::{self, Profile, outline};
 use pulleygen::spec::Spec;
+use pulleygen::tolerance::BUDGET_ANGLES_PER_STEP;
 use pulleygen::tolerance::{self, RigModel};
 use pulleygen::validate::{self, Limits};
 use std::path::Path;

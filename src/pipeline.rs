@@ -294,10 +294,6 @@ pub fn report_with(a: &Analysis, budget: Option<&Budget>) -> std::io::Result<Vec
     Ok(bytes)
 }
 
-/// Check angles per solver step of the tolerance budget (Δθ/2: its curves need less than the
-/// rotation check's Δθ/10, and its Monte Carlo lays each of them a thousand times).
-pub const BUDGET_ANGLES_PER_STEP: usize = 2;
-
 /// The tolerance budget of the exported outline with the spec's `tolerances:` (`None` when the
 /// profile is unsatisfied or the nominal rig has no cable path).
 pub fn tolerance_budget(a: &Analysis) -> Option<Budget> {
@@ -310,7 +306,7 @@ pub fn tolerance_budget(a: &Analysis) -> Option<Budget> {
         &poly.vertices,
         &a.spec.design,
         a.spec.solver.steps,
-        BUDGET_ANGLES_PER_STEP,
+        crate::tolerance::BUDGET_ANGLES_PER_STEP,
         tolerance,
     );
     crate::tolerance::budget(&model, &a.spec.tolerances, a.spec.upper_pulley_radius).ok()

@@ -178,7 +178,7 @@ fn refinement_goes_below_the_grid_inside_the_last_ranges() {
     }
     assert_eq!(r.best.set.get(Param::Ex), r.best.set.get(Param::LOc));
     // The refined set solves to what the refinement says.
-    let check = stage::evaluate_set(
+    let check = crate::search::evaluate::evaluate_set(
         &r.best.set,
         &s.base.design,
         &pulleygen::SolverOptions {
@@ -250,7 +250,7 @@ fn the_paper_spec_states_the_papers_stages() {
 /// pulley by 1.0 mm, enough for a point pin but not for a 3 mm post.
 #[test]
 fn envelope_sets_are_validated_with_the_spec_part() {
-    use pulleygen::search::stage::SetFailureReason;
+    use pulleygen::search::evaluate::SetFailureReason;
     let mut optimum = spec::load(&config("envelope-optimal.yaml")).expect("loads");
     optimum.design.f = pulleygen::geom::Point2::new(-40.0, 0.0);
     optimum.design.e = pulleygen::geom::Point2::new(39.0, -40.0);
@@ -267,7 +267,7 @@ fn envelope_sets_are_validated_with_the_spec_part() {
                 travel: 0.0,
             });
         }
-        stage::evaluate_set(
+        crate::search::evaluate::evaluate_set(
             &set,
             &base,
             &optimum.solver,

@@ -88,6 +88,11 @@ pub fn decimals_for(step: f64) -> usize {
         .unwrap_or(6)
 }
 
+/// Serialises radians as degrees with −0 as 0 (the `_deg` fields of the JSON outputs).
+pub fn as_degrees<S: serde::Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_f64(norm_zero(v.to_degrees()))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -138,9 +143,4 @@ mod tests {
         assert_eq!(decimals_for(15.0), 0);
         assert_eq!(decimals_for(0.05), 2);
     }
-}
-
-/// Serialises radians as degrees with −0 as 0 (the `_deg` fields of the JSON outputs).
-pub fn as_degrees<S: serde::Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
-    s.serialize_f64(norm_zero(v.to_degrees()))
 }

@@ -5,7 +5,8 @@
 //! solid itself is assembled in `solid`, the set-screw hole in `screw`; both build on these
 //! types, and this file depends on neither.
 
-use crate::geom::Point2;
+use super::Contour;
+use crate::geom::{Point2, signed_angle};
 
 /// A point in space (mm).
 pub type Point3 = nalgebra::Point3<f64>;
@@ -73,4 +74,22 @@ pub(super) struct Column {
     pub bottom: u32,
     pub top: u32,
     pub gap: Gap,
+}
+
+/// Longest angular step (radians, about O) between consecutive ring vertices, so that the caps
+/// can be zipped by polar angle.
+const MAX_RING_STEP: f64 = 1.0 * std::f64::consts::PI / 180.0;
+
+/// A ring: the flattened contour, with long steps split so that caps can be zipped.
+pub(crate) fn ring_points(contour: &Contour, tolerance: f64) -> Vec<Point2> {
+    let flat = contour.flatten(tolerance);
+    let n = flat.len();
+    let mut out = Vec::with_capacity(n);
+    for i in 0..n {
+        let (a, b) = (flat[i], flat[(i + 1) % n]);
+        let step = signed_angle(a.coords, b.coords);
+        let pieces = (step.abs() / MAX_RING_STEP).ceil().max(1.0) as usize;
+        out.extend((0..pieces).map(|k| a + (b - a) * (k as f64 / pieces as f64)));
+    }
+    out
 }

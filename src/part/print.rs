@@ -25,9 +25,9 @@
 //! horizontal: its top is a bridge the slicer spans (`overhang`). Placement `design`: the body
 //! frame unchanged.
 
+use super::mesh::ring_points;
 use super::mesh::{Mesh, Point3};
 use super::overhang::{self, DownFacing, HoleRegion};
-use super::solid::ring_points;
 use super::triangulate::hull_zip;
 use super::{Layer, LayerKind, Part, PartError};
 use crate::geom::Point2;

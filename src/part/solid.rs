@@ -10,16 +10,12 @@
 //! them and the prism's faces join the two (`screw`). Vertices are shared by index, so the
 //! mesh is watertight by construction; the tests check it with parry3d's half-edge topology.
 
-use super::mesh::{Column, Gap, Mesh};
+use super::mesh::{Column, Gap, Mesh, ring_points};
 use super::print::Stack;
 use super::screw::Window;
 use super::triangulate;
-use super::{Contour, Part, PartError};
-use crate::geom::{Point2, signed_angle, signed_area};
-
-/// Longest angular step (radians, about O) between consecutive ring vertices, so that the caps
-/// can be zipped by polar angle.
-const MAX_RING_STEP: f64 = 1.0 * std::f64::consts::PI / 180.0;
+use super::{Part, PartError};
+use crate::geom::{Point2, signed_area};
 
 fn columns(bottom: &[u32], top: &[u32]) -> Vec<Column> {
     bottom
@@ -31,20 +27,6 @@ fn columns(bottom: &[u32], top: &[u32]) -> Vec<Column> {
             gap: Gap::None,
         })
         .collect()
-}
-
-/// A ring: the flattened contour, with long steps split so that caps can be zipped.
-pub(super) fn ring_points(contour: &Contour, tolerance: f64) -> Vec<Point2> {
-    let flat = contour.flatten(tolerance);
-    let n = flat.len();
-    let mut out = Vec::with_capacity(n);
-    for i in 0..n {
-        let (a, b) = (flat[i], flat[(i + 1) % n]);
-        let step = signed_angle(a.coords, b.coords);
-        let pieces = (step.abs() / MAX_RING_STEP).ceil().max(1.0) as usize;
-        out.extend((0..pieces).map(|k| a + (b - a) * (k as f64 / pieces as f64)));
-    }
-    out
 }
 
 /// The watertight solid of `part`.

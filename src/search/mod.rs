@@ -11,6 +11,7 @@
 //! Every set is evaluated on its own (rayon over sets) and results are put back in grid order,
 //! so the outputs are the same bytes whatever the number of threads.
 
+pub mod evaluate;
 pub(crate) mod grid;
 pub(crate) mod nelder_mead;
 pub mod pareto;
@@ -21,11 +22,12 @@ pub mod screen;
 pub mod spec;
 pub mod stage;
 
+pub use evaluate::{Evaluated, SetFailure, SetFailureReason};
 pub use grid::{Interval, ResolvedAxis};
 pub use pareto::{ParetoFront, ParetoPoint};
 pub use refine::Refinement;
 pub use spec::{Axis, Filter, Keep, ParamBound, ParetoSpec, RefineSpec, SearchSpec, StageSpec};
-pub use stage::{Evaluated, SetFailure, SetFailureReason, StageResult};
+pub use stage::StageResult;
 
 use crate::geom::Point2;
 use crate::model::Design;

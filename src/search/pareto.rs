@@ -9,8 +9,9 @@
 //! radius l_oc and Line DA, lies inside those). A set is on the front when no other set is at
 //! least as good in all three figures and better in one.
 
+use super::evaluate::geometry_problem;
 use super::spec::{ParetoSpec, SearchSpec};
-use super::stage::{StageResult, geometry_problem};
+use super::stage::StageResult;
 use super::{Param, ParamSet, Progress, SearchError};
 use crate::model::SolverOptions;
 use crate::profile::{self, ErrorFigures, Profile};

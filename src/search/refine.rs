@@ -8,10 +8,11 @@
 //! simplexes until a restart gains nothing (Nelder–Mead stalls on the kinks that the discrete
 //! E-side tangent index puts into the error).
 
+use super::evaluate::Evaluated;
 use super::grid::ResolvedAxis;
 use super::nelder_mead::{self, Options};
 use super::spec::{RefineSpec, SearchSpec, StageSpec};
-use super::stage::{self, Evaluated, StageResult};
+use super::stage::StageResult;
 use super::{Metric, Param, ParamSet, Progress};
 use crate::model::SolverOptions;
 use crate::validate::Limits;
@@ -178,12 +179,15 @@ impl Problem<'_> {
     }
 
     fn evaluate(&self, set: &ParamSet) -> (Evaluated, f64) {
-        let mut e = stage::evaluate_set(set, &self.base, &self.solver, &self.limits);
+        let mut e =
+            crate::search::evaluate::evaluate_set(set, &self.base, &self.solver, &self.limits);
         let robust = Metric::EPeakP95;
-        if self.stage.uses(robust) && stage::passes(&self.stage.filter.without(robust), &e) {
+        if self.stage.uses(robust)
+            && crate::search::evaluate::passes(&self.stage.filter.without(robust), &e)
+        {
             e.e_peak_p95 = super::robust::e_peak_p95(set, self.spec, &self.solver);
         }
-        let value = if stage::passes(&self.stage.filter, &e) && e.satisfied() {
+        let value = if crate::search::evaluate::passes(&self.stage.filter, &e) && e.satisfied() {
             self.stage.rank.of(&e).abs()
         } else {
             f64::INFINITY

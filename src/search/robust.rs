@@ -11,9 +11,9 @@
 
 use super::ParamSet;
 use crate::model::SolverOptions;
-use crate::pipeline::BUDGET_ANGLES_PER_STEP;
 use crate::profile::{self, outline};
 use crate::spec::Spec;
+use crate::tolerance::BUDGET_ANGLES_PER_STEP;
 use crate::tolerance::{self, RigModel};
 use crate::validate::Limits;
 

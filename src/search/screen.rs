@@ -3,7 +3,7 @@
 //! Takes a stage's sets, how many of its best sets later code reads (`K`) and the stage's filter
 //! and rank; gives every set's `Evaluated`, in the order of the sets, with the first `K` passing
 //! sets by rank exactly those of a full evaluation. An envelope set is ranked by the rotation
-//! check of its validated outline (`stage::evaluate_set`), which costs a solve, a sweep at
+//! check of its validated outline (`crate::search::evaluate::evaluate_set`), which costs a solve, a sweep at
 //! `Limits::substeps` angles per step and every validation check. A set whose rank figure cannot
 //! beat the K-th best found so far does not need it.
 //!
@@ -40,8 +40,8 @@
 //! bound on the full figure), e_max_eq21 and e_final as the full check gives them.
 
 use super::Metric;
+use super::evaluate::{self, Evaluated, SetFailure, SetFailureReason};
 use super::spec::Filter;
-use super::stage::{self, Evaluated, SetFailure, SetFailureReason};
 use super::{ParamSet, Progress};
 use crate::model::SolverOptions;
 use crate::profile::{self, outline};
@@ -95,13 +95,13 @@ pub fn evaluate(
     progress: &dyn Progress,
 ) -> Vec<Evaluated> {
     let mut out: Vec<Evaluated> = sets
-        .par_chunks(super::stage::CHUNK)
+        .par_chunks(evaluate::CHUNK)
         .map(|chunk| {
             let part: Vec<Evaluated> = chunk
                 .iter()
                 .map(|s| {
-                    if stage::geometry_problem(&s.design(base)).is_some() {
-                        stage::evaluate_set(s, base, options, limits)
+                    if crate::search::evaluate::geometry_problem(&s.design(base)).is_some() {
+                        crate::search::evaluate::evaluate_set(s, base, options, limits)
                     } else {
                         step_check(s, base, options, limits)
                     }
@@ -134,7 +134,7 @@ pub fn evaluate(
         }
         let batch: Vec<Evaluated> = order[next..end]
             .par_iter()
-            .map(|&(_, i)| stage::evaluate_set(&sets[i], base, options, limits))
+            .map(|&(_, i)| crate::search::evaluate::evaluate_set(&sets[i], base, options, limits))
             .collect();
         for (&(_, i), e) in order[next..end].iter().zip(batch) {
             out[i] = e;
@@ -153,7 +153,7 @@ fn is_screened(e: &Evaluated) -> bool {
 fn threshold(sets: &[Evaluated], filter: &Filter, rank: Metric, keep: usize) -> f64 {
     let mut figures: Vec<f64> = sets
         .iter()
-        .filter(|e| stage::passes(filter, e))
+        .filter(|e| crate::search::evaluate::passes(filter, e))
         .map(|e| rank.of(e).abs())
         .collect();
     if keep == 0 || figures.len() < keep {
@@ -206,10 +206,10 @@ mod tests {
         for steps in [90, 450] {
             let options = options(steps);
             for set in sets().iter().step_by(if steps == 90 { 1 } else { 7 }) {
-                if stage::geometry_problem(&set.design(base)).is_some() {
+                if crate::search::evaluate::geometry_problem(&set.design(base)).is_some() {
                     continue;
                 }
-                let full = stage::evaluate_set(set, base, &options, &limits);
+                let full = crate::search::evaluate::evaluate_set(set, base, &options, &limits);
                 let step = step_check(set, base, &options, &limits);
                 screened += 1;
                 for rank in [Metric::EPeak, Metric::EMaxEq21] {
@@ -257,7 +257,7 @@ mod tests {
             for (k, set) in sets().iter().enumerate() {
                 let options = options(if k % 9 == 0 { 450 } else { 90 });
                 let design = set.design(base);
-                if stage::geometry_problem(&design).is_some() {
+                if crate::search::evaluate::geometry_problem(&design).is_some() {
                     continue;
                 }
                 let shape = profile::envelope::solve_shape(&design, &options);
@@ -298,7 +298,7 @@ mod tests {
         let base = &crate::model::Design::paper_optimum();
         let options = options(90);
         let sets = sets();
-        let full = stage::evaluate_all(&sets, base, &options, &limits, &());
+        let full = crate::search::evaluate::evaluate_all(&sets, base, &options, &limits, &());
         for satisfied_only in [true, false] {
             for k in [1, 3, 20, 200] {
                 let spec = stage_spec(Keep::Best(k), satisfied_only);

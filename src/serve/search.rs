@@ -10,7 +10,8 @@
 //! stays free for the page's analyses), and cancel or the time limit stop it between chunks.
 
 use crate::model::SolverOptions;
-use crate::search::stage::{self, Evaluated};
+use crate::search::evaluate::Evaluated;
+use crate::search::stage::{self};
 use crate::search::{self, Axis, Filter, Keep, Metric, PARAM_COUNT, Param, SearchSpec, StageSpec};
 use crate::spec::{Spec, emit};
 use crate::validate::Limits;
@@ -263,7 +264,7 @@ fn run_stage(
         if let Some(why) = job.stopped() {
             return Err(why);
         }
-        evaluated.extend(stage::evaluate_all(
+        evaluated.extend(crate::search::evaluate::evaluate_all(
             chunk,
             &spec.base.design,
             &options,

@@ -334,7 +334,7 @@ mod tests {
             });
         }
         round_trip(&Spec {
-            partner: Some(crate::pair::Partner {
+            partner: Some(crate::model::Partner {
                 f: Point2::new(40.5, 3.25),
                 e: Point2::new(-30.0, -22.0),
                 guides: crate::model::guide::Guides::POINTS,

@@ -20,6 +20,7 @@ mod error;
 
 mod part;
 mod partner;
+mod pin;
 pub(crate) mod raw;
 mod tolerances;
 mod yaml;

@@ -24,8 +24,8 @@ pub(super) fn partner(
     let Some(pins) = &section.value.pins else {
         return Some(Partner::mirror_of(first));
     };
-    let f = super::design::pin(&pins.f, "partner.pins.f", None, c);
-    let e = super::design::pin(&pins.e, "partner.pins.e", Some(-first.l_oc), c);
+    let f = super::pin::pin(&pins.f, "partner.pins.f", None, c);
+    let e = super::pin::pin(&pins.e, "partner.pins.e", Some(-first.l_oc), c);
     let partner = Partner {
         f: f.at,
         e: e.at,

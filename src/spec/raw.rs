@@ -217,7 +217,7 @@ pub struct RawPart {
     #[serde(default)]
     pub print: Option<RawPrint>,
     #[serde(default)]
-    pub plates: Option<super::bolts::RawPlates>,
+    pub plates: Option<RawPlates>,
 }
 
 /// `part.print`: the STL's placement and groove flanks.
@@ -291,4 +291,78 @@ pub struct RawExport {
     pub chord_tolerance: Option<Num>,
     #[serde(default)]
     pub kerf: Option<Num>,
+}
+
+/// `part.plates:`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPlates {
+    #[serde(default)]
+    pub bolts: Option<Spanned<RawBolts>>,
+}
+
+/// `part.plates.bolts:` as written: a word (`none`) or a pattern.
+#[derive(Debug)]
+pub enum RawBolts {
+    /// A plain value, as written (strings quoted, numbers as they read).
+    Word(String),
+    /// `{count, diameter, circle}`.
+    Pattern(RawBoltPattern),
+}
+
+/// `part.plates.bolts: {count, diameter, circle}`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawBoltPattern {
+    #[serde(default)]
+    pub count: Option<Spanned<i64>>,
+    #[serde(default)]
+    pub diameter: Option<Num>,
+    #[serde(default)]
+    pub circle: Option<Num>,
+}
+
+impl<'de> Deserialize<'de> for RawBolts {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(RawBoltsVisitor)
+    }
+}
+
+struct RawBoltsVisitor;
+
+impl<'de> serde::de::Visitor<'de> for RawBoltsVisitor {
+    type Value = RawBolts;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("none or {count, diameter, circle}")
+    }
+
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, map: A) -> Result<RawBolts, A::Error> {
+        RawBoltPattern::deserialize(serde::de::value::MapAccessDeserializer::new(map))
+            .map(RawBolts::Pattern)
+    }
+
+    fn visit_str<E>(self, v: &str) -> Result<RawBolts, E> {
+        Ok(RawBolts::Word(format!("{v:?}")))
+    }
+
+    fn visit_bool<E>(self, v: bool) -> Result<RawBolts, E> {
+        Ok(RawBolts::Word(v.to_string()))
+    }
+
+    fn visit_i64<E>(self, v: i64) -> Result<RawBolts, E> {
+        Ok(RawBolts::Word(v.to_string()))
+    }
+
+    fn visit_u64<E>(self, v: u64) -> Result<RawBolts, E> {
+        Ok(RawBolts::Word(v.to_string()))
+    }
+
+    fn visit_f64<E>(self, v: f64) -> Result<RawBolts, E> {
+        Ok(RawBolts::Word(v.to_string()))
+    }
+
+    fn visit_unit<E>(self) -> Result<RawBolts, E> {
+        Ok(RawBolts::Word("null".to_string()))
+    }
 }

@@ -537,6 +537,10 @@ fn trim(model: &dyn Model, nominal: &[f64], monte: &Sampled, upper_radius: f64) 
     }
 }
 
+/// Check angles per solver step of the tolerance budget (Δθ/2: its curves need less than the
+/// rotation check's Δθ/10, and its Monte Carlo lays each of them a thousand times).
+pub const BUDGET_ANGLES_PER_STEP: usize = 2;
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -11,7 +11,8 @@
 //! shape.
 
 use crate::geom::format::{norm_zero, write_fixed};
-use crate::search::stage::{Evaluated, StageResult};
+use crate::search::evaluate::Evaluated;
+use crate::search::stage::StageResult;
 use crate::search::{PAPER_SPAN_DEG, PARAM_COUNT, Param, ParamSet, ParetoFront};
 use rayon::prelude::*;
 use std::fmt::Write as _;
@@ -195,7 +196,7 @@ fn fixed(v: f64, s: &mut String) {
 mod tests {
     use super::*;
     use crate::profile::ErrorFigures;
-    use crate::search::stage::{SetFailure, SetFailureReason};
+    use crate::search::evaluate::{SetFailure, SetFailureReason};
 
     #[test]
     fn fixed_normalises_negative_zero() {

@@ -6,11 +6,12 @@
 //! as pretty JSON. Layout: `PerParam` (one value per parameter), one summary per set, stage,
 //! refinement and Pareto front, then the whole `SearchSummary` and `write`.
 
+use crate::search::evaluate::Evaluated;
 use crate::search::grid::{Interval, ResolvedAxis};
 use crate::search::pareto::ParetoFront;
 use crate::search::refine::Refinement;
 use crate::search::spec::{Keep, SearchSpec};
-use crate::search::stage::{Evaluated, StageResult};
+use crate::search::stage::StageResult;
 use crate::search::{Metric, PAPER_SPAN_DEG, PARAM_COUNT, Param, ParamSet, SearchResult};
 use serde::Serialize;
 use std::io::{self, Write};
