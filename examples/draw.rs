@@ -3,9 +3,9 @@
 //! `cargo run --release --example draw [-- OUT.svg [N [DC]]]` (default /tmp/pulleygen-optimal.svg,
 //! N = 450, the paper's dc = −0.09; another dc shows how a failing design is drawn).
 
+use pulleygen::check::{self, Limits};
 use pulleygen::export::svg::{DrawingInput, routing_angles, write};
 use pulleygen::profile::{self, outline};
-use pulleygen::validate::{self, Limits};
 use pulleygen::{Design, SolverOptions};
 use std::io::BufWriter;
 
@@ -29,7 +29,7 @@ fn main() -> std::io::Result<()> {
     );
     let o = outline::close(&p);
     let solved = started.elapsed();
-    let v = validate::run(&p, &o, &Limits::default());
+    let v = check::run(&p, &o, &Limits::default());
     let validated = started.elapsed();
     let poly = o.polyline(v.limits.chord_tolerance);
     let cables = pulleygen::cable::cable_paths(&poly.vertices, &design, &routing_angles(&design));

@@ -13,8 +13,8 @@
 //!
 //! Slow: minutes for `explore` on two cores.
 
+use pulleygen::check::{self, Limits};
 use pulleygen::profile::{self, outline};
-use pulleygen::validate::{self, Limits};
 use pulleygen::{Design, Method, Point2, SolverOptions};
 use rayon::prelude::*;
 
@@ -30,7 +30,7 @@ fn options(steps: usize) -> SolverOptions {
 fn checked(design: &Design, steps: usize) -> (f64, f64, bool, f64) {
     let p = profile::solve(design, &options(steps));
     let o = outline::close(&p);
-    let v = validate::run(&p, &o, &Limits::default());
+    let v = check::run(&p, &o, &Limits::default());
     let radius = o
         .polyline(0.005)
         .vertices

@@ -7,12 +7,12 @@
 //!
 //! `cargo run --release --example guides_table` prints it.
 
+use pulleygen::check::{self, Limits};
 use pulleygen::model::guide::{Guide, Guides, Sense};
 use pulleygen::profile::{self, Profile, outline};
 use pulleygen::spec::Spec;
 use pulleygen::tolerance::BUDGET_ANGLES_PER_STEP;
 use pulleygen::tolerance::{self, RigModel};
-use pulleygen::validate::{self, Limits};
 use std::path::Path;
 
 fn posts(diameter: f64, cable: f64) -> Guides {
@@ -64,14 +64,14 @@ fn main() {
             let point = profile::solve(&spec.design, &spec.solver);
             let mut built = point.clone();
             built.design.guides = guides;
-            let as_built_check = validate::run(&built, &outline::close(&point), &limits);
+            let as_built_check = check::run(&built, &outline::close(&point), &limits);
             let designed_design = pulleygen::Design {
                 guides,
                 ..spec.design
             };
             let designed = profile::solve(&designed_design, &spec.solver);
-            let checked = validate::run(&designed, &outline::close(&designed), &limits);
-            let show = |v: &validate::Validation, built: String| {
+            let checked = check::run(&designed, &outline::close(&designed), &limits);
+            let show = |v: &check::Validation, built: String| {
                 let e = v.rotation.peak.error;
                 if v.passed() {
                     format!("{e:+.6} mm ({built})")

@@ -25,7 +25,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let start = Instant::now();
     let part = part::build(&outline, &params)?;
     let built = start.elapsed();
-    let mesh = part::solid(&part)?;
+    let mesh = pulleygen::solid::solid(&part)?;
     let meshed = start.elapsed();
     let plates = part::plates(&part, "optimal")?;
     let mut dxf_bytes = Vec::new();

@@ -11,12 +11,12 @@
 //! result is a `MethodRun`; `Comparison::advice` puts the choice in one sentence.
 
 use crate::cable::CurvePoint;
+use crate::check::RotationCheck;
+use crate::check::rotation;
 use crate::geom::Point2;
 use crate::model::{Design, Method, SolverOptions};
 use crate::profile::outline::{self, Polyline};
 use crate::profile::{self, Failure, Profile};
-use crate::validate::RotationCheck;
-use crate::validate::rotation;
 use serde::Serialize;
 
 /// One method's result on the pins.

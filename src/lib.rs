@@ -11,6 +11,7 @@
 #![warn(missing_docs)]
 
 pub mod cable;
+pub mod check;
 pub mod compare;
 pub mod diff;
 pub mod export;
@@ -24,9 +25,9 @@ pub mod profile;
 pub mod robot;
 pub mod search;
 pub mod serve;
+pub mod solid;
 pub mod spec;
 pub mod tolerance;
-pub mod validate;
 
 pub use geom::{Point2, Vec2};
 pub use model::{Design, FirstConvexityPoint, Method, SolverOptions, Unsolvable};

@@ -12,15 +12,16 @@
 //! Layout: `analyse` and its steps (`export_rounded`, `make_part`), then `Format` and `render`
 //! with one renderer per format.
 
+use crate::check::{self, Check, Finding, Limits, Location, Reported, Severity, Validation};
 use crate::compare::{self, Comparison};
 use crate::export;
-use crate::part::{self, Mesh, Part, Plates};
+use crate::part::{self, Part, Plates};
 use crate::profile::outline::{self, Outline};
 use crate::profile::rounding::{Rounded, RoundingError};
 use crate::profile::{self, Profile};
+use crate::solid::Mesh;
 use crate::spec::Spec;
 use crate::tolerance::Budget;
-use crate::validate::{self, Check, Finding, Limits, Location, Reported, Severity, Validation};
 
 pub use crate::export::outputs::{Format, Rendered};
 
@@ -70,8 +71,8 @@ pub fn analyse(spec: Spec) -> Analysis {
     let limits = Limits::from_part(&spec.part);
     let sharp = outline::close(&profile);
     let sharp_poly = sharp.polyline(limits.chord_tolerance);
-    let rounding = validate::round_to_bend(&sharp_poly, &limits);
-    let mut validation = validate::run_sharp(&profile, &sharp, &rounding, &limits);
+    let rounding = check::round_to_bend(&sharp_poly, &limits);
+    let mut validation = check::run_sharp(&profile, &sharp, &rounding, &limits);
     let methods = compare::paper_can_run(&spec.design).then(|| {
         compare::compare_with(
             &profile,
@@ -103,7 +104,7 @@ pub fn analyse(spec: Spec) -> Analysis {
 }
 
 /// The outline to export with `part.round_corners`: the sharp outline's `rounding`, validated
-/// in place of it (`validate::run_rounded`: the corner figures stay the sharp outline's). When
+/// in place of it (`check::run_rounded`: the corner figures stay the sharp outline's). When
 /// the outline cannot be rounded that is an error finding and the sharp outline stays.
 fn export_rounded(
     profile: &Profile,
@@ -127,7 +128,7 @@ fn export_rounded(
     let outline = Outline::from_polyline(&rounded.polyline, Some(rounded.radius));
     let sharp_peak = validation.rotation.peak.error;
     let sharp_corners = std::mem::take(&mut validation.figures.corners);
-    *validation = validate::run_rounded(profile, &outline, sharp_corners, limits);
+    *validation = check::run_rounded(profile, &outline, sharp_corners, limits);
     let message = format!(
         "the outline is exported rounded to the bend radius {:.3} mm (part.round_corners): \
          true e_peak {:+.6} mm, against {:+.6} mm for the method's sharp outline",
@@ -150,7 +151,7 @@ fn make_part(outline: &Outline, spec: &Spec, validation: &mut Validation) -> Opt
             b_angle: spec.design.span,
             ..part
         };
-        let mesh = part::solid(&part)?;
+        let mesh = crate::solid::solid(&part)?;
         let plates = part::plates(&part, &spec.name)?;
         Ok(BuiltPart { part, mesh, plates })
     });
@@ -274,7 +275,7 @@ pub fn report_with(a: &Analysis, budget: Option<&Budget>) -> std::io::Result<Vec
     let print = a
         .built
         .as_ref()
-        .and_then(|b| part::print::summary(&b.part, &b.mesh).ok());
+        .and_then(|b| crate::solid::print::summary(&b.part, &b.mesh).ok());
     let sections = export::report::ReportSections {
         outline: Some(&outline),
         validation: Some(&a.validation),
@@ -381,8 +382,8 @@ fn render_svg(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::check::FigureSource;
     use crate::model::{Design, PartParams, SolverOptions};
-    use crate::validate::FigureSource;
 
     fn spec(part: PartParams) -> Spec {
         Spec {

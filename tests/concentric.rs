@@ -10,11 +10,11 @@
 
 mod common;
 use common::*;
+use pulleygen::check::{self, Limits};
 use pulleygen::geom::{Point2, Vec2, cross, rot_ccw};
 use pulleygen::part;
 use pulleygen::profile::outline::{Polyline, Section, Shape};
 use pulleygen::profile::{self, outline};
-use pulleygen::validate::{self, Limits};
 
 /// A cable line: the pulley lies where `n·x ≤ p`.
 struct Line {
@@ -153,8 +153,8 @@ fn concentric_closure_is_convex_clear_of_the_cable_and_exact() {
 
     // The program's own checks agree: validation passes and the rotation check's error is small,
     // and the part (bore, set screw, hub inside the groove bottom) builds.
-    let validation = validate::run(&p, &outline, &Limits::default());
-    let errors: Vec<_> = validation.at_least(validate::Severity::Error).collect();
+    let validation = check::run(&p, &outline, &Limits::default());
+    let errors: Vec<_> = validation.at_least(check::Severity::Error).collect();
     assert!(validation.passed(), "{errors:?}");
     assert!(validation.rotation.peak.error.abs() <= 1e-3);
     assert!(part::build(&outline, &spec.part).is_ok());

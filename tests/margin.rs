@@ -4,9 +4,9 @@
 //! δ relative to the pins), so the rotation check of the exported outline with the pins turned
 //! gives the out-of-phase error directly.
 
+use pulleygen::check::{self, Limits};
 use pulleygen::geom::Point2;
 use pulleygen::profile::{self, outline};
-use pulleygen::validate::{self, Limits};
 
 fn turned(p: Point2, by: f64) -> Point2 {
     let (s, c) = by.sin_cos();
@@ -31,7 +31,7 @@ fn peak(margin_deg: f64, by_deg: f64) -> f64 {
     let mut moved = p.clone();
     moved.design.f = turned(p.design.f, by_deg.to_radians());
     moved.design.e = turned(p.design.e, by_deg.to_radians());
-    validate::run(&moved, &closed, &Limits::from_part(&spec.part))
+    check::run(&moved, &closed, &Limits::from_part(&spec.part))
         .rotation
         .peak
         .error

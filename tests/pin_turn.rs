@@ -12,8 +12,8 @@
 
 mod common;
 use common::*;
+use pulleygen::check::{self, Limits};
 use pulleygen::profile::{self, outline};
-use pulleygen::validate::{self, Limits};
 use pulleygen::{Design, SolverOptions};
 
 /// Validator's (F, E) turn for the paper's optimum at N = 450, in degrees.
@@ -25,7 +25,7 @@ fn validator_turns() -> (f64, f64) {
             ..SolverOptions::default()
         },
     );
-    let v = validate::run(&p, &outline::close(&p), &Limits::default());
+    let v = check::run(&p, &outline::close(&p), &Limits::default());
     let (f, e) = v.rotation.pin_swing;
     (f.to_degrees(), e.to_degrees())
 }

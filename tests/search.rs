@@ -185,7 +185,7 @@ fn refinement_goes_below_the_grid_inside_the_last_ranges() {
             steps: 450,
             ..s.base.solver
         },
-        &pulleygen::validate::Limits::from_part(&s.base.part),
+        &pulleygen::check::Limits::from_part(&s.base.part),
     );
     assert_eq!(check, r.best);
 }
@@ -271,19 +271,19 @@ fn envelope_sets_are_validated_with_the_spec_part() {
             &set,
             &base,
             &optimum.solver,
-            &pulleygen::validate::Limits::from_part(&optimum.part),
+            &pulleygen::check::Limits::from_part(&optimum.part),
         )
     };
     let point = evaluate(0.0);
     assert!(point.satisfied(), "{point:?}");
     // No independent figure exists for this set: the search's e_peak must be the rotation check
-    // of the same design (validate::run) and meet the envelope method's goal, |e_peak| ≤ 0.01 mm
+    // of the same design (check::run) and meet the envelope method's goal, |e_peak| ≤ 0.01 mm
     // (docs/method.md#envelope-method).
     let p = pulleygen::profile::solve(&optimum.design, &optimum.solver);
-    let checked = pulleygen::validate::run(
+    let checked = pulleygen::check::run(
         &p,
         &pulleygen::profile::outline::close(&p),
-        &pulleygen::validate::Limits::from_part(&optimum.part),
+        &pulleygen::check::Limits::from_part(&optimum.part),
     );
     let e = checked.rotation.peak.error;
     assert_near!(point.errors.e_peak, e, 1e-12);

@@ -91,11 +91,11 @@ proptest! {
     #[test]
     fn rotation_check_agrees_with_running_error(d in paper_like_design(), steps in 30usize..200) {
         use pulleygen::profile::outline;
-        use pulleygen::validate::{self, Check, Limits};
+        use pulleygen::check::{self, Check, Limits};
         let o = SolverOptions { steps, ..SolverOptions::default() };
         let p = profile::solve(&d, &o);
         prop_assume!(p.satisfied());
-        let v = validate::run(&p, &outline::close(&p), &Limits::default());
+        let v = check::run(&p, &outline::close(&p), &Limits::default());
         let off_arc = v.findings().iter().any(|f| f.check == Check::Contact);
         prop_assume!(!off_arc);
         prop_assert!(

@@ -7,7 +7,7 @@ mod part_support;
 use common::assert_near;
 use part_support::*;
 use pulleygen::model::{Orientation, PartParams, PrintParams};
-use pulleygen::part::{self, Part};
+use pulleygen::part::Part;
 
 /// `params` as designed: body frame, flat flanges (the stack of `Part::layers`).
 fn flat(params: PartParams) -> PartParams {
@@ -22,7 +22,7 @@ fn flat(params: PartParams) -> PartParams {
 
 /// Checks one part's solid end to end and returns (vertices, triangles).
 fn check_solid(part: &Part, euler: i64) -> (usize, usize) {
-    let mesh = part::solid(part).expect("solid");
+    let mesh = pulleygen::solid::solid(part).expect("solid");
     // f64 mesh against the independent layer computation.
     let expected = independent_volume(part);
     let volume = mesh.volume();
@@ -52,11 +52,14 @@ fn check_solid(part: &Part, euler: i64) -> (usize, usize) {
 #[test]
 fn paper_optimum_solid_is_watertight_with_the_layer_volume() {
     let part = paper_part(450, &flat(PartParams::default()));
-    assert_eq!(part::Stack::of(&part).expect("stack").flank, 0.0);
+    assert_eq!(
+        pulleygen::solid::Stack::of(&part).expect("stack").flank,
+        0.0
+    );
     // Genus 2 (bore and set-screw hole): χ = −2.
     let (v, f) = check_solid(&part, -2);
     assert!(v > 1000 && f > 2000, "{v} vertices, {f} triangles");
-    let mesh = part::solid(&part).expect("solid");
+    let mesh = pulleygen::solid::solid(&part).expect("solid");
     let (lo, hi) = mesh.bounds().expect("bounds");
     assert_eq!((lo.z, hi.z), (0.0, 12.5));
     let flange = part.flange.flatten(part.params.chord_tolerance);
@@ -70,10 +73,10 @@ fn printed_solid_stands_on_its_flange_centred_with_flanks() {
     let part = paper_part(450, &PartParams::default());
     let (v, f) = check_solid(&part, -2);
     assert!(v > 1000 && f > 2000, "{v} vertices, {f} triangles");
-    let mesh = part::solid(&part).expect("solid");
+    let mesh = pulleygen::solid::solid(&part).expect("solid");
     let (lo, hi) = mesh.bounds().expect("bounds");
     // The flank rises at least the groove's radial depth (45°): cable radius + flange height.
-    let a = part::Stack::of(&part).expect("stack").flank;
+    let a = pulleygen::solid::Stack::of(&part).expect("stack").flank;
     assert!(a >= 3.5, "flank {a}");
     assert_eq!(lo.z, 0.0);
     assert_near!(hi.z, 12.5 + 2.0 * a, 1e-12);
@@ -92,7 +95,9 @@ fn printed_solid_stands_on_its_flange_centred_with_flanks() {
     assert_near!(hi.y, 0.5 * extent(|p| p.y), 1e-9);
     assert_near!(lo.y, -0.5 * extent(|p| p.y), 1e-9);
     // The hub points up: the vertices at the top all lie within the hub's radius of the axis.
-    let axis = part::print::summary(&part, &mesh).expect("summary").axis_at;
+    let axis = pulleygen::solid::print::summary(&part, &mesh)
+        .expect("summary")
+        .axis_at;
     let hub_r = 0.5 * part.hub.outside_diameter();
     for p in mesh.vertices.iter().filter(|p| p.z == hi.z) {
         assert!(((p.x - axis[0]).hypot(p.y - axis[1])) <= hub_r + 1e-9);
@@ -111,7 +116,7 @@ fn flank_angle_sets_the_flank_height() {
     };
     let part = paper_part(90, &params);
     check_solid(&part, -2);
-    let a = part::Stack::of(&part).expect("stack").flank;
+    let a = pulleygen::solid::Stack::of(&part).expect("stack").flank;
     assert!(a >= 3.5 / 30f64.to_radians().tan(), "flank {a}");
     // Designed placement with flanks: the hub at z = 0 and the axis at O.
     let designed = PartParams {
@@ -123,8 +128,8 @@ fn flank_angle_sets_the_flank_height() {
     };
     let part = paper_part(90, &designed);
     check_solid(&part, -2);
-    let mesh = part::solid(&part).expect("solid");
-    let summary = part::print::summary(&part, &mesh).expect("summary");
+    let mesh = pulleygen::solid::solid(&part).expect("solid");
+    let summary = pulleygen::solid::print::summary(&part, &mesh).expect("summary");
     assert_eq!(summary.axis_at, [0.0, 0.0]);
     // Upside down, the flank under the top flange faces down at 45°: it is not counted, but the
     // flange/hub step (z = hub width) faces down flat and is.
@@ -199,16 +204,16 @@ fn unmeshable_set_screw_is_refused_not_broken() {
         ..PartParams::default()
     };
     let part = paper_part(90, &params);
-    let err = part::solid(&part).expect_err("refused");
+    let err = pulleygen::solid::solid(&part).expect_err("refused");
     assert!(err.to_string().contains("set-screw hole"), "{err}");
 }
 
 #[test]
 fn stl_file_is_binary_deterministic_with_unit_normals() {
     let part = paper_part(90, &PartParams::default());
-    let mesh = part::solid(&part).expect("solid");
+    let mesh = pulleygen::solid::solid(&part).expect("solid");
     let (bytes, _) = stl_round_trip(&mesh);
-    let (again, _) = stl_round_trip(&part::solid(&part).expect("solid"));
+    let (again, _) = stl_round_trip(&pulleygen::solid::solid(&part).expect("solid"));
     assert_eq!(bytes, again, "same part, same bytes");
     assert!(!bytes.starts_with(b"solid"), "would read as ASCII STL");
     let count = u32::from_le_bytes(bytes[80..84].try_into().expect("4 bytes")) as usize;

@@ -7,9 +7,9 @@
 
 mod common;
 use common::assert_near;
+use pulleygen::check::{self, Limits};
 use pulleygen::pipeline::{self, Analysis};
 use pulleygen::profile::outline::{Outline, Polyline};
-use pulleygen::validate::{self, Limits};
 use std::path::Path;
 
 fn optimal() -> Analysis {
@@ -26,7 +26,7 @@ fn curve(a: &Analysis, poly: &Polyline, e_shift: (f64, f64)) -> Vec<f64> {
     p.design.e.x += e_shift.0;
     p.design.e.y += e_shift.1;
     let outline = Outline::from_polyline(poly, None);
-    validate::run(&p, &outline, &Limits::from_part(&a.spec.part))
+    check::run(&p, &outline, &Limits::from_part(&a.spec.part))
         .rotation
         .curve
         .iter()

@@ -1,10 +1,10 @@
 //! `pulleygen check SPEC [--json]`.
 
 use super::Outcome;
+use pulleygen::check::Severity;
 use pulleygen::export::report::{self, DerivedFigures};
 use pulleygen::pipeline::{self, Analysis};
 use pulleygen::spec;
-use pulleygen::validate::Severity;
 use std::io::Write;
 use std::path::Path;
 

@@ -135,7 +135,7 @@ fn build_passing(a: &PairAnalysis, dir: &Path) -> anyhow::Result<bool> {
 
 fn height(a: &PairAnalysis) -> Option<f64> {
     let b = a.first.built.as_ref()?;
-    pulleygen::part::Stack::of(&b.part)
+    pulleygen::solid::Stack::of(&b.part)
         .ok()
         .map(|s| s.placement.height)
 }

@@ -123,8 +123,8 @@ mod tests {
     }
 
     fn package(dir: &Path, name: &str, x: f64) -> std::path::PathBuf {
-        use crate::part::mesh::Point3;
-        let mesh = crate::part::Mesh {
+        use crate::solid::mesh::Point3;
+        let mesh = crate::solid::Mesh {
             vertices: vec![
                 Point3::new(0.0, 0.0, 0.0),
                 Point3::new(x, 0.0, 0.0),

@@ -143,7 +143,7 @@ struct ReportOut<'a, V: Serialize> {
 
 #[derive(Serialize)]
 struct PartOut<'a> {
-    print: &'a crate::part::PrintSummary,
+    print: &'a crate::solid::PrintSummary,
 }
 
 /// One pin as built: a point the cable passes through, or a round guide it wraps.
@@ -228,7 +228,7 @@ pub struct ReportSections<'a, V> {
     /// The tolerance budget of the built part.
     pub tolerance: Option<&'a crate::tolerance::Budget>,
     /// The printed solid's summary.
-    pub print: Option<&'a crate::part::PrintSummary>,
+    pub print: Option<&'a crate::solid::PrintSummary>,
 }
 
 impl<V> Default for ReportSections<'_, V> {

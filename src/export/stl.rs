@@ -1,7 +1,7 @@
 //! Binary STL of a part's solid: an 80-byte header, the triangle count and each triangle as
 //! its unit normal and three vertices (little-endian f32, mm).
 //!
-//! Takes a `part::Mesh` (shared vertices, outward counter-clockwise triangles) and a writer.
+//! Takes a `crate::solid::Mesh` (shared vertices, outward counter-clockwise triangles) and a writer.
 //! Normals are computed from the f64 vertices; a degenerate triangle gets a zero normal. The
 //! header never starts with "solid", so readers do not take the file for ASCII STL.
 //!
@@ -12,7 +12,7 @@
 //! stl_io reads the files back in the tests.
 
 use crate::geom::format::norm_zero;
-use crate::part::Mesh;
+use crate::solid::Mesh;
 use std::io::{self, BufWriter, Write};
 
 /// The 80-byte header text (padded with spaces).
@@ -48,7 +48,7 @@ pub fn write(mesh: &Mesh, w: impl Write) -> io::Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::part::mesh::Point3;
+    use crate::solid::mesh::Point3;
 
     /// The tetrahedron with corners O, (x, 0, 0), (0, y, 0) and (0, 0, z), faces outward.
     fn tetrahedron(x: f64, y: f64, z: f64) -> Mesh {

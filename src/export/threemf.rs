@@ -1,6 +1,6 @@
 //! 3MF package of a part's solid, the slicers' native format: units and the part's name inside.
 //!
-//! Takes a `part::Mesh` (the same solid the STL writes: shared vertices, outward
+//! Takes a `crate::solid::Mesh` (the same solid the STL writes: shared vertices, outward
 //! counter-clockwise triangles) and the design's name; gives a ZIP with the three parts of the
 //! 3MF core specification: `[Content_Types].xml`, `_rels/.rels` (pointing at the model) and
 //! `3D/3dmodel.model` (one `<object>` named after the design, `unit="millimeter"`, one build
@@ -9,7 +9,7 @@
 //! and fixed permissions, deflated.
 
 use crate::geom::format::write_fixed;
-use crate::part::Mesh;
+use crate::solid::Mesh;
 use std::io::{self, Cursor, Write};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
@@ -107,7 +107,7 @@ fn escape(text: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::part::mesh::Point3;
+    use crate::solid::mesh::Point3;
     use std::io::Read;
 
     fn tetrahedron() -> Mesh {

@@ -271,7 +271,7 @@ impl Design {
 }
 
 /// Manufacturing parameters of the part (the spec's `part:` section), mm.
-/// Its `Default` is the one source of the part defaults: the spec's and `validate::Limits`'.
+/// Its `Default` is the one source of the part defaults: the spec's and `check::Limits`'.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct PartParams {
     /// Cable diameter.

@@ -11,11 +11,11 @@
 use super::clearance::{self, PinToCable};
 use super::{Partner, transform};
 use crate::cable::CurvePoint;
+use crate::check::{Check, Finding, Location, Severity, Validation};
 use crate::geom::Point2;
 use crate::part::{self, Part};
 use crate::pipeline::{self, Analysis, BuiltPart};
 use crate::spec::Spec;
-use crate::validate::{Check, Finding, Location, Severity, Validation};
 
 /// A solved and checked pair.
 #[derive(Clone, Debug)]
@@ -123,7 +123,7 @@ fn pair_part(
         to(&standard.core),
         to(&standard.flange),
     )?;
-    let mesh = part::solid(&part)?;
+    let mesh = crate::solid::solid(&part)?;
     let plates = part::plates(&part, name)?;
     Ok(BuiltPart { part, mesh, plates })
 }

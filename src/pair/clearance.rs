@@ -10,10 +10,10 @@
 
 use super::transform::mirror;
 use crate::cable::CablePath;
+use crate::check::{Check, Finding, Location, Severity};
 use crate::geom::Point2;
 use crate::model::{Design, PartParams};
 use crate::profile::outline::Polyline;
-use crate::validate::{Check, Finding, Location, Severity};
 
 /// Angles laid over the range, ends included.
 pub const SAMPLES: usize = 91;

@@ -98,12 +98,12 @@ pub fn summary(pair: &PairAnalysis) -> String {
     s += &format!(
         "    validation    {}: {} error(s), {} warning(s)\n",
         if v.passed() { "passed" } else { "failed" },
-        v.count(crate::validate::Severity::Error),
-        v.count(crate::validate::Severity::Warning)
+        v.count(crate::check::Severity::Error),
+        v.count(crate::check::Severity::Warning)
     );
-    for f in v.at_least(crate::validate::Severity::Warning) {
+    for f in v.at_least(crate::check::Severity::Warning) {
         let word = match f.severity {
-            crate::validate::Severity::Error => "error",
+            crate::check::Severity::Error => "error",
             _ => "warning",
         };
         s += &format!("      {word} [{}] {}\n", f.check.name(), f.message);

@@ -22,25 +22,16 @@ pub(crate) mod bolts;
 pub(crate) mod bore;
 pub(crate) mod contour;
 pub(crate) mod gt2;
-pub(crate) mod mesh;
 pub(crate) mod offset;
-pub mod overhang;
 pub mod pair;
 pub(crate) mod plates;
-pub mod print;
-mod screw;
-mod solid;
-pub(crate) mod triangulate;
 
 pub use crate::geom::Arc;
 pub use bolts::{BoltPattern, MIN_WALL as MIN_BOLT_WALL, NUT_DIAMETER_RATIO};
 pub use bore::Bore;
 pub use contour::{Contour, Segment, Vertex};
 pub use gt2::Gt2;
-pub use mesh::Mesh;
 pub use plates::{Cut, Engrave, Plate, Plates, plates};
-pub use print::{PrintSummary, Stack};
-pub use solid::solid;
 
 use crate::geom::{self, Point2};
 use crate::model::PartParams;
@@ -495,7 +486,7 @@ pub(crate) mod tests {
             };
             let p = profile::solve(&design, &SolverOptions::default());
             let part = build(&outline::close(&p), &PartParams::default()).expect("part");
-            assert!(solid(&part).expect("solid").volume() > 0.0);
+            assert!(crate::solid::solid(&part).expect("solid").volume() > 0.0);
         }
     }
 }

@@ -6,7 +6,7 @@
 //!
 //! **The cable lines.** The free F and E cable lines at the solver's N + 1 step angles, laid in
 //! the body frame on the hull of Arc BC and Arc AB by the rotation check's own cable rule
-//! (`validate::wrap`, round guides included). Each holds the pulley in a half-plane.
+//! (`check::wrap`, round guides included). Each holds the pulley in a half-plane.
 //!
 //! **The rule.** The default closure (Line DA from A to D = (0, −l_OC), then Arc CD about O
 //! from D to C) is kept, exactly, when it turns the outline left at A, D and C and lies inside

@@ -8,7 +8,8 @@
 //! shaft's mesh (one closed body per part).
 
 use super::spec::Robot;
-use crate::part::{Mesh, Part, PartError};
+use crate::part::{Part, PartError};
+use crate::solid::Mesh;
 use crate::spec::SpecLocation;
 use serde::Serialize;
 
@@ -146,7 +147,7 @@ pub fn bore_mismatches(
 pub fn body_frame_solid(part: &Part) -> Result<Mesh, PartError> {
     let mut body = part.clone();
     body.params.print.orientation = crate::model::Orientation::Design;
-    crate::part::solid(&body)
+    crate::solid::solid(&body)
 }
 
 /// The shaft's mesh: each `(solid, bottom)` moved up by `bottom`, one body each.

@@ -4,9 +4,9 @@
 
 use super::spec::Filter;
 use super::{ParamSet, Progress};
+use crate::check::Limits;
 use crate::model::{Design, FrameProblem, SolverOptions};
 use crate::profile::{self, ErrorFigures, FailureReason};
-use crate::validate::Limits;
 use rayon::prelude::*;
 
 /// Sets evaluated between two progress reports.
@@ -135,7 +135,7 @@ fn evaluate_envelope(
     limits: &Limits,
 ) -> Evaluated {
     let p = profile::envelope::solve_outline(design, options);
-    let v = crate::validate::run(&p, &crate::profile::outline::close(&p), limits);
+    let v = crate::check::run(&p, &crate::profile::outline::close(&p), limits);
     let failure = match p.summary.failure {
         Some(f) => Some(SetFailure {
             step: f.step,

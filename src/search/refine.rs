@@ -14,8 +14,8 @@ use super::nelder_mead::{self, Options};
 use super::spec::{RefineSpec, SearchSpec, StageSpec};
 use super::stage::StageResult;
 use super::{Metric, Param, ParamSet, Progress};
+use crate::check::Limits;
 use crate::model::SolverOptions;
-use crate::validate::Limits;
 use rayon::prelude::*;
 
 /// What the refinement found.

@@ -10,12 +10,12 @@
 //! e_peak is checked on.
 
 use super::ParamSet;
+use crate::check::Limits;
 use crate::model::SolverOptions;
 use crate::profile::{self, outline};
 use crate::spec::Spec;
 use crate::tolerance::BUDGET_ANGLES_PER_STEP;
 use crate::tolerance::{self, RigModel};
-use crate::validate::Limits;
 
 /// `e_peak_p95` of `set` on `base` at `options` (module docs).
 pub fn e_peak_p95(set: &ParamSet, base: &Spec, options: &SolverOptions) -> Option<f64> {

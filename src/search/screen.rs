@@ -11,7 +11,7 @@
 //! BC and Arc AB as the full solve, bit for bit, without integrating the design law, which
 //! feeds only the step record) and runs the same rotation sweep on the same polygon with one
 //! angle per solver step. Its angles are the full check's step angles, the same
-//! floating-point numbers (`validate::rotation` computes the step angles as n·Δθ whatever the
+//! floating-point numbers (`check::rotation` computes the step angles as n·Δθ whatever the
 //! sub-step count), the pins are turned by the same rotations and the cable is laid on the same
 //! hull, so each of its errors is the full check's error at that step angle. The walk to the
 //! tangent vertices starts from the previous angle's, which is the only difference: where several
@@ -43,9 +43,9 @@ use super::Metric;
 use super::evaluate::{self, Evaluated, SetFailure, SetFailureReason};
 use super::spec::Filter;
 use super::{ParamSet, Progress};
+use crate::check::{Limits, rotation};
 use crate::model::SolverOptions;
 use crate::profile::{self, outline};
-use crate::validate::{Limits, rotation};
 use rayon::prelude::*;
 
 /// What the step check's error may differ from the full check's at a step angle (mm).

@@ -8,8 +8,8 @@ use super::evaluate::{Evaluated, evaluate_all, passes};
 use super::grid::{self, Interval, ResolvedAxis};
 use super::spec::{Keep, SearchSpec, StageSpec};
 use super::{Metric, PARAM_COUNT, Param, ParamSet, Progress, SearchError};
+use crate::check::Limits;
 use crate::model::SolverOptions;
-use crate::validate::Limits;
 use rayon::prelude::*;
 
 /// What one stage gave.

@@ -9,12 +9,12 @@
 //! in all; sets are evaluated in chunks of `CHUNK` on the job's own one-thread pool (one core
 //! stays free for the page's analyses), and cancel or the time limit stop it between chunks.
 
+use crate::check::Limits;
 use crate::model::SolverOptions;
 use crate::search::evaluate::Evaluated;
 use crate::search::stage::{self};
 use crate::search::{self, Axis, Filter, Keep, Metric, PARAM_COUNT, Param, SearchSpec, StageSpec};
 use crate::spec::{Spec, emit};
-use crate::validate::Limits;
 use serde::Serialize;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};

@@ -2,7 +2,7 @@
 //! the pins with their guides and the joint pulley, each movable by a `Deviation`.
 //!
 //! Takes an `Analysis` (the outline as exported and the design); gives lengths through the
-//! rotation check's wrap model (`validate::wrap`): the deviated outline (exact parallel offset),
+//! rotation check's wrap model (`check::wrap`): the deviated outline (exact parallel offset),
 //! the moved pin centres and the guides' wrap radii grown by half the cable's change.
 
 use super::offset::offset_convex;

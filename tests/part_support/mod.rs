@@ -58,7 +58,7 @@ pub fn mixed_area(k: &[Point2], l: &[Point2]) -> f64 {
 }
 
 /// Volume of the stack from its layer areas (shoelace on the flattened contours) times their
-/// thickness, plus the two groove flanks of height a (`part::Stack`) — each the hull of the
+/// thickness, plus the two groove flanks of height a (`pulleygen::solid::Stack`) — each the hull of the
 /// flange and groove-bottom contours, whose sections have the area of the mixed-area
 /// quadratic, so a·(A_flange + V + A_core)/3 minus the bore —, minus the set-screw hole
 /// integrated across its cross-section.
@@ -71,7 +71,7 @@ pub fn independent_volume(part: &Part) -> f64 {
         .iter()
         .map(|l| (shoelace(&part.contour(l.kind).flatten(tol)) - bore_area) * (l.top - l.bottom))
         .sum();
-    let a = part::Stack::of(part).expect("stack").flank;
+    let a = pulleygen::solid::Stack::of(part).expect("stack").flank;
     let (flange, core) = (part.flange.flatten(tol), part.core.flatten(tol));
     let hull = (shoelace(&flange) + mixed_area(&flange, &core) + shoelace(&core)) / 3.0;
     let layers = layers + 2.0 * a * (hull - bore_area);
@@ -138,7 +138,7 @@ pub fn independent_volume(part: &Part) -> f64 {
 }
 
 /// Writes the mesh as STL and reads it back with stl_io (which merges equal vertices).
-pub fn stl_round_trip(mesh: &part::Mesh) -> (Vec<u8>, stl_io::IndexedMesh) {
+pub fn stl_round_trip(mesh: &pulleygen::solid::Mesh) -> (Vec<u8>, stl_io::IndexedMesh) {
     let mut bytes = Vec::new();
     pulleygen::export::stl::write(mesh, &mut bytes).expect("write");
     let read = stl_io::read_stl(&mut std::io::Cursor::new(&bytes)).expect("read");

@@ -1,6 +1,6 @@
 //! The planar-faced boundary of a closed mesh: its triangles merged into polygon faces.
 //!
-//! Takes a `part::Mesh` (closed, outward counter-clockwise triangles, each edge shared by two
+//! Takes a `crate::solid::Mesh` (closed, outward counter-clockwise triangles, each edge shared by two
 //! triangles); gives a `Brep`: the mesh's vertices and its faces, each the largest connected
 //! set of coplanar triangles (adjacent across an edge, all corners within `PLANE_TOLERANCE` of
 //! the first triangle's plane), bounded by one or more closed loops of vertex ids. The first
@@ -10,8 +10,8 @@
 //! is one edge. A merged set whose boundary touches itself at a vertex (two loops through one
 //! vertex) is kept as separate triangles, so every loop is simple.
 
-use crate::part::Mesh;
-use crate::part::mesh::Point3;
+use crate::solid::Mesh;
+use crate::solid::mesh::Point3;
 use nalgebra::Vector3;
 use std::collections::HashMap;
 
@@ -247,7 +247,7 @@ mod tests {
             ..PartParams::default()
         };
         let part = crate::part::tests::paper_part(90, &params);
-        let mesh = crate::part::solid(&part).expect("mesh");
+        let mesh = crate::solid::solid(&part).expect("mesh");
         let brep = Brep::of(&mesh);
         // Flat flanges, body frame: up-facing rings are the flange/core step and the top cap,
         // down-facing ones the bottom cap, the hub/flange and the core/flange steps.

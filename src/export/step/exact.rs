@@ -1,6 +1,6 @@
 //! The part's boundary with exact surfaces where its geometry is exact.
 //!
-//! Takes a `Part` and the `Mesh` of its solid (`part::solid`, in the placement of
+//! Takes a `Part` and the `Mesh` of its solid (`crate::solid::solid`, in the placement of
 //! `part.params.print`); gives a closed `Shell`. The hub and the bore come from the part's own
 //! contours (`wall`): the GT2 hub's arcs and the round bore are CYLINDRICAL_SURFACE faces, a
 //! D-flat is a PLANE, their rims are CIRCLE arcs, and the set-screw hole is a cylinder cut along
@@ -18,8 +18,9 @@ use super::brep::{Brep, newell};
 use super::shell::{Shell, Surface, Use, plane_of, reversed};
 use super::wall::{Frame, Hole, Wall, WallSpec, hole_faces};
 use crate::geom::{Point2, cross};
-use crate::part::mesh::Point3;
-use crate::part::{Mesh, Part, Stack};
+use crate::part::Part;
+use crate::solid::mesh::Point3;
+use crate::solid::{Mesh, Stack};
 
 /// Distance (mm) within which a mesh vertex counts as lying on the hub's footprint or the bore:
 /// far above the set-screw window's snapping (1e-4 mm), far below any gap between the hub and

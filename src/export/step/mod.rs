@@ -1,6 +1,6 @@
 //! STEP (ISO 10303-21, AP214 "automotive design") of a part's solid, for CAD assemblies.
 //!
-//! Takes a `Part` and the `part::Mesh` of its solid (the solid the STL writes: closed, outward
+//! Takes a `Part` and the `crate::solid::Mesh` of its solid (the solid the STL writes: closed, outward
 //! counter-clockwise triangles, in mm, in the print placement) and the design's name; gives one
 //! MANIFOLD_SOLID_BREP in an ADVANCED_BREP_SHAPE_REPRESENTATION, in millimetres, under one
 //! PRODUCT named after the design.
@@ -34,8 +34,9 @@ pub use brep::{Brep, Face, PLANE_TOLERANCE, newell};
 pub use shell::{Curve, Shell, ShellEdge, ShellFace, Surface};
 
 use crate::geom::format::write_fixed;
-use crate::part::mesh::Point3;
-use crate::part::{Mesh, Part};
+use crate::part::Part;
+use crate::solid::Mesh;
+use crate::solid::mesh::Point3;
 use nalgebra::Vector3;
 use std::collections::HashMap;
 use std::fmt::Write as _;

@@ -7,7 +7,7 @@
 //! surface's own normal is the outward one. A straight edge between two vertex ids is made once
 //! and shared (`line`), so the mesh's planar faces (`brep`) join up by their vertex ids.
 
-use crate::part::mesh::Point3;
+use crate::solid::mesh::Point3;
 use nalgebra::Vector3;
 use std::collections::HashMap;
 

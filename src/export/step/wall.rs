@@ -17,9 +17,9 @@
 
 use super::shell::{Curve, Shell, Surface, Use, reversed};
 use crate::geom::{Point2, Vec2};
-use crate::part::mesh::Point3;
-use crate::part::print::Placement;
 use crate::part::{Contour, Segment, SetScrew};
+use crate::solid::mesh::Point3;
+use crate::solid::print::Placement;
 use nalgebra::Vector3;
 
 /// Largest distance (mm) of a window polyline's chord from the hole's circle, as a fraction of

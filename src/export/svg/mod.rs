@@ -43,11 +43,11 @@ pub use pair::{PairGroove, PairPanel};
 pub use routing::routing_angles;
 
 use crate::cable::CableAt;
+use crate::check::{Severity, Validation};
 use crate::compare::Comparison;
 use crate::profile::outline::Outline;
 use crate::profile::{ErrorFigures, Profile};
 use crate::tolerance::Budget;
-use crate::validate::{Severity, Validation};
 use ::svg::node::element::Group;
 use std::io::{self, Write};
 
@@ -60,7 +60,7 @@ pub struct DrawingInput<'a> {
     pub profile: &'a Profile,
     /// The closed outline as exported.
     pub outline: &'a Outline,
-    /// The error figures reported for `outline` (`validate::Reported`).
+    /// The error figures reported for `outline` (`check::Reported`).
     pub errors: &'a ErrorFigures,
     /// The validation of `outline`: findings, rotation check and corner figures.
     pub validation: &'a Validation,
@@ -137,10 +137,10 @@ pub fn render(drawing: &DrawingInput) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::check::{self, Limits};
     use crate::model::{Design, SolverOptions};
     use crate::profile::{self, outline};
     use crate::tolerance::{RigModel, Tolerances};
-    use crate::validate::{self, Limits};
 
     fn drawing_of(design: &Design, steps: usize) -> String {
         drawing_with(design, steps, false, false)
@@ -155,7 +155,7 @@ mod tests {
         };
         let p = profile::solve(design, &options);
         let o = outline::close(&p);
-        let v = validate::run(&p, &o, &Limits::default());
+        let v = check::run(&p, &o, &Limits::default());
         let m = both_methods.then(|| crate::compare::compare(design, &options, 0.005));
         let poly = o.polyline(v.limits.chord_tolerance);
         let cables = crate::cable::cable_paths(&poly.vertices, design, &routing_angles(design));

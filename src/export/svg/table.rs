@@ -9,10 +9,10 @@
 use super::DrawingInput;
 use super::view::{Rect, line, text, wrap};
 use crate::cable::WrapSpan;
+use crate::check::{Finding, Severity, Validation};
 use crate::geom::Point2;
 use crate::geom::format::{fixed_text, signed};
 use crate::model::guide::Guide;
-use crate::validate::{Finding, Severity, Validation};
 use ::svg::Node;
 use ::svg::node::element::Group;
 

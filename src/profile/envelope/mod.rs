@@ -43,7 +43,7 @@
 //! the lines the intersection cuts away, nor the polygon's O(Δθ²) departure between lines, so they
 //! are only the construction's prediction: the figure to report is the independent rotation check
 //! of the as-exported outline, which the analysis reports beside `summary.errors`
-//! (`validate::Reported`), and which a search must rank by. `Step::y` is the y value at x = 0 of the F
+//! (`check::Reported`), and which a search must rank by. `Step::y` is the y value at x = 0 of the F
 //! cable's line, `b_l` that of the lowest admissible line (p_low); `b_u` and `l_opcp` have no
 //! meaning here and are NaN (null in JSON); `bound` is None; `q_index` is the Arc BC index of the
 //! E contact. `Profile::envelope` holds the diagnostics (forced, blocked and unreachable
@@ -156,7 +156,7 @@ pub fn solve(design: &Design, options: &SolverOptions) -> Profile {
 }
 
 /// The profile without the diagnostics (`envelope` is `None`): the step record and Arc AB,
-/// all that validation reads (`validate::run` never looks at the diagnostics), so a search
+/// all that validation reads (`check::run` never looks at the diagnostics), so a search
 /// that validates each set does not pay for the intervals' bisections and the curvature's
 /// continuous tangents. Every other field is the same as `solve`'s.
 pub fn solve_outline(design: &Design, options: &SolverOptions) -> Profile {

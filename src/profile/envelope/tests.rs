@@ -2,11 +2,11 @@
 
 use super::*;
 use crate::cable::cable_path;
+use crate::check::{self};
 use crate::geom::tests::assert_near;
 use crate::geom::{Vec2, cross, signed_angle};
 use crate::model::Method;
 use crate::profile::outline;
-use crate::validate::{self};
 
 fn options(steps: usize) -> SolverOptions {
     SolverOptions {
@@ -26,12 +26,12 @@ const CHECK_SUBSTEPS: usize = 10;
 
 /// The exported polygon (default chord tolerance).
 fn polygon(p: &Profile) -> outline::Polyline {
-    outline::close(p).polyline(validate::Limits::default().chord_tolerance)
+    outline::close(p).polyline(check::Limits::default().chord_tolerance)
 }
 
 /// The rotation check of the validator: the signed true error of largest magnitude.
 fn checked_peak(p: &Profile) -> f64 {
-    validate::rotation::of(&polygon(p), p, CHECK_SUBSTEPS)
+    check::rotation::of(&polygon(p), p, CHECK_SUBSTEPS)
         .peak
         .error
 }

@@ -5,8 +5,8 @@
 //! solid itself is assembled in `solid`, the set-screw hole in `screw`; both build on these
 //! types, and this file depends on neither.
 
-use super::Contour;
 use crate::geom::{Point2, signed_angle};
+use crate::part::Contour;
 
 /// A point in space (mm).
 pub type Point3 = nalgebra::Point3<f64>;

@@ -29,10 +29,10 @@ use super::mesh::ring_points;
 use super::mesh::{Mesh, Point3};
 use super::overhang::{self, DownFacing, HoleRegion};
 use super::triangulate::hull_zip;
-use super::{Layer, LayerKind, Part, PartError};
 use crate::geom::Point2;
 use crate::geom::format::norm_zero;
 use crate::model::Orientation;
+use crate::part::{Layer, LayerKind, Part, PartError};
 use serde::Serialize;
 
 /// Relative height added to a flank so that f32 rounding in the STL never tips a facet past θ.

@@ -14,8 +14,8 @@ use super::mesh::{Column, Gap, Mesh, ring_points};
 use super::print::Stack;
 use super::screw::Window;
 use super::triangulate;
-use super::{Part, PartError};
 use crate::geom::{Point2, signed_area};
+use crate::part::{Part, PartError};
 
 fn columns(bottom: &[u32], top: &[u32]) -> Vec<Column> {
     bottom

@@ -214,10 +214,10 @@ fn finding(severity: Severity, message: String, location: Location) -> Finding {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::check::tests::hand_made;
     use crate::model::{Design, SolverOptions};
     use crate::profile::outline::{self, Section};
     use crate::profile::{self};
-    use crate::validate::tests::hand_made;
 
     #[test]
     fn paper_optimum_is_convex() {

@@ -283,9 +283,9 @@ fn inside(poly: &Polyline, x: Point2) -> bool {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
+    use crate::check::Limits;
     use crate::geom::tests::assert_near;
     use crate::profile::{self, outline};
-    use crate::validate::Limits;
 
     /// The paper's optimum at N = 90 and its polygon as exported (0.005 mm chords). Shared
     /// with the contact check's tests.

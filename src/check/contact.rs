@@ -172,10 +172,10 @@ fn finding(poly: &Polyline, run: &Run) -> Finding {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::check::clearance::tests::paper_n90;
+    use crate::check::rotation::sweep_of as sweep;
+    use crate::check::tests::hand_made;
     use crate::geom::Point2;
-    use crate::validate::clearance::tests::paper_n90;
-    use crate::validate::rotation::sweep_of as sweep;
-    use crate::validate::tests::hand_made;
 
     #[test]
     fn paper_optimum_touches_only_its_arcs() {

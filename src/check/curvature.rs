@@ -232,10 +232,10 @@ fn finding(poly: &Polyline, c: &Curvature, limits: &Limits) -> Finding {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::check::tests::hand_made;
     use crate::geom::tests::assert_near;
     use crate::model::Design;
     use crate::profile::{self, outline};
-    use crate::validate::tests::hand_made;
 
     fn paper(steps: usize) -> Polyline {
         outline::close(&profile::paper_optimum_at(steps)).polyline(0.005)

@@ -16,8 +16,8 @@
 
 use super::mesh::{Column, Gap, Mesh};
 use super::triangulate::strip;
-use super::{PartError, SetScrew};
 use crate::geom::{Point2, Vec2};
+use crate::part::{PartError, SetScrew};
 
 /// Ring vertices closer than this to a generator offset are moved onto it (mm), so that no
 /// two vertices end up closer than f32 rounding in the STL can tell apart.
@@ -60,7 +60,7 @@ impl Window {
         bore: &mut Vec<Point2>,
     ) -> Result<Self, PartError> {
         let rho = 0.5 * screw.diameter;
-        let circle = super::Arc::new(
+        let circle = crate::geom::Arc::new(
             Point2::origin(),
             Point2::new(rho, 0.0),
             Point2::new(rho, 0.0),

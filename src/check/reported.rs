@@ -50,9 +50,9 @@ impl Reported {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::check::{self, Limits};
     use crate::model::{Design, Method, SolverOptions};
     use crate::profile::{self, outline};
-    use crate::validate::{self, Limits};
 
     fn reported(method: Method) -> (Profile, Reported, RotationCheck) {
         let options = SolverOptions {
@@ -61,7 +61,7 @@ mod tests {
         };
         let p = profile::solve(&Design::paper_optimum(), &options);
         let o = outline::close(&p);
-        let v = validate::run(&p, &o, &Limits::default());
+        let v = check::run(&p, &o, &Limits::default());
         let r = Reported::of(&p, &o, &v.rotation);
         (p, r, v.rotation)
     }
