@@ -4,7 +4,7 @@
 //! `cargo bench --bench build` prints the figures.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use pulleygen::pipeline::{self, Format};
+use pulleygen::analysis::{self, Format};
 use std::hint::black_box;
 use std::path::Path;
 
@@ -15,21 +15,21 @@ fn build(c: &mut Criterion) {
     group.bench_function("load + analyse + render all formats", |b| {
         b.iter(|| {
             let spec = pulleygen::spec::load(black_box(&path)).expect("config loads");
-            let analysis = pipeline::analyse(spec);
-            pipeline::render(&analysis, &Format::ALL, true).expect("renders")
+            let analysis = analysis::analyse(spec);
+            analysis::render(&analysis, &Format::ALL, true).expect("renders")
         })
     });
-    let analysis = pipeline::analyse(pulleygen::spec::load(&path).expect("config loads"));
+    let analysis = analysis::analyse(pulleygen::spec::load(&path).expect("config loads"));
     group.bench_function("analyse only (solve, validate, make part)", |b| {
-        b.iter(|| pipeline::analyse(black_box(analysis.spec.clone())))
+        b.iter(|| analysis::analyse(black_box(analysis.spec.clone())))
     });
     group.bench_function(
         "tolerance budget (N = 450, 1000 samples; target ≤ 2 s)",
-        |b| b.iter(|| pipeline::tolerance_budget(black_box(&analysis))),
+        |b| b.iter(|| analysis::tolerance_budget(black_box(&analysis))),
     );
     for format in Format::ALL {
         group.bench_function(format!("render {}", format.name()), |b| {
-            b.iter(|| pipeline::render(black_box(&analysis), &[format], true).expect("renders"))
+            b.iter(|| analysis::render(black_box(&analysis), &[format], true).expect("renders"))
         });
     }
     group.finish();

@@ -158,9 +158,9 @@ pub enum FormatArg {
     CutSvg,
 }
 
-impl From<FormatArg> for pulleygen::pipeline::Format {
+impl From<FormatArg> for pulleygen::analysis::Format {
     fn from(f: FormatArg) -> Self {
-        use pulleygen::pipeline::Format;
+        use pulleygen::analysis::Format;
         match f {
             FormatArg::Dxf => Format::Dxf,
             FormatArg::Stl => Format::Stl,

@@ -10,17 +10,16 @@
 
 #![warn(missing_docs)]
 
+pub mod analysis;
 pub mod cable;
 pub mod check;
-pub mod compare;
 pub mod diff;
 pub mod export;
 pub mod geom;
+pub mod jobs;
 pub mod measured;
 pub mod model;
-pub mod pair;
 pub mod part;
-pub mod pipeline;
 pub mod profile;
 pub mod robot;
 pub mod search;

@@ -102,7 +102,7 @@ fn envelope_builds_every_export() {
 /// independent figure; only that it solves some is asserted.
 #[test]
 fn envelope_beats_the_paper_method_on_a_coarse_grid() {
-    use pulleygen::compare::compare;
+    use pulleygen::analysis::compare::compare;
     use pulleygen::{Design, Point2, SolverOptions};
     use rayon::prelude::*;
     let span = |lo: f64, step: f64, n: usize| (0..n).map(move |k| lo + k as f64 * step);

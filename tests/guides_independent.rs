@@ -148,7 +148,7 @@ fn spec_text(
 fn compare(text: &str) -> Option<f64> {
     let spec = pulleygen::spec::parse(text, std::path::Path::new("t.yaml")).expect("valid spec");
     let d = spec.design;
-    let a = pulleygen::pipeline::analyse(spec);
+    let a = pulleygen::analysis::analyse(spec);
     if !a.profile.satisfied() {
         return None;
     }

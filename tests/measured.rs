@@ -6,12 +6,12 @@
 use pulleygen::measured::fit::{self, Fit};
 use pulleygen::measured::simulate::{self, Simulation};
 use pulleygen::measured::{Log, Param, Params, Rig, log};
-use pulleygen::{pipeline, spec};
+use pulleygen::{analysis, spec};
 use std::path::{Path, PathBuf};
 
 fn rig() -> (Rig, f64) {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("configs/optimal.yaml");
-    let analysis = pipeline::analyse(spec::load(&path).expect("loads"));
+    let analysis = analysis::analyse(spec::load(&path).expect("loads"));
     let range = analysis.spec.design.range;
     (Rig::of(&analysis).expect("a rig"), range)
 }

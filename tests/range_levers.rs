@@ -4,14 +4,14 @@
 
 mod common;
 use common::*;
-use pulleygen::pipeline;
+use pulleygen::analysis;
 use pulleygen::spec;
 use std::f64::consts::FRAC_PI_2;
 use std::path::Path;
 
-fn analyse(text: &str) -> pipeline::Analysis {
+fn analyse(text: &str) -> analysis::Analysis {
     let spec = spec::parse(text, Path::new("test.yaml")).expect("valid spec");
-    pipeline::analyse(spec)
+    analysis::analyse(spec)
 }
 
 fn envelope_optimal() -> String {

@@ -7,8 +7,8 @@
 
 mod common;
 use common::assert_near;
+use pulleygen::analysis::{self, Analysis};
 use pulleygen::check::{self, Limits};
-use pulleygen::pipeline::{self, Analysis};
 use pulleygen::profile::outline::{Outline, Polyline};
 use std::path::Path;
 
@@ -16,7 +16,7 @@ fn optimal() -> Analysis {
     let spec =
         pulleygen::spec::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/optimal.yaml"))
             .expect("loads");
-    pipeline::analyse(spec)
+    analysis::analyse(spec)
 }
 
 /// The rotation check's error curve of `a`'s profile, with its pins moved by `dx`, `dy` (pin E)
@@ -66,7 +66,7 @@ fn mitre(poly: &Polyline, d: f64) -> Polyline {
 #[test]
 fn first_order_rows_match_the_geometry_moved_directly() {
     let a = optimal();
-    let budget = pipeline::tolerance_budget(&a).expect("a budget");
+    let budget = analysis::tolerance_budget(&a).expect("a budget");
     let term = |name: &str| {
         budget
             .first_order
@@ -105,7 +105,7 @@ fn the_budget_does_not_depend_on_the_thread_count() {
             .num_threads(threads)
             .build()
             .expect("pool")
-            .install(|| pipeline::tolerance_budget(&a).expect("a budget"))
+            .install(|| analysis::tolerance_budget(&a).expect("a budget"))
     };
     assert_eq!(on(1), on(4));
 }
@@ -117,8 +117,8 @@ fn the_budget_does_not_depend_on_the_thread_count() {
 fn the_search_model_of_the_design_spread_matches_the_monte_carlo() {
     for config in ["optimal", "envelope-optimal"] {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("configs/{config}.yaml"));
-        let a = pipeline::analyse(pulleygen::spec::load(&path).expect("loads"));
-        let budget = pipeline::tolerance_budget(&a).expect("a budget");
+        let a = analysis::analyse(pulleygen::spec::load(&path).expect("loads"));
+        let budget = analysis::tolerance_budget(&a).expect("a budget");
         let mc = budget.monte_carlo.design.p95;
         assert_near!(budget.monte_carlo.design_model_p95, mc, 0.05 * mc);
     }
@@ -130,10 +130,10 @@ fn the_search_model_of_the_design_spread_matches_the_monte_carlo() {
 #[test]
 fn the_robust_optimum_does_not_care_about_the_design_tolerances() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/robust-optimal.yaml");
-    let a = pipeline::analyse(pulleygen::spec::load(&path).expect("loads"));
+    let a = analysis::analyse(pulleygen::spec::load(&path).expect("loads"));
     assert!(a.validation.passed());
     assert!(a.built.is_some());
-    let budget = pipeline::tolerance_budget(&a).expect("a budget");
+    let budget = analysis::tolerance_budget(&a).expect("a budget");
     let p95 = budget.monte_carlo.design.p95;
     assert!(p95 <= 0.001, "{p95}");
     // What is left is the rig's: within 5 % of r1's exact term δr1·Θ (the cable's adds to it).

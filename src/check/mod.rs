@@ -31,6 +31,7 @@ mod convexity;
 mod corners;
 mod curvature;
 mod finding;
+pub mod pair_clearance;
 mod reported;
 pub(crate) mod rotation;
 

@@ -1,9 +1,9 @@
 //! `pulleygen check SPEC [--json]`.
 
 use super::Outcome;
+use pulleygen::analysis::{self, Analysis};
 use pulleygen::check::Severity;
 use pulleygen::export::report::{self, DerivedFigures};
-use pulleygen::pipeline::{self, Analysis};
 use pulleygen::spec;
 use std::io::Write;
 use std::path::Path;
@@ -45,7 +45,7 @@ pub fn summary(a: &Analysis) -> String {
         s += &format!("  figures below cover steps 1..{}\n", f.step - 1);
     }
     // The paper's method on its own outline reports its step record; otherwise the figures
-    // are the rotation check's (pipeline::analyse).
+    // are the rotation check's (analysis::analyse).
     let (peak_is, max_is) = if profile.record_describes(&a.outline) {
         (
             "largest |e_n| or running |e_t|",
@@ -85,7 +85,7 @@ pub fn summary(a: &Analysis) -> String {
         "  predicted upper-joint coupling {:+.3}° (e_peak / {} mm upper pulley radius)\n",
         fig.coupling_angle_deg, spec.upper_pulley_radius
     );
-    if let Some(budget) = pipeline::tolerance_budget(a) {
+    if let Some(budget) = analysis::tolerance_budget(a) {
         s += &super::tolerance::line(&budget);
     }
     s += &methods(a);

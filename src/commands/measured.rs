@@ -4,17 +4,17 @@
 
 use super::Outcome;
 use anyhow::Context;
+use pulleygen::analysis::{self, Analysis};
 use pulleygen::export;
 use pulleygen::measured::compare::{self, Comparison};
 use pulleygen::measured::simulate::{self, Simulation};
 use pulleygen::measured::{Log, Param, Rig, json, log, svg};
-use pulleygen::pipeline::{self, Analysis};
 use pulleygen::spec;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
 fn rig(path: &Path) -> anyhow::Result<(Analysis, Rig)> {
-    let analysis = pipeline::analyse(spec::load(path)?);
+    let analysis = analysis::analyse(spec::load(path)?);
     let rig = Rig::of(&analysis).with_context(|| path.display().to_string())?;
     Ok((analysis, rig))
 }

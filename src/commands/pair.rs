@@ -1,8 +1,8 @@
 //! A pulley spec as the commands run it: one groove, or an antagonistic pair (`partner:`).
 
 use super::Outcome;
-use pulleygen::pair::{self, PairAnalysis};
-use pulleygen::pipeline::{self, Analysis, Format, Rendered};
+use pulleygen::analysis::pair::{self, PairAnalysis};
+use pulleygen::analysis::{self, Analysis, Format, Rendered};
 use pulleygen::spec::Spec;
 
 /// A solved and checked spec.
@@ -18,7 +18,7 @@ impl Job {
     pub fn analyse(spec: Spec) -> Job {
         match spec.partner {
             Some(partner) => Job::Pair(Box::new(pair::analyse(spec, partner))),
-            None => Job::Single(Box::new(pipeline::analyse(spec))),
+            None => Job::Single(Box::new(analysis::analyse(spec))),
         }
     }
 
@@ -59,7 +59,7 @@ impl Job {
     pub fn summary(&self) -> String {
         let mut s = super::check::summary(self.first());
         if let Job::Pair(p) = self {
-            s += &pair::render::summary(p);
+            s += &pulleygen::jobs::pair::summary(p);
         }
         s
     }
@@ -67,16 +67,16 @@ impl Job {
     /// The outputs among `formats`.
     pub fn render(&self, formats: &[Format], part_files: bool) -> anyhow::Result<Vec<Rendered>> {
         Ok(match self {
-            Job::Single(a) => pipeline::render(a, formats, part_files)?,
-            Job::Pair(p) => pair::render::render(p, formats, part_files)?,
+            Job::Single(a) => analysis::render(a, formats, part_files)?,
+            Job::Pair(p) => pulleygen::jobs::pair::render(p, formats, part_files)?,
         })
     }
 
     /// report.json.
     pub fn report(&self) -> anyhow::Result<Vec<u8>> {
         Ok(match self {
-            Job::Single(a) => pipeline::render_report(a)?,
-            Job::Pair(p) => pair::render::report(p)?,
+            Job::Single(a) => analysis::render_report(a)?,
+            Job::Pair(p) => pulleygen::jobs::pair::report(p)?,
         })
     }
 }

@@ -5,8 +5,9 @@
 
 use super::Outcome;
 use anyhow::{Context, bail};
+use pulleygen::analysis::pair::{self, PairAnalysis};
 use pulleygen::export::{self, outputs::Format};
-use pulleygen::pair::{self, PairAnalysis, Partner};
+use pulleygen::model::Partner;
 use pulleygen::robot::{self, Robot, Source, coupling, layout};
 use pulleygen::spec::Spec;
 use std::path::Path;
@@ -111,7 +112,7 @@ fn design_spec(robot: &Robot, p: &robot::Passing, name: &str) -> anyhow::Result<
 /// Writes every output of a passing into `dir`; false when the pair failed.
 fn build_passing(a: &PairAnalysis, dir: &Path) -> anyhow::Result<bool> {
     let passed = a.passed() && a.first.built.is_some();
-    let files = pair::render::render(a, &Format::ALL, passed)?;
+    let files = pulleygen::jobs::pair::render(a, &Format::ALL, passed)?;
     std::fs::create_dir_all(dir)
         .with_context(|| format!("cannot create the output folder {}", dir.display()))?;
     for f in &files {

@@ -1,21 +1,21 @@
 //! `pulleygen tolerance SPEC [--json]`: the tolerance budget of a spec's built part.
 
 use super::Outcome;
-use pulleygen::pipeline::{self, Analysis};
+use pulleygen::analysis::{self, Analysis};
 use pulleygen::spec;
 use pulleygen::tolerance::{Budget, SourceKind};
 use std::io::Write;
 use std::path::Path;
 
 pub fn run(path: &Path, json: bool) -> anyhow::Result<Outcome> {
-    let analysis = pipeline::analyse(spec::load(path)?);
+    let analysis = analysis::analyse(spec::load(path)?);
     if !analysis.profile.satisfied() {
         anyhow::bail!(
             "{}: the design is unsatisfied; there is no part to budget",
             path.display()
         );
     }
-    let budget = pipeline::tolerance_budget(&analysis)
+    let budget = analysis::tolerance_budget(&analysis)
         .ok_or_else(|| anyhow::anyhow!("{}: the nominal rig has no cable path", path.display()))?;
     let mut out = std::io::stdout().lock();
     if json {

@@ -3,7 +3,7 @@
 //! Takes a `Spec` and its `Profile`; gives JSON (lengths in mm, angles in degrees). Keys are
 //! stable; numbers are printed by serde_json (shortest round-trip form) with −0 normalised.
 
-use crate::compare::Comparison;
+use crate::analysis::compare::Comparison;
 use crate::geom::Point2;
 use crate::geom::format::norm_zero;
 use crate::model::{FirstConvexityPoint, Method, Unsolvable};

@@ -29,8 +29,8 @@ pub mod simulate;
 pub mod stats;
 pub mod svg;
 
+use crate::analysis::Analysis;
 use crate::geom::{Point2, Vec2};
-use crate::pipeline::Analysis;
 use crate::tolerance::{Deviation, Model, RigModel};
 use std::path::PathBuf;
 

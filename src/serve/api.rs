@@ -16,7 +16,7 @@
 use super::errors::{json_error, spec_error};
 use super::search::{self, Job};
 use super::{Config, assets, live};
-use crate::pipeline::{self, Format};
+use crate::analysis::{self, Format};
 use crate::spec::{self, Spec};
 use axum::body::Bytes;
 use axum::extract::rejection::{BytesRejection, QueryRejection};
@@ -145,8 +145,8 @@ async fn analyze(State(s): State<Shared>, body: Result<Bytes, BytesRejection>) -
             Ok(spec) => spec,
             Err(r) => return r,
         };
-        let a = pipeline::analyse(spec);
-        match pipeline::render_report(&a) {
+        let a = analysis::analyse(spec);
+        match analysis::render_report(&a) {
             Ok(bytes) => json_bytes(bytes, a.passed()),
             Err(e) => internal(e),
         }
@@ -160,7 +160,7 @@ async fn live_view(State(s): State<Shared>, body: Result<Bytes, BytesRejection>)
             Ok(spec) => spec,
             Err(r) => return r,
         };
-        let a = pipeline::analyse(spec);
+        let a = analysis::analyse(spec);
         match live::answer(&a) {
             Ok(bytes) => json_bytes(bytes, a.passed()),
             Err(e) => internal(e),
@@ -199,13 +199,13 @@ async fn build(
             Ok(spec) => spec,
             Err(r) => return r,
         };
-        build_file(&pipeline::analyse(spec), format, q.allow_invalid)
+        build_file(&analysis::analyse(spec), format, q.allow_invalid)
     })
     .await
 }
 
 /// The file `build` writes in `format`, with `build`'s rule for part files.
-fn build_file(a: &pipeline::Analysis, format: Format, allow_invalid: bool) -> Response {
+fn build_file(a: &analysis::Analysis, format: Format, allow_invalid: bool) -> Response {
     let part_files = a.built.is_some() && (a.passed() || allow_invalid);
     if format != Format::Json && !part_files {
         let why = if !a.profile.satisfied() {
@@ -217,7 +217,7 @@ fn build_file(a: &pipeline::Analysis, format: Format, allow_invalid: bool) -> Re
         };
         return json_error(StatusCode::CONFLICT, &format!("no part files: {why}"));
     }
-    let file = match pipeline::render(a, &[format], part_files) {
+    let file = match analysis::render(a, &[format], part_files) {
         Ok(mut files) if files.len() == 1 => files.remove(0),
         Ok(_) => return internal("the format rendered no file"),
         Err(e) => return internal(format!("{e:#}")),

@@ -4,7 +4,7 @@
 
 use super::plot::{Axes, TickLabels};
 use super::view::{Rect, View, bounds, dot, line, pad, path, polyline_d, rect, text, wrap};
-use crate::compare::{Comparison, MethodRun};
+use crate::analysis::compare::{Comparison, MethodRun};
 use crate::geom::Point2;
 use crate::geom::format::{fixed_text, signed};
 use crate::model::{Design, Method};

@@ -42,9 +42,9 @@ mod view;
 pub use pair::{PairGroove, PairPanel};
 pub use routing::routing_angles;
 
+use crate::analysis::compare::Comparison;
 use crate::cable::CableAt;
 use crate::check::{Severity, Validation};
-use crate::compare::Comparison;
 use crate::profile::outline::Outline;
 use crate::profile::{ErrorFigures, Profile};
 use crate::tolerance::Budget;
@@ -156,7 +156,7 @@ mod tests {
         let p = profile::solve(design, &options);
         let o = outline::close(&p);
         let v = check::run(&p, &o, &Limits::default());
-        let m = both_methods.then(|| crate::compare::compare(design, &options, 0.005));
+        let m = both_methods.then(|| crate::analysis::compare::compare(design, &options, 0.005));
         let poly = o.polyline(v.limits.chord_tolerance);
         let cables = crate::cable::cable_paths(&poly.vertices, design, &routing_angles(design));
         let budget = budget.then(|| {

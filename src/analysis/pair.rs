@@ -8,13 +8,14 @@
 //! unchanged by the mirror and the turn that take it to the partner), its exported outline in
 //! the part's frame and its true error curve e_p(θ) = e_std(Θ − θ) − e_std(Θ).
 
-use super::clearance::{self, PinToCable};
-use super::{Partner, transform};
+use super::pair_transform as transform;
+use crate::analysis::{Analysis, BuiltPart};
 use crate::cable::CurvePoint;
+use crate::check::pair_clearance::{self as clearance, PinToCable};
 use crate::check::{Check, Finding, Location, Severity, Validation};
 use crate::geom::Point2;
+use crate::model::Partner;
 use crate::part::{self, Part};
-use crate::pipeline::{self, Analysis, BuiltPart};
 use crate::spec::Spec;
 
 /// A solved and checked pair.
@@ -63,8 +64,8 @@ pub fn standard_spec(spec: &Spec, partner: &Partner) -> Spec {
 
 /// Solves and checks both grooves of `spec` and `partner` and makes the pair part.
 pub fn analyse(spec: Spec, partner: Partner) -> PairAnalysis {
-    let standard = pipeline::analyse(standard_spec(&spec, &partner));
-    let mut first = pipeline::analyse(spec);
+    let standard = super::analyse(standard_spec(&spec, &partner));
+    let mut first = super::analyse(spec);
     let range = transform::pulley_turn(&first.profile.design);
     let tol = first.validation.limits.chord_tolerance;
     let std_poly = standard.outline.polyline(tol);

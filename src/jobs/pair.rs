@@ -1,12 +1,12 @@
-//! The outputs of a pair: its first groove's outputs (`pipeline::render_with`) with the pair
+//! The outputs of a pair: its first groove's outputs (`analysis::render_with`) with the pair
 //! part, the drawing's pair panel and the report's `partner` section, and the pair's summary
 //! lines.
 
-use super::PairAnalysis;
+use crate::analysis::pair::PairAnalysis;
+use crate::analysis::{self, Format, PairOutputs, RenderError, Rendered};
 use crate::export::svg::{PairGroove, PairPanel};
 use crate::geom::Point2;
 use crate::geom::format::norm_zero;
-use crate::pipeline::{self, Format, PairOutputs, RenderError, Rendered};
 use serde_json::{Value, json};
 
 fn xy(p: Point2) -> Value {
@@ -38,7 +38,7 @@ pub fn report_section(pair: &PairAnalysis) -> Value {
     })
 }
 
-/// Every requested output of `pair`, as `pipeline::render` gives them for one groove.
+/// Every requested output of `pair`, as `analysis::render` gives them for one groove.
 pub fn render(
     pair: &PairAnalysis,
     formats: &[Format],
@@ -68,7 +68,7 @@ pub fn render(
         drawing: &panel,
         report: &report,
     };
-    pipeline::render_with(first, formats, part_files, Some(extras))
+    analysis::render_with(first, formats, part_files, Some(extras))
 }
 
 /// report.json of a pair.

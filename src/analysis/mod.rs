@@ -12,8 +12,11 @@
 //! Layout: `analyse` and its steps (`export_rounded`, `make_part`), then `Format` and `render`
 //! with one renderer per format.
 
+pub mod compare;
+pub mod pair;
+pub mod pair_transform;
+
 use crate::check::{self, Check, Finding, Limits, Location, Reported, Severity, Validation};
-use crate::compare::{self, Comparison};
 use crate::export;
 use crate::part::{self, Part, Plates};
 use crate::profile::outline::{self, Outline};
@@ -22,6 +25,7 @@ use crate::profile::{self, Profile};
 use crate::solid::Mesh;
 use crate::spec::Spec;
 use crate::tolerance::Budget;
+use compare::Comparison;
 
 pub use crate::export::outputs::{Format, Rendered};
 

@@ -8,10 +8,10 @@
 //! for each pin, the least distance in projection from its centre to the other cable, against
 //! what it needs: half the post diameter (0 for an eyelet) + the cable radius + the clearance.
 
-use super::transform::mirror;
 use crate::cable::CablePath;
 use crate::check::{Check, Finding, Location, Severity};
 use crate::geom::Point2;
+use crate::model::partner::mirror;
 use crate::model::{Design, PartParams};
 use crate::profile::outline::Polyline;
 

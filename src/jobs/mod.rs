@@ -1,0 +1,5 @@
+//! What each command produces: the set of rendered files (name and bytes) of a build, a pair,
+//! a search, a robot or a measured comparison, made in memory from the library's results so
+//! that the caller writes them all or none.
+
+pub mod pair;
