@@ -4,7 +4,8 @@
 //! `cargo bench --bench build` prints the figures.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use pulleygen::analysis::{self, Format};
+use pulleygen::analysis::{self};
+use pulleygen::export::Format;
 use std::hint::black_box;
 use std::path::Path;
 
@@ -16,7 +17,7 @@ fn build(c: &mut Criterion) {
         b.iter(|| {
             let spec = pulleygen::spec::load(black_box(&path)).expect("config loads");
             let analysis = analysis::analyse(spec);
-            analysis::render(&analysis, &Format::ALL, true).expect("renders")
+            pulleygen::jobs::render(&analysis, &Format::ALL, true).expect("renders")
         })
     });
     let analysis = analysis::analyse(pulleygen::spec::load(&path).expect("config loads"));
@@ -29,7 +30,9 @@ fn build(c: &mut Criterion) {
     );
     for format in Format::ALL {
         group.bench_function(format!("render {}", format.name()), |b| {
-            b.iter(|| analysis::render(black_box(&analysis), &[format], true).expect("renders"))
+            b.iter(|| {
+                pulleygen::jobs::render(black_box(&analysis), &[format], true).expect("renders")
+            })
         });
     }
     group.finish();

@@ -158,9 +158,9 @@ pub enum FormatArg {
     CutSvg,
 }
 
-impl From<FormatArg> for pulleygen::analysis::Format {
+impl From<FormatArg> for pulleygen::export::Format {
     fn from(f: FormatArg) -> Self {
-        use pulleygen::analysis::Format;
+        use pulleygen::export::Format;
         match f {
             FormatArg::Dxf => Format::Dxf,
             FormatArg::Stl => Format::Stl,

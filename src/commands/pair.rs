@@ -2,7 +2,8 @@
 
 use super::Outcome;
 use pulleygen::analysis::pair::{self, PairAnalysis};
-use pulleygen::analysis::{self, Analysis, Format, Rendered};
+use pulleygen::analysis::{self, Analysis};
+use pulleygen::export::{Format, Rendered};
 use pulleygen::spec::Spec;
 
 /// A solved and checked spec.
@@ -67,7 +68,7 @@ impl Job {
     /// The outputs among `formats`.
     pub fn render(&self, formats: &[Format], part_files: bool) -> anyhow::Result<Vec<Rendered>> {
         Ok(match self {
-            Job::Single(a) => analysis::render(a, formats, part_files)?,
+            Job::Single(a) => pulleygen::jobs::render(a, formats, part_files)?,
             Job::Pair(p) => pulleygen::jobs::pair::render(p, formats, part_files)?,
         })
     }
@@ -75,7 +76,7 @@ impl Job {
     /// report.json.
     pub fn report(&self) -> anyhow::Result<Vec<u8>> {
         Ok(match self {
-            Job::Single(a) => analysis::render_report(a)?,
+            Job::Single(a) => pulleygen::jobs::render_report(a)?,
             Job::Pair(p) => pulleygen::jobs::pair::report(p)?,
         })
     }

@@ -17,6 +17,8 @@ pub mod stl;
 pub mod svg;
 pub mod threemf;
 
+pub use outputs::{Format, Rendered};
+
 use std::io::{self, BufWriter, Write};
 use std::path::Path;
 

@@ -2,4 +2,7 @@
 //! a search, a robot or a measured comparison, made in memory from the library's results so
 //! that the caller writes them all or none.
 
+pub mod build;
 pub mod pair;
+
+pub use build::{PairOutputs, RenderError, render, render_report, render_with, report_with};

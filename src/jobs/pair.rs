@@ -1,12 +1,13 @@
-//! The outputs of a pair: its first groove's outputs (`analysis::render_with`) with the pair
+//! The outputs of a pair: its first groove's outputs (`crate::jobs::render_with`) with the pair
 //! part, the drawing's pair panel and the report's `partner` section, and the pair's summary
 //! lines.
 
 use crate::analysis::pair::PairAnalysis;
-use crate::analysis::{self, Format, PairOutputs, RenderError, Rendered};
 use crate::export::svg::{PairGroove, PairPanel};
+use crate::export::{Format, Rendered};
 use crate::geom::Point2;
 use crate::geom::format::norm_zero;
+use crate::jobs::{PairOutputs, RenderError};
 use serde_json::{Value, json};
 
 fn xy(p: Point2) -> Value {
@@ -38,7 +39,7 @@ pub fn report_section(pair: &PairAnalysis) -> Value {
     })
 }
 
-/// Every requested output of `pair`, as `analysis::render` gives them for one groove.
+/// Every requested output of `pair`, as `crate::jobs::render` gives them for one groove.
 pub fn render(
     pair: &PairAnalysis,
     formats: &[Format],
@@ -68,7 +69,7 @@ pub fn render(
         drawing: &panel,
         report: &report,
     };
-    analysis::render_with(first, formats, part_files, Some(extras))
+    crate::jobs::render_with(first, formats, part_files, Some(extras))
 }
 
 /// report.json of a pair.

@@ -16,7 +16,8 @@
 use super::errors::{json_error, spec_error};
 use super::search::{self, Job};
 use super::{Config, assets, live};
-use crate::analysis::{self, Format};
+use crate::analysis::{self};
+use crate::export::Format;
 use crate::spec::{self, Spec};
 use axum::body::Bytes;
 use axum::extract::rejection::{BytesRejection, QueryRejection};
@@ -146,7 +147,7 @@ async fn analyze(State(s): State<Shared>, body: Result<Bytes, BytesRejection>) -
             Err(r) => return r,
         };
         let a = analysis::analyse(spec);
-        match analysis::render_report(&a) {
+        match crate::jobs::render_report(&a) {
             Ok(bytes) => json_bytes(bytes, a.passed()),
             Err(e) => internal(e),
         }
@@ -217,7 +218,7 @@ fn build_file(a: &analysis::Analysis, format: Format, allow_invalid: bool) -> Re
         };
         return json_error(StatusCode::CONFLICT, &format!("no part files: {why}"));
     }
-    let file = match analysis::render(a, &[format], part_files) {
+    let file = match crate::jobs::render(a, &[format], part_files) {
         Ok(mut files) if files.len() == 1 => files.remove(0),
         Ok(_) => return internal("the format rendered no file"),
         Err(e) => return internal(format!("{e:#}")),

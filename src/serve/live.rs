@@ -5,8 +5,8 @@
 //!
 //! Takes an `Analysis`; gives the JSON bytes `{"report": …, "view": …}`.
 
+use crate::analysis::Analysis;
 use crate::analysis::compare::MethodRun;
-use crate::analysis::{self, Analysis};
 use crate::cable::{CableAt, GuideArc};
 use crate::geom::Point2;
 use crate::model::guide::{Guide, Sense};
@@ -79,7 +79,7 @@ pub struct ArcView {
 
 /// The live answer: `{"report": <report.json without the budget>, "view": <View>}`.
 pub fn answer(a: &Analysis) -> std::io::Result<Vec<u8>> {
-    let report = analysis::report_with(a, None)?;
+    let report = crate::jobs::report_with(a, None)?;
     let view = serde_json::to_vec(&view(a)).map_err(std::io::Error::other)?;
     let mut out = Vec::with_capacity(report.len() + view.len() + 24);
     out.extend_from_slice(b"{\"report\":");

@@ -1,0 +1,199 @@
+//! The files of one design: report.json always, and the part files (DXF, STL, SVG drawing, STEP,
+//! 3MF, cut SVG) when asked, each rendered in memory from an `Analysis` (a pair adds its panel
+//! and its report section), in the order of `Format::ALL`.
+
+use crate::analysis::{Analysis, BuiltPart, tolerance_budget};
+use crate::export::{self, Format, Rendered};
+use crate::tolerance::Budget;
+
+/// Why one output could not be rendered.
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    /// Writing the named output failed.
+    #[error("cannot render {0}")]
+    Io(&'static str, #[source] std::io::Error),
+    /// The DXF writer failed.
+    #[error("cannot render the DXF: {0}")]
+    Dxf(#[from] export::dxf::DxfError),
+    /// The named output needs a part and there is none.
+    #[error("cannot render {0}: the design has no part (unsatisfied or invalid)")]
+    NoPart(&'static str),
+}
+
+/// Renders the report (always) and, when `part_files` is set, the part files among `formats`,
+/// in the order of `Format::ALL`.
+pub fn render(
+    analysis: &Analysis,
+    formats: &[Format],
+    part_files: bool,
+) -> Result<Vec<Rendered>, RenderError> {
+    render_with(analysis, formats, part_files, None)
+}
+
+/// What an antagonistic pair adds to its first groove's outputs: the drawing's pair panel and
+/// the report's `partner` section (its part is the analysis's).
+#[derive(Clone, Copy, Debug)]
+pub struct PairOutputs<'a> {
+    /// Both grooves for the drawing.
+    pub drawing: &'a export::svg::PairPanel<'a>,
+    /// The report's `partner` value.
+    pub report: &'a serde_json::Value,
+}
+
+/// `render`, with a pair's additions when `pair` is given.
+pub fn render_with(
+    analysis: &Analysis,
+    formats: &[Format],
+    part_files: bool,
+    pair: Option<PairOutputs>,
+) -> Result<Vec<Rendered>, RenderError> {
+    let mut out = Vec::new();
+    // The budget (~0.4 s) is made at most once, for the report and the drawing alike.
+    let made = std::cell::OnceCell::new();
+    let budget = || made.get_or_init(|| tolerance_budget(analysis)).as_ref();
+    for format in Format::ALL.into_iter().filter(|f| formats.contains(f)) {
+        if format != Format::Json && !part_files {
+            continue;
+        }
+        let io = |e| RenderError::Io(format.name(), e);
+        let bytes = match format {
+            Format::Json => {
+                let bytes = report_with(analysis, budget()).map_err(io)?;
+                match pair {
+                    Some(p) => with_section(bytes, "partner", p.report).map_err(io)?,
+                    None => bytes,
+                }
+            }
+            Format::Svg => render_svg(analysis, budget(), pair.map(|p| p.drawing)).map_err(io)?,
+            Format::Dxf => render_dxf(analysis)?,
+            Format::Stl => render_stl(analysis)?,
+            Format::Step => render_step(analysis)?,
+            Format::ThreeMf => render_3mf(analysis)?,
+            Format::CutSvg => render_cut_svg(analysis)?,
+        };
+        out.push(Rendered {
+            file_name: format.file_name(&analysis.spec.name),
+            bytes,
+        });
+    }
+    Ok(out)
+}
+
+/// A pretty-printed JSON object's bytes (as `report_with` gives them) with `key: value` added
+/// as its last member, indented like the others.
+pub fn with_section(
+    mut bytes: Vec<u8>,
+    key: &str,
+    value: &serde_json::Value,
+) -> std::io::Result<Vec<u8>> {
+    while bytes.last().is_some_and(|b| b.is_ascii_whitespace()) {
+        bytes.pop();
+    }
+    if bytes.pop() != Some(b'}') {
+        return Err(std::io::Error::other("the report is not a JSON object"));
+    }
+    while bytes.last().is_some_and(|b| b.is_ascii_whitespace()) {
+        bytes.pop();
+    }
+    let body = serde_json::to_string_pretty(value)?.replace('\n', "\n  ");
+    bytes.extend_from_slice(format!(",\n  \"{key}\": {body}\n}}\n").as_bytes());
+    Ok(bytes)
+}
+
+/// report.json of an analysis (what `check --json` prints and `build` writes).
+pub fn render_report(a: &Analysis) -> std::io::Result<Vec<u8>> {
+    report_with(a, tolerance_budget(a).as_ref())
+}
+
+/// report.json of an analysis with its tolerance budget already made.
+pub fn report_with(a: &Analysis, budget: Option<&Budget>) -> std::io::Result<Vec<u8>> {
+    let mut bytes = Vec::new();
+    let outline = a.outline.polyline(a.spec.part.chord_tolerance).vertices;
+    let print = a
+        .built
+        .as_ref()
+        .and_then(|b| crate::solid::print::summary(&b.part, &b.mesh).ok());
+    let sections = export::report::ReportSections {
+        outline: Some(&outline),
+        validation: Some(&a.validation),
+        methods: a.methods.as_ref(),
+        wraps: a.validation.rotation.wraps.as_ref(),
+        tolerance: budget,
+        print: print.as_ref(),
+    };
+    export::report::write(
+        &a.spec,
+        &a.profile,
+        &a.reported.errors,
+        sections,
+        &mut bytes,
+    )?;
+    bytes.push(b'\n');
+    Ok(bytes)
+}
+
+fn built<'a>(a: &'a Analysis, what: &'static str) -> Result<&'a BuiltPart, RenderError> {
+    a.built.as_ref().ok_or(RenderError::NoPart(what))
+}
+
+fn render_dxf(a: &Analysis) -> Result<Vec<u8>, RenderError> {
+    let mut bytes = Vec::new();
+    export::dxf::write(&built(a, "dxf")?.plates, &mut bytes)?;
+    Ok(bytes)
+}
+
+fn render_stl(a: &Analysis) -> Result<Vec<u8>, RenderError> {
+    let mut bytes = Vec::new();
+    export::stl::write(&built(a, "stl")?.mesh, &mut bytes)
+        .map_err(|e| RenderError::Io("stl", e))?;
+    Ok(bytes)
+}
+
+fn render_step(a: &Analysis) -> Result<Vec<u8>, RenderError> {
+    let mut bytes = Vec::new();
+    let b = built(a, "step")?;
+    export::step::write(&b.part, &b.mesh, &a.spec.name, &mut bytes)
+        .map_err(|e| RenderError::Io("step", e))?;
+    Ok(bytes)
+}
+
+fn render_3mf(a: &Analysis) -> Result<Vec<u8>, RenderError> {
+    let mut bytes = Vec::new();
+    export::threemf::write(&built(a, "3mf")?.mesh, &a.spec.name, &mut bytes)
+        .map_err(|e| RenderError::Io("3mf", e))?;
+    Ok(bytes)
+}
+
+fn render_cut_svg(a: &Analysis) -> Result<Vec<u8>, RenderError> {
+    let mut bytes = Vec::new();
+    export::cut_svg::write(&built(a, "cut-svg")?.plates, &mut bytes)
+        .map_err(|e| RenderError::Io("cut-svg", e))?;
+    Ok(bytes)
+}
+
+fn render_svg(
+    a: &Analysis,
+    budget: Option<&Budget>,
+    pair: Option<&export::svg::PairPanel>,
+) -> std::io::Result<Vec<u8>> {
+    let mut bytes = Vec::new();
+    let poly = a.outline.polyline(a.validation.limits.chord_tolerance);
+    let design = &a.profile.design;
+    let angles = export::svg::routing_angles(design);
+    let cables = crate::cable::cable_paths(&poly.vertices, design, &angles);
+    let input = export::svg::DrawingInput {
+        name: &a.spec.name,
+        profile: &a.profile,
+        errors: &a.reported.errors,
+        outline: &a.outline,
+        validation: &a.validation,
+        cables: &cables,
+        upper_pulley_radius: a.spec.upper_pulley_radius,
+        methods: a.methods.as_ref(),
+        friction: a.spec.part.cable_friction,
+        tolerance: budget,
+        pair,
+    };
+    export::svg::write(&input, &mut bytes)?;
+    Ok(bytes)
+}
