@@ -5,7 +5,7 @@
 //! and what matters is the whole pipeline's wall time, per stage, best and median of a few runs.
 //! A config is benched by adding one line to `CONFIGS`.
 
-use pulleygen::export::search::csv as table;
+use pulleygen::export::csv as table;
 use pulleygen::export::write_atomic;
 use pulleygen::search::{self, stage};
 use std::path::Path;

@@ -4,8 +4,8 @@
 //! N = 450, the paper's dc = −0.09; another dc shows how a failing design is drawn).
 
 use pulleygen::check::{self, Limits};
-use pulleygen::export::svg::{DrawingInput, routing_angles, write};
 use pulleygen::profile::{self, outline};
+use pulleygen::render::drawing::{DrawingInput, routing_angles, write};
 use pulleygen::{Design, SolverOptions};
 use std::io::BufWriter;
 

@@ -21,6 +21,8 @@ pub mod measured;
 pub mod model;
 pub mod part;
 pub mod profile;
+pub mod render;
+pub mod report;
 pub mod robot;
 pub mod search;
 pub mod serve;

@@ -44,8 +44,7 @@ fn a_belt_ratio_is_the_one_to_one_problem_of_the_pulleys_turn() {
     assert_eq!(a.profile.arc_ab, b.profile.arc_ab);
     // The uncompensated change is the joint's r1·Θ = 13·π, the same as 26·π/2.
     let change = 13.0 * std::f64::consts::PI;
-    let fig =
-        pulleygen::export::report::DerivedFigures::new(&a.spec, &a.profile, &a.reported.errors);
+    let fig = pulleygen::report::DerivedFigures::new(&a.spec, &a.profile, &a.reported.errors);
     assert_near!(fig.uncompensated_change, change, 1e-12);
 }
 

@@ -4,7 +4,7 @@
 
 mod common;
 use common::assert_near;
-use pulleygen::export::search::csv as table;
+use pulleygen::export::csv as table;
 use pulleygen::search::{
     self, Keep, Metric, Param, ParamSet, SearchSpec, StageResult, pareto, refine, stage,
 };

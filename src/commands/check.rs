@@ -3,7 +3,7 @@
 use super::Outcome;
 use pulleygen::analysis::{self, Analysis};
 use pulleygen::check::Severity;
-use pulleygen::export::report::{self, DerivedFigures};
+use pulleygen::report::{self, DerivedFigures};
 use pulleygen::spec;
 use std::io::Write;
 use std::path::Path;

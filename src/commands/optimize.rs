@@ -5,8 +5,10 @@
 use super::Outcome;
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
-use pulleygen::export::{self, outputs, search::figures};
+use pulleygen::export;
 use pulleygen::geom::format;
+use pulleygen::jobs::optimize::search_files;
+use pulleygen::report::figures;
 use pulleygen::search::{self, Param, ParamSet, Progress, SearchResult, SearchSpec};
 use std::io::IsTerminal;
 use std::path::Path;
@@ -19,7 +21,7 @@ pub fn run(path: &Path, output: &Path) -> anyhow::Result<Outcome> {
         current: Mutex::new(None),
     };
     let result = search::run(&spec, &bar)?;
-    let files = outputs::search_files(&spec, &result)?;
+    let files = search_files(&spec, &result)?;
     let dir = output.join(&spec.base.name);
     std::fs::create_dir_all(&dir)
         .with_context(|| format!("cannot create the output folder {}", dir.display()))?;

@@ -67,7 +67,7 @@ pub fn run(path: &Path, output: &Path) -> anyhow::Result<Outcome> {
         &dir.join("robot.json"),
         &report(&robot, &designed, &shafts, &c, &angles)?,
     )?;
-    let svg = robot::drawing::render(&robot.name, &c, &angles, &shafts);
+    let svg = pulleygen::render::robot::render(&robot.name, &c, &angles, &shafts);
     write(&dir.join("robot.svg"), svg.as_bytes())?;
     for a in &angles {
         eprintln!(

@@ -7,14 +7,12 @@
 //! complete (temporary file + rename), so a killed process leaves the old file or none.
 //! Numbers are formatted by `geom::format` (fixed decimals, −0 as 0).
 
+pub mod csv;
 pub mod cut_svg;
 pub mod dxf;
 pub mod outputs;
-pub mod report;
-pub mod search;
 pub mod step;
 pub mod stl;
-pub mod svg;
 pub mod threemf;
 
 pub use outputs::{Format, Rendered};

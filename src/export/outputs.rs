@@ -1,24 +1,13 @@
 //! What each command writes, in one place. Every file is rendered in memory first (a
 //! `Rendered`: name and bytes) and written atomically by the command once all of them are made.
 //!
-//! `build SPEC` writes into `DIR/<name>/` (`Format`): `report.json` always (`export::report`),
+//! `build SPEC` writes into `DIR/<name>/` (`Format`): `report.json` always (`report`),
 //! and when the part could be made and passed validation `<name>.dxf` (`export::dxf`, the
-//! plates), `<name>.stl` (`export::stl`, the solid), `<name>.svg` (`export::svg`, the
+//! plates), `<name>.stl` (`export::stl`, the solid), `<name>.svg` (`render::drawing`, the
 //! drawing), `<name>.step` (`export::step`, the solid for CAD), `<name>.3mf` (`export::threemf`, the same solid for slicers) and `<name>-cut.svg`
-//! (`export::cut_svg`, the DXF's plates as a laser cut SVG); `pipeline::render` turns an
+//! (`export::cut_svg`, the DXF's plates as a laser cut SVG); `jobs::render` turns an
 //! analysis into these.
-//!
-//! `optimize SEARCH` writes into `DIR/<name>/` (`search_files`): per stage `stage-N.csv`,
-//! `stage-N-l_oc.svg` and `stage-N-dc.svg`; `summary.json`; `best.yaml` when a set survived
-//! the last stage; `refined.yaml` with a refinement; `pareto.csv`, `pareto-radius.svg` and
-//! `pareto-ey.svg` with a Pareto front (`export::search`).
-
-use super::search::json::SearchSummary;
-use super::search::plot::{self, Size};
-use super::search::{csv, figures, json};
-use crate::search::{self, Param, SearchResult, SearchSpec};
-use crate::spec::emit;
-use std::io;
+//! `optimize SEARCH` writes the files of `jobs::optimize`.
 
 /// One rendered output: file name (inside `DIR/<name>/`) and bytes.
 #[derive(Clone, Debug, PartialEq)]
@@ -30,7 +19,8 @@ pub struct Rendered {
 }
 
 impl Rendered {
-    fn new(file_name: impl Into<String>, bytes: impl Into<Vec<u8>>) -> Self {
+    /// A file named `file_name` with `bytes`.
+    pub fn new(file_name: impl Into<String>, bytes: impl Into<Vec<u8>>) -> Self {
         Rendered {
             file_name: file_name.into(),
             bytes: bytes.into(),
@@ -90,63 +80,4 @@ impl Format {
             other => format!("{name}.{}", other.name()),
         }
     }
-}
-
-/// Every file of a search, in the order listed above.
-pub fn search_files(spec: &SearchSpec, r: &SearchResult) -> io::Result<Vec<Rendered>> {
-    let mut files = Vec::new();
-    for (i, (stage, stage_spec)) in r.stages.iter().zip(&spec.stages).enumerate() {
-        let n = i + 1;
-        files.push(Rendered::new(
-            format!("stage-{n}.csv"),
-            csv::stage_bytes(stage),
-        ));
-        for p in [Param::LOc, Param::Dc] {
-            let svg = plot::stage_error_against(stage, n, stage_spec.rank, p);
-            files.push(Rendered::new(format!("stage-{n}-{}.svg", p.name()), svg));
-        }
-    }
-    let mut summary = Vec::new();
-    json::write(&SearchSummary::of(spec, r), &mut summary)?;
-    files.push(Rendered::new("summary.json", summary));
-    let last_steps = r.stages.last().map_or(spec.base.solver.steps, |s| s.steps);
-    if let Some(best) = &r.best {
-        let best_spec = search::spec_of(spec, &best.set, last_steps, "-best");
-        let comment = format!(
-            "Best set of the staged search {} (last stage, N = {}): {}",
-            spec.base.name,
-            last_steps,
-            figures(best)
-        );
-        files.push(Rendered::new(
-            "best.yaml",
-            emit::to_yaml(&best_spec, &comment),
-        ));
-    }
-    if let Some(refined) = &r.refinement {
-        let s = search::spec_of(spec, &refined.best.set, refined.steps, "-refined");
-        let comment = format!(
-            "Nelder–Mead refinement of the staged search {} (N = {}): {}\n|{}| {:.6} mm below the grid optimum",
-            spec.base.name,
-            refined.steps,
-            figures(&refined.best),
-            refined.metric.name(),
-            refined.improvement()
-        );
-        files.push(Rendered::new("refined.yaml", emit::to_yaml(&s, &comment)));
-    }
-    if let Some(front) = &r.pareto {
-        let mut table = Vec::new();
-        csv::write_pareto(front, &mut table)?;
-        files.push(Rendered::new("pareto.csv", table));
-        files.push(Rendered::new(
-            "pareto-radius.svg",
-            plot::pareto_against(front, Size::BoundingRadius),
-        ));
-        files.push(Rendered::new(
-            "pareto-ey.svg",
-            plot::pareto_against(front, Size::AbsEy),
-        ));
-    }
-    Ok(files)
 }

@@ -35,7 +35,7 @@ pub fn render(
 #[derive(Clone, Copy, Debug)]
 pub struct PairOutputs<'a> {
     /// Both grooves for the drawing.
-    pub drawing: &'a export::svg::PairPanel<'a>,
+    pub drawing: &'a crate::render::drawing::PairPanel<'a>,
     /// The report's `partner` value.
     pub report: &'a serde_json::Value,
 }
@@ -113,7 +113,7 @@ pub fn report_with(a: &Analysis, budget: Option<&Budget>) -> std::io::Result<Vec
         .built
         .as_ref()
         .and_then(|b| crate::solid::print::summary(&b.part, &b.mesh).ok());
-    let sections = export::report::ReportSections {
+    let sections = crate::report::ReportSections {
         outline: Some(&outline),
         validation: Some(&a.validation),
         methods: a.methods.as_ref(),
@@ -121,7 +121,7 @@ pub fn report_with(a: &Analysis, budget: Option<&Budget>) -> std::io::Result<Vec
         tolerance: budget,
         print: print.as_ref(),
     };
-    export::report::write(
+    crate::report::write(
         &a.spec,
         &a.profile,
         &a.reported.errors,
@@ -174,14 +174,14 @@ fn render_cut_svg(a: &Analysis) -> Result<Vec<u8>, RenderError> {
 fn render_svg(
     a: &Analysis,
     budget: Option<&Budget>,
-    pair: Option<&export::svg::PairPanel>,
+    pair: Option<&crate::render::drawing::PairPanel>,
 ) -> std::io::Result<Vec<u8>> {
     let mut bytes = Vec::new();
     let poly = a.outline.polyline(a.validation.limits.chord_tolerance);
     let design = &a.profile.design;
-    let angles = export::svg::routing_angles(design);
+    let angles = crate::render::drawing::routing_angles(design);
     let cables = crate::cable::cable_paths(&poly.vertices, design, &angles);
-    let input = export::svg::DrawingInput {
+    let input = crate::render::drawing::DrawingInput {
         name: &a.spec.name,
         profile: &a.profile,
         errors: &a.reported.errors,
@@ -194,6 +194,6 @@ fn render_svg(
         tolerance: budget,
         pair,
     };
-    export::svg::write(&input, &mut bytes)?;
+    crate::render::drawing::write(&input, &mut bytes)?;
     Ok(bytes)
 }

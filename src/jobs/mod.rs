@@ -3,6 +3,7 @@
 //! that the caller writes them all or none.
 
 pub mod build;
+pub mod optimize;
 pub mod pair;
 
 pub use build::{PairOutputs, RenderError, render, render_report, render_with, report_with};

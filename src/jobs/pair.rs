@@ -3,11 +3,11 @@
 //! lines.
 
 use crate::analysis::pair::PairAnalysis;
-use crate::export::svg::{PairGroove, PairPanel};
 use crate::export::{Format, Rendered};
 use crate::geom::Point2;
 use crate::geom::format::norm_zero;
 use crate::jobs::{PairOutputs, RenderError};
+use crate::render::drawing::{PairGroove, PairPanel};
 use serde_json::{Value, json};
 
 fn xy(p: Point2) -> Value {
@@ -88,7 +88,7 @@ pub fn summary(pair: &PairAnalysis) -> String {
         p.partner.f.y,
         p.partner.e.x,
         p.partner.e.y,
-        crate::export::report::status_word(&p.standard.profile),
+        crate::report::status_word(&p.standard.profile),
     );
     s += &format!(
         "    e_peak        {:+.6} mm at {:.3}° (its standard design: {:+.6} mm)\n",

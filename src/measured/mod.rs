@@ -23,11 +23,9 @@
 
 pub mod compare;
 pub mod fit;
-pub mod json;
 pub mod log;
 pub mod simulate;
 pub mod stats;
-pub mod svg;
 
 use crate::analysis::Analysis;
 use crate::geom::{Point2, Vec2};

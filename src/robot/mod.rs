@@ -8,7 +8,6 @@
 //! sheet. The command (`pulleygen robot`) designs and builds each passing with `pair`.
 
 pub mod coupling;
-pub mod drawing;
 pub mod layout;
 pub mod spec;
 

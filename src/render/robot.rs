@@ -4,9 +4,9 @@
 //! Takes the robot's name, its `Coupling`, `CouplingAngles` and `Shaft`s; gives an A4 landscape
 //! SVG in millimetres (1 user unit = 1 mm). Serialiser only; fixed decimals, no time stamps.
 
-use super::coupling::{Coupling, CouplingAngles};
-use super::layout::Shaft;
 use crate::geom::format::fixed;
+use crate::robot::coupling::{Coupling, CouplingAngles};
+use crate::robot::layout::Shaft;
 use std::fmt::Write as _;
 
 const W: f64 = 297.0;

@@ -6,10 +6,10 @@
 //! `residual_rms_mm`, `fit_notes` with the reason for every `null`; beside them the prediction's
 //! figures at the same rows, the coupling angles, the identifiability and the runs.
 
-use super::compare::{Comparison, Coupling};
-use super::stats::Stats;
-use super::{PARAMS, Param};
 use crate::geom::format::norm_zero;
+use crate::measured::compare::{Comparison, Coupling};
+use crate::measured::stats::Stats;
+use crate::measured::{PARAMS, Param};
 use serde::Serialize;
 
 #[derive(Serialize)]
@@ -114,7 +114,7 @@ pub fn notes(c: &Comparison) -> Vec<String> {
 
 /// The text of measured.json.
 pub fn to_string(c: &Comparison) -> String {
-    use super::Direction;
+    use crate::measured::Direction;
     let notes = notes(c);
     let runs = c
         .log

@@ -3,6 +3,11 @@
 //! Takes a `Spec` and its `Profile`; gives JSON (lengths in mm, angles in degrees). Keys are
 //! stable; numbers are printed by serde_json (shortest round-trip form) with −0 normalised.
 
+pub mod measured;
+pub(crate) mod search;
+
+pub use search::figures;
+
 use crate::analysis::compare::Comparison;
 use crate::geom::Point2;
 use crate::geom::format::norm_zero;

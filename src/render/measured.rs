@@ -7,10 +7,10 @@
 //! joint's angle, measured and predicted (Δ / r_upper), when the log has it. A text block says
 //! the figures and the fit. Coordinates rounded to 0.01 px: the same text on every run.
 
-use super::compare::Comparison;
-use super::{Direction, Param};
-use crate::export::search::plot::{round2, text};
 use crate::geom::format::{DECADE_STEPS, FINE_STEPS, decimals_for, fixed, tick_step};
+use crate::measured::compare::Comparison;
+use crate::measured::{Direction, Param};
+use crate::render::search::{round2, text};
 use svg::Document;
 use svg::node::element::{Circle, Group, Line, Polyline, Rectangle};
 

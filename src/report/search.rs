@@ -271,3 +271,17 @@ pub fn write(summary: &SearchSummary, out: &mut impl Write) -> io::Result<()> {
     serde_json::to_writer_pretty(&mut *out, summary)?;
     out.write_all(b"\n")
 }
+
+/// A set's error figures as one line of text ("e_peak +0.113497 mm, e_max_eq21 …", then
+/// "e_peak_p95 …" when its stage computed it), for the comments of the spec files and the
+/// command's summary.
+pub fn figures(e: &Evaluated) -> String {
+    let mut s = format!(
+        "e_peak {:+.6} mm, e_max_eq21 {:+.6} mm",
+        e.errors.e_peak, e.errors.e_max_eq21
+    );
+    if let Some(p) = e.e_peak_p95 {
+        s += &format!(", e_peak_p95 {p:.6} mm (as built, design tolerances)");
+    }
+    s
+}

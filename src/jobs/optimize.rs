@@ -1,0 +1,70 @@
+//! The files of a staged search, written into `DIR/<name>/` in this order: per stage
+//! `stage-N.csv`, `stage-N-l_oc.svg` and `stage-N-dc.svg`; `summary.json`; `best.yaml` when a set
+//! survived the last stage; `refined.yaml` with a refinement; `pareto.csv`, `pareto-radius.svg`
+//! and `pareto-ey.svg` with a Pareto front.
+
+use crate::export::{Rendered, csv};
+use crate::render::search::{self as plot, Size};
+use crate::report::search::{self as json, SearchSummary, figures};
+use crate::search::{self, Param, SearchResult, SearchSpec};
+use crate::spec::emit;
+use std::io;
+
+/// Every file of a search, in the order listed above.
+pub fn search_files(spec: &SearchSpec, r: &SearchResult) -> io::Result<Vec<Rendered>> {
+    let mut files = Vec::new();
+    for (i, (stage, stage_spec)) in r.stages.iter().zip(&spec.stages).enumerate() {
+        let n = i + 1;
+        files.push(Rendered::new(
+            format!("stage-{n}.csv"),
+            csv::stage_bytes(stage),
+        ));
+        for p in [Param::LOc, Param::Dc] {
+            let svg = plot::stage_error_against(stage, n, stage_spec.rank, p);
+            files.push(Rendered::new(format!("stage-{n}-{}.svg", p.name()), svg));
+        }
+    }
+    let mut summary = Vec::new();
+    json::write(&SearchSummary::of(spec, r), &mut summary)?;
+    files.push(Rendered::new("summary.json", summary));
+    let last_steps = r.stages.last().map_or(spec.base.solver.steps, |s| s.steps);
+    if let Some(best) = &r.best {
+        let best_spec = search::spec_of(spec, &best.set, last_steps, "-best");
+        let comment = format!(
+            "Best set of the staged search {} (last stage, N = {}): {}",
+            spec.base.name,
+            last_steps,
+            figures(best)
+        );
+        files.push(Rendered::new(
+            "best.yaml",
+            emit::to_yaml(&best_spec, &comment),
+        ));
+    }
+    if let Some(refined) = &r.refinement {
+        let s = search::spec_of(spec, &refined.best.set, refined.steps, "-refined");
+        let comment = format!(
+            "Nelder–Mead refinement of the staged search {} (N = {}): {}\n|{}| {:.6} mm below the grid optimum",
+            spec.base.name,
+            refined.steps,
+            figures(&refined.best),
+            refined.metric.name(),
+            refined.improvement()
+        );
+        files.push(Rendered::new("refined.yaml", emit::to_yaml(&s, &comment)));
+    }
+    if let Some(front) = &r.pareto {
+        let mut table = Vec::new();
+        csv::write_pareto(front, &mut table)?;
+        files.push(Rendered::new("pareto.csv", table));
+        files.push(Rendered::new(
+            "pareto-radius.svg",
+            plot::pareto_against(front, Size::BoundingRadius),
+        ));
+        files.push(Rendered::new(
+            "pareto-ey.svg",
+            plot::pareto_against(front, Size::AbsEy),
+        ));
+    }
+    Ok(files)
+}
