@@ -5,7 +5,7 @@
 
 use pulleygen::measured::fit::{self, Fit};
 use pulleygen::measured::simulate::{self, Simulation};
-use pulleygen::measured::{Log, Param, Params, Rig, log};
+use pulleygen::measured::{FitParam, Log, Params, Rig, log};
 use pulleygen::{analysis, spec};
 use std::path::{Path, PathBuf};
 
@@ -47,12 +47,12 @@ fn within_two_se(f: &Fit, truth: &Params) {
     }
 }
 
-const ISSUE_SET: [Param; 5] = [
-    Param::PinFDx,
-    Param::PinFDy,
-    Param::Phase,
-    Param::Backlash,
-    Param::LengthOffset,
+const ISSUE_SET: [FitParam; 5] = [
+    FitParam::PinFDx,
+    FitParam::PinFDy,
+    FitParam::Phase,
+    FitParam::Backlash,
+    FitParam::LengthOffset,
 ];
 
 #[test]
@@ -116,19 +116,19 @@ fn degenerate_sets_are_null_and_stated() {
     let (rig, range) = rig();
     let log = run(&rig, range, Params::default(), 0.005, 3, true);
     let asked = [
-        Param::PinFDx,
-        Param::PinFDy,
-        Param::PinEDx,
-        Param::PinEDy,
-        Param::Phase,
-        Param::PulleyRadius,
-        Param::Linear,
-        Param::LengthOffset,
+        FitParam::PinFDx,
+        FitParam::PinFDy,
+        FitParam::PinEDx,
+        FitParam::PinEDy,
+        FitParam::Phase,
+        FitParam::PulleyRadius,
+        FitParam::Linear,
+        FitParam::LengthOffset,
     ];
     let f = fit::fit(&rig, &log, &asked).expect("fits");
     assert_eq!(f.rank, asked.len() - 2, "{:?}", f.degeneracies);
     assert!(!f.trustworthy);
-    for q in [Param::Phase, Param::PulleyRadius, Param::Linear] {
+    for q in [FitParam::Phase, FitParam::PulleyRadius, FitParam::Linear] {
         assert!(f.estimates[q as usize].is_none(), "{} fitted", q.key());
     }
     let said = f.degeneracies.join("\n");
@@ -137,15 +137,15 @@ fn degenerate_sets_are_null_and_stated() {
         "{said}"
     );
     assert!(said.contains("a joint pulley radius change δ"), "{said}");
-    assert!(f.estimates[Param::LengthOffset as usize].is_some());
+    assert!(f.estimates[FitParam::LengthOffset as usize].is_some());
 }
 
 #[test]
 fn backlash_needs_runs_back() {
     let (rig, range) = rig();
     let log = run(&rig, range, Params::default(), 0.005, 5, false);
-    let f = fit::fit(&rig, &log, &[Param::Backlash, Param::LengthOffset]).expect("fits");
-    assert!(f.estimates[Param::Backlash as usize].is_none());
+    let f = fit::fit(&rig, &log, &[FitParam::Backlash, FitParam::LengthOffset]).expect("fits");
+    assert!(f.estimates[FitParam::Backlash as usize].is_none());
     assert!(
         f.notes
             .iter()

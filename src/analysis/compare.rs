@@ -8,7 +8,7 @@
 //!
 //! Layout: `compare` solves and checks both methods; `compare_with` takes the pipeline's own
 //! solved, closed and rotation-checked profile and solves only the other method. Each method's
-//! result is a `MethodRun`; `Comparison::advice` puts the choice in one sentence.
+//! result is a `MethodRun`; `MethodComparison::advice` puts the choice in one sentence.
 
 use crate::cable::CurvePoint;
 use crate::check::RotationCheck;
@@ -47,7 +47,7 @@ impl MethodRun {
 
 /// The two methods on one set of pins.
 #[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Comparison {
+pub struct MethodComparison {
     /// The paper's step-by-step method.
     pub paper: MethodRun,
     /// The envelope method.
@@ -56,7 +56,7 @@ pub struct Comparison {
     pub e1: f64,
 }
 
-impl Comparison {
+impl MethodComparison {
     /// Which method to use for these pins, in one sentence.
     pub fn advice(&self) -> String {
         match (self.paper.e_peak, self.envelope.e_peak) {
@@ -95,7 +95,7 @@ pub fn paper_can_run(design: &Design) -> bool {
 }
 
 /// Solves `design` with both methods (the other options as given) and checks each outline.
-pub fn compare(design: &Design, options: &SolverOptions, chord_tolerance: f64) -> Comparison {
+pub fn compare(design: &Design, options: &SolverOptions, chord_tolerance: f64) -> MethodComparison {
     let p = profile::solve(design, options);
     let poly = outline::close(&p).polyline(chord_tolerance);
     let check = rotation::of(&poly, &p, SUBSTEPS);
@@ -109,7 +109,7 @@ pub fn compare_with(
     poly: &Polyline,
     check: &RotationCheck,
     chord_tolerance: f64,
-) -> Comparison {
+) -> MethodComparison {
     let own = run_of(profile, poly, &check.curve);
     let other_method = match profile.options.method {
         Method::Paper => Method::Envelope,
@@ -131,7 +131,7 @@ pub fn compare_with(
         Method::Paper => (own, other_run),
         Method::Envelope => (other_run, own),
     };
-    Comparison {
+    MethodComparison {
         paper,
         envelope,
         e1,

@@ -24,7 +24,7 @@ use crate::profile::{self, Profile};
 use crate::solid::Mesh;
 use crate::spec::Spec;
 use crate::tolerance::Budget;
-use compare::Comparison;
+use compare::MethodComparison;
 
 /// A solved and checked spec.
 #[derive(Clone, Debug)]
@@ -43,7 +43,7 @@ pub struct Analysis {
     pub built: Option<BuiltPart>,
     /// Both methods on the same pins, each on its own sharp outline; `None` when the paper's
     /// method cannot take the design (an Arc BC span other than 90°).
-    pub methods: Option<Comparison>,
+    pub methods: Option<MethodComparison>,
 }
 
 /// The part and what the exporters serialise: the 3D solid and the sheet plates.

@@ -71,7 +71,7 @@ pub(crate) enum Lay {
 
 /// One checked angle.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Sample {
+pub(crate) struct SweepSample {
     pub angle: f64,
     pub lay: Lay,
     /// Directions (world frame, radians) of the free spans at F (pin → pulley) and at E
@@ -86,7 +86,7 @@ pub(crate) struct Sample {
 
 /// The full sweep: every sample and the hull it was laid on.
 pub(crate) struct Sweep {
-    pub samples: Vec<Sample>,
+    pub samples: Vec<SweepSample>,
     pub substeps: usize,
 }
 
@@ -165,7 +165,7 @@ pub(crate) fn sweep(vertices: &[Point2], design: &Design, steps: usize, substeps
             }
             _ => (f64::NAN, f64::NAN),
         };
-        samples.push(Sample {
+        samples.push(SweepSample {
             angle,
             lay,
             length,
@@ -193,7 +193,7 @@ fn guided_sweep(
         .map(|(angle, guided)| {
             let straight = (f.at(angle).circle.centre - e.at(angle).circle.centre).norm();
             match guided {
-                wrap::GuidedLay::Wrapped(w) => Sample {
+                wrap::GuidedLay::Wrapped(w) => SweepSample {
                     angle,
                     lay: Lay::Wrapped {
                         f: hull.source[w.f],
@@ -203,14 +203,14 @@ fn guided_sweep(
                     directions: (w.psi_f - angle, w.psi_e - angle),
                     wraps: Some([w.wrap_f, w.wrap_pulley, w.wrap_e]),
                 },
-                wrap::GuidedLay::Straight => Sample {
+                wrap::GuidedLay::Straight => SweepSample {
                     angle,
                     lay: Lay::Straight,
                     length: straight,
                     directions: (f64::NAN, f64::NAN),
                     wraps: None,
                 },
-                wrap::GuidedLay::Inside { f_side } => Sample {
+                wrap::GuidedLay::Inside { f_side } => SweepSample {
                     angle,
                     lay: Lay::PinInside(if f_side { Pin::F } else { Pin::E }),
                     length: straight,

@@ -1,10 +1,10 @@
 //! The cable's wraps with round guides over the joint range: on guide F, on the pulley and on
 //! guide E, their spans, the totals at 0 and Θ (for the capstan ratio) and the lift-offs.
 //!
-//! Takes the guided sweep's samples (`rotation::Sample::wraps`); gives `Wraps`, which the
+//! Takes the guided sweep's samples (`rotation::SweepSample::wraps`); gives `Wraps`, which the
 //! rotation check carries and the report and drawing show.
 
-use super::{Pin, Sample};
+use super::{Pin, SweepSample};
 use crate::geom::format::as_degrees;
 use crate::model::guide::Guides;
 use serde::Serialize;
@@ -59,7 +59,7 @@ pub struct Wraps {
 
 impl Wraps {
     /// From the guided sweep's samples (`None` when no sample wrapped).
-    pub(crate) fn of(samples: &[Sample], guides: &Guides) -> Option<Wraps> {
+    pub(crate) fn of(samples: &[SweepSample], guides: &Guides) -> Option<Wraps> {
         let wrapped: Vec<(f64, [f64; 3])> = samples
             .iter()
             .filter_map(|s| Some((s.angle, s.wraps?)))

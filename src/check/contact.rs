@@ -95,7 +95,7 @@ fn faults(poly: &Polyline, lay: Lay) -> Vec<Fault> {
 }
 
 /// An open run of one fault over consecutive angles.
-struct Run {
+struct FaultRun {
     fault: Fault,
     first: f64,
     last: f64,
@@ -105,14 +105,14 @@ struct Run {
 }
 
 pub(crate) fn check(poly: &Polyline, sweep: &Sweep) -> ContactCheck {
-    let mut done: Vec<Run> = Vec::new();
-    let mut open: Vec<Run> = Vec::new();
+    let mut done: Vec<FaultRun> = Vec::new();
+    let mut open: Vec<FaultRun> = Vec::new();
     let mut violations = 0;
     for (i, sample) in sweep.samples.iter().enumerate() {
         let here = faults(poly, sample.lay);
         violations += usize::from(!here.is_empty());
         // Runs that do not go on at this angle are finished.
-        let (going, ended): (Vec<Run>, Vec<Run>) = open
+        let (going, ended): (Vec<FaultRun>, Vec<FaultRun>) = open
             .into_iter()
             .partition(|run| run.at + 1 == i && here.iter().any(|f| f.same_kind(&run.fault)));
         done.extend(ended);
@@ -124,7 +124,7 @@ pub(crate) fn check(poly: &Polyline, sweep: &Sweep) -> ContactCheck {
                     run.count += 1;
                     run.at = i;
                 }
-                None => open.push(Run {
+                None => open.push(FaultRun {
                     fault,
                     first: sample.angle,
                     last: sample.angle,
@@ -143,7 +143,7 @@ pub(crate) fn check(poly: &Polyline, sweep: &Sweep) -> ContactCheck {
     }
 }
 
-fn finding(poly: &Polyline, run: &Run) -> Finding {
+fn finding(poly: &Polyline, run: &FaultRun) -> Finding {
     let span = if run.count == 1 {
         format!("at {:.3}°", run.first.to_degrees())
     } else {

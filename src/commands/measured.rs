@@ -8,7 +8,7 @@ use pulleygen::analysis::{self, Analysis};
 use pulleygen::export;
 use pulleygen::measured::compare::{self, Comparison};
 use pulleygen::measured::simulate::{self, Simulation};
-use pulleygen::measured::{Log, Param, Rig, log};
+use pulleygen::measured::{FitParam, Log, Rig, log};
 use pulleygen::render::measured as svg;
 use pulleygen::report::measured as json;
 use pulleygen::spec;
@@ -22,14 +22,14 @@ fn rig(path: &Path) -> anyhow::Result<(Analysis, Rig)> {
 }
 
 /// The deviations `--fit` names, or what was expected.
-fn fit_params(names: &[String]) -> anyhow::Result<Vec<Param>> {
+fn fit_params(names: &[String]) -> anyhow::Result<Vec<FitParam>> {
     let mut out = Vec::new();
     for name in names {
-        let params = Param::parse_name(name.trim()).with_context(|| {
+        let params = FitParam::parse_name(name.trim()).with_context(|| {
             format!(
                 "--fit {}: `{name}` is not a deviation: expected one of {}",
                 names.join(","),
-                Param::names()
+                FitParam::names()
             )
         })?;
         out.extend(params);
@@ -127,7 +127,7 @@ fn summary(a: &Analysis, c: &Comparison) -> String {
             "; NOT trustworthy"
         }
     );
-    for p in Param::ALL {
+    for p in FitParam::ALL {
         if let Some(e) = f.estimates[p as usize] {
             s += &format!(
                 "    {:<20} {:+.5} ± {:.5} {}\n",

@@ -9,6 +9,7 @@ mod optimize;
 mod pair;
 mod robot;
 mod serve;
+mod summary;
 mod tolerance;
 
 use crate::cli::{Cli, Command};

@@ -58,7 +58,7 @@ impl Job {
 
     /// The human summary.
     pub fn summary(&self) -> String {
-        let mut s = super::check::summary(self.first());
+        let mut s = super::summary::summary(self.first());
         if let Job::Pair(p) = self {
             s += &pulleygen::jobs::pair::summary(p);
         }

@@ -8,7 +8,7 @@ use anyhow::{Context, bail};
 use pulleygen::analysis::pair::{self, PairAnalysis};
 use pulleygen::export::{self, outputs::Format};
 use pulleygen::model::Partner;
-use pulleygen::robot::{self, Robot, Source, coupling, layout};
+use pulleygen::robot::{self, PassingSource, Robot, coupling, layout};
 use pulleygen::spec::Spec;
 use std::path::Path;
 
@@ -85,8 +85,8 @@ pub fn run(path: &Path, output: &Path) -> anyhow::Result<Outcome> {
 /// The passing's pulley spec, named after it: the spec itself, or a search's best set.
 fn design_spec(robot: &Robot, p: &robot::Passing, name: &str) -> anyhow::Result<Option<Spec>> {
     let mut spec = match &p.source {
-        Source::Design(s) => (**s).clone(),
-        Source::Search(s) => {
+        PassingSource::Design(s) => (**s).clone(),
+        PassingSource::Search(s) => {
             let result = pulleygen::search::run(s, &())
                 .with_context(|| format!("the search {} of {name}", p.spec_file.0))?;
             let Some(best) = result.best else {
@@ -183,7 +183,7 @@ fn report(
                 "joint": robot.joints[p.joint].name,
                 "cable": robot.cable_name(p.cable),
                 "spec": p.spec_file.0,
-                "search": matches!(p.source, Source::Search(_)),
+                "search": matches!(p.source, PassingSource::Search(_)),
                 "folder": robot.passing_name(p),
                 "passed": a.as_ref().is_some_and(|a| a.passed()),
                 "e_peak": a.as_ref().map(|a| a.first.validation.rotation.peak.error),

@@ -57,7 +57,7 @@ pub fn write_stage(stage: &StageResult, out: &mut impl Write) -> io::Result<()> 
 
 /// The stage's table as bytes.
 pub fn stage_bytes(stage: &StageResult) -> Vec<u8> {
-    let columns = Columns::of(stage);
+    let columns = GridColumns::of(stage);
     let parts: Vec<String> = stage
         .sets
         .par_chunks(ROWS_PER_TASK)
@@ -82,13 +82,13 @@ pub fn stage_bytes(stage: &StageResult) -> Vec<u8> {
 }
 
 /// Each parameter's grid values already formatted: a grid has few values per parameter.
-struct Columns {
+struct GridColumns {
     values: [Vec<(u64, String)>; PARAM_COUNT],
     /// Whether the table has the span column.
     with_span: bool,
 }
 
-impl Columns {
+impl GridColumns {
     fn of(stage: &StageResult) -> Self {
         let format = |values: &[f64]| {
             values
@@ -101,7 +101,7 @@ impl Columns {
                 .collect()
         };
         let l_oc = stage.axes[Param::LOc.index()].values().unwrap_or(&[]);
-        Columns {
+        GridColumns {
             values: Param::ALL.map(|p| format(stage.axes[p.index()].values().unwrap_or(l_oc))),
             with_span: has_span(stage.sets.iter().map(|e| &e.set)),
         }
@@ -122,7 +122,7 @@ impl Columns {
     }
 }
 
-fn stage_row(columns: &Columns, e: &Evaluated, robust: bool, s: &mut String) {
+fn stage_row(columns: &GridColumns, e: &Evaluated, robust: bool, s: &mut String) {
     columns.write(&e.set, s);
     match e.failure {
         None => s.push_str("satisfied,,,"),
@@ -225,7 +225,7 @@ mod tests {
             e_peak_p95: None,
         };
         let mut s = String::new();
-        let columns = Columns {
+        let columns = GridColumns {
             values: std::array::from_fn(|_| Vec::new()),
             with_span: false,
         };

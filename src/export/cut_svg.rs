@@ -32,12 +32,12 @@ pub const MARGIN: f64 = 2.0;
 const BOUNDS_TOLERANCE: f64 = 0.001;
 
 /// Sheet → SVG coordinates: x shifted, y mirrored.
-struct Frame {
+struct SheetFrame {
     min_x: f64,
     max_y: f64,
 }
 
-impl Frame {
+impl SheetFrame {
     fn x(&self, x: f64) -> String {
         fixed(x - self.min_x + MARGIN, 6)
     }
@@ -58,7 +58,7 @@ pub fn write(plates: &Plates, mut w: impl Write) -> io::Result<()> {
 /// The cut file as an SVG document.
 pub fn render(plates: &Plates) -> String {
     let (lo, hi) = sheet_bounds(plates);
-    let frame = Frame {
+    let frame = SheetFrame {
         min_x: lo.x,
         max_y: hi.y,
     };
@@ -114,7 +114,7 @@ fn stroked<T: svg::Node>(mut node: T, colour: &str) -> T {
     node
 }
 
-fn label(frame: &Frame, at: Point2, height: f64, text: &str) -> Text {
+fn label(frame: &SheetFrame, at: Point2, height: f64, text: &str) -> Text {
     stroked(Text::new(text), ENGRAVE_COLOUR)
         .set("x", frame.x(at.x))
         .set("y", frame.y(at.y))
@@ -125,7 +125,7 @@ fn label(frame: &Frame, at: Point2, height: f64, text: &str) -> Text {
 }
 
 /// Path data of one closed cut.
-fn cut_d(cut: &Cut, frame: &Frame) -> String {
+fn cut_d(cut: &Cut, frame: &SheetFrame) -> String {
     match cut {
         Cut::Contour(c) => contour_d(c, frame),
         Cut::Circle { center, radius } => contour_d(&Contour::circle(*center, *radius), frame),
@@ -135,7 +135,7 @@ fn cut_d(cut: &Cut, frame: &Frame) -> String {
 /// `M` at the first vertex, one `L` or `A` per segment, `Z`. A bulge b spans 4·atan(b): the
 /// radius is chord·(1 + b²) / (4|b|), the large-arc flag is |b| > 1, and with y mirrored a
 /// counter-clockwise arc (b > 0) is drawn with sweep flag 0.
-fn contour_d(c: &Contour, frame: &Frame) -> String {
+fn contour_d(c: &Contour, frame: &SheetFrame) -> String {
     let n = c.vertices.len();
     let mut d = String::new();
     for (i, v) in c.vertices.iter().enumerate() {

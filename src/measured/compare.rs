@@ -6,14 +6,14 @@
 
 use super::fit::{self, Fit, FitError};
 use super::stats::{self, Stats};
-use super::{Direction, Log, Param, Params, Rig, Sample};
+use super::{Direction, FitParam, Log, Params, Rig, Sample};
 
 /// The joint step of the predicted curve on the drawing (radians).
 const CURVE_STEP: f64 = 0.25 * std::f64::consts::PI / 180.0;
 
 /// Upper-joint coupling angles (degrees).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
-pub struct Coupling {
+pub struct UpperCoupling {
     /// Largest |upper_joint| logged, when the log has the column.
     pub measured_deg: Option<f64>,
     /// Largest |length| / r_upper, when the log has lengths.
@@ -42,7 +42,7 @@ pub struct Comparison {
     /// Figures of observation − prediction.
     pub difference: Stats,
     /// The coupling angles.
-    pub coupling: Coupling,
+    pub coupling: UpperCoupling,
     /// The fit.
     pub fit: Fit,
     /// True when the fitted set was the default.
@@ -59,7 +59,7 @@ pub fn compare(
     rig: &Rig,
     log: Log,
     range: f64,
-    asked: Option<&[Param]>,
+    asked: Option<&[FitParam]>,
 ) -> Result<Comparison, FitError> {
     let samples: Vec<Sample> = log.samples().copied().collect();
     let reference = *log.reference().ok_or(FitError::Empty)?;
@@ -85,7 +85,7 @@ pub fn compare(
             Some(m.map_or(x.abs(), |m| m.max(x.abs())))
         })
     };
-    let coupling = Coupling {
+    let coupling = UpperCoupling {
         measured_deg: peak(&mut samples.iter().filter_map(|s| s.upper.map(f64::to_degrees))),
         from_length_deg: peak(&mut samples.iter().filter_map(|s| s.length.map(to_deg))),
         predicted_deg: peak(&mut predicted.iter().map(|p| to_deg(*p))).unwrap_or(0.0),

@@ -3,7 +3,7 @@
 //! Takes a `Rig` (the exact cable-length model), a `Log` and the deviations to fit; gives each
 //! estimate with its standard error, the residual left, and whether the data can tell the
 //! deviations apart. Levenberg–Marquardt on the model's own sensitivities (central finite differences
-//! of `Rig::predict`, steps `Param::step`); each step solved by the SVD of the Jacobian with
+//! of `Rig::predict`, steps `FitParam::step`); each step solved by the SVD of the Jacobian with
 //! unit-norm columns, which also gives the rank and the condition number (scale-free: mm and
 //! degrees are not compared). A combination of deviations with a singular value below
 //! `RANK_TOLERANCE` of the largest leaves the fit unchanged: the deviations in it are not
@@ -11,7 +11,7 @@
 //! (they are orthogonal to it). Standard errors: σ̂² (JᵀJ)⁺ with σ̂² = RSS / (n − rank).
 //! Known degeneracies are checked by name (`known_degeneracies`).
 
-use super::{Direction, Log, PARAMS, Param, Params, Rig, Sample};
+use super::{Direction, FitParam, Log, PARAMS, Params, Rig, Sample};
 use nalgebra::{DMatrix, DVector};
 
 /// A singular value below this fraction of the largest counts as zero.
@@ -30,11 +30,11 @@ const MAX_STEPS: f64 = 50.0;
 /// (cable stretch, or r1, or what a pin offset mostly looks like). Well conditioned: condition
 /// number 8.2 on a simulated run of configs/optimal.yaml both ways; adding a pin or the outline
 /// offset takes it to 150–1000 (their effects are nearly a phase plus a rate).
-pub const DEFAULT: [Param; 4] = [
-    Param::Phase,
-    Param::Backlash,
-    Param::LengthOffset,
-    Param::Linear,
+pub const DEFAULT: [FitParam; 4] = [
+    FitParam::Phase,
+    FitParam::Backlash,
+    FitParam::LengthOffset,
+    FitParam::Linear,
 ];
 
 /// One estimate (in the deviation's unit).
@@ -49,9 +49,9 @@ pub struct Estimate {
 /// A fit of deviations to a log.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Fit {
-    /// The deviations asked for, in `Param::ALL` order.
-    pub asked: Vec<Param>,
-    /// Per deviation (`Param::ALL` order): the estimate, or `None` (not fitted, or not
+    /// The deviations asked for, in `FitParam::ALL` order.
+    pub asked: Vec<FitParam>,
+    /// Per deviation (`FitParam::ALL` order): the estimate, or `None` (not fitted, or not
     /// identifiable; `notes` says which).
     pub estimates: [Option<Estimate>; PARAMS],
     /// The fitted deviations (zero where not fitted; minimum-norm values where not
@@ -119,7 +119,7 @@ impl Data<'_> {
     }
 
     /// ∂model/∂p for each of `active` (central differences).
-    fn jacobian(&self, p: &Params, active: &[Param]) -> Result<DMatrix<f64>, FitError> {
+    fn jacobian(&self, p: &Params, active: &[FitParam]) -> Result<DMatrix<f64>, FitError> {
         let mut j = DMatrix::zeros(self.samples.len(), active.len());
         for (c, &q) in active.iter().enumerate() {
             let h = q.step();
@@ -134,7 +134,7 @@ impl Data<'_> {
 }
 
 fn describe(p: &Params) -> String {
-    let parts: Vec<String> = Param::ALL
+    let parts: Vec<String> = FitParam::ALL
         .iter()
         .filter(|q| p.get(**q) != 0.0)
         .map(|q| format!("{}={:.4}", q.name(), p.get(*q)))
@@ -228,7 +228,7 @@ impl Solved {
 }
 
 /// Fits `asked` (any order; duplicates ignored) to `log` on `rig`.
-pub fn fit(rig: &Rig, log: &Log, asked: &[Param]) -> Result<Fit, FitError> {
+pub fn fit(rig: &Rig, log: &Log, asked: &[FitParam]) -> Result<Fit, FitError> {
     let samples: Vec<Sample> = log.samples().copied().collect();
     let reference = *log.reference().ok_or(FitError::Empty)?;
     let y: Result<Vec<f64>, FitError> = samples
@@ -241,7 +241,7 @@ pub fn fit(rig: &Rig, log: &Log, asked: &[Param]) -> Result<Fit, FitError> {
         reference,
         rig,
     };
-    let mut asked: Vec<Param> = asked.to_vec();
+    let mut asked: Vec<FitParam> = asked.to_vec();
     asked.sort();
     asked.dedup();
     if asked.len() >= data.samples.len() {
@@ -270,7 +270,10 @@ pub fn fit(rig: &Rig, log: &Log, asked: &[Param]) -> Result<Fit, FitError> {
 /// deviation; a step that does not lower the sum of squares (or reaches a rig without a cable
 /// path) is retried with 10× the damping. Gives the deviations, the iterations and whether it
 /// settled (a relative change of the sum of squares below 1e-12, or no lower point nearby).
-fn levenberg_marquardt(data: &Data, active: &[Param]) -> Result<(Params, usize, bool), FitError> {
+fn levenberg_marquardt(
+    data: &Data,
+    active: &[FitParam],
+) -> Result<(Params, usize, bool), FitError> {
     let mut p = Params::default();
     let mut rss = (&data.y - data.predict(&p)?).norm_squared();
     let mut lambda = 1e-4;
@@ -313,7 +316,11 @@ fn levenberg_marquardt(data: &Data, active: &[Param]) -> Result<(Params, usize, 
 }
 
 /// The asked deviations that move the model on these rows (a note for each that does not).
-fn moving(data: &Data, asked: &[Param], notes: &mut Vec<String>) -> Result<Vec<Param>, FitError> {
+fn moving(
+    data: &Data,
+    asked: &[FitParam],
+    notes: &mut Vec<String>,
+) -> Result<Vec<FitParam>, FitError> {
     let j = data.jacobian(&Params::default(), asked)?;
     let top = j.column_iter().map(|c| c.norm()).fold(0.0, f64::max);
     let mut active = Vec::new();
@@ -322,7 +329,7 @@ fn moving(data: &Data, asked: &[Param], notes: &mut Vec<String>) -> Result<Vec<P
             active.push(*q);
             continue;
         }
-        let why = if *q == Param::Backlash
+        let why = if *q == FitParam::Backlash
             && !data.samples.iter().any(|s| s.direction == Direction::Back)
         {
             "no return rows (direction −1): backlash needs runs back and forth".to_string()
@@ -336,8 +343,8 @@ fn moving(data: &Data, asked: &[Param], notes: &mut Vec<String>) -> Result<Vec<P
 
 fn finish(
     data: &Data,
-    asked: Vec<Param>,
-    active: Vec<Param>,
+    asked: Vec<FitParam>,
+    active: Vec<FitParam>,
     p: Params,
     iterations: usize,
     converged: bool,
@@ -425,7 +432,7 @@ fn finish(
 }
 
 /// Pairs of estimates correlated beyond ±0.95.
-fn correlations(active: &[Param], unidentified: &[bool], cov: &DMatrix<f64>) -> Vec<String> {
+fn correlations(active: &[FitParam], unidentified: &[bool], cov: &DMatrix<f64>) -> Vec<String> {
     let mut out = Vec::new();
     for a in 0..active.len() {
         for b in a + 1..active.len() {
@@ -448,7 +455,7 @@ fn correlations(active: &[Param], unidentified: &[bool], cov: &DMatrix<f64>) -> 
 
 /// The degeneracies the model has in principle, as combinations in the deviations' units.
 /// `p` places the pins (the spec's plus its offsets).
-pub fn degeneracy_combinations(rig: &Rig, p: &Params) -> Vec<(&'static str, Vec<(Param, f64)>)> {
+pub fn degeneracy_combinations(rig: &Rig, p: &Params) -> Vec<(&'static str, Vec<(FitParam, f64)>)> {
     let d = p.deviation();
     let (f, e) = (rig.pin_f + d.pin_f, rig.pin_e + d.pin_e);
     // Turning both pins counter-clockwise about O by δ (radians) moves them by δ·(−y, x); the
@@ -458,18 +465,18 @@ pub fn degeneracy_combinations(rig: &Rig, p: &Params) -> Vec<(&'static str, Vec<
         (
             "turning both pins about O by δ is the same as a phase offset δ",
             vec![
-                (Param::PinFDx, -f.y * d),
-                (Param::PinFDy, f.x * d),
-                (Param::PinEDx, -e.y * d),
-                (Param::PinEDy, e.x * d),
-                (Param::Phase, -1.0),
+                (FitParam::PinFDx, -f.y * d),
+                (FitParam::PinFDy, f.x * d),
+                (FitParam::PinEDx, -e.y * d),
+                (FitParam::PinEDy, e.x * d),
+                (FitParam::Phase, -1.0),
             ],
         ),
         (
             "a joint pulley radius change δ is the same as a linear term δ·π/180 mm per degree",
             vec![
-                (Param::PulleyRadius, 1.0),
-                (Param::Linear, -std::f64::consts::PI / 180.0),
+                (FitParam::PulleyRadius, 1.0),
+                (FitParam::Linear, -std::f64::consts::PI / 180.0),
             ],
         ),
     ]
@@ -477,13 +484,17 @@ pub fn degeneracy_combinations(rig: &Rig, p: &Params) -> Vec<(&'static str, Vec<
 
 /// The known degeneracies whose deviations are all fitted, with how exactly these data obey
 /// them (|J·c| against Σ|c_j|·|J_j|).
-fn known_degeneracies(data: &Data, active: &[Param], p: &Params) -> Result<Vec<String>, FitError> {
+fn known_degeneracies(
+    data: &Data,
+    active: &[FitParam],
+    p: &Params,
+) -> Result<Vec<String>, FitError> {
     let mut out = Vec::new();
     for (words, combo) in degeneracy_combinations(data.rig, p) {
         if !combo.iter().all(|(q, _)| active.contains(q)) {
             continue;
         }
-        let params: Vec<Param> = combo.iter().map(|c| c.0).collect();
+        let params: Vec<FitParam> = combo.iter().map(|c| c.0).collect();
         let j = data.jacobian(p, &params)?;
         let mut along = DVector::zeros(data.samples.len());
         let mut size = 0.0;

@@ -18,7 +18,7 @@
 //!   turn + phase) (PHYSICS.md: min(θ + b, Θ)). Degrees, clockwise positive like θ.
 //! - A pin offset is where the real pin is minus where the spec puts it.
 //!
-//! This file: the deviations (`Param`, `Params`), the samples of a log (`Sample`, `Log`) and the
+//! This file: the deviations (`FitParam`, `Params`), the samples of a log (`Sample`, `Log`) and the
 //! forward model (`Rig::predict`) that the simulator and the fit share.
 
 pub mod compare;
@@ -34,7 +34,7 @@ use std::path::PathBuf;
 
 /// One physical deviation the fit can estimate (and the simulator can apply).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Param {
+pub enum FitParam {
     /// Pin F's x offset (mm).
     PinFDx,
     /// Pin F's y offset (mm).
@@ -60,44 +60,44 @@ pub enum Param {
 /// How many deviations there are.
 pub const PARAMS: usize = 10;
 
-impl Param {
+impl FitParam {
     /// Every deviation, in the order of `measured.json`'s `fit`.
-    pub const ALL: [Param; PARAMS] = [
-        Param::PinFDx,
-        Param::PinFDy,
-        Param::PinEDx,
-        Param::PinEDy,
-        Param::OutlineOffset,
-        Param::PulleyRadius,
-        Param::Phase,
-        Param::Backlash,
-        Param::LengthOffset,
-        Param::Linear,
+    pub const ALL: [FitParam; PARAMS] = [
+        FitParam::PinFDx,
+        FitParam::PinFDy,
+        FitParam::PinEDx,
+        FitParam::PinEDy,
+        FitParam::OutlineOffset,
+        FitParam::PulleyRadius,
+        FitParam::Phase,
+        FitParam::Backlash,
+        FitParam::LengthOffset,
+        FitParam::Linear,
     ];
 
     /// Its key in `measured.json`.
     pub fn key(self) -> &'static str {
         match self {
-            Param::PinFDx => "pin_f_dx",
-            Param::PinFDy => "pin_f_dy",
-            Param::PinEDx => "pin_e_dx",
-            Param::PinEDy => "pin_e_dy",
-            Param::OutlineOffset => "outline_offset",
-            Param::PulleyRadius => "pulley_radius_delta",
-            Param::Phase => "phase_deg",
-            Param::Backlash => "backlash_deg",
-            Param::LengthOffset => "length_offset",
-            Param::Linear => "linear_mm_per_deg",
+            FitParam::PinFDx => "pin_f_dx",
+            FitParam::PinFDy => "pin_f_dy",
+            FitParam::PinEDx => "pin_e_dx",
+            FitParam::PinEDy => "pin_e_dy",
+            FitParam::OutlineOffset => "outline_offset",
+            FitParam::PulleyRadius => "pulley_radius_delta",
+            FitParam::Phase => "phase_deg",
+            FitParam::Backlash => "backlash_deg",
+            FitParam::LengthOffset => "length_offset",
+            FitParam::Linear => "linear_mm_per_deg",
         }
     }
 
     /// Its name on the command line (`--fit`, `--perturb`).
     pub fn name(self) -> &'static str {
         match self {
-            Param::PulleyRadius => "pulley_radius",
-            Param::Phase => "phase",
-            Param::Backlash => "backlash",
-            Param::Linear => "linear",
+            FitParam::PulleyRadius => "pulley_radius",
+            FitParam::Phase => "phase",
+            FitParam::Backlash => "backlash",
+            FitParam::Linear => "linear",
             other => other.key(),
         }
     }
@@ -105,8 +105,8 @@ impl Param {
     /// Its unit.
     pub fn unit(self) -> &'static str {
         match self {
-            Param::Phase | Param::Backlash => "°",
-            Param::Linear => "mm/°",
+            FitParam::Phase | FitParam::Backlash => "°",
+            FitParam::Linear => "mm/°",
             _ => "mm",
         }
     }
@@ -115,20 +115,20 @@ impl Param {
     /// deviations of interest, large against the model's rounding (lengths to ~1e-12 mm).
     pub fn step(self) -> f64 {
         match self {
-            Param::Phase | Param::Backlash => 0.01,
-            Param::Linear => 1e-4,
+            FitParam::Phase | FitParam::Backlash => 0.01,
+            FitParam::Linear => 1e-4,
             _ => 0.01,
         }
     }
 
     /// The parameters a command-line name stands for: `pin_f` and `pin_e` are both coordinates;
     /// every parameter also answers to its `measured.json` key.
-    pub fn parse_name(name: &str) -> Option<Vec<Param>> {
+    pub fn parse_name(name: &str) -> Option<Vec<FitParam>> {
         match name {
-            "pin_f" => Some(vec![Param::PinFDx, Param::PinFDy]),
-            "pin_e" => Some(vec![Param::PinEDx, Param::PinEDy]),
-            "outline" => Some(vec![Param::OutlineOffset]),
-            _ => Param::ALL
+            "pin_f" => Some(vec![FitParam::PinFDx, FitParam::PinFDy]),
+            "pin_e" => Some(vec![FitParam::PinEDx, FitParam::PinEDy]),
+            "outline" => Some(vec![FitParam::OutlineOffset]),
+            _ => FitParam::ALL
                 .into_iter()
                 .find(|p| p.name() == name || p.key() == name)
                 .map(|p| vec![p]),
@@ -149,23 +149,23 @@ pub struct Params(pub [f64; PARAMS]);
 
 impl Params {
     /// The value of `p`.
-    pub fn get(&self, p: Param) -> f64 {
+    pub fn get(&self, p: FitParam) -> f64 {
         self.0[p as usize]
     }
 
     /// Sets the value of `p`.
-    pub fn set(&mut self, p: Param, v: f64) {
+    pub fn set(&mut self, p: FitParam, v: f64) {
         self.0[p as usize] = v;
     }
 
     /// The geometric part as the tolerance model's deviation (radians inside).
     pub fn deviation(&self) -> Deviation {
         Deviation {
-            pin_f: Vec2::new(self.get(Param::PinFDx), self.get(Param::PinFDy)),
-            pin_e: Vec2::new(self.get(Param::PinEDx), self.get(Param::PinEDy)),
-            outline: self.get(Param::OutlineOffset),
-            phase: self.get(Param::Phase).to_radians(),
-            pulley_radius: self.get(Param::PulleyRadius),
+            pin_f: Vec2::new(self.get(FitParam::PinFDx), self.get(FitParam::PinFDy)),
+            pin_e: Vec2::new(self.get(FitParam::PinEDx), self.get(FitParam::PinEDy)),
+            outline: self.get(FitParam::OutlineOffset),
+            phase: self.get(FitParam::Phase).to_radians(),
+            pulley_radius: self.get(FitParam::PulleyRadius),
             cable_diameter: 0.0,
         }
     }
@@ -283,7 +283,7 @@ impl Rig {
     /// forward, k·joint + phase + backlash coming back, held at the turning point until the
     /// backlash is taken up (k the belt ratio; phase and backlash are the pulley's angles).
     pub fn pulley_angle(&self, s: &Sample, p: &Params) -> f64 {
-        let phase = p.get(Param::Phase).to_radians();
+        let phase = p.get(FitParam::Phase).to_radians();
         let (joint, turn) = if self.ratio == 1.0 {
             (s.joint, s.turn)
         } else {
@@ -292,7 +292,7 @@ impl Rig {
         match s.direction {
             Direction::Forward => joint + phase,
             Direction::Back => {
-                (joint + phase + p.get(Param::Backlash).to_radians()).min(turn + phase)
+                (joint + phase + p.get(FitParam::Backlash).to_radians()).min(turn + phase)
             }
         }
     }
@@ -305,8 +305,8 @@ impl Rig {
         angles.push(self.pulley_angle(reference, p));
         let lengths = self.model.lengths(&p.deviation(), &angles)?;
         let base = lengths[samples.len()];
-        let r1 = self.r1 + p.get(Param::PulleyRadius);
-        let (offset, linear) = (p.get(Param::LengthOffset), p.get(Param::Linear));
+        let r1 = self.r1 + p.get(FitParam::PulleyRadius);
+        let (offset, linear) = (p.get(FitParam::LengthOffset), p.get(FitParam::Linear));
         Some(
             samples
                 .iter()

@@ -10,7 +10,7 @@
 //! offset, Δ / r_upper, with noise σ / r_upper. The same seed gives the same bytes
 //! (ChaCha8, Box–Muller).
 
-use super::{Direction, PARAMS, Param, Params, Rig, Sample};
+use super::{Direction, FitParam, PARAMS, Params, Rig, Sample};
 use crate::geom::format::fixed;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -52,7 +52,7 @@ pub enum SimulateError {
 }
 
 /// The deviations of a `--perturb` text: `name=value` items separated by `;`, `pin_f` and
-/// `pin_e` with two values `dx,dy`; names as `Param::parse_name` takes them.
+/// `pin_e` with two values `dx,dy`; names as `FitParam::parse_name` takes them.
 pub fn parse_perturb(text: &str) -> Result<Params, SimulateError> {
     let mut p = Params::default();
     let mut start = 0;
@@ -71,8 +71,8 @@ pub fn parse_perturb(text: &str) -> Result<Params, SimulateError> {
         let (name, values) = item
             .split_once('=')
             .ok_or_else(|| bad("name=value".into()))?;
-        let params = Param::parse_name(name.trim())
-            .ok_or_else(|| bad(format!("a deviation name: {}", Param::names())))?;
+        let params = FitParam::parse_name(name.trim())
+            .ok_or_else(|| bad(format!("a deviation name: {}", FitParam::names())))?;
         let values: Result<Vec<f64>, _> = values.split(',').map(|v| v.trim().parse()).collect();
         let values = values
             .ok()
@@ -149,7 +149,7 @@ pub fn simulate(
     let length = rig
         .predict(&samples, &reference, &sim.truth)
         .ok_or(SimulateError::NoPath)?;
-    let offset = sim.truth.get(Param::LengthOffset);
+    let offset = sim.truth.get(FitParam::LengthOffset);
     let mut rng = ChaCha8Rng::seed_from_u64(sim.seed);
     let mut text = format!("# {title}\n# {}\n", settings(sim));
     text += "joint_deg,direction,length_mm,upper_joint_deg\n";
@@ -173,7 +173,7 @@ pub fn simulate(
 /// The simulation's settings as one comment line.
 fn settings(sim: &Simulation) -> String {
     let truth: Vec<String> = (0..PARAMS)
-        .map(|i| Param::ALL[i])
+        .map(|i| FitParam::ALL[i])
         .filter(|q| sim.truth.get(*q) != 0.0)
         .map(|q| format!("{}={}", q.key(), sim.truth.get(q)))
         .collect();
@@ -202,10 +202,10 @@ mod tests {
     #[test]
     fn perturb_text() {
         let p = parse_perturb("pin_f=+0.2,-0.1; phase=0.3;backlash=0.4").expect("parses");
-        assert_eq!(p.get(Param::PinFDx), 0.2);
-        assert_eq!(p.get(Param::PinFDy), -0.1);
-        assert_eq!(p.get(Param::Phase), 0.3);
-        assert_eq!(p.get(Param::Backlash), 0.4);
+        assert_eq!(p.get(FitParam::PinFDx), 0.2);
+        assert_eq!(p.get(FitParam::PinFDy), -0.1);
+        assert_eq!(p.get(FitParam::Phase), 0.3);
+        assert_eq!(p.get(FitParam::Backlash), 0.4);
         let e = parse_perturb("phase=0.3;pin_e=1").unwrap_err();
         assert!(
             matches!(&e, SimulateError::Perturb { column: 11, .. }),

@@ -9,7 +9,7 @@
 
 use crate::geom::format::{DECADE_STEPS, FINE_STEPS, decimals_for, fixed, tick_step};
 use crate::measured::compare::Comparison;
-use crate::measured::{Direction, Param};
+use crate::measured::{Direction, FitParam};
 use crate::render::search::{round2, text};
 use svg::Document;
 use svg::node::element::{Circle, Group, Line, Polyline, Rectangle};
@@ -26,7 +26,7 @@ const COLORS: [&str; 6] = [
 ];
 
 /// One series of a panel.
-struct Series {
+struct PanelSeries {
     color: &'static str,
     points: Vec<(f64, f64)>,
     /// Dots: filled, hollow, or none (a line).
@@ -43,11 +43,11 @@ enum Dots {
 struct Panel {
     title: String,
     y_label: String,
-    series: Vec<Series>,
+    series: Vec<PanelSeries>,
 }
 
 /// The measured series of `values` (one per sample): per run and direction.
-fn measured(c: &Comparison, values: &[f64], scale: f64) -> Vec<Series> {
+fn measured(c: &Comparison, values: &[f64], scale: f64) -> Vec<PanelSeries> {
     let mut out = Vec::new();
     let mut k = 0;
     for (r, run) in c.log.runs.iter().enumerate() {
@@ -64,7 +64,7 @@ fn measured(c: &Comparison, values: &[f64], scale: f64) -> Vec<Series> {
         }
         for (points, dots) in [(fwd, Dots::Filled), (back, Dots::Hollow)] {
             if !points.is_empty() {
-                out.push(Series {
+                out.push(PanelSeries {
                     color,
                     points,
                     dots,
@@ -76,7 +76,7 @@ fn measured(c: &Comparison, values: &[f64], scale: f64) -> Vec<Series> {
 }
 
 fn panels(c: &Comparison) -> Vec<Panel> {
-    let predicted = Series {
+    let predicted = PanelSeries {
         color: "#000",
         points: c.curve.iter().map(|(t, v)| (t.to_degrees(), *v)).collect(),
         dots: Dots::Line,
@@ -123,7 +123,7 @@ fn panels(c: &Comparison) -> Vec<Panel> {
             .map(|s| s.upper.map_or(f64::NAN, f64::to_degrees))
             .collect();
         let mut third = measured(c, &uppers, 1.0);
-        third.push(Series {
+        third.push(PanelSeries {
             color: "#000",
             points: c
                 .curve
@@ -201,7 +201,7 @@ fn summary(c: &Comparison) -> Vec<String> {
         ),
     ];
     let mut fitted = Vec::new();
-    for q in Param::ALL {
+    for q in FitParam::ALL {
         if let Some(e) = c.fit.estimates[q as usize] {
             fitted.push(format!(
                 "{} {} ± {} {}",
@@ -297,7 +297,7 @@ fn panel(p: &Panel, top: f64, x_max: f64) -> Group {
     g
 }
 
-fn series(s: &Series, sx: &dyn Fn(f64) -> f64, sy: &dyn Fn(f64) -> f64) -> Group {
+fn series(s: &PanelSeries, sx: &dyn Fn(f64) -> f64, sy: &dyn Fn(f64) -> f64) -> Group {
     let points: Vec<(f64, f64)> = s
         .points
         .iter()

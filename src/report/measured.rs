@@ -7,18 +7,18 @@
 //! figures at the same rows, the coupling angles, the identifiability and the runs.
 
 use crate::geom::format::norm_zero;
-use crate::measured::compare::{Comparison, Coupling};
+use crate::measured::compare::{Comparison, UpperCoupling};
 use crate::measured::stats::Stats;
-use crate::measured::{PARAMS, Param};
+use crate::measured::{FitParam, PARAMS};
 use serde::Serialize;
 
 #[derive(Serialize)]
-struct Estimate {
+struct EstimateEntry {
     value: f64,
     std_error: f64,
 }
 
-type Slot = Option<Estimate>;
+type Slot = Option<EstimateEntry>;
 
 #[derive(Serialize)]
 struct FitJson {
@@ -61,7 +61,7 @@ struct Measured<'a> {
     stats: Stats,
     predicted: Stats,
     difference: Stats,
-    coupling: Coupling,
+    coupling: UpperCoupling,
     fit: FitJson,
     fit_notes: &'a [String],
     identifiability: Identifiability,
@@ -79,13 +79,13 @@ fn stats(s: &Stats) -> Stats {
 }
 
 fn fit_json(c: &Comparison) -> FitJson {
-    let slot = |p: Param| -> Slot {
-        c.fit.estimates[p as usize].map(|e| Estimate {
+    let slot = |p: FitParam| -> Slot {
+        c.fit.estimates[p as usize].map(|e| EstimateEntry {
             value: norm_zero(e.value),
             std_error: norm_zero(e.std_error),
         })
     };
-    let [a, b, d, e, f, g, h, i, j, k]: [Param; PARAMS] = Param::ALL;
+    let [a, b, d, e, f, g, h, i, j, k]: [FitParam; PARAMS] = FitParam::ALL;
     FitJson {
         pin_f_dx: slot(a),
         pin_f_dy: slot(b),
@@ -103,7 +103,7 @@ fn fit_json(c: &Comparison) -> FitJson {
 
 /// The notes of `measured.json`: the fit's, and "not fitted" for each deviation not asked.
 pub fn notes(c: &Comparison) -> Vec<String> {
-    let mut out: Vec<String> = Param::ALL
+    let mut out: Vec<String> = FitParam::ALL
         .iter()
         .filter(|p| !c.fit.asked.contains(p))
         .map(|p| format!("{}: null: not fitted (not in --fit)", p.key()))

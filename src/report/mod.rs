@@ -8,7 +8,7 @@ pub(crate) mod search;
 
 pub use search::figures;
 
-use crate::analysis::compare::Comparison;
+use crate::analysis::compare::MethodComparison;
 use crate::geom::Point2;
 use crate::geom::format::norm_zero;
 use crate::model::{FirstConvexityPoint, Method, Unsolvable};
@@ -199,7 +199,7 @@ struct WrapsOut<'a> {
 #[derive(Serialize)]
 struct MethodsOut<'a> {
     #[serde(flatten)]
-    comparison: &'a Comparison,
+    comparison: &'a MethodComparison,
     advice: String,
 }
 
@@ -227,7 +227,7 @@ pub struct ReportSections<'a, V> {
     /// Any serialisable findings (the validation, a search summary).
     pub validation: Option<&'a V>,
     /// Both methods on the same pins.
-    pub methods: Option<&'a Comparison>,
+    pub methods: Option<&'a MethodComparison>,
     /// The cable's wraps with round guides (the rotation check's).
     pub wraps: Option<&'a crate::cable::Wraps>,
     /// The tolerance budget of the built part.

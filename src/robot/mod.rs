@@ -13,4 +13,4 @@ pub mod spec;
 
 pub use coupling::{Coupling, CouplingAngles};
 pub use layout::{Collision, Shaft};
-pub use spec::{Passing, Robot, Source};
+pub use spec::{Passing, PassingSource, Robot};

@@ -19,8 +19,8 @@ use std::path::{Path, PathBuf};
 struct RawRobot {
     pulleygen: Spanned<i64>,
     robot: Spanned<String>,
-    joints: Vec<RawJoint>,
-    cables: Vec<RawCable>,
+    joints: Vec<RawRobotJoint>,
+    cables: Vec<RawRobotCable>,
     passings: Vec<RawPassing>,
     #[serde(default)]
     shaft_clearance: Option<Spanned<f64>>,
@@ -28,7 +28,7 @@ struct RawRobot {
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawJoint {
+struct RawRobotJoint {
     name: Spanned<String>,
     pulley_radius: Spanned<f64>,
     range_deg: Spanned<f64>,
@@ -36,7 +36,7 @@ struct RawJoint {
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawCable {
+struct RawRobotCable {
     drives: Spanned<String>,
 }
 
@@ -63,7 +63,7 @@ pub struct Joint {
 
 /// Where a passing's design comes from.
 #[derive(Clone, Debug)]
-pub enum Source {
+pub enum PassingSource {
     /// A pulley spec (a `partner:` is added when it has none: its pins mirrored).
     Design(Box<spec::Spec>),
     /// A search spec: its best set is built.
@@ -80,7 +80,7 @@ pub struct Passing {
     /// The spec file as the robot file names it, and resolved.
     pub spec_file: (String, PathBuf),
     /// Its design or search.
-    pub source: Source,
+    pub source: PassingSource,
     /// The part's axial position on the shaft (mm, its hub face), when the robot file gives it.
     pub z: Option<f64>,
     /// Where the passing is in the robot file.
@@ -371,22 +371,28 @@ fn passings(
 }
 
 /// A pulley spec, or a search spec when the file has a top-level `search:`.
-fn load_source(file: &Path) -> Result<Source, SpecError> {
+fn load_source(file: &Path) -> Result<PassingSource, SpecError> {
     let text = read_text(file)?;
     if text.lines().any(|l| l.starts_with("search:")) {
-        Ok(Source::Search(Box::new(crate::search::spec::parse(
+        Ok(PassingSource::Search(Box::new(crate::search::spec::parse(
             &text, file,
         )?)))
     } else {
-        Ok(Source::Design(Box::new(spec::parse(&text, file)?)))
+        Ok(PassingSource::Design(Box::new(spec::parse(&text, file)?)))
     }
 }
 
 /// The passing's spec must be made for its joint: r1 the joint's pulley radius, Θ its range.
-fn check_joint(source: &Source, joint: &Joint, at: &str, spec: &Spanned<String>, c: &mut Checker) {
+fn check_joint(
+    source: &PassingSource,
+    joint: &Joint,
+    at: &str,
+    spec: &Spanned<String>,
+    c: &mut Checker,
+) {
     let design = match source {
-        Source::Design(s) => &s.design,
-        Source::Search(s) => &s.base.design,
+        PassingSource::Design(s) => &s.design,
+        PassingSource::Search(s) => &s.base.design,
     };
     let same = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs().max(1.0);
     if !same(design.r1, joint.pulley_radius) || !same(design.range, joint.range) {

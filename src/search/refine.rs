@@ -86,7 +86,7 @@ pub fn refine(
         steps: last.steps,
         ..spec.base.solver
     };
-    let problem = Problem {
+    let problem = Objective {
         spec: &spec.base,
         base: spec.base.design,
         solver,
@@ -152,7 +152,7 @@ fn free_params(stage: &StageResult) -> Vec<FreeParam> {
         .collect()
 }
 
-struct Problem<'a> {
+struct Objective<'a> {
     /// The base spec: its tolerances, for `e_peak_p95`.
     spec: &'a crate::spec::Spec,
     /// The base spec's design: joint range and guides.
@@ -165,7 +165,7 @@ struct Problem<'a> {
     follows: bool,
 }
 
-impl Problem<'_> {
+impl Objective<'_> {
     /// The set at scaled coordinates `u` (0 … 1 over each box) around `base`.
     fn set_at(&self, base: &ParamSet, u: &[f64]) -> ParamSet {
         let mut s = *base;

@@ -20,7 +20,7 @@ pub const CURVE_POINTS: usize = 451;
 /// What the drawing needs beside the report (lengths mm, angles degrees, fixed frame; the
 /// outline is in the body frame and turns clockwise by the joint angle).
 #[derive(Debug, Serialize)]
-pub struct View {
+pub struct LiveView {
     /// Whether the profile is satisfied and validation found no error (`check`'s exit 0).
     pub passed: bool,
     /// Whether the part could be made (part files can be downloaded with `allow_invalid`).
@@ -77,7 +77,7 @@ pub struct ArcView {
     pub end_deg: f64,
 }
 
-/// The live answer: `{"report": <report.json without the budget>, "view": <View>}`.
+/// The live answer: `{"report": <report.json without the budget>, "view": <LiveView>}`.
 pub fn answer(a: &Analysis) -> std::io::Result<Vec<u8>> {
     let report = crate::jobs::report_with(a, None)?;
     let view = serde_json::to_vec(&view(a)).map_err(std::io::Error::other)?;
@@ -91,7 +91,7 @@ pub fn answer(a: &Analysis) -> std::io::Result<Vec<u8>> {
 }
 
 /// The drawing's figures of an analysis.
-pub fn view(a: &Analysis) -> View {
+pub fn view(a: &Analysis) -> LiveView {
     let design = &a.profile.design;
     let poly = a.outline.polyline(a.validation.limits.chord_tolerance);
     let angles: Vec<f64> = (0..CABLE_ANGLES)
@@ -102,7 +102,7 @@ pub fn view(a: &Analysis) -> View {
     } else {
         Vec::new()
     };
-    View {
+    LiveView {
         passed: a.passed(),
         has_part: a.built.is_some(),
         range_deg: design.turn().to_degrees(),

@@ -86,7 +86,7 @@ impl Frame {
 
 /// One piece of a split contour and whether it lies in the hole's way.
 #[derive(Clone, Copy, Debug)]
-struct Piece {
+struct WallPiece {
     segment: Segment,
     in_window: bool,
 }
@@ -167,11 +167,11 @@ fn root(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
 }
 
 /// The contour split where it crosses w = ±ρ on the hole's side.
-fn pieces(contour: &Contour, hole: Option<Hole>) -> Vec<Piece> {
+fn pieces(contour: &Contour, hole: Option<Hole>) -> Vec<WallPiece> {
     let mut out = Vec::new();
     for segment in contour.segments() {
         let Some(h) = hole else {
-            out.push(Piece {
+            out.push(WallPiece {
                 segment,
                 in_window: false,
             });
@@ -206,7 +206,7 @@ fn pieces(contour: &Contour, hole: Option<Hole>) -> Vec<Piece> {
             );
             let piece = part_of(&segment, from, to);
             let mid = at(&piece, 0.5);
-            out.push(Piece {
+            out.push(WallPiece {
                 segment: piece,
                 in_window: h.s(mid) > 0.0 && h.w(mid).abs() < h.rho,
             });
@@ -452,7 +452,7 @@ impl Wall {
     /// Orders the window's edges from w = −ρ to +ρ and records its pinch vertices.
     fn window(
         &mut self,
-        pieces: &[Piece],
+        pieces: &[WallPiece],
         junctions: &[Junction],
         window: Vec<(usize, Use, Use)>,
     ) -> Result<(), String> {

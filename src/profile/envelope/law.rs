@@ -15,7 +15,7 @@
 //! - *unreachable*: p_E − r1 > |F| (no line through F is that far from O); the line is held at
 //!   |F| and the error falls at r1 + |F| − p_E.
 
-use super::support::{self, ArcPolygon, ArcSupport, Tangent, Touch};
+use super::support::{ArcPolygon, ArcSupport, Tangent, Touch};
 use crate::geom::{Point2, Vec2, angle_of, rotation_ccw, wrap_tau};
 use crate::model::Design;
 use crate::profile::ArcBc;
@@ -184,9 +184,9 @@ impl Law {
         for &(k, normal) in deferred {
             let theta = points[k].theta;
             // False when the bound is NaN (nothing certain).
-            let below = support::e_body_normal_above(normal, theta, self.phi_e) < known;
+            let below = super::angles::e_body_normal_above(normal, theta, self.phi_e) < known;
             if !below {
-                points[k].e.normal = support::e_normal_angle(normal, theta, self.phi_e);
+                points[k].e.normal = super::angles::e_normal_angle(normal, theta, self.phi_e);
             }
         }
     }

@@ -49,6 +49,7 @@
 //! E contact. `Profile::envelope` holds the diagnostics (forced, blocked and unreachable
 //! intervals, E1, where the E cable leaves from C or B, corners, curvature, closure).
 
+mod angles;
 mod chain;
 mod law;
 mod support;

@@ -4,7 +4,7 @@
 
 use super::plot::{Axes, TickLabels};
 use super::view::{Rect, View, bounds, dot, line, pad, path, polyline_d, rect, text, wrap};
-use crate::analysis::compare::{Comparison, MethodRun};
+use crate::analysis::compare::{MethodComparison, MethodRun};
 use crate::geom::Point2;
 use crate::geom::format::{fixed_text, signed};
 use crate::model::{Design, Method};
@@ -42,7 +42,7 @@ fn class_of(method: Method) -> &'static str {
     }
 }
 
-pub(super) fn panel(m: &Comparison, design: &Design) -> Group {
+pub(super) fn panel(m: &MethodComparison, design: &Design) -> Group {
     let mut g = Group::new().set("id", "methods");
     let title = "Both methods on the same pins (sharp outlines, true error)";
     g.append(text(PANEL.x, PANEL.y, title).set("class", "h2"));
@@ -59,7 +59,7 @@ pub(super) fn panel(m: &Comparison, design: &Design) -> Group {
 }
 
 /// Both outlines at one scale, with O and the pins.
-fn profiles(m: &Comparison, design: &Design) -> Group {
+fn profiles(m: &MethodComparison, design: &Design) -> Group {
     let mut g = Group::new().set("class", "mini");
     let runs = [&m.paper, &m.envelope];
     let all = runs.iter().flat_map(|r| r.outline.iter().copied()).chain([
@@ -100,7 +100,7 @@ fn profiles(m: &Comparison, design: &Design) -> Group {
 }
 
 /// The two runs' true error curves on one axis, with E1.
-fn curves(m: &Comparison, design: &Design) -> Group {
+fn curves(m: &MethodComparison, design: &Design) -> Group {
     let mut g = Group::new();
     let runs = [&m.paper, &m.envelope];
     let values = runs
@@ -147,7 +147,7 @@ fn run_label(run: &MethodRun) -> String {
 }
 
 /// The key, inside the upper left corner of the curves.
-fn legend(g: &mut Group, m: &Comparison) {
+fn legend(g: &mut Group, m: &MethodComparison) {
     let rows = [
         (class_of(Method::Paper), run_label(&m.paper)),
         (class_of(Method::Envelope), run_label(&m.envelope)),

@@ -42,7 +42,7 @@ mod view;
 pub use pair::{PairGroove, PairPanel};
 pub use routing::routing_angles;
 
-use crate::analysis::compare::Comparison;
+use crate::analysis::compare::MethodComparison;
 use crate::cable::CableAt;
 use crate::check::{Severity, Validation};
 use crate::profile::outline::Outline;
@@ -71,7 +71,7 @@ pub struct DrawingInput<'a> {
     /// Radius of the upper joint's pulley (mm) for the predicted coupling angle (15 by default).
     pub upper_pulley_radius: f64,
     /// Both methods on the same pins, for the comparison panel (left out when `None`).
-    pub methods: Option<&'a Comparison>,
+    pub methods: Option<&'a MethodComparison>,
     /// Coefficient of friction μ of the cable (spec `part.cable.friction`), for the capstan
     /// ratios of the wrap table (drawn with round guides only).
     pub friction: f64,

@@ -24,10 +24,10 @@ const TABLE: Rect = Rect {
 };
 
 /// One row of the parameter table: name and value.
-type Row = (&'static str, String);
+type TableRow = (&'static str, String);
 
 /// The design and the solver's switches.
-fn design_rows(drawing: &DrawingInput) -> Vec<Row> {
+fn design_rows(drawing: &DrawingInput) -> Vec<TableRow> {
     let p = drawing.profile;
     let d = &p.design;
     let k = drawing.outline.corners();
@@ -75,7 +75,7 @@ fn joint_range(d: &crate::model::Design) -> String {
 }
 
 /// The belt ratio and the Arc BC span, when they are not the paper's.
-fn lever_rows(d: &crate::model::Design) -> Vec<Row> {
+fn lever_rows(d: &crate::model::Design) -> Vec<TableRow> {
     let mut rows = Vec::new();
     if d.ratio != 1.0 {
         let turn = fixed_text(d.turn().to_degrees(), 3);
@@ -96,7 +96,7 @@ fn lever_rows(d: &crate::model::Design) -> Vec<Row> {
 }
 
 /// The outcome: status, error figures, the check's agreement and the coupling angles.
-fn figure_rows(drawing: &DrawingInput) -> Vec<Row> {
+fn figure_rows(drawing: &DrawingInput) -> Vec<TableRow> {
     let p = drawing.profile;
     let rotation = &drawing.validation.rotation;
     let errors = drawing.errors;

@@ -1,0 +1,156 @@
+//! The human summary of a solved and validated spec, as `check` prints it and `build` (through
+//! `pair::Job`) prints it before writing.
+
+use pulleygen::analysis::{self, Analysis};
+use pulleygen::check::Severity;
+use pulleygen::report::{self, DerivedFigures};
+
+/// The human summary of a solved and validated spec.
+pub fn summary(a: &Analysis) -> String {
+    let (spec, profile) = (&a.spec, &a.profile);
+    let e = a.reported.errors;
+    let fig = DerivedFigures::new(spec, profile, &e);
+    let mut s = format!(
+        "{}: {} (method {}, N = {})\n",
+        spec.name,
+        report::status_word(profile),
+        spec.solver.method.name(),
+        spec.solver.steps
+    );
+    s += &levers(&spec.design, spec.part.hub_teeth);
+    if let Some(f) = profile.summary.failure {
+        s += &format!(
+            "  failed at step {} of {} (joint angle {:.3}°): {}\n",
+            f.step,
+            spec.solver.steps,
+            spec.design
+                .joint_angle(f.step as f64 * profile.step_angle())
+                .to_degrees(),
+            f.reason.describe()
+        );
+        s += &format!("  figures below cover steps 1..{}\n", f.step - 1);
+    }
+    // The paper's method on its own outline reports its step record; otherwise the figures
+    // are the rotation check's (analysis::analyse).
+    let (peak_is, max_is) = if profile.record_describes(&a.outline) {
+        (
+            "largest |e_n| or running |e_t|",
+            "largest |e_n| or final |e_t|",
+        )
+    } else {
+        (
+            "true length error, rotation check",
+            "largest true step change or final error",
+        )
+    };
+    s += &format!("  e_peak          {:+.6} mm  ({peak_is})\n", e.e_peak);
+    s += &format!("  e_max_eq21      {:+.6} mm  ({max_is})\n", e.e_max_eq21);
+    s += &format!("  final e_t       {:+.6} mm\n", e.e_final);
+    if let Some(env) = &profile.envelope {
+        s += &format!(
+            "  E1              {:.6} mm  (error forced on any convex Arc AB with these pins and Arc BC)\n",
+            env.e1
+        );
+    }
+    let rot = &a.validation.rotation;
+    s += &format!(
+        "  rotation check  peak {:+.6} mm at {:.3}°, |check − e_t| ≤ {:.1e} mm\n",
+        rot.peak.error,
+        spec.design.joint_angle(rot.peak.angle).to_degrees(),
+        rot.max_disagreement
+    );
+    s += &format!(
+        "  steps on bound  lower {}, upper {}, free {}\n",
+        fig.steps_on_lower_bound, fig.steps_on_upper_bound, fig.steps_free
+    );
+    s += &format!(
+        "  without compensation r1·Θ = {:.3} mm ({:.2}° upper-joint coupling)\n",
+        fig.uncompensated_change, fig.uncompensated_coupling_angle_deg
+    );
+    s += &format!(
+        "  predicted upper-joint coupling {:+.3}° (e_peak / {} mm upper pulley radius)\n",
+        fig.coupling_angle_deg, spec.upper_pulley_radius
+    );
+    if let Some(budget) = analysis::tolerance_budget(a) {
+        s += &super::tolerance::line(&budget);
+    }
+    s += &methods(a);
+    s + &findings(a)
+}
+
+/// The range levers, one line, when any is not the paper's.
+fn levers(d: &pulleygen::Design, hub_teeth: u32) -> String {
+    if d.is_paper_joint() {
+        return String::new();
+    }
+    let joint_teeth = (d.ratio * hub_teeth as f64).round();
+    format!(
+        "  joint           {:.3}° from {:.3}°, belt {joint_teeth}:{hub_teeth} (k = {:.4}): pulley turns {:.3}°, r1/k = {:.4} mm; Arc BC span {:.3}°\n",
+        d.range.to_degrees(),
+        d.home.to_degrees(),
+        d.ratio,
+        d.turn().to_degrees(),
+        d.rate(),
+        d.span.to_degrees()
+    )
+}
+
+/// Both methods on the same pins, and which to use.
+fn methods(a: &Analysis) -> String {
+    let Some(m) = &a.methods else {
+        return "  both methods on these pins: the paper's method needs an Arc BC span of 90°\n"
+            .to_string();
+    };
+    let mut s = String::from(
+        "  both methods on these pins (true e_peak, sharp outlines):
+",
+    );
+    for run in [&m.paper, &m.envelope] {
+        let result = match (run.e_peak, run.failure) {
+            (Some(e), _) => format!("{e:+.6} mm, outline radius {:.3} mm", run.outline_radius),
+            (None, Some(f)) => format!("unsatisfied at step {}: {}", f.step, f.reason.describe()),
+            (None, None) => "no profile".to_string(),
+        };
+        s += &format!(
+            "    {:<9} {result}
+",
+            run.method.name()
+        );
+    }
+    s += &format!(
+        "    E1        {:.6} mm
+",
+        m.e1
+    );
+    s += &format!(
+        "    so: {}
+",
+        m.advice()
+    );
+    s
+}
+
+fn findings(a: &Analysis) -> String {
+    let v = &a.validation;
+    let mut s = format!(
+        "  validation      {}: {} error(s), {} warning(s), {} note(s)\n",
+        if v.passed() { "passed" } else { "FAILED" },
+        v.count(Severity::Error),
+        v.count(Severity::Warning),
+        v.count(Severity::Info)
+    );
+    for f in v.at_least(Severity::Warning) {
+        let word = match f.severity {
+            Severity::Error => "error",
+            Severity::Warning => "warning",
+            Severity::Info => "note",
+        };
+        s += &format!(
+            "    {word} [{}] {} ({})\n",
+            f.check.name(),
+            f.message,
+            f.location.describe()
+        );
+    }
+    s
+}
