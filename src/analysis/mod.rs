@@ -44,6 +44,9 @@ pub struct Analysis {
     /// Both methods on the same pins, each on its own sharp outline; `None` when the paper's
     /// method cannot take the design (an Arc BC span other than 90°).
     pub methods: Option<MethodComparison>,
+    /// The tolerance budget, made the first time it is asked for (`Analysis::budget`) and kept,
+    /// so the report, the drawing and the summary share one Monte Carlo.
+    budget: std::sync::OnceLock<Option<Budget>>,
 }
 
 /// The part and what the exporters serialise: the 3D solid and the sheet plates.
@@ -101,6 +104,7 @@ pub fn analyse(spec: Spec) -> Analysis {
         validation,
         built,
         methods,
+        budget: std::sync::OnceLock::new(),
     }
 }
 
@@ -170,8 +174,16 @@ fn make_part(outline: &Outline, spec: &Spec, validation: &mut Validation) -> Opt
     }
 }
 
-/// The tolerance budget of the exported outline with the spec's `tolerances:` (`None` when the
-/// profile is unsatisfied or the nominal rig has no cable path).
+impl Analysis {
+    /// The tolerance budget of the exported outline with the spec's `tolerances:` (`None` when
+    /// the profile is unsatisfied or the nominal rig has no cable path), made once.
+    pub fn budget(&self) -> Option<&Budget> {
+        self.budget.get_or_init(|| tolerance_budget(self)).as_ref()
+    }
+}
+
+/// The tolerance budget of `a`, computed anew (a Monte Carlo of `tolerances.samples` lays);
+/// `Analysis::budget` computes it once and keeps it.
 pub fn tolerance_budget(a: &Analysis) -> Option<Budget> {
     if !a.profile.satisfied() {
         return None;

@@ -5,6 +5,7 @@
 use super::Outcome;
 use anyhow::Context;
 use pulleygen::export::{self, outputs::Format};
+use pulleygen::jobs::{Job, NoPartFiles};
 use pulleygen::spec;
 use std::path::Path;
 
@@ -14,14 +15,15 @@ pub fn run(
     formats: &[Format],
     allow_invalid: bool,
 ) -> anyhow::Result<Outcome> {
-    let job = super::pair::Job::analyse(spec::load(path)?);
+    let job = Job::analyse(spec::load(path)?);
     let analysis = job.first();
-    let part_files = analysis.built.is_some() && (job.passed() || allow_invalid);
+    let allowed = job.part_files(allow_invalid);
+    let part_files = allowed.is_ok();
     let files = job.render(formats, part_files)?;
     let dir = output.join(&analysis.spec.name);
     std::fs::create_dir_all(&dir)
         .with_context(|| format!("cannot create the output folder {}", dir.display()))?;
-    eprint!("{}", job.summary());
+    eprint!("{}", super::pair::summary(&job));
     if let Some(b) = &analysis.built {
         let s = pulleygen::solid::print::summary(&b.part, &b.mesh)?;
         let d = &s.down_facing;
@@ -48,15 +50,15 @@ pub fn run(
             .with_context(|| format!("cannot write {}", file.display()))?;
         eprintln!("wrote {}", file.display());
     }
-    if !part_files {
-        let why = if !job.satisfied() {
-            "the design is unsatisfied"
-        } else if analysis.built.is_none() {
-            "the part cannot be made (the part error above says why)"
-        } else {
-            "the design failed validation; --allow-invalid writes them anyway"
+    if let Err(no) = allowed {
+        let why = match no {
+            NoPartFiles::Unsatisfied => "the design is unsatisfied",
+            NoPartFiles::NoPart => "the part cannot be made (the part error above says why)",
+            NoPartFiles::Invalid => {
+                "the design failed validation; --allow-invalid writes them anyway"
+            }
         };
         eprintln!("no part files written: {why} (report.json has every finding)");
     }
-    Ok(job.outcome())
+    Ok(super::pair::outcome(&job))
 }

@@ -2,17 +2,18 @@
 
 use super::Outcome;
 
+use pulleygen::jobs::Job;
 use pulleygen::spec;
 use std::io::Write;
 use std::path::Path;
 
 pub fn run(path: &Path, json: bool) -> anyhow::Result<Outcome> {
-    let job = super::pair::Job::analyse(spec::load(path)?);
+    let job = Job::analyse(spec::load(path)?);
     let mut out = std::io::stdout().lock();
     if json {
         out.write_all(&job.report()?)?;
     } else {
-        write!(out, "{}", job.summary())?;
+        write!(out, "{}", super::pair::summary(&job))?;
     }
-    Ok(job.outcome())
+    Ok(super::pair::outcome(&job))
 }

@@ -1,7 +1,7 @@
 //! The human summary of a solved and validated spec, as `check` prints it and `build` (through
 //! `pair::Job`) prints it before writing.
 
-use pulleygen::analysis::{self, Analysis};
+use pulleygen::analysis::Analysis;
 use pulleygen::check::Severity;
 use pulleygen::report::{self, DerivedFigures};
 
@@ -71,8 +71,8 @@ pub fn summary(a: &Analysis) -> String {
         "  predicted upper-joint coupling {:+.3}° (e_peak / {} mm upper pulley radius)\n",
         fig.coupling_angle_deg, spec.upper_pulley_radius
     );
-    if let Some(budget) = analysis::tolerance_budget(a) {
-        s += &super::tolerance::line(&budget);
+    if let Some(budget) = a.budget() {
+        s += &super::tolerance::line(budget);
     }
     s += &methods(a);
     s + &findings(a)

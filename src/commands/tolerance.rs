@@ -15,7 +15,8 @@ pub fn run(path: &Path, json: bool) -> anyhow::Result<Outcome> {
             path.display()
         );
     }
-    let budget = analysis::tolerance_budget(&analysis)
+    let budget = analysis
+        .budget()
         .ok_or_else(|| anyhow::anyhow!("{}: the nominal rig has no cable path", path.display()))?;
     let mut out = std::io::stdout().lock();
     if json {

@@ -2,7 +2,7 @@
 //! 3MF, cut SVG) when asked, each rendered in memory from an `Analysis` (a pair adds its panel
 //! and its report section), in the order of `Format::ALL`.
 
-use crate::analysis::{Analysis, BuiltPart, tolerance_budget};
+use crate::analysis::{Analysis, BuiltPart};
 use crate::export::{self, Format, Rendered};
 use crate::tolerance::Budget;
 
@@ -48,9 +48,7 @@ pub fn render_with(
     pair: Option<PairOutputs>,
 ) -> Result<Vec<Rendered>, RenderError> {
     let mut out = Vec::new();
-    // The budget (~0.4 s) is made at most once, for the report and the drawing alike.
-    let made = std::cell::OnceCell::new();
-    let budget = || made.get_or_init(|| tolerance_budget(analysis)).as_ref();
+    let budget = || analysis.budget();
     for format in Format::ALL.into_iter().filter(|f| formats.contains(f)) {
         if format != Format::Json && !part_files {
             continue;
@@ -102,7 +100,7 @@ pub fn with_section(
 
 /// report.json of an analysis (what `check --json` prints and `build` writes).
 pub fn render_report(a: &Analysis) -> std::io::Result<Vec<u8>> {
-    report_with(a, tolerance_budget(a).as_ref())
+    report_with(a, a.budget())
 }
 
 /// report.json of an analysis with its tolerance budget already made.

@@ -3,7 +3,9 @@
 //! that the caller writes them all or none.
 
 pub mod build;
+mod job;
 pub mod optimize;
 pub mod pair;
 
 pub use build::{PairOutputs, RenderError, render, render_report, render_with, report_with};
+pub use job::{Job, NoPartFiles};

@@ -14,10 +14,11 @@
 //! Bodies over `BODY_LIMIT` get 413; every error answer is JSON `{"error": …}`.
 
 use super::errors::{json_error, spec_error};
-use super::search::{self, Job};
+use super::search::{self, SearchJob};
 use super::{Config, assets, live};
-use crate::analysis::{self};
+use crate::analysis;
 use crate::export::Format;
+use crate::jobs::{Job, NoPartFiles};
 use crate::spec::{self, Spec};
 use axum::body::Bytes;
 use axum::extract::rejection::{BytesRejection, QueryRejection};
@@ -38,7 +39,7 @@ const KEPT_JOBS: usize = 16;
 
 struct AppState {
     config: Config,
-    jobs: Mutex<BTreeMap<u64, (String, Arc<Job>)>>,
+    jobs: Mutex<BTreeMap<u64, (String, Arc<SearchJob>)>>,
     next_id: AtomicU64,
     pool: rayon::ThreadPool,
 }
@@ -146,9 +147,9 @@ async fn analyze(State(s): State<Shared>, body: Result<Bytes, BytesRejection>) -
             Ok(spec) => spec,
             Err(r) => return r,
         };
-        let a = analysis::analyse(spec);
-        match crate::jobs::render_report(&a) {
-            Ok(bytes) => json_bytes(bytes, a.passed()),
+        let job = Job::analyse(spec);
+        match job.report() {
+            Ok(bytes) => json_bytes(bytes, job.passed()),
             Err(e) => internal(e),
         }
     })
@@ -200,25 +201,25 @@ async fn build(
             Ok(spec) => spec,
             Err(r) => return r,
         };
-        build_file(&analysis::analyse(spec), format, q.allow_invalid)
+        build_file(&Job::analyse(spec), format, q.allow_invalid)
     })
     .await
 }
 
 /// The file `build` writes in `format`, with `build`'s rule for part files.
-fn build_file(a: &analysis::Analysis, format: Format, allow_invalid: bool) -> Response {
-    let part_files = a.built.is_some() && (a.passed() || allow_invalid);
-    if format != Format::Json && !part_files {
-        let why = if !a.profile.satisfied() {
-            "the design is unsatisfied"
-        } else if a.built.is_none() {
-            "the part cannot be made (the report's part error says why)"
-        } else {
-            "the design failed validation; allow_invalid=true builds it anyway"
+fn build_file(job: &Job, format: Format, allow_invalid: bool) -> Response {
+    let allowed = job.part_files(allow_invalid);
+    if let (true, Err(no)) = (format != Format::Json, allowed) {
+        let why = match no {
+            NoPartFiles::Unsatisfied => "the design is unsatisfied",
+            NoPartFiles::NoPart => "the part cannot be made (the report's part error says why)",
+            NoPartFiles::Invalid => {
+                "the design failed validation; allow_invalid=true builds it anyway"
+            }
         };
         return json_error(StatusCode::CONFLICT, &format!("no part files: {why}"));
     }
-    let file = match crate::jobs::render(a, &[format], part_files) {
+    let file = match job.render(&[format], allowed.is_ok()) {
         Ok(mut files) if files.len() == 1 => files.remove(0),
         Ok(_) => return internal("the format rendered no file"),
         Err(e) => return internal(format!("{e:#}")),
@@ -268,7 +269,7 @@ async fn search_start(
         Err(r) => return r,
     };
     let who = client(&headers, &ext);
-    let job = Arc::new(Job::new());
+    let job = Arc::new(SearchJob::new());
     let id = {
         let mut jobs = s.jobs.lock().unwrap_or_else(|p| p.into_inner());
         if let Some((id, _)) = jobs.iter().find(|(_, (c, j))| *c == who && j.running()) {
@@ -299,7 +300,7 @@ async fn search_start(
         .into_response()
 }
 
-fn find_job(s: &AppState, id: &str) -> Result<Arc<Job>, Response> {
+fn find_job(s: &AppState, id: &str) -> Result<Arc<SearchJob>, Response> {
     let jobs = s.jobs.lock().unwrap_or_else(|p| p.into_inner());
     id.parse::<u64>()
         .ok()

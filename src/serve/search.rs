@@ -1,7 +1,7 @@
 //! "Search around here": a small staged search about a spec's own parameters, run as a job the
 //! page polls and can cancel.
 //!
-//! Takes a validated `Spec`; gives a `Job` whose `Status` says the stage, the sets done of the
+//! Takes a validated `Spec`; gives a `SearchJob` whose `Status` says the stage, the sets done of the
 //! total, and at the end the winner as a pulley spec (YAML, `spec::emit`). Two stages
 //! (`around`): the grid `AXES` about the spec's Fx, Fy, Ey, l_oc and dc at N = 90 keeping the
 //! `KEEP` best by |e_peak|, then the box of those at the spec's own N (at most `MAX_STEPS`) on
@@ -89,16 +89,16 @@ pub struct Best {
 
 /// A running or finished search.
 #[derive(Debug)]
-pub struct Job {
+pub struct SearchJob {
     status: Mutex<Status>,
     cancel: AtomicBool,
     started: Instant,
 }
 
-impl Job {
+impl SearchJob {
     /// A job about to start.
     pub fn new() -> Self {
-        Job {
+        SearchJob {
             status: Mutex::new(Status {
                 state: State::Running,
                 stage: 0,
@@ -163,9 +163,9 @@ impl Job {
     }
 }
 
-impl Default for Job {
+impl Default for SearchJob {
     fn default() -> Self {
-        Job::new()
+        SearchJob::new()
     }
 }
 
@@ -211,7 +211,7 @@ pub fn around(base: &Spec) -> SearchSpec {
 }
 
 /// Runs `spec`'s stages on the calling thread, reporting into `job`.
-pub fn run(spec: &SearchSpec, job: &Job) {
+pub fn run(spec: &SearchSpec, job: &SearchJob) {
     let mut previous = None;
     let mut last = None;
     for (i, stage_spec) in spec.stages.iter().enumerate() {
@@ -237,7 +237,7 @@ fn run_stage(
     index: usize,
     stage_spec: &StageSpec,
     previous: Option<&[search::Interval; PARAM_COUNT]>,
-    job: &Job,
+    job: &SearchJob,
 ) -> Result<search::StageResult, String> {
     let axes = search::grid::resolve(index, &stage_spec.name, &stage_spec.axes, previous)
         .map_err(|e| e.to_string())?;
