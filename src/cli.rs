@@ -120,6 +120,7 @@ pub enum Command {
     /// draggable pins, error curves, findings, downloads and a search around the design).
     ///
     /// Prints the address; serves until Ctrl-C. Binds 127.0.0.1 unless --host says otherwise.
+    #[cfg(feature = "serve")]
     Serve {
         /// Pulley spec (YAML) the page opens with (configs/optimal.yaml when left out).
         spec: Option<PathBuf>,

@@ -25,6 +25,7 @@ pub mod render;
 pub mod report;
 pub mod robot;
 pub mod search;
+#[cfg(feature = "serve")]
 pub mod serve;
 pub mod solid;
 pub mod spec;

@@ -1,3 +1,4 @@
+#![cfg(feature = "serve")]
 //! `pulleygen serve`'s API through the real binary and an HTTP client: every endpoint gives
 //! the CLI's bytes and messages (check --json, build's files, the loader's located errors),
 //! and refuses oversized and malformed requests with JSON errors.

@@ -8,6 +8,7 @@ mod measured;
 mod optimize;
 mod pair;
 mod robot;
+#[cfg(feature = "serve")]
 mod serve;
 mod summary;
 mod tolerance;
@@ -74,6 +75,7 @@ pub fn run(cli: Cli) -> anyhow::Result<Outcome> {
             },
             output.as_deref(),
         ),
+        #[cfg(feature = "serve")]
         Command::Serve {
             spec,
             port,
