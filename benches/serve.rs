@@ -48,7 +48,7 @@ fn round_trip(c: &mut Criterion) {
     let spec = pulleygen::spec::parse(std::str::from_utf8(&text).expect("utf-8"), &path)
         .expect("config loads");
     group.bench_function("live answer in-process (analyse + JSON, no HTTP)", |b| {
-        b.iter(|| serve::live::answer(&pulleygen::analysis::analyse(spec.clone())).expect("json"))
+        b.iter(|| serve::live::answer(&pulleygen::jobs::Job::analyse(spec.clone())).expect("json"))
     });
     group.finish();
 }

@@ -55,13 +55,7 @@ pub fn render_with(
         }
         let io = |e| RenderError::Io(format.name(), e);
         let bytes = match format {
-            Format::Json => {
-                let bytes = report_with(analysis, budget()).map_err(io)?;
-                match pair {
-                    Some(p) => with_section(bytes, "partner", p.report).map_err(io)?,
-                    None => bytes,
-                }
-            }
+            Format::Json => report_with(analysis, budget(), pair.map(|p| p.report)).map_err(io)?,
             Format::Svg => render_svg(analysis, budget(), pair.map(|p| p.drawing)).map_err(io)?,
             Format::Dxf => render_dxf(analysis)?,
             Format::Stl => render_stl(analysis)?,
@@ -77,34 +71,18 @@ pub fn render_with(
     Ok(out)
 }
 
-/// A pretty-printed JSON object's bytes (as `report_with` gives them) with `key: value` added
-/// as its last member, indented like the others.
-pub fn with_section(
-    mut bytes: Vec<u8>,
-    key: &str,
-    value: &serde_json::Value,
-) -> std::io::Result<Vec<u8>> {
-    while bytes.last().is_some_and(|b| b.is_ascii_whitespace()) {
-        bytes.pop();
-    }
-    if bytes.pop() != Some(b'}') {
-        return Err(std::io::Error::other("the report is not a JSON object"));
-    }
-    while bytes.last().is_some_and(|b| b.is_ascii_whitespace()) {
-        bytes.pop();
-    }
-    let body = serde_json::to_string_pretty(value)?.replace('\n', "\n  ");
-    bytes.extend_from_slice(format!(",\n  \"{key}\": {body}\n}}\n").as_bytes());
-    Ok(bytes)
-}
-
 /// report.json of an analysis (what `check --json` prints and `build` writes).
 pub fn render_report(a: &Analysis) -> std::io::Result<Vec<u8>> {
-    report_with(a, a.budget())
+    report_with(a, a.budget(), None)
 }
 
-/// report.json of an analysis with its tolerance budget already made.
-pub fn report_with(a: &Analysis, budget: Option<&Budget>) -> std::io::Result<Vec<u8>> {
+/// report.json of an analysis with the given tolerance budget (`None`: left out, as the live
+/// view does) and, for a pair, its `partner` section.
+pub fn report_with(
+    a: &Analysis,
+    budget: Option<&Budget>,
+    partner: Option<&serde_json::Value>,
+) -> std::io::Result<Vec<u8>> {
     let mut bytes = Vec::new();
     let outline = a.outline.polyline(a.spec.part.chord_tolerance).vertices;
     let print = a
@@ -118,6 +96,7 @@ pub fn report_with(a: &Analysis, budget: Option<&Budget>) -> std::io::Result<Vec
         wraps: a.validation.rotation.wraps.as_ref(),
         tolerance: budget,
         print: print.as_ref(),
+        partner,
     };
     crate::report::write(
         &a.spec,

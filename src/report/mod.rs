@@ -144,6 +144,9 @@ struct ReportOut<'a, V: Serialize> {
     /// The built part: the printed solid's placement and steep down-facing area.
     #[serde(skip_serializing_if = "Option::is_none")]
     part: Option<PartOut<'a>>,
+    /// An antagonistic pair's second groove (`jobs::pair::report_section`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    partner: Option<&'a serde_json::Value>,
 }
 
 #[derive(Serialize)]
@@ -234,6 +237,8 @@ pub struct ReportSections<'a, V> {
     pub tolerance: Option<&'a crate::tolerance::Budget>,
     /// The printed solid's summary.
     pub print: Option<&'a crate::solid::PrintSummary>,
+    /// An antagonistic pair's second groove.
+    pub partner: Option<&'a serde_json::Value>,
 }
 
 impl<V> Default for ReportSections<'_, V> {
@@ -245,6 +250,7 @@ impl<V> Default for ReportSections<'_, V> {
             wraps: None,
             tolerance: None,
             print: None,
+            partner: None,
         }
     }
 }
@@ -312,6 +318,7 @@ pub fn write<V: Serialize>(
         ],
         tolerance: sections.tolerance,
         part: sections.print.map(|print| PartOut { print }),
+        partner: sections.partner,
         wraps: sections.wraps.map(|wraps| {
             let (start, end) = wraps.capstan(spec.part.cable_friction);
             WrapsOut {

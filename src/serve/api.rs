@@ -16,7 +16,6 @@
 use super::errors::{json_error, spec_error};
 use super::search::{self, SearchJob};
 use super::{Config, assets, live};
-use crate::analysis;
 use crate::export::Format;
 use crate::jobs::{Job, NoPartFiles};
 use crate::spec::{self, Spec};
@@ -162,9 +161,9 @@ async fn live_view(State(s): State<Shared>, body: Result<Bytes, BytesRejection>)
             Ok(spec) => spec,
             Err(r) => return r,
         };
-        let a = analysis::analyse(spec);
-        match live::answer(&a) {
-            Ok(bytes) => json_bytes(bytes, a.passed()),
+        let job = Job::analyse(spec);
+        match live::answer(&job) {
+            Ok(bytes) => json_bytes(bytes, job.passed()),
             Err(e) => internal(e),
         }
     })

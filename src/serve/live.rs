@@ -9,6 +9,7 @@ use crate::analysis::Analysis;
 use crate::analysis::compare::MethodRun;
 use crate::cable::{CableAt, GuideArc};
 use crate::geom::Point2;
+use crate::jobs::Job;
 use crate::model::guide::{Guide, Sense};
 use serde::Serialize;
 
@@ -77,10 +78,19 @@ pub struct ArcView {
     pub end_deg: f64,
 }
 
-/// The live answer: `{"report": <report.json without the budget>, "view": <LiveView>}`.
-pub fn answer(a: &Analysis) -> std::io::Result<Vec<u8>> {
-    let report = crate::jobs::report_with(a, None)?;
-    let view = serde_json::to_vec(&view(a)).map_err(std::io::Error::other)?;
+/// The live answer: `{"report": <report.json without the budget>, "view": <LiveView>}`; a
+/// pair's report has its `partner` section, as `check --json`'s has.
+pub fn answer(job: &Job) -> std::io::Result<Vec<u8>> {
+    let partner = match job {
+        Job::Pair(p) => Some(crate::jobs::pair::report_section(p)),
+        Job::Single(_) => None,
+    };
+    let report = crate::jobs::report_with(job.first(), None, partner.as_ref())?;
+    let view = LiveView {
+        passed: job.passed(),
+        ..view(job.first())
+    };
+    let view = serde_json::to_vec(&view).map_err(std::io::Error::other)?;
     let mut out = Vec::with_capacity(report.len() + view.len() + 24);
     out.extend_from_slice(b"{\"report\":");
     out.extend_from_slice(report.trim_ascii_end());

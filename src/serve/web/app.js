@@ -260,23 +260,32 @@ function draw() {
 function figures() {
   const r = state.report;
   if (!r) return;
-  const m = r.methods, rot = r.validation.rotation;
+  // No methods section when the paper's method cannot take the design (an Arc BC span other
+  // than 90°); a pair's report carries its partner groove.
+  const m = r.methods || null, rot = r.validation.rotation, partner = r.partner || null;
   const p95 = state.tolerance && state.tolerance.monte_carlo ? state.tolerance.monte_carlo.all.p95 : null;
+  const na = "—";
   const rows = [
     ["status", "status", r.status, r.status],
     ["e_peak", "e_peak (mm)", fmt(r.e_peak), r.e_peak],
     ["e_max_eq21", "e_max_eq21 (mm)", fmt(r.e_max_eq21), r.e_max_eq21],
     ["e_final", "final e_t (mm)", fmt(r.e_final), r.e_final],
-    ["e1", "E1, forced on any convex Arc AB (mm)", fmt(m.e1, 6, false), m.e1],
+    ["e1", "E1, forced on any convex Arc AB (mm)", m ? fmt(m.e1, 6, false) : na, m ? m.e1 : ""],
     ["coupling", "upper-joint coupling (°)", fmt(r.figures.coupling_angle_deg, 3), r.figures.coupling_angle_deg],
     ["rotation_peak", `rotation check peak (mm) at ${rot.peak.angle_deg.toFixed(1)}°`, fmt(rot.peak.error), rot.peak.error],
-    ["paper", "paper method, same pins (mm)", fmt(m.paper.e_peak), m.paper.e_peak],
-    ["envelope", "envelope method, same pins (mm)", fmt(m.envelope.e_peak), m.envelope.e_peak],
+    ["paper", "paper method, same pins (mm)", m ? fmt(m.paper.e_peak) : na, m ? m.paper.e_peak : ""],
+    ["envelope", "envelope method, same pins (mm)", m ? fmt(m.envelope.e_peak) : na, m ? m.envelope.e_peak : ""],
     ["p95", "as built p95, all sources (mm)", state.tolerance === null ? "…" : fmt(p95, 4, false), p95],
   ];
+  if (partner) {
+    rows.push(["partner", `partner groove e_peak (mm) at ${partner.e_peak_at_deg.toFixed(1)}°`, fmt(partner.e_peak), partner.e_peak]);
+    rows.push(["partner_status", "pair", partner.status, partner.status]);
+  }
+  const advice = m ? m.advice
+    : "The paper's method cannot take this design (its Arc BC span is not 90°), so the methods are not compared.";
   $("figures").innerHTML = rows.map(([id, label, shown, raw]) =>
     `<tr><td>${esc(label)}</td><td id="fig-${id}" data-value="${esc(raw)}">${esc(shown)}</td></tr>`).join("") +
-    `<tr><td colspan="2" class="advice">${esc(m.advice)}</td></tr>`;
+    `<tr><td colspan="2" class="advice">${esc(advice)}</td></tr>`;
 }
 
 function findings() {
