@@ -1,4 +1,4 @@
-//! The README's round-guide table: for each config, the true e_peak of the outline designed for
+//! The round-guide table of docs/guides.md: for each config, the true e_peak of the outline designed for
 //! point pins but built with posts (the rotation check with the cable wrapped on them), and of
 //! the outline the same method designs for the posts, each with what it becomes when built (the
 //! tolerance budget's design-source and all-source Monte Carlo p95, the spec's `tolerances:`). Posts at both pins, routing A (the cable

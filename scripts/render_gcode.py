@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""A slicer preview of a 3MF (or STL) for the README: PrusaSlicer's toolpaths of a few layers.
+"""A slicer preview of a 3MF (or STL) for docs/outputs.md: PrusaSlicer's toolpaths of a few layers.
 
 Usage: scripts/render_gcode.py PART.3mf OUT.png [z_mm ...]
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Renders a STEP file to PNG, each face coloured by its surface type, for the README.
+"""Renders a STEP file to PNG, each face coloured by its surface type, for docs/outputs.md.
 
 Usage: scripts/render_step.py PART.step OUT.png [elevation_deg azimuth_deg]
 

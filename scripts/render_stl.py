@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Renders an STL to PNG with matplotlib (shaded facets, no OpenGL needed), for the README.
+"""Renders an STL to PNG with matplotlib (shaded facets, no OpenGL needed), for docs/outputs.md.
 
 Usage: scripts/render_stl.py PART.stl OUT.png [elevation_deg azimuth_deg]
 """
