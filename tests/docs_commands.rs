@@ -507,9 +507,6 @@ fn the_shell_reader_splits_and_refuses() {
     );
 }
 
-/// Links to files that other branches add (checked once they exist).
-const PENDING: &[&str] = &["ARCHITECTURE.md"];
-
 /// GitHub's anchor of a heading: lower case, backticks and punctuation dropped, spaces to `-`.
 fn anchor(heading: &str) -> String {
     heading
@@ -581,9 +578,7 @@ fn every_link_between_the_pages_resolves() {
                     dir.join(path)
                 };
                 if !file.exists() {
-                    if !PENDING.iter().any(|p| file == root().join(p)) {
-                        broken.push(format!("{name}:{n}: {target}: no such file"));
-                    }
+                    broken.push(format!("{name}:{n}: {target}: no such file"));
                     continue;
                 }
                 if !frag.is_empty() && file.extension().is_some_and(|e| e == "md") {
