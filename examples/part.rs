@@ -23,7 +23,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let params = PartParams::default();
 
     let start = Instant::now();
-    let part = part::build(&outline, &params)?;
+    let part = part::build(&outline, &params, std::f64::consts::FRAC_PI_2)?;
     let built = start.elapsed();
     let mesh = pulleygen::solid::solid(&part)?;
     let meshed = start.elapsed();

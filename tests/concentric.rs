@@ -157,5 +157,5 @@ fn concentric_closure_is_convex_clear_of_the_cable_and_exact() {
     let errors: Vec<_> = validation.at_least(check::Severity::Error).collect();
     assert!(validation.passed(), "{errors:?}");
     assert!(validation.rotation.peak.error.abs() <= 1e-3);
-    assert!(part::build(&outline, &spec.part).is_ok());
+    assert!(part::build(&outline, &spec.part, spec.design.span).is_ok());
 }

@@ -18,7 +18,7 @@ pub mod pair_transform;
 
 use crate::check::{self, Check, Finding, Limits, Location, Reported, Severity, Validation};
 use crate::part::{self, Part, Plates};
-use crate::profile::outline::{self, Outline};
+use crate::profile::outline::{self, Outline, Polyline};
 use crate::profile::rounding::{Rounded, RoundingError};
 use crate::profile::{self, Profile};
 use crate::solid::Mesh;
@@ -35,6 +35,9 @@ pub struct Analysis {
     pub profile: Profile,
     /// The outline as exported: sharp, or rounded with `part.round_corners`.
     pub outline: Outline,
+    /// Its polygon at the part's chord tolerance: what the checks, the report, the drawing and
+    /// the tolerance budget read.
+    pub polygon: Polyline,
     /// The error figures reported for the exported outline, and their source.
     pub reported: Reported,
     /// Validation findings, including the part's when it could not be made.
@@ -76,23 +79,35 @@ pub fn analyse(spec: Spec) -> Analysis {
     let sharp = outline::close(&profile);
     let sharp_poly = sharp.polyline(limits.chord_tolerance);
     let rounding = check::round_to_bend(&sharp_poly, &limits);
-    let mut validation = check::run_sharp(&profile, &sharp, &rounding, &limits);
+    let sharp_validation = check::run_sharp(&profile, &sharp, &sharp_poly, &rounding, &limits);
     let methods = compare::paper_can_run(&spec.design).then(|| {
         compare::compare_with(
             &profile,
             &sharp_poly,
-            &validation.rotation,
+            &sharp_validation.rotation,
             limits.chord_tolerance,
         )
     });
-    let outline = if spec.part.round_corners && profile.satisfied() {
-        export_rounded(&profile, sharp, rounding, &limits, &mut validation)
+    let (outline, polygon, mut validation) = if spec.part.round_corners && profile.satisfied() {
+        export_rounded(
+            &profile,
+            (sharp, sharp_poly),
+            rounding,
+            sharp_validation,
+            &limits,
+        )
     } else {
-        sharp
+        (sharp, sharp_poly, sharp_validation)
     };
     let reported = Reported::of(&profile, &outline, &validation.rotation);
     let built = if profile.satisfied() {
-        make_part(&outline, &spec, &mut validation)
+        match make_part(&outline, &spec) {
+            Ok(built) => Some(built),
+            Err(finding) => {
+                validation.push(finding);
+                None
+            }
+        }
     } else {
         None
     };
@@ -100,6 +115,7 @@ pub fn analyse(spec: Spec) -> Analysis {
         spec,
         profile,
         outline,
+        polygon,
         reported,
         validation,
         built,
@@ -108,32 +124,34 @@ pub fn analyse(spec: Spec) -> Analysis {
     }
 }
 
-/// The outline to export with `part.round_corners`: the sharp outline's `rounding`, validated
-/// in place of it (`check::run_rounded`: the corner figures stay the sharp outline's). When
-/// the outline cannot be rounded that is an error finding and the sharp outline stays.
+/// The outline, polygon and validation to export with `part.round_corners`: the sharp outline's
+/// `rounding`, validated in place of it (`check::run_rounded`: the corner figures stay the
+/// sharp outline's). When the outline cannot be rounded the sharp one stays, with an error
+/// finding added to its validation.
 fn export_rounded(
     profile: &Profile,
-    sharp: Outline,
+    (sharp, sharp_poly): (Outline, Polyline),
     rounding: Result<Rounded, RoundingError>,
+    mut sharp_validation: Validation,
     limits: &Limits,
-    validation: &mut Validation,
-) -> Outline {
+) -> (Outline, Polyline, Validation) {
     let rounded = match rounding {
         Ok(rounded) => rounded,
         Err(why) => {
-            validation.push(Finding {
+            sharp_validation.push(Finding {
                 check: Check::Corners,
                 severity: Severity::Error,
                 message: format!("part.round_corners: the outline cannot be rounded: {why}"),
                 location: Location::default(),
             });
-            return sharp;
+            return (sharp, sharp_poly, sharp_validation);
         }
     };
     let outline = Outline::from_polyline(&rounded.polyline, Some(rounded.radius));
-    let sharp_peak = validation.rotation.peak.error;
-    let sharp_corners = std::mem::take(&mut validation.figures.corners);
-    *validation = check::run_rounded(profile, &outline, sharp_corners, limits);
+    let polygon = outline.polyline(limits.chord_tolerance);
+    let sharp_peak = sharp_validation.rotation.peak.error;
+    let sharp_corners = std::mem::take(&mut sharp_validation.figures.corners);
+    let mut validation = check::run_rounded(profile, &outline, &polygon, sharp_corners, limits);
     let message = format!(
         "the outline is exported rounded to the bend radius {:.3} mm (part.round_corners): \
          true e_peak {:+.6} mm, against {:+.6} mm for the method's sharp outline",
@@ -145,33 +163,23 @@ fn export_rounded(
         message,
         location: Location::default(),
     });
-    outline
+    (outline, polygon, validation)
 }
 
 /// Builds the part; a part that cannot be made is an error finding, so that "no errors" keeps
 /// promising that every exporter succeeds.
-fn make_part(outline: &Outline, spec: &Spec, validation: &mut Validation) -> Option<BuiltPart> {
-    let made = part::build(outline, &spec.part).and_then(|part| {
-        let part = Part {
-            b_angle: spec.design.span,
-            ..part
-        };
+fn make_part(outline: &Outline, spec: &Spec) -> Result<BuiltPart, Finding> {
+    let made = part::build(outline, &spec.part, spec.design.span).and_then(|part| {
         let mesh = crate::solid::solid(&part)?;
         let plates = part::plates(&part, &spec.name)?;
         Ok(BuiltPart { part, mesh, plates })
     });
-    match made {
-        Ok(p) => Some(p),
-        Err(e) => {
-            validation.push(Finding {
-                check: Check::Part,
-                severity: Severity::Error,
-                message: format!("the part cannot be made: {e}"),
-                location: Location::default(),
-            });
-            None
-        }
-    }
+    made.map_err(|e| Finding {
+        check: Check::Part,
+        severity: Severity::Error,
+        message: format!("the part cannot be made: {e}"),
+        location: Location::default(),
+    })
 }
 
 impl Analysis {
@@ -189,7 +197,7 @@ pub fn tolerance_budget(a: &Analysis) -> Option<Budget> {
         return None;
     }
     let tolerance = a.validation.limits.chord_tolerance;
-    let poly = a.outline.polyline(tolerance);
+    let poly = &a.polygon;
     let model = crate::tolerance::RigModel::new(
         &poly.vertices,
         &a.spec.design,

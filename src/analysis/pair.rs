@@ -67,8 +67,7 @@ pub fn analyse(spec: Spec, partner: Partner) -> PairAnalysis {
     let standard = super::analyse(standard_spec(&spec, &partner));
     let mut first = super::analyse(spec);
     let range = transform::pulley_turn(&first.profile.design);
-    let tol = first.validation.limits.chord_tolerance;
-    let std_poly = standard.outline.polyline(tol);
+    let std_poly = &standard.polygon;
     let outline = transform::polygon_to_partner(&std_poly.vertices, range);
     let curve = transform::partner_curve(&standard.validation.rotation.curve);
     let peak = transform::peak(&curve);
@@ -81,10 +80,9 @@ pub fn analyse(spec: Spec, partner: Partner) -> PairAnalysis {
     }
     let mut pins = Vec::new();
     if first.profile.satisfied() && standard.profile.satisfied() {
-        let poly = first.outline.polyline(tol);
         pins = clearance::pins_to_cables(
-            (&poly, &first.profile.design),
-            (&std_poly, &standard.profile.design),
+            (&first.polygon, &first.profile.design),
+            (std_poly, &standard.profile.design),
             &first.spec.part,
         );
         for f in clearance::findings(&pins) {

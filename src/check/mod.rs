@@ -186,6 +186,7 @@ pub fn run(profile: &Profile, outline: &Outline, limits: &Limits) -> Validation 
 pub fn run_sharp(
     profile: &Profile,
     outline: &Outline,
+    poly: &Polyline,
     rounding: &Result<Rounded, RoundingError>,
     limits: &Limits,
 ) -> Validation {
@@ -193,8 +194,7 @@ pub fn run_sharp(
         outline.rounded_to.is_none(),
         "run_sharp takes a sharp outline"
     );
-    let poly = outline.polyline(limits.chord_tolerance);
-    checks(profile, outline, &poly, Some(rounding), limits)
+    checks(profile, outline, poly, Some(rounding), limits)
 }
 
 /// Runs every check on an outline `rounded` from a sharp one whose corner figures are
@@ -203,6 +203,7 @@ pub fn run_sharp(
 pub fn run_rounded(
     profile: &Profile,
     rounded: &Outline,
+    poly: &Polyline,
     sharp_corners: CornerFigures,
     limits: &Limits,
 ) -> Validation {
@@ -210,8 +211,7 @@ pub fn run_rounded(
         rounded.rounded_to.is_some(),
         "run_rounded takes a rounded outline"
     );
-    let poly = rounded.polyline(limits.chord_tolerance);
-    let mut validation = checks(profile, rounded, &poly, None, limits);
+    let mut validation = checks(profile, rounded, poly, None, limits);
     validation.figures.corners = CornerFigures {
         applied: true,
         ..sharp_corners

@@ -84,13 +84,12 @@ pub fn report_with(
     partner: Option<&serde_json::Value>,
 ) -> std::io::Result<Vec<u8>> {
     let mut bytes = Vec::new();
-    let outline = a.outline.polyline(a.spec.part.chord_tolerance).vertices;
     let print = a
         .built
         .as_ref()
         .and_then(|b| crate::solid::print::summary(&b.part, &b.mesh).ok());
     let sections = crate::report::ReportSections {
-        outline: Some(&outline),
+        outline: Some(&a.polygon.vertices),
         validation: Some(&a.validation),
         methods: a.methods.as_ref(),
         wraps: a.validation.rotation.wraps.as_ref(),
@@ -154,7 +153,7 @@ fn render_svg(
     pair: Option<&crate::render::drawing::PairPanel>,
 ) -> std::io::Result<Vec<u8>> {
     let mut bytes = Vec::new();
-    let poly = a.outline.polyline(a.validation.limits.chord_tolerance);
+    let poly = &a.polygon;
     let design = &a.profile.design;
     let angles = crate::render::drawing::routing_angles(design);
     let cables = crate::cable::cable_paths(&poly.vertices, design, &angles);

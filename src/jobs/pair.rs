@@ -46,13 +46,12 @@ pub fn render(
     part_files: bool,
 ) -> Result<Vec<Rendered>, RenderError> {
     let first = &pair.first;
-    let tol = first.validation.limits.chord_tolerance;
-    let outline = first.outline.polyline(tol).vertices;
+    let outline = &first.polygon.vertices;
     let d = &first.profile.design;
     let rot = &first.validation.rotation;
     let panel = PairPanel {
         first: PairGroove {
-            outline: &outline,
+            outline,
             pins: [d.f, d.e],
             curve: &rot.curve,
             e_peak: rot.peak.error,

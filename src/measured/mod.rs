@@ -261,7 +261,7 @@ impl Rig {
             return Err(RigError::Unsatisfied);
         }
         let tolerance = a.validation.limits.chord_tolerance;
-        let poly = a.outline.polyline(tolerance);
+        let poly = &a.polygon;
         let design = &a.spec.design;
         Ok(Rig {
             model: RigModel::new(

@@ -208,8 +208,9 @@ pub fn pitch_contour(outline: &Outline) -> Contour {
     Contour { vertices }.normalised()
 }
 
-/// Builds the part of `outline` with `params`.
-pub fn build(outline: &Outline, params: &PartParams) -> Result<Part, PartError> {
+/// Builds the part of `outline` with `params`; `b_angle` is the polar angle of B (the Arc BC
+/// span), where the plates' "B" mark is engraved.
+pub fn build(outline: &Outline, params: &PartParams, b_angle: f64) -> Result<Part, PartError> {
     let tol = params.chord_tolerance;
     let pitch = pitch_contour(outline);
     let core = offset::offset(&pitch, -params.cable_radius(), tol)?;
@@ -279,7 +280,7 @@ pub fn build(outline: &Outline, params: &PartParams) -> Result<Part, PartError> 
         hub_contour,
         bore,
         set_screw,
-        b_angle: std::f64::consts::FRAC_PI_2,
+        b_angle,
         partner: None,
     })
 }
@@ -376,7 +377,7 @@ pub(crate) mod tests {
                 ..SolverOptions::default()
             },
         );
-        build(&outline::close(&p), params).expect("part")
+        build(&outline::close(&p), params, p.design.span).expect("part")
     }
 
     #[test]
@@ -476,7 +477,8 @@ pub(crate) mod tests {
         };
         let p = profile::solve(&design, &SolverOptions::default());
         assert!(!p.satisfied());
-        let err = build(&outline::close(&p), &PartParams::default()).expect_err("refused");
+        let err =
+            build(&outline::close(&p), &PartParams::default(), p.design.span).expect_err("refused");
         assert!(matches!(err, PartError::DoesNotFit { .. }), "{err}");
         // Other satisfied designs make parts.
         for dc in [-0.15, -0.12] {
@@ -485,7 +487,8 @@ pub(crate) mod tests {
                 ..Design::paper_optimum()
             };
             let p = profile::solve(&design, &SolverOptions::default());
-            let part = build(&outline::close(&p), &PartParams::default()).expect("part");
+            let part =
+                build(&outline::close(&p), &PartParams::default(), p.design.span).expect("part");
             assert!(crate::solid::solid(&part).expect("solid").volume() > 0.0);
         }
     }

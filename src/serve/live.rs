@@ -103,7 +103,7 @@ pub fn answer(job: &Job) -> std::io::Result<Vec<u8>> {
 /// The drawing's figures of an analysis.
 pub fn view(a: &Analysis) -> LiveView {
     let design = &a.profile.design;
-    let poly = a.outline.polyline(a.validation.limits.chord_tolerance);
+    let poly = &a.polygon;
     let angles: Vec<f64> = (0..CABLE_ANGLES)
         .map(|i| design.turn() * i as f64 / (CABLE_ANGLES - 1) as f64)
         .collect();

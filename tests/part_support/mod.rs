@@ -19,13 +19,13 @@ pub fn paper_part(steps: usize, params: &PartParams) -> Part {
             ..SolverOptions::default()
         },
     );
-    part::build(&outline::close(&p), params).expect("part")
+    part::build(&outline::close(&p), params, p.design.span).expect("part")
 }
 
 /// The part of a spec file.
 pub fn spec_part(spec: &pulleygen::spec::Spec) -> Part {
     let p = profile::solve(&spec.design, &spec.solver);
-    part::build(&outline::close(&p), &spec.part).expect("part")
+    part::build(&outline::close(&p), &spec.part, spec.design.span).expect("part")
 }
 
 /// Shoelace area of a closed polygon.
