@@ -6,6 +6,7 @@ pub mod build;
 mod job;
 pub mod optimize;
 pub mod pair;
+pub mod robot;
 
 pub use build::{PairOutputs, RenderError, render, render_report, render_with, report_with};
 pub use job::{Job, NoPartFiles};

@@ -4,6 +4,7 @@
 //! stable; numbers are printed by serde_json (shortest round-trip form) with −0 normalised.
 
 pub mod measured;
+pub mod robot;
 pub(crate) mod search;
 
 pub use search::figures;

@@ -1,0 +1,207 @@
+//! The files of a robot (`pulleygen robot`): every passing designed (or its search's best set)
+//! as an antagonistic pair with its part files, the parts of each joint stacked on its shaft
+//! (one STL per shaft, one body per part), robot.json (the coupling matrices and angles) and
+//! robot.svg. Everything is rendered in memory; the caller writes it.
+
+use crate::analysis::pair::{self, PairAnalysis};
+use crate::export::{self, Format, Rendered};
+use crate::jobs::RenderError;
+use crate::model::Partner;
+use crate::part::PartError;
+use crate::robot::{self, CouplingAngles, Passing, PassingSource, Robot, coupling, layout};
+use crate::search::SearchError;
+use crate::spec::Spec;
+
+/// One passing of the robot: its pair and the files of its folder `<joint>-<cable>/`.
+#[derive(Debug)]
+pub struct PassingRun {
+    /// The folder's and the part's name, `<joint>-<cable>`.
+    pub name: String,
+    /// The pair (`None` when the passing's search kept no set).
+    pub analysis: Option<PairAnalysis>,
+    /// Whether the pair passed and its part was made (its part files are among `files`).
+    pub passed: bool,
+    /// report.json and, when `passed`, the part files.
+    pub files: Vec<Rendered>,
+}
+
+/// What a robot gives.
+#[derive(Debug)]
+pub struct RobotRun {
+    /// Every passing, in the robot file's order.
+    pub passings: Vec<PassingRun>,
+    /// Parts that collide on a shaft.
+    pub collisions: Vec<layout::Collision>,
+    /// Parts of one shaft with different bores: (shaft, part, bore, first part, its bore).
+    pub bore_mismatches: Vec<(String, String, f64, String, f64)>,
+    /// `shafts/<joint>.stl`, one per shaft.
+    pub shafts: Vec<Rendered>,
+    /// robot.json.
+    pub json: Vec<u8>,
+    /// robot.svg.
+    pub svg: String,
+    /// The upper-joint coupling angles before and after compensation.
+    pub angles: Vec<CouplingAngles>,
+}
+
+impl RobotRun {
+    /// Every passing designed and passed, no collision, one bore per shaft.
+    pub fn passed(&self) -> bool {
+        self.passings.iter().all(|p| p.passed)
+            && self.collisions.is_empty()
+            && self.bore_mismatches.is_empty()
+    }
+}
+
+/// Why a robot could not be run.
+#[derive(Debug, thiserror::Error)]
+pub enum RobotError {
+    /// A passing's search failed.
+    #[error("the search {spec} of {name}")]
+    Search {
+        /// The search spec file.
+        spec: String,
+        /// The passing.
+        name: String,
+        /// Why.
+        #[source]
+        source: SearchError,
+    },
+    /// A passing's name is too long for a part name.
+    #[error("{file}: the part name {name} is longer than 100 characters")]
+    NameTooLong {
+        /// The robot file.
+        file: String,
+        /// The name.
+        name: String,
+    },
+    /// A passing's files could not be rendered.
+    #[error(transparent)]
+    Render(#[from] RenderError),
+    /// A shaft's solid could not be made.
+    #[error(transparent)]
+    Part(#[from] PartError),
+    /// A file could not be serialised.
+    #[error(transparent)]
+    Io(#[from] std::io::Error),
+}
+
+/// Designs every passing of `robot`, stacks its shafts and renders every file.
+pub fn run(robot: &Robot) -> Result<RobotRun, RobotError> {
+    let mut passings = Vec::new();
+    for p in &robot.passings {
+        passings.push(passing(robot, p)?);
+    }
+    let designed: Vec<Option<&PairAnalysis>> =
+        passings.iter().map(|p| p.analysis.as_ref()).collect();
+    let heights: Vec<Option<f64>> = designed.iter().map(|a| a.and_then(height)).collect();
+    let (shafts, collisions) = layout::shafts(robot, &heights);
+    let bores: Vec<Option<f64>> = designed
+        .iter()
+        .map(|a| a.map(|a| a.first.spec.part.bore_diameter))
+        .collect();
+    let bore_mismatches = layout::bore_mismatches(&shafts, &bores);
+    let shaft_files = shaft_stls(&shafts, &designed)?;
+    let residuals: Vec<_> = designed
+        .iter()
+        .map(|a| a.map(|a| (a.first.validation.rotation.peak.error, a.partner.peak.error)))
+        .collect();
+    let c = coupling::coupling(robot, &residuals);
+    let angles = coupling::angles(robot, &c);
+    let json = crate::report::robot::to_bytes(robot, &designed, &shafts, &c, &angles)?;
+    let svg = crate::render::robot::render(&robot.name, &c, &angles, &shafts);
+    Ok(RobotRun {
+        passings,
+        collisions,
+        bore_mismatches,
+        shafts: shaft_files,
+        json,
+        svg,
+        angles,
+    })
+}
+
+/// One passing designed as a pair, with its files.
+fn passing(robot: &Robot, p: &Passing) -> Result<PassingRun, RobotError> {
+    let name = robot.passing_name(p);
+    let Some(spec) = design_spec(robot, p, &name)? else {
+        return Ok(PassingRun {
+            name,
+            analysis: None,
+            passed: false,
+            files: Vec::new(),
+        });
+    };
+    let partner = spec
+        .partner
+        .unwrap_or_else(|| Partner::mirror_of(&spec.design));
+    let analysis = pair::analyse(spec, partner);
+    let passed = analysis.passed() && analysis.first.built.is_some();
+    let files = crate::jobs::pair::render(&analysis, &Format::ALL, passed)?;
+    Ok(PassingRun {
+        name,
+        analysis: Some(analysis),
+        passed,
+        files,
+    })
+}
+
+/// The passing's pulley spec, named after it: the spec itself, or a search's best set
+/// (`None` when the search kept no set).
+fn design_spec(robot: &Robot, p: &Passing, name: &str) -> Result<Option<Spec>, RobotError> {
+    let mut spec = match &p.source {
+        PassingSource::Design(s) => (**s).clone(),
+        PassingSource::Search(s) => {
+            let result = crate::search::run(s, &()).map_err(|source| RobotError::Search {
+                spec: p.spec_file.0.clone(),
+                name: name.to_string(),
+                source,
+            })?;
+            let Some(best) = result.best else {
+                return Ok(None);
+            };
+            let steps = result
+                .stages
+                .last()
+                .map_or(s.base.solver.steps, |st| st.steps);
+            crate::search::spec_of(s, &best.set, steps, "")
+        }
+    };
+    if name.len() > 100 {
+        return Err(RobotError::NameTooLong {
+            file: robot.file.display().to_string(),
+            name: name.to_string(),
+        });
+    }
+    spec.name = name.to_string();
+    Ok(Some(spec))
+}
+
+/// The height of a pair's part on its shaft.
+fn height(a: &PairAnalysis) -> Option<f64> {
+    let b = a.first.built.as_ref()?;
+    crate::solid::Stack::of(&b.part)
+        .ok()
+        .map(|s| s.placement.height)
+}
+
+/// Each shaft's parts in the body frame, stacked at their heights, as one STL per shaft.
+fn shaft_stls(
+    shafts: &[robot::Shaft],
+    designed: &[Option<&PairAnalysis>],
+) -> Result<Vec<Rendered>, RobotError> {
+    let mut files = Vec::new();
+    for s in shafts {
+        let mut solids = Vec::new();
+        for p in &s.parts {
+            let Some(b) = designed[p.passing].and_then(|a| a.first.built.as_ref()) else {
+                continue;
+            };
+            solids.push((layout::body_frame_solid(&b.part)?, p.bottom));
+        }
+        let mut bytes = Vec::new();
+        export::stl::write(&layout::assembly(&solids), &mut bytes)?;
+        files.push(Rendered::new(format!("{}.stl", s.joint), bytes));
+    }
+    Ok(files)
+}
