@@ -13,21 +13,41 @@ fn optimal() -> Vec<u8> {
     std::fs::read(root().join("configs/optimal.yaml")).expect("config")
 }
 
+/// Every pulley config (pairs and Arc BC spans other than 90° included): `/api/analyze`
+/// answers `check --json`'s bytes (200, whether the design passed or not, as `check` exits 0
+/// or 1).
 #[test]
 fn analyze_answers_check_json_byte_for_byte() {
-    let server = Server::start(&root(), Some("configs/optimal.yaml"));
-    for config in ["configs/optimal.yaml", "configs/posts-optimal.yaml"] {
-        let text = std::fs::read(root().join(config)).expect("config");
-        let a = server.post("/api/analyze", &text);
-        assert_eq!(a.status, 200, "{}", String::from_utf8_lossy(&a.body));
-        assert_eq!(a.content_type, "application/json");
-        let cli = run_in(&root(), &["check", "--json", config]);
-        assert_eq!(cli.status.code(), Some(0));
-        assert!(
-            a.body == cli.stdout,
-            "{config}: the API's report differs from check --json"
-        );
-    }
+    let server = Server::start(&root(), None);
+    let configs = pulley_configs();
+    assert!(configs.len() >= 12, "{configs:?}");
+    std::thread::scope(|scope| {
+        for config in &configs {
+            let server = &server;
+            scope.spawn(move || {
+                let name = config
+                    .strip_prefix(root())
+                    .expect("in the repo")
+                    .display()
+                    .to_string();
+                let text = std::fs::read(config).expect("config");
+                let a = server.post("/api/analyze", &text);
+                assert_eq!(a.content_type, "application/json", "{name}");
+                let cli = run_in(&root(), &["check", "--json", &name]);
+                let passed = cli.status.code() == Some(0);
+                assert!(
+                    passed || cli.status.code() == Some(1),
+                    "{name}: {}",
+                    stderr(&cli)
+                );
+                assert_eq!(a.status, 200, "{name} (passed: {passed})");
+                assert!(
+                    a.body == cli.stdout,
+                    "{name}: the API's report differs from check --json"
+                );
+            });
+        }
+    });
 }
 
 /// Every spec of the bad corpus, posted as `spec.yaml`'s text, gets 400 with the message the
@@ -131,47 +151,60 @@ fn oversized_and_malformed_bodies_get_json_errors() {
     assert_eq!(server.get("/api/search/x").json()["error"], "no search x");
 }
 
-/// Every format `build` writes, the same bytes through the API.
+/// Every pulley config: every file `build` writes, the same bytes through `/api/build` (a
+/// pair's two-groove part included), and no part file where `build` writes none.
 #[test]
 fn build_gives_builds_files_byte_for_byte() {
     let out = tempfile::tempdir().expect("tmp");
-    let o = run_in(
-        &root(),
-        &[
-            "build",
-            "configs/optimal.yaml",
-            "-o",
-            &out.path().display().to_string(),
-        ],
-    );
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let server = Server::start(&root(), None);
-    let formats = [
-        ("dxf", "optimal.dxf"),
-        ("stl", "optimal.stl"),
-        ("svg", "optimal.svg"),
-        ("json", "report.json"),
-        ("step", "optimal.step"),
-        ("3mf", "optimal.3mf"),
-        ("cut-svg", "optimal-cut.svg"),
-    ];
-    for (format, file) in formats {
-        let a = server.post(&format!("/api/build?format={format}"), &optimal());
-        assert_eq!(
-            a.status,
-            200,
-            "{format}: {}",
-            String::from_utf8_lossy(&a.body)
-        );
-        assert_eq!(a.disposition, format!("attachment; filename=\"{file}\""));
-        let built = std::fs::read(out.path().join("optimal").join(file)).expect("built file");
-        assert!(
-            a.body == built,
-            "{format}: {} bytes against build's {}",
-            a.body.len(),
-            built.len()
-        );
-    }
+    let formats = ["dxf", "stl", "svg", "json", "step", "3mf", "cut-svg"];
+    std::thread::scope(|scope| {
+        for config in pulley_configs() {
+            let (server, out) = (&server, out.path());
+            scope.spawn(move || {
+                let name = config
+                    .strip_prefix(root())
+                    .expect("in the repo")
+                    .display()
+                    .to_string();
+                let o = run_in(&root(), &["build", &name, "-o", &out.display().to_string()]);
+                assert!(
+                    matches!(o.status.code(), Some(0 | 1)),
+                    "{name}: {}",
+                    stderr(&o)
+                );
+                let stem = config
+                    .file_stem()
+                    .expect("stem")
+                    .to_string_lossy()
+                    .to_string();
+                let text = std::fs::read(&config).expect("config");
+                for format in formats {
+                    let file = match format {
+                        "json" => "report.json".to_string(),
+                        "cut-svg" => format!("{stem}-cut.svg"),
+                        ext => format!("{stem}.{ext}"),
+                    };
+                    let a = server.post(&format!("/api/build?format={format}"), &text);
+                    match std::fs::read(out.join(&stem).join(&file)) {
+                        Ok(built) => {
+                            assert_eq!(a.status, 200, "{name} {format}");
+                            assert_eq!(a.disposition, format!("attachment; filename=\"{file}\""));
+                            assert!(
+                                a.body == built,
+                                "{name} {format}: {} bytes against build's {}",
+                                a.body.len(),
+                                built.len()
+                            );
+                        }
+                        Err(_) => {
+                            assert_eq!(a.status, 409, "{name} {format}: build wrote no {file}")
+                        }
+                    }
+                }
+            });
+        }
+    });
 }
 
 /// A design that fails validation gets no part files (409), as `build` writes none; with
