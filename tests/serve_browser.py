@@ -7,7 +7,8 @@ Starts `BINARY serve configs/optimal.yaml --port 0`, then: types a bad value int
 checks that the located error shown at its line is the CLI's message for the same text; drags
 pin F and checks that the page's e_peak is exactly what `check --json` gives for the editor's
 text; downloads the STL and compares it byte for byte with `build`'s; runs "search around here"
-and loads the winner. Saves screenshots into OUT_DIR (and docs/serve.png with --docs). Prints
+and loads the winner; loads configs/range-120.yaml (an Arc BC span of 120°, no methods
+comparison) and configs/pair.yaml (a pair) and checks their figures against `check --json`. Saves screenshots into OUT_DIR (and docs/serve.png with --docs). Prints
 `browser: N passed, M failed` and exits non-zero on any failure.
 """
 import json
@@ -136,6 +137,38 @@ def test_search(driver):
           and driver.find_element(By.ID, "status").text == "passed", driver.find_element(By.ID, "status").text)
 
 
+def load_text(driver, text):
+    driver.execute_script(
+        "const e = document.getElementById('editor'); e.value = arguments[0];"
+        "e.dispatchEvent(new Event('input'));", text)
+    idle(driver)
+    # /api/analyze (the budget and, for a pair, the partner) follows after a quiet spell.
+    wait("the full analysis", lambda: driver.find_element(By.ID, "fig-p95").text != "…", timeout=120)
+
+
+def test_other_designs(driver):
+    """Designs unlike the paper's: an Arc BC span of 120° (no methods comparison) and a pair."""
+    for config in ["configs/range-120.yaml", "configs/pair.yaml"]:
+        with open(os.path.join(ROOT, config)) as f:
+            text = f.read()
+        load_text(driver, text)
+        cli = json.loads(subprocess.run([BINARY, "check", "--json", config], cwd=ROOT,
+                                        capture_output=True, text=True).stdout)
+        status = driver.find_element(By.ID, "status").text
+        page = float(driver.find_element(By.ID, "fig-e_peak").get_attribute("data-value"))
+        check(config + ": the page shows its figures", status in ("passed", "failed validation")
+              and page == cli["e_peak"], "status %r, e_peak %r against %r" % (status, page, cli["e_peak"]))
+        if "methods" not in cli:
+            check(config + ": no methods comparison, said so",
+                  driver.find_element(By.ID, "fig-e1").text == "—"
+                  and "cannot take this design" in driver.find_element(By.CSS_SELECTOR, "#figures .advice").text)
+        if "partner" in cli:
+            shown = driver.find_element(By.ID, "fig-partner").get_attribute("data-value")
+            check(config + ": the partner groove's e_peak is check --json's",
+                  float(shown) == cli["partner"]["e_peak"], "page %r, check --json %r" % (shown, cli["partner"]["e_peak"]))
+        driver.save_screenshot(os.path.join(OUT, "serve-" + os.path.basename(config).replace(".yaml", ".png")))
+
+
 def main():
     server = subprocess.Popen([BINARY, "serve", "configs/optimal.yaml", "--port", "0"], cwd=ROOT,
                               stdout=subprocess.PIPE, text=True)
@@ -160,6 +193,7 @@ def main():
             driver.save_screenshot(os.path.join(ROOT, "docs", "serve.png"))
         test_search(driver)
         driver.save_screenshot(os.path.join(OUT, "serve-search.png"))
+        test_other_designs(driver)
     except Exception as e:  # a step that cannot run is a failure, never a skip
         check("the browser steps ran", False, repr(e))
         driver.save_screenshot(os.path.join(OUT, "serve-failure.png"))
