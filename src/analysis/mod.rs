@@ -13,6 +13,7 @@
 //! with one renderer per format.
 
 pub mod compare;
+pub mod evaluate;
 pub mod pair;
 pub mod pair_transform;
 

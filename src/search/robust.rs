@@ -12,26 +12,14 @@
 use super::ParamSet;
 use crate::check::Limits;
 use crate::model::SolverOptions;
-use crate::profile::{self, outline};
 use crate::spec::Spec;
-use crate::tolerance::BUDGET_ANGLES_PER_STEP;
-use crate::tolerance::{self, RigModel};
 
-/// `e_peak_p95` of `set` on `base` at `options` (module docs).
+/// `e_peak_p95` of `set` on `base` at `options` (module docs; `analysis::evaluate::e_peak_p95`).
 pub fn e_peak_p95(set: &ParamSet, base: &Spec, options: &SolverOptions) -> Option<f64> {
-    let design = set.design(&base.design);
-    let p = profile::solve(&design, options);
-    if !p.satisfied() {
-        return None;
-    }
-    let tolerance = Limits::from_part(&base.part).chord_tolerance;
-    let poly = outline::close(&p).polyline(tolerance);
-    let model = RigModel::new(
-        &poly.vertices,
-        &design,
-        options.steps,
-        BUDGET_ANGLES_PER_STEP,
-        tolerance,
-    );
-    tolerance::design_p95(&model, &base.tolerances).ok()
+    crate::analysis::evaluate::e_peak_p95(
+        &set.design(&base.design),
+        options,
+        &Limits::from_part(&base.part),
+        &base.tolerances,
+    )
 }

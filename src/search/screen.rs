@@ -40,12 +40,12 @@
 //! bound on the full figure), e_max_eq21 and e_final as the full check gives them.
 
 use super::Metric;
-use super::evaluate::{self, Evaluated, SetFailure, SetFailureReason};
+use super::evaluate::{self, Evaluated, SetFailureReason};
 use super::spec::Filter;
 use super::{ParamSet, Progress};
-use crate::check::{Limits, rotation};
+use crate::analysis::evaluate::{self as analysis, Fidelity};
+use crate::check::Limits;
 use crate::model::SolverOptions;
-use crate::profile::{self, outline};
 use rayon::prelude::*;
 
 /// What the step check's error may differ from the full check's at a step angle (mm).
@@ -61,19 +61,8 @@ pub fn step_check(
     options: &SolverOptions,
     limits: &Limits,
 ) -> Evaluated {
-    let design = set.design(base);
-    let p = profile::envelope::solve_shape(&design, options);
-    let poly = outline::close(&p).polyline(limits.chord_tolerance);
-    let check = rotation::of(&poly, &p, 1);
-    Evaluated {
-        set: *set,
-        errors: check.error_figures(),
-        failure: Some(SetFailure {
-            step: 0,
-            reason: SetFailureReason::Screened,
-        }),
-        e_peak_p95: None,
-    }
+    let e = analysis::evaluate(&set.design(base), options, limits, Fidelity::Screen);
+    Evaluated::of(set, e)
 }
 
 /// A lower bound on |`rank` figure| of the full evaluation of the set `step_check` gave `e`.
@@ -166,6 +155,7 @@ fn threshold(sets: &[Evaluated], filter: &Filter, rank: Metric, keep: usize) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::profile;
     use crate::search::spec::{Keep, ParamBound, StageSpec};
     use crate::search::stage::select;
     use crate::search::{PARAM_COUNT, Param};
