@@ -7,8 +7,7 @@
 //! and the error is the route's change less r1·θ (first cable, shortened by the joint pulley's
 //! lengthening) or plus it (partner).
 
-mod common;
-use common::{assert_near, root, run_in, stdout};
+use crate::common::{self, assert_near, root, run_in, stdout};
 use serde_json::Value;
 
 type P = (f64, f64);

@@ -1,8 +1,7 @@
 //! Property tests over random valid designs: the solver never panics, satisfied results are
 //! finite, and a failure always names a step inside the run.
 
-mod common;
-use common::{DesignRanges, valid_design};
+use crate::common::{DesignRanges, valid_design};
 use proptest::prelude::*;
 use pulleygen::{Design, FirstConvexityPoint, Point2, SolverOptions, Unsolvable, profile};
 

@@ -2,10 +2,8 @@
 //! by the minimum wall (measured here from the plates' own contours), and `<name>-cut.svg`
 //! is 1:1 in mm with closed paths whose bore measures the spec's diameter less the kerf.
 
-mod common;
-mod part_support;
-use common::*;
-use part_support::*;
+use crate::common::*;
+use crate::part_support::*;
 use pulleygen::design::{Bolts, PartParams};
 use pulleygen::geom::{Point2, Vec2};
 use pulleygen::part::{self, Cut, LayerKind, MIN_BOLT_WALL, Plates};

@@ -3,8 +3,7 @@
 //! the closed outline is convex whenever the default closure's D lies inside Arc AB's lines
 //! (and Arc BC meets Arc CD convexly at C, dc ≤ 0).
 
-mod common;
-use common::{DesignRanges, valid_design};
+use crate::common::{DesignRanges, valid_design};
 use proptest::prelude::*;
 use pulleygen::geom::cross;
 use pulleygen::profile::{self, outline};

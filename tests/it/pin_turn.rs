@@ -10,8 +10,7 @@
 //! only Arc BC, docs/method.md "Closing the outline"); found here on a fine sampling of the
 //! radius law, at every checked angle.
 
-mod common;
-use common::*;
+use crate::common::*;
 use pulleygen::profile::{self, outline};
 use pulleygen::validate::{self, Limits};
 use pulleygen::{Design, SolverOptions};

@@ -2,8 +2,7 @@
 //! span, each checked against what it must mean physically rather than against the program's
 //! own output.
 
-mod common;
-use common::*;
+use crate::common::*;
 use pulleygen::pipeline;
 use pulleygen::spec;
 use std::f64::consts::FRAC_PI_2;

@@ -1,8 +1,7 @@
 //! No NaN or infinity reaches an output file: every config, an unsatisfied set and an invalid
 //! part are built and their files scanned for Rust's float spellings ("NaN", "inf", "-inf").
 
-mod common;
-use common::*;
+use crate::common::*;
 
 /// Positions of `NaN` or a standalone `inf` in `text`.
 fn non_finite_tokens(text: &str) -> Vec<usize> {

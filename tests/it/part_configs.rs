@@ -2,8 +2,7 @@
 //! whose plates write as a readable DXF (search specs, which describe searches, and robot specs
 //! are skipped).
 
-mod part_support;
-use part_support::*;
+use crate::part_support::*;
 use pulleygen::part;
 
 #[test]

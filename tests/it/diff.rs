@@ -4,8 +4,7 @@
 //! the tolerance passes, one beyond it fails and is named. A comparer that always said "same"
 //! fails every `differs_*` test here.
 
-mod common;
-use common::*;
+use crate::common::*;
 use pulleygen::diff::{self, Diff};
 use std::path::{Path, PathBuf};
 

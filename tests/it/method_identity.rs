@@ -12,8 +12,7 @@
 //! the Arc BC points onto their neighbours, so j_n = n, |Q_n E| = |C E| and
 //! S_n = n·2·l_OC·sin(Δθ/2).
 
-mod common;
-use common::*;
+use crate::common::*;
 use pulleygen::{Design, SolverOptions, profile};
 
 type P = (f64, f64);

@@ -1,8 +1,7 @@
 //! The envelope method (`solver.method: envelope`) through the real binary: its configs check
 //! and build, and the figures the report gives are the rotation-checked ones.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 fn report(config: &str) -> serde_json::Value {
     let o = run_in(&root(), &["check", "--json", config]);

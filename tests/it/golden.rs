@@ -1,10 +1,9 @@
 //! Golden files: every case under tests/golden/<case>/ is configs/<case>.yaml built afresh and
 //! compared with the committed files by geometry (`pulleygen::diff`), with tolerances.
-//! `PULLEYGEN_BLESS=1 cargo test --release --test golden` rewrites them; a missing golden file
+//! `PULLEYGEN_BLESS=1 cargo test --release --test it golden::` rewrites them; a missing golden file
 //! fails instead of being created silently.
 
-mod common;
-use common::*;
+use crate::common::*;
 use std::path::Path;
 
 /// Tolerance per kind: report numbers, DXF/STL geometry (mm), SVG (parsed as f32, mm).
@@ -18,7 +17,7 @@ fn tolerance(file: &Path) -> f64 {
 
 /// Whether an output has a golden file. The STEP has none: it is the STL's mesh written as
 /// faces, with the hub and the bore from the part's contours (the STL and 3MF goldens pin that
-/// geometry, tests/step.rs checks each STEP against the STL built beside it and the spec's
+/// geometry, tests/it/step.rs checks each STEP against the STL built beside it and the spec's
 /// radii), and its golden would add 2–12 MB per case at every bless.
 fn has_golden(file: &Path) -> bool {
     file.extension().is_none_or(|e| e != "step")
@@ -60,7 +59,7 @@ fn check_case(case: &str) -> Vec<String> {
     let expected = files_under(&golden);
     if expected.is_empty() {
         problems.push(format!(
-            "{case}: no golden files in {} (run PULLEYGEN_BLESS=1 cargo test --release --test golden)",
+            "{case}: no golden files in {} (run PULLEYGEN_BLESS=1 cargo test --release --test it golden::)",
             golden.display()
         ));
     }

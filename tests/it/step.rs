@@ -8,8 +8,7 @@
 //! beside it) to 0.1 %. The bytes are the same on a second build,
 //! with the fixed time stamp. OpenCascade reads the same files in scripts/check_step.py.
 
-mod common;
-use common::*;
+use crate::common::*;
 use std::collections::HashMap;
 use std::path::Path;
 

@@ -1,7 +1,6 @@
 //! `pulleygen check` and `build` on good and bad specs, through the real binary.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 #[test]
 fn optimal_is_satisfied_with_the_papers_error() {

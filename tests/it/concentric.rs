@@ -8,8 +8,7 @@
 //! the default closure's D would not be, and the cable length so found, with r1·θ, does not
 //! change by more than 0.001 mm over the range.
 
-mod common;
-use common::*;
+use crate::common::*;
 use pulleygen::geom::{Point2, Vec2, cross, rot_ccw};
 use pulleygen::part;
 use pulleygen::profile::outline::{Polyline, Section, Shape};

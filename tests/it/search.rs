@@ -2,8 +2,7 @@
 //! section 3.1 (docs/method.md "Reference figures"), gives the same bytes with one thread and
 //! with four, and goes past the grid (refinement, Pareto front).
 
-mod common;
-use common::assert_near;
+use crate::common::assert_near;
 use pulleygen::export::search::csv as table;
 use pulleygen::search::{
     self, Keep, Metric, Param, ParamSet, SearchSpec, StageResult, pareto, refine, stage,

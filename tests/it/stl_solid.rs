@@ -2,10 +2,8 @@
 //! stacked layers and groove flanks, for the paper's optimum and for variants of the part
 //! parameters, printed (turned over, V-flanks) and as designed (flat flanges).
 
-mod common;
-mod part_support;
-use common::assert_near;
-use part_support::*;
+use crate::common::assert_near;
+use crate::part_support::*;
 use pulleygen::design::{Orientation, PartParams, PrintParams};
 use pulleygen::part::{self, Part};
 

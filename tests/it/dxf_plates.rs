@@ -1,13 +1,11 @@
 //! The DXF plates: R2000, millimetres, closed contours on CUT, engravings on ENGRAVE, true
 //! arcs as bulges, chords within the tolerance, kerf compensation, layout and determinism.
 
-mod common;
-mod part_support;
-use common::assert_near;
+use crate::common::assert_near;
+use crate::part_support::*;
 use dxf::Drawing;
 use dxf::entities::EntityType;
 use dxf::enums::{AcadVersion, Units};
-use part_support::*;
 use pulleygen::design::PartParams;
 use pulleygen::geom::Point2;
 use pulleygen::part::{self, Arc, Contour, Cut, Engrave, Plates, Vertex};

@@ -2,10 +2,8 @@
 //! the CLI's bytes and messages (check --json, build's files, the loader's located errors),
 //! and refuses oversized and malformed requests with JSON errors.
 
-mod common;
-mod serve_support;
-use common::*;
-use serve_support::Server;
+use crate::common::*;
+use crate::serve_support::Server;
 use std::time::{Duration, Instant};
 
 fn optimal() -> Vec<u8> {

@@ -4,8 +4,7 @@
 //! 1 (parts that collide on a shaft or take different bores) naming the file, the key, the line
 //! and column.
 
-mod common;
-use common::{root, run_in, stderr, stdout};
+use crate::common::{self, root, run_in, stderr, stdout};
 use serde_json::Value;
 use std::path::Path;
 

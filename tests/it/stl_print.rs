@@ -2,10 +2,8 @@
 //! the bed, centred, and with no down-facing face steeper than 45° above the first layer
 //! outside the set-screw hole, whose bridge is bounded; report.json says the same.
 
-mod common;
-mod part_support;
-use common::{pulley_configs, run_in, stderr};
-use part_support::*;
+use crate::common::{pulley_configs, run_in, stderr};
+use crate::part_support::*;
 use pulleygen::part::Part;
 
 /// Triangles of a binary STL, each as three vertices (f32 widened to f64).

@@ -5,8 +5,7 @@
 //! brief, "Reference figures": p95 0.225 mm for the paper's optimum), and determinism across
 //! thread counts.
 
-mod common;
-use common::assert_near;
+use crate::common::assert_near;
 use pulleygen::pipeline::{self, Analysis};
 use pulleygen::profile::outline::{Outline, Polyline};
 use pulleygen::validate::{self, Limits};

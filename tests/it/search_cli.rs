@@ -1,7 +1,6 @@
 //! `pulleygen optimize` through the real binary: outputs, exit codes and spec errors.
 
-mod common;
-use common::*;
+use crate::common::*;
 use std::path::Path;
 
 const HEADER: &str =

@@ -2,8 +2,7 @@
 //! equal files, 1 with a message naming what differs, 2 on unreadable files, mismatched kinds
 //! or a bad tolerance.
 
-mod common;
-use common::*;
+use crate::common::*;
 use std::path::Path;
 
 fn golden(file: &str) -> String {

@@ -1,0 +1,40 @@
+//! The integration tests, one module per subject, built as one test binary (`--test it`) so
+//! that the library and its dependencies are linked once. Run one subject with
+//! `cargo test --release --test it golden::`. The fixtures stay beside this folder (tests/bad*,
+//! tests/golden) and are found from `CARGO_MANIFEST_DIR`. proptest's default persistence keeps the
+//! regressions of tests/it/x.rs in tests/proptest-regressions/x.txt (beside the folder that
+//! holds this main.rs).
+
+mod common;
+mod part_support;
+mod serve_support;
+
+mod check;
+mod concentric;
+mod cut_files;
+mod diff;
+mod diff_cli;
+mod dxf_plates;
+mod envelope;
+mod envelope_props;
+mod golden;
+mod guides_cli;
+mod guides_independent;
+mod margin;
+mod measured;
+mod measured_cli;
+mod method_identity;
+mod outputs_finite;
+mod pair;
+mod part_configs;
+mod pin_turn;
+mod range_levers;
+mod robot;
+mod search;
+mod search_cli;
+mod serve;
+mod solver_props;
+mod step;
+mod stl_print;
+mod stl_solid;
+mod tolerance;
