@@ -384,7 +384,7 @@ mod tests {
 
     /// A circular Arc BC is solved to the end, and the search's `evaluate` gives the figures of
     /// `solve`; their value is checked against the closed form of the running error in
-    /// tests/method_identity.rs (circle_arc_bc_error_from_the_closed_form).
+    /// tests/it/method_identity.rs (circle_arc_bc_error_from_the_closed_form).
     #[test]
     fn circle_arc_bc() {
         let design = Design {

@@ -332,7 +332,7 @@ mod tests {
     /// A fillet of radius R in a corner that turns by φ shortens a cable wrapped over it by at
     /// most 2R·tan(φ/2) − R·φ (two tangent lengths replaced by the arc), so rounding moves the
     /// true error by at most that much summed over the wrapped corners (the bound of
-    /// tests/check.rs), and by something where the cable touches one.
+    /// tests/it/check.rs), and by something where the cable touches one.
     fn assert_within_fillet_bound(c: &CornerCheck) {
         let f = &c.figures;
         let r = f.radius;
