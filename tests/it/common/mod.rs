@@ -1,9 +1,7 @@
 //! Helpers shared by the integration tests: run the real binary in a temporary folder, compare
 //! numbers (`assert_near!`), draw random valid designs.
-#![allow(dead_code)]
 
 /// Asserts |a − b| ≤ tol, printing both expressions, their values and the difference.
-#[allow(unused_macros)]
 macro_rules! assert_near {
     ($a:expr, $b:expr, $tol:expr) => {{
         let (a, b, tol): (f64, f64, f64) = ($a, $b, $tol);
@@ -16,7 +14,6 @@ macro_rules! assert_near {
         );
     }};
 }
-#[allow(unused_imports)]
 pub(crate) use assert_near;
 
 use proptest::prelude::*;

@@ -1,6 +1,5 @@
 //! Helpers for the part, STL and DXF tests: the paper's part, STL round trips through stl_io,
 //! parry3d's half-edge topology and an independent volume of the stacked layers.
-#![allow(dead_code)]
 
 use parry3d_f64::mass_properties::MassProperties;
 use parry3d_f64::math::Vector;
