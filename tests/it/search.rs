@@ -2,8 +2,7 @@
 //! section 3.1 (docs/method.md "Reference figures"), gives the same bytes with one thread and
 //! with four, and goes past the grid (refinement, Pareto front).
 
-mod common;
-use common::assert_near;
+use crate::common::assert_near;
 use pulleygen::export::csv as table;
 use pulleygen::search::{
     self, Keep, Metric, Param, ParamSet, SearchSpec, StageResult, pareto, refine, stage,
@@ -178,7 +177,7 @@ fn refinement_goes_below_the_grid_inside_the_last_ranges() {
     }
     assert_eq!(r.best.set.get(Param::Ex), r.best.set.get(Param::LOc));
     // The refined set solves to what the refinement says.
-    let check = crate::search::evaluate::evaluate_set(
+    let check = pulleygen::search::evaluate::evaluate_set(
         &r.best.set,
         &s.base.design,
         &pulleygen::SolverOptions {
@@ -267,7 +266,7 @@ fn envelope_sets_are_validated_with_the_spec_part() {
                 travel: 0.0,
             });
         }
-        crate::search::evaluate::evaluate_set(
+        pulleygen::search::evaluate::evaluate_set(
             &set,
             &base,
             &optimum.solver,
