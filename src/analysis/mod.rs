@@ -22,7 +22,7 @@ use crate::part::{self, Part, Plates};
 use crate::profile::outline::{self, Outline, Polyline};
 use crate::profile::rounding::{Rounded, RoundingError};
 use crate::profile::{self, Profile};
-use crate::solid::Mesh;
+use crate::solid::{Mesh, PrintSummary};
 use crate::spec::Spec;
 use crate::tolerance::Budget;
 use compare::MethodComparison;
@@ -62,6 +62,9 @@ pub struct BuiltPart {
     pub mesh: Mesh,
     /// The sheet plates (for DXF).
     pub plates: Plates,
+    /// The solid as printed: its stack, placement and down-facing area (made once, for the
+    /// report and the command's message).
+    pub print: PrintSummary,
 }
 
 impl Analysis {
@@ -173,7 +176,13 @@ fn make_part(outline: &Outline, spec: &Spec) -> Result<BuiltPart, Finding> {
     let made = part::build(outline, &spec.part, spec.design.span).and_then(|part| {
         let mesh = crate::solid::solid(&part)?;
         let plates = part::plates(&part, &spec.name)?;
-        Ok(BuiltPart { part, mesh, plates })
+        let print = crate::solid::print::summary(&part, &mesh)?;
+        Ok(BuiltPart {
+            part,
+            mesh,
+            plates,
+            print,
+        })
     });
     made.map_err(|e| Finding {
         check: Check::Part,

@@ -124,7 +124,13 @@ fn pair_part(
     )?;
     let mesh = crate::solid::solid(&part)?;
     let plates = part::plates(&part, name)?;
-    Ok(BuiltPart { part, mesh, plates })
+    let print = crate::solid::print::summary(&part, &mesh)?;
+    Ok(BuiltPart {
+        part,
+        mesh,
+        plates,
+        print,
+    })
 }
 
 fn part_error(validation: &mut Validation, e: part::PartError) {

@@ -25,7 +25,7 @@ pub fn run(
         .with_context(|| format!("cannot create the output folder {}", dir.display()))?;
     eprint!("{}", super::pair::summary(&job));
     if let Some(b) = &analysis.built {
-        let s = pulleygen::solid::print::summary(&b.part, &b.mesh)?;
+        let s = &b.print;
         let d = &s.down_facing;
         let bridge = match d.set_screw_bridge_bound {
             Some(bound) => format!(

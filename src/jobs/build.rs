@@ -84,17 +84,13 @@ pub fn report_with(
     partner: Option<&serde_json::Value>,
 ) -> std::io::Result<Vec<u8>> {
     let mut bytes = Vec::new();
-    let print = a
-        .built
-        .as_ref()
-        .and_then(|b| crate::solid::print::summary(&b.part, &b.mesh).ok());
     let sections = crate::report::ReportSections {
         outline: Some(&a.polygon.vertices),
         validation: Some(&a.validation),
         methods: a.methods.as_ref(),
         wraps: a.validation.rotation.wraps.as_ref(),
         tolerance: budget,
-        print: print.as_ref(),
+        print: a.built.as_ref().map(|b| &b.print),
         partner,
     };
     crate::report::write(

@@ -179,10 +179,7 @@ fn design_spec(robot: &Robot, p: &Passing, name: &str) -> Result<Option<Spec>, R
 
 /// The height of a pair's part on its shaft.
 fn height(a: &PairAnalysis) -> Option<f64> {
-    let b = a.first.built.as_ref()?;
-    crate::solid::Stack::of(&b.part)
-        .ok()
-        .map(|s| s.placement.height)
+    a.first.built.as_ref().map(|b| b.print.height)
 }
 
 /// Each shaft's parts in the body frame, stacked at their heights, as one STL per shaft.
