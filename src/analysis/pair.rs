@@ -1,9 +1,9 @@
 //! Both grooves of a pair solved, checked and made into one part.
 //!
-//! Takes a `Spec` with its `Partner`; gives a `PairAnalysis`: the first cable's `Analysis`
-//! (whose `built` part is the pair part with both grooves, and whose validation also holds the
-//! pair's own findings: each cable against the other's pins, the pair part, the partner groove's
-//! errors), and the partner's:
+//! Takes a `Spec` with its `Partner`; gives a `PairAnalysis`: the first cable's `Analysis` as a
+//! single groove gives it, the pair's validation beside it (the first groove's findings and the
+//! pair's own: the partner groove's errors, each cable against the other's pins, the pair part),
+//! the pair part with both grooves, and the partner's:
 //! its standard problem analysed by the same pipeline (every check of a single groove; they are
 //! unchanged by the mirror and the turn that take it to the partner), its exported outline in
 //! the part's frame and its true error curve e_p(θ) = e_std(Θ − θ) − e_std(Θ).
@@ -21,8 +21,14 @@ use crate::spec::Spec;
 /// A solved and checked pair.
 #[derive(Clone, Debug)]
 pub struct PairAnalysis {
-    /// The first cable's analysis; its part is the pair part.
+    /// The first cable's analysis, as a single groove (its part has one groove).
     pub first: Analysis,
+    /// The pair's findings: the first groove's, then the partner groove's errors, each cable
+    /// against the other's pins and the pair part's.
+    pub validation: Validation,
+    /// The pair part with both grooves (`None` when a groove is unsatisfied or it cannot be
+    /// made).
+    pub built: Option<BuiltPart>,
     /// The partner cable's.
     pub partner: PartnerAnalysis,
     /// Each pin's least distance to the other cable (empty when a groove is unsatisfied).
@@ -45,9 +51,10 @@ pub struct PartnerAnalysis {
 }
 
 impl PairAnalysis {
-    /// True when both grooves are satisfied and neither validation found an error.
+    /// True when both grooves are satisfied and neither the pair's validation nor the partner
+    /// groove's found an error.
     pub fn passed(&self) -> bool {
-        self.first.passed() && self.partner.standard.passed()
+        self.first.profile.satisfied() && self.validation.passed() && self.partner.standard.passed()
     }
 }
 
@@ -65,7 +72,8 @@ pub fn standard_spec(spec: &Spec, partner: &Partner) -> Spec {
 /// Solves and checks both grooves of `spec` and `partner` and makes the pair part.
 pub fn analyse(spec: Spec, partner: Partner) -> PairAnalysis {
     let standard = super::analyse(standard_spec(&spec, &partner));
-    let mut first = super::analyse(spec);
+    let first = super::analyse(spec);
+    let mut validation = first.validation.clone();
     let range = transform::pulley_turn(&first.profile.design);
     let std_poly = &standard.polygon;
     let outline = transform::polygon_to_partner(&std_poly.vertices, range);
@@ -73,7 +81,7 @@ pub fn analyse(spec: Spec, partner: Partner) -> PairAnalysis {
     let peak = transform::peak(&curve);
     // The partner's errors count against the part: its drawing and exit status say so.
     for f in standard.validation.at_least(Severity::Error) {
-        first.validation.push(Finding {
+        validation.push(Finding {
             message: format!("partner groove: {}", f.message),
             ..f.clone()
         });
@@ -86,17 +94,19 @@ pub fn analyse(spec: Spec, partner: Partner) -> PairAnalysis {
             &first.spec.part,
         );
         for f in clearance::findings(&pins) {
-            first.validation.push(f);
+            validation.push(f);
         }
     }
-    first.built = match (first.built.take(), &standard.built) {
-        (Some(one), Some(two)) => pair_part(one.part, &two.part, &first.spec.name, range)
-            .map_err(|e| part_error(&mut first.validation, e))
+    let built = match (&first.built, &standard.built) {
+        (Some(one), Some(two)) => pair_part(one.part.clone(), &two.part, &first.spec.name, range)
+            .map_err(|e| part_error(&mut validation, e))
             .ok(),
         _ => None,
     };
     PairAnalysis {
         first,
+        validation,
+        built,
         partner: PartnerAnalysis {
             partner,
             standard,

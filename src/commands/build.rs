@@ -24,7 +24,7 @@ pub fn run(
     std::fs::create_dir_all(&dir)
         .with_context(|| format!("cannot create the output folder {}", dir.display()))?;
     eprint!("{}", super::pair::summary(&job));
-    if let Some(b) = &analysis.built {
+    if let Some(b) = job.exported().built {
         let s = &b.print;
         let d = &s.down_facing;
         let bridge = match d.set_screw_bridge_bound {

@@ -15,7 +15,8 @@ pub fn outcome(job: &Job) -> Outcome {
 
 /// The human summary: the first groove's, then the partner's.
 pub fn summary(job: &Job) -> String {
-    let mut s = super::summary::summary(job.first());
+    let g = job.exported();
+    let mut s = super::summary::summary(g.analysis, g.validation);
     if let Job::Pair(p) = job {
         s += &pulleygen::jobs::pair::summary(p);
     }

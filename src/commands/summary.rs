@@ -2,11 +2,12 @@
 //! `pair::Job`) prints it before writing.
 
 use pulleygen::analysis::Analysis;
-use pulleygen::check::Severity;
+use pulleygen::check::{Severity, Validation};
 use pulleygen::report::{self, DerivedFigures};
 
 /// The human summary of a solved and validated spec.
-pub fn summary(a: &Analysis) -> String {
+/// `v` is the findings to list: the analysis's own, or a pair's.
+pub fn summary(a: &Analysis, v: &Validation) -> String {
     let (spec, profile) = (&a.spec, &a.profile);
     let e = a.reported.errors;
     let fig = DerivedFigures::new(spec, profile, &e);
@@ -75,7 +76,7 @@ pub fn summary(a: &Analysis) -> String {
         s += &super::tolerance::line(budget);
     }
     s += &methods(a);
-    s + &findings(a)
+    s + &findings(v)
 }
 
 /// The range levers, one line, when any is not the paper's.
@@ -130,8 +131,7 @@ fn methods(a: &Analysis) -> String {
     s
 }
 
-fn findings(a: &Analysis) -> String {
-    let v = &a.validation;
+fn findings(v: &Validation) -> String {
     let mut s = format!(
         "  validation      {}: {} error(s), {} warning(s), {} note(s)\n",
         if v.passed() { "passed" } else { "FAILED" },

@@ -3,6 +3,7 @@
 //! and its report section), in the order of `Format::ALL`.
 
 use crate::analysis::{Analysis, BuiltPart};
+use crate::check::Validation;
 use crate::export::{self, Format, Rendered};
 use crate::tolerance::Budget;
 
@@ -20,6 +21,30 @@ pub enum RenderError {
     NoPart(&'static str),
 }
 
+/// What a design's files are rendered from: the first (or only) groove's analysis, the
+/// findings and the part. For a single groove they are the analysis's own; for a pair, the
+/// pair's validation and its two-groove part (`Job::exported`).
+#[derive(Clone, Copy, Debug)]
+pub struct Exported<'a> {
+    /// The groove's analysis: spec, profile, outline, error figures, methods, budget.
+    pub analysis: &'a Analysis,
+    /// The findings the files report.
+    pub validation: &'a Validation,
+    /// The part the part files are made of.
+    pub built: Option<&'a BuiltPart>,
+}
+
+impl<'a> Exported<'a> {
+    /// A single groove: the analysis's own findings and part.
+    pub fn of(analysis: &'a Analysis) -> Exported<'a> {
+        Exported {
+            analysis,
+            validation: &analysis.validation,
+            built: analysis.built.as_ref(),
+        }
+    }
+}
+
 /// Renders the report (always) and, when `part_files` is set, the part files among `formats`,
 /// in the order of `Format::ALL`.
 pub fn render(
@@ -27,11 +52,11 @@ pub fn render(
     formats: &[Format],
     part_files: bool,
 ) -> Result<Vec<Rendered>, RenderError> {
-    render_with(analysis, formats, part_files, None)
+    render_with(Exported::of(analysis), formats, part_files, None)
 }
 
 /// What an antagonistic pair adds to its first groove's outputs: the drawing's pair panel and
-/// the report's `partner` section (its part is the analysis's).
+/// the report's `partner` section.
 #[derive(Clone, Copy, Debug)]
 pub struct PairOutputs<'a> {
     /// Both grooves for the drawing.
@@ -42,12 +67,13 @@ pub struct PairOutputs<'a> {
 
 /// `render`, with a pair's additions when `pair` is given.
 pub fn render_with(
-    analysis: &Analysis,
+    exported: Exported,
     formats: &[Format],
     part_files: bool,
     pair: Option<PairOutputs>,
 ) -> Result<Vec<Rendered>, RenderError> {
     let mut out = Vec::new();
+    let analysis = exported.analysis;
     let budget = || analysis.budget();
     for format in Format::ALL.into_iter().filter(|f| formats.contains(f)) {
         if format != Format::Json && !part_files {
@@ -55,13 +81,13 @@ pub fn render_with(
         }
         let io = |e| RenderError::Io(format.name(), e);
         let bytes = match format {
-            Format::Json => report_with(analysis, budget(), pair.map(|p| p.report)).map_err(io)?,
-            Format::Svg => render_svg(analysis, budget(), pair.map(|p| p.drawing)).map_err(io)?,
-            Format::Dxf => render_dxf(analysis)?,
-            Format::Stl => render_stl(analysis)?,
-            Format::Step => render_step(analysis)?,
-            Format::ThreeMf => render_3mf(analysis)?,
-            Format::CutSvg => render_cut_svg(analysis)?,
+            Format::Json => report(exported, budget(), pair.map(|p| p.report)).map_err(io)?,
+            Format::Svg => render_svg(exported, budget(), pair.map(|p| p.drawing)).map_err(io)?,
+            Format::Dxf => render_dxf(exported)?,
+            Format::Stl => render_stl(exported)?,
+            Format::Step => render_step(exported)?,
+            Format::ThreeMf => render_3mf(exported)?,
+            Format::CutSvg => render_cut_svg(exported)?,
         };
         out.push(Rendered {
             file_name: format.file_name(&analysis.spec.name),
@@ -76,21 +102,32 @@ pub fn render_report(a: &Analysis) -> std::io::Result<Vec<u8>> {
     report_with(a, a.budget(), None)
 }
 
-/// report.json of an analysis with the given tolerance budget (`None`: left out, as the live
-/// view does) and, for a pair, its `partner` section.
+/// report.json of a single groove with the given tolerance budget (`None`: left out, as the
+/// live view does) and, for a pair, its `partner` section.
 pub fn report_with(
     a: &Analysis,
     budget: Option<&Budget>,
     partner: Option<&serde_json::Value>,
 ) -> std::io::Result<Vec<u8>> {
+    report(Exported::of(a), budget, partner)
+}
+
+/// report.json of `exported` with the given tolerance budget and, for a pair, its `partner`
+/// section.
+pub fn report(
+    exported: Exported,
+    budget: Option<&Budget>,
+    partner: Option<&serde_json::Value>,
+) -> std::io::Result<Vec<u8>> {
+    let a = exported.analysis;
     let mut bytes = Vec::new();
     let sections = crate::report::ReportSections {
         outline: Some(&a.polygon.vertices),
-        validation: Some(&a.validation),
+        validation: Some(exported.validation),
         methods: a.methods.as_ref(),
         wraps: a.validation.rotation.wraps.as_ref(),
         tolerance: budget,
-        print: a.built.as_ref().map(|b| &b.print),
+        print: exported.built.map(|b| &b.print),
         partner,
     };
     crate::report::write(
@@ -104,51 +141,52 @@ pub fn report_with(
     Ok(bytes)
 }
 
-fn built<'a>(a: &'a Analysis, what: &'static str) -> Result<&'a BuiltPart, RenderError> {
-    a.built.as_ref().ok_or(RenderError::NoPart(what))
+fn built<'a>(g: Exported<'a>, what: &'static str) -> Result<&'a BuiltPart, RenderError> {
+    g.built.ok_or(RenderError::NoPart(what))
 }
 
-fn render_dxf(a: &Analysis) -> Result<Vec<u8>, RenderError> {
+fn render_dxf(g: Exported) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
-    export::dxf::write(&built(a, "dxf")?.plates, &mut bytes)?;
+    export::dxf::write(&built(g, "dxf")?.plates, &mut bytes)?;
     Ok(bytes)
 }
 
-fn render_stl(a: &Analysis) -> Result<Vec<u8>, RenderError> {
+fn render_stl(g: Exported) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
-    export::stl::write(&built(a, "stl")?.mesh, &mut bytes)
+    export::stl::write(&built(g, "stl")?.mesh, &mut bytes)
         .map_err(|e| RenderError::Io("stl", e))?;
     Ok(bytes)
 }
 
-fn render_step(a: &Analysis) -> Result<Vec<u8>, RenderError> {
+fn render_step(g: Exported) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
-    let b = built(a, "step")?;
-    export::step::write(&b.part, &b.mesh, &a.spec.name, &mut bytes)
+    let b = built(g, "step")?;
+    export::step::write(&b.part, &b.mesh, &g.analysis.spec.name, &mut bytes)
         .map_err(|e| RenderError::Io("step", e))?;
     Ok(bytes)
 }
 
-fn render_3mf(a: &Analysis) -> Result<Vec<u8>, RenderError> {
+fn render_3mf(g: Exported) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
-    export::threemf::write(&built(a, "3mf")?.mesh, &a.spec.name, &mut bytes)
+    export::threemf::write(&built(g, "3mf")?.mesh, &g.analysis.spec.name, &mut bytes)
         .map_err(|e| RenderError::Io("3mf", e))?;
     Ok(bytes)
 }
 
-fn render_cut_svg(a: &Analysis) -> Result<Vec<u8>, RenderError> {
+fn render_cut_svg(g: Exported) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
-    export::cut_svg::write(&built(a, "cut-svg")?.plates, &mut bytes)
+    export::cut_svg::write(&built(g, "cut-svg")?.plates, &mut bytes)
         .map_err(|e| RenderError::Io("cut-svg", e))?;
     Ok(bytes)
 }
 
 fn render_svg(
-    a: &Analysis,
+    exported: Exported,
     budget: Option<&Budget>,
     pair: Option<&crate::render::drawing::PairPanel>,
 ) -> std::io::Result<Vec<u8>> {
     let mut bytes = Vec::new();
+    let a = exported.analysis;
     let poly = &a.polygon;
     let design = &a.profile.design;
     let angles = crate::render::drawing::routing_angles(design);
@@ -158,7 +196,7 @@ fn render_svg(
         profile: &a.profile,
         errors: &a.reported.errors,
         outline: &a.outline,
-        validation: &a.validation,
+        validation: exported.validation,
         cables: &cables,
         upper_pulley_radius: a.spec.upper_pulley_radius,
         methods: a.methods.as_ref(),

@@ -7,6 +7,7 @@ use crate::analysis::pair::{self, PairAnalysis};
 use crate::analysis::{self, Analysis};
 use crate::export::{Format, Rendered};
 use crate::jobs::RenderError;
+use crate::jobs::build::Exported;
 use crate::spec::Spec;
 
 /// A solved and checked spec.
@@ -38,11 +39,20 @@ impl Job {
         }
     }
 
-    /// The (first) groove's analysis; a pair's holds the pair part.
+    /// The (first) groove's analysis, as a single groove.
     pub fn first(&self) -> &Analysis {
         match self {
             Job::Single(a) => a,
             Job::Pair(p) => &p.first,
+        }
+    }
+
+    /// What the job's files are rendered from: the first groove's analysis with the job's
+    /// findings and part (a pair's: the pair's validation and its two-groove part).
+    pub fn exported(&self) -> Exported<'_> {
+        match self {
+            Job::Single(a) => Exported::of(a),
+            Job::Pair(p) => crate::jobs::pair::exported(p),
         }
     }
 
@@ -65,11 +75,12 @@ impl Job {
     /// Whether the part files may be written: the part was made and the job passed, or
     /// `allow_invalid` asks for them anyway.
     pub fn part_files(&self, allow_invalid: bool) -> Result<(), NoPartFiles> {
-        if self.first().built.is_some() && (self.passed() || allow_invalid) {
+        let built = self.exported().built.is_some();
+        if built && (self.passed() || allow_invalid) {
             Ok(())
         } else if !self.satisfied() {
             Err(NoPartFiles::Unsatisfied)
-        } else if self.first().built.is_none() {
+        } else if !built {
             Err(NoPartFiles::NoPart)
         } else {
             Err(NoPartFiles::Invalid)

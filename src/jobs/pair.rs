@@ -6,6 +6,7 @@ use crate::analysis::pair::PairAnalysis;
 use crate::export::{Format, Rendered};
 use crate::geom::Point2;
 use crate::geom::format::norm_zero;
+use crate::jobs::build::Exported;
 use crate::jobs::{PairOutputs, RenderError};
 use crate::render::drawing::{PairGroove, PairPanel};
 use serde_json::{Value, json};
@@ -68,7 +69,17 @@ pub fn render(
         drawing: &panel,
         report: &report,
     };
-    crate::jobs::render_with(first, formats, part_files, Some(extras))
+    crate::jobs::render_with(exported(pair), formats, part_files, Some(extras))
+}
+
+/// What a pair's files are rendered from: the first groove's analysis, the pair's validation
+/// and the two-groove part.
+pub fn exported(pair: &PairAnalysis) -> Exported<'_> {
+    Exported {
+        analysis: &pair.first,
+        validation: &pair.validation,
+        built: pair.built.as_ref(),
+    }
 }
 
 /// report.json of a pair.

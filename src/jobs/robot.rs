@@ -136,7 +136,7 @@ fn passing(robot: &Robot, p: &Passing) -> Result<PassingRun, RobotError> {
         .partner
         .unwrap_or_else(|| Partner::mirror_of(&spec.design));
     let analysis = pair::analyse(spec, partner);
-    let passed = analysis.passed() && analysis.first.built.is_some();
+    let passed = analysis.passed() && analysis.built.is_some();
     let files = crate::jobs::pair::render(&analysis, &Format::ALL, passed)?;
     Ok(PassingRun {
         name,
@@ -179,7 +179,7 @@ fn design_spec(robot: &Robot, p: &Passing, name: &str) -> Result<Option<Spec>, R
 
 /// The height of a pair's part on its shaft.
 fn height(a: &PairAnalysis) -> Option<f64> {
-    a.first.built.as_ref().map(|b| b.print.height)
+    a.built.as_ref().map(|b| b.print.height)
 }
 
 /// Each shaft's parts in the body frame, stacked at their heights, as one STL per shaft.
@@ -191,7 +191,7 @@ fn shaft_stls(
     for s in shafts {
         let mut solids = Vec::new();
         for p in &s.parts {
-            let Some(b) = designed[p.passing].and_then(|a| a.first.built.as_ref()) else {
+            let Some(b) = designed[p.passing].and_then(|a| a.built.as_ref()) else {
                 continue;
             };
             solids.push((layout::body_frame_solid(&b.part)?, p.bottom));

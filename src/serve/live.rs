@@ -85,9 +85,10 @@ pub fn answer(job: &Job) -> std::io::Result<Vec<u8>> {
         Job::Pair(p) => Some(crate::jobs::pair::report_section(p)),
         Job::Single(_) => None,
     };
-    let report = crate::jobs::report_with(job.first(), None, partner.as_ref())?;
+    let report = crate::jobs::build::report(job.exported(), None, partner.as_ref())?;
     let view = LiveView {
         passed: job.passed(),
+        has_part: job.exported().built.is_some(),
         ..view(job.first())
     };
     let view = serde_json::to_vec(&view).map_err(std::io::Error::other)?;
