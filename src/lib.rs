@@ -1,9 +1,12 @@
 //! pulleygen: noncircular pulleys for motion decoupling in cable-driven serial robots.
 //!
-//! The pipeline: YAML spec (`spec`) → profile solver (`profile`) → validation (`validate`) →
-//! part (`part`) → exports (`export`); `pipeline` runs it for one spec, `compare` solves the same
-//! pins with both methods, `search` runs the staged parameter search, `serve` is the designer in
-//! the browser and `diff` compares outputs by geometry.
+//! One pipeline, in layers (ARCHITECTURE.md; each uses only those before it): `geom` the
+//! kernel → `model` what a spec becomes → `spec` the YAML loader → `cable` the physics (how the
+//! taut cable lies) → `profile` the solvers → `check` the findings → `part` the 2-D part →
+//! `solid` the 3-D part → `tolerance` the as-built budget → `analysis` the one pipeline
+//! (`analyse`: a spec solved, checked and made into a part) → `search`, `measured`, `robot` →
+//! `report`, `render`, `export` (JSON, SVG and the part files as bytes) → `jobs` (what each
+//! command produces, `jobs::Job` for a spec) → `diff`, `serve` (feature `serve`).
 //!
 //! Units: millimetres and degrees in files and on the command line; millimetres and radians
 //! inside. The spec loader converts degrees to radians once; exporters convert back.

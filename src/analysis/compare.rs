@@ -4,7 +4,7 @@
 //! closes it (sharp, not rounded), the independent rotation check's true error curve over it
 //! and the figures, and E1 — the error no convex Arc AB can avoid with these pins and Arc BC.
 //! The drawing, `check` and the report show them side by side, so that the choice of method is
-//! made on measured numbers. Uses `profile` and `validate`; no I/O.
+//! made on measured numbers. Uses `profile` and `check`; no I/O.
 //!
 //! Layout: `compare` solves and checks both methods; `compare_with` takes the pipeline's own
 //! solved, closed and rotation-checked profile and solves only the other method. Each method's

@@ -3,7 +3,7 @@
 //! The two grooves lie one above the other, so the cables run in parallel planes a groove pitch
 //! apart and never meet; a pin (an eyelet's or a post's axis, parallel to the shaft) may still
 //! stand in the other cable's way. Takes both cables' outlines and designs (the partner's as its
-//! standard problem, `pair::transform`) and the part parameters; lays each cable over the range
+//! standard problem, `analysis::pair_transform`) and the part parameters; lays each cable over the range
 //! (`crate::cable::cable_path`; the partner's as the mirrored standard cable at Θ − θ) and gives,
 //! for each pin, the least distance in projection from its centre to the other cable, against
 //! what it needs: half the post diameter (0 for an eyelet) + the cable radius + the clearance.

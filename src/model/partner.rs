@@ -1,6 +1,6 @@
 //! The partner of an antagonistic pair (`partner:`): its pins in the part's frame, and the mirror
 //! M: (x, y) → (−x, y) that makes it the standard design problem (docs/method.md#antagonistic-pairs;
-//! `pair::transform` maps the solution back).
+//! `analysis::pair_transform` maps the solution back).
 
 use crate::geom::Point2;
 use crate::model::Design;

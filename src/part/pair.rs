@@ -2,7 +2,7 @@
 //!
 //! Takes the first cable's `Part` and the partner's groove contours in the part's frame (the
 //! partner's pitch outline, groove bottom and flange, registered at θ = 0 by
-//! `pair::transform`); gives the pair `Part`: hub | flange | core | separator | partner core |
+//! `analysis::pair_transform`); gives the pair `Part`: hub | flange | core | separator | partner core |
 //! partner flange. The separator is the convex hull of both flanges (and a small margin), so that each groove has a
 //! flange at least the flange height beyond its profile on both sides. The bore, hub and set
 //! screw are the first part's. `with_partner` refuses a partner groove bottom the bore or the

@@ -5,7 +5,7 @@
 //! one passing per joint a cable passes, each naming a pulley or search spec); `layout` places
 //! the parts on each joint's shaft and finds collisions; `coupling` gives the coupling matrices
 //! before and after compensation and the predicted coupling angles; `drawing` the robot's
-//! sheet. The command (`pulleygen robot`) designs and builds each passing with `pair`.
+//! sheet. The command (`pulleygen robot`) designs and builds each passing as a pair (`jobs::robot`).
 
 pub mod coupling;
 pub mod layout;

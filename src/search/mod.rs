@@ -5,7 +5,7 @@
 //! `SearchResult`: every evaluated set of every stage sorted by its parameter tuple, what each
 //! stage keeps and the ranges it passes on, the best set, a continuous refinement from the best
 //! grid points (`refine`) and a Pareto front of error against size (`pareto`). The writers of
-//! the CSV tables, summary and plots are in `export::search`; the library never prints and
+//! the CSV tables, summary and plots are in `report::search`, `export::csv` and `render::search` (`jobs::optimize` lists them); the library never prints and
 //! never touches files.
 //!
 //! Every set is evaluated on its own (rayon over sets) and results are put back in grid order,

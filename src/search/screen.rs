@@ -3,7 +3,7 @@
 //! Takes a stage's sets, how many of its best sets later code reads (`K`) and the stage's filter
 //! and rank; gives every set's `Evaluated`, in the order of the sets, with the first `K` passing
 //! sets by rank exactly those of a full evaluation. An envelope set is ranked by the rotation
-//! check of its validated outline (`crate::search::evaluate::evaluate_set`), which costs a solve, a sweep at
+//! check of its validated outline (`evaluate::evaluate_set`), which costs a solve, a sweep at
 //! `Limits::substeps` angles per step and every validation check. A set whose rank figure cannot
 //! beat the K-th best found so far does not need it.
 //!

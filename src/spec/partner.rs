@@ -4,7 +4,7 @@
 //! pins (absent `pins:`: the first cable's mirrored about the y axis) and pushes a located
 //! problem for a pin on the wrong side (Fx > 0 and Ey < 0 for the partner, whose cable turns
 //! counter-clockwise over the top) or inside the pulley. The rules are the method's frame rules
-//! applied to the partner's standard design (`pair::transform::standard_design`).
+//! applied to the partner's standard design (`model::partner::standard_design`).
 
 use super::checker::Checker;
 use super::raw::RawSpec;

@@ -17,7 +17,7 @@
 //! - both methods on the same pins, when given;
 //! - the tolerance budget, when given: one bar per source and the as-built p95 figures.
 //!
-//! Serialiser only: the geometry comes from `profile`, `outline` and `validate` through the
+//! Serialiser only: the geometry comes from `profile`, `outline` and `check` through the
 //! input; this module maps it to the sheet. Deterministic: every number has a fixed number of
 //! decimals (`geom::format`), −0 is printed as 0, nothing depends on time or environment.
 //!
@@ -75,7 +75,7 @@ pub struct DrawingInput<'a> {
     /// Coefficient of friction μ of the cable (spec `part.cable.friction`), for the capstan
     /// ratios of the wrap table (drawn with round guides only).
     pub friction: f64,
-    /// The tolerance budget of `outline` (`pipeline::tolerance_budget`): the band on the error
+    /// The tolerance budget of `outline` (`Analysis::budget`): the band on the error
     /// plot and the budget's bar chart (both left out when `None`).
     pub tolerance: Option<&'a Budget>,
     /// Both grooves of an antagonistic pair: drawn in place of the panel of both methods.

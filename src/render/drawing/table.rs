@@ -109,7 +109,7 @@ fn figure_rows(drawing: &DrawingInput) -> Vec<TableRow> {
     let uncompensated = p.design.r1 * p.design.range;
     let degrees = |length: f64, decimals| fixed_text((length / up).to_degrees(), decimals);
     // The paper's method on its own outline reports its step record; otherwise the figures
-    // are the rotation check's and the step record is a prediction (pipeline::analyse).
+    // are the rotation check's and the step record is a prediction (analysis::analyse).
     let own_record = p.record_describes(drawing.outline);
     let (peak_is, record_is) = if own_record {
         ("e_peak (method)", "check vs running e_t")
