@@ -23,7 +23,7 @@ pub fn run(path: &Path, json: bool) -> anyhow::Result<Outcome> {
         serde_json::to_writer_pretty(&mut out, &budget)?;
         writeln!(out)?;
     } else {
-        write!(out, "{}", table(&analysis, &budget))?;
+        write!(out, "{}", table(&analysis, budget))?;
     }
     Ok(Outcome::Success)
 }
