@@ -17,7 +17,12 @@ fn optimal() -> Vec<u8> {
 fn analyze_answers_check_json_byte_for_byte() {
     let server = Server::start(&root(), None);
     let configs = pulley_configs();
-    assert!(configs.len() >= 12, "{configs:?}");
+    for needed in ["pair.yaml", "range-120.yaml", "posts-optimal.yaml"] {
+        assert!(
+            configs.iter().any(|c| c.ends_with(needed)),
+            "{needed}: {configs:?}"
+        );
+    }
     std::thread::scope(|scope| {
         for config in &configs {
             let server = &server;
