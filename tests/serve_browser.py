@@ -163,6 +163,10 @@ def test_other_designs(driver):
                   driver.find_element(By.ID, "fig-e1").text == "—"
                   and "cannot take this design" in driver.find_element(By.CSS_SELECTOR, "#figures .advice").text)
         if "partner" in cli:
+            drawn = driver.find_elements(By.ID, "partner-outline")
+            check(config + ": the partner groove is drawn", len(drawn) == 1
+                  and len(drawn[0].get_attribute("points").split()) == len(cli["partner"]["outline"]),
+                  "%d outlines drawn" % len(drawn))
             shown = driver.find_element(By.ID, "fig-partner").get_attribute("data-value")
             check(config + ": the partner groove's e_peak is check --json's",
                   float(shown) == cli["partner"]["e_peak"], "page %r, check --json %r" % (shown, cli["partner"]["e_peak"]))

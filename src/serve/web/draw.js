@@ -24,9 +24,11 @@ const Profile = {
   box: null,
 
   fit(report) {
-    const all = report.outline.concat(report.pins.map((p) => p.centre), [[0, 0]]);
+    // A pair's partner groove and pins are drawn too, so they are in the box.
+    const partner = report.partner ? report.partner.outline.concat([report.partner.pins.f, report.partner.pins.e]) : [];
+    const all = report.outline.concat(report.pins.map((p) => p.centre), [[0, 0]], partner);
     let r = 0;
-    for (const p of report.outline) r = Math.max(r, Math.hypot(p[0], p[1]));
+    for (const p of report.outline.concat(partner)) r = Math.max(r, Math.hypot(p[0], p[1]));
     const xs = all.map((p) => p[0]).concat([-r, r]), ys = all.map((p) => p[1]).concat([-r, r]);
     const pad = 8;
     const x0 = Math.min(...xs) - pad, x1 = Math.max(...xs) + pad;
@@ -43,6 +45,7 @@ const Profile = {
     const g = el("g", { transform: "scale(1,-1)", id: "world" }, svg);
     this.grid(g);
     el("polygon", { points: pts(report.outline.map((p) => turn(p, deg))), class: "outline" }, g);
+    this.partner(g, report, deg);
     el("polyline", { points: pts(report.arc_ab.map((p) => turn(p, deg))), class: "arc-ab" }, g);
     el("polyline", { points: pts(report.arc_bc.map((p) => turn(p, deg))), class: "arc-bc" }, g);
     el("circle", { cx: 0, cy: 0, r: 0.8, class: "origin" }, g);
@@ -59,6 +62,19 @@ const Profile = {
     }
     const lo = el("text", { x: 1.5, y: -1.5, class: "label small", transform: "scale(1,-1)" }, g);
     lo.textContent = "O";
+  },
+
+  // A pair's second groove: its exported outline (part frame at θ = 0, turning with the part)
+  // and its pins F′ and E′ (fixed), from the report's `partner` section.
+  partner(g, report, deg) {
+    const p = report.partner;
+    if (!p) return;
+    el("polygon", { points: pts(p.outline.map((q) => turn(q, deg))), class: "partner", id: "partner-outline" }, g);
+    for (const [name, c] of [["F′", p.pins.f], ["E′", p.pins.e]]) {
+      el("circle", { cx: c[0], cy: c[1], r: 1.6, class: "partner-pin" }, g);
+      const label = el("text", { x: c[0] + 3, y: -(c[1] + 3), class: "label", transform: "scale(1,-1)" }, g);
+      label.textContent = name;
+    }
   },
 
   grid(g) {
