@@ -9,7 +9,7 @@ Rules (each finding is printed; the default mode exits 1 if there is any):
              module file to its own descendants (containment, re-export) is not counted; a child
              using its parent or a sibling is.
   duplicate  a type name (struct, enum, union, trait, type alias) defined more than once in the
-             library (src/ minus the binary: main.rs and the modules it declares).
+             package (the library and the binary: one name, one idea).
   length     a file in src/ over MAX_LINES lines.
 
 Files are read by rust_source.py (beside this script). Edges come from `use` declarations
@@ -431,7 +431,7 @@ def check(root: Path, with_tests: bool = False, mapping: list | None = None) -> 
 
     types: dict[str, list] = {}
     for rel, sf in crates.files.items():
-        if sf.crate != "lib" or sf.test:
+        if sf.test:
             continue
         for d in sf.defs:
             if d.kind in TYPE_KINDS and not d.test:

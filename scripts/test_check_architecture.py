@@ -29,8 +29,8 @@ CLEAN = {
     "src/lib.rs": "//! root\npub mod low;\npub mod mid;\npub mod high;\npub use mid::Thing;\n",
     "src/main.rs": "mod cli;\nmod commands;\nfn main() { commands::run(); }\n",
     "src/cli.rs": "pub struct Cli;\n",
-    # The binary may reuse library type names; its circles are checked.
-    "src/commands/mod.rs": "mod run;\npub use run::run;\npub struct Thing;\n",
+    # The binary's circles and type names are checked too.
+    "src/commands/mod.rs": "mod run;\npub use run::run;\npub struct Outcome;\n",
     "src/commands/run.rs": "use pulleygen::high::a::A;\npub fn run() {}\n",
     "src/low/mod.rs": """\
         mod point;
@@ -188,6 +188,12 @@ class Tree(unittest.TestCase):
         code, out = self.run_checker(files)
         self.assertEqual(code, 1, out)
         self.assertIn("src/cli.rs -> src/commands/run.rs", out)
+
+    def test_binary_reusing_a_library_type_name_fails(self):
+        files = self.changed({"src/cli.rs": "pub struct Cli;\npub struct Point;\n"})
+        code, out = self.run_checker(files)
+        self.assertEqual(code, 1, out)
+        self.assertIn("Point: src/cli.rs:2 struct, src/low/point.rs:4 struct", out)
 
     def test_duplicate_type_fails(self):
         files = self.changed({"src/high/b.rs": CLEAN["src/high/b.rs"] + "pub type Point = u8;\n"})

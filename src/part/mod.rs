@@ -487,9 +487,7 @@ pub(crate) mod tests {
                 ..Design::paper_optimum()
             };
             let p = profile::solve(&design, &SolverOptions::default());
-            let part =
-                build(&outline::close(&p), &PartParams::default(), p.design.span).expect("part");
-            assert!(crate::solid::solid(&part).expect("solid").volume() > 0.0);
+            build(&outline::close(&p), &PartParams::default(), p.design.span).expect("part");
         }
     }
 }

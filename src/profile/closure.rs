@@ -109,7 +109,7 @@ pub struct Closure {
 
 /// What the closure of `profile` is (see the module docs).
 #[derive(Clone, Debug, PartialEq)]
-pub enum Outcome {
+pub enum ClosureKind {
     /// The default closure is convex and clear of every cable line.
     Default,
     /// The default closure cut by the cable lines and made convex.
@@ -119,18 +119,18 @@ pub enum Outcome {
 }
 
 /// The closure of `profile` for a method other than the paper's.
-pub fn outcome(profile: &Profile) -> Outcome {
+pub fn outcome(profile: &Profile) -> ClosureKind {
     let Some(default) = default_closure(profile) else {
-        return Outcome::Failed;
+        return ClosureKind::Failed;
     };
     let lines = cable_lines(profile);
     let ends = end_directions(profile);
     if default.is_convex(ends) && lines.iter().all(|l| default.inside(l)) {
-        return Outcome::Default;
+        return ClosureKind::Default;
     }
     match cut_closure(default, &lines, ends) {
-        Some(closure) => Outcome::Cut(closure),
-        None => Outcome::Failed,
+        Some(closure) => ClosureKind::Cut(closure),
+        None => ClosureKind::Failed,
     }
 }
 
@@ -544,7 +544,7 @@ mod tests {
     fn clear_default_closures_are_kept() {
         assert_eq!(
             outcome(&solve("configs/envelope-paper-pins.yaml")),
-            Outcome::Default
+            ClosureKind::Default
         );
         let spec = crate::spec::load(std::path::Path::new("configs/envelope-optimal.yaml"))
             .expect("the config loads");
@@ -554,7 +554,7 @@ mod tests {
         design.l_oc = 39.0;
         design.dc = -0.05;
         let point = crate::profile::solve(&design, &spec.solver);
-        assert_eq!(outcome(&point), Outcome::Default);
+        assert_eq!(outcome(&point), ClosureKind::Default);
         let posts = crate::spec::load(std::path::Path::new("configs/posts-optimal.yaml"))
             .expect("the config loads");
         let mut design = posts.design;
@@ -563,7 +563,7 @@ mod tests {
         design.l_oc = 40.0;
         design.dc = -0.05;
         let guided = crate::profile::solve(&design, &posts.solver);
-        assert_eq!(outcome(&guided), Outcome::Default);
+        assert_eq!(outcome(&guided), ClosureKind::Default);
     }
 
     /// Two concentric arcs: the F cable's lines at the end of the range cut D off; the closure is
@@ -571,7 +571,7 @@ mod tests {
     #[test]
     fn concentric_closure_leaves_a_along_the_last_line() {
         let p = solve("configs/concentric.yaml");
-        let Outcome::Cut(cut) = outcome(&p) else {
+        let ClosureKind::Cut(cut) = outcome(&p) else {
             panic!("the default closure is cut");
         };
         assert_eq!(cut.nodes.len(), 3, "{:?}", cut.nodes);

@@ -24,7 +24,7 @@
 //! kernel's `geom::Arc`.
 
 use super::Profile;
-use super::closure::{self, Closure, Outcome};
+use super::closure::{self, Closure, ClosureKind};
 use crate::geom::{Arc, Point2, angle_of, wrap_tau};
 use crate::model::Method;
 use serde::Serialize;
@@ -155,7 +155,7 @@ pub struct Corners {
 /// last of them, or B when there is none); the outline still closes and the validator reports it.
 pub fn close(profile: &Profile) -> Outline {
     if profile.options.method != Method::Paper
-        && let Outcome::Cut(cut) = closure::outcome(profile)
+        && let ClosureKind::Cut(cut) = closure::outcome(profile)
     {
         return close_with(profile, &cut);
     }

@@ -133,7 +133,7 @@ pub fn evaluate(
     out
 }
 
-fn is_screened(e: &Evaluated) -> bool {
+pub(super) fn is_screened(e: &Evaluated) -> bool {
     e.failure
         .is_some_and(|f| f.reason == SetFailureReason::Screened)
 }
@@ -153,16 +153,13 @@ fn threshold(sets: &[Evaluated], filter: &Filter, rank: Metric, keep: usize) -> 
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::profile;
-    use crate::search::spec::{Keep, ParamBound, StageSpec};
-    use crate::search::stage::select;
-    use crate::search::{PARAM_COUNT, Param};
 
     /// Envelope sets around the envelope search's optimum and far from it: valid, invalid,
     /// forced at rest and free at rest, with solver failures and frame-rule breaks.
-    fn sets() -> Vec<ParamSet> {
+    pub(crate) fn sets() -> Vec<ParamSet> {
         let mut out = Vec::new();
         for fx in [-100.0, -70.0, -55.0, -45.0] {
             for fy in [-20.0, -6.0, 0.0, 10.0] {
@@ -178,7 +175,7 @@ mod tests {
         out
     }
 
-    fn options(steps: usize) -> SolverOptions {
+    pub(crate) fn options(steps: usize) -> SolverOptions {
         SolverOptions {
             steps,
             method: crate::model::Method::Envelope,
@@ -259,54 +256,5 @@ mod tests {
             }
         }
         assert!(solved > 400, "{solved} sets solved");
-    }
-
-    fn stage_spec(keep: Keep, satisfied_only: bool) -> StageSpec {
-        StageSpec {
-            name: "t".into(),
-            steps: 90,
-            axes: [super::super::spec::Axis::Fixed(0.0); PARAM_COUNT],
-            filter: Filter {
-                satisfied_only,
-                abs_below: vec![(Metric::EPeak, 0.5)],
-                params: vec![ParamBound {
-                    param: Param::Fx,
-                    min: Some(-90.0),
-                    max: None,
-                }],
-            },
-            rank: Metric::EPeak,
-            keep,
-        }
-    }
-
-    /// Screening keeps exactly what the full evaluation keeps: the same sets in the same order
-    /// with the same figures, and every set it evaluated has the full figures.
-    #[test]
-    fn screening_keeps_what_the_full_evaluation_keeps() {
-        let limits = Limits::default();
-        let base = &crate::model::Design::paper_optimum();
-        let options = options(90);
-        let sets = sets();
-        let full = crate::search::evaluate::evaluate_all(&sets, base, &options, &limits, &());
-        for satisfied_only in [true, false] {
-            for k in [1, 3, 20, 200] {
-                let spec = stage_spec(Keep::Best(k), satisfied_only);
-                let (filter, rank) = (&spec.filter, spec.rank);
-                let screened = evaluate(&sets, base, &options, &limits, filter, rank, k, &());
-                let axes = std::array::from_fn(|_| crate::search::ResolvedAxis::FollowsLOc);
-                let a = select(&spec, axes.clone(), full.clone());
-                let b = select(&spec, axes, screened.clone());
-                assert_eq!(a.kept, b.kept, "k {k}, satisfied only {satisfied_only}");
-                assert_eq!(a.ranges, b.ranges);
-                for &i in &b.kept {
-                    assert_eq!(full[i], screened[i]);
-                }
-                for (f, s) in full.iter().zip(&screened) {
-                    assert!(is_screened(s) || f == s, "{f:?} vs {s:?}");
-                }
-                assert!(screened.iter().any(is_screened), "k {k}: nothing screened");
-            }
-        }
     }
 }

@@ -203,9 +203,12 @@ pub fn bounding_box<'a>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::check::Limits;
     use crate::model::Design;
     use crate::profile::ErrorFigures;
     use crate::search::evaluate::{SetFailure, SetFailureReason, geometry_problem};
+    use crate::search::screen::tests::{options, sets};
+    use crate::search::screen::{self, is_screened};
     use crate::search::spec::{Filter, ParamBound};
 
     fn evaluated(fx: f64, e: f64, satisfied: bool) -> Evaluated {
@@ -279,5 +282,56 @@ mod tests {
         assert!(geometry_problem(&inside).is_some());
         let shrunk = Design { dc: -0.5, ..ok };
         assert!(geometry_problem(&shrunk).is_some());
+    }
+
+    /// A stage over fixed axes that filters and ranks by e_peak (for the screening test).
+    fn screened_stage(keep: Keep, satisfied_only: bool) -> StageSpec {
+        StageSpec {
+            name: "t".into(),
+            steps: 90,
+            axes: [crate::search::spec::Axis::Fixed(0.0); PARAM_COUNT],
+            filter: Filter {
+                satisfied_only,
+                abs_below: vec![(Metric::EPeak, 0.5)],
+                params: vec![ParamBound {
+                    param: Param::Fx,
+                    min: Some(-90.0),
+                    max: None,
+                }],
+            },
+            rank: Metric::EPeak,
+            keep,
+        }
+    }
+
+    /// Screening keeps exactly what the full evaluation keeps: the same sets in the same order
+    /// with the same figures, and every set it evaluated has the full figures.
+    #[test]
+    fn screening_keeps_what_the_full_evaluation_keeps() {
+        let limits = Limits::default();
+        let base = &crate::model::Design::paper_optimum();
+        let options = options(90);
+        let sets = sets();
+        let full = crate::search::evaluate::evaluate_all(&sets, base, &options, &limits, &());
+        for satisfied_only in [true, false] {
+            for k in [1, 3, 20, 200] {
+                let spec = screened_stage(Keep::Best(k), satisfied_only);
+                let (filter, rank) = (&spec.filter, spec.rank);
+                let screened =
+                    screen::evaluate(&sets, base, &options, &limits, filter, rank, k, &());
+                let axes = std::array::from_fn(|_| crate::search::ResolvedAxis::FollowsLOc);
+                let a = select(&spec, axes.clone(), full.clone());
+                let b = select(&spec, axes, screened.clone());
+                assert_eq!(a.kept, b.kept, "k {k}, satisfied only {satisfied_only}");
+                assert_eq!(a.ranges, b.ranges);
+                for &i in &b.kept {
+                    assert_eq!(full[i], screened[i]);
+                }
+                for (f, s) in full.iter().zip(&screened) {
+                    assert!(is_screened(s) || f == s, "{f:?} vs {s:?}");
+                }
+                assert!(screened.iter().any(is_screened), "k {k}: nothing screened");
+            }
+        }
     }
 }

@@ -211,6 +211,24 @@ mod tests {
     use crate::model::PartParams;
     use std::collections::HashMap;
 
+    /// Satisfied designs other than the paper's optimum make solids with a volume.
+    #[test]
+    fn other_satisfied_designs_make_solids() {
+        use crate::model::{Design, SolverOptions};
+        use crate::profile::{self, outline};
+        for dc in [-0.15, -0.12] {
+            let design = Design {
+                dc,
+                ..Design::paper_optimum()
+            };
+            let p = profile::solve(&design, &SolverOptions::default());
+            let part =
+                crate::part::build(&outline::close(&p), &PartParams::default(), p.design.span)
+                    .expect("part");
+            assert!(solid(&part).expect("solid").volume() > 0.0);
+        }
+    }
+
     /// Every directed edge appears once and its reverse once.
     fn assert_closed_and_oriented(mesh: &Mesh) {
         let mut edges: HashMap<(u32, u32), usize> = HashMap::new();

@@ -207,7 +207,7 @@ impl Built {
                 .iter()
                 .filter(|l| matches!(l.source, Source::Design(_)))
                 .count(),
-            closure_convex: super::closure::outcome(profile) != super::closure::Outcome::Failed,
+            closure_convex: super::closure::outcome(profile) != super::closure::ClosureKind::Failed,
         }
     }
 }

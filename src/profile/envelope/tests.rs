@@ -1,11 +1,11 @@
-//! The envelope method's reference figures (docs/method.md#envelope-method), the rate law and convexity, checked against the rotation check.
+//! The envelope method's reference figures (docs/method.md#envelope-method), the rate law and convexity, checked against the true length error of the cable model (`cable::sweep`, the
+//! physics the rotation check reads).
 
 use super::*;
 use crate::cable::cable_path;
-use crate::check::{self};
 use crate::geom::tests::assert_near;
 use crate::geom::{Vec2, cross, signed_angle};
-use crate::model::Method;
+use crate::model::{Method, PartParams};
 use crate::profile::outline;
 
 fn options(steps: usize) -> SolverOptions {
@@ -24,16 +24,31 @@ fn diagnostics(p: &Profile) -> &Diagnostics {
 /// for ≤ Δθ/10).
 const CHECK_SUBSTEPS: usize = 10;
 
-/// The exported polygon (default chord tolerance).
+/// The exported polygon (the default part's chord tolerance).
 fn polygon(p: &Profile) -> outline::Polyline {
-    outline::close(p).polyline(check::Limits::default().chord_tolerance)
+    outline::close(p).polyline(PartParams::default().chord_tolerance)
 }
 
-/// The rotation check of the validator: the signed true error of largest magnitude.
+/// The true length error of largest magnitude, signed: the cable laid on the exported polygon
+/// over the range (`cable::sweep`), its length plus the rate times the angle, less the same at
+/// θ = 0.
 fn checked_peak(p: &Profile) -> f64 {
-    check::rotation::of(&polygon(p), p, CHECK_SUBSTEPS)
-        .peak
-        .error
+    let sweep = crate::cable::sweep(
+        &polygon(p).vertices,
+        &p.design,
+        p.options.steps,
+        CHECK_SUBSTEPS,
+    );
+    let base = sweep.samples.first().map_or(0.0, |s| s.length);
+    let rate = p.design.rate();
+    sweep
+        .samples
+        .iter()
+        .map(|s| s.length + rate * s.angle - base)
+        .fold(
+            0.0,
+            |best: f64, e| if e.abs() > best.abs() { e } else { best },
+        )
 }
 
 /// Distance from O of the line through `a` and `b`.
