@@ -67,6 +67,21 @@ pub struct BuiltPart {
     pub print: PrintSummary,
 }
 
+impl BuiltPart {
+    /// `part` with its solid, its plates (engraved with `name`) and its print summary.
+    pub fn of(part: Part, name: &str) -> Result<BuiltPart, part::PartError> {
+        let mesh = crate::solid::solid(&part)?;
+        let plates = part::plates(&part, name)?;
+        let print = crate::solid::print::summary(&part, &mesh)?;
+        Ok(BuiltPart {
+            part,
+            mesh,
+            plates,
+            print,
+        })
+    }
+}
+
 impl Analysis {
     /// True when the profile is satisfied and validation found no error.
     pub fn passed(&self) -> bool {
@@ -173,17 +188,8 @@ fn export_rounded(
 /// Builds the part; a part that cannot be made is an error finding, so that "no errors" keeps
 /// promising that every exporter succeeds.
 fn make_part(outline: &Outline, spec: &Spec) -> Result<BuiltPart, Finding> {
-    let made = part::build(outline, &spec.part, spec.design.span).and_then(|part| {
-        let mesh = crate::solid::solid(&part)?;
-        let plates = part::plates(&part, &spec.name)?;
-        let print = crate::solid::print::summary(&part, &mesh)?;
-        Ok(BuiltPart {
-            part,
-            mesh,
-            plates,
-            print,
-        })
-    });
+    let made = part::build(outline, &spec.part, spec.design.span)
+        .and_then(|part| BuiltPart::of(part, &spec.name));
     made.map_err(|e| Finding {
         check: Check::Part,
         severity: Severity::Error,

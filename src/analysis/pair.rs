@@ -132,15 +132,7 @@ fn pair_part(
         to(&standard.core),
         to(&standard.flange),
     )?;
-    let mesh = crate::solid::solid(&part)?;
-    let plates = part::plates(&part, name)?;
-    let print = crate::solid::print::summary(&part, &mesh)?;
-    Ok(BuiltPart {
-        part,
-        mesh,
-        plates,
-        print,
-    })
+    BuiltPart::of(part, name)
 }
 
 fn part_error(validation: &mut Validation, e: part::PartError) {

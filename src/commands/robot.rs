@@ -4,6 +4,7 @@
 
 use super::Outcome;
 use anyhow::Context;
+use pulleygen::analysis::pair::PairAnalysis;
 use pulleygen::export;
 use pulleygen::jobs::robot::{self as job, PassingRun};
 use pulleygen::robot;
@@ -15,7 +16,7 @@ pub fn run(path: &Path, output: &Path) -> anyhow::Result<Outcome> {
     let dir = output.join(&robot.name);
     for (p, passing) in robot.passings.iter().zip(&run.passings) {
         match &passing.analysis {
-            Some(_) => write_passing(passing, &dir.join(&passing.name))?,
+            Some(a) => write_passing(passing, a, &dir.join(&passing.name))?,
             None => eprintln!("{}: the search {} kept no set", passing.name, p.spec_file.0),
         }
     }
@@ -49,15 +50,12 @@ pub fn run(path: &Path, output: &Path) -> anyhow::Result<Outcome> {
     })
 }
 
-/// Writes a passing's files into `dir` and says how it went.
-fn write_passing(p: &PassingRun, dir: &Path) -> anyhow::Result<()> {
+/// Writes a passing's files into `dir` and says how its pair `a` went.
+fn write_passing(p: &PassingRun, a: &PairAnalysis, dir: &Path) -> anyhow::Result<()> {
     create(dir)?;
     for f in &p.files {
         write(&dir.join(&f.file_name), &f.bytes)?;
     }
-    let Some(a) = &p.analysis else {
-        return Ok(());
-    };
     let status = if p.passed {
         "passed"
     } else {

@@ -99,17 +99,7 @@ pub fn render_with(
 
 /// report.json of an analysis (what `check --json` prints and `build` writes).
 pub fn render_report(a: &Analysis) -> std::io::Result<Vec<u8>> {
-    report_with(a, a.budget(), None)
-}
-
-/// report.json of a single groove with the given tolerance budget (`None`: left out, as the
-/// live view does) and, for a pair, its `partner` section.
-pub fn report_with(
-    a: &Analysis,
-    budget: Option<&Budget>,
-    partner: Option<&serde_json::Value>,
-) -> std::io::Result<Vec<u8>> {
-    report(Exported::of(a), budget, partner)
+    report(Exported::of(a), a.budget(), None)
 }
 
 /// report.json of `exported` with the given tolerance budget and, for a pair, its `partner`

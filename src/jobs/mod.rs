@@ -8,5 +8,5 @@ pub mod optimize;
 pub mod pair;
 pub mod robot;
 
-pub use build::{PairOutputs, RenderError, render, render_report, render_with, report_with};
+pub use build::{PairOutputs, RenderError, render, render_report, render_with};
 pub use job::{Job, NoPartFiles};

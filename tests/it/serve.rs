@@ -6,6 +6,12 @@ use crate::common::*;
 use crate::serve_support::Server;
 use std::time::{Duration, Instant};
 
+/// A config's path relative to the repository, as the CLI is given it.
+fn in_repo(config: &std::path::Path) -> String {
+    let relative = config.strip_prefix(root()).expect("in the repo");
+    relative.display().to_string()
+}
+
 fn optimal() -> Vec<u8> {
     std::fs::read(root().join("configs/optimal.yaml")).expect("config")
 }
@@ -27,11 +33,7 @@ fn analyze_answers_check_json_byte_for_byte() {
         for config in &configs {
             let server = &server;
             scope.spawn(move || {
-                let name = config
-                    .strip_prefix(root())
-                    .expect("in the repo")
-                    .display()
-                    .to_string();
+                let name = in_repo(config);
                 let text = std::fs::read(config).expect("config");
                 let a = server.post("/api/analyze", &text);
                 assert_eq!(a.content_type, "application/json", "{name}");
@@ -164,11 +166,7 @@ fn build_gives_builds_files_byte_for_byte() {
         for config in pulley_configs() {
             let (server, out) = (&server, out.path());
             scope.spawn(move || {
-                let name = config
-                    .strip_prefix(root())
-                    .expect("in the repo")
-                    .display()
-                    .to_string();
+                let name = in_repo(&config);
                 let o = run_in(&root(), &["build", &name, "-o", &out.display().to_string()]);
                 assert!(
                     matches!(o.status.code(), Some(0 | 1)),
