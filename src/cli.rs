@@ -22,6 +22,10 @@ pub enum Command {
         /// Print the JSON report instead of the summary.
         #[arg(long)]
         json: bool,
+        /// Skip the tolerance budget (its Monte Carlo): no `tolerance` section, no "as built"
+        /// line.
+        #[arg(long)]
+        no_budget: bool,
     },
     /// Solve and validate a spec and write its files to DIR/<name>/.
     ///
@@ -43,6 +47,10 @@ pub enum Command {
         /// Write the part files even when validation found errors (never for unsatisfied sets).
         #[arg(long)]
         allow_invalid: bool,
+        /// Skip the tolerance budget (its Monte Carlo). It is also skipped when no output
+        /// needs it (neither json nor svg in --format).
+        #[arg(long)]
+        no_budget: bool,
     },
     /// Run a staged parameter search; write its tables, plots and best spec to DIR/<name>/.
     Optimize {

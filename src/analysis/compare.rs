@@ -56,15 +56,27 @@ pub struct MethodComparison {
     pub e1: f64,
 }
 
+/// "1.4× less error", or "over 1000× less error" past that (a ratio of two errors one of which
+/// is at the rounding floor says nothing more).
+fn ratio_words(worse: f64, better: f64) -> String {
+    const CAP: f64 = 1000.0;
+    let ratio = worse / better.max(f64::MIN_POSITIVE);
+    if ratio > CAP {
+        format!("over {CAP:.0}× less error")
+    } else {
+        format!("{ratio:.1}× less error")
+    }
+}
+
 impl MethodComparison {
     /// Which method to use for these pins, in one sentence.
     pub fn advice(&self) -> String {
         match (self.paper.e_peak, self.envelope.e_peak) {
             (Some(p), Some(e)) if e.abs() < p.abs() => format!(
-                "the envelope method leaves {:.1}× less error here ({:.4} against {:.4} mm; \
+                "the envelope method leaves {} here ({:.4} against {:.4} mm; \
                  these pins and Arc BC force E1 = {:.4} mm on any convex Arc AB): use it for \
                  parts, the paper's method to reproduce the paper",
-                p.abs() / e.abs().max(1e-12),
+                ratio_words(p.abs(), e.abs()),
                 e.abs(),
                 p.abs(),
                 self.e1
@@ -189,6 +201,14 @@ mod tests {
                 .starts_with("the envelope method leaves 1.4× less error")
         );
         assert_eq!(c.paper.curve.len(), 4501);
+    }
+
+    /// 0.2 / 0.1 is 2.0×; a ratio past 1000 (an error at the rounding floor) is capped.
+    #[test]
+    fn ratios_are_capped() {
+        assert_eq!(ratio_words(0.2, 0.1), "2.0× less error");
+        assert_eq!(ratio_words(0.139, 1e-7), "over 1000× less error");
+        assert_eq!(ratio_words(0.1, 0.0), "over 1000× less error");
     }
 
     #[test]

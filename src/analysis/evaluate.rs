@@ -32,13 +32,18 @@ pub enum SetFailureReason {
     /// The set breaks a frame rule before any step: a pin inside the pulley, Fx ≥ 0, Ey ≥ 0,
     /// or an Arc BC radius that is not positive.
     Geometry,
-    /// An envelope set whose closed outline fails validation (convexity, cable contact, pins,
-    /// curvature) against the base spec's part: its cable, clearance and pin diameter.
+    /// A set whose closed outline fails validation (convexity, cable contact, pins, curvature)
+    /// against the base spec's part: its cable, clearance and pin diameter. An envelope set is
+    /// validated when it is evaluated; any set a stage could keep, when it is checked for
+    /// being made (`search::make`).
     Invalid,
     /// An envelope set that was not evaluated in full because it cannot be among the sets the
     /// stage keeps (`search::screen`); its figures are those of the rotation check at the step
     /// angles.
     Screened,
+    /// A set whose outline is valid but whose part cannot be made (hub, bore, flanges, plates,
+    /// bolts, print stack: `search::make`).
+    Unbuildable,
 }
 
 impl SetFailureReason {
@@ -50,6 +55,7 @@ impl SetFailureReason {
             SetFailureReason::Geometry => "geometry",
             SetFailureReason::Invalid => "invalid",
             SetFailureReason::Screened => "screened",
+            SetFailureReason::Unbuildable => "unbuildable",
         }
     }
 }

@@ -204,6 +204,13 @@ impl Analysis {
     pub fn budget(&self) -> Option<&Budget> {
         self.budget.get_or_init(|| tolerance_budget(self)).as_ref()
     }
+
+    /// Leaves the budget out: `budget` gives `None` from now on, and the outputs that carry it
+    /// (report.json's `tolerance`, the drawing's budget panel, the summary's line) go without.
+    /// No effect once the budget was made.
+    pub fn skip_budget(&self) {
+        let _ = self.budget.set(None);
+    }
 }
 
 /// The tolerance budget of `a`, computed anew (a Monte Carlo of `tolerances.samples` lays);

@@ -2,16 +2,15 @@
 //!
 //! Takes the exported polyline, the design (pins and guides) and the joint angles; gives one
 //! `CableAt` per angle, each laid from scratch by `cable_path` with the rotation check's own
-//! cable rule (point pins: `rotation::lay`; round guides: the wrap model `wrap::lay`), so the
-//! drawing shows the route the check measured and the exporter only serialises it.
+//! cable rule (`lay`, point pins and round guides alike), so the drawing shows the route the
+//! check measured and the exporter only serialises it.
 //!
-//! Layout: the public types (`CableAt`, `CablePath`, `GuideArc`), `cable_paths`, `cable_path`
-//! and its two lays (point pins, guides), then the guide arcs.
+//! Layout: the public types (`CableAt`, `CablePath`, `GuideArc`), `cable_paths`, `cable_path`,
+//! then the guide arcs.
 
-use super::wrap::{self, FixedPin, GuidedLay, Wrapped};
-use super::{Cursor, Lay, lay, nearest};
+use super::lay::{self, FixedPin, Laid, Wrapped};
 use crate::geom::hull::Hull;
-use crate::geom::{Point2, rotation_ccw, rotation_cw};
+use crate::geom::{Point2, rotation_cw};
 use crate::model::Design;
 use crate::model::guide::{Circle, Sense};
 
@@ -37,7 +36,7 @@ pub struct CablePath {
     /// The touched vertices from the F contact to the E contact, rotated to the world frame.
     pub wrap: Vec<Point2>,
     /// Free spans + wrapped chain (mm), without r1·θ; with round guides it includes their
-    /// wraps and is up to the constant of the fixed runs (`wrap::Wrapped::length`).
+    /// wraps and is up to the constant of the fixed runs (`lay::Wrapped::length`).
     pub length: f64,
     /// Where the free line from F starts: the tangent point on guide F, or pin F itself.
     pub f_touch: Point2,
@@ -88,64 +87,13 @@ pub fn cable_paths(poly: &[Point2], design: &Design, angles: &[f64]) -> Vec<Cabl
         .collect()
 }
 
-/// The cable at `angle`, computed from scratch (for drawings; the check uses its sweep).
-/// `None` when a pin is inside the pulley or the cable does not touch it.
+/// The cable at `angle`, computed from scratch with the check's one lay (for drawings; the check
+/// uses its sweep). `None` when a pin is inside the pulley or the cable does not touch it.
 pub fn cable_path(poly: &[Point2], design: &Design, angle: f64) -> Option<CablePath> {
     let hull = Hull::new(poly);
-    if design.guides.are_points() {
-        point_path(&hull, design, angle)
-    } else {
-        guided_path(&hull, design, angle)
-    }
-}
-
-/// The touched hull vertices from hull index `e` back to `f`, turned to the world frame and
-/// put in F → E order.
-fn wrap_points(hull: &Hull, f: usize, e: usize, angle: f64) -> Vec<Point2> {
-    let to_world = rotation_cw(angle);
-    let mut wrap: Vec<Point2> = hull
-        .walk(e, f)
-        .into_iter()
-        .map(|k| to_world * hull.points[k])
-        .collect();
-    wrap.reverse();
-    wrap
-}
-
-/// Point pins: the cable passes through F and E.
-fn point_path(hull: &Hull, design: &Design, angle: f64) -> Option<CablePath> {
-    let rot = rotation_ccw(angle);
-    let (f, e) = (rot * design.f, rot * design.e);
-    let mut cursor = Cursor {
-        f: nearest(hull, f),
-        e: nearest(hull, e),
-    };
-    let (lay, length) = lay(hull, f, e, &mut cursor);
-    let Lay::Wrapped {
-        f: f_contact,
-        e: e_contact,
-    } = lay
-    else {
-        return None;
-    };
-    Some(CablePath {
-        angle,
-        f_contact,
-        e_contact,
-        wrap: wrap_points(hull, cursor.f, cursor.e, angle),
-        length,
-        f_touch: design.f,
-        e_touch: design.e,
-        f_arc: None,
-        e_arc: None,
-    })
-}
-
-/// Round guides: the wrap model, as the rotation check lays it.
-fn guided_path(hull: &Hull, design: &Design, angle: f64) -> Option<CablePath> {
-    let (f, e) = (FixedPin::of(design, true), FixedPin::of(design, false));
-    let (_, laid) = wrap::lay_all(hull, &f, &e, [angle]).pop()?;
-    let GuidedLay::Wrapped(w) = laid else {
+    let (f, e) = FixedPin::pair(design);
+    let (_, laid) = lay::lay_all(&hull, &f, &e, [angle]).pop()?;
+    let Laid::Wrapped(w) = laid else {
         return None;
     };
     // The free lines' directions in the world frame.
@@ -164,13 +112,26 @@ fn guided_path(hull: &Hull, design: &Design, angle: f64) -> Option<CablePath> {
         angle,
         f_contact: hull.source[w.f],
         e_contact: hull.source[w.e],
-        wrap: wrap_points(hull, w.f, w.e, angle),
+        wrap: wrap_points(&hull, w.f, w.e, angle),
         length: w.length,
         f_touch: touch(&f, psi_f),
         e_touch: touch(&e, psi_e),
         f_arc,
         e_arc,
     })
+}
+
+/// The touched hull vertices from hull index `e` back to `f`, turned to the world frame and
+/// put in F → E order.
+fn wrap_points(hull: &Hull, f: usize, e: usize, angle: f64) -> Vec<Point2> {
+    let to_world = rotation_cw(angle);
+    let mut wrap: Vec<Point2> = hull
+        .walk(e, f)
+        .into_iter()
+        .map(|k| to_world * hull.points[k])
+        .collect();
+    wrap.reverse();
+    wrap
 }
 
 /// The arcs on the guides: at F from the far-side run's direction to the free line's, at E from

@@ -4,8 +4,9 @@
 //! Takes the guided sweep's samples (`rotation::SweepSample::wraps`); gives `Wraps`, which the
 //! rotation check carries and the report and drawing show.
 
-use super::{Pin, SweepSample};
+use super::SweepSample;
 use crate::geom::format::as_degrees;
+use crate::model::Pin;
 use crate::model::guide::Guides;
 use serde::Serialize;
 

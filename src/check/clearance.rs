@@ -14,8 +14,8 @@
 //! `check`, then the distance helpers (`closest`, the wedge clipping, the arc crossings).
 
 use super::{Check, Finding, Location, Severity, as_degrees};
-use crate::cable::Pin;
 use crate::geom::{Point2, Vec2, cross, rotation_ccw};
+use crate::model::Pin;
 use crate::profile::Profile;
 use crate::profile::outline::{Polyline, Section};
 use serde::Serialize;

@@ -9,7 +9,8 @@
 //! `check` grouping them into runs, `finding` wording a run.
 
 use super::{Check, Finding, Location, Severity};
-use crate::cable::{Lay, Pin, Sweep};
+use crate::cable::{Lay, Sweep};
+use crate::model::Pin;
 use crate::profile::outline::{Polyline, Section};
 
 pub(crate) struct ContactCheck {

@@ -73,6 +73,29 @@ pub struct CornerFigures {
     pub applied: bool,
 }
 
+impl CornerFigures {
+    /// The true e_peak of the outline the cable really lies on (mm): the exported outline's
+    /// opening by the cable's bend radius (a cable that cannot bend tighter than R does not
+    /// follow sharper corners), which is the exported outline itself when it was exported
+    /// rounded. With where it comes from, in words. `None` when the outline could not be
+    /// rounded.
+    pub fn built_peak(&self) -> Option<(f64, String)> {
+        let peak = self.rounded_e_peak?;
+        let source = if self.applied {
+            format!(
+                "rotation check of the exported outline, rounded to the cable's bend radius {:.3} mm",
+                self.radius
+            )
+        } else {
+            format!(
+                "rotation check of the outline as the cable of bend radius {:.3} mm lies on it",
+                self.radius
+            )
+        };
+        Some((peak, source))
+    }
+}
+
 #[derive(Default)]
 pub(crate) struct CornerCheck {
     pub findings: Vec<Finding>,
@@ -227,6 +250,30 @@ fn corner(poly: &Polyline, departure: &[f64], wrapped: &[bool], run: &[usize]) -
     }
 }
 
+/// "corner at B: the outline turns 47.5° over 9.10 mm (mean radius 10.98 mm) with a bend tighter
+/// than …": a run's turn and length give its mean radius, which can be wider than the bend
+/// radius while a vertex inside it is sharper; the depth says by how much the cable misses.
+fn corner_message(c: &Corner, radius: f64) -> String {
+    let how = if c.first == c.last {
+        "at this one vertex, tighter than".to_string()
+    } else {
+        let turn = c.turn_deg.to_radians();
+        let mean = if turn > 0.0 {
+            c.length / turn
+        } else {
+            f64::INFINITY
+        };
+        format!(
+            "over {:.2} mm (mean radius {mean:.2} mm) with a bend in it tighter than",
+            c.length
+        )
+    };
+    format!(
+        "corner {}: the outline turns {:.1}° {how} the cable's minimum bend radius {radius:.3} mm; the cable lies up to {:.3} mm inside it",
+        c.name, c.turn_deg, c.depth
+    )
+}
+
 fn findings(f: &CornerFigures) -> Vec<Finding> {
     let mut out: Vec<Finding> = f
         .corners
@@ -235,19 +282,7 @@ fn findings(f: &CornerFigures) -> Vec<Finding> {
         .map(|c| Finding {
             check: Check::Corners,
             severity: Severity::Warning,
-            message: format!(
-                "corner {}: the outline turns {:.1}° {}, tighter than the \
-                 cable's minimum bend radius {:.3} mm; the cable lies up to {:.3} mm inside it",
-                c.name,
-                c.turn_deg,
-                if c.first == c.last {
-                    "at this one vertex".to_string()
-                } else {
-                    format!("over {:.2} mm", c.length)
-                },
-                f.radius,
-                c.depth
-            ),
+            message: corner_message(c, f.radius),
             location: Location::at_vertex(c.vertex, c.part, c.point.unwrap_or_default()),
         })
         .collect();

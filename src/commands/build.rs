@@ -1,4 +1,4 @@
-//! `pulleygen build SPEC [-o DIR] [--format …] [--allow-invalid]`: every output (the list is
+//! `pulleygen build SPEC [-o DIR] [--format …] [--allow-invalid] [--no-budget]`: every output (the list is
 //! `export::outputs`) rendered in memory first, then each file written atomically into
 //! DIR/<name>/.
 
@@ -14,8 +14,15 @@ pub fn run(
     output: &Path,
     formats: &[Format],
     allow_invalid: bool,
+    no_budget: bool,
 ) -> anyhow::Result<Outcome> {
     let job = Job::analyse(spec::load(path)?);
+    let needs_budget = formats
+        .iter()
+        .any(|f| matches!(f, Format::Json | Format::Svg));
+    if no_budget || !needs_budget {
+        job.skip_budget();
+    }
     let analysis = job.first();
     let allowed = job.part_files(allow_invalid);
     let part_files = allowed.is_ok();
@@ -52,10 +59,15 @@ pub fn run(
     }
     if let Err(no) = allowed {
         let why = match no {
-            NoPartFiles::Unsatisfied => "the design is unsatisfied",
-            NoPartFiles::NoPart => "the part cannot be made (the part error above says why)",
+            NoPartFiles::Unsatisfied => "the design is unsatisfied".to_string(),
+            NoPartFiles::NoPart => job
+                .exported()
+                .validation
+                .at_least(pulleygen::check::Severity::Error)
+                .find(|f| f.check == pulleygen::check::Check::Part)
+                .map_or("the part cannot be made".to_string(), |f| f.message.clone()),
             NoPartFiles::Invalid => {
-                "the design failed validation; --allow-invalid writes them anyway"
+                "the design failed validation; --allow-invalid writes them anyway".to_string()
             }
         };
         eprintln!("no part files written: {why} (report.json has every finding)");

@@ -37,15 +37,20 @@ impl From<Outcome> for ExitCode {
 /// Runs the parsed command line.
 pub fn run(cli: Cli) -> anyhow::Result<Outcome> {
     match cli.command {
-        Command::Check { spec, json } => check::run(&spec, json),
+        Command::Check {
+            spec,
+            json,
+            no_budget,
+        } => check::run(&spec, json, no_budget),
         Command::Build {
             spec,
             output,
             format,
             allow_invalid,
+            no_budget,
         } => {
             let formats: Vec<_> = format.into_iter().map(Into::into).collect();
-            build::run(&spec, &output, &formats, allow_invalid)
+            build::run(&spec, &output, &formats, allow_invalid, no_budget)
         }
         Command::Diff { a, b, tol } => diff::run(&a, &b, tol),
         Command::Tolerance { spec, json } => tolerance::run(&spec, json),

@@ -40,11 +40,7 @@ pub fn run(path: &Path, output: &Path) -> anyhow::Result<Outcome> {
 }
 
 fn params(s: &ParamSet) -> String {
-    let parts: Vec<String> = Param::ALL
-        .iter()
-        .map(|&p| format!("{} {}", p.name(), short(s.get(p))))
-        .collect();
-    parts.join(", ")
+    s.to_string()
 }
 
 /// Up to six decimals, without trailing zeros.
@@ -61,16 +57,25 @@ fn summary(spec: &SearchSpec, r: &SearchResult) -> String {
             search::Keep::Best(k) => format!("best {k}"),
         };
         s += &format!(
-            "  stage {} ({}), N = {}: {} sets, {} satisfied, {} passed the filters, {} kept ({keep} by |{}|)\n",
+            "  stage {} ({}), N = {}: {} sets: {}; {} passed the filters, {} kept ({keep} by |{}|)\n",
             i + 1,
             st.name,
             st.steps,
             st.sets.len(),
-            st.satisfied,
+            outcomes(st),
             st.passed,
             st.kept.len(),
             ss.rank.name()
         );
+        if let Some(u) = st.first_unmade() {
+            s += &format!(
+                "    {} of the sets it could keep cannot be made; the best-ranked ({}): {}: {}\n",
+                st.unmade.len(),
+                params(&st.sets[u.set].set),
+                u.check.name(),
+                u.message
+            );
+        }
         match &st.ranges {
             Some(ranges) => {
                 let parts: Vec<String> = Param::ALL
@@ -100,9 +105,18 @@ fn summary(spec: &SearchSpec, r: &SearchResult) -> String {
                 figures(b)
             )
         }
-        None => s += "  no set survived the last stage\n",
+        None => match r.stages.last().and_then(|st| st.first_unmade()) {
+            Some(u) => {
+                s += &format!(
+                    "  no set of the last stage can be made, so no best.yaml: {}: {}\n  widen the grid towards sets that can, or change the part (docs/search.md#sets-that-can-be-made)\n",
+                    u.check.name(),
+                    u.message
+                )
+            }
+            None => s += "  no set survived the last stage\n",
+        },
     }
-    if let Some(f) = &r.refinement {
+    if let Some(f) = r.refinement.as_ref().filter(|f| f.unmade.is_none()) {
         let grid = f.metric.of(&f.grid_best).abs();
         let pct = if grid > 0.0 {
             100.0 * f.improvement() / grid
@@ -125,6 +139,14 @@ fn summary(spec: &SearchSpec, r: &SearchResult) -> String {
             pct
         );
     }
+    if let Some((e, u)) = r.refinement.as_ref().and_then(|f| f.unmade.as_ref()) {
+        s += &format!(
+            "  the refinement's optimum ({}) cannot be made: {}: {}; no refined.yaml\n",
+            params(&e.set),
+            u.check.name(),
+            u.message
+        );
+    }
     if let Some(p) = &r.pareto {
         s += &format!(
             "  pareto front (stage {} sets at N = {}): {} candidates, {} satisfied, {} on the front of |e_peak|, bounding radius, |Ey| (pareto.csv)\n",
@@ -136,6 +158,48 @@ fn summary(spec: &SearchSpec, r: &SearchResult) -> String {
         );
     }
     s
+}
+
+/// A stage's sets by outcome: "13874 satisfied (among them 4 invalid), 13846 unsatisfied, …", the
+/// solver's count first (the paper's figure), leaving out the empty ones.
+fn outcomes(st: &search::StageResult) -> String {
+    let o = st.outcomes();
+    let solved_unmade = |reason| {
+        st.unmade
+            .iter()
+            .filter(|u| u.reason == reason && st.sets[u.set].satisfied())
+            .count()
+    };
+    let (invalid, unbuildable) = (
+        solved_unmade(search::SetFailureReason::Invalid),
+        solved_unmade(search::SetFailureReason::Unbuildable),
+    );
+    let of_them: Vec<String> = [(invalid, "invalid"), (unbuildable, "unbuildable")]
+        .iter()
+        .filter(|(n, _)| *n > 0)
+        .map(|(n, what)| format!("{n} {what}"))
+        .collect();
+    let mut parts = vec![if of_them.is_empty() {
+        format!("{} satisfied", st.satisfied)
+    } else {
+        format!(
+            "{} satisfied (among them {})",
+            st.satisfied,
+            of_them.join(", ")
+        )
+    }];
+    parts.extend(
+        [
+            (o.unsatisfied, "unsatisfied"),
+            (o.screened, "screened"),
+            (o.invalid - invalid, "invalid"),
+            (o.unbuildable - unbuildable, "unbuildable"),
+        ]
+        .iter()
+        .filter(|(n, _)| *n > 0)
+        .map(|(n, what)| format!("{n} {what}")),
+    );
+    parts.join(", ")
 }
 
 /// A progress bar on stderr, only when stderr is a terminal.

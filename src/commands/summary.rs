@@ -11,14 +11,19 @@ pub fn summary(a: &Analysis, v: &Validation) -> String {
     let (spec, profile) = (&a.spec, &a.profile);
     let e = a.reported.errors;
     let fig = DerivedFigures::new(spec, profile, &e);
+    let status = if profile.satisfied() && !v.passed() {
+        "solved, validation FAILED"
+    } else {
+        report::status_word(profile)
+    };
     let mut s = format!(
-        "{}: {} (method {}, N = {})\n",
+        "{}: {status} (method {}, N = {})\n",
         spec.name,
-        report::status_word(profile),
         spec.solver.method.name(),
         spec.solver.steps
     );
     s += &levers(&spec.design, spec.part.hub_teeth);
+    s += &built(a);
     if let Some(f) = profile.summary.failure {
         s += &format!(
             "  failed at step {} of {} (joint angle {:.3}°): {}\n",
@@ -44,7 +49,10 @@ pub fn summary(a: &Analysis, v: &Validation) -> String {
             "largest true step change or final error",
         )
     };
-    s += &format!("  e_peak          {:+.6} mm  ({peak_is})\n", e.e_peak);
+    s += &format!(
+        "  e_peak          {:+.6} mm  (ideal cable: {peak_is})\n",
+        e.e_peak
+    );
     s += &format!("  e_max_eq21      {:+.6} mm  ({max_is})\n", e.e_max_eq21);
     s += &format!("  final e_t       {:+.6} mm\n", e.e_final);
     if let Some(env) = &profile.envelope {
@@ -77,6 +85,38 @@ pub fn summary(a: &Analysis, v: &Validation) -> String {
     }
     s += &methods(a);
     s + &findings(v)
+}
+
+/// The headline: the built part's true e_peak (the cable of the spec's bend radius on the
+/// exported outline) and its size, when the profile is satisfied.
+fn built(a: &Analysis) -> String {
+    if !a.profile.satisfied() {
+        return String::new();
+    }
+    let mut s = match a.validation.figures.corners.built_peak() {
+        Some((peak, source)) => format!("  e_peak built    {peak:+.6} mm  ({source})\n"),
+        None => format!(
+            "  e_peak built    not measured: {}\n",
+            a.validation
+                .figures
+                .corners
+                .not_rounded
+                .as_deref()
+                .unwrap_or("the outline could not be rounded")
+        ),
+    };
+    if let Some(b) = &a.built {
+        let x = b.part.extent();
+        let [x0, y0, x1, y1] = x.bounds;
+        s += &format!(
+            "  part            overall radius {:.3} mm, {:.3} × {:.3} × {:.3} mm (x × y × height)\n",
+            x.overall_radius,
+            x1 - x0,
+            y1 - y0,
+            b.print.height
+        );
+    }
+    s
 }
 
 /// The range levers, one line, when any is not the paper's.
@@ -145,12 +185,13 @@ fn findings(v: &Validation) -> String {
             Severity::Warning => "warning",
             Severity::Info => "note",
         };
-        s += &format!(
-            "    {word} [{}] {} ({})\n",
-            f.check.name(),
-            f.message,
-            f.location.describe()
-        );
+        let at = f.location.describe();
+        let at = if at.is_empty() {
+            String::new()
+        } else {
+            format!(" ({at})")
+        };
+        s += &format!("    {word} [{}] {}{at}\n", f.check.name(), f.message);
     }
     s
 }

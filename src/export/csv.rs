@@ -11,7 +11,7 @@
 //! shape.
 
 use crate::geom::format::{norm_zero, write_fixed};
-use crate::search::evaluate::Evaluated;
+use crate::search::evaluate::{Evaluated, SetFailureReason};
 use crate::search::stage::StageResult;
 use crate::search::{PAPER_SPAN_DEG, PARAM_COUNT, Param, ParamSet, ParetoFront};
 use rayon::prelude::*;
@@ -61,10 +61,12 @@ pub fn stage_bytes(stage: &StageResult) -> Vec<u8> {
     let parts: Vec<String> = stage
         .sets
         .par_chunks(ROWS_PER_TASK)
-        .map(|rows| {
+        .enumerate()
+        .map(|(k, rows)| {
             let mut s = String::with_capacity(rows.len() * 112);
-            for e in rows {
-                stage_row(&columns, e, stage.robust, &mut s);
+            for (j, e) in rows.iter().enumerate() {
+                let unmade = stage.unmade_of(k * ROWS_PER_TASK + j).map(|u| u.reason);
+                stage_row(&columns, e, unmade, stage.robust, &mut s);
             }
             s
         })
@@ -122,11 +124,22 @@ impl GridColumns {
     }
 }
 
-fn stage_row(columns: &GridColumns, e: &Evaluated, robust: bool, s: &mut String) {
+/// One row; a set the solver satisfied that cannot be made (`unmade`) says why in
+/// `failure_reason` (`invalid`, `unbuildable`) with no failure step.
+fn stage_row(
+    columns: &GridColumns,
+    e: &Evaluated,
+    unmade: Option<SetFailureReason>,
+    robust: bool,
+    s: &mut String,
+) {
     columns.write(&e.set, s);
-    match e.failure {
-        None => s.push_str("satisfied,,,"),
-        Some(f) => {
+    match (e.failure, unmade) {
+        (None, None) => s.push_str("satisfied,,,"),
+        (None, Some(reason)) => {
+            let _ = write!(s, "satisfied,,{},", reason.name());
+        }
+        (Some(f), _) => {
             let _ = write!(s, "unsatisfied,{},{},", f.step, f.reason.name());
         }
     }
@@ -223,13 +236,14 @@ mod tests {
                 reason: SetFailureReason::Bounds,
             }),
             e_peak_p95: None,
+            made: None,
         };
         let mut s = String::new();
         let columns = GridColumns {
             values: std::array::from_fn(|_| Vec::new()),
             with_span: false,
         };
-        stage_row(&columns, &e, false, &mut s);
+        stage_row(&columns, &e, None, false, &mut s);
         assert_eq!(
             s,
             "-45,2,36,-20,36,-0.09,13,unsatisfied,7,bounds,-0.200000000,0.100000000,0.000000000\n"
@@ -237,6 +251,24 @@ mod tests {
         assert_eq!(
             s.trim_end().split(',').count(),
             STAGE_HEADER.split(',').count()
+        );
+        // A set the solver satisfied that cannot be made keeps its status and says why.
+        let solved = Evaluated {
+            failure: None,
+            made: Some(false),
+            ..e
+        };
+        let mut s = String::new();
+        stage_row(
+            &columns,
+            &solved,
+            Some(SetFailureReason::Unbuildable),
+            false,
+            &mut s,
+        );
+        assert_eq!(
+            s,
+            "-45,2,36,-20,36,-0.09,13,satisfied,,unbuildable,-0.200000000,0.100000000,0.000000000\n"
         );
     }
 }

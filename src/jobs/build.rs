@@ -117,7 +117,8 @@ pub fn report(
         methods: a.methods.as_ref(),
         wraps: a.validation.rotation.wraps.as_ref(),
         tolerance: budget,
-        print: exported.built.map(|b| &b.print),
+        print: exported.built.map(|b| (&b.print, b.part.extent())),
+        e_peak_built: a.validation.figures.corners.built_peak(),
         partner,
     };
     crate::report::write(

@@ -39,6 +39,11 @@ impl Job {
         }
     }
 
+    /// Leaves the tolerance budget out of every output (`Analysis::skip_budget`).
+    pub fn skip_budget(&self) {
+        self.first().skip_budget();
+    }
+
     /// The (first) groove's analysis, as a single groove.
     pub fn first(&self) -> &Analysis {
         match self {

@@ -1,6 +1,7 @@
 //! The files of a staged search, written into `DIR/<name>/` in this order: per stage
 //! `stage-N.csv`, `stage-N-l_oc.svg` and `stage-N-dc.svg`; `summary.json`; `best.yaml` when a set
-//! survived the last stage; `refined.yaml` with a refinement; `pareto.csv`, `pareto-radius.svg`
+//! survived the last stage (it can be made: `search::make`); `refined.yaml` with a refinement
+//! whose optimum can be made; `pareto.csv`, `pareto-radius.svg`
 //! and `pareto-ey.svg` with a Pareto front.
 
 use crate::export::{Rendered, csv};
@@ -41,7 +42,7 @@ pub fn search_files(spec: &SearchSpec, r: &SearchResult) -> io::Result<Vec<Rende
             emit::to_yaml(&best_spec, &comment),
         ));
     }
-    if let Some(refined) = &r.refinement {
+    if let Some(refined) = r.refinement.as_ref().filter(|f| f.unmade.is_none()) {
         let s = search::spec_of(spec, &refined.best.set, refined.steps, "-refined");
         let comment = format!(
             "Nelder–Mead refinement of the staged search {} (N = {}): {}\n|{}| {:.6} mm below the grid optimum",

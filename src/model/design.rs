@@ -91,10 +91,10 @@ impl Design {
     }
 
     /// Pin F or pin E.
-    pub fn pin(&self, pin: GuidePin) -> Point2 {
+    pub fn pin(&self, pin: Pin) -> Point2 {
         match pin {
-            GuidePin::F => self.f,
-            GuidePin::E => self.e,
+            Pin::F => self.f,
+            Pin::E => self.e,
         }
     }
 
@@ -124,13 +124,13 @@ impl Design {
             out.push(FrameProblem::PulleyRadiusNotPositive);
         }
         if self.f.x >= 0.0 {
-            out.push(FrameProblem::WrongSide(GuidePin::F));
+            out.push(FrameProblem::WrongSide(Pin::F));
         }
         if self.e.y >= 0.0 {
-            out.push(FrameProblem::WrongSide(GuidePin::E));
+            out.push(FrameProblem::WrongSide(Pin::E));
         }
         let r_max = self.arc_max_radius();
-        for pin in [GuidePin::F, GuidePin::E] {
+        for pin in [Pin::F, Pin::E] {
             let distance = self.pin(pin).coords.norm();
             if distance <= r_max {
                 out.push(FrameProblem::PinInside {
@@ -144,13 +144,24 @@ impl Design {
     }
 }
 
-/// One of the two guide pins.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum GuidePin {
-    /// The incoming pin, left of O.
+/// One of the two pins of the cable route (with or without a round guide).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Pin {
+    /// The incoming pin, left of O, before Arc AB.
     F,
-    /// The outgoing pin, below O.
+    /// The outgoing pin, below O, after Arc BC.
     E,
+}
+
+impl Pin {
+    /// "F" or "E".
+    pub fn name(self) -> &'static str {
+        match self {
+            Pin::F => "F",
+            Pin::E => "E",
+        }
+    }
 }
 
 /// A frame rule of the method that a design breaks (`Design::frame_problems`).
@@ -168,11 +179,11 @@ pub enum FrameProblem {
     /// r1 ≤ 0.
     PulleyRadiusNotPositive,
     /// Fx ≥ 0 (pin F must be left of O) or Ey ≥ 0 (pin E must be below O).
-    WrongSide(GuidePin),
+    WrongSide(Pin),
     /// A pin no farther from O than the largest Arc BC radius `r_max`.
     PinInside {
         /// Which pin.
-        pin: GuidePin,
+        pin: Pin,
         /// Its distance from O (mm).
         distance: f64,
         /// The largest Arc BC radius (mm).
@@ -455,12 +466,12 @@ mod tests {
             ..ok
         };
         let problems = both.frame_problems();
-        assert_eq!(problems[0], FrameProblem::WrongSide(GuidePin::F));
+        assert_eq!(problems[0], FrameProblem::WrongSide(Pin::F));
         assert!(
             matches!(
                 problems[1..],
                 [FrameProblem::PinInside {
-                    pin: GuidePin::E,
+                    pin: Pin::E,
                     r_max: 36.0,
                     ..
                 }]

@@ -285,7 +285,46 @@ pub fn build(outline: &Outline, params: &PartParams, b_angle: f64) -> Result<Par
     })
 }
 
+/// The part's size in its own frame (about the pulley axis O).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Extent {
+    /// The largest distance of the part from the axis O (mm): the radius of the smallest disc
+    /// about O it turns in.
+    pub overall_radius: f64,
+    /// Its bounding box in the body frame: `[x_min, y_min, x_max, y_max]` (mm).
+    pub bounds: [f64; 4],
+}
+
+/// Chord tolerance of the flattening the extent is measured on (mm): an arc's flattened
+/// vertices lie on it, so the radius is low by at most this.
+const EXTENT_TOLERANCE: f64 = 1e-4;
+
 impl Part {
+    /// The part's overall radius and bounding box, over every layer's outer contour (flanges,
+    /// hub, a pair's separator and partner flange).
+    pub fn extent(&self) -> Extent {
+        let mut contours = vec![&self.flange, &self.hub_contour];
+        if let Some(p) = &self.partner {
+            contours.extend([&p.flange, &p.separator]);
+        }
+        let points: Vec<Point2> = contours
+            .iter()
+            .flat_map(|c| c.flatten(EXTENT_TOLERANCE))
+            .collect();
+        let fold = |f: fn(f64, f64) -> f64, start: f64, v: fn(&Point2) -> f64| {
+            points.iter().map(v).fold(start, f)
+        };
+        Extent {
+            overall_radius: fold(f64::max, 0.0, |p| p.coords.norm()),
+            bounds: [
+                fold(f64::min, f64::INFINITY, |p| p.x),
+                fold(f64::min, f64::INFINITY, |p| p.y),
+                fold(f64::max, f64::NEG_INFINITY, |p| p.x),
+                fold(f64::max, f64::NEG_INFINITY, |p| p.y),
+            ],
+        }
+    }
+
     /// The kinds of the stack's layers, bottom to top: hub, flange, core, flange; a pair part:
     /// hub, flange, core, separator, partner core, partner flange.
     pub fn kinds(&self) -> Vec<LayerKind> {

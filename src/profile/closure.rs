@@ -23,7 +23,7 @@
 //! the default and the validator reports it.
 
 use super::Profile;
-use crate::cable::wrap::{FixedPin, GuidedLay, lay_all};
+use crate::cable::lay::{FixedPin, Laid, lay_all};
 use crate::geom::hull::Hull;
 use crate::geom::{Point2, Vec2, angle_of, cross, dist};
 use std::f64::consts::TAU;
@@ -76,12 +76,12 @@ pub fn cable_lines(profile: &Profile) -> Vec<CableLine> {
     contact.extend_from_slice(&profile.arc_ab);
     let hull = Hull::new(&contact);
     let design = &profile.design;
-    let (f, e) = (FixedPin::of(design, true), FixedPin::of(design, false));
+    let (f, e) = FixedPin::pair(design);
     let n = profile.options.steps.max(1);
     let dtheta = design.turn() / n as f64;
     let mut lines = Vec::with_capacity(2 * (n + 1));
     for (_, lay) in lay_all(&hull, &f, &e, (0..=n).map(|j| j as f64 * dtheta)) {
-        if let GuidedLay::Wrapped(w) = lay {
+        if let Laid::Wrapped(w) = lay {
             lines.push(CableLine::through(hull.points[w.f], w.psi_f));
             lines.push(CableLine::through(hull.points[w.e], w.psi_e));
         }

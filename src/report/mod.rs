@@ -119,6 +119,12 @@ struct ReportOut<'a, V: Serialize> {
     spec: SpecEcho,
     status: &'static str,
     failure: Option<Failure>,
+    /// The true e_peak of the built part: the exported outline as a cable of the spec's bend
+    /// radius lies on it (`CornerFigures::built_peak`); null when it cannot be rounded.
+    e_peak_built: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    e_peak_built_source: Option<String>,
+    /// The error figures of the ideal cable (no bend radius) on the exported outline.
     e_peak: f64,
     e_max_eq21: f64,
     e_final: f64,
@@ -152,6 +158,10 @@ struct ReportOut<'a, V: Serialize> {
 
 #[derive(Serialize)]
 struct PartOut<'a> {
+    /// The largest distance of the part from its axis (mm).
+    overall_radius: f64,
+    /// Its bounding box in the body frame, `[x_min, y_min, x_max, y_max]` (mm).
+    bounds: [f64; 4],
     print: &'a crate::solid::PrintSummary,
 }
 
@@ -236,8 +246,10 @@ pub struct ReportSections<'a, V> {
     pub wraps: Option<&'a crate::cable::Wraps>,
     /// The tolerance budget of the built part.
     pub tolerance: Option<&'a crate::tolerance::Budget>,
-    /// The printed solid's summary.
-    pub print: Option<&'a crate::solid::PrintSummary>,
+    /// The printed solid's summary and the part's extent.
+    pub print: Option<(&'a crate::solid::PrintSummary, crate::part::Extent)>,
+    /// The built part's true e_peak and its source (`CornerFigures::built_peak`).
+    pub e_peak_built: Option<(f64, String)>,
     /// An antagonistic pair's second groove.
     pub partner: Option<&'a serde_json::Value>,
 }
@@ -251,6 +263,7 @@ impl<V> Default for ReportSections<'_, V> {
             wraps: None,
             tolerance: None,
             print: None,
+            e_peak_built: None,
             partner: None,
         }
     }
@@ -285,6 +298,8 @@ pub fn write<V: Serialize>(
         },
         status: status_word(profile),
         failure: profile.summary.failure,
+        e_peak_built: sections.e_peak_built.as_ref().map(|b| norm_zero(b.0)),
+        e_peak_built_source: sections.e_peak_built.map(|b| b.1),
         e_peak: norm_zero(errors.e_peak),
         e_max_eq21: norm_zero(errors.e_max_eq21),
         e_final: norm_zero(errors.e_final),
@@ -318,7 +333,11 @@ pub fn write<V: Serialize>(
             PinOut::of("e", &d.e, d.guides.e),
         ],
         tolerance: sections.tolerance,
-        part: sections.print.map(|print| PartOut { print }),
+        part: sections.print.map(|(print, extent)| PartOut {
+            overall_radius: extent.overall_radius,
+            bounds: extent.bounds.map(norm_zero),
+            print,
+        }),
         partner: sections.partner,
         wraps: sections.wraps.map(|wraps| {
             let (start, end) = wraps.capstan(spec.part.cable_friction);

@@ -8,10 +8,11 @@
 
 use crate::search::evaluate::Evaluated;
 use crate::search::grid::{Interval, ResolvedAxis};
+use crate::search::make::Unmade;
 use crate::search::pareto::ParetoFront;
 use crate::search::refine::Refinement;
 use crate::search::spec::{Keep, SearchSpec};
-use crate::search::stage::StageResult;
+use crate::search::stage::{Outcomes, StageResult};
 use crate::search::{Metric, PAPER_SPAN_DEG, PARAM_COUNT, Param, ParamSet, SearchResult};
 use serde::Serialize;
 use std::io::{self, Write};
@@ -129,8 +130,13 @@ pub struct StageSummary {
     pub steps: usize,
     pub sets: usize,
     pub satisfied: usize,
+    /// Every set counted by how it ended.
+    pub outcomes: Outcomes,
     pub passed_filters: usize,
     pub kept: usize,
+    /// The sets found not makeable, when there are any: how many by check, and the first.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub not_made: Option<NotMade>,
     pub rank: &'static str,
     /// `all` or the K of `{best: K}`.
     pub keep: String,
@@ -149,8 +155,10 @@ impl StageSummary {
             steps: stage.steps,
             sets: stage.sets.len(),
             satisfied: stage.satisfied,
+            outcomes: stage.outcomes(),
             passed_filters: stage.passed,
             kept: stage.kept.len(),
+            not_made: NotMade::of(stage),
             rank: rank.name(),
             keep: match keep {
                 Keep::All => "all".into(),
@@ -161,6 +169,47 @@ impl StageSummary {
             best: stage.best().map(SetSummary::of),
             csv: format!("stage-{number}.csv"),
         }
+    }
+}
+
+/// The sets of a stage that cannot be made.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct NotMade {
+    /// How many, by the check that failed first (check names, in check order).
+    pub by_check: std::collections::BTreeMap<&'static str, usize>,
+    /// The best-ranked of them: its parameters, the check and its message.
+    pub first: UnmadeSummary,
+}
+
+/// One set that cannot be made.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct UnmadeSummary {
+    pub params: PerParam<f64>,
+    pub check: &'static str,
+    pub message: String,
+}
+
+impl UnmadeSummary {
+    pub fn of(set: &ParamSet, u: &Unmade) -> Self {
+        UnmadeSummary {
+            params: params(set),
+            check: u.check.name(),
+            message: u.message.clone(),
+        }
+    }
+}
+
+impl NotMade {
+    fn of(stage: &StageResult) -> Option<Self> {
+        let mut by_check = std::collections::BTreeMap::new();
+        for u in &stage.unmade {
+            *by_check.entry(u.check.name()).or_insert(0) += 1;
+        }
+        let first = stage.first_unmade()?;
+        Some(NotMade {
+            by_check,
+            first: UnmadeSummary::of(&stage.sets[first.set].set, first),
+        })
     }
 }
 
@@ -193,6 +242,10 @@ pub struct RefinementSummary {
     /// |metric| of the grid optimum minus that of the refined set (mm).
     pub improvement_mm: f64,
     pub improvement_percent: f64,
+    /// When the refinement's optimum cannot be made: that set and why (`refined` is then the
+    /// grid optimum and no refined.yaml is written).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub not_made: Option<UnmadeSummary>,
 }
 
 impl RefinementSummary {
@@ -212,6 +265,7 @@ impl RefinementSummary {
             } else {
                 0.0
             },
+            not_made: r.unmade.as_ref().map(|(e, u)| UnmadeSummary::of(&e.set, u)),
         }
     }
 }

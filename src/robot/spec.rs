@@ -123,6 +123,7 @@ pub const SHAFT_CLEARANCE: f64 = 1.0;
 /// Reads and validates the robot at `path` and every passing's spec.
 pub fn load(path: &Path) -> Result<Robot, SpecError> {
     let text = read_text(path)?;
+    crate::spec::kind::expect(&text, crate::spec::kind::FileKind::Robot, path)?;
     let raw: RawRobot = parse_yaml(&text, path)?;
     let mut c = Checker::default();
     let robot = check(&raw, path, &mut c)?;

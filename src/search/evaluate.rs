@@ -26,6 +26,9 @@ pub struct Evaluated {
     /// p95 of |e_peak| over the design tolerances (`robust`), computed only in a stage that
     /// ranks or filters by it and only for the sets that pass its other filters.
     pub e_peak_p95: Option<f64>,
+    /// Whether the set can be made (`make`): `None` until checked, which is done only for the
+    /// sets a stage could keep, in rank order.
+    pub made: Option<bool>,
 }
 
 impl Evaluated {
@@ -36,6 +39,7 @@ impl Evaluated {
             errors: e.errors,
             failure: e.failure,
             e_peak_p95: None,
+            made: None,
         }
     }
 
@@ -60,12 +64,14 @@ pub fn evaluate_set(
     )
 }
 
-/// Whether a set passes a stage's filters (a screened set never does).
+/// Whether a set passes a stage's filters (a screened set never does, nor one found not to be
+/// makeable).
 pub fn passes(filter: &Filter, e: &Evaluated) -> bool {
     let screened = e
         .failure
         .is_some_and(|f| f.reason == SetFailureReason::Screened);
     !screened
+        && e.made != Some(false)
         && (!filter.satisfied_only || e.satisfied())
         && filter
             .abs_below

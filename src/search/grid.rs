@@ -103,6 +103,7 @@ pub fn resolve(
                     name: name.to_string(),
                     param: p.name(),
                     previous: stage,
+                    why: String::new(),
                 })?[p.index()];
                 ResolvedAxis::Values {
                     values: inclusive_values(range.min, range.max, step),

@@ -13,6 +13,7 @@
 
 pub mod evaluate;
 pub(crate) mod grid;
+pub mod make;
 pub(crate) mod nelder_mead;
 pub mod pareto;
 mod raw;
@@ -97,6 +98,22 @@ impl Param {
 /// `Param::ALL` order.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ParamSet(pub [f64; PARAM_COUNT]);
+
+/// "fx -45, fy 2, …, span_deg 90": each parameter with up to six decimals.
+impl std::fmt::Display for ParamSet {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        for (k, p) in Param::ALL.iter().enumerate() {
+            let sep = if k == 0 { "" } else { ", " };
+            write!(
+                f,
+                "{sep}{} {}",
+                p.name(),
+                crate::geom::format::short(self.get(*p), 6)
+            )?;
+        }
+        Ok(())
+    }
+}
 
 impl ParamSet {
     /// The value of `p`.
@@ -196,7 +213,7 @@ pub fn clean_value(v: f64) -> f64 {
 pub enum SearchError {
     /// A stage takes its range from a stage that kept nothing.
     #[error(
-        "stage {stage} ({name}) takes its {param} range from stage {previous}, which kept no set"
+        "stage {stage} ({name}) takes its {param} range from stage {previous}, which kept no set{why}"
     )]
     NothingKept {
         /// The stage (1-based).
@@ -207,6 +224,9 @@ pub enum SearchError {
         param: &'static str,
         /// The stage it takes the range from (1-based).
         previous: usize,
+        /// Why it kept none, when its sets could not be made ("": they did not pass its
+        /// filters): ": the N sets that passed its filters cannot be made; the best-ranked: …".
+        why: String,
     },
     /// A stage has more sets than `MAX_SETS`.
     #[error("stage {stage} ({name}) has {sets} parameter sets, more than the limit of {limit}")]

@@ -10,6 +10,7 @@
 
 use super::evaluate::Evaluated;
 use super::grid::ResolvedAxis;
+use super::make::{Maker, Unmade};
 use super::nelder_mead::{self, Options};
 use super::spec::{RefineSpec, SearchSpec, StageSpec};
 use super::stage::StageResult;
@@ -33,6 +34,9 @@ pub struct Refinement {
     pub best: Evaluated,
     /// Every start and where it ended.
     pub starts: Vec<RefineStart>,
+    /// When the best set found cannot be made (`make`): that set and why. `best` is then the
+    /// grid optimum and no refined spec is written.
+    pub unmade: Option<(Evaluated, Unmade)>,
 }
 
 impl Refinement {
@@ -123,14 +127,24 @@ pub fn refine(
                 .total_cmp(&last_spec.rank.of(b).abs())
         })
         .unwrap_or(grid_best);
+    let unmade = unmade(spec, last.steps, best);
     Some(Refinement {
         metric: last_spec.rank,
         steps: last.steps,
         free,
         grid_best,
-        best,
+        best: if unmade.is_some() { grid_best } else { best },
         starts: runs,
+        unmade,
     })
+}
+
+/// `Some` when `best` cannot be made (`make`): the set and why.
+fn unmade(spec: &SearchSpec, steps: usize, best: Evaluated) -> Option<(Evaluated, Unmade)> {
+    let maker = Maker::new(spec, steps);
+    let mut sets = [best];
+    maker.check_in_order(&mut sets, &[0], Some(1));
+    maker.into_unmade().pop().map(|u| (best, u))
 }
 
 /// The parameters the stage varied, with the box of their values.

@@ -41,6 +41,7 @@
 
 use super::Metric;
 use super::evaluate::{self, Evaluated, SetFailureReason};
+use super::make::Maker;
 use super::spec::Filter;
 use super::{ParamSet, Progress};
 use crate::analysis::evaluate::{self as analysis, Fidelity};
@@ -72,15 +73,17 @@ pub fn bound(e: &Evaluated, rank: Metric) -> f64 {
 }
 
 /// Evaluates `sets` so that the first `keep` passing sets by `rank` are exact (module docs).
+/// With a `maker`, the first `keep` passing sets are also the first that can be made: the
+/// threshold counts only those (`make`), checked in rank order as the threshold is computed.
 #[allow(clippy::too_many_arguments)]
 pub fn evaluate(
     sets: &[ParamSet],
     base: &crate::model::Design,
     options: &SolverOptions,
     limits: &Limits,
-    filter: &Filter,
-    rank: Metric,
+    (filter, rank): (&Filter, Metric),
     keep: usize,
+    maker: Option<&Maker>,
     progress: &dyn Progress,
 ) -> Vec<Evaluated> {
     let mut out: Vec<Evaluated> = sets
@@ -114,7 +117,7 @@ pub fn evaluate(
     order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     let mut next = 0;
     while next < order.len() {
-        let t = threshold(&out, filter, rank, keep);
+        let t = threshold(&mut out, (filter, rank), keep, maker);
         let end = (next..order.len().min(next + BATCH))
             .find(|&j| order[j].0.total_cmp(&t).is_gt())
             .unwrap_or(order.len().min(next + BATCH));
@@ -138,18 +141,30 @@ pub(super) fn is_screened(e: &Evaluated) -> bool {
         .is_some_and(|f| f.reason == SetFailureReason::Screened)
 }
 
-/// The `keep`-th smallest |rank figure| among the sets that pass `filter`; +∞ while fewer pass.
-fn threshold(sets: &[Evaluated], filter: &Filter, rank: Metric, keep: usize) -> f64 {
-    let mut figures: Vec<f64> = sets
-        .iter()
-        .filter(|e| crate::search::evaluate::passes(filter, e))
-        .map(|e| rank.of(e).abs())
-        .collect();
-    if keep == 0 || figures.len() < keep {
+/// The `keep`-th smallest |rank figure| among the sets that pass `filter` (and, with a `maker`,
+/// can be made: checked here in rank order); +∞ while fewer pass.
+fn threshold(
+    sets: &mut [Evaluated],
+    (filter, rank): (&Filter, Metric),
+    keep: usize,
+    maker: Option<&Maker>,
+) -> f64 {
+    let passing = |sets: &[Evaluated]| -> Vec<usize> {
+        let mut v: Vec<usize> = (0..sets.len())
+            .filter(|&i| crate::search::evaluate::passes(filter, &sets[i]))
+            .collect();
+        v.sort_by(|&a, &b| rank.of(&sets[a]).abs().total_cmp(&rank.of(&sets[b]).abs()));
+        v
+    };
+    let mut ranked = passing(sets);
+    if let Some(m) = maker {
+        m.check_in_order(sets, &ranked, Some(keep));
+        ranked = passing(sets);
+    }
+    if keep == 0 || ranked.len() < keep {
         return f64::INFINITY;
     }
-    figures.sort_by(f64::total_cmp);
-    figures[keep - 1]
+    rank.of(&sets[ranked[keep - 1]]).abs()
 }
 
 #[cfg(test)]

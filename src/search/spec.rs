@@ -194,6 +194,7 @@ pub struct ParetoSpec {
 /// Reads and validates the search spec at `path`.
 pub fn load(path: &Path) -> Result<SearchSpec, SpecError> {
     let text = spec::read_text(path)?;
+    spec::kind::expect(&text, spec::kind::FileKind::Search, path)?;
     parse(&text, path)
 }
 

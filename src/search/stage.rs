@@ -4,8 +4,9 @@
 //! evaluated set in tuple order. The sets are evaluated in parallel (rayon) in chunks whose
 //! results are put back in grid order, so nothing downstream depends on the thread count.
 
-use super::evaluate::{Evaluated, evaluate_all, passes};
+use super::evaluate::{Evaluated, SetFailureReason, evaluate_all, passes};
 use super::grid::{self, Interval, ResolvedAxis};
+use super::make::{Maker, Unmade};
 use super::spec::{Keep, SearchSpec, StageSpec};
 use super::{Metric, PARAM_COUNT, Param, ParamSet, Progress, SearchError};
 use crate::check::Limits;
@@ -33,6 +34,10 @@ pub struct StageResult {
     pub ranges: Option<[Interval; PARAM_COUNT]>,
     /// Whether the stage computed `e_peak_p95` (it ranks or filters by it).
     pub robust: bool,
+    /// The sets checked for being made (`make`) that cannot be, by set index.
+    pub unmade: Vec<Unmade>,
+    /// The figure the stage ranks by.
+    pub rank: Metric,
 }
 
 impl StageResult {
@@ -40,6 +45,66 @@ impl StageResult {
     pub fn best(&self) -> Option<&Evaluated> {
         self.kept.first().map(|&i| &self.sets[i])
     }
+
+    /// The best-ranked set found not makeable (the stage's ranking order: |rank figure|, then
+    /// the parameter tuple).
+    pub fn first_unmade(&self) -> Option<&Unmade> {
+        // `unmade` is in set order; the best-ranked is the one of smallest figure.
+        self.unmade.iter().min_by(|a, b| {
+            let f = |u: &Unmade| self.rank_figure(u.set);
+            f(a).total_cmp(&f(b)).then(a.set.cmp(&b.set))
+        })
+    }
+
+    fn rank_figure(&self, set: usize) -> f64 {
+        self.rank.of(&self.sets[set]).abs()
+    }
+
+    /// Why set `i` cannot be made, when it was checked and cannot.
+    pub fn unmade_of(&self, i: usize) -> Option<&Unmade> {
+        let k = self.unmade.binary_search_by_key(&i, |u| u.set).ok()?;
+        Some(&self.unmade[k])
+    }
+
+    /// How many sets ended how.
+    pub fn outcomes(&self) -> Outcomes {
+        let mut o = Outcomes::default();
+        for (i, e) in self.sets.iter().enumerate() {
+            let reason = self
+                .unmade_of(i)
+                .map(|u| u.reason)
+                .or(e.failure.map(|f| f.reason));
+            let count = match reason {
+                None => &mut o.satisfied,
+                Some(SetFailureReason::Screened) => &mut o.screened,
+                Some(SetFailureReason::Invalid) => &mut o.invalid,
+                Some(SetFailureReason::Unbuildable) => &mut o.unbuildable,
+                Some(_) => &mut o.unsatisfied,
+            };
+            *count += 1;
+        }
+        o.made = self.sets.iter().filter(|e| e.made == Some(true)).count();
+        o
+    }
+}
+
+/// A stage's sets counted by how they ended; the first five add up to the stage's sets.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub struct Outcomes {
+    /// Evaluated in full and solved to the end, and not found unmakeable (`StageResult::
+    /// satisfied` counts the sets the solver satisfied, the paper's figure).
+    pub satisfied: usize,
+    /// The solver failed (no contact point, no root) or a frame rule was broken.
+    pub unsatisfied: usize,
+    /// Not evaluated in full: they cannot be among the sets the stage keeps (`screen`).
+    pub screened: usize,
+    /// Their outline fails validation (envelope sets, and any set checked for being made).
+    pub invalid: usize,
+    /// Valid outlines whose part cannot be made.
+    pub unbuildable: usize,
+    /// Of the satisfied sets, those checked and found makeable (`make`: only the sets the
+    /// stage could keep are checked, in rank order).
+    pub made: usize,
 }
 
 /// Runs every stage in order.
@@ -51,10 +116,50 @@ pub fn run_all(
     for (i, stage) in spec.stages.iter().enumerate() {
         // A previous stage that kept nothing is an error when an axis asks for its ranges.
         let previous = out.last().and_then(|s: &StageResult| s.ranges.as_ref());
-        let result = run_one(spec, i, stage, previous, progress)?;
+        let result = run_one(spec, i, stage, previous, progress).map_err(|e| match e {
+            SearchError::NothingKept { ref why, .. } if why.is_empty() => {
+                with_why(e, out.last().map_or(String::new(), nothing_made))
+            }
+            e => e,
+        })?;
         out.push(result);
     }
     Ok(out)
+}
+
+/// `e` (`NothingKept`) with its `why`.
+fn with_why(e: SearchError, reason: String) -> SearchError {
+    match e {
+        SearchError::NothingKept {
+            stage,
+            name,
+            param,
+            previous,
+            ..
+        } => SearchError::NothingKept {
+            stage,
+            name,
+            param,
+            previous,
+            why: reason,
+        },
+        e => e,
+    }
+}
+
+/// Why a stage that kept nothing kept nothing, when its sets could not be made: how many and
+/// the best-ranked one's first failed check; "" otherwise.
+fn nothing_made(stage: &StageResult) -> String {
+    match stage.first_unmade() {
+        Some(u) => format!(
+            ": the {} sets that passed its filters cannot be made; the best-ranked ({}): {}: {}",
+            stage.unmade.len(),
+            stage.sets[u.set].set,
+            u.check.name(),
+            u.message
+        ),
+        None => String::new(),
+    }
 }
 
 /// Runs stage `index` (0-based) of `spec` with the ranges the stage before passed on.
@@ -77,26 +182,58 @@ pub fn run_one(
     );
     let limits = Limits::from_part(&spec.base.part);
     let base = &spec.base.design;
+    let maker = Maker::new(spec, stage.steps);
     let sets = match screened_keep(spec, index, stage) {
         Some(keep) => super::screen::evaluate(
             &sets,
             base,
             &options,
             &limits,
-            &stage.filter,
-            stage.rank,
+            (&stage.filter, stage.rank),
             keep,
+            Some(&maker),
             progress,
         ),
         None => evaluate_all(&sets, base, &options, &limits, progress),
     };
     progress.finish();
-    let sets = if stage.uses(Metric::EPeakP95) {
+    let mut sets = if stage.uses(Metric::EPeakP95) {
         with_p95(spec, stage, &options, sets, progress)
     } else {
         sets
     };
-    Ok(select(stage, axes, sets))
+    let ranked = ranked(stage, &sets);
+    maker.check_in_order(&mut sets, &ranked, needed(spec, index, stage));
+    let mut result = select(stage, axes, sets);
+    result.unmade = maker.into_unmade();
+    Ok(result)
+}
+
+/// How many of a stage's ranked sets must be makeable (`make`): its K best, or with `keep: all`
+/// every set unless it is the last stage, whose winner and refinement starts are all that is
+/// read. `None`: every set.
+fn needed(spec: &SearchSpec, index: usize, stage: &StageSpec) -> Option<usize> {
+    match stage.keep {
+        Keep::Best(k) => Some(k),
+        Keep::All if index + 1 == spec.stages.len() => {
+            Some(spec.refine.map_or(1, |r| r.starts.max(1)))
+        }
+        Keep::All => None,
+    }
+}
+
+/// The sets that pass the stage's filters, best first (ties by the parameter tuple: the sets
+/// are in tuple order and the sort is stable).
+pub fn ranked(stage: &StageSpec, sets: &[Evaluated]) -> Vec<usize> {
+    let mut ranked: Vec<usize> = (0..sets.len())
+        .filter(|&i| passes(&stage.filter, &sets[i]))
+        .collect();
+    ranked.sort_by(|&a, &b| {
+        let ma = stage.rank.of(&sets[a]).abs();
+        let mb = stage.rank.of(&sets[b]).abs();
+        ma.total_cmp(&mb)
+    });
+    ranked
 }
 
 /// How many of stage `index`'s best sets later code reads, when the stage may be screened
@@ -159,16 +296,8 @@ pub fn select(
     sets: Vec<Evaluated>,
 ) -> StageResult {
     let satisfied = sets.iter().filter(|e| e.satisfied()).count();
-    let mut ranked: Vec<usize> = (0..sets.len())
-        .filter(|&i| passes(&stage.filter, &sets[i]))
-        .collect();
+    let mut ranked = ranked(stage, &sets);
     let passed = ranked.len();
-    // Stable sort over indices in tuple order: equal |metric| keeps tuple order.
-    ranked.sort_by(|&a, &b| {
-        let ma = stage.rank.of(&sets[a]).abs();
-        let mb = stage.rank.of(&sets[b]).abs();
-        ma.total_cmp(&mb)
-    });
     if let Keep::Best(k) = stage.keep {
         ranked.truncate(k);
     }
@@ -183,6 +312,8 @@ pub fn select(
         kept: ranked,
         ranges,
         robust: stage.uses(Metric::EPeakP95),
+        unmade: Vec::new(),
+        rank: stage.rank,
     }
 }
 
@@ -224,6 +355,7 @@ mod tests {
                 reason: SetFailureReason::Bounds,
             }),
             e_peak_p95: None,
+            made: None,
         }
     }
 
@@ -318,7 +450,7 @@ mod tests {
                 let spec = screened_stage(Keep::Best(k), satisfied_only);
                 let (filter, rank) = (&spec.filter, spec.rank);
                 let screened =
-                    screen::evaluate(&sets, base, &options, &limits, filter, rank, k, &());
+                    screen::evaluate(&sets, base, &options, &limits, (filter, rank), k, None, &());
                 let axes = std::array::from_fn(|_| crate::search::ResolvedAxis::FollowsLOc);
                 let a = select(&spec, axes.clone(), full.clone());
                 let b = select(&spec, axes, screened.clone());

@@ -11,7 +11,7 @@ use super::raw::RawSpec;
 use super::{FORMAT_VERSION, Spec};
 use crate::geom::Point2;
 use crate::model::guide::Guides;
-use crate::model::{Design, FrameProblem, GuidePin, SolverOptions};
+use crate::model::{Design, FrameProblem, Pin, SolverOptions};
 use serde_saphyr::Spanned;
 
 /// A radius in (0, 1000] mm (r1 and the upper joint's pulley).
@@ -141,9 +141,9 @@ fn check_name(name: &Spanned<String>, c: &mut Checker) {
 /// key they come from. Non-finite values and |OC|, r1 out of range are reported with the
 /// ranges of their own keys.
 fn check_geometry(raw: &RawSpec, d: &Design, c: &mut Checker) {
-    let pin_key = |pin: GuidePin| match pin {
-        GuidePin::F => ("pins.f", &raw.pins.f.referenced),
-        GuidePin::E => ("pins.e", &raw.pins.e.referenced),
+    let pin_key = |pin: Pin| match pin {
+        Pin::F => ("pins.f", &raw.pins.f.referenced),
+        Pin::E => ("pins.e", &raw.pins.e.referenced),
     };
     for problem in d.frame_problems() {
         match problem {
@@ -163,8 +163,8 @@ fn check_geometry(raw: &RawSpec, d: &Design, c: &mut Checker) {
             FrameProblem::WrongSide(pin) => {
                 let (path, loc) = pin_key(pin);
                 let expected = match pin {
-                    GuidePin::F => "Fx < 0 (pin F is on the incoming side, left of O)",
-                    GuidePin::E => "Ey < 0 (pin E is on the outgoing side, below O)",
+                    Pin::F => "Fx < 0 (pin F is on the incoming side, left of O)",
+                    Pin::E => "Ey < 0 (pin E is on the outgoing side, below O)",
                 };
                 c.report(path, loc, fmt_point(d.pin(pin)), expected);
             }

@@ -17,6 +17,7 @@ mod checker;
 mod design;
 pub mod emit;
 mod error;
+pub mod kind;
 
 mod part;
 mod partner;
@@ -63,6 +64,7 @@ pub struct Spec {
 /// Reads and validates the spec at `path`.
 pub fn load(path: &Path) -> Result<Spec, SpecError> {
     let text = read_text(path)?;
+    kind::expect(&text, kind::FileKind::Pulley, path)?;
     parse(&text, path)
 }
 

@@ -11,7 +11,7 @@ use super::raw::RawSpec;
 use crate::model::Partner;
 use crate::model::guide::Guides;
 use crate::model::partner as transform;
-use crate::model::{Design, FrameProblem, GuidePin};
+use crate::model::{Design, FrameProblem, Pin};
 
 /// The partner of `raw`, if it has `partner:`.
 pub(super) fn partner(
@@ -37,14 +37,12 @@ pub(super) fn partner(
     let standard = transform::standard_design(first, &partner);
     for problem in standard.frame_problems() {
         let (key, loc, point) = match problem {
-            FrameProblem::WrongSide(GuidePin::F)
-            | FrameProblem::PinInside {
-                pin: GuidePin::F, ..
-            } => ("partner.pins.f", &pins.f.referenced, partner.f),
-            FrameProblem::WrongSide(GuidePin::E)
-            | FrameProblem::PinInside {
-                pin: GuidePin::E, ..
-            } => ("partner.pins.e", &pins.e.referenced, partner.e),
+            FrameProblem::WrongSide(Pin::F) | FrameProblem::PinInside { pin: Pin::F, .. } => {
+                ("partner.pins.f", &pins.f.referenced, partner.f)
+            }
+            FrameProblem::WrongSide(Pin::E) | FrameProblem::PinInside { pin: Pin::E, .. } => {
+                ("partner.pins.e", &pins.e.referenced, partner.e)
+            }
             _ => continue,
         };
         let value = format!("[{}, {}]", point.x, point.y);

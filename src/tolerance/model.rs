@@ -2,15 +2,16 @@
 //! the pins with their guides and the joint pulley, each movable by a `Deviation`.
 //!
 //! Takes an `Analysis` (the outline as exported and the design); gives lengths through the
-//! rotation check's wrap model (`check::wrap`): the deviated outline (exact parallel offset),
+//! rotation check's one lay (`cable::lay`): the deviated outline (exact parallel offset),
 //! the moved pin centres and the guides' wrap radii grown by half the cable's change.
 
 use super::offset::offset_convex;
 use super::{Deviation, Model};
-use crate::cable::wrap::{self, FixedPin, GuidedLay};
+use crate::cable::lay::{self, FixedPin, Laid};
 use crate::geom::Point2;
 use crate::geom::hull::Hull;
 use crate::model::Design;
+use crate::model::Pin;
 
 /// One design as built.
 pub struct RigModel {
@@ -45,8 +46,8 @@ impl RigModel {
         }
     }
 
-    fn pin(&self, f_side: bool, moved: crate::geom::Vec2, cable: f64) -> FixedPin {
-        let mut pin = FixedPin::of(&self.design, f_side);
+    fn pin(&self, which: Pin, moved: crate::geom::Vec2, cable: f64) -> FixedPin {
+        let mut pin = FixedPin::of(&self.design, which);
         pin.centre += moved;
         if let Some(g) = pin.guide.as_mut() {
             g.wrap_radius += cable / 2.0;
@@ -77,12 +78,12 @@ impl Model for RigModel {
             offset = Hull::new(&offset_convex(&self.vertices, grow, self.tolerance));
             &offset
         };
-        let f = self.pin(true, d.pin_f, d.cable_diameter);
-        let e = self.pin(false, d.pin_e, d.cable_diameter);
-        wrap::lay_all(hull, &f, &e, pulley_angles.iter().copied())
+        let f = self.pin(Pin::F, d.pin_f, d.cable_diameter);
+        let e = self.pin(Pin::E, d.pin_e, d.cable_diameter);
+        lay::lay_all(hull, &f, &e, pulley_angles.iter().copied())
             .into_iter()
             .map(|(_, lay)| match lay {
-                GuidedLay::Wrapped(w) => Some(w.length),
+                Laid::Wrapped(w) => Some(w.length),
                 _ => None,
             })
             .collect()

@@ -61,9 +61,10 @@ fn posts_optimal_passes_with_both_posts_wrapped() {
     // Issue 11's bar for 3 mm posts: rotation-checked |e_peak| ≤ 0.005 mm (goal 0.002).
     let e_peak: f64 = out
         .lines()
-        .find_map(|l| l.trim().strip_prefix("e_peak"))
-        .and_then(|rest| rest.split_whitespace().next())
-        .and_then(|v| v.parse().ok())
+        .find_map(|l| {
+            let rest = l.trim().strip_prefix("e_peak ")?;
+            rest.split_whitespace().next()?.parse().ok()
+        })
         .expect("an e_peak line");
     assert!(e_peak.abs() <= 0.005, "{e_peak}");
 }

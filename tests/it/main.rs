@@ -10,6 +10,7 @@ mod part_support;
 #[cfg(feature = "serve")]
 mod serve_support;
 
+mod built_headline;
 mod cable_paths;
 mod check;
 mod concentric;

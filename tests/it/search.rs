@@ -138,10 +138,18 @@ fn stage_tables_are_sorted_with_the_documented_columns() {
     assert!(rows.iter().all(|r| r.len() == 13));
     let satisfied = rows.iter().filter(|r| r[7] == "satisfied").count();
     assert_eq!(satisfied, 13_874);
+    // A solved set has no failure step; its reason is empty unless it was checked for being
+    // made and cannot be (search::make), which the stage's `unmade` lists.
     assert!(
         rows.iter()
-            .all(|r| (r[7] == "satisfied") == (r[8].is_empty() && r[9].is_empty()))
+            .all(|r| (r[7] == "satisfied") == r[8].is_empty())
     );
+    let not_made = rows
+        .iter()
+        .filter(|r| r[7] == "satisfied" && !r[9].is_empty())
+        .inspect(|r| assert!(r[9] == "invalid" || r[9] == "unbuildable", "{r:?}"))
+        .count();
+    assert_eq!(not_made, paper_stages()[0].unmade.len());
     let tuple =
         |r: &Vec<&str>| -> Vec<f64> { r[..7].iter().map(|v| v.parse().expect("number")).collect() };
     assert!(rows.windows(2).all(|w| tuple(&w[0]) < tuple(&w[1])));

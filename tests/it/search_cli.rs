@@ -5,6 +5,8 @@ use std::path::Path;
 
 const HEADER: &str =
     "fx,fy,ex,ey,l_oc,dc,r1,status,failure_step,failure_reason,e_max_eq21,e_peak,e_final";
+const HEADER_SPAN: &str =
+    "fx,fy,ex,ey,l_oc,dc,r1,span_deg,status,failure_step,failure_reason,e_max_eq21,e_peak,e_final";
 
 fn optimize(dir: &Path, spec: &Path) -> std::process::Output {
     run_in(dir, &["optimize", spec.to_str().expect("utf8"), "-o", "o"])
@@ -41,13 +43,28 @@ fn a_120_degree_search_writes_every_output() {
     ] {
         assert!(files.iter().any(|x| x == f), "{f} missing from {files:?}");
     }
+    // The grid of the spec: 6 × 6 × 5 × 6 × 4 sets (fx, fy, ey, l_oc, dc) with the span column.
+    let sets = 6 * 6 * 5 * 6 * 4;
     let csv = std::fs::read_to_string(out.join("stage-1.csv")).expect("csv");
-    assert_eq!(csv.lines().next(), Some(HEADER));
-    assert_eq!(csv.lines().count(), 1 + 1500);
+    assert_eq!(csv.lines().next(), Some(HEADER_SPAN));
+    assert_eq!(csv.lines().count(), 1 + sets);
     let summary: serde_json::Value =
         serde_json::from_slice(&std::fs::read(out.join("summary.json")).expect("json"))
             .expect("parses");
-    assert_eq!(summary["stages"][0]["sets"], 1500);
+    assert_eq!(summary["stages"][0]["sets"], sets);
+    // The outcomes add up to the stage's sets.
+    let o = &summary["stages"][0]["outcomes"];
+    let total: u64 = [
+        "satisfied",
+        "unsatisfied",
+        "screened",
+        "invalid",
+        "unbuildable",
+    ]
+    .iter()
+    .map(|k| o[k].as_u64().expect("count"))
+    .sum();
+    assert_eq!(total, sets as u64, "{o}");
     assert_eq!(summary["stages"][2]["steps"], 480);
     let best = pulleygen::spec::load(&out.join("best.yaml")).expect("best.yaml loads");
     assert_near!(best.design.range.to_degrees(), 120.0, 1e-12);
@@ -61,12 +78,113 @@ fn a_120_degree_search_writes_every_output() {
         .abs();
     assert!(e_refined <= e_best);
     assert_eq!(refined.solver.steps, 480);
+    // Both specs build.
+    for f in ["best.yaml", "refined.yaml"] {
+        let spec = out.join(f);
+        let b = run_in(
+            dir.path(),
+            &["build", spec.to_str().expect("utf8"), "-o", "b"],
+        );
+        assert_eq!(b.status.code(), Some(0), "{f}: {}", stderr(&b));
+    }
     // The outputs do not change from one run to the next.
     let again = optimize(dir.path(), &root().join("configs/search-120deg.yaml"));
     assert_eq!(again.status.code(), Some(0));
     assert_eq!(
         std::fs::read(out.join("stage-2.csv")).expect("csv"),
         csv_bytes(&out, "stage-2.csv")
+    );
+}
+
+/// Every search config's best.yaml (and refined.yaml) is a spec `build` makes a part of.
+#[test]
+fn every_search_configs_best_builds() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let mut searched = 0;
+    for entry in std::fs::read_dir(root().join("configs")).expect("configs") {
+        let path = entry.expect("entry").path();
+        let name = path
+            .file_stem()
+            .expect("stem")
+            .to_string_lossy()
+            .into_owned();
+        if !name.contains("search") || path.extension().is_none_or(|e| e != "yaml") {
+            continue;
+        }
+        let o = optimize(dir.path(), &path);
+        assert_eq!(o.status.code(), Some(0), "{name}: {}", stderr(&o));
+        let spec = pulleygen::search::spec::load(&path).expect("loads");
+        for f in ["best.yaml", "refined.yaml"] {
+            let file = dir.path().join("o").join(&spec.base.name).join(f);
+            if f == "refined.yaml" && !file.exists() {
+                continue;
+            }
+            let b = run_in(
+                dir.path(),
+                &["build", file.to_str().expect("utf8"), "-o", "b"],
+            );
+            assert_eq!(b.status.code(), Some(0), "{name} {f}: {}", stderr(&b));
+        }
+        searched += 1;
+    }
+    assert!(searched >= 5, "{searched} search configs");
+}
+
+/// A grid whose every set is solved but cannot be made: an 80-tooth GT2 hub (pitch radius
+/// 80 · 2 mm / 2π ≈ 25.5 mm) does not fit inside the paper's outlines (l_oc 35–36 mm less the
+/// groove and flange). The search says so, names the constraint and writes no best.yaml.
+#[test]
+fn a_grid_of_unbuildable_sets_is_reported_and_writes_no_best() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let spec = dir.path().join("s.yaml");
+    let text = std::fs::read_to_string(root().join("configs/paper-search.yaml")).expect("cfg");
+    let start = text.find("\nsearch:").expect("search section") + 1;
+    let base = &text[..start];
+    let part = "part:\n  hub: {teeth: 80}\n";
+    assert!(
+        !base.contains("\npart:"),
+        "the paper search has no part section"
+    );
+    let body = "search:
+  stages:
+    - steps: 450
+      grid:
+        fx: {range: [-50, -45], step: 5}
+        fy: {range: [1, 3], step: 1}
+        ey: -20
+        l_oc: {range: [35, 36], step: 1}
+        dc: -0.09
+      rank: e_peak
+      keep: all
+";
+    std::fs::write(&spec, format!("{base}{part}{body}")).expect("write");
+    let o = optimize(dir.path(), &spec);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("no set of the last stage can be made, so no best.yaml"),
+        "{err}"
+    );
+    assert!(err.contains("part: "), "{err}");
+    assert!(err.contains("hub"), "{err}");
+    assert!(!err.contains("()"), "{err}");
+    let out = dir.path().join("o/paper-search");
+    assert!(!out.join("best.yaml").exists());
+    let summary: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("summary.json")).expect("json"))
+            .expect("parses");
+    assert!(summary["best"].is_null());
+    let stage = &summary["stages"][0];
+    assert_eq!(stage["kept"], 0);
+    assert_eq!(stage["outcomes"]["unbuildable"], stage["sets"], "{stage}");
+    assert_eq!(stage["not_made"]["first"]["check"], "part");
+    let csv = std::fs::read_to_string(out.join("stage-1.csv")).expect("csv");
+    assert_eq!(csv.lines().next(), Some(HEADER));
+    assert!(
+        csv.lines()
+            .skip(1)
+            .all(|l| l.contains(",satisfied,,unbuildable,")),
+        "{csv}"
     );
 }
 

@@ -102,6 +102,7 @@ fn figure_rows(drawing: &DrawingInput) -> Vec<TableRow> {
     let errors = drawing.errors;
     let (lower, upper, free) = p.bound_counts();
     let status = match p.summary.failure {
+        None if !drawing.validation.passed() => "solved, validation FAILED".to_string(),
         None => "satisfied".to_string(),
         Some(f) => format!("unsatisfied at step {} ({:?})", f.step, f.reason).to_lowercase(),
     };
@@ -116,8 +117,14 @@ fn figure_rows(drawing: &DrawingInput) -> Vec<TableRow> {
     } else {
         ("e_peak (rotation check)", "check vs predicted e_t")
     };
+    let corners = &drawing.validation.figures.corners;
+    let built = match corners.built_peak() {
+        Some((peak, _)) => format!("{} mm", signed(peak, 4)),
+        None => "not measured".to_string(),
+    };
     vec![
         ("status", status),
+        ("e_peak built (cable as bent)", built),
         (
             "steps on b_l / upper / free",
             format!("{lower} / {upper} / {free}"),

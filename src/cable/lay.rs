@@ -1,4 +1,5 @@
-//! The taut cable with round guides: fixed run → wrap on guide F → free tangent → clockwise wrap
+//! The one cable lay, for point pins and round guides alike (a point pin is a guide of radius
+//! 0): fixed run → wrap on guide F → free tangent → clockwise wrap
 //! on the pulley's hull → free tangent → wrap on guide E → fixed run (PHYSICS.md "Guides").
 //!
 //! Takes the hull (body frame) and the two guide circles and far-side directions already turned
@@ -12,8 +13,9 @@
 
 use crate::geom::angle_of;
 use crate::geom::hull::Hull;
-use crate::geom::{Point2, cross};
+use crate::geom::{Point2, cross, dist};
 use crate::model::guide::{Circle, Span, turn};
+use crate::model::{Design, Pin};
 
 /// A guide at one angle, body frame: its circle and its far-side direction (radians; unused for
 /// a point pin).
@@ -23,15 +25,16 @@ pub(crate) struct GuideAt {
     pub travel: f64,
 }
 
-/// How the cable lies with guides at one angle.
+/// How the cable lies at one angle.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) enum GuidedLay {
+pub(crate) enum Laid {
     /// It wraps the pulley between hull vertices `f` and `e` (hull indices).
     Wrapped(Wrapped),
     /// The free line between the guides misses the pulley.
     Straight,
-    /// A guide's circle reaches a hull vertex: no tangent exists (`true` for F).
-    Inside { f_side: bool },
+    /// The pin is inside the hull, or its guide's circle reaches a hull vertex: no tangent
+    /// exists.
+    Inside(Pin),
 }
 
 /// The cable wrapped on the pulley, body frame.
@@ -54,19 +57,19 @@ pub(crate) struct Wrapped {
 
 /// Lays the cable from guide `f` over the hull to guide `e`, walking the hull tangent points
 /// on from `cursor` (hull indices of the F and E contacts, updated).
-pub(crate) fn lay(hull: &Hull, f: &GuideAt, e: &GuideAt, cursor: &mut (usize, usize)) -> GuidedLay {
+pub(crate) fn lay(hull: &Hull, f: &GuideAt, e: &GuideAt, cursor: &mut (usize, usize)) -> Laid {
     let Some((tf, span_f)) = walk(hull, cursor.0, |v| f.circle.leaving_to(v)) else {
-        return GuidedLay::Inside { f_side: true };
+        return Laid::Inside(Pin::F);
     };
     let Some((te, span_e)) = walk(hull, cursor.1, |v| e.circle.arriving_from(v)) else {
-        return GuidedLay::Inside { f_side: false };
+        return Laid::Inside(Pin::E);
     };
     let (psi_f, free_f) = (angle_of(span_f.dir), span_f.free);
     let (psi_e, free_e) = (angle_of(span_e.dir), span_e.free);
     *cursor = (tf, te);
     let wrap_pulley = turn(psi_f, psi_e, -1.0);
     if wrap_pulley < 0.0 {
-        return GuidedLay::Straight;
+        return Laid::Straight;
     }
     let on_guide = |g: &GuideAt, from: f64, to: f64| {
         if g.circle.radius > 0.0 {
@@ -79,7 +82,7 @@ pub(crate) fn lay(hull: &Hull, f: &GuideAt, e: &GuideAt, cursor: &mut (usize, us
     let wrap_e = on_guide(e, psi_e, e.travel);
     let length =
         f.circle.radius * wrap_f + free_f + hull.chain(te, tf) + free_e + e.circle.radius * wrap_e;
-    GuidedLay::Wrapped(Wrapped {
+    Laid::Wrapped(Wrapped {
         f: tf,
         e: te,
         psi_f,
@@ -136,13 +139,17 @@ pub(crate) struct FixedPin {
 
 impl FixedPin {
     /// Pin F or E of `design`.
-    pub fn of(design: &crate::model::Design, f_side: bool) -> FixedPin {
-        let (centre, guide) = if f_side {
-            (design.f, design.guides.f)
-        } else {
-            (design.e, design.guides.e)
+    pub fn of(design: &Design, pin: Pin) -> FixedPin {
+        let (centre, guide) = match pin {
+            Pin::F => (design.f, design.guides.f),
+            Pin::E => (design.e, design.guides.e),
         };
         FixedPin { centre, guide }
+    }
+
+    /// Pins F and E of `design`.
+    pub fn pair(design: &Design) -> (FixedPin, FixedPin) {
+        (FixedPin::of(design, Pin::F), FixedPin::of(design, Pin::E))
     }
 
     /// The pin in the body frame with the pulley turned clockwise by `angle`: centre and
@@ -173,7 +180,7 @@ pub(crate) fn lay_all(
     f: &FixedPin,
     e: &FixedPin,
     angles: impl IntoIterator<Item = f64>,
-) -> Vec<(f64, GuidedLay)> {
+) -> Vec<(f64, Laid)> {
     let mut cursor = None;
     angles
         .into_iter()
@@ -181,11 +188,95 @@ pub(crate) fn lay_all(
             let (fa, ea) = (f.at(angle), e.at(angle));
             let c = cursor.get_or_insert_with(|| {
                 (
-                    super::nearest(hull, fa.circle.centre),
-                    super::nearest(hull, ea.circle.centre),
+                    nearest(hull, fa.circle.centre),
+                    nearest(hull, ea.circle.centre),
                 )
             });
             (angle, lay(hull, &fa, &ea, c))
         })
         .collect()
+}
+
+/// The hull vertex nearest `x`: where the tangent walks of the first angle start (any start
+/// gives the same tangent).
+fn nearest(hull: &Hull, x: Point2) -> usize {
+    (0..hull.len())
+        .min_by(|&a, &b| dist(hull.points[a], x).total_cmp(&dist(hull.points[b], x)))
+        .unwrap_or(0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn point(centre: Point2) -> GuideAt {
+        GuideAt {
+            circle: Circle::point(centre),
+            travel: f64::NAN,
+        }
+    }
+
+    /// A square (0, 0)–(2, 2) given with a collinear midpoint and an interior point.
+    fn square() -> Hull {
+        Hull::new(&[
+            Point2::new(0.0, 0.0),
+            Point2::new(1.0, 0.0),
+            Point2::new(2.0, 0.0),
+            Point2::new(2.0, 2.0),
+            Point2::new(1.0, 1.0),
+            Point2::new(0.0, 2.0),
+        ])
+    }
+
+    /// The contacts (as polygon indices) of the cable from `f` to `e`, walked from `start`.
+    fn contacts(f: Point2, e: Point2, start: (usize, usize)) -> Option<(usize, usize)> {
+        let hull = square();
+        let mut cursor = start;
+        match lay(&hull, &point(f), &point(e), &mut cursor) {
+            Laid::Wrapped(w) => Some((hull.source[w.f], hull.source[w.e])),
+            _ => None,
+        }
+    }
+
+    #[test]
+    fn point_pin_tangents_from_any_start() {
+        // From the left over the top, down to a point below the square between its sides: it
+        // meets the top-left corner (polygon vertex 5) and leaves at the bottom-right one
+        // (vertex 2), whatever vertices the walks start from.
+        for f in 0..4 {
+            for e in 0..4 {
+                let got = contacts(Point2::new(-3.0, 1.5), Point2::new(1.5, -3.0), (f, e));
+                assert_eq!(got, Some((5, 2)), "start {f} {e}");
+            }
+        }
+        // E right of the right side: the line from the top-right corner (vertex 3) to E already
+        // has the whole square on its right.
+        assert_eq!(
+            contacts(Point2::new(-3.0, 1.5), Point2::new(2.5, -3.0), (0, 0)),
+            Some((5, 3))
+        );
+    }
+
+    #[test]
+    fn collinear_tangent_takes_the_nearest_vertex() {
+        // F on the extension of the top edge: both top corners are tangent; the cable touches
+        // the nearer one (vertex 5) first.
+        for start in 0..4 {
+            let got = contacts(Point2::new(-3.0, 2.0), Point2::new(1.5, -3.0), (start, 0));
+            assert_eq!(got.map(|c| c.0), Some(5), "start {start}");
+        }
+    }
+
+    #[test]
+    fn a_pin_inside_the_hull_has_no_tangent() {
+        let hull = square();
+        let mut cursor = (0, 0);
+        let inside = lay(
+            &hull,
+            &point(Point2::new(1.0, 1.5)),
+            &point(Point2::new(2.5, -3.0)),
+            &mut cursor,
+        );
+        assert_eq!(inside, Laid::Inside(Pin::F));
+    }
 }
