@@ -5,14 +5,17 @@
 //! hollow) and predicted (the spec's exact cable model, a black line); (2) the residual,
 //! measured − predicted before the fit and measured − fitted model after it; (3) the upper
 //! joint's angle, measured and predicted (Δ / r_upper), when the log has it. A text block says
-//! the figures and the fit. Coordinates rounded to 0.01 px: the same text on every run.
+//! the figures and the fit. Drawn with `render::chart` on a pixel page; coordinates rounded to
+//! 0.01 px: the same text on every run. A value with no place (NaN where a sample has no upper
+//! joint, ±∞) is not drawn, and the lines break there.
 
-use crate::geom::format::{DECADE_STEPS, FINE_STEPS, decimals_for, fixed, tick_step};
+use crate::geom::format::fixed;
 use crate::measured::compare::Comparison;
 use crate::measured::{Direction, FitParam};
-use crate::render::search::{round2, text};
-use svg::Document;
-use svg::node::element::{Circle, Group, Line, Polyline, Rectangle};
+use crate::render::chart::{
+    self, Along, Chart, Dots, Look, PAGE, Paint, PlotAxis, Rect, Series, TickRule,
+};
+use svg::node::element::Group;
 
 const WIDTH: f64 = 900.0;
 const LEFT: f64 = 90.0;
@@ -25,16 +28,29 @@ const COLORS: [&str; 6] = [
     "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
 ];
 
+/// The panels' look: the pixel pages', x labels a little closer to the frame.
+const LOOK: Look = Look {
+    below: 16.0,
+    ..PAGE
+};
+
+/// The joint angle: 0 … its range, about 6 ticks at 1, 1.5, 2, 2.5, 3, 5 × 10^k (15° over 90°).
+const X_RULE: TickRule = TickRule::fine(6.0);
+
+/// The values: their range with 6 % margin each side, about 5 ticks at 1, 2, 5 × 10^k.
+const Y_RULE: TickRule = TickRule::decade(5.0);
+const Y_MARGIN: f64 = 0.06;
+
 /// One series of a panel.
 struct PanelSeries {
     color: &'static str,
     points: Vec<(f64, f64)>,
-    /// Dots: filled, hollow, or none (a line).
-    dots: Dots,
+    mark: Mark,
 }
 
+/// How a series is drawn: filled or hollow dots on a faint line, or a line.
 #[derive(Clone, Copy, PartialEq)]
-enum Dots {
+enum Mark {
     Filled,
     Hollow,
     Line,
@@ -62,12 +78,12 @@ fn measured(c: &Comparison, values: &[f64], scale: f64) -> Vec<PanelSeries> {
             }
             k += 1;
         }
-        for (points, dots) in [(fwd, Dots::Filled), (back, Dots::Hollow)] {
+        for (points, mark) in [(fwd, Mark::Filled), (back, Mark::Hollow)] {
             if !points.is_empty() {
                 out.push(PanelSeries {
                     color,
                     points,
-                    dots,
+                    mark,
                 });
             }
         }
@@ -79,7 +95,7 @@ fn panels(c: &Comparison) -> Vec<Panel> {
     let predicted = PanelSeries {
         color: "#000",
         points: c.curve.iter().map(|(t, v)| (t.to_degrees(), *v)).collect(),
-        dots: Dots::Line,
+        mark: Mark::Line,
     };
     let mut first = measured(c, &c.observed, 1.0);
     first.push(predicted);
@@ -91,12 +107,12 @@ fn panels(c: &Comparison) -> Vec<Panel> {
         .collect();
     let mut second = measured(c, &before, 1.0);
     for s in &mut second {
-        s.dots = Dots::Hollow;
+        s.mark = Mark::Hollow;
     }
     let mut after = measured(c, &c.fit.residuals, 1.0);
     for s in &mut after {
         s.color = "#555";
-        s.dots = Dots::Filled;
+        s.mark = Mark::Filled;
     }
     second.extend(after);
     let mut out = vec![
@@ -130,7 +146,7 @@ fn panels(c: &Comparison) -> Vec<Panel> {
                 .iter()
                 .map(|(t, v)| (t.to_degrees(), v * deg_per_mm))
                 .collect(),
-            dots: Dots::Line,
+            mark: Mark::Line,
         });
         out.push(Panel {
             title: "upper joint: measured (dots) and predicted Δ / r_upper (line)".into(),
@@ -146,27 +162,17 @@ pub fn to_string(c: &Comparison, title: &str) -> String {
     let panels = panels(c);
     let height = TOP + panels.len() as f64 * (PANEL + GAP) + NOTES;
     let x_max = c.curve.last().map_or(90.0, |p| p.0.to_degrees());
-    let mut doc = Document::new()
-        .set("xmlns", "http://www.w3.org/2000/svg")
-        .set("viewBox", (0, 0, WIDTH, round2(height)))
-        .set("width", WIDTH)
-        .set("height", round2(height))
-        .set("font-family", "sans-serif")
-        .set("font-size", 12)
-        .add(
-            Rectangle::new()
-                .set("width", WIDTH)
-                .set("height", round2(height))
-                .set("fill", "white"),
-        )
-        .add(text(WIDTH / 2.0, 28.0, "middle", title).set("font-size", 15));
+    let heading = LOOK
+        .text(WIDTH / 2.0, 28.0, title)
+        .set("text-anchor", "middle");
+    let mut doc = chart::page(WIDTH, height).add(heading.set("font-size", 15));
     for (i, p) in panels.iter().enumerate() {
         let top = TOP + i as f64 * (PANEL + GAP);
         doc = doc.add(panel(p, top, x_max));
     }
     let mut y = TOP + panels.len() as f64 * (PANEL + GAP) - 10.0;
     for line in summary(c) {
-        doc = doc.add(text(LEFT, y, "start", &line));
+        doc = doc.add(LOOK.text(LEFT, y, &line));
         y += 17.0;
     }
     let mut out = doc.to_string();
@@ -247,137 +253,57 @@ fn summary(c: &Comparison) -> Vec<String> {
 }
 
 fn panel(p: &Panel, top: f64, x_max: f64) -> Group {
-    let pts = || {
-        p.series
-            .iter()
-            .flat_map(|s| s.points.iter())
-            .filter(|q| q.1.is_finite())
+    let values = p.series.iter().flat_map(|s| s.points.iter().map(|q| q.1));
+    let frame = Rect {
+        x: LEFT,
+        y: top,
+        w: WIDTH - LEFT - RIGHT,
+        h: PANEL,
     };
-    let (y0, y1) = padded(pts().map(|q| q.1));
-    let (x0, x1) = (0.0, x_max.max(1e-9));
-    let w = WIDTH - LEFT - RIGHT;
-    let sx = move |x: f64| round2(LEFT + (x - x0) / (x1 - x0) * w);
-    let sy = move |y: f64| round2(top + PANEL - (y - y0) / (y1 - y0) * PANEL);
-    let mut g = Group::new().add(
-        Rectangle::new()
-            .set("x", LEFT)
-            .set("y", top)
-            .set("width", w)
-            .set("height", PANEL)
-            .set("fill", "none")
-            .set("stroke", "#333"),
-    );
-    g = g.add(axis(x0, x1, true, &sx, &sy, (y0, y1)));
-    g = g.add(axis(y0, y1, false, &sx, &sy, (x0, x1)));
-    if y0 < 0.0 && y1 > 0.0 {
-        g = g.add(
-            Line::new()
-                .set("x1", sx(x0))
-                .set("x2", sx(x1))
-                .set("y1", sy(0.0))
-                .set("y2", sy(0.0))
-                .set("stroke", "#999"),
-        );
+    let chart = Chart {
+        frame,
+        x: PlotAxis::exact(0.0, x_max, X_RULE),
+        y: PlotAxis::padded(values, Y_MARGIN, Y_RULE),
+        look: &LOOK,
+    };
+    let mut g = Group::new().add(chart.grid());
+    if let Some(zero) = chart.zero_line() {
+        g = g.add(zero);
     }
     g = g
-        .add(text(LEFT, top - 10.0, "start", &p.title).set("font-size", 13))
-        .add(text(
-            LEFT + w / 2.0,
-            top + PANEL + 34.0,
-            "middle",
-            "joint angle (°)",
-        ))
-        .add(text(0.0, 0.0, "middle", &p.y_label).set(
-            "transform",
-            format!("translate(22 {}) rotate(-90)", round2(top + PANEL / 2.0)),
-        ));
+        .add(chart.frame_rect())
+        .add(LOOK.text(LEFT, top - 10.0, &p.title).set("font-size", 13))
+        .add(chart.x_title("joint angle (°)", 34.0, Along::Middle))
+        .add(chart.y_title(&p.y_label, LEFT - 22.0));
     for s in &p.series {
-        g = g.add(series(s, &sx, &sy));
+        g = g.add(chart.series(&series(s)));
     }
     g
 }
 
-fn series(s: &PanelSeries, sx: &dyn Fn(f64) -> f64, sy: &dyn Fn(f64) -> f64) -> Group {
-    let points: Vec<(f64, f64)> = s
-        .points
-        .iter()
-        .filter(|p| p.1.is_finite())
-        .map(|p| (sx(p.0), sy(p.1)))
-        .collect();
-    let path: Vec<String> = points.iter().map(|p| format!("{},{}", p.0, p.1)).collect();
-    let mut g = Group::new().add(
-        Polyline::new()
-            .set("points", path.join(" "))
-            .set("fill", "none")
-            .set("stroke", s.color)
-            .set("stroke-width", if s.dots == Dots::Line { 1.6 } else { 0.6 })
-            .set(
-                "stroke-opacity",
-                if s.dots == Dots::Line { 1.0 } else { 0.5 },
-            ),
-    );
-    if s.dots != Dots::Line {
-        for (x, y) in points {
-            let c = Circle::new().set("cx", x).set("cy", y).set("r", 2.2);
-            g = g.add(match s.dots {
-                Dots::Filled => c.set("fill", s.color),
-                _ => c.set("fill", "white").set("stroke", s.color),
-            });
-        }
-    }
-    g
-}
-
-/// Grid lines and labels along x (`horizontal`) or y.
-fn axis(
-    lo: f64,
-    hi: f64,
-    horizontal: bool,
-    sx: &dyn Fn(f64) -> f64,
-    sy: &dyn Fn(f64) -> f64,
-    other: (f64, f64),
-) -> Group {
-    let step = if horizontal {
-        tick_step(hi - lo, 6.0, FINE_STEPS)
-    } else {
-        tick_step(hi - lo, 5.0, DECADE_STEPS)
+/// A panel series as the chart draws it: a line, or dots (radius 2.2) on a faint line.
+fn series(s: &PanelSeries) -> Series<'_> {
+    let line = Paint::of(&[("fill", "none")]).and("stroke", s.color);
+    let faint = line
+        .clone()
+        .and("stroke-width", "0.6")
+        .and("stroke-opacity", "0.5");
+    let dots = |paint: Paint| Dots {
+        radius: 2.2,
+        paint,
+        merge: 0.0,
     };
-    let decimals = decimals_for(step);
-    let mut g = Group::new().set("stroke", "#ddd");
-    for i in (lo / step).ceil() as i64..=(hi / step).floor() as i64 {
-        let v = i as f64 * step;
-        let label = fixed(v, decimals);
-        let (line, t) = if horizontal {
-            let x = sx(v);
-            let line = Line::new()
-                .set("x1", x)
-                .set("x2", x)
-                .set("y1", sy(other.0))
-                .set("y2", sy(other.1));
-            (line, text(x, sy(other.0) + 16.0, "middle", &label))
-        } else {
-            let y = sy(v);
-            let line = Line::new()
-                .set("x1", sx(other.0))
-                .set("x2", sx(other.1))
-                .set("y1", y)
-                .set("y2", y);
-            (line, text(sx(other.0) - 6.0, y + 4.0, "end", &label))
-        };
-        g = g.add(line).add(t.set("stroke", "none").set("fill", "#333"));
+    let (line, dots) = match s.mark {
+        Mark::Line => (line.and("stroke-width", "1.6"), None),
+        Mark::Filled => (faint, Some(dots(Paint::of(&[]).and("fill", s.color)))),
+        Mark::Hollow => (
+            faint,
+            Some(dots(Paint::of(&[("fill", "white")]).and("stroke", s.color))),
+        ),
+    };
+    Series {
+        points: &s.points,
+        line: Some(line),
+        dots,
     }
-    g
-}
-
-/// The data range with 6 % margin each side (a small range around a single value).
-fn padded(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-        (a.min(v), b.max(v))
-    });
-    if !(lo.is_finite() && hi.is_finite()) {
-        return (-1.0, 1.0);
-    }
-    let span = (hi - lo).max(1e-3);
-    let mid = (hi + lo) / 2.0;
-    (mid - 0.56 * span, mid + 0.56 * span)
 }

@@ -2,8 +2,10 @@
 //! (`search`), measured.svg (`measured`) and robot.svg (`robot`).
 //!
 //! Takes finished results (an analysis's figures, a search's tables, a measured comparison, a
-//! robot's coupling) and gives SVG text; no geometry is made here.
+//! robot's coupling) and gives SVG text; no geometry is made here. Every plot is drawn with
+//! `chart` (axes, ticks, grid, series, legend).
 
+pub(crate) mod chart;
 pub mod drawing;
 pub mod measured;
 pub mod robot;

@@ -3,8 +3,11 @@
 //!
 //! Takes the robot's name, its `Coupling`, `CouplingAngles` and `Shaft`s; gives an A4 landscape
 //! SVG in millimetres (1 user unit = 1 mm). Serialiser only; fixed decimals, no time stamps.
+//! The shafts' axial scale is a `render::chart` axis (no ticks: each part is labelled with its
+//! span).
 
 use crate::geom::format::fixed;
+use crate::render::chart::PlotAxis;
 use crate::robot::coupling::{Coupling, CouplingAngles};
 use crate::robot::layout::Shaft;
 use std::fmt::Write as _;
@@ -108,7 +111,8 @@ fn shafts(out: &mut String, x: f64, y: f64, shafts: &[Shaft]) {
         .flat_map(|s| s.parts.last().map(|p| p.top))
         .fold(1.0f64, f64::max);
     let (base, span) = (y + 80.0, 70.0);
-    let scale = span / tallest;
+    let axial = PlotAxis::bare(0.0, tallest);
+    let on_sheet = |z: f64| Some(base - span * axial.fraction(z)?);
     for (k, s) in shafts.iter().enumerate() {
         let cx = x + 4.0 + 40.0 * k as f64;
         text(out, cx, base + 6.0, "head", &s.joint);
@@ -121,7 +125,9 @@ fn shafts(out: &mut String, x: f64, y: f64, shafts: &[Shaft]) {
             fixed(base - span - 4.0, 2)
         );
         for p in &s.parts {
-            let (top, bottom) = (base - p.top * scale, base - p.bottom * scale);
+            let (Some(top), Some(bottom)) = (on_sheet(p.top), on_sheet(p.bottom)) else {
+                continue;
+            };
             let _ = writeln!(
                 out,
                 r#"<rect x="{}" y="{}" width="8" height="{}" class="part"/>"#,

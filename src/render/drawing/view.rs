@@ -49,13 +49,7 @@ impl View {
 }
 
 /// A rectangle on the sheet (mm, y down).
-#[derive(Clone, Copy, Debug)]
-pub(super) struct Rect {
-    pub(super) x: f64,
-    pub(super) y: f64,
-    pub(super) w: f64,
-    pub(super) h: f64,
-}
+pub(super) use crate::render::chart::Rect;
 
 /// Standard drawing scales, largest first.
 pub(super) const SCALES: [f64; 9] = [10.0, 5.0, 4.0, 2.5, 2.0, 1.5, 1.0, 0.5, 0.4];
@@ -172,6 +166,39 @@ pub(super) fn outline_paths(outline: &Outline, view: &View, angle: f64) -> Group
         };
         g.append(path(d, part_class(piece.part)));
     }
+    g
+}
+
+/// The panels' small profile view: outlines (model frame, each a closed polygon in its class)
+/// over each other at one scale in `frame`, boxed, with the centre lines through O, the pins
+/// (label, point) and O.
+pub(super) fn outlines_view(
+    frame: Rect,
+    outlines: &[(&[Point2], &'static str)],
+    pins: &[(String, Point2)],
+) -> Group {
+    let mut g = Group::new().set("class", "mini");
+    let all = (outlines.iter().flat_map(|o| o.0.iter().copied()))
+        .chain(pins.iter().map(|p| p.1))
+        .chain([Point2::origin()]);
+    let (min, max) = pad(bounds(all), 3.0);
+    let view = View::fit(min, max, frame, &[]);
+    g.append(rect(frame, "box"));
+    let o = view.map(Point2::origin());
+    g.append(line((frame.x, o.1), (frame.right(), o.1), "centre"));
+    g.append(line((o.0, frame.y), (o.0, frame.bottom()), "centre"));
+    for &(outline, class) in outlines {
+        if !outline.is_empty() {
+            let closed = outline.iter().chain(outline.first());
+            g.append(path(polyline_d(closed.map(|&p| view.map(p))), class));
+        }
+    }
+    for (name, p) in pins {
+        let s = view.map(*p);
+        g.append(dot(s, 0.5, "pin"));
+        g.append(text(s.0 + 1.0, s.1 - 0.8, name.as_str()).set("class", "tiny"));
+    }
+    g.append(dot(o, 0.3, "point"));
     g
 }
 
