@@ -1,10 +1,9 @@
-//! Numbers as text, the same way in every output: fixed decimals with −0 printed as 0, and the
-//! step between the ticks of a plot axis.
+//! Numbers as text, the same way in every output: fixed decimals with −0 printed as 0.
 //!
-//! Takes `f64`s; gives `String`s (or appends to one, for the large CSV tables) and tick steps.
-//! Layout: `norm_zero` (the value), then the text forms built on one rule, `write_fixed` ("a
-//! figure that rounds to zero prints without a sign"): `fixed`, `fixed_text`, `signed`, `short`;
-//! then the axis rule, `tick_step` with its two step ladders and `decimals_for`.
+//! Takes `f64`s; gives `String`s (or appends to one, for the large CSV tables). Layout:
+//! `norm_zero` (the value), then the text forms built on one rule, `write_fixed` ("a figure
+//! that rounds to zero prints without a sign"): `fixed`, `fixed_text`, `signed`, `short`. (The
+//! ticks of a plot axis and their labels are `render::chart`'s.)
 
 use std::fmt::Write as _;
 
@@ -55,39 +54,6 @@ pub fn short(v: f64, decimals: usize) -> String {
     s.trim_end_matches('0').trim_end_matches('.').to_string()
 }
 
-/// Tick steps of a drawing's axes: 1, 1.5, 2, 2.5, 3 or 5 × 10^k (1.5 gives 15° over 90°).
-pub const FINE_STEPS: &[f64] = &[1.0, 1.5, 2.0, 2.5, 3.0, 5.0];
-
-/// Tick steps of the search's charts: 1, 2 or 5 × 10^k.
-pub const DECADE_STEPS: &[f64] = &[1.0, 2.0, 5.0];
-
-/// The smallest step m × 10^k (m from `ladder`, else 10) that cuts `span` into at most about
-/// `count` intervals; 1 for an empty, negative or non-finite span.
-pub fn tick_step(span: f64, count: f64, ladder: &[f64]) -> f64 {
-    if !(span.is_finite() && span > 0.0) {
-        return 1.0;
-    }
-    let raw = span / count;
-    let mag = 10f64.powf(raw.log10().floor());
-    let mantissa = raw / mag;
-    let nice = ladder
-        .iter()
-        .copied()
-        .find(|&m| m >= mantissa - 1e-9)
-        .unwrap_or(10.0);
-    nice * mag
-}
-
-/// Decimals that print every multiple of `step` exactly (0.025 → 3), at most 6.
-pub fn decimals_for(step: f64) -> usize {
-    (0..=6)
-        .find(|&d| {
-            let scaled = step * 10f64.powi(d as i32);
-            (scaled - scaled.round()).abs() < 1e-6
-        })
-        .unwrap_or(6)
-}
-
 /// Serialises radians as degrees with −0 as 0 (the `_deg` fields of the JSON outputs).
 pub fn as_degrees<S: serde::Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
     s.serialize_f64(norm_zero(v.to_degrees()))
@@ -126,21 +92,5 @@ mod tests {
         assert_eq!(short(13.0, 6), "13");
         assert_eq!(short(-1e-9, 6), "0");
         assert_eq!(short(100.0, 6), "100");
-    }
-
-    #[test]
-    fn tick_steps_on_both_ladders() {
-        // 90° in about 6 steps: 15°.
-        assert_eq!(tick_step(90.0, 6.0, FINE_STEPS), 15.0);
-        assert_eq!(tick_step(6.0 * 0.9, 6.0, DECADE_STEPS), 1.0);
-        assert_eq!(tick_step(6.0 * 1.1, 6.0, DECADE_STEPS), 2.0);
-        assert_eq!(tick_step(6.0 * 0.03, 6.0, DECADE_STEPS), 0.05);
-        assert_eq!(tick_step(6.0 * 3.0, 6.0, DECADE_STEPS), 5.0);
-        assert_eq!(tick_step(6.0 * 6.0, 6.0, DECADE_STEPS), 10.0);
-        assert_eq!(tick_step(0.0, 6.0, FINE_STEPS), 1.0);
-        assert_eq!(tick_step(f64::NAN, 6.0, FINE_STEPS), 1.0);
-        assert_eq!(decimals_for(0.025), 3);
-        assert_eq!(decimals_for(15.0), 0);
-        assert_eq!(decimals_for(0.05), 2);
     }
 }

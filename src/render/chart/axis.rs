@@ -427,8 +427,13 @@ mod tests {
         assert_near!(nice_step(-0.2, 0.3, FINE6).unwrap(), 0.1, 1e-15);
         // A mantissa of exactly 1: 0 … 60 in 6 is 10.
         assert_near!(nice_step(0.0, 60.0, DECADE6).unwrap(), 10.0, 1e-12);
-        // 0 … 36 in 6: raw 6, above 5: the next decade, 10.
+        // 0 … 36 in 6: raw 6, above 5: the next decade, 10; 0 … 5.4: raw 0.9 → 1.
         assert_near!(nice_step(0.0, 36.0, DECADE6).unwrap(), 10.0, 1e-12);
+        assert_near!(nice_step(0.0, 5.4, DECADE6).unwrap(), 1.0, 1e-12);
+        // 0 … 6.6: raw 1.1 → 2; 0 … 18: raw 3 → 5 (decade), 3 (fine).
+        assert_near!(nice_step(0.0, 6.6, DECADE6).unwrap(), 2.0, 1e-12);
+        assert_near!(nice_step(0.0, 18.0, DECADE6).unwrap(), 5.0, 1e-12);
+        assert_near!(nice_step(0.0, 18.0, FINE6).unwrap(), 3.0, 1e-12);
         // 0 … 0.18 in 6: raw 0.03 = 3 × 10^−2: 3 on the fine ladder, 5 on the decade one.
         assert_near!(nice_step(0.0, 0.18, FINE6).unwrap(), 0.03, 1e-15);
         assert_near!(nice_step(0.0, 0.18, DECADE6).unwrap(), 0.05, 1e-15);
