@@ -183,7 +183,7 @@ pub fn to_string(c: &Comparison, title: &str) -> String {
 fn summary(c: &Comparison) -> Vec<String> {
     let m = &c.measured;
     let p = &c.predicted_stats;
-    let mm = |v: f64| fixed(v, 4);
+    let mm = |v: f64| figure(v, 4);
     let mut lines = vec![
         format!(
             "measured: max |e| {} mm, mean |e| {} mm, RMS {} mm, at the end {} mm{}",
@@ -212,8 +212,8 @@ fn summary(c: &Comparison) -> Vec<String> {
             fitted.push(format!(
                 "{} {} ± {} {}",
                 q.name(),
-                fixed(e.value, 4),
-                fixed(e.std_error, 4),
+                figure(e.value, 4),
+                figure(e.std_error, 4),
                 q.unit()
             ));
         }
@@ -250,6 +250,20 @@ fn summary(c: &Comparison) -> Vec<String> {
             .map(|d| format!("degeneracy: {d}")),
     );
     lines
+}
+
+/// A figure of the notes with `decimals` decimals; from 1e9 on (a log with a wild value) in
+/// scientific form, and ∞ or "undefined" for what has no value, so that a line stays a line.
+fn figure(v: f64, decimals: usize) -> String {
+    if v.is_nan() {
+        "undefined".to_string()
+    } else if v.is_infinite() {
+        if v > 0.0 { "∞" } else { "−∞" }.to_string()
+    } else if v.abs() >= 1e9 {
+        format!("{v:.3e}")
+    } else {
+        fixed(v, decimals)
+    }
 }
 
 fn panel(p: &Panel, top: f64, x_max: f64) -> Group {

@@ -182,3 +182,63 @@ fn an_unknown_fit_name_is_bad_input() {
         text(&o)
     );
 }
+
+/// A log with lengths of ±1e308 mm (a wild value, not a parse error) terminates and draws
+/// them: the panels' axes reach ±1e308 with scientific tick labels, and no coordinate or figure
+/// of the SVG is NaN or infinite.
+#[test]
+fn a_log_with_wild_lengths_still_draws() {
+    let dir = temp("wild");
+    let run = simulate(&dir, "3");
+    let body = std::fs::read_to_string(&run).expect("run");
+    let mut data = 0;
+    let wild: Vec<String> = (body.lines())
+        .map(|line| {
+            if line.starts_with('#') || line.starts_with("joint_deg") {
+                return line.to_string();
+            }
+            data += 1;
+            let mut cells: Vec<String> = line.split(',').map(str::to_string).collect();
+            match data {
+                30 => cells[2] = "1e308".into(),
+                60 => cells[2] = "-1e308".into(),
+                _ => {}
+            }
+            cells.join(",")
+        })
+        .collect();
+    let log = dir.join("wild.csv");
+    std::fs::write(&log, wild.join("\n") + "\n").expect("writes");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_pulleygen"))
+        .args([
+            "measured".as_ref(),
+            root().join("configs/optimal.yaml").as_os_str(),
+        ])
+        .args([log.as_os_str(), "-o".as_ref(), dir.as_os_str()])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("runs");
+    let start = std::time::Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("waits") {
+            break status;
+        }
+        if start.elapsed() > std::time::Duration::from_secs(60) {
+            let _ = child.kill();
+            panic!("measured did not finish within 60 s on a log with ±1e308");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    };
+    assert_eq!(status.code(), Some(0));
+    let svg = std::fs::read_to_string(dir.join("optimal/measured.svg")).expect("svg");
+    for label in ["1.0e308", "-1.0e308", "0"] {
+        assert!(
+            svg.lines().any(|l| l.trim() == label),
+            "no tick label {label}"
+        );
+    }
+    for bad in ["NaN", "inf"] {
+        assert!(!svg.contains(bad), "{bad} in measured.svg");
+    }
+}
