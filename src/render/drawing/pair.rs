@@ -33,10 +33,11 @@ pub struct PairPanel<'a> {
     pub partner: PairGroove<'a>,
 }
 
+/// Narrower than the panel's left column so that the curves' y labels (four decimals) clear it.
 const PROFILES: Rect = Rect {
     x: 232.0,
     y: 97.0,
-    w: 60.0,
+    w: 55.0,
     h: 42.0,
 };
 
