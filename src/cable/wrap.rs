@@ -11,6 +11,7 @@
 //! a sweep costs O(angles + vertices).
 
 use crate::geom::angle_of;
+use crate::geom::eps;
 use crate::geom::hull::Hull;
 use crate::geom::{Point2, cross};
 use crate::model::guide::{Circle, Span, turn};
@@ -91,9 +92,6 @@ pub(crate) fn lay(hull: &Hull, f: &GuideAt, e: &GuideAt, cursor: &mut (usize, us
     })
 }
 
-/// Distance from a free line below which a hull vertex counts as on it (mm).
-const COLLINEAR: f64 = 1e-9;
-
 /// Walks from `start` to the hull vertex whose tangent line (`line(v)`: direction angle and
 /// free span) has every hull vertex on its right; among collinear vertices the one with the
 /// shorter free span. `None` when a vertex is not outside the guide circle or the walk does not
@@ -106,12 +104,14 @@ fn walk(hull: &Hull, start: usize, line: impl Fn(Point2) -> Option<Span>) -> Opt
     let mut t = start % n;
     let mut span = line(hull.points[t])?;
     for _ in 0..=2 * n {
-        // Vertices within COLLINEAR of the line count as on it (the line through one of them
+        // Vertices within `eps::TOUCH` of the line count as on it (the line through one of them
         // is recomputed from the circle, so exact ties would flip with rounding); among those
         // the one nearer the guide wins, which makes the walk settle.
         let better = |k: usize| -> Option<bool> {
             let c = cross(span.dir, hull.points[k] - hull.points[t]);
-            Some(c > COLLINEAR || (c.abs() <= COLLINEAR && line(hull.points[k])?.free < span.free))
+            Some(
+                c > eps::TOUCH || (c.abs() <= eps::TOUCH && line(hull.points[k])?.free < span.free),
+            )
         };
         let (next, prev) = ((t + 1) % n, (t + n - 1) % n);
         let step = if better(next)? {

@@ -5,6 +5,7 @@
 //! rotation check carries and the report and drawing show.
 
 use super::{Pin, SweepSample};
+use crate::geom::eps;
 use crate::geom::format::as_degrees;
 use crate::model::guide::Guides;
 use serde::Serialize;
@@ -79,7 +80,7 @@ impl Wraps {
             }
             let mut run: Option<LiftOff> = None;
             for &(angle, w) in &wrapped {
-                if w[k] < -LIFT_OFF_TOLERANCE {
+                if w[k] < -eps::ANGLE_ROUNDING {
                     let r = run.get_or_insert(LiftOff {
                         pin,
                         from: angle,
@@ -112,6 +113,3 @@ impl Wraps {
         )
     }
 }
-
-/// A guide wrap below −this (radians) is a lift-off; above it, rounding.
-const LIFT_OFF_TOLERANCE: f64 = 1e-9;

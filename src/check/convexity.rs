@@ -10,16 +10,10 @@
 //! searches a failing outline gets (`concave_runs`, `crossings`).
 
 use super::{Check, Finding, Location, Severity};
+use crate::geom::eps;
 use crate::geom::{Point2, cross};
 use crate::profile::outline::Polyline;
 use std::f64::consts::{PI, TAU};
-
-/// A turn to the right by less than this (radians) counts as straight: the solver's convexity
-/// bound makes three Arc AB points collinear, up to rounding of ~1e-13.
-pub(crate) const TURN_TOLERANCE: f64 = 1e-9;
-
-/// Edges shorter than this (mm) are degenerate.
-pub(crate) const MIN_EDGE: f64 = 1e-9;
 
 /// At most this many intersecting edge pairs are listed one by one.
 const MAX_LISTED_CROSSINGS: usize = 20;
@@ -62,7 +56,7 @@ pub(crate) fn check(poly: &Polyline) -> ShapeCheck {
     let mut convex = true;
     for i in 0..poly.len() {
         let length = (poly.vertices[poly.next(i)] - poly.vertices[i]).norm();
-        if length.is_nan() || length < MIN_EDGE {
+        if length.is_nan() || length < eps::SAME_POINT {
             convex = false;
             findings.push(finding(
                 Severity::Error,
@@ -77,7 +71,7 @@ pub(crate) fn check(poly: &Polyline) -> ShapeCheck {
     let turns = turns(poly);
     convex &= concave_runs(poly, &turns, &mut findings);
     let total: f64 = turns.iter().sum();
-    if (total - TAU).abs() > 1e-6 {
+    if (total - TAU).abs() > eps::WINDING {
         convex = false;
         findings.push(finding(
             Severity::Error,
@@ -104,7 +98,7 @@ pub(crate) fn check(poly: &Polyline) -> ShapeCheck {
 
 /// One finding per run of consecutive right turns or reversals; true when there is none.
 fn concave_runs(poly: &Polyline, turns: &[f64], findings: &mut Vec<Finding>) -> bool {
-    let bad = |t: f64| !(-TURN_TOLERANCE..=PI - TURN_TOLERANCE).contains(&t);
+    let bad = |t: f64| !(-eps::STRAIGHT_TURN..=PI - eps::STRAIGHT_TURN).contains(&t);
     let mut ok = true;
     let mut i = 0;
     while i < turns.len() {
@@ -233,7 +227,7 @@ mod tests {
             let shape = check(&poly);
             assert!(shape.convex, "N = {steps}: {:#?}", shape.findings);
             assert!(shape.findings.is_empty());
-            assert!(shape.min_turn > -TURN_TOLERANCE);
+            assert!(shape.min_turn > -eps::STRAIGHT_TURN);
         }
     }
 

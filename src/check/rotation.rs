@@ -7,6 +7,7 @@
 
 use super::{Check, Finding, Location, Severity};
 use crate::cable::{self, CurvePoint, Sweep, WrapSpan, Wraps};
+use crate::geom::eps;
 use crate::model::guide::Guides;
 use crate::profile::Profile;
 use crate::profile::outline::Polyline;
@@ -155,9 +156,6 @@ pub(crate) fn check(sweep: &Sweep, profile: &Profile) -> RotationCheck {
     }
 }
 
-/// Above this the method's bookkeeping does not describe the profile it produced (mm).
-pub(crate) const AGREEMENT_TOLERANCE: f64 = 1e-6;
-
 /// Findings of the rotation check: the figures as info, a disagreement as a warning. When the
 /// step record does not describe the exported outline (`other_record` names it: the envelope
 /// method's design law, or the sharp outline of a rounded one), the reported figures are the
@@ -196,7 +194,7 @@ pub(crate) fn findings(
             location: Location::at_step(check.max_disagreement_step),
         });
     } else if steps_done > 0 {
-        let agree = check.max_disagreement <= AGREEMENT_TOLERANCE;
+        let agree = check.max_disagreement <= eps::METHOD_AGREEMENT;
         out.push(Finding {
             check: Check::Rotation,
             severity: if agree {
@@ -214,7 +212,9 @@ pub(crate) fn findings(
                 format!(
                     "the method's running e_t differs from the true length change by {:.6} mm at \
                      step {} (more than {:.0e} mm): its error figures do not describe this profile",
-                    check.max_disagreement, check.max_disagreement_step, AGREEMENT_TOLERANCE
+                    check.max_disagreement,
+                    check.max_disagreement_step,
+                    eps::METHOD_AGREEMENT
                 )
             },
             location: Location::at_step(check.max_disagreement_step),

@@ -1,5 +1,7 @@
 //! Closed 2D contours as point lists, and the distances the DXF and SVG diffs need.
 
+use crate::geom::eps;
+
 /// A closed contour: vertices in order, the last joined to the first.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PointContour {
@@ -22,7 +24,7 @@ impl PointContour {
 /// Points along a bulge arc from `a` to `b` (DXF convention: bulge = tan(sweep/4), > 0 is
 /// counter-clockwise), excluding `b`, at most 1° apart.
 pub fn bulge_points(a: [f64; 2], b: [f64; 2], bulge: f64) -> Vec<[f64; 2]> {
-    if bulge.abs() < 1e-12 {
+    if bulge.abs() < eps::ANGLE_TIE {
         return vec![a];
     }
     let sweep = 4.0 * bulge.atan();

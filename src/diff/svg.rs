@@ -2,6 +2,7 @@
 //! (path vertices and curve end/control points), and the text content.
 
 use super::{Diff, DiffError, read};
+use crate::geom::eps;
 use std::path::Path;
 use svg::node::element::path::{Command, Data, Position};
 use svg::parser::Event;
@@ -201,7 +202,7 @@ fn same_text(a: &str, b: &str, tol: f64) -> bool {
             .iter()
             .zip(&wb)
             .all(|(x, y)| match (number(x), number(y)) {
-                (Some(u), Some(v)) => (u - v).abs() <= tol.max(1e-12),
+                (Some(u), Some(v)) => (u - v).abs() <= tol.max(eps::ZERO_LENGTH),
                 _ => x == y,
             })
 }

@@ -6,6 +6,7 @@
 //! figure that rounds to zero prints without a sign"): `fixed`, `fixed_text`, `signed`, `short`;
 //! then the axis rule, `tick_step` with its two step ladders and `decimals_for`.
 
+use crate::geom::eps;
 use std::fmt::Write as _;
 
 /// −0 becomes 0, so that outputs do not depend on the sign of a rounded zero.
@@ -73,7 +74,7 @@ pub fn tick_step(span: f64, count: f64, ladder: &[f64]) -> f64 {
     let nice = ladder
         .iter()
         .copied()
-        .find(|&m| m >= mantissa - 1e-9)
+        .find(|&m| m >= mantissa - eps::WHOLE_COUNT)
         .unwrap_or(10.0);
     nice * mag
 }
@@ -83,7 +84,7 @@ pub fn decimals_for(step: f64) -> usize {
     (0..=6)
         .find(|&d| {
             let scaled = step * 10f64.powi(d as i32);
-            (scaled - scaled.round()).abs() < 1e-6
+            (scaled - scaled.round()).abs() < eps::PRINTED_DIGITS
         })
         .unwrap_or(6)
 }

@@ -10,10 +10,12 @@
 //!   and [0, 2π);
 //! - `line`: intercepts of a line through two points;
 //! - `arc`: the one `Arc` type and the one tolerance → chord-count rule;
-//! - `polygon`: signed area and orientation, clearance about O, bounds.
+//! - `polygon`: signed area and orientation, clearance about O, bounds;
+//! - `eps`: every comparison tolerance of the library, named by what it means (`eps::TOUCH`).
 
 mod angle;
 mod arc;
+pub mod eps;
 pub mod format;
 pub(crate) mod hull;
 mod line;

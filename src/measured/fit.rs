@@ -6,16 +6,14 @@
 //! of `Rig::predict`, steps `FitParam::step`); each step solved by the SVD of the Jacobian with
 //! unit-norm columns, which also gives the rank and the condition number (scale-free: mm and
 //! degrees are not compared). A combination of deviations with a singular value below
-//! `RANK_TOLERANCE` of the largest leaves the fit unchanged: the deviations in it are not
+//! `eps::FIT_RANK` of the largest leaves the fit unchanged: the deviations in it are not
 //! identifiable (null in the output, with the combination), the others keep their estimates
 //! (they are orthogonal to it). Standard errors: σ̂² (JᵀJ)⁺ with σ̂² = RSS / (n − rank).
 //! Known degeneracies are checked by name (`known_degeneracies`).
 
 use super::{Direction, FitParam, Log, PARAMS, Params, Rig, Sample};
+use crate::geom::eps;
 use nalgebra::{DMatrix, DVector};
-
-/// A singular value below this fraction of the largest counts as zero.
-pub const RANK_TOLERANCE: f64 = 1e-6;
 
 /// Above this condition number a fit is reported as not trustworthy.
 pub const CONDITION_LIMIT: f64 = 1e3;
@@ -173,7 +171,7 @@ fn decompose(j: &DMatrix<f64>) -> Solved {
     let v = DMatrix::from_fn(vt.ncols(), order.len(), |r, c| vt[(order[c], r)]);
     let u = DMatrix::from_fn(u.nrows(), order.len(), |r, c| u[(r, order[c])]);
     let top = sigma.first().copied().unwrap_or(0.0);
-    let rank = sigma.iter().filter(|s| **s > RANK_TOLERANCE * top).count();
+    let rank = sigma.iter().filter(|s| **s > eps::FIT_RANK * top).count();
     Solved {
         scale,
         sigma,
@@ -306,7 +304,7 @@ fn levenberg_marquardt(
             return Ok((p, iteration, true));
         };
         p = trial;
-        let settled = rss - next <= 1e-12 * rss.max(f64::MIN_POSITIVE);
+        let settled = rss - next <= eps::FIT_SETTLED * rss.max(f64::MIN_POSITIVE);
         rss = next;
         if settled {
             return Ok((p, iteration, true));
@@ -325,7 +323,7 @@ fn moving(
     let top = j.column_iter().map(|c| c.norm()).fold(0.0, f64::max);
     let mut active = Vec::new();
     for (c, q) in asked.iter().enumerate() {
-        if j.column(c).norm() > RANK_TOLERANCE * top {
+        if j.column(c).norm() > eps::FIT_RANK * top {
             active.push(*q);
             continue;
         }

@@ -9,6 +9,7 @@
 //! direction the joint angle must move strictly that way; every angle must lie in [0, Θ].
 
 use super::{Direction, Run, Sample};
+use crate::geom::eps;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
@@ -284,7 +285,7 @@ fn row(
     });
     let joint = joint?;
     // A rounding slack of 1e-9 rad at the ends of the range.
-    if !(-1e-9..=range + 1e-9).contains(&joint) {
+    if !(-eps::ANGLE_ROUNDING..=range + eps::ANGLE_ROUNDING).contains(&joint) {
         problems.push(LogProblem {
             line: line_no,
             column: f[ji].0,

@@ -11,6 +11,7 @@
 //! (ChaCha8, Box–Muller).
 
 use super::{Direction, FitParam, PARAMS, Params, Rig, Sample};
+use crate::geom::eps;
 use crate::geom::format::fixed;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -101,7 +102,9 @@ fn normal(rng: &mut ChaCha8Rng) -> f64 {
 
 /// The rows of the simulated runs (radians), forward then back.
 fn rows(range: f64, step_deg: f64, both_ways: bool) -> Vec<Sample> {
-    let count = (range.to_degrees() / step_deg - 1e-9).ceil().max(1.0) as usize;
+    let count = (range.to_degrees() / step_deg - eps::WHOLE_COUNT)
+        .ceil()
+        .max(1.0) as usize;
     let at = |i: usize| range * i as f64 / count as f64;
     let sample = |joint, direction, turn| Sample {
         joint,

@@ -6,6 +6,7 @@
 //! polygon whose chords stay within a tolerance of the arcs (inscribed chords, sagitta ≤ tol).
 //! Arcs, the chord-count rule and polygon area are the kernel's (`geom`).
 
+use crate::geom::eps;
 use crate::geom::{Arc, Point2, Vec2, cross};
 
 /// One vertex of a contour and the bulge of the segment that leaves it:
@@ -155,7 +156,7 @@ impl Contour {
         for i in 0..n {
             let v = self.vertices[i];
             let next = self.vertices[(i + 1) % n].point;
-            if (next - v.point).norm() <= 1e-9 {
+            if (next - v.point).norm() <= eps::SAME_POINT {
                 continue;
             }
             if v.bulge.abs() > 1.0 {

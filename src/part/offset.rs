@@ -12,12 +12,10 @@
 
 use super::PartError;
 use super::contour::{Contour, Segment, Vertex};
+use crate::geom::eps;
 use crate::geom::{Arc, Point2, Vec2, angle_of, cross, signed_angle, wrap_pi};
 use std::collections::BTreeSet;
 use std::f64::consts::FRAC_PI_2;
-
-/// Turns below this (radians) count as tangent joins: both ends meet at their midpoint.
-const TANGENT_TURN: f64 = 1e-7;
 
 /// The full curve an offset segment lies on.
 #[derive(Clone, Copy, Debug)]
@@ -73,7 +71,7 @@ pub fn offset(contour: &Contour, distance: f64, tolerance: f64) -> Result<Contou
     }
     let pieces = contour
         .segments()
-        .filter(|s| s.chord() > 1e-12)
+        .filter(|s| s.chord() > eps::ZERO_LENGTH)
         .map(|s| offset_segment(s, distance))
         .collect::<Result<Vec<_>, _>>()?;
     let n = pieces.len();
@@ -196,7 +194,7 @@ fn offset_segment(s: Segment, d: f64) -> Result<OffsetSegment, PartError> {
             } else {
                 arc.radius - d
             };
-            if radius <= 1e-9 {
+            if radius <= eps::SAME_POINT {
                 return Err(PartError::OffsetCollapsed { distance: d });
             }
             let scale = radius / arc.radius;
@@ -221,7 +219,7 @@ fn join(
     tol: f64,
 ) -> Result<Join, PartError> {
     let turn = signed_angle(a.source.end_tangent(), b.source.start_tangent());
-    if adjacent && turn.abs() < TANGENT_TURN {
+    if adjacent && turn.abs() < eps::TANGENT_JOIN {
         return Ok(Join::Point(a.end + (b.start - a.end) * 0.5));
     }
     if adjacent && turn * d > 0.0 {
@@ -289,7 +287,7 @@ fn intersections(a: Carrier, b: Carrier) -> [Option<Point2>; 2] {
     match (a, b) {
         (Carrier::Line { point: p, dir: u }, Carrier::Line { point: q, dir: v }) => {
             let den = cross(u, v);
-            if den.abs() < 1e-15 {
+            if den.abs() < eps::DIVISOR {
                 return [None, None];
             }
             let t = cross(q - p, v) / den;
@@ -317,7 +315,7 @@ pub fn line_circle(p: Point2, u: Vec2, c: Point2, r: f64) -> [Option<Point2>; 2]
     let w = p - c;
     let b = w.dot(&u);
     let disc = b * b - (w.norm_squared() - r * r);
-    if disc < -1e-12 * r * r {
+    if disc < -eps::NEAR_MISS * r * r {
         return [None, None];
     }
     let root = disc.max(0.0).sqrt();
@@ -328,12 +326,12 @@ pub fn line_circle(p: Point2, u: Vec2, c: Point2, r: f64) -> [Option<Point2>; 2]
 pub fn circle_circle(c1: Point2, r1: f64, c2: Point2, r2: f64) -> [Option<Point2>; 2] {
     let between = c2 - c1;
     let dist = between.norm();
-    if dist < 1e-15 {
+    if dist < eps::DIVISOR {
         return [None, None];
     }
     let along = (dist * dist + r1 * r1 - r2 * r2) / (2.0 * dist);
     let h2 = r1 * r1 - along * along;
-    if h2 < -1e-12 * r1 * r1 {
+    if h2 < -eps::NEAR_MISS * r1 * r1 {
         return [None, None];
     }
     let h = h2.max(0.0).sqrt();

@@ -14,6 +14,7 @@ use super::bolts::{self, BoltPattern};
 use super::contour::Contour;
 use super::offset::offset;
 use super::{LayerKind, Part, PartError};
+use crate::geom::eps;
 use crate::geom::{Point2, Vec2};
 use crate::geom::{bounds, clearance, is_ccw};
 
@@ -246,7 +247,7 @@ fn ray_radius(poly: &[Point2], u: Vec2) -> f64 {
         let (a, b) = (poly[i], poly[(i + 1) % n]);
         let ab = b - a;
         let den = crate::geom::cross(u, ab);
-        if den.abs() < 1e-15 {
+        if den.abs() < eps::DIVISOR {
             continue;
         }
         let s = crate::geom::cross(a.coords, ab) / den;

@@ -24,6 +24,7 @@
 
 use super::Profile;
 use crate::cable::wrap::{FixedPin, GuidedLay, lay_all};
+use crate::geom::eps;
 use crate::geom::hull::Hull;
 use crate::geom::{Point2, Vec2, angle_of, cross, dist};
 use std::f64::consts::TAU;
@@ -31,18 +32,6 @@ use std::f64::consts::TAU;
 /// How far inside a cable line the closure is moved where a cut edge would lie on the line
 /// that touches A or C (mm).
 pub const GAP: f64 = 0.01;
-
-/// A point this far outside a cable line still counts as inside (mm).
-const INSIDE: f64 = 1e-9;
-
-/// Vertices closer than this are one (mm).
-const MERGE: f64 = 1e-9;
-
-/// A cable line this close to A or C passes through it (mm).
-const ON_LINE: f64 = 1e-7;
-
-/// A turn below this (sine of the angle) counts as straight, not concave.
-const STRAIGHT: f64 = 1e-12;
 
 /// A free cable line in the body frame: the pulley lies in n·x ≤ p (|n| = 1).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -227,20 +216,20 @@ impl Closure {
 
     /// Whether every turn from A to C is a left one (or straight).
     fn is_convex(&self, ends: (Vec2, Vec2)) -> bool {
-        (0..=self.last()).all(|i| self.turn(i, ends) >= -STRAIGHT)
+        (0..=self.last()).all(|i| self.turn(i, ends) >= -eps::ANGLE_TIE)
     }
 
     /// Where on arc edge `i` (as a sweep from its start) the circle is outside `line`: up to two
-    /// open intervals of the sweep, in order. Only where it is more than `INSIDE` outside counts;
-    /// the intervals' ends are where the circle crosses the line itself.
+    /// open intervals of the sweep, in order. Only where it is more than `eps::TOUCH` outside
+    /// counts; the intervals' ends are where the circle crosses the line itself.
     fn arc_outside(&self, i: usize, line: &CableLine) -> Vec<(f64, f64)> {
-        if line.p >= self.radius - INSIDE {
+        if line.p >= self.radius - eps::TOUCH {
             return Vec::new();
         }
         let (u, w) = (self.nodes[i].at, self.nodes[i + 1].at);
         let sweep = Self::sweep(u, w);
         let half = |p: f64| (p / self.radius).max(-1.0).acos();
-        let (beyond, exact) = (half(line.p + INSIDE), half(line.p));
+        let (beyond, exact) = (half(line.p + eps::TOUCH), half(line.p));
         let centre = (angle_of(line.n) - angle_of(u.coords)).rem_euclid(TAU);
         let mut out: Vec<(f64, f64)> = [centre - TAU, centre, centre + TAU]
             .iter()
@@ -253,7 +242,7 @@ impl Closure {
 
     /// Whether the whole closure lies inside `line`.
     fn inside(&self, line: &CableLine) -> bool {
-        self.nodes.iter().all(|n| line.slack(n.at) >= -INSIDE)
+        self.nodes.iter().all(|n| line.slack(n.at) >= -eps::TOUCH)
             && (0..self.last()).all(|i| !self.nodes[i].arc || self.arc_outside(i, line).is_empty())
     }
 
@@ -261,7 +250,9 @@ impl Closure {
     /// is outside.
     fn clip(&self, line: &CableLine) -> Option<Closure> {
         let last = self.last();
-        if line.slack(self.nodes[0].at) < -INSIDE || line.slack(self.nodes[last].at) < -INSIDE {
+        if line.slack(self.nodes[0].at) < -eps::TOUCH
+            || line.slack(self.nodes[last].at) < -eps::TOUCH
+        {
             return None;
         }
         let mut out = vec![self.nodes[0]];
@@ -282,9 +273,9 @@ impl Closure {
                 }
             } else {
                 let (su, sw) = (line.slack(u.at), line.slack(w.at));
-                if (su >= -INSIDE) != (sw >= -INSIDE) {
+                if (su >= -eps::TOUCH) != (sw >= -eps::TOUCH) {
                     let t = (su / (su - sw)).clamp(0.0, 1.0);
-                    events.push((u.at + (w.at - u.at) * t, sw >= -INSIDE));
+                    events.push((u.at + (w.at - u.at) * t, sw >= -eps::TOUCH));
                 }
             }
             for (at, entering) in events {
@@ -293,7 +284,7 @@ impl Closure {
                     arc: entering && u.arc,
                 });
             }
-            if line.slack(w.at) >= -INSIDE {
+            if line.slack(w.at) >= -eps::TOUCH {
                 out.push(w);
             }
         }
@@ -309,7 +300,7 @@ impl Closure {
     /// itself stays concave.
     fn convexify(&mut self, ends: (Vec2, Vec2)) -> Option<()> {
         for _ in 0..4 * self.nodes.len() + 4 {
-            let Some(i) = (0..=self.last()).find(|&i| self.turn(i, ends) < -STRAIGHT) else {
+            let Some(i) = (0..=self.last()).find(|&i| self.turn(i, ends) < -eps::ANGLE_TIE) else {
                 return Some(());
             };
             if i == 0 || i == self.last() {
@@ -381,12 +372,12 @@ impl Closure {
             let (e, v) = (self.nodes[end].at, self.nodes[k].at);
             let worst = lines
                 .iter()
-                .filter(|l| l.slack(e).abs() <= ON_LINE)
+                .filter(|l| l.slack(e).abs() <= eps::PASSES_THROUGH)
                 .min_by(|a, b| a.slack(v).total_cmp(&b.slack(v)));
             let Some(&line) = worst else {
                 return;
             };
-            if line.slack(v) >= GAP - ON_LINE {
+            if line.slack(v) >= GAP - eps::PASSES_THROUGH {
                 return;
             }
             // The edge along which the vertex moves: k → k + 1 from A, k − 1 → k to C.
@@ -439,11 +430,11 @@ impl Closure {
         }
     }
 
-    /// Merges vertices closer than `MERGE`, keeping A and C.
+    /// Merges vertices closer than `eps::SAME_POINT`, keeping A and C.
     fn merge(&mut self) {
         let mut i = 0;
         while i + 1 < self.nodes.len() {
-            if dist(self.nodes[i].at, self.nodes[i + 1].at) > MERGE {
+            if dist(self.nodes[i].at, self.nodes[i + 1].at) > eps::SAME_POINT {
                 i += 1;
                 continue;
             }

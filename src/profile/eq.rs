@@ -2,6 +2,7 @@
 //!
 //! Pure functions of points and lengths (mm, radians). The step loop in `paper.rs` calls them.
 
+use crate::geom::eps;
 use crate::geom::{Point2, dist};
 
 /// l_OPcp: distance from O of the intersection of line F P_{n−1} with the ray at polar angle
@@ -45,7 +46,7 @@ pub fn ellipse_axis_root(f: Point2, p: Point2, t: f64) -> Option<f64> {
         let slope =
             (y - f.y) / dist(f, Point2::new(0.0, y)) + (y - p.y) / dist(p, Point2::new(0.0, y));
         // Near the minimum the slope vanishes and the quadratic root is already the best answer.
-        if slope.abs() < 1e-9 {
+        if slope.abs() < eps::FLAT_SLOPE {
             break;
         }
         y -= g / slope;

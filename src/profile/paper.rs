@@ -7,6 +7,7 @@
 
 use super::arc_bc::ArcAngles;
 use super::{ArcBc, Bound, ErrorTracker, Failure, FailureReason, Profile, RunSummary, Step, eq};
+use crate::geom::eps;
 use crate::geom::{
     Point2, Rotation, Vec2, cross, dist, rotation_ccw, rotation_cw, signed_angle, y_intercept,
 };
@@ -225,13 +226,12 @@ fn bounds(f: Point2, p1: Point2, p2: Option<Point2>, y_prev: f64, t: &StepTables
 /// The upper root of equation 12, or ∞ when it certainly lies above `upper`.
 ///
 /// The left side of equation 12 grows with y above b_l ≤ `upper`, so a root above `upper` shows
-/// in its value at `upper`: below T there. With a margin of 1e−9 mm the root then lies above
-/// `upper` by far more than the rounding of `eq::ellipse_axis_root`, so the step clamps to
-/// `upper` exactly as it would with the root, and the Newton polish is saved (about half of
-/// all steps end on the upper bound).
+/// in its value at `upper`: below T there. With a margin of `eps::SAME_LENGTH` the root then
+/// lies above `upper` by far more than the rounding of `eq::ellipse_axis_root`, so the step
+/// clamps to `upper` exactly as it would with the root, and the Newton polish is saved (about
+/// half of all steps end on the upper bound).
 fn upper_root(f: Point2, p: Point2, target: f64, upper: f64) -> Option<f64> {
-    const MARGIN: f64 = 1e-9;
-    if target >= dist(f, p) && eq::cable_via_axis(f, p, upper) < target - MARGIN {
+    if target >= dist(f, p) && eq::cable_via_axis(f, p, upper) < target - eps::SAME_LENGTH {
         return Some(f64::INFINITY);
     }
     eq::ellipse_axis_root(f, p, target)

@@ -18,6 +18,7 @@
 //! and a closure (at C and A) belongs to the cable part, which the cable lies on. Pure geometry: no I/O.
 
 use super::outline::{Polyline, Section};
+use crate::geom::eps;
 use crate::geom::{self, Point2, Vec2, cross, dist};
 use std::collections::VecDeque;
 use std::f64::consts::TAU;
@@ -43,12 +44,6 @@ pub enum RoundingError {
     #[error("no disc of radius {0} mm fits inside the outline")]
     TooThin(f64),
 }
-
-/// Turns to the right smaller than this (radians) count as straight.
-const TURN_TOLERANCE: f64 = 1e-9;
-
-/// Edges shorter than this (mm) carry no direction and are skipped.
-const MIN_EDGE: f64 = 1e-12;
 
 /// One edge line, moved inwards by R: {x : normal·x ≤ offset}.
 #[derive(Clone, Copy, Debug)]
@@ -84,11 +79,11 @@ fn check_convex(poly: &Polyline) -> Result<(), RoundingError> {
     for i in 0..poly.len() {
         let a = v[i] - v[poly.prev(i)];
         let b = v[poly.next(i)] - v[i];
-        if a.norm() < MIN_EDGE || b.norm() < MIN_EDGE {
+        if a.norm() < eps::ZERO_LENGTH || b.norm() < eps::ZERO_LENGTH {
             continue;
         }
         let turn = cross(a, b).atan2(a.dot(&b));
-        if turn.is_nan() || turn < -TURN_TOLERANCE {
+        if turn.is_nan() || turn < -eps::STRAIGHT_TURN {
             return Err(RoundingError::NotConvex(i));
         }
     }
@@ -102,7 +97,7 @@ fn moved_lines(v: &[Point2], radius: f64) -> Vec<Line> {
         .filter_map(|i| {
             let t = v[(i + 1) % n] - v[i];
             let length = t.norm();
-            (length >= MIN_EDGE).then(|| {
+            (length >= eps::ZERO_LENGTH).then(|| {
                 let normal = Vec2::new(t.y, -t.x) / length;
                 Line {
                     normal,
@@ -136,7 +131,7 @@ fn erode(lines: &[Line]) -> Option<Vec<Labelled>> {
     let mut sorted: Vec<usize> = Vec::with_capacity(order.len());
     for k in order {
         match sorted.last() {
-            Some(&last) if angle(k) - angle(last) < PARALLEL => {
+            Some(&last) if angle(k) - angle(last) < eps::PARALLEL => {
                 if lines[k].offset < lines[last].offset {
                     *sorted.last_mut().expect("invariant: not empty") = k;
                 }
@@ -177,13 +172,10 @@ fn erode(lines: &[Line]) -> Option<Vec<Labelled>> {
         .collect()
 }
 
-/// Normals closer than this (radians) are parallel.
-const PARALLEL: f64 = 1e-13;
-
 /// Where two lines meet; `None` when they are parallel.
 fn intersection(a: &Line, b: &Line) -> Option<Point2> {
     let det = cross(a.normal, b.normal);
-    if det.abs() < PARALLEL {
+    if det.abs() < eps::PARALLEL {
         return None;
     }
     // Solve a.n·x = a.c, b.n·x = b.c (Cramer).
@@ -230,7 +222,7 @@ fn dilate(
 
 /// Chords for an arc of `sweep` radians and `radius` with sagitta ≤ `tolerance`; 0 for no turn.
 fn chord_count(sweep: f64, radius: f64, tolerance: f64) -> usize {
-    if sweep <= 1e-12 {
+    if sweep <= eps::ANGLE_TIE {
         return 0;
     }
     geom::chord_count(sweep, radius, tolerance)
@@ -274,7 +266,7 @@ fn drop_repeats(vertices: Vec<Point2>, parts: Vec<Section>) -> (Vec<Point2>, Vec
     let mut keep_p: Vec<Section> = Vec::with_capacity(n);
     for (i, (&p, &part)) in vertices.iter().zip(&parts).enumerate() {
         let next = vertices[(i + 1) % n];
-        if dist(p, next) < 1e-9 && n > 3 {
+        if dist(p, next) < eps::SAME_POINT && n > 3 {
             continue;
         }
         keep_v.push(p);

@@ -8,6 +8,7 @@
 //! `Chart` a plot is made of, the two plots of the search, `render`, then the axes: linear
 //! ticks on `geom::format`'s rule (1, 2, 5 × 10^k) and the log axis' own ticks.
 
+use crate::geom::eps;
 use crate::geom::format::{DECADE_STEPS, decimals_for, fixed, norm_zero, tick_step};
 use crate::search::pareto::ParetoFront;
 use crate::search::stage::StageResult;
@@ -354,7 +355,7 @@ fn padded(values: impl Iterator<Item = f64>) -> (f64, f64) {
         return (0.0, 1.0);
     }
     let span = hi - lo;
-    if span <= 1e-12 * lo.abs().max(1.0) {
+    if span <= eps::SAME_VALUE * lo.abs().max(1.0) {
         let pad = (lo.abs() * 0.05).max(0.5);
         return (lo - pad, hi + pad);
     }

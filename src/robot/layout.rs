@@ -8,6 +8,7 @@
 //! shaft's mesh (one closed body per part).
 
 use super::spec::Robot;
+use crate::geom::eps;
 use crate::part::{Part, PartError};
 use crate::solid::Mesh;
 use crate::spec::SpecLocation;
@@ -103,7 +104,7 @@ pub fn shafts(robot: &Robot, heights: &[Option<f64>]) -> (Vec<Shaft>, Vec<Collis
         parts.sort_by(|a, b| a.bottom.total_cmp(&b.bottom));
         for w in parts.windows(2) {
             let overlap = w[0].top + gap - w[1].bottom;
-            if overlap > 1e-9 {
+            if overlap > eps::TOUCH {
                 collisions.push(Collision {
                     joint: joint.name.clone(),
                     parts: (w[0].part.clone(), w[1].part.clone()),

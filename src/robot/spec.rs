@@ -8,6 +8,7 @@
 //! `SpecError` (file, key path, line and column, value, what is allowed), all of them at once;
 //! a passing's own spec reports its own file.
 
+use crate::geom::eps;
 use crate::search::spec::SearchSpec;
 use crate::spec::{self, Checker, SpecError, SpecLocation, parse_yaml, read_text};
 use serde::Deserialize;
@@ -394,7 +395,7 @@ fn check_joint(
         PassingSource::Design(s) => &s.design,
         PassingSource::Search(s) => &s.base.design,
     };
-    let same = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs().max(1.0);
+    let same = |a: f64, b: f64| (a - b).abs() <= eps::RELATIVE_TIE * b.abs().max(1.0);
     if !same(design.r1, joint.pulley_radius) || !same(design.range, joint.range) {
         let value = format!(
             "{} (joint.pulley_radius {}, joint.range_deg {})",

@@ -7,6 +7,7 @@
 
 use super::spec::{Axis, MAX_SETS};
 use super::{PARAM_COUNT, Param, ParamSet, SearchError, clean_value};
+use crate::geom::eps;
 use serde::Serialize;
 
 /// A closed range of one parameter.
@@ -73,7 +74,7 @@ impl ResolvedAxis {
 /// min, min + step, … up to max: `floor((max − min)/step) + 1` values, from integer indices.
 pub fn inclusive_values(min: f64, max: f64, step: f64) -> Vec<f64> {
     // The tolerance lets (−0.05 − −0.15)/0.01 = 9.999999999999998 count as 10 intervals.
-    let intervals = ((max - min) / step + 1e-6).floor().max(0.0) as usize;
+    let intervals = ((max - min) / step + eps::GRID_COUNT).floor().max(0.0) as usize;
     (0..=intervals)
         .map(|i| clean_value(min + i as f64 * step))
         .collect()

@@ -15,6 +15,7 @@ use super::spec::{RefineSpec, SearchSpec, StageSpec};
 use super::stage::StageResult;
 use super::{Metric, Param, ParamSet, Progress};
 use crate::check::Limits;
+use crate::geom::eps;
 use crate::model::SolverOptions;
 use rayon::prelude::*;
 
@@ -209,8 +210,8 @@ impl Objective<'_> {
         while n > 0 && evaluations < budget {
             let options = Options {
                 max_evaluations: budget - evaluations,
-                x_tolerance: 1e-9,
-                f_tolerance: 1e-13,
+                x_tolerance: eps::REFINE_SIMPLEX,
+                f_tolerance: eps::REFINE_SPREAD,
                 initial_step: self
                     .free
                     .iter()
@@ -231,7 +232,7 @@ impl Objective<'_> {
                 value = m.f;
                 best = self.evaluate(&self.set_at(&from.set, &u)).0;
             }
-            if gain.is_nan() || gain <= 1e-12 || shrink < 1e-3 {
+            if gain.is_nan() || gain <= eps::REFINE_GAIN || shrink < 1e-3 {
                 break;
             }
             shrink *= 0.25;

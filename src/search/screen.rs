@@ -16,14 +16,15 @@
 //! hull, so each of its errors is the full check's error at that step angle. The walk to the
 //! tangent vertices starts from the previous angle's, which is the only difference: where several
 //! hull vertices are equally extreme (collinear with the pin) another one may be found, and the
-//! length then differs only by rounding, far below `MARGIN`. Hence, per set,
+//! length then differs only by rounding, far below `eps::SAME_LENGTH`. Hence, per set,
 //! - e_peak: the full check takes the largest magnitude over a superset of these angles, so
-//!   |e_peak| ≥ |largest step-angle error| − MARGIN;
+//!   |e_peak| ≥ |largest step-angle error| − `eps::SAME_LENGTH`;
 //! - e_max_eq21 and e_final: the full check computes them from the step-angle errors alone by the
-//!   same formula, so they agree within 2·MARGIN (a difference of two errors).
+//!   same formula, so they agree within 2·`eps::SAME_LENGTH` (a difference of two errors).
 //!
-//! `bound` = |rank figure of the step check| − 2·MARGIN ≤ |rank figure of the full evaluation|
-//! for every set, valid or not, solver failure or not (NaN is taken as −∞: always evaluated).
+//! `bound` = |rank figure of the step check| − 2·`eps::SAME_LENGTH` ≤ |rank figure of the full
+//! evaluation| for every set, valid or not, solver failure or not (NaN is taken as −∞: always
+//! evaluated).
 //!
 //! **The screening.** Sets that break a frame rule are evaluated in full (no solve; exact).
 //! The others are step-checked; those outside the filter's parameter bounds can never pass and
@@ -45,11 +46,9 @@ use super::spec::Filter;
 use super::{ParamSet, Progress};
 use crate::analysis::evaluate::{self as analysis, Fidelity};
 use crate::check::Limits;
+use crate::geom::eps;
 use crate::model::SolverOptions;
 use rayon::prelude::*;
-
-/// What the step check's error may differ from the full check's at a step angle (mm).
-pub const MARGIN: f64 = 1e-9;
 
 /// Sets evaluated in full between two updates of the threshold.
 const BATCH: usize = 64;
@@ -67,7 +66,7 @@ pub fn step_check(
 
 /// A lower bound on |`rank` figure| of the full evaluation of the set `step_check` gave `e`.
 pub fn bound(e: &Evaluated, rank: Metric) -> f64 {
-    let b = rank.of(e).abs() - 2.0 * MARGIN;
+    let b = rank.of(e).abs() - 2.0 * eps::SAME_LENGTH;
     if b.is_nan() { f64::NEG_INFINITY } else { b }
 }
 
@@ -209,11 +208,11 @@ pub(crate) mod tests {
                 }
                 let (a, b) = (step.errors, full.errors);
                 assert!(
-                    (a.e_final - b.e_final).abs() <= 2.0 * MARGIN,
+                    (a.e_final - b.e_final).abs() <= 2.0 * eps::SAME_LENGTH,
                     "{set:?}: {a:?} {b:?}"
                 );
                 assert!(
-                    (a.e_max_eq21 - b.e_max_eq21).abs() <= 2.0 * MARGIN,
+                    (a.e_max_eq21 - b.e_max_eq21).abs() <= 2.0 * eps::SAME_LENGTH,
                     "{set:?}"
                 );
             }

@@ -33,6 +33,7 @@ use super::raw::{
     RawSearchSpec, RawStage,
 };
 use super::{Metric, PARAM_COUNT, Param};
+use crate::geom::eps;
 use crate::spec::{self, Checker, Spec, SpecError};
 use serde_saphyr::Spanned;
 use std::path::Path;
@@ -489,7 +490,7 @@ fn check_literal_size(at: &str, axes: &[Axis; PARAM_COUNT], grid: &RawGrid, c: &
     for a in axes {
         if let Axis::Range { min, max, step } = *a {
             if min <= max && step > 0.0 {
-                sets *= ((max - min) / step + 1e-9).floor() + 1.0;
+                sets *= ((max - min) / step + eps::GRID_COUNT).floor() + 1.0;
             }
         }
     }

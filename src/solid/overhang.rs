@@ -5,13 +5,14 @@
 //! (unit normal n with n_z < −cos 45°) with their centroid above the first layer
 //! (`FIRST_LAYER`), split into the set-screw hole's bridge and the rest.
 //!
-//! The bridge: a facet whose centroid lies within the hole's radius (+ `REGION_SLACK`) of its
+//! The bridge: a facet whose centroid lies within the hole's radius (+ `eps::ON_HOLE`) of its
 //! axis, on the hole's side of the axis point. Its bound: the steep facets of the hole's top
 //! half project onto the bed within the hole's footprint, 2ρ wide and at most L long (hub
 //! outside radius − the bore's nearest reach into the window), and each projects with a factor
 //! |n_z| > cos 45°; so their area is below 2ρ·L / cos 45°.
 
 use super::mesh::{Mesh, Point3};
+use crate::geom::eps;
 use nalgebra::Vector3;
 use serde::Serialize;
 
@@ -20,9 +21,6 @@ pub const OVERHANG: f64 = std::f64::consts::FRAC_PI_4;
 
 /// Height of the first layer (mm): faces below it lie on the bed.
 pub const FIRST_LAYER: f64 = 0.2;
-
-/// Slack around the hole's radius when telling its facets (mm).
-const REGION_SLACK: f64 = 0.01;
 
 /// A set-screw hole in the placed mesh.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -41,7 +39,7 @@ impl HoleRegion {
     fn contains(&self, q: Point3) -> bool {
         let v = q - self.point;
         let s = v.dot(&self.axis);
-        s >= 0.0 && (v - self.axis * s).norm() <= self.radius + REGION_SLACK
+        s >= 0.0 && (v - self.axis * s).norm() <= self.radius + eps::ON_HOLE
     }
 
     /// Largest area the hole's steep top facets can have (mm²).

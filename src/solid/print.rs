@@ -30,6 +30,7 @@ use super::mesh::{Mesh, Point3};
 use super::overhang::{self, DownFacing, HoleRegion};
 use super::triangulate::hull_zip;
 use crate::geom::Point2;
+use crate::geom::eps;
 use crate::geom::format::norm_zero;
 use crate::model::Orientation;
 use crate::part::{Layer, LayerKind, Part, PartError};
@@ -153,7 +154,7 @@ impl Stack {
 /// of their hull zip lies flatter than `angle` from the axis; 0 at 90° (a flat step). `None`
 /// when the contours cannot be zipped (not convex).
 pub fn flank_height(outer: &[Point2], inner: &[Point2], angle: f64) -> Option<f64> {
-    if angle >= std::f64::consts::FRAC_PI_2 - 1e-12 {
+    if angle >= std::f64::consts::FRAC_PI_2 - eps::ANGLE_TIE {
         return Some(0.0);
     }
     let tris = hull_zip(outer, inner)?;

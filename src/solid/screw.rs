@@ -16,12 +16,9 @@
 
 use super::mesh::{Column, Gap, Mesh};
 use super::triangulate::strip;
+use crate::geom::eps;
 use crate::geom::{Point2, Vec2};
 use crate::part::{PartError, SetScrew};
-
-/// Ring vertices closer than this to a generator offset are moved onto it (mm), so that no
-/// two vertices end up closer than f32 rounding in the STL can tell apart.
-const SNAP: f64 = 1e-4;
 
 /// One generator offset of the hole and the half-height of the hole there.
 #[derive(Clone, Copy, Debug)]
@@ -187,7 +184,11 @@ impl Window {
 /// meshed with the hole.
 fn refine(ring: &mut Vec<Point2>, d: Vec2, t: Vec2, levels: &[Level]) -> Result<Crossing, String> {
     let sw = |p: Point2| (p.coords.dot(&d), p.coords.dot(&t));
-    let level_near = |w: f64| levels.iter().position(|l| (l.w - w).abs() < SNAP);
+    let level_near = |w: f64| {
+        levels
+            .iter()
+            .position(|l| (l.w - w).abs() < eps::STL_SAME_POINT)
+    };
     let n = ring.len();
     let mut points: Vec<Point2> = Vec::with_capacity(n + 2 * levels.len());
     let mut tags: Vec<Option<usize>> = Vec::with_capacity(n + 2 * levels.len());
@@ -210,8 +211,8 @@ fn refine(ring: &mut Vec<Point2>, d: Vec2, t: Vec2, levels: &[Level]) -> Result<
             .enumerate()
             .filter(|(_, l)| {
                 (l.w - wp) * (l.w - wq) < 0.0
-                    && (l.w - wp).abs() >= SNAP
-                    && (l.w - wq).abs() >= SNAP
+                    && (l.w - wp).abs() >= eps::STL_SAME_POINT
+                    && (l.w - wq).abs() >= eps::STL_SAME_POINT
             })
             .map(|(k, l)| ((l.w - wp) / (wq - wp), k))
             .collect();
@@ -260,7 +261,7 @@ fn refine(ring: &mut Vec<Point2>, d: Vec2, t: Vec2, levels: &[Level]) -> Result<
         i = (i + 1) % len;
     }
     // The rest of the ring must stay out of the window on the hole's side.
-    let limit = levels[last].w * (1.0 - 1e-9);
+    let limit = levels[last].w * (1.0 - eps::RELATIVE_TIE);
     let mut i = end;
     while i != start {
         let j = (i + 1) % len;
@@ -277,7 +278,7 @@ fn refine(ring: &mut Vec<Point2>, d: Vec2, t: Vec2, levels: &[Level]) -> Result<
 fn enters_window((s0, w0): (f64, f64), (s1, w1): (f64, f64), limit: f64) -> bool {
     let (mut lo, mut hi) = (0.0f64, 1.0f64);
     let dw = w1 - w0;
-    if dw.abs() < 1e-15 {
+    if dw.abs() < eps::DIVISOR {
         if w0.abs() >= limit {
             return false;
         }

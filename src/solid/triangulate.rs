@@ -7,6 +7,7 @@
 //! Every triangulation returned has only strictly positive triangles, which together with its
 //! boundary being the input polygons means the triangles tile the region without overlap.
 
+use crate::geom::eps;
 use crate::geom::{Point2, angle_of, cross, signed_angle, wrap_pi};
 
 /// Twice the signed area of triangle (a, b, c).
@@ -17,7 +18,7 @@ fn orient(a: Point2, b: Point2, c: Point2) -> f64 {
 /// Whether (a, b, c) turns counter-clockwise by more than rounding: collinear points that
 /// rounding makes look convex would give slivers that collapse in an f32 STL.
 fn strictly_ccw(a: Point2, b: Point2, c: Point2) -> bool {
-    orient(a, b, c) > 1e-10 * (b - a).norm() * (c - b).norm()
+    orient(a, b, c) > eps::SLIVER_TURN * (b - a).norm() * (c - b).norm()
 }
 
 /// Triangles of the strip between two chains running left to right (increasing x) from a common
@@ -61,16 +62,12 @@ pub fn annulus(outer: &[Point2], inner: &[Point2]) -> Option<Vec<[usize; 3]>> {
     zip_by_angle(outer, inner).or_else(|| bridged(outer, inner))
 }
 
-/// Largest clockwise turn (radians) still taken for a straight continuation: rounding of points
-/// split along one segment.
-const STRAIGHT_TURN: f64 = 1e-9;
-
 /// Triangles between two convex polygons, `inner` strictly inside `outer`, zipped by edge
 /// direction: an edge of one polygon is joined to the vertex of the other that is extreme in
 /// the edge's outward normal direction. Lifting the polygons to two heights makes these
 /// triangles the side of the convex hull of both (the two contours joined by corresponding
 /// points along the outward normal). Indices 0..n are `outer`, n..n+m are `inner`. `None`
-/// unless both polygons are convex (up to `STRAIGHT_TURN`) and wind once.
+/// unless both polygons are convex (up to `eps::STRAIGHT_TURN`) and wind once.
 pub fn hull_zip(outer: &[Point2], inner: &[Point2]) -> Option<Vec<[usize; 3]>> {
     let (n, m) = (outer.len(), inner.len());
     if n < 3 || m < 3 {
@@ -88,7 +85,7 @@ pub fn hull_zip(outer: &[Point2], inner: &[Point2]) -> Option<Vec<[usize; 3]>> {
 
 /// Cumulative directions of a polygon's edges, edge 0 at `first` (an angle close to its own);
 /// n + 1 values, the last one turn after the first. `None` unless no step turns clockwise by
-/// more than `STRAIGHT_TURN` and the polygon winds once.
+/// more than `eps::STRAIGHT_TURN` and the polygon winds once.
 fn edge_directions(points: &[Point2], first: f64) -> Option<Vec<f64>> {
     let n = points.len();
     let edge = |k: usize| points[(k + 1) % n] - points[k % n];
@@ -96,12 +93,12 @@ fn edge_directions(points: &[Point2], first: f64) -> Option<Vec<f64>> {
     dirs.push(first);
     for k in 1..=n {
         let step = signed_angle(edge(k - 1), edge(k));
-        if step.is_nan() || step < -STRAIGHT_TURN {
+        if step.is_nan() || step < -eps::STRAIGHT_TURN {
             return None;
         }
         dirs.push(dirs[k - 1] + step.max(0.0));
     }
-    ((dirs[n] - first - std::f64::consts::TAU).abs() < 1e-6).then_some(dirs)
+    ((dirs[n] - first - std::f64::consts::TAU).abs() < eps::WINDING).then_some(dirs)
 }
 
 /// Cumulative polar angles of a polygon about O, starting at `first` (an angle close to the
@@ -119,7 +116,7 @@ fn unwrapped_angles(points: &[Point2], first: f64) -> Option<Vec<f64>> {
         }
         angles.push(angles[i] + step);
     }
-    ((angles[n] - first - std::f64::consts::TAU).abs() < 1e-6).then_some(angles)
+    ((angles[n] - first - std::f64::consts::TAU).abs() < eps::WINDING).then_some(angles)
 }
 
 /// Zips the two polygons by polar angle about O: the next triangle always uses the vertex that

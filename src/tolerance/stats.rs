@@ -3,6 +3,8 @@
 //! Takes plain numbers (error curves sampled at known angles, or peak errors); gives figures.
 //! No geometry here.
 
+use crate::geom::eps;
+
 /// The `q`-quantile (0 ≤ q ≤ 1) of `values` by the nearest-rank rule: the smallest value with at
 /// least q·n values at or below it. `NaN` for an empty sample.
 pub fn percentile(values: &[f64], q: f64) -> f64 {
@@ -57,7 +59,7 @@ pub fn rate_trim(angles: &[f64], curve: &[f64]) -> (f64, f64) {
             x2 = lo + g * (hi - lo);
             f2 = cost(x2);
         }
-        if hi - lo < 1e-13 {
+        if hi - lo < eps::TRIM_BRACKET {
             break;
         }
     }

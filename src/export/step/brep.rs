@@ -2,7 +2,7 @@
 //!
 //! Takes a `crate::solid::Mesh` (closed, outward counter-clockwise triangles, each edge shared by two
 //! triangles); gives a `Brep`: the mesh's vertices and its faces, each the largest connected
-//! set of coplanar triangles (adjacent across an edge, all corners within `PLANE_TOLERANCE` of
+//! set of coplanar triangles (adjacent across an edge, all corners within `eps::COPLANAR` of
 //! the first triangle's plane), bounded by one or more closed loops of vertex ids. The first
 //! loop is the outer one (largest area), counter-clockwise seen from outside; the others are
 //! holes, clockwise. A vertex where only two faces meet and whose two boundary edges are
@@ -10,16 +10,11 @@
 //! is one edge. A merged set whose boundary touches itself at a vertex (two loops through one
 //! vertex) is kept as separate triangles, so every loop is simple.
 
+use crate::geom::eps;
 use crate::solid::Mesh;
 use crate::solid::mesh::Point3;
 use nalgebra::Vector3;
 use std::collections::HashMap;
-
-/// Largest distance (mm) of a triangle's corner from a face's plane for it to join the face.
-pub const PLANE_TOLERANCE: f64 = 1e-8;
-
-/// Largest |sin| of the angle between two boundary edges for their common vertex to be dropped.
-const COLLINEAR: f64 = 1e-9;
 
 /// One planar face: its loops of vertex ids (outer first) and its outward unit normal.
 #[derive(Clone, Debug, PartialEq)]
@@ -95,9 +90,10 @@ fn regions(mesh: &Mesh) -> Vec<Vec<usize>> {
         let mut region = vec![seed];
         if let Some((n, d)) = plane(mesh, seed) {
             let on_plane = |t: usize| {
-                mesh.triangles[t].iter().all(|&i| {
-                    (n.dot(&mesh.vertices[i as usize].coords) - d).abs() <= PLANE_TOLERANCE
-                }) && plane(mesh, t).is_some_and(|(m, _)| m.dot(&n) > 0.0)
+                mesh.triangles[t]
+                    .iter()
+                    .all(|&i| (n.dot(&mesh.vertices[i as usize].coords) - d).abs() <= eps::COPLANAR)
+                    && plane(mesh, t).is_some_and(|(m, _)| m.dot(&n) > 0.0)
             };
             let mut next = 0;
             while next < region.len() {
@@ -195,7 +191,7 @@ fn drop_straight_vertices(vertices: &[Point3], faces: &mut [Vec<Vec<u32>>]) {
         let n = ring.len();
         let p = |i: usize| vertices[ring[i] as usize];
         let (a, b) = (p(k) - p((k + n - 1) % n), p((k + 1) % n) - p(k));
-        a.cross(&b).norm() <= COLLINEAR * a.norm() * b.norm() && a.dot(&b) > 0.0
+        a.cross(&b).norm() <= eps::STRAIGHT_TURN * a.norm() * b.norm() && a.dot(&b) > 0.0
     };
     // A vertex is dropped only when it is straight in both loops through it.
     let mut bent: HashMap<u32, ()> = HashMap::new();

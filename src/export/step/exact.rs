@@ -17,15 +17,11 @@
 use super::brep::{Brep, newell};
 use super::shell::{Shell, Surface, Use, plane_of, reversed};
 use super::wall::{Frame, Hole, Wall, WallSpec, hole_faces};
+use crate::geom::eps;
 use crate::geom::{Point2, cross};
 use crate::part::Part;
 use crate::solid::mesh::Point3;
 use crate::solid::{Mesh, Stack};
-
-/// Distance (mm) within which a mesh vertex counts as lying on the hub's footprint or the bore:
-/// far above the set-screw window's snapping (1e-4 mm), far below any gap between the hub and
-/// the flange.
-const ON: f64 = 1e-3;
 
 /// The boundary of `part`'s solid `mesh` with its exact faces.
 pub fn shell(part: &Part, mesh: &Mesh) -> Result<Shell, String> {
@@ -97,9 +93,9 @@ pub fn shell(part: &Part, mesh: &Mesh) -> Result<Shell, String> {
                 continue;
             }
             let z = zone.body(brep.vertices[ring[0] as usize]).z;
-            let exact = if (z - hub_top).abs() < ON {
+            let exact = if (z - hub_top).abs() < eps::ON_FEATURE {
                 &hub.top
-            } else if (z - height).abs() < ON {
+            } else if (z - height).abs() < eps::ON_FEATURE {
                 &bore.top
             } else {
                 return Err(
@@ -156,10 +152,11 @@ impl Zone {
     fn holds(&self, p: Point3) -> bool {
         let b = self.body(p);
         let q = Point2::new(b.x, b.y);
-        if q.coords.norm() <= self.bore + ON {
+        if q.coords.norm() <= self.bore + eps::ON_FEATURE {
             return true;
         }
-        b.z <= self.hub_top + ON && (winding(&self.hub, q) != 0 || distance(&self.hub, q) <= ON)
+        b.z <= self.hub_top + eps::ON_FEATURE
+            && (winding(&self.hub, q) != 0 || distance(&self.hub, q) <= eps::ON_FEATURE)
     }
 }
 

@@ -30,7 +30,7 @@ mod exact;
 mod shell;
 mod wall;
 
-pub use brep::{Brep, Face, PLANE_TOLERANCE, newell};
+pub use brep::{Brep, Face, newell};
 pub use shell::{Curve, Shell, ShellEdge, ShellFace, Surface};
 
 use crate::geom::format::write_fixed;

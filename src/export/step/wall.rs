@@ -16,6 +16,7 @@
 //! check refuses a part where they do not).
 
 use super::shell::{Curve, Shell, Surface, Use, reversed};
+use crate::geom::eps;
 use crate::geom::{Point2, Vec2};
 use crate::part::{Contour, Segment, SetScrew};
 use crate::solid::mesh::Point3;
@@ -187,7 +188,8 @@ fn pieces(contour: &Contour, hole: Option<Hole>) -> Vec<WallPiece> {
                 );
                 if (f(a) < 0.0) != (f(b) < 0.0) {
                     let u = root(f, a, b);
-                    if h.s(at(&segment, u)) > 0.0 && u > 1e-12 && u < 1.0 - 1e-12 {
+                    if h.s(at(&segment, u)) > 0.0 && u > eps::PARAM_TIE && u < 1.0 - eps::PARAM_TIE
+                    {
                         cuts.push(u);
                     }
                 }
@@ -326,7 +328,7 @@ fn window_curve(
 ) -> Curve {
     if let Segment::Line { start, end } = piece {
         let along = (end - start).normalize();
-        if along.dot(&h.t) > 1.0 - 1e-12 {
+        if along.dot(&h.t) > 1.0 - eps::SAME_DIRECTION {
             let u = -h.w(*start) / (h.w(*end) - h.w(*start));
             let c = start + (end - start) * u;
             // Below the axis the arc turns from −t through −z to +t: counter-clockwise about d.
@@ -358,7 +360,7 @@ fn window_curve(
         }));
     }
     samples.sort_by(|x, y| x.1.total_cmp(&y.1));
-    samples.dedup_by(|x, y| (x.1 - y.1).abs() < 1e-12);
+    samples.dedup_by(|x, y| (x.1 - y.1).abs() < eps::PARAM_TIE);
     let mut points = vec![shell.vertices[from as usize]];
     for (w, u) in samples {
         points.push(frame.point(at(piece, u), h.z0 + sign * h.dz(w)));

@@ -2,6 +2,7 @@
 //! range the envelope law works in, and a fast atan2 for the search's screening (its error
 //! bound stated).
 
+use crate::geom::eps;
 use crate::geom::{Vec2, angle_of};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
@@ -56,7 +57,7 @@ pub fn e_body_normal_above(normal: Vec2, theta: f64, phi_e: f64) -> f64 {
     let r = rem_tau(atan2_rough(normal.y, normal.x) - theta - near + PI);
     let m = ATAN2_ROUGH_ERROR;
     if (2.0 * m..=TAU - 2.0 * m).contains(&r) {
-        near + r - PI + theta + m + 1e-9
+        near + r - PI + theta + m + eps::ANGLE_ROUNDING
     } else {
         f64::NAN
     }

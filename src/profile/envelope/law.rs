@@ -16,6 +16,7 @@
 //!   |F| and the error falls at r1 + |F| − p_E.
 
 use super::support::{ArcPolygon, ArcSupport, Tangent, Touch};
+use crate::geom::eps;
 use crate::geom::{Point2, Vec2, angle_of, rotation_ccw, wrap_tau};
 use crate::model::Design;
 use crate::profile::ArcBc;
@@ -266,15 +267,12 @@ pub fn gauss3(a: f64, b: f64, f: impl Fn(f64) -> (f64, f64)) -> (f64, f64) {
     (rule(l.0, c.0, r.0), rule(l.1, c.1, r.1))
 }
 
-/// Bisection stops here (radians).
-const ROOT_TOLERANCE: f64 = 1e-13;
-
 /// Where `f` changes sign between `a` and `b` (a step function is fine), by bisection.
 pub fn bisect(mut a: f64, mut b: f64, f: impl Fn(f64) -> f64) -> f64 {
     let positive_at_a = f(a) > 0.0;
     for _ in 0..100 {
         let m = 0.5 * (a + b);
-        if (b - a).abs() <= ROOT_TOLERANCE || m <= a.min(b) || m >= a.max(b) {
+        if (b - a).abs() <= eps::ROOT_ANGLE_BRACKET || m <= a.min(b) || m >= a.max(b) {
             break;
         }
         if (f(m) > 0.0) == positive_at_a {

@@ -61,6 +61,7 @@ pub use chain::Source;
 pub use support::Touch;
 
 use super::{ArcBc, ErrorFigures, ErrorTracker, Failure, FailureReason, Profile, RunSummary, Step};
+use crate::geom::eps;
 use crate::geom::{Point2, dist};
 use crate::model::{Design, SolverOptions};
 use chain::DesignLine;
@@ -72,10 +73,7 @@ const SUBSTEPS: usize = 4;
 
 /// Normals of Arc AB's lines stay below ψ_B + HALF_TURN (radians), just short of π, so that
 /// their half-plane intersection is unbounded and its boundary a chain.
-const HALF_TURN: f64 = std::f64::consts::PI - 1e-6;
-
-/// Vertices closer than this are one (mm).
-const MERGE_DISTANCE: f64 = 1e-9;
+const HALF_TURN: f64 = std::f64::consts::PI - eps::HALF_TURN_MARGIN;
 
 /// A range of joint angles [start, end] (radians).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -252,7 +250,7 @@ fn build(
         }
     };
     let profile_lines = lines(&law, &samples, n, design.turn(), options.margin);
-    let bounded = chain::bound(&profile_lines.lines, MERGE_DISTANCE);
+    let bounded = chain::bound(&profile_lines.lines, eps::SAME_POINT);
     let a_polar = design.span + (design.turn() + options.margin);
     let arc_ab = arc_ab(&bounded, law.arc.b(), a_polar);
     let profile = Profile {
@@ -532,7 +530,7 @@ fn arc_ab(chain: &chain::LineChain, b: Point2, a_polar: f64) -> Vec<Point2> {
     let mut out: Vec<Point2> = Vec::with_capacity(chain.vertices.len() + 1);
     for &v in &chain.vertices {
         let previous = out.last().copied().unwrap_or(b);
-        if dist(previous, v) > MERGE_DISTANCE {
+        if dist(previous, v) > eps::SAME_POINT {
             out.push(v);
         }
     }
@@ -543,7 +541,7 @@ fn arc_ab(chain: &chain::LineChain, b: Point2, a_polar: f64) -> Vec<Point2> {
         let towards = nc * c + ns * s;
         if towards > 0.0 {
             let a = Point2::new(c, s) * (last_line.p / towards);
-            if (a - end).dot(&last_line.direction()) > MERGE_DISTANCE {
+            if (a - end).dot(&last_line.direction()) > eps::SAME_POINT {
                 out.push(a);
             }
         }

@@ -12,6 +12,7 @@
 //! B (n(ψ)·B), whichever reaches further.
 
 use super::angles::{e_near, fixed_angle};
+use crate::geom::eps;
 use crate::geom::{Point2, Rotation, Vec2, angle_of, wrap_tau};
 use crate::model::Design;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
@@ -52,9 +53,6 @@ pub struct ArcSupport {
     psi_c: f64,
     psi_b: f64,
 }
-
-/// Newton and bisection stop here (radians).
-const ANGLE_TOLERANCE: f64 = 1e-15;
 
 impl ArcSupport {
     pub fn new(design: &Design) -> Self {
@@ -106,7 +104,7 @@ impl ArcSupport {
             let f = beta + (self.k / r).atan() - psi;
             let df = 1.0 + self.k * self.k / (r * r + self.k * self.k);
             let next = (beta - f / df).clamp(0.0, self.span);
-            let done = (next - beta).abs() <= ANGLE_TOLERANCE;
+            let done = (next - beta).abs() <= eps::ROOT_ANGLE_STEP;
             beta = next;
             if done {
                 break;
@@ -197,7 +195,8 @@ impl ArcSupport {
             } else {
                 0.5 * (a + b)
             };
-            let done = (next - psi).abs() <= ANGLE_TOLERANCE || (b - a).abs() <= ANGLE_TOLERANCE;
+            let done =
+                (next - psi).abs() <= eps::ROOT_ANGLE_STEP || (b - a).abs() <= eps::ROOT_ANGLE_STEP;
             psi = next;
             if done {
                 break;

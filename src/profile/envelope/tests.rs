@@ -217,7 +217,7 @@ fn ends_and_corners_of_the_paper_optimum() {
     let a = *p.arc_ab.last().expect("A");
     assert_near!(a.y, 0.0, 1e-12);
     assert!(a.x < 0.0);
-    assert!(dist(p.arc_ab[0], p.arc_bc.b()) > MERGE_DISTANCE);
+    assert!(dist(p.arc_ab[0], p.arc_bc.b()) > crate::geom::eps::SAME_POINT);
     let d = diagnostics(&p);
     let at_b = d.corners[0];
     assert_eq!(at_b.between.0, Source::TangentAtB);

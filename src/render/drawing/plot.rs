@@ -10,6 +10,7 @@
 
 use super::DrawingInput;
 use super::view::{Rect, coord, dot, line, path, polyline_d, rect, text};
+use crate::geom::eps;
 use crate::geom::format::{FINE_STEPS, decimals_for, fixed_text, signed, tick_step};
 use ::svg::Node;
 use ::svg::node::element::{Group, Rectangle};
@@ -151,7 +152,7 @@ impl Axes {
     /// Grid, tick labels and the zero line (the caller adds the frame over what it draws).
     pub(super) fn draw_grid(&self, g: &mut Group, labels: &TickLabels) {
         let r = self.rect;
-        let x_ticks = (self.x_hi / self.x_step + 1e-9).floor() as usize;
+        let x_ticks = (self.x_hi / self.x_step + eps::WHOLE_COUNT).floor() as usize;
         for k in 0..=x_ticks {
             let x = k as f64 * self.x_step;
             let (sx, _) = self.map((x, 0.0));
@@ -163,7 +164,7 @@ impl Axes {
                     .set("text-anchor", "middle"),
             );
         }
-        let y_ticks = ((self.y_hi - self.y_lo) / self.y_step + 1e-9).floor() as usize;
+        let y_ticks = ((self.y_hi - self.y_lo) / self.y_step + eps::WHOLE_COUNT).floor() as usize;
         for k in 0..=y_ticks {
             let y = self.y_lo + k as f64 * self.y_step;
             let (_, sy) = self.map((0.0, y));

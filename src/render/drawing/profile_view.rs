@@ -13,6 +13,7 @@ use super::view::{
     scale_label, text,
 };
 use crate::geom::Point2;
+use crate::geom::eps;
 use crate::geom::format::fixed_text;
 use crate::profile::outline::{Polyline, Section};
 use ::svg::Node;
@@ -293,7 +294,7 @@ fn dimensions(g: &mut Group, drawing: &DrawingInput, view: &View) {
     let o = view.map(Point2::origin());
     let radial = |g: &mut Group, p: Point2, label: String| {
         let r = p.coords.norm();
-        if r < 1e-9 {
+        if r < eps::SAME_POINT {
             return;
         }
         // Clockwise normal of O → p in the model, mapped to the sheet (y down).

@@ -13,6 +13,7 @@ use super::view::{
     Rect, View, bounds, dot, label_away, line, outline_paths, pad, path, rect, text, wrap,
 };
 use crate::cable::{CableAt, CablePath};
+use crate::geom::eps;
 use crate::geom::format::{fixed_text, signed};
 use crate::geom::{Point2, rotation_cw};
 use crate::profile::outline::{Polyline, Section};
@@ -29,7 +30,7 @@ const ROUTING: Rect = Rect {
 /// The pulley angles of the routing cells: 0°, 45° and 90° for a 90° turn, else 0, kΘ/2, kΘ.
 pub fn routing_angles(design: &crate::model::Design) -> [f64; 3] {
     let range = design.turn();
-    if (range - std::f64::consts::FRAC_PI_2).abs() < 1e-12 {
+    if (range - std::f64::consts::FRAC_PI_2).abs() < eps::ANGLE_TIE {
         [0.0, std::f64::consts::FRAC_PI_4, range]
     } else {
         [0.0, 0.5 * range, range]
