@@ -4,12 +4,20 @@
 //!
 //! Consecutive angles with the same fault make one finding (first angle, last angle, count).
 //!
+//! Ties: the cable's tangent point is found by comparing cross products with 0, so where the
+//! free line runs along an edge between the cable's own part and another (the envelope method
+//! puts Arc AB's first edge on the last E-side line, up to ~1e−14 mm) rounding may pick the
+//! other part's vertex. A contact on another part whose free line passes within `eps::TOUCH` of
+//! a vertex of the cable's own part is such a tie: the cable touches its own part there too,
+//! with the same line and length, and no fault is told.
+//!
 //! Takes the exported polygon and the rotation sweep laid on it; gives `ContactCheck`: the
 //! findings and the number of checked angles with a fault. Layout: `faults` of one angle's lay,
 //! `check` grouping them into runs, `finding` wording a run.
 
 use super::{Check, Finding, Location, Severity};
-use crate::cable::{Lay, Pin, Sweep};
+use crate::cable::{Lay, Pin, Sweep, SweepSample};
+use crate::geom::{Vec2, cross, eps};
 use crate::profile::outline::{Polyline, Section};
 
 pub(crate) struct ContactCheck {
@@ -47,18 +55,12 @@ impl Fault {
 
     fn describe(&self) -> String {
         match self {
-            Fault::Touches { pin, part, .. } => {
-                let own = match pin {
-                    Pin::F => Section::ArcAb,
-                    Pin::E => Section::ArcBc,
-                };
-                format!(
-                    "the cable on the {} side touches {} instead of {}",
-                    pin.name(),
-                    part.name(),
-                    own.name()
-                )
-            }
+            Fault::Touches { pin, part, .. } => format!(
+                "the cable on the {} side touches {} instead of {}",
+                pin.name(),
+                part.name(),
+                own_part(*pin).name()
+            ),
             Fault::PinInside(pin) => format!("pin {} is inside the pulley", pin.name()),
             Fault::Straight => {
                 "the cable runs straight from F to E without touching the pulley".to_string()
@@ -67,20 +69,42 @@ impl Fault {
     }
 }
 
-fn faults(poly: &Polyline, lay: Lay) -> Vec<Fault> {
-    match lay {
+/// The part the cable on `pin`'s side must touch.
+fn own_part(pin: Pin) -> Section {
+    match pin {
+        Pin::F => Section::ArcAb,
+        Pin::E => Section::ArcBc,
+    }
+}
+
+/// Whether the free line on `pin`'s side, through `vertex` along `direction` (body frame,
+/// radians), passes within `eps::TOUCH` of a vertex of the cable's own part.
+fn ties_with_own_part(poly: &Polyline, pin: Pin, vertex: usize, direction: f64) -> bool {
+    let along = Vec2::new(direction.cos(), direction.sin());
+    let at = poly.vertices[vertex];
+    poly.indices_of(own_part(pin))
+        .any(|k| cross(along, poly.vertices[k] - at).abs() <= eps::TOUCH)
+}
+
+fn faults(poly: &Polyline, sample: &SweepSample) -> Vec<Fault> {
+    match sample.lay {
         Lay::Wrapped { f, e } => {
+            // The free spans' directions in the body frame.
+            let (dir_f, dir_e) = (
+                sample.directions.0 + sample.angle,
+                sample.directions.1 + sample.angle,
+            );
             let mut out = Vec::new();
             // From the F contact the cable wraps back over the edge arriving there; from the E
             // contact it came over the edge leaving it. That edge's part is the one touched.
-            if !poly.vertex_in(f, Section::ArcAb) {
+            if !poly.vertex_in(f, own_part(Pin::F)) && !ties_with_own_part(poly, Pin::F, f, dir_f) {
                 out.push(Fault::Touches {
                     pin: Pin::F,
                     part: poly.parts_at(f).0,
                     vertex: f,
                 });
             }
-            if !poly.vertex_in(e, Section::ArcBc) {
+            if !poly.vertex_in(e, own_part(Pin::E)) && !ties_with_own_part(poly, Pin::E, e, dir_e) {
                 out.push(Fault::Touches {
                     pin: Pin::E,
                     part: poly.parts_at(e).1,
@@ -109,7 +133,7 @@ pub(crate) fn check(poly: &Polyline, sweep: &Sweep) -> ContactCheck {
     let mut open: Vec<FaultRun> = Vec::new();
     let mut violations = 0;
     for (i, sample) in sweep.samples.iter().enumerate() {
-        let here = faults(poly, sample.lay);
+        let here = faults(poly, sample);
         violations += usize::from(!here.is_empty());
         // Runs that do not go on at this angle are finished.
         let (going, ended): (Vec<FaultRun>, Vec<FaultRun>) = open
@@ -175,7 +199,8 @@ mod tests {
     use crate::check::clearance::tests::paper_n90;
     use crate::check::rotation::sweep_of as sweep;
     use crate::check::tests::hand_made;
-    use crate::geom::Point2;
+    use crate::geom::{Point2, rotation_ccw};
+    use crate::profile::Profile;
 
     #[test]
     fn paper_optimum_touches_only_its_arcs() {
@@ -216,5 +241,64 @@ mod tests {
         assert!((deg(e_side) - 82.7).abs() < 0.5, "{}", deg(e_side));
         assert!((deg(f_side) - 97.5).abs() < 0.5, "{}", deg(f_side));
         assert_eq!(f_side.location.vertex, Some(poly.start_of(Section::ArcCd)));
+    }
+
+    /// Issue 23's tie, on a hand-made pulley: at the last angle of the check the E-side cable
+    /// leaves B along Arc AB's first edge, whose far vertex lies `out` mm beyond that cable line
+    /// (away from the pulley). Gives the profile, the polygon, the vertex and the last angle.
+    fn grazed_at_last_angle(out: f64) -> (Profile, Polyline, usize, f64) {
+        let (p, paper) = paper_n90();
+        // The check's own last angle and E there, body frame, computed as the sweep does.
+        let last = sweep(&paper, &p, 10).samples.last().expect("angles").angle;
+        let e = rotation_ccw(last) * p.design.e;
+        let b = Point2::new(0.0, 30.0);
+        let along = (b - e).normalize();
+        let beyond = Vec2::new(along.y, -along.x);
+        let grazed = b + along * 3.0 + beyond * out;
+        let poly = hand_made(vec![grazed, Point2::new(-27.0, 0.0)]).polyline(0.005);
+        let vertex = poly
+            .vertices
+            .iter()
+            .position(|&v| v == grazed)
+            .expect("the grazed vertex");
+        assert!(poly.vertex_in(vertex, Section::ArcAb) && !poly.vertex_in(vertex, Section::ArcBc));
+        (p, poly, vertex, last)
+    }
+
+    /// 1e−14 mm is rounding: the tangent walk takes the Arc AB vertex, but the cable touches B
+    /// with the same line, so no contact is told.
+    #[test]
+    fn a_tie_at_the_last_angle_is_not_a_contact() {
+        let (p, poly, vertex, last) = grazed_at_last_angle(1e-14);
+        let s = sweep(&poly, &p, 10);
+        let end = s.samples.last().expect("angles");
+        assert_eq!(end.angle, last);
+        // The walk compared a cross product with 0 and took the vertex beyond the line.
+        assert!(
+            matches!(end.lay, Lay::Wrapped { e, .. } if e == vertex),
+            "{:?}",
+            end.lay
+        );
+        let c = check(&poly, &s);
+        assert_eq!(c.violations, 0, "{:#?}", c.findings);
+        assert!(c.findings.is_empty(), "{:#?}", c.findings);
+    }
+
+    /// 1e−3 mm is a real contact: the same vertex is reported, at the last angle.
+    #[test]
+    fn a_penetration_at_the_last_angle_is_a_contact() {
+        let (p, poly, vertex, last) = grazed_at_last_angle(1e-3);
+        let c = check(&poly, &sweep(&poly, &p, 10));
+        assert_eq!(c.findings.len(), 1, "{:#?}", c.findings);
+        let f = &c.findings[0];
+        assert!(
+            f.message
+                .contains("E side touches Arc AB instead of Arc BC"),
+            "{}",
+            f.message
+        );
+        assert_eq!(f.location.vertex, Some(vertex));
+        let first = f.location.angle.expect("angle");
+        assert!(first <= last && c.violations >= 1);
     }
 }
