@@ -42,9 +42,9 @@ pub const SAME_POINT: f64 = 1e-9;
 /// shaft that touch but do not collide).
 pub const TOUCH: f64 = 1e-9;
 
-/// A cable line this close to A or C passes through it (mm). Larger than `TOUCH`: the lines
-/// through A and C come from different steps of the solver, each with its own rotation, and the
-/// closure must find every one of them. Used by `profile::closure`.
+/// A cable line this close to A or C passes through it (mm): the closure keeps its cut edges
+/// `closure::GAP` (0.01 mm) inside every such line. Its own value, larger than `TOUCH`, because
+/// which lines count decides where the closure cuts. Used by `profile::closure`.
 pub const PASSES_THROUGH: f64 = 1e-7;
 
 /// Two computations of one cable length, by different roundings, differ by less than this
@@ -114,8 +114,8 @@ pub const SLIVER_TURN: f64 = 1e-10;
 pub const ANGLE_ROUNDING: f64 = 1e-9;
 
 /// Joins of offset pieces turning by less than this are tangent: both ends meet at their
-/// midpoint (rad). The gap this leaves is distance × 1e−7, below 1e−6 mm for any offset of a
-/// part. Used by `part::offset`.
+/// midpoint (rad). The gap this leaves is about distance × 1e−7: 1e−6 mm for an offset of
+/// 10 mm. Used by `part::offset`.
 pub const TANGENT_JOIN: f64 = 1e-7;
 
 /// Unit normals closer than this (as an angle or the sine between them) are parallel (rad):
