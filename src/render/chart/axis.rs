@@ -10,6 +10,7 @@
 //! (`linear_ticks`) and of a log axis (`log_ticks`), the labels' number format, then `PlotAxis`
 //! and its constructors (`exact`, `bare`, `padded`, `nice`, `log`).
 
+use crate::geom::eps;
 use crate::geom::format::{fixed, norm_zero};
 
 /// At most this many ticks on an axis, whatever its range.
@@ -76,7 +77,7 @@ pub(crate) fn nice_step(lo: f64, hi: f64, rule: TickRule) -> Option<f64> {
     let mag = 10f64.powi(raw.log10().floor() as i32);
     let mantissa = raw / mag;
     let nice = (rule.ladder.mantissas().iter().copied())
-        .find(|&m| m >= mantissa - 1e-9)
+        .find(|&m| m >= mantissa - eps::WHOLE_COUNT)
         .unwrap_or(10.0);
     let step = nice * mag;
     (step.is_finite() && step > 0.0).then_some(step)
@@ -86,8 +87,8 @@ pub(crate) fn nice_step(lo: f64, hi: f64, rule: TickRule) -> Option<f64> {
 /// (every second, third … when there would be more), strictly increasing: multiples that round
 /// to the same `f64` (a step below the values' resolution) are kept once.
 pub(crate) fn linear_ticks(lo: f64, hi: f64, step: f64) -> Vec<f64> {
-    let first = (lo / step - 1e-9).ceil();
-    let last = (hi / step + 1e-9).floor();
+    let first = (lo / step - eps::WHOLE_COUNT).ceil();
+    let last = (hi / step + eps::WHOLE_COUNT).floor();
     if !(first.is_finite() && last.is_finite() && first <= last) {
         return Vec::new();
     }
@@ -121,7 +122,7 @@ pub(crate) fn log_ticks(lo: f64, hi: f64) -> Vec<(f64, String)> {
         for k in (k0..=k1).filter(|k| k.rem_euclid(every) == 0) {
             for &m in multiples {
                 let t = m.log10() + f64::from(k);
-                if (lo - 1e-9..=hi + 1e-9).contains(&t) {
+                if (lo - eps::WHOLE_COUNT..=hi + eps::WHOLE_COUNT).contains(&t) {
                     out.push((t, log_label(m, k)));
                 }
             }
@@ -167,7 +168,7 @@ impl LabelFormat {
         let largest = ticks.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let exact = (0..=6).find(|&d| {
             let scaled = step * 10f64.powi(d);
-            scaled.round() >= 1.0 && (scaled - scaled.round()).abs() < 1e-6 * scaled
+            scaled.round() >= 1.0 && (scaled - scaled.round()).abs() < eps::PRINTED_DIGITS * scaled
         });
         match exact {
             Some(d) if largest < 1e9 => LabelFormat::Fixed(d as usize),
