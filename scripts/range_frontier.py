@@ -155,7 +155,7 @@ def main():
 
 def cell(r):
     if r.get("e_peak") is None:
-        return "no satisfied set"
+        return "no set that can be made"
     flag = " mm" if r["valid"] else " mm, fails validation"
     return f"{r['e_peak']:+.6f}{flag}"
 

@@ -66,6 +66,7 @@ pub(crate) struct SweepSample {
 }
 
 /// The full sweep: every sample and the hull it was laid on.
+#[derive(Clone, Debug)]
 pub(crate) struct Sweep {
     pub samples: Vec<SweepSample>,
     pub substeps: usize,

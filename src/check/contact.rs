@@ -266,20 +266,24 @@ mod tests {
         (p, poly, vertex, last)
     }
 
-    /// 1e−14 mm is rounding: the tangent walk takes the Arc AB vertex, but the cable touches B
-    /// with the same line, so no contact is told.
+    /// 1e−14 mm is rounding: the cable touches B and the Arc AB vertex with the same line, so
+    /// no contact is told, whichever of the two the tangent walk settles on (the one lay takes
+    /// the nearer within `eps::TOUCH`, B; a walk that compared with exact 0 took the vertex).
     #[test]
     fn a_tie_at_the_last_angle_is_not_a_contact() {
         let (p, poly, vertex, last) = grazed_at_last_angle(1e-14);
         let s = sweep(&poly, &p, 10);
         let end = s.samples.last().expect("angles");
         assert_eq!(end.angle, last);
-        // The walk compared a cross product with 0 and took the vertex beyond the line.
-        assert!(
-            matches!(end.lay, Lay::Wrapped { e, .. } if e == vertex),
-            "{:?}",
-            end.lay
-        );
+        assert!(matches!(end.lay, Lay::Wrapped { .. }), "{:?}", end.lay);
+        let mut grazing = s.clone();
+        if let Some(end) = grazing.samples.last_mut() {
+            // The exact-zero walk's choice: the contact check alone must not call it a contact.
+            if let Lay::Wrapped { f, .. } = end.lay {
+                end.lay = Lay::Wrapped { f, e: vertex };
+            }
+        }
+        assert_eq!(check(&poly, &grazing).violations, 0);
         let c = check(&poly, &s);
         assert_eq!(c.violations, 0, "{:#?}", c.findings);
         assert!(c.findings.is_empty(), "{:#?}", c.findings);

@@ -63,9 +63,9 @@ pub enum RobotError {
         spec: String,
         /// The passing.
         name: String,
-        /// Why.
+        /// Why (boxed: the search's errors carry their reasons as text).
         #[source]
-        source: SearchError,
+        source: Box<SearchError>,
     },
     /// A passing's name is too long for a part name.
     #[error("{file}: the part name {name} is longer than 100 characters")]
@@ -155,7 +155,7 @@ fn design_spec(robot: &Robot, p: &Passing, name: &str) -> Result<Option<Spec>, R
             let result = crate::search::run(s, &()).map_err(|source| RobotError::Search {
                 spec: p.spec_file.0.clone(),
                 name: name.to_string(),
-                source,
+                source: Box::new(source),
             })?;
             let Some(best) = result.best else {
                 return Ok(None);
