@@ -96,6 +96,26 @@ fn summary(spec: &SearchSpec, r: &SearchResult) -> String {
         if let Some(b) = st.best() {
             s += &format!("    best: {}: {}\n", params(&b.set), figures(b));
         }
+        let edges = st.best_on_edges();
+        if !edges.is_empty() {
+            let parts: Vec<String> = edges
+                .iter()
+                .map(|e| {
+                    format!(
+                        "{} {} ({} end of {}..{})",
+                        e.param.name(),
+                        short(e.value),
+                        if e.upper { "upper" } else { "lower" },
+                        short(e.range[0]),
+                        short(e.range[1])
+                    )
+                })
+                .collect();
+            s += &format!(
+                "    warning: the best set is at the grid's edge in {}: the optimum may lie past it; widen the range to see\n",
+                parts.join(", ")
+            );
+        }
     }
     match &r.best {
         Some(b) => {

@@ -12,7 +12,7 @@ use crate::search::make::Unmade;
 use crate::search::pareto::ParetoFront;
 use crate::search::refine::Refinement;
 use crate::search::spec::{Keep, SearchSpec};
-use crate::search::stage::{Outcomes, StageResult};
+use crate::search::stage::{GridEdge, Outcomes, StageResult};
 use crate::search::{Metric, PAPER_SPAN_DEG, PARAM_COUNT, Param, ParamSet, SearchResult};
 use serde::Serialize;
 use std::io::{self, Write};
@@ -144,6 +144,9 @@ pub struct StageSummary {
     /// Bounding box of the kept sets, `[min, max]` per parameter.
     pub ranges_passed_on: Option<PerParam<[f64; 2]>>,
     pub best: Option<SetSummary>,
+    /// The parameters of the best set at an end of their grid: the optimum may lie past it.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub best_on_grid_edge: Vec<GridEdge>,
     pub csv: String,
 }
 
@@ -167,6 +170,7 @@ impl StageSummary {
             grid: PerParam::from_fn(|p| axis(&stage.axes[p.index()])),
             ranges_passed_on: stage.ranges.as_ref().map(ranges),
             best: stage.best().map(SetSummary::of),
+            best_on_grid_edge: stage.best_on_edges(),
             csv: format!("stage-{number}.csv"),
         }
     }

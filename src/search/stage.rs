@@ -60,6 +60,29 @@ impl StageResult {
         self.rank.of(&self.sets[set]).abs()
     }
 
+    /// The parameters whose value in the stage's best set is the first or last of a grid of more
+    /// than one value, with that value and whether it is the upper end: the optimum may lie
+    /// past the grid, which a wider range would show.
+    pub fn best_on_edges(&self) -> Vec<GridEdge> {
+        let Some(best) = self.best() else {
+            return Vec::new();
+        };
+        Param::ALL
+            .iter()
+            .filter_map(|&p| {
+                let values = self.axes[p.index()].values()?;
+                let (&first, &last) = (values.first()?, values.last()?);
+                let v = best.set.get(p);
+                (values.len() > 1 && (v == first || v == last)).then_some(GridEdge {
+                    param: p,
+                    value: v,
+                    upper: v == last,
+                    range: [first, last],
+                })
+            })
+            .collect()
+    }
+
     /// Why set `i` cannot be made, when it was checked and cannot.
     pub fn unmade_of(&self, i: usize) -> Option<&Unmade> {
         let k = self.unmade.binary_search_by_key(&i, |u| u.set).ok()?;
@@ -86,6 +109,24 @@ impl StageResult {
         o.made = self.sets.iter().filter(|e| e.made == Some(true)).count();
         o
     }
+}
+
+/// A parameter of a stage's best set at an end of its grid (`StageResult::best_on_edges`).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct GridEdge {
+    /// The parameter.
+    #[serde(serialize_with = "param_name")]
+    pub param: Param,
+    /// The best set's value.
+    pub value: f64,
+    /// Whether it is the grid's last value (else its first).
+    pub upper: bool,
+    /// The grid's first and last values.
+    pub range: [f64; 2],
+}
+
+fn param_name<S: serde::Serializer>(p: &Param, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_str(p.name())
 }
 
 /// A stage's sets counted by how they ended; the first five add up to the stage's sets.

@@ -66,6 +66,34 @@ fn a_120_degree_search_writes_every_output() {
     .sum();
     assert_eq!(total, sets as u64, "{o}");
     assert_eq!(summary["stages"][2]["steps"], 480);
+    // A stage's best at an end of a grid of several values is listed, and only then.
+    for stage in summary["stages"].as_array().expect("stages") {
+        let mut expected = Vec::new();
+        for p in ["fx", "fy", "ey", "l_oc", "dc"] {
+            let g = &stage["grid"][p];
+            let v = stage["best"]["params"][p].as_f64().expect("best value");
+            let (min, max) = (
+                g["min"].as_f64().expect("min"),
+                g["max"].as_f64().expect("max"),
+            );
+            if g["count"].as_u64().expect("count") > 1 && (v == min || v == max) {
+                expected.push(p.to_string());
+            }
+        }
+        let listed: Vec<String> = stage["best_on_grid_edge"]
+            .as_array()
+            .map(|a| {
+                a.iter()
+                    .map(|e| e["param"].as_str().expect("name").to_string())
+                    .collect()
+            })
+            .unwrap_or_default();
+        assert_eq!(listed, expected, "{}", stage["name"]);
+    }
+    assert!(
+        err.contains("warning: the best set is at the grid's edge in"),
+        "{err}"
+    );
     let best = pulleygen::spec::load(&out.join("best.yaml")).expect("best.yaml loads");
     assert_near!(best.design.range.to_degrees(), 120.0, 1e-12);
     assert_eq!(best.design.r1, 10.0);
