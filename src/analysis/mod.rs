@@ -65,19 +65,23 @@ pub struct BuiltPart {
     /// The solid as printed: its stack, placement and down-facing area (made once, for the
     /// report and the command's message).
     pub print: PrintSummary,
+    /// The part's overall radius and bounding box (made once, for the report and `check`).
+    pub extent: part::Extent,
 }
 
 impl BuiltPart {
-    /// `part` with its solid, its plates (engraved with `name`) and its print summary.
+    /// `part` with its solid, its plates (engraved with `name`), its print summary and extent.
     pub fn of(part: Part, name: &str) -> Result<BuiltPart, part::PartError> {
         let mesh = crate::solid::solid(&part)?;
         let plates = part::plates(&part, name)?;
         let print = crate::solid::print::summary(&part, &mesh)?;
+        let extent = part.extent();
         Ok(BuiltPart {
             part,
             mesh,
             plates,
             print,
+            extent,
         })
     }
 }

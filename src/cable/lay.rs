@@ -216,16 +216,10 @@ mod tests {
         }
     }
 
-    /// A square (0, 0)–(2, 2) given with a collinear midpoint and an interior point.
+    /// The square (0, 0)–(2, 2) of the hull's tests, with its collinear midpoint and interior
+    /// point.
     fn square() -> Hull {
-        Hull::new(&[
-            Point2::new(0.0, 0.0),
-            Point2::new(1.0, 0.0),
-            Point2::new(2.0, 0.0),
-            Point2::new(2.0, 2.0),
-            Point2::new(1.0, 1.0),
-            Point2::new(0.0, 2.0),
-        ])
+        Hull::new(&crate::geom::hull::tests::square())
     }
 
     /// The contacts (as polygon indices) of the cable from `f` to `e`, walked from `start`.

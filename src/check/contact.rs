@@ -4,10 +4,10 @@
 //!
 //! Consecutive angles with the same fault make one finding (first angle, last angle, count).
 //!
-//! Ties: the cable's tangent point is found by comparing cross products with 0, so where the
-//! free line runs along an edge between the cable's own part and another (the envelope method
-//! puts Arc AB's first edge on the last E-side line, up to ~1e−14 mm) rounding may pick the
-//! other part's vertex. A contact on another part whose free line passes within `eps::TOUCH` of
+//! Ties: where the free line runs along an edge between the cable's own part and another (the
+//! envelope method puts Arc AB's first edge on the last E-side line, up to ~1e−14 mm), the
+//! lay's tangent walk settles the tie within `eps::TOUCH` on the vertex nearer the pin, which
+//! can be the other part's. A contact on another part whose free line passes within `eps::TOUCH` of
 //! a vertex of the cable's own part is such a tie: the cable touches its own part there too,
 //! with the same line and length, and no fault is told.
 //!

@@ -106,7 +106,7 @@ fn built(a: &Analysis) -> String {
         ),
     };
     if let Some(b) = &a.built {
-        let x = b.part.extent();
+        let x = &b.extent;
         let [x0, y0, x1, y1] = x.bounds;
         s += &format!(
             "  part            overall radius {:.3} mm, {:.3} × {:.3} × {:.3} mm (x × y × height)\n",

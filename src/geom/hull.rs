@@ -96,12 +96,13 @@ impl Hull {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::geom::tests::assert_near;
 
-    fn square() -> Vec<Point2> {
-        // CCW, with a collinear midpoint and an interior point.
+    /// A square (0, 0)–(2, 2), counter-clockwise, with a collinear midpoint and an interior
+    /// point (also `cable::lay`'s tests' pulley).
+    pub(crate) fn square() -> Vec<Point2> {
         vec![
             Point2::new(0.0, 0.0),
             Point2::new(1.0, 0.0),

@@ -117,7 +117,7 @@ pub fn report(
         methods: a.methods.as_ref(),
         wraps: a.validation.rotation.wraps.as_ref(),
         tolerance: budget,
-        print: exported.built.map(|b| (&b.print, b.part.extent())),
+        print: exported.built.map(|b| (&b.print, b.extent)),
         e_peak_built: a.validation.figures.corners.built_peak(),
         partner,
     };

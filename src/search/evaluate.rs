@@ -3,7 +3,7 @@
 //! envelope stages (`screen`).
 
 use super::spec::Filter;
-use super::{ParamSet, Progress};
+use super::{Metric, ParamSet, Progress};
 use crate::analysis::evaluate::{Evaluation, Fidelity, evaluate};
 pub use crate::analysis::evaluate::{SetFailure, SetFailureReason, geometry_problem};
 use crate::check::Limits;
@@ -78,6 +78,16 @@ pub fn passes(filter: &Filter, e: &Evaluated) -> bool {
             .iter()
             .all(|(m, bound)| m.of(e).abs() < *bound)
         && filter.params.iter().all(|b| b.holds(e.set.get(b.param)))
+}
+
+/// The sets that pass `filter`, best first by |`rank` figure| (ties by the parameter tuple: the
+/// sets are in tuple order and the sort is stable).
+pub fn ranked(filter: &Filter, rank: Metric, sets: &[Evaluated]) -> Vec<usize> {
+    let mut ranked: Vec<usize> = (0..sets.len())
+        .filter(|&i| passes(filter, &sets[i]))
+        .collect();
+    ranked.sort_by(|&a, &b| rank.of(&sets[a]).abs().total_cmp(&rank.of(&sets[b]).abs()));
+    ranked
 }
 
 /// Evaluates `sets` in parallel; the result is in the order of `sets`.

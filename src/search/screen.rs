@@ -148,17 +148,11 @@ fn threshold(
     keep: usize,
     maker: Option<&Maker>,
 ) -> f64 {
-    let passing = |sets: &[Evaluated]| -> Vec<usize> {
-        let mut v: Vec<usize> = (0..sets.len())
-            .filter(|&i| crate::search::evaluate::passes(filter, &sets[i]))
-            .collect();
-        v.sort_by(|&a, &b| rank.of(&sets[a]).abs().total_cmp(&rank.of(&sets[b]).abs()));
-        v
-    };
-    let mut ranked = passing(sets);
+    let mut ranked = evaluate::ranked(filter, rank, sets);
     if let Some(m) = maker {
         m.check_in_order(sets, &ranked, Some(keep));
-        ranked = passing(sets);
+        // The check only marks sets that cannot be made; they no longer pass.
+        ranked.retain(|&i| sets[i].made != Some(false));
     }
     if keep == 0 || ranked.len() < keep {
         return f64::INFINITY;

@@ -263,18 +263,9 @@ fn needed(spec: &SearchSpec, index: usize, stage: &StageSpec) -> Option<usize> {
     }
 }
 
-/// The sets that pass the stage's filters, best first (ties by the parameter tuple: the sets
-/// are in tuple order and the sort is stable).
+/// The sets that pass the stage's filters, best first (`evaluate::ranked`).
 pub fn ranked(stage: &StageSpec, sets: &[Evaluated]) -> Vec<usize> {
-    let mut ranked: Vec<usize> = (0..sets.len())
-        .filter(|&i| passes(&stage.filter, &sets[i]))
-        .collect();
-    ranked.sort_by(|&a, &b| {
-        let ma = stage.rank.of(&sets[a]).abs();
-        let mb = stage.rank.of(&sets[b]).abs();
-        ma.total_cmp(&mb)
-    });
-    ranked
+    super::evaluate::ranked(&stage.filter, stage.rank, sets)
 }
 
 /// How many of stage `index`'s best sets later code reads, when the stage may be screened
