@@ -11,10 +11,9 @@
 //! also reversed to stay counter-clockwise.
 
 use crate::cable::CurvePoint;
-use crate::geom::{Point2, rot_cw};
+use crate::geom::{Contour, Point2, rot_cw};
 use crate::model::Design;
 pub use crate::model::partner::{mirror, mirror_guide, mirror_guides, standard_design};
-use crate::part::{Contour, Vertex};
 
 /// A point of the standard body frame in the partner's body frame at θ = 0: M(R_cw(Θ)·p).
 pub fn to_partner(p: Point2, range: f64) -> Point2 {
@@ -31,15 +30,11 @@ pub fn polygon_to_partner(points: &[Point2], range: f64) -> Vec<Point2> {
 /// counter-clockwise: reversing a segment negates its bulge and mirroring negates it again, so
 /// the segment from M(v₍ᵢ₊₁₎) to M(vᵢ) keeps vᵢ's bulge.
 pub fn contour_to_partner(c: &Contour, range: f64) -> Contour {
-    let n = c.vertices.len();
-    let vertices = (0..n)
-        .rev()
-        .map(|i| Vertex {
-            point: to_partner(c.vertices[(i + 1) % n].point, range),
-            bulge: c.vertices[i].bulge,
-        })
-        .collect();
-    Contour { vertices }
+    let mut out = Contour::with_capacity(c.len());
+    for i in (0..c.len()).rev() {
+        out.push(to_partner(c.points[c.next(i)], range), c.bulges[i], ());
+    }
+    out
 }
 
 /// The partner's true error curve from the standard one, sampled evenly over the range (θ = 0
@@ -98,7 +93,7 @@ mod tests {
         let m = contour_to_partner(&c, 0.7);
         assert_near!(m.area(), c.area(), 1e-9);
         let centre = to_partner(Point2::new(2.0, 1.0), 0.7);
-        for q in m.flatten(0.01) {
+        for q in m.flatten(0.01).points {
             assert_near!((q - centre).norm(), 3.0, 1e-9);
         }
     }

@@ -14,8 +14,8 @@
 //! `-inkscape-stroke:hairline` property). Numbers have 6 decimals, −0 printed as 0.
 
 use crate::geom::format::fixed;
-use crate::geom::{Point2, Vec2};
-use crate::part::{Contour, Cut, Engrave, Plates};
+use crate::geom::{Contour, Point2, Vec2};
+use crate::part::{Cut, Engrave, Plates};
 use std::io::{self, Write};
 use svg::Document;
 use svg::node::element::{Group, Path, Text};
@@ -136,18 +136,16 @@ fn cut_d(cut: &Cut, frame: &SheetFrame) -> String {
 /// radius is chord·(1 + b²) / (4|b|), the large-arc flag is |b| > 1, and with y mirrored a
 /// counter-clockwise arc (b > 0) is drawn with sweep flag 0.
 fn contour_d(c: &Contour, frame: &SheetFrame) -> String {
-    let n = c.vertices.len();
     let mut d = String::new();
-    for (i, v) in c.vertices.iter().enumerate() {
-        let next = c.vertices[(i + 1) % n].point;
+    for (i, (&point, &b)) in c.points.iter().zip(&c.bulges).enumerate() {
+        let next = c.points[c.next(i)];
         if i == 0 {
-            d.push_str(&format!("M{}", frame.xy(v.point)));
+            d.push_str(&format!("M{}", frame.xy(point)));
         }
-        let b = v.bulge;
         if b == 0.0 {
             d.push_str(&format!(" L{}", frame.xy(next)));
         } else {
-            let chord = (next - v.point).norm();
+            let chord = (next - point).norm();
             let r = fixed(chord * (1.0 + b * b) / (4.0 * b.abs()), 6);
             let large = u8::from(b.abs() > 1.0);
             let sweep = u8::from(b < 0.0);
@@ -165,7 +163,7 @@ fn sheet_bounds(plates: &Plates) -> (Point2, Point2) {
     for plate in &plates.plates {
         for c in &plate.cut {
             match c {
-                Cut::Contour(contour) => points.extend(contour.flatten(BOUNDS_TOLERANCE)),
+                Cut::Contour(contour) => points.extend(contour.flatten(BOUNDS_TOLERANCE).points),
                 Cut::Circle { center, radius } => {
                     let r = Vec2::new(*radius, *radius);
                     points.extend([center - r, center + r]);
@@ -234,18 +232,17 @@ mod tests {
         // The quarter disc of radius 2 about O, once counter-clockwise (line, arc, line) and
         // once clockwise; a quarter turn has bulge tan(π/8).
         let b = (std::f64::consts::PI / 8.0).tan();
-        let v = |x, y, bulge| crate::part::Vertex {
-            point: Point2::new(x, y),
-            bulge,
+        let contour = |vertices: [(f64, f64, f64); 3]| {
+            let mut c = Contour::default();
+            for (x, y, bulge) in vertices {
+                c.push(Point2::new(x, y), bulge, ());
+            }
+            c
         };
-        let ccw = Contour {
-            vertices: vec![v(0.0, 0.0, 0.0), v(2.0, 0.0, b), v(0.0, 2.0, 0.0)],
-        };
+        let ccw = contour([(0.0, 0.0, 0.0), (2.0, 0.0, b), (0.0, 2.0, 0.0)]);
         let svg = render(&sheet(vec![Cut::Contour(ccw)]));
         assert!(svg.contains(" A2.000000 2.000000 0 0 0 "), "{svg}");
-        let cw = Contour {
-            vertices: vec![v(0.0, 0.0, 0.0), v(0.0, 2.0, -b), v(2.0, 0.0, 0.0)],
-        };
+        let cw = contour([(0.0, 0.0, 0.0), (0.0, 2.0, -b), (2.0, 0.0, 0.0)]);
         let svg = render(&sheet(vec![Cut::Contour(cw)]));
         assert!(svg.contains(" A2.000000 2.000000 0 0 1 "), "{svg}");
         assert_eq!(svg.matches(" L").count(), 2);

@@ -8,8 +8,9 @@
 //! The crate writes the TABLE heads without handles, which R2000 readers repair (ezdxf's audit
 //! lists one fix per table); `add_table_handles` gives each head a fresh handle instead.
 
+use crate::geom::Contour;
 use crate::geom::format::norm_zero;
-use crate::part::{Contour, Cut, Engrave, Plates};
+use crate::part::{Cut, Engrave, Plates};
 use dxf::entities::{Circle, Entity, EntityType, Line, LwPolyline, Text};
 use dxf::enums::{
     AcadVersion, DrawingUnits, HorizontalTextJustification, Units, VerticalTextJustification,
@@ -146,12 +147,13 @@ fn cut_entity(cut: &Cut) -> EntityType {
 fn polyline(c: &Contour) -> LwPolyline {
     let mut poly = LwPolyline {
         vertices: c
-            .vertices
+            .points
             .iter()
-            .map(|v| LwPolylineVertex {
-                x: norm_zero(v.point.x),
-                y: norm_zero(v.point.y),
-                bulge: norm_zero(v.bulge),
+            .zip(&c.bulges)
+            .map(|(p, &bulge)| LwPolylineVertex {
+                x: norm_zero(p.x),
+                y: norm_zero(p.y),
+                bulge: norm_zero(bulge),
                 ..Default::default()
             })
             .collect(),

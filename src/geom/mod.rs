@@ -1,4 +1,4 @@
-//! The 2D geometry kernel: points, vectors, rotations, angles, lines, arcs and polygons.
+//! The 2D geometry kernel: points, vectors, rotations, angles, lines, arcs, polygons and contours.
 //!
 //! Takes and gives millimetres and radians; no I/O. Every stage (solver, outline, rounding,
 //! validation, part, exporters) uses these types and rules rather than its own copies. One
@@ -11,10 +11,13 @@
 //! - `line`: intercepts of a line through two points;
 //! - `arc`: the one `Arc` type and the one tolerance → chord-count rule;
 //! - `polygon`: signed area and orientation, clearance about O, bounds;
+//! - `contour`: the one closed curve, `Contour<T>` (lines and bulge arcs, a tag per segment),
+//!   its `Segment`s, area, flattening to a chord tolerance and the runs of a tag;
 //! - `eps`: every comparison tolerance of the library, named by what it means (`eps::TOUCH`).
 
 mod angle;
 mod arc;
+mod contour;
 pub mod eps;
 pub mod format;
 pub(crate) mod hull;
@@ -25,6 +28,7 @@ mod rotation;
 
 pub use angle::{angle_of, signed_angle, wrap_pi, wrap_tau};
 pub use arc::{Arc, MAX_CHORDS, chord_count};
+pub use contour::{Contour, Segment};
 pub use line::{ray_line_distance, y_intercept};
 pub use point::{Point2, Vec2, cross, dist, origin, perp};
 pub use polygon::{bounds, clearance, is_ccw, signed_area};

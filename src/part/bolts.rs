@@ -130,7 +130,7 @@ pub fn centers(count: u32, circle: f64) -> Vec<Point2> {
 fn ranges(part: &Part, b: &Bolts) -> (Range, Range) {
     let hr = 0.5 * b.diameter;
     let tol = part.params.chord_tolerance;
-    let groove = clearance(&part.core.flatten(tol)) - MIN_WALL - hr;
+    let groove = clearance(&part.core.flatten(tol).points) - MIN_WALL - hr;
     let half_gap = PI / b.count as f64;
     // Neighbouring centres are 2·r·sin(π/n) apart.
     let spacing = if b.count > 1 {

@@ -4,8 +4,7 @@
 //! and the direction the flat faces; gives a closed counter-clockwise `Contour` (true arcs and
 //! one straight flat).
 
-use super::contour::{Contour, Segment};
-use crate::geom::Arc;
+use crate::geom::{Arc, Contour, Segment};
 use crate::geom::{Point2, Vec2};
 
 /// A bore about O.
@@ -74,7 +73,7 @@ mod tests {
     /// inside the bore: no point beyond the bore's flat or its circle.
     fn scanned_play(bore: &Bore, r: f64) -> f64 {
         let shaft = Bore { radius: r, ..*bore };
-        let outline = shaft.contour().flatten(1e-7);
+        let outline = shaft.contour().flatten(1e-7).points;
         let d = Vec2::new(bore.flat_angle.cos(), bore.flat_angle.sin());
         let inside = |phi: f64| {
             let (s, c) = phi.sin_cos();
@@ -131,10 +130,11 @@ mod tests {
         // The flat lies at y = −2.05.
         let low = c
             .flatten(0.001)
+            .points
             .iter()
             .map(|p| p.y)
             .fold(f64::MAX, f64::min);
         assert_near!(low, -2.05, 1e-12);
-        assert!(c.vertices.iter().all(|v| v.bulge.abs() <= 1.0));
+        assert!(c.bulges.iter().all(|b| b.abs() <= 1.0));
     }
 }

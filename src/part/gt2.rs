@@ -21,9 +21,8 @@
 //! against the true outside circle, so every junction is tangent.
 
 use super::PartError;
-use super::contour::{Contour, Segment};
 use super::offset::circle_circle;
-use crate::geom::Arc;
+use crate::geom::{Arc, Contour, Segment};
 use crate::geom::{Point2, Vec2};
 use crate::model::gt2::{GROOVE_DEPTH, PITCH, PITCH_LINE_OFFSET};
 use std::f64::consts::{PI, TAU};
@@ -191,7 +190,7 @@ mod tests {
                 let turn = crate::geom::signed_angle(a.end_tangent(), b.start_tangent());
                 assert!(turn.abs() < 1e-6, "{teeth}: turn {turn} at {k}");
             }
-            let poly = c.flatten(0.001);
+            let poly = c.flatten(0.001).points;
             let r_min = poly
                 .iter()
                 .map(|p| p.coords.norm())

@@ -20,7 +20,6 @@
 
 pub(crate) mod bolts;
 pub(crate) mod bore;
-pub(crate) mod contour;
 pub(crate) mod gt2;
 pub(crate) mod offset;
 pub mod pair;
@@ -29,11 +28,10 @@ pub(crate) mod plates;
 pub use crate::geom::Arc;
 pub use bolts::{BoltPattern, MIN_WALL as MIN_BOLT_WALL, NUT_DIAMETER_RATIO};
 pub use bore::Bore;
-pub use contour::{Contour, Segment, Vertex};
 pub use gt2::Gt2;
 pub use plates::{Cut, Engrave, Plate, Plates, plates};
 
-use crate::geom::{self, Point2};
+use crate::geom::{self, Contour, Point2};
 use crate::model::PartParams;
 use crate::profile::outline::{Outline, Shape};
 use thiserror::Error;
@@ -184,28 +182,19 @@ pub struct Part {
 
 /// The outline as a contour: solver points as straight segments, Arc CD as a true arc.
 pub fn pitch_contour(outline: &Outline) -> Contour {
-    let mut vertices = Vec::new();
+    let mut out = Contour::default();
     for piece in &outline.pieces {
         match &piece.shape {
-            Shape::Polyline(points) => vertices.extend(
-                points[..points.len().saturating_sub(1)]
-                    .iter()
-                    .map(|&p| Vertex {
-                        point: p,
-                        bulge: 0.0,
-                    }),
-            ),
-            Shape::Line { start, .. } => vertices.push(Vertex {
-                point: *start,
-                bulge: 0.0,
-            }),
-            Shape::Arc(arc) => vertices.push(Vertex {
-                point: arc.start,
-                bulge: arc.bulge(),
-            }),
+            Shape::Polyline(points) => {
+                for &p in &points[..points.len().saturating_sub(1)] {
+                    out.push(p, 0.0, ());
+                }
+            }
+            Shape::Line { start, .. } => out.push(*start, 0.0, ()),
+            Shape::Arc(arc) => out.push(arc.start, arc.bulge(), ()),
         }
     }
-    Contour { vertices }.normalised()
+    out.normalised()
 }
 
 /// Builds the part of `outline` with `params`; `b_angle` is the polar angle of B (the Arc BC
@@ -226,7 +215,7 @@ pub fn build(outline: &Outline, params: &PartParams, b_angle: f64) -> Result<Par
         flat_depth: params.bore_d_flat,
         flat_angle: SET_SCREW_ANGLE,
     };
-    let nearest = |c: &Contour| geom::clearance(&c.flatten(tol));
+    let nearest = |c: &Contour| geom::clearance(&c.flatten(tol).points);
     let fits = |what, size: f64, inside, room: f64| {
         if size < room {
             Ok(())
@@ -309,7 +298,7 @@ impl Part {
         }
         let points: Vec<Point2> = contours
             .iter()
-            .flat_map(|c| c.flatten(EXTENT_TOLERANCE))
+            .flat_map(|c| c.flatten(EXTENT_TOLERANCE).points)
             .collect();
         let fold = |f: fn(f64, f64) -> f64, start: f64, v: fn(&Point2) -> f64| {
             points.iter().map(v).fold(start, f)
@@ -403,8 +392,8 @@ impl Part {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::geom::signed_area;
     use crate::geom::tests::assert_near;
+    use crate::geom::{Segment, signed_area};
     use crate::model::{Design, SolverOptions};
     use crate::profile::{self, outline};
 
@@ -425,7 +414,7 @@ pub(crate) mod tests {
         let outline = outline::close(&p);
         let contour = pitch_contour(&outline);
         let poly = outline.polyline(0.005);
-        let flat = contour.flatten(0.005);
+        let flat = contour.flatten(0.005).points;
         assert_eq!(flat.len(), poly.len());
         for (a, b) in flat.iter().zip(&poly.vertices) {
             assert!((a - b).norm() < 1e-12);
@@ -436,14 +425,14 @@ pub(crate) mod tests {
     fn offsets_are_at_the_right_distance() {
         let params = PartParams::default();
         let part = paper_part(450, &params);
-        let pitch = part.pitch.flatten(1e-4);
+        let pitch = part.pitch.flatten(1e-4).points;
         let dist_to = |q: Point2, poly: &[Point2]| {
             (0..poly.len())
                 .map(|i| segment_distance(q, poly[i], poly[(i + 1) % poly.len()]))
                 .fold(f64::INFINITY, f64::min)
         };
         for (contour, want) in [(&part.core, 0.5), (&part.flange, 3.0)] {
-            let pts = contour.flatten(1e-4);
+            let pts = contour.flatten(1e-4).points;
             for q in pts.iter().step_by(7) {
                 // The flange's mitres lie up to the tolerance outside the exact offset.
                 assert_near!(dist_to(*q, &pitch), want, 0.005 + 1e-4);

@@ -11,9 +11,8 @@
 //! inward offset of a convex contour loses edges shorter than the offset.
 
 use super::PartError;
-use super::contour::{Contour, Segment, Vertex};
 use crate::geom::eps;
-use crate::geom::{Arc, Point2, Vec2, angle_of, cross, signed_angle, wrap_pi};
+use crate::geom::{Arc, Contour, Point2, Segment, Vec2, angle_of, cross, signed_angle, wrap_pi};
 use std::collections::BTreeSet;
 use std::f64::consts::FRAC_PI_2;
 
@@ -150,21 +149,15 @@ fn assemble(
     joins: &[Join],
     trimmed: &[(Point2, Point2)],
 ) -> Contour {
-    let mut vertices = Vec::with_capacity(alive.len() * 2);
+    let mut out = Contour::with_capacity(alive.len() * 2);
     for (k, &i) in alive.iter().enumerate() {
         let (s, e) = trimmed[k];
-        vertices.push(Vertex {
-            point: s,
-            bulge: trimmed_bulge(&pieces[i], s, e).unwrap_or(0.0),
-        });
+        out.push(s, trimmed_bulge(&pieces[i], s, e).unwrap_or(0.0), ());
         if let Join::Round { from, sweep, .. } = joins[k] {
-            vertices.push(Vertex {
-                point: from,
-                bulge: (sweep / 4.0).tan(),
-            });
+            out.push(from, (sweep / 4.0).tan(), ());
         }
     }
-    Contour { vertices }.normalised()
+    out.normalised()
 }
 
 /// Right normal of a unit direction.
@@ -350,15 +343,7 @@ mod tests {
 
     fn square(side: f64) -> Contour {
         let pts = [(0.0, 0.0), (side, 0.0), (side, side), (0.0, side)];
-        Contour {
-            vertices: pts
-                .iter()
-                .map(|&(x, y)| Vertex {
-                    point: Point2::new(x, y),
-                    bulge: 0.0,
-                })
-                .collect(),
-        }
+        Contour::polygon(pts.iter().map(|&(x, y)| Point2::new(x, y)).collect())
     }
 
     #[test]
@@ -374,8 +359,8 @@ mod tests {
         let inner = offset(&square(10.0), -2.0, 0.001).expect("offset");
         assert_eq!(inner.len(), 4);
         assert_near!(inner.area(), 36.0, 1e-9);
-        assert_near!(inner.vertices[0].point.x, 2.0, 1e-12);
-        assert_near!(inner.vertices[0].point.y, 2.0, 1e-12);
+        assert_near!(inner.points[0].x, 2.0, 1e-12);
+        assert_near!(inner.points[0].y, 2.0, 1e-12);
     }
 
     #[test]
@@ -398,19 +383,11 @@ mod tests {
             (9.5, 10.0),
             (0.0, 10.0),
         ];
-        let c = Contour {
-            vertices: pts
-                .iter()
-                .map(|&(x, y)| Vertex {
-                    point: Point2::new(x, y),
-                    bulge: 0.0,
-                })
-                .collect(),
-        };
+        let c = Contour::polygon(pts.iter().map(|&(x, y)| Point2::new(x, y)).collect());
         let inner = offset(&c, -2.0, 0.001).expect("offset");
         // The chamfer's offset line x + y = 19.5 − 2√2 = 16.67 misses the 8 × 8 square.
         assert_eq!(inner.len(), 4);
-        assert_near!(signed_area(&inner.flatten(0.001)), 36.0, 1e-9);
+        assert_near!(signed_area(&inner.flatten(0.001).points), 36.0, 1e-9);
         let small = offset(&c, -0.1, 0.001).expect("offset");
         assert_eq!(small.len(), 5);
         let big = offset(&c, -4.9, 0.001).expect("offset");
@@ -423,21 +400,18 @@ mod tests {
     fn mitre_within_tolerance_for_small_turns() {
         // A regular 720-gon: turns of 0.5°; offset by 3 with tolerance 0.005 uses mitres.
         let n = 720;
-        let c = Contour {
-            vertices: (0..n)
+        let c = Contour::polygon(
+            (0..n)
                 .map(|k| {
                     let a = k as f64 * 2.0 * PI / n as f64;
-                    Vertex {
-                        point: Point2::new(20.0 * a.cos(), 20.0 * a.sin()),
-                        bulge: 0.0,
-                    }
+                    Point2::new(20.0 * a.cos(), 20.0 * a.sin())
                 })
                 .collect(),
-        };
+        );
         let out = offset(&c, 3.0, 0.005).expect("offset");
         assert_eq!(out.len(), n);
         // Each edge moves out by 3; its mitre vertex lies at 20 + 3 / cos(π/n) from the centre.
-        let r = out.vertices[0].point.coords.norm();
+        let r = out.points[0].coords.norm();
         assert_near!(r, 20.0 + 3.0 / (PI / n as f64).cos(), 1e-9);
     }
 }

@@ -9,9 +9,8 @@
 //! bolt holes do not clear.
 
 use super::bolts::MIN_WALL;
-use super::contour::{Contour, Vertex};
 use super::{Part, PartError};
-use crate::geom::{Point2, clearance, cross};
+use crate::geom::{Contour, Point2, clearance, cross};
 
 /// How far the separator reaches beyond the hull of both flanges (mm), so that each flange lies
 /// strictly inside it and the step between them is a proper ring.
@@ -39,7 +38,7 @@ pub fn with_partner(
     flange: Contour,
 ) -> Result<Part, PartError> {
     let tol = first.params.chord_tolerance;
-    let room = clearance(&core.flatten(tol));
+    let room = clearance(&core.flatten(tol).points);
     if first.bore.radius >= room {
         return Err(PartError::DoesNotFit {
             what: "the bore radius",
@@ -48,14 +47,9 @@ pub fn with_partner(
             room,
         });
     }
-    let mut all = first.flange.flatten(tol);
-    all.extend(flange.flatten(tol));
-    let hull = Contour {
-        vertices: hull(&all)
-            .into_iter()
-            .map(|point| Vertex { point, bulge: 0.0 })
-            .collect(),
-    };
+    let mut all = first.flange.flatten(tol).points;
+    all.extend(flange.flatten(tol).points);
+    let hull = Contour::polygon(hull(&all));
     let separator = super::offset::offset(&hull, SEPARATOR_MARGIN, tol)?;
     Ok(Part {
         partner: Some(PartnerGroove {
@@ -74,7 +68,7 @@ pub fn check_bolts(part: &Part, pattern: Option<&super::BoltPattern>) -> Result<
     let (Some(p), Some(partner)) = (pattern, &part.partner) else {
         return Ok(());
     };
-    let room = clearance(&partner.core.flatten(part.params.chord_tolerance));
+    let room = clearance(&partner.core.flatten(part.params.chord_tolerance).points);
     let reach = p.circle + 0.5 * p.diameter + MIN_WALL;
     if reach > room {
         return Err(PartError::Bolts {

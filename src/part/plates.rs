@@ -11,11 +11,10 @@
 //! it on the sheet.
 
 use super::bolts::{self, BoltPattern};
-use super::contour::Contour;
 use super::offset::offset;
 use super::{LayerKind, Part, PartError};
 use crate::geom::eps;
-use crate::geom::{Point2, Vec2};
+use crate::geom::{Contour, Point2, Vec2};
 use crate::geom::{bounds, clearance, is_ccw};
 
 /// Gap between neighbouring plates on the sheet (mm).
@@ -181,7 +180,7 @@ fn layout(
     label: &str,
     tol: f64,
 ) -> Layout {
-    let poly = outside.flatten(tol);
+    let poly = outside.flatten(tol).points;
     let (mut lo, mut hi) = bounds(&poly).unwrap_or((Point2::origin(), Point2::origin()));
     let bore_radius = match bore {
         Cut::Circle { radius, .. } => *radius,
@@ -372,7 +371,7 @@ mod tests {
             let Cut::Contour(outside) = &p.cut[0] else {
                 panic!("outside is a contour")
             };
-            let (lo, hi) = bounds(&outside.flatten(0.005)).expect("bounds");
+            let (lo, hi) = bounds(&outside.flatten(0.005).points).expect("bounds");
             assert!(
                 lo.x >= right_edge + GAP - 1e-9,
                 "{} overlaps its neighbour",

@@ -257,11 +257,13 @@ mod tests {
         let mesh = solid(&part).expect("mesh");
         assert_closed_and_oriented(&mesh);
         let tol = params.chord_tolerance;
-        let bore = signed_area(&part.bore.contour().flatten(tol));
+        let bore = signed_area(&part.bore.contour().flatten(tol).points);
         let expected: f64 = part
             .layers()
             .iter()
-            .map(|l| (signed_area(&part.contour(l.kind).flatten(tol)) - bore) * (l.top - l.bottom))
+            .map(|l| {
+                (signed_area(&part.contour(l.kind).flatten(tol).points) - bore) * (l.top - l.bottom)
+            })
             .sum();
         assert_near!(mesh.volume(), expected, 1e-9 * expected);
     }

@@ -5,8 +5,7 @@
 //! solid itself is assembled in `solid`, the set-screw hole in `screw`; both build on these
 //! types, and this file depends on neither.
 
-use crate::geom::{Point2, signed_angle};
-use crate::part::Contour;
+use crate::geom::{Contour, Point2, signed_angle};
 
 /// A point in space (mm).
 pub type Point3 = nalgebra::Point3<f64>;
@@ -82,7 +81,7 @@ const MAX_RING_STEP: f64 = 1.0 * std::f64::consts::PI / 180.0;
 
 /// A ring: the flattened contour, with long steps split so that caps can be zipped.
 pub(crate) fn ring_points(contour: &Contour, tolerance: f64) -> Vec<Point2> {
-    let flat = contour.flatten(tolerance);
+    let flat = contour.flatten(tolerance).points;
     let n = flat.len();
     let mut out = Vec::with_capacity(n);
     for i in 0..n {

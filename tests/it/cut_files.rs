@@ -4,7 +4,7 @@
 
 use crate::common::*;
 use crate::part_support::*;
-use pulleygen::geom::{Point2, Vec2};
+use pulleygen::geom::{Contour, Point2, Vec2};
 use pulleygen::model::{Bolts, PartParams};
 use pulleygen::part::{self, Cut, LayerKind, MIN_BOLT_WALL, Plates};
 
@@ -30,9 +30,9 @@ fn holes_and_edges(cuts: &[Cut]) -> (Vec<(Point2, f64)>, Vec<Vec<Point2>>) {
             // The first two cuts are the outside and the bore; the rest are bolt holes.
             Cut::Circle { center, radius } if k >= 2 => holes.push((*center, *radius)),
             Cut::Circle { center, radius } => {
-                edges.push(part::Contour::circle(*center, *radius).flatten(1e-4))
+                edges.push(Contour::circle(*center, *radius).flatten(1e-4).points)
             }
-            Cut::Contour(contour) => edges.push(contour.flatten(1e-4)),
+            Cut::Contour(contour) => edges.push(contour.flatten(1e-4).points),
         }
     }
     (holes, edges)
@@ -78,7 +78,11 @@ fn check_walls(p: &part::Part, plates: &Plates) -> usize {
         }
         // Without the hub plate in the pattern, the holes stay clear of the hub's outside.
         if plate.kind != LayerKind::Hub && !plates.bolts.as_ref().is_some_and(|b| b.through_hub) {
-            let hub = p.hub_contour.translated(plate.center.coords).flatten(1e-4);
+            let hub = p
+                .hub_contour
+                .translated(plate.center.coords)
+                .flatten(1e-4)
+                .points;
             for &(c, r) in &holes {
                 assert!((c - plate.center).norm() > 0.5 * p.hub.outside_diameter());
                 assert!(to_polygon(c, &hub) - r - 0.5 * kerf >= MIN_BOLT_WALL - 1e-9);

@@ -6,9 +6,9 @@ use crate::part_support::*;
 use dxf::Drawing;
 use dxf::entities::EntityType;
 use dxf::enums::{AcadVersion, Units};
-use pulleygen::geom::Point2;
+use pulleygen::geom::{Contour, Point2, Segment};
 use pulleygen::model::PartParams;
-use pulleygen::part::{self, Arc, Contour, Cut, Engrave, Plates, Vertex};
+use pulleygen::part::{self, Arc, Cut, Engrave, Plates};
 
 fn sheet(params: &PartParams) -> (pulleygen::part::Part, Plates, Vec<u8>) {
     let part = paper_part(450, params);
@@ -28,19 +28,11 @@ fn polylines(d: &Drawing) -> Vec<(String, Contour)> {
         .filter_map(|e| match &e.specific {
             EntityType::LwPolyline(p) => {
                 assert!(p.is_closed(), "open LWPOLYLINE");
-                Some((
-                    e.common.layer.clone(),
-                    Contour {
-                        vertices: p
-                            .vertices
-                            .iter()
-                            .map(|v| Vertex {
-                                point: Point2::new(v.x, v.y),
-                                bulge: v.bulge,
-                            })
-                            .collect(),
-                    },
-                ))
+                let mut c = Contour::default();
+                for v in &p.vertices {
+                    c.push(Point2::new(v.x, v.y), v.bulge, ());
+                }
+                Some((e.common.layer.clone(), c))
             }
             _ => None,
         })
@@ -93,8 +85,11 @@ fn r2000_millimetres_layers_and_closed_contours() {
     assert_eq!(written.len(), expected.len());
     for ((_, got), want) in written.iter().zip(expected) {
         assert_eq!(got.len(), want.len());
-        for (a, b) in got.vertices.iter().zip(&want.vertices) {
-            assert!((a.point - b.point).norm() < 1e-9 && (a.bulge - b.bulge).abs() < 1e-12);
+        for (a, b) in got.points.iter().zip(&want.points) {
+            assert!((a - b).norm() < 1e-9);
+        }
+        for (a, b) in got.bulges.iter().zip(&want.bulges) {
+            assert!((a - b).abs() < 1e-12);
         }
         for s in got.segments() {
             assert!(s.chord() > 1e-6, "zero-length segment");
@@ -114,21 +109,21 @@ fn true_arcs_are_bulges_and_chords_stay_within_tolerance() {
         Cut::Contour(c) => c.clone(),
         Cut::Circle { .. } => panic!("outside is a contour"),
     };
-    let arcs = |c: &Contour| c.vertices.iter().filter(|v| v.bulge != 0.0).count();
+    let arcs = |c: &Contour| c.bulges.iter().filter(|&&b| b != 0.0).count();
     assert_eq!(arcs(&outside(0)), outside(0).len());
     assert_eq!(arcs(&outside(1)), 4, "flange arcs");
     assert!(arcs(&outside(2)) >= 1);
     // Distance from the pitch outline of points all along the cut contours (vertices, chord
     // midpoints and arc midpoints): the offset distance within the chord tolerance.
-    let pitch = part.pitch.flatten(1e-4);
+    let pitch = part.pitch.flatten(1e-4).points;
     let tol = params.chord_tolerance;
     for (k, want) in [(1, params.flange_height), (2, params.cable_radius())] {
         let c = outside(k).translated(-plates.plates[k].center.coords);
         let mut worst: f64 = 0.0;
         for s in c.segments() {
             let mids = match s {
-                part::Segment::Line { start, end } => vec![start, start + (end - start) * 0.5],
-                part::Segment::Arc(a) => vec![a.start, a.point_at(0.5)],
+                Segment::Line { start, end } => vec![start, start + (end - start) * 0.5],
+                Segment::Arc(a) => vec![a.start, a.point_at(0.5)],
             };
             for q in mids {
                 worst = worst.max((distance_to(q, &pitch) - want).abs());
@@ -192,10 +187,10 @@ fn kerf_moves_outside_contours_out_and_holes_in() {
     }
 }
 
-fn seg_length(s: &part::Segment) -> f64 {
+fn seg_length(s: &Segment) -> f64 {
     match s {
-        part::Segment::Line { .. } => s.chord(),
-        part::Segment::Arc(Arc { radius, sweep, .. }) => radius * sweep.abs(),
+        Segment::Line { .. } => s.chord(),
+        Segment::Arc(Arc { radius, sweep, .. }) => radius * sweep.abs(),
     }
 }
 
@@ -208,9 +203,9 @@ fn plates_are_apart_and_engravings_clear_the_cuts() {
         let Cut::Contour(outside) = &p.cut[0] else {
             panic!("outside is a contour")
         };
-        let poly = outside.flatten(tol);
+        let poly = outside.flatten(tol).points;
         let bore = match &p.cut[1] {
-            Cut::Contour(c) => c.flatten(tol),
+            Cut::Contour(c) => c.flatten(tol).points,
             Cut::Circle { .. } => panic!("D-flat bore"),
         };
         let left = poly.iter().map(|q| q.x).fold(f64::INFINITY, f64::min);

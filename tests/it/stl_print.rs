@@ -53,7 +53,7 @@ struct Hole {
 
 fn hole_of(part: &Part, height: f64) -> Option<Hole> {
     let s = part.set_screw?;
-    let flange = part.flange.flatten(part.params.chord_tolerance);
+    let flange = part.flange.flatten(part.params.chord_tolerance).points;
     let (xs, ys): (Vec<f64>, Vec<f64>) = flange.iter().map(|p| (p.x, p.y)).unzip();
     let mid = |v: &[f64]| {
         0.5 * (v.iter().cloned().fold(f64::MAX, f64::min)
@@ -125,8 +125,8 @@ fn every_config_prints_without_supports() {
             .filter(|t| t.iter().all(|v| v[2] == 0.0))
             .map(|t| area_normal(t).0)
             .sum();
-        let want =
-            shoelace(&part.flange.flatten(tol)) - shoelace(&part.bore.contour().flatten(tol));
+        let want = shoelace(&part.flange.flatten(tol).points)
+            - shoelace(&part.bore.contour().flatten(tol).points);
         assert!(
             (bed - want).abs() < 1e-3 * want,
             "{what}: bed face {bed} vs {want}"
@@ -158,9 +158,9 @@ fn every_config_prints_without_supports() {
         // The bridge: at most the top half of the hole's wall, π·ρ·L, with L at most the hub's
         // farthest radius less the bore's nearest reach along the hole, √(r_near² − ρ²).
         if let Some(h) = &hole {
-            let hub = part.hub_contour.flatten(tol);
+            let hub = part.hub_contour.flatten(tol).points;
             let reach = hub.iter().map(|p| p.coords.norm()).fold(0.0, f64::max);
-            let bore = part.bore.contour().flatten(tol);
+            let bore = part.bore.contour().flatten(tol).points;
             let near = bore
                 .iter()
                 .map(|p| p.coords.norm())

@@ -60,7 +60,7 @@ fn paper_optimum_solid_is_watertight_with_the_layer_volume() {
     let mesh = pulleygen::solid::solid(&part).expect("solid");
     let (lo, hi) = mesh.bounds().expect("bounds");
     assert_eq!((lo.z, hi.z), (0.0, 12.5));
-    let flange = part.flange.flatten(part.params.chord_tolerance);
+    let flange = part.flange.flatten(part.params.chord_tolerance).points;
     let max_x = flange.iter().map(|p| p.x).fold(f64::MIN, f64::max);
     let min_y = flange.iter().map(|p| p.y).fold(f64::MAX, f64::min);
     assert_eq!((hi.x, lo.y), (max_x, min_y));
@@ -79,7 +79,7 @@ fn printed_solid_stands_on_its_flange_centred_with_flanks() {
     assert_eq!(lo.z, 0.0);
     assert_near!(hi.z, 12.5 + 2.0 * a, 1e-12);
     // Turned over about x and centred: the flange's extent, mirrored in y, about x = y = 0.
-    let flange = part.flange.flatten(part.params.chord_tolerance);
+    let flange = part.flange.flatten(part.params.chord_tolerance).points;
     let extent = |f: fn(&pulleygen::geom::Point2) -> f64| {
         let v: Vec<f64> = flange.iter().map(f).collect();
         let (a, b) = (

@@ -34,7 +34,7 @@ pub fn shell(part: &Part, mesh: &Mesh) -> Result<Shell, String> {
     let hole = part.set_screw.as_ref().map(Hole::of);
     let brep = Brep::of(mesh);
     let zone = Zone {
-        hub: part.hub_contour.flatten(tolerance),
+        hub: part.hub_contour.flatten(tolerance).points,
         bore: part.bore.radius,
         hub_top,
         stack,

@@ -17,8 +17,8 @@
 
 use super::shell::{Curve, Shell, Surface, Use, reversed};
 use crate::geom::eps;
-use crate::geom::{Point2, Vec2};
-use crate::part::{Contour, Segment, SetScrew};
+use crate::geom::{Contour, Point2, Segment, Vec2};
+use crate::part::SetScrew;
 use crate::solid::mesh::Point3;
 use crate::solid::print::Placement;
 use nalgebra::Vector3;

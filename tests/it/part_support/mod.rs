@@ -63,15 +63,20 @@ pub fn mixed_area(k: &[Point2], l: &[Point2]) -> f64 {
 /// integrated across its cross-section.
 pub fn independent_volume(part: &Part) -> f64 {
     let tol = part.params.chord_tolerance;
-    let bore = part.bore.contour().flatten(tol);
+    let bore = part.bore.contour().flatten(tol).points;
     let bore_area = shoelace(&bore);
     let layers: f64 = part
         .layers()
         .iter()
-        .map(|l| (shoelace(&part.contour(l.kind).flatten(tol)) - bore_area) * (l.top - l.bottom))
+        .map(|l| {
+            (shoelace(&part.contour(l.kind).flatten(tol).points) - bore_area) * (l.top - l.bottom)
+        })
         .sum();
     let a = pulleygen::solid::Stack::of(part).expect("stack").flank;
-    let (flange, core) = (part.flange.flatten(tol), part.core.flatten(tol));
+    let (flange, core) = (
+        part.flange.flatten(tol).points,
+        part.core.flatten(tol).points,
+    );
     let hull = (shoelace(&flange) + mixed_area(&flange, &core) + shoelace(&core)) / 3.0;
     let layers = layers + 2.0 * a * (hull - bore_area);
     let Some(screw) = part.set_screw else {
@@ -104,7 +109,7 @@ pub fn independent_volume(part: &Part) -> f64 {
     };
     let d = Vec2::new(screw.angle.cos(), screw.angle.sin());
     let t = Vec2::new(-d.y, d.x);
-    let hub = part.hub_contour.flatten(tol);
+    let hub = part.hub_contour.flatten(tol).points;
     // Edges of a polygon on the hole's side that reach into the window |w| ≤ ρ, in (s, w);
     // the wall along d at offset w is the farthest crossing.
     let window_edges = |poly: &[Point2]| -> Vec<[(f64, f64); 2]> {
