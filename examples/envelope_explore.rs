@@ -33,7 +33,7 @@ fn checked(design: &Design, steps: usize) -> (f64, f64, bool, f64) {
     let v = check::run(&p, &o, &Limits::default());
     let radius = o
         .polyline(0.005)
-        .vertices
+        .points
         .iter()
         .map(|v| v.coords.norm())
         .fold(0.0, f64::max);

@@ -33,7 +33,7 @@ fn as_built(spec: &Spec, outline_of: &Profile, design: &pulleygen::Design) -> St
     let tolerance = Limits::from_part(&spec.part).chord_tolerance;
     let poly = outline::close(outline_of).polyline(tolerance);
     let model = RigModel::new(
-        &poly.vertices,
+        &poly.points,
         design,
         spec.solver.steps,
         BUDGET_ANGLES_PER_STEP,

@@ -13,9 +13,9 @@
 use crate::cable::CurvePoint;
 use crate::check::RotationCheck;
 use crate::check::rotation;
-use crate::geom::Point2;
+use crate::geom::{Contour, Point2};
 use crate::model::{Design, Method, SolverOptions};
-use crate::profile::outline::{self, Polyline};
+use crate::profile::outline::{self, Section};
 use crate::profile::{self, Failure, Profile};
 use serde::Serialize;
 
@@ -118,7 +118,7 @@ pub fn compare(design: &Design, options: &SolverOptions, chord_tolerance: f64) -
 /// (`check`): only the other method is solved here.
 pub fn compare_with(
     profile: &Profile,
-    poly: &Polyline,
+    poly: &Contour<Section>,
     check: &RotationCheck,
     chord_tolerance: f64,
 ) -> MethodComparison {
@@ -154,7 +154,7 @@ pub fn compare_with(
 const SUBSTEPS: usize = 10;
 
 /// One method's run from its profile, its polygon as exported and the true error curve on it.
-fn run_of(p: &Profile, poly: &Polyline, curve: &[CurvePoint]) -> MethodRun {
+fn run_of(p: &Profile, poly: &Contour<Section>, curve: &[CurvePoint]) -> MethodRun {
     let failure = p.summary.failure;
     let curve = if failure.is_none() {
         curve.to_vec()
@@ -168,14 +168,14 @@ fn run_of(p: &Profile, poly: &Polyline, curve: &[CurvePoint]) -> MethodRun {
             .fold(0.0, profile::larger_magnitude)
     });
     let outline_radius = poly
-        .vertices
+        .points
         .iter()
         .map(|v| v.coords.norm())
         .fold(0.0, f64::max);
     MethodRun {
         method: p.options.method,
         failure,
-        outline: poly.vertices.clone(),
+        outline: poly.points.clone(),
         curve,
         e_peak,
         outline_radius,

@@ -182,7 +182,7 @@ pub fn e_peak_p95(
     let tolerance = limits.chord_tolerance;
     let poly = outline::close(&p).polyline(tolerance);
     let model = RigModel::new(
-        &poly.vertices,
+        &poly.points,
         design,
         options.steps,
         BUDGET_ANGLES_PER_STEP,

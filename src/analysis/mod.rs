@@ -18,8 +18,9 @@ pub mod pair;
 pub mod pair_transform;
 
 use crate::check::{self, Check, Finding, Limits, Location, Reported, Severity, Validation};
+use crate::geom::Contour;
 use crate::part::{self, Part, Plates};
-use crate::profile::outline::{self, Outline, Polyline};
+use crate::profile::outline::{self, Outline, Section};
 use crate::profile::rounding::{Rounded, RoundingError};
 use crate::profile::{self, Profile};
 use crate::solid::{Mesh, PrintSummary};
@@ -38,7 +39,7 @@ pub struct Analysis {
     pub outline: Outline,
     /// Its polygon at the part's chord tolerance: what the checks, the report, the drawing and
     /// the tolerance budget read.
-    pub polygon: Polyline,
+    pub polygon: Contour<Section>,
     /// The error figures reported for the exported outline, and their source.
     pub reported: Reported,
     /// Validation findings, including the part's when it could not be made.
@@ -153,11 +154,11 @@ pub fn analyse(spec: Spec) -> Analysis {
 /// finding added to its validation.
 fn export_rounded(
     profile: &Profile,
-    (sharp, sharp_poly): (Outline, Polyline),
+    (sharp, sharp_poly): (Outline, Contour<Section>),
     rounding: Result<Rounded, RoundingError>,
     mut sharp_validation: Validation,
     limits: &Limits,
-) -> (Outline, Polyline, Validation) {
+) -> (Outline, Contour<Section>, Validation) {
     let rounded = match rounding {
         Ok(rounded) => rounded,
         Err(why) => {
@@ -170,7 +171,7 @@ fn export_rounded(
             return (sharp, sharp_poly, sharp_validation);
         }
     };
-    let outline = Outline::from_polyline(&rounded.polyline, Some(rounded.radius));
+    let outline = Outline::from_polyline(&rounded.polygon, Some(rounded.radius));
     let polygon = outline.polyline(limits.chord_tolerance);
     let sharp_peak = sharp_validation.rotation.peak.error;
     let sharp_corners = std::mem::take(&mut sharp_validation.figures.corners);
@@ -226,7 +227,7 @@ pub fn tolerance_budget(a: &Analysis) -> Option<Budget> {
     let tolerance = a.validation.limits.chord_tolerance;
     let poly = &a.polygon;
     let model = crate::tolerance::RigModel::new(
-        &poly.vertices,
+        &poly.points,
         &a.spec.design,
         a.spec.solver.steps,
         crate::tolerance::BUDGET_ANGLES_PER_STEP,

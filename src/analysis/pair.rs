@@ -76,7 +76,7 @@ pub fn analyse(spec: Spec, partner: Partner) -> PairAnalysis {
     let mut validation = first.validation.clone();
     let range = transform::pulley_turn(&first.profile.design);
     let std_poly = &standard.polygon;
-    let outline = transform::polygon_to_partner(&std_poly.vertices, range);
+    let outline = transform::polygon_to_partner(&std_poly.points, range);
     let curve = transform::partner_curve(&standard.validation.rotation.curve);
     let peak = transform::peak(&curve);
     // The partner's errors count against the part: its drawing and exit status say so.

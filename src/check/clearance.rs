@@ -14,10 +14,10 @@
 //! `check`, then the distance helpers (`closest`, the wedge clipping, the arc crossings).
 
 use super::{Check, Finding, Location, Severity, as_degrees};
-use crate::geom::{Point2, Vec2, cross, rotation_ccw};
+use crate::geom::{Contour, Point2, Vec2, cross, rotation_ccw};
 use crate::model::Pin;
 use crate::profile::Profile;
-use crate::profile::outline::{Polyline, Section};
+use crate::profile::outline::Section;
 use serde::Serialize;
 use std::f64::consts::{FRAC_PI_2, TAU};
 
@@ -117,7 +117,7 @@ fn is_point(pin_diameter: &f64) -> bool {
 /// Both pins of the design, each a disc of its guide's diameter (a point without a guide),
 /// against `poly` over the joint range.
 pub(crate) fn check(
-    poly: &Polyline,
+    poly: &Contour<Section>,
     profile: &Profile,
     limits: &super::Limits,
 ) -> Vec<PinClearance> {
@@ -133,7 +133,7 @@ pub(crate) fn check(
                 clearance: c.distance,
                 required: pin_radius + limits.cable_radius + limits.clearance,
                 angle: c.angle,
-                part: poly.edge_parts[c.edge],
+                part: poly.tags[c.edge],
                 edge: c.edge,
             }
         })
@@ -160,13 +160,13 @@ impl Closest {
     }
 }
 
-fn closest(poly: &Polyline, x: Point2, range: f64) -> Closest {
+fn closest(poly: &Contour<Section>, x: Point2, range: f64) -> Closest {
     let mut best = Closest {
         distance: f64::INFINITY,
         angle: 0.0,
         edge: 0,
     };
-    let edges = || (0..poly.len()).map(|i| (i, poly.vertices[i], poly.vertices[poly.next(i)]));
+    let edges = || (0..poly.len()).map(|i| (i, poly.points[i], poly.points[poly.next(i)]));
     // (a) The pin at both ends of the range (body frame: rotated the other way).
     for angle in [0.0, range] {
         let xb = rotation_ccw(angle) * x;
@@ -266,10 +266,10 @@ fn circle_crossing(a: Point2, b: Point2, rho: f64) -> Option<Point2> {
 }
 
 /// Even-odd test of `x` against the polygon.
-fn inside(poly: &Polyline, x: Point2) -> bool {
+fn inside(poly: &Contour<Section>, x: Point2) -> bool {
     let mut odd = false;
     for i in 0..poly.len() {
-        let (a, b) = (poly.vertices[i], poly.vertices[poly.next(i)]);
+        let (a, b) = (poly.points[i], poly.points[poly.next(i)]);
         if (a.y > x.y) != (b.y > x.y) {
             let at = a.x + (x.y - a.y) * (b.x - a.x) / (b.y - a.y);
             if x.x < at {
@@ -289,20 +289,20 @@ pub(crate) mod tests {
 
     /// The paper's optimum at N = 90 and its polygon as exported (0.005 mm chords). Shared
     /// with the contact check's tests.
-    pub(crate) fn paper_n90() -> (Profile, Polyline) {
+    pub(crate) fn paper_n90() -> (Profile, Contour<Section>) {
         let p = profile::paper_optimum_at(90);
         let poly = outline::close(&p).polyline(0.005);
         (p, poly)
     }
 
     /// Brute force: the pin against the polygon at many angles.
-    fn sampled(poly: &Polyline, x: Point2, range: f64, n: usize) -> f64 {
+    fn sampled(poly: &Contour<Section>, x: Point2, range: f64, n: usize) -> f64 {
         (0..=n)
             .map(|k| {
                 let xb = rotation_ccw(range * k as f64 / n as f64) * x;
                 (0..poly.len())
                     .map(|i| {
-                        (xb - nearest_on_segment(xb, poly.vertices[i], poly.vertices[poly.next(i)]))
+                        (xb - nearest_on_segment(xb, poly.points[i], poly.points[poly.next(i)]))
                             .norm()
                     })
                     .fold(f64::INFINITY, f64::min)

@@ -17,9 +17,9 @@
 
 use super::{Check, Finding, Location, Severity};
 use crate::cable::{Lay, Sweep, SweepSample};
-use crate::geom::{Vec2, cross, eps};
+use crate::geom::{Contour, Vec2, cross, eps};
 use crate::model::Pin;
-use crate::profile::outline::{Polyline, Section};
+use crate::profile::outline::Section;
 
 pub(crate) struct ContactCheck {
     pub findings: Vec<Finding>,
@@ -80,14 +80,14 @@ fn own_part(pin: Pin) -> Section {
 
 /// Whether the free line on `pin`'s side, through `vertex` along `direction` (body frame,
 /// radians), passes within `eps::TOUCH` of a vertex of the cable's own part.
-fn ties_with_own_part(poly: &Polyline, pin: Pin, vertex: usize, direction: f64) -> bool {
+fn ties_with_own_part(poly: &Contour<Section>, pin: Pin, vertex: usize, direction: f64) -> bool {
     let along = Vec2::new(direction.cos(), direction.sin());
-    let at = poly.vertices[vertex];
+    let at = poly.points[vertex];
     poly.indices_of(own_part(pin))
-        .any(|k| cross(along, poly.vertices[k] - at).abs() <= eps::TOUCH)
+        .any(|k| cross(along, poly.points[k] - at).abs() <= eps::TOUCH)
 }
 
-fn faults(poly: &Polyline, sample: &SweepSample) -> Vec<Fault> {
+fn faults(poly: &Contour<Section>, sample: &SweepSample) -> Vec<Fault> {
     match sample.lay {
         Lay::Wrapped { f, e } => {
             // The free spans' directions in the body frame.
@@ -129,7 +129,7 @@ struct FaultRun {
     at: usize,
 }
 
-pub(crate) fn check(poly: &Polyline, sweep: &Sweep) -> ContactCheck {
+pub(crate) fn check(poly: &Contour<Section>, sweep: &Sweep) -> ContactCheck {
     let mut done: Vec<FaultRun> = Vec::new();
     let mut open: Vec<FaultRun> = Vec::new();
     let mut violations = 0;
@@ -168,7 +168,7 @@ pub(crate) fn check(poly: &Polyline, sweep: &Sweep) -> ContactCheck {
     }
 }
 
-fn finding(poly: &Polyline, run: &FaultRun) -> Finding {
+fn finding(poly: &Contour<Section>, run: &FaultRun) -> Finding {
     let span = if run.count == 1 {
         format!("at {:.3}°", run.first.to_degrees())
     } else {
@@ -183,7 +183,7 @@ fn finding(poly: &Polyline, run: &FaultRun) -> Finding {
     if let Fault::Touches { part, vertex, .. } = run.fault {
         location = Location {
             angle: Some(run.first),
-            ..Location::at_vertex(vertex, part, poly.vertices[vertex])
+            ..Location::at_vertex(vertex, part, poly.points[vertex])
         };
     }
     Finding {
@@ -247,7 +247,7 @@ mod tests {
     /// Issue 23's tie, on a hand-made pulley: at the last angle of the check the E-side cable
     /// leaves B along Arc AB's first edge, whose far vertex lies `out` mm beyond that cable line
     /// (away from the pulley). Gives the profile, the polygon, the vertex and the last angle.
-    fn grazed_at_last_angle(out: f64) -> (Profile, Polyline, usize, f64) {
+    fn grazed_at_last_angle(out: f64) -> (Profile, Contour<Section>, usize, f64) {
         let (p, paper) = paper_n90();
         // The check's own last angle and E there, body frame, computed as the sweep does.
         let last = sweep(&paper, &p, 10).samples.last().expect("angles").angle;
@@ -258,7 +258,7 @@ mod tests {
         let grazed = b + along * 3.0 + beyond * out;
         let poly = hand_made(vec![grazed, Point2::new(-27.0, 0.0)]).polyline(0.005);
         let vertex = poly
-            .vertices
+            .points
             .iter()
             .position(|&v| v == grazed)
             .expect("the grazed vertex");

@@ -11,8 +11,8 @@
 
 use super::{Check, Finding, Location, Severity};
 use crate::geom::eps;
-use crate::geom::{Point2, cross};
-use crate::profile::outline::Polyline;
+use crate::geom::{Contour, Point2, cross};
+use crate::profile::outline::Section;
 use std::f64::consts::{PI, TAU};
 
 /// At most this many intersecting edge pairs are listed one by one.
@@ -27,10 +27,10 @@ pub(crate) struct ShapeCheck {
 }
 
 /// Signed turning angle at each vertex (> 0 left), in (−π, π].
-fn turns(poly: &Polyline) -> Vec<f64> {
+fn turns(poly: &Contour<Section>) -> Vec<f64> {
     (0..poly.len())
         .map(|i| {
-            let v = &poly.vertices;
+            let v = &poly.points;
             let a = v[i] - v[poly.prev(i)];
             let b = v[poly.next(i)] - v[i];
             cross(a, b).atan2(a.dot(&b))
@@ -38,7 +38,7 @@ fn turns(poly: &Polyline) -> Vec<f64> {
         .collect()
 }
 
-pub(crate) fn check(poly: &Polyline) -> ShapeCheck {
+pub(crate) fn check(poly: &Contour<Section>) -> ShapeCheck {
     let mut findings = Vec::new();
     if poly.len() < 3 {
         findings.push(finding(
@@ -55,7 +55,7 @@ pub(crate) fn check(poly: &Polyline) -> ShapeCheck {
     }
     let mut convex = true;
     for i in 0..poly.len() {
-        let length = (poly.vertices[poly.next(i)] - poly.vertices[i]).norm();
+        let length = (poly.points[poly.next(i)] - poly.points[i]).norm();
         if length.is_nan() || length < eps::SAME_POINT {
             convex = false;
             findings.push(finding(
@@ -97,7 +97,7 @@ pub(crate) fn check(poly: &Polyline) -> ShapeCheck {
 }
 
 /// One finding per run of consecutive right turns or reversals; true when there is none.
-fn concave_runs(poly: &Polyline, turns: &[f64], findings: &mut Vec<Finding>) -> bool {
+fn concave_runs(poly: &Contour<Section>, turns: &[f64], findings: &mut Vec<Finding>) -> bool {
     let bad = |t: f64| !(-eps::STRAIGHT_TURN..=PI - eps::STRAIGHT_TURN).contains(&t);
     let mut ok = true;
     let mut i = 0;
@@ -138,9 +138,9 @@ fn concave_runs(poly: &Polyline, turns: &[f64], findings: &mut Vec<Finding>) -> 
 }
 
 /// Reports every pair of non-adjacent edges that touch or cross.
-fn crossings(poly: &Polyline, findings: &mut Vec<Finding>) {
+fn crossings(poly: &Contour<Section>, findings: &mut Vec<Finding>) {
     let n = poly.len();
-    let v = &poly.vertices;
+    let v = &poly.points;
     let mut pairs = Vec::new();
     for i in 0..n {
         let (a, b) = (v[i], v[poly.next(i)]);
@@ -158,8 +158,8 @@ fn crossings(poly: &Polyline, findings: &mut Vec<Finding>) {
             Severity::Error,
             format!(
                 "the outline intersects itself: edge {i} ({}) meets edge {j} ({})",
-                poly.edge_parts[i].name(),
-                poly.edge_parts[j].name()
+                poly.tags[i].name(),
+                poly.tags[j].name()
             ),
             vertex_location(poly, i),
         ));
@@ -192,8 +192,8 @@ fn segments_meet(a: Point2, b: Point2, c: Point2, d: Point2) -> bool {
     d1 * d2 <= 0.0 && d3 * d4 <= 0.0
 }
 
-fn vertex_location(poly: &Polyline, i: usize) -> Location {
-    Location::at_vertex(i, poly.part_of_vertex(i), poly.vertices[i])
+fn vertex_location(poly: &Contour<Section>, i: usize) -> Location {
+    Location::at_vertex(i, poly.part_of_vertex(i), poly.points[i])
 }
 
 fn finding(severity: Severity, message: String, location: Location) -> Finding {
@@ -242,7 +242,7 @@ mod tests {
         ];
         let poly = hand_made(arc_ab).polyline(0.005);
         let dent = poly.start_of(Section::ArcAb) + 2;
-        assert_eq!(poly.vertices[dent], Point2::new(-10.0, 10.0));
+        assert_eq!(poly.points[dent], Point2::new(-10.0, 10.0));
         let shape = check(&poly);
         assert!(!shape.convex);
         assert_eq!(shape.findings.len(), 1, "{:#?}", shape.findings);

@@ -17,9 +17,9 @@
 use super::rotation;
 use super::{Check, Finding, Limits, Location, Severity, opt_point};
 use crate::cable::{Lay, Sweep};
-use crate::geom::{Point2, cross, dist};
+use crate::geom::{Contour, Point2, cross, dist};
 use crate::profile::Profile;
-use crate::profile::outline::{Polyline, Section};
+use crate::profile::outline::Section;
 use crate::profile::rounding::{self, Rounded, RoundingError};
 use serde::Serialize;
 
@@ -104,14 +104,14 @@ pub(crate) struct CornerCheck {
 
 /// `poly` rounded to the cable's bend radius, arcs sampled to the chord tolerance: the outline
 /// the corner check measures and `part.round_corners` exports.
-pub fn round_to_bend(poly: &Polyline, limits: &Limits) -> Result<Rounded, RoundingError> {
+pub fn round_to_bend(poly: &Contour<Section>, limits: &Limits) -> Result<Rounded, RoundingError> {
     rounding::round(poly, limits.min_bend_radius, limits.chord_tolerance)
 }
 
 /// Finds the corners of `poly` from its `rounding` (`round_to_bend`) and lays the cable on the
 /// rounded polygon; `e_peak` is the true e_peak of `poly`.
 pub(crate) fn check(
-    poly: &Polyline,
+    poly: &Contour<Section>,
     rounding: &Result<Rounded, RoundingError>,
     sweep: &Sweep,
     profile: &Profile,
@@ -146,7 +146,7 @@ pub(crate) fn check(
         .map(|i| rounded.departure[i])
         .fold(0.0, f64::max);
     let substeps = sweep.substeps;
-    let rounded_check = rotation::of(&rounded.polyline, profile, substeps);
+    let rounded_check = rotation::of(&rounded.polygon, profile, substeps);
     figures.rounded_e_peak = Some(rounded_check.peak.error);
     CornerCheck {
         findings: findings(&figures),
@@ -156,7 +156,7 @@ pub(crate) fn check(
 
 /// For each vertex, whether the cable lies on it at some checked angle: the polygon chain from
 /// the E contact counter-clockwise to the F contact.
-fn wrapped_vertices(poly: &Polyline, sweep: &Sweep) -> Vec<bool> {
+fn wrapped_vertices(poly: &Contour<Section>, sweep: &Sweep) -> Vec<bool> {
     let n = poly.len();
     // +1 where a chain starts, −1 after it ends; chains that pass vertex 0 are split in two.
     let mut marks = vec![0i64; n + 1];
@@ -185,7 +185,7 @@ fn wrapped_vertices(poly: &Polyline, sweep: &Sweep) -> Vec<bool> {
 }
 
 /// The runs of vertices the rounded outline misses by more than `CORNER_DEPTH`.
-fn corners(poly: &Polyline, departure: &[f64], wrapped: &[bool]) -> Vec<Corner> {
+fn corners(poly: &Contour<Section>, departure: &[f64], wrapped: &[bool]) -> Vec<Corner> {
     let n = poly.len();
     let deep = |i: usize| departure[i] > CORNER_DEPTH;
     // Start the scan at a vertex that is not part of a corner, so no run is split.
@@ -212,8 +212,8 @@ fn corners(poly: &Polyline, departure: &[f64], wrapped: &[bool]) -> Vec<Corner> 
     out
 }
 
-fn corner(poly: &Polyline, departure: &[f64], wrapped: &[bool], run: &[usize]) -> Corner {
-    let v = &poly.vertices;
+fn corner(poly: &Contour<Section>, departure: &[f64], wrapped: &[bool], run: &[usize]) -> Corner {
+    let v = &poly.points;
     let vertex = run
         .iter()
         .copied()
@@ -319,7 +319,7 @@ mod tests {
     use crate::model::{Design, Method, SolverOptions};
     use crate::profile::{self, outline};
 
-    fn run(design: &Design, method: Method) -> (Polyline, CornerCheck) {
+    fn run(design: &Design, method: Method) -> (Contour<Section>, CornerCheck) {
         let options = SolverOptions {
             method,
             ..SolverOptions::default()
@@ -431,7 +431,7 @@ mod tests {
         let p = profile::solve(&design, &options);
         let poly = outline::close(&p).polyline(0.005);
         let rounded = rounding::round(&poly, 2.0, 0.005).expect("rounds");
-        let again = rounding::round(&rounded.polyline, 2.0, 0.005).expect("rounds");
+        let again = rounding::round(&rounded.polygon, 2.0, 0.005).expect("rounds");
         let worst = again.departure.iter().fold(0.0f64, |a, &b| a.max(b));
         assert!(worst < CORNER_DEPTH, "rounding twice moves {worst} mm");
     }

@@ -20,8 +20,8 @@
 //! figures, the circumradius helpers, `check`, `finding`.
 
 use super::{Check, Finding, Limits, Location, Severity};
-use crate::geom::{Point2, cross, dist};
-use crate::profile::outline::{Polyline, Section};
+use crate::geom::{Contour, Point2, cross, dist};
+use crate::profile::outline::Section;
 use serde::Serialize;
 
 /// Where a radius was measured.
@@ -134,11 +134,11 @@ fn turn(points: &[Point2], k: usize) -> f64 {
     cross(a, b).atan2(a.dot(&b))
 }
 
-pub(crate) fn check(poly: &Polyline, limits: &Limits) -> CurvatureCheck {
+pub(crate) fn check(poly: &Contour<Section>, limits: &Limits) -> CurvatureCheck {
     // The chain runs from C (vertex 0) to A, the start of Line DA.
     let end = poly.start_of(Section::LineDa);
     let b_index = poly.start_of(Section::ArcAb);
-    let points = &poly.vertices[..=end.min(poly.len().saturating_sub(1))];
+    let points = &poly.points[..=end.min(poly.len().saturating_sub(1))];
     if points.len() < 3 {
         return CurvatureCheck {
             findings: Vec::new(),
@@ -195,7 +195,7 @@ pub(crate) fn check(poly: &Polyline, limits: &Limits) -> CurvatureCheck {
     }
 }
 
-fn finding(poly: &Polyline, c: &Curvature, limits: &Limits) -> Finding {
+fn finding(poly: &Contour<Section>, c: &Curvature, limits: &Limits) -> Finding {
     let what = format!(
         "{}: smallest radius of curvature {:.3} mm at vertex {} (measured over ±{:.3} mm; \
          sharpest single-vertex turn {:.3}° at vertex {})",
@@ -224,7 +224,7 @@ fn finding(poly: &Polyline, c: &Curvature, limits: &Limits) -> Finding {
         location: Location::at_vertex(
             c.vertex,
             poly.part_of_vertex(c.vertex),
-            poly.vertices[c.vertex],
+            poly.points[c.vertex],
         ),
     }
 }
@@ -237,7 +237,7 @@ mod tests {
     use crate::model::Design;
     use crate::profile::{self, outline};
 
-    fn paper(steps: usize) -> Polyline {
+    fn paper(steps: usize) -> Contour<Section> {
         outline::close(&profile::paper_optimum_at(steps)).polyline(0.005)
     }
 
@@ -297,7 +297,7 @@ mod tests {
         assert_eq!(at_b.max_turn_vertex, b);
         assert_near!(at_b.max_vertex_turn_deg, 46.5, 1e-9);
         // Three chords back (4.71 mm) and three edges on (4.24 mm) are the first ≥ 4 mm away.
-        let expected = law_of_sines(poly.vertices[b - 3], poly.vertices[b], poly.vertices[b + 3]);
+        let expected = law_of_sines(poly.points[b - 3], poly.points[b], poly.points[b + 3]);
         assert_near!(at_b.min_radius, expected, 1e-9);
         // ≈ h / (2 sin(α/2)) with α the turn between those chords (225° − 175.5°).
         assert_near!(

@@ -42,11 +42,11 @@ pub use finding::{Check, Finding, Location, Severity};
 pub use reported::{FigureSource, Reported};
 pub use rotation::RotationCheck;
 
-use crate::geom::Point2;
 use crate::geom::format::{as_degrees, norm_zero};
+use crate::geom::{Contour, Point2};
 use crate::model::PartParams;
 use crate::profile::Profile;
-use crate::profile::outline::{Outline, Polyline};
+use crate::profile::outline::{Outline, Section};
 use crate::profile::rounding::{Rounded, RoundingError};
 use serde::{Serialize, Serializer};
 
@@ -186,7 +186,7 @@ pub fn run(profile: &Profile, outline: &Outline, limits: &Limits) -> Validation 
 pub fn run_sharp(
     profile: &Profile,
     outline: &Outline,
-    poly: &Polyline,
+    poly: &Contour<Section>,
     rounding: &Result<Rounded, RoundingError>,
     limits: &Limits,
 ) -> Validation {
@@ -203,7 +203,7 @@ pub fn run_sharp(
 pub fn run_rounded(
     profile: &Profile,
     rounded: &Outline,
-    poly: &Polyline,
+    poly: &Contour<Section>,
     sharp_corners: CornerFigures,
     limits: &Limits,
 ) -> Validation {
@@ -224,7 +224,7 @@ pub fn run_rounded(
 fn checks(
     profile: &Profile,
     outline: &Outline,
-    poly: &Polyline,
+    poly: &Contour<Section>,
     rounding: Option<&Result<Rounded, RoundingError>>,
     limits: &Limits,
 ) -> Validation {

@@ -10,10 +10,10 @@
 
 use crate::cable::CablePath;
 use crate::check::{Check, Finding, Location, Severity};
-use crate::geom::Point2;
+use crate::geom::{Contour, Point2};
 use crate::model::partner::mirror;
 use crate::model::{Design, PartParams};
-use crate::profile::outline::Polyline;
+use crate::profile::outline::Section;
 
 /// Angles laid over the range, ends included.
 pub const SAMPLES: usize = 91;
@@ -59,8 +59,8 @@ fn distance_to(q: Point2, route: &[Point2]) -> f64 {
 
 /// Every pin's least distance to the other cable over the range.
 pub fn pins_to_cables(
-    first: (&Polyline, &Design),
-    standard: (&Polyline, &Design),
+    first: (&Contour<Section>, &Design),
+    standard: (&Contour<Section>, &Design),
     part: &PartParams,
 ) -> Vec<PinToCable> {
     let (poly1, d1) = first;
@@ -86,9 +86,8 @@ pub fn pins_to_cables(
         .collect();
     for k in 0..SAMPLES {
         let theta = range * k as f64 / (SAMPLES - 1) as f64;
-        let one =
-            crate::cable::cable_path(&poly1.vertices, d1, theta).map(|p| route(&p, d1.f, d1.e));
-        let two = crate::cable::cable_path(&poly2.vertices, d2, range - theta).map(|p| {
+        let one = crate::cable::cable_path(&poly1.points, d1, theta).map(|p| route(&p, d1.f, d1.e));
+        let two = crate::cable::cable_path(&poly2.points, d2, range - theta).map(|p| {
             route(&p, d2.f, d2.e)
                 .into_iter()
                 .map(mirror)

@@ -7,10 +7,11 @@
 
 use super::{Check, Finding, Location, Severity};
 use crate::cable::{self, CurvePoint, Sweep, WrapSpan, Wraps};
+use crate::geom::Contour;
 use crate::geom::eps;
 use crate::model::guide::Guides;
 use crate::profile::Profile;
-use crate::profile::outline::Polyline;
+use crate::profile::outline::Section;
 use serde::Serialize;
 
 /// What the rotation check found (the curve and its figures).
@@ -89,14 +90,14 @@ impl RotationCheck {
 
 /// The rotation check of `poly`: the cable swept over the range at `substeps` sub-steps per
 /// solver step, and its error curve compared with the method's running e_t.
-pub(crate) fn of(poly: &Polyline, profile: &Profile, substeps: usize) -> RotationCheck {
+pub(crate) fn of(poly: &Contour<Section>, profile: &Profile, substeps: usize) -> RotationCheck {
     check(&sweep_of(poly, profile, substeps), profile)
 }
 
 /// The cable swept over `profile`'s range on `poly`.
-pub(crate) fn sweep_of(poly: &Polyline, profile: &Profile, substeps: usize) -> Sweep {
+pub(crate) fn sweep_of(poly: &Contour<Section>, profile: &Profile, substeps: usize) -> Sweep {
     cable::sweep(
-        &poly.vertices,
+        &poly.points,
         &profile.design,
         profile.options.steps,
         substeps,
@@ -314,7 +315,7 @@ mod tests {
     fn cable_touches_b_and_c_at_rest() {
         let p = paper(90);
         let poly = outline::close(&p).polyline(0.005);
-        let path = cable_path(&poly.vertices, &p.design, 0.0).expect("wraps");
+        let path = cable_path(&poly.points, &p.design, 0.0).expect("wraps");
         assert_eq!(path.e_contact, 0);
         // B itself, or P_1 when it lies exactly on line F B (a collinear tie).
         assert!(
@@ -323,7 +324,7 @@ mod tests {
             path.f_contact
         );
         assert_near!(path.wrap[path.wrap.len() - 1].x, 36.0, 1e-12);
-        let at_end = cable_path(&poly.vertices, &p.design, p.design.range).expect("wraps");
+        let at_end = cable_path(&poly.points, &p.design, p.design.range).expect("wraps");
         // The last step's contact is A, on the +y axis after 90°.
         assert_eq!(at_end.f_contact, 180);
         assert_near!(at_end.wrap[0].x, 0.0, 1e-9);

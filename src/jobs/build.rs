@@ -112,7 +112,7 @@ pub fn report(
     let a = exported.analysis;
     let mut bytes = Vec::new();
     let sections = crate::report::ReportSections {
-        outline: Some(&a.polygon.vertices),
+        outline: Some(&a.polygon.points),
         validation: Some(exported.validation),
         methods: a.methods.as_ref(),
         wraps: a.validation.rotation.wraps.as_ref(),
@@ -181,7 +181,7 @@ fn render_svg(
     let poly = &a.polygon;
     let design = &a.profile.design;
     let angles = crate::render::drawing::routing_angles(design);
-    let cables = crate::cable::cable_paths(&poly.vertices, design, &angles);
+    let cables = crate::cable::cable_paths(&poly.points, design, &angles);
     let input = crate::render::drawing::DrawingInput {
         name: &a.spec.name,
         profile: &a.profile,

@@ -47,7 +47,7 @@ pub fn render(
     part_files: bool,
 ) -> Result<Vec<Rendered>, RenderError> {
     let first = &pair.first;
-    let outline = &first.polygon.vertices;
+    let outline = &first.polygon.points;
     let d = &first.profile.design;
     let rot = &first.validation.rotation;
     let panel = PairPanel {

@@ -265,7 +265,7 @@ impl Rig {
         let design = &a.spec.design;
         Ok(Rig {
             model: RigModel::new(
-                &poly.vertices,
+                &poly.points,
                 design,
                 a.spec.solver.steps,
                 ANGLES_PER_STEP,

@@ -416,7 +416,7 @@ pub(crate) mod tests {
         let poly = outline.polyline(0.005);
         let flat = contour.flatten(0.005).points;
         assert_eq!(flat.len(), poly.len());
-        for (a, b) in flat.iter().zip(&poly.vertices) {
+        for (a, b) in flat.iter().zip(&poly.points) {
             assert!((a - b).norm() < 1e-12);
         }
     }

@@ -16,16 +16,18 @@
 //!
 //! A true Arc CD stays an arc so that the DXF exporter can write it as a bulge.
 //! `Outline::polyline` gives the closed polygon *as exported* (the arc sampled to a chord
-//! tolerance), which is what the validator rotates and what the drawing shows.
+//! tolerance), which is what the validator rotates and what the drawing shows: a kernel
+//! `geom::Contour<Section>` of straight edges, each tagged with its section. The queries by
+//! section (where one starts, the sections at a vertex, the junction names) are this module's
+//! `impl Contour<Section>`.
 //!
 //! The four named stretches are `Section`s (the manufactured part is `part::Part`). Fields and
-//! methods that take a section say `part` (`Piece::part`, `Polyline::edge_parts`,
-//! `part_of_vertex`), the word the validator's findings and their JSON use. Arcs are the
-//! kernel's `geom::Arc`.
+//! methods that take a section say `part` (`Piece::part`, `parts_at`, `part_of_vertex`), the
+//! word the validator's findings and their JSON use. Arcs are the kernel's `geom::Arc`.
 
 use super::Profile;
 use super::closure::{self, Closure, ClosureKind};
-use crate::geom::{Arc, Point2, angle_of, wrap_tau};
+use crate::geom::{Arc, Contour, Point2, angle_of, wrap_tau};
 use crate::model::Method;
 use serde::Serialize;
 use std::f64::consts::{FRAC_PI_2, TAU};
@@ -283,9 +285,9 @@ impl Outline {
 
     /// The outline of a closed polygon whose edges know their parts (a rounded outline): every
     /// piece becomes a polyline, true arcs included.
-    pub fn from_polyline(poly: &Polyline, rounded_to: Option<f64>) -> Outline {
+    pub fn from_polyline(poly: &Contour<Section>, rounded_to: Option<f64>) -> Outline {
         let piece = |part: Section| {
-            let points: Vec<Point2> = poly.indices_of(part).map(|i| poly.vertices[i]).collect();
+            let points: Vec<Point2> = poly.indices_of(part).map(|i| poly.points[i]).collect();
             Piece {
                 part,
                 shape: Shape::Polyline(points),
@@ -309,110 +311,52 @@ impl Outline {
 
     /// The closed polygon as exported: solver points as they are, true arcs sampled so that no
     /// chord's sagitta exceeds `tolerance` (mm; callers use 0.005 by default).
-    pub fn polyline(&self, tolerance: f64) -> Polyline {
-        let mut vertices = Vec::new();
-        let mut edge_parts = Vec::new();
-        let mut starts = [0; 4];
+    pub fn polyline(&self, tolerance: f64) -> Contour<Section> {
+        let mut out = Contour::default();
         for piece in &self.pieces {
-            starts[piece.part as usize] = vertices.len();
             let points = piece.shape.vertices(tolerance);
             // The last point is the next piece's first.
             for &p in &points[..points.len().saturating_sub(1)] {
-                vertices.push(p);
-                edge_parts.push(piece.part);
+                out.push(p, 0.0, piece.part);
             }
         }
-        Polyline {
-            vertices,
-            edge_parts,
-            starts,
-        }
+        out
     }
 }
 
-/// A closed polygon, counter-clockwise, whose every edge knows its part.
-///
-/// Vertex 0 is C. Edge i runs from vertex i to vertex (i + 1) mod len. A junction vertex (C, B,
-/// A, D) belongs to the parts of both its edges.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Polyline {
-    /// Vertices counter-clockwise from C.
-    pub vertices: Vec<Point2>,
-    /// Section of edge i.
-    pub edge_parts: Vec<Section>,
-    /// Index of the first vertex of each part (C, B, A, D), by `Section as usize`.
-    starts: [usize; 4],
-}
-
-impl Polyline {
-    /// A closed polygon from its vertices and the part of each edge. The parts must run in
-    /// outline order (Arc BC, Arc AB, Line DA, Arc CD), each once, cyclically; the polygon is
-    /// turned so that vertex 0 starts Arc BC. A part without edges starts where the next one
-    /// does. `None` when the lengths differ, there is no Arc BC edge or the parts are out of
-    /// order.
-    pub fn from_edges(vertices: Vec<Point2>, edge_parts: Vec<Section>) -> Option<Polyline> {
-        let n = vertices.len();
-        if n == 0 || edge_parts.len() != n {
+/// The queries of an outline's contour, whose every segment knows its section: vertex 0 is C
+/// and the sections follow in outline order (Arc BC, Arc AB, Line DA, Arc CD), each once, as
+/// `close` and `from_edges` make them. A junction vertex (C, B, A, D) belongs to the sections of
+/// both its segments. The sections being in order, where one starts is a binary search.
+impl Contour<Section> {
+    /// A closed polygon from its vertices and the section of each edge. The sections must run
+    /// in outline order, each once, cyclically; the polygon is turned so that vertex 0 starts
+    /// Arc BC. A section without edges starts where the next one does. `None` when the lengths
+    /// differ, there is no Arc BC edge or the sections are out of order.
+    pub fn from_edges(vertices: Vec<Point2>, edge_parts: Vec<Section>) -> Option<Self> {
+        if vertices.is_empty() || edge_parts.len() != vertices.len() {
             return None;
         }
-        // The first Arc BC edge after an edge of another part.
-        let first = (0..n).find(|&i| {
-            edge_parts[i] == Section::ArcBc && edge_parts[(i + n - 1) % n] != Section::ArcBc
-        });
-        let first = match first {
-            Some(i) => i,
-            None if edge_parts.iter().all(|&p| p == Section::ArcBc) => 0,
-            None => return None,
-        };
-        let mut vertices = vertices;
-        let mut edge_parts = edge_parts;
-        vertices.rotate_left(first);
-        edge_parts.rotate_left(first);
-        let order = |p: Section| p as usize;
-        if edge_parts.windows(2).any(|w| order(w[1]) < order(w[0])) {
+        let mut out = Contour::straight(vertices, edge_parts);
+        let first = out.run_start(&Section::ArcBc)?;
+        out.points.rotate_left(first);
+        out.tags.rotate_left(first);
+        if out.tags.windows(2).any(|w| w[1] < w[0]) {
             return None;
         }
-        let mut starts = [n; 4];
-        for part in Section::ALL.iter().rev() {
-            let next = starts.get(order(*part) + 1).copied().unwrap_or(n);
-            starts[order(*part)] = edge_parts.iter().position(|p| p == part).unwrap_or(next);
-        }
-        starts.iter_mut().for_each(|s| *s %= n);
-        Some(Polyline {
-            vertices,
-            edge_parts,
-            starts,
-        })
+        Some(out)
     }
 
-    /// Number of vertices (and of edges).
-    pub fn len(&self) -> usize {
-        self.vertices.len()
-    }
-
-    /// Whether there is no vertex.
-    pub fn is_empty(&self) -> bool {
-        self.vertices.is_empty()
-    }
-
-    /// Vertex index after `i`, cyclically.
-    pub fn next(&self, i: usize) -> usize {
-        (i + 1) % self.len()
-    }
-
-    /// Vertex index before `i`, cyclically.
-    pub fn prev(&self, i: usize) -> usize {
-        (i + self.len() - 1) % self.len()
-    }
-
-    /// Index of the vertex where `part` starts (C for Arc BC, B for Arc AB, A, D).
+    /// Index of the vertex where `part` starts (C for Arc BC, B for Arc AB, A, D); the length
+    /// when `part` and every section after it have no edge.
     pub fn start_of(&self, part: Section) -> usize {
-        self.starts[part as usize]
+        self.tags.partition_point(|&p| p < part)
     }
 
-    /// The parts of the edges arriving at and leaving vertex `i`.
+    /// The sections of the edges arriving at and leaving vertex `i`.
     pub fn parts_at(&self, i: usize) -> (Section, Section) {
-        (self.edge_parts[self.prev(i)], self.edge_parts[i])
+        let (&before, &after) = self.tags_at(i);
+        (before, after)
     }
 
     /// Whether vertex `i` is a point of `part` (its end points included).
@@ -421,8 +365,8 @@ impl Polyline {
         before == part || after == part
     }
 
-    /// The part of vertex `i` for messages: the part of the edge leaving it, except at the end
-    /// points of the cable's parts, which are named for Arc BC (C, B) and Arc AB (A).
+    /// The section of vertex `i` for messages: the section of the edge leaving it, except at
+    /// the end points of the cable's sections, which are named for Arc BC (C, B) and Arc AB (A).
     pub fn part_of_vertex(&self, i: usize) -> Section {
         let (before, after) = self.parts_at(i);
         match (before, after) {
@@ -432,7 +376,8 @@ impl Polyline {
         }
     }
 
-    /// The outline's name of vertex `i` when it is a junction of two parts: "C", "B", "A", "D".
+    /// The outline's name of vertex `i` when it is a junction of two sections: "C", "B", "A",
+    /// "D".
     pub fn junction(&self, i: usize) -> Option<&'static str> {
         let names = [
             (Section::ArcBc, "C"),
@@ -450,7 +395,7 @@ impl Polyline {
     /// is vertex 0, C).
     pub fn indices_of(&self, part: Section) -> impl Iterator<Item = usize> + '_ {
         let first = self.start_of(part);
-        let count = self.edge_parts.iter().filter(|&&p| p == part).count();
+        let count = self.tags.partition_point(|&p| p <= part) - first;
         (0..=count).map(move |k| (first + k) % self.len())
     }
 }
@@ -527,6 +472,6 @@ mod tests {
             poly.start_of(Section::ArcAb),
             poly.start_of(Section::LineDa)
         );
-        assert_eq!(poly.vertices[poly.start_of(Section::LineDa)], c.b);
+        assert_eq!(poly.points[poly.start_of(Section::LineDa)], c.b);
     }
 }

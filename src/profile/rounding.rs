@@ -1,10 +1,11 @@
 //! Rounding a convex outline to a cable's minimum bend radius.
 //!
-//! Takes the exported polygon (`Polyline`, convex, counter-clockwise) and a radius R; gives the
-//! polygon a cable of bend radius R actually lies on, and how far each vertex moved. That shape
-//! is the morphological *opening* of the outline by a disc of radius R: the union of every disc
-//! of radius R inside it. A taut cable that cannot bend tighter than R wraps exactly that
-//! boundary; where the outline is already no tighter than R, the opening is the outline itself.
+//! Takes the exported polygon (a `Contour<Section>` of straight edges, convex, counter-clockwise)
+//! and a radius R; gives the polygon a cable of bend radius R actually lies on, and how far each
+//! vertex moved. That shape is the morphological *opening* of the outline by a disc of radius R:
+//! the union of every disc of radius R inside it. A taut cable that cannot bend tighter than R
+//! wraps exactly that boundary; where the outline is already no tighter than R, the opening is
+//! the outline itself.
 //!
 //! For a convex polygon the opening is built in two exact steps:
 //! 1. erosion: the intersection of the edges' half-planes, each moved inwards by R (a convex
@@ -17,9 +18,9 @@
 //! parts is split where the normals meet, so B moves to its middle; a fillet between a cable part
 //! and a closure (at C and A) belongs to the cable part, which the cable lies on. Pure geometry: no I/O.
 
-use super::outline::{Polyline, Section};
+use super::outline::Section;
 use crate::geom::eps;
-use crate::geom::{self, Point2, Vec2, cross, dist};
+use crate::geom::{self, Contour, Point2, Vec2, cross, dist};
 use std::collections::VecDeque;
 use std::f64::consts::TAU;
 
@@ -29,7 +30,7 @@ pub struct Rounded {
     /// The radius the outline was rounded to (mm).
     pub radius: f64,
     /// The rounded polygon, counter-clockwise, vertex 0 at the start of Arc BC.
-    pub polyline: Polyline,
+    pub polygon: Contour<Section>,
     /// For every vertex of the input, how far the rounded outline lies inside it (mm, ≥ 0).
     pub departure: Vec<f64>,
 }
@@ -56,26 +57,30 @@ struct Line {
 }
 
 /// The opening of `poly` by a disc of `radius` (mm), arcs sampled to `tolerance` (mm).
-pub fn round(poly: &Polyline, radius: f64, tolerance: f64) -> Result<Rounded, RoundingError> {
+pub fn round(
+    poly: &Contour<Section>,
+    radius: f64,
+    tolerance: f64,
+) -> Result<Rounded, RoundingError> {
     if !(radius.is_finite() && radius > 0.0) {
         return Err(RoundingError::Radius(radius));
     }
     check_convex(poly)?;
-    let lines = moved_lines(&poly.vertices, radius);
+    let lines = moved_lines(&poly.points, radius);
     let eroded = erode(&lines).ok_or(RoundingError::TooThin(radius))?;
     let (vertices, edge_parts) = dilate(poly, &lines, &eroded, radius, tolerance);
-    let polyline =
-        Polyline::from_edges(vertices, edge_parts).ok_or(RoundingError::TooThin(radius))?;
-    let departure = departures(&poly.vertices, &eroded, radius);
+    let polygon =
+        Contour::from_edges(vertices, edge_parts).ok_or(RoundingError::TooThin(radius))?;
+    let departure = departures(&poly.points, &eroded, radius);
     Ok(Rounded {
         radius,
-        polyline,
+        polygon,
         departure,
     })
 }
 
-fn check_convex(poly: &Polyline) -> Result<(), RoundingError> {
-    let v = &poly.vertices;
+fn check_convex(poly: &Contour<Section>) -> Result<(), RoundingError> {
+    let v = &poly.points;
     for i in 0..poly.len() {
         let a = v[i] - v[poly.prev(i)];
         let b = v[poly.next(i)] - v[i];
@@ -187,7 +192,7 @@ fn intersection(a: &Line, b: &Line) -> Option<Point2> {
 /// Step 2: the eroded polygon grown by `radius`: each edge moved back out onto its original
 /// line, an arc about each vertex. Gives the vertices and the part of each edge.
 fn dilate(
-    poly: &Polyline,
+    poly: &Contour<Section>,
     lines: &[Line],
     eroded: &[Labelled],
     radius: f64,
@@ -209,7 +214,7 @@ fn dilate(
             if c == chords {
                 // The arc's last point starts the straight edge on the outgoing line.
                 vertices.push(p);
-                parts.push(poly.edge_parts[lines[out_label].edge]);
+                parts.push(poly.tags[lines[out_label].edge]);
             } else {
                 let mid = start + sweep * (c as f64 + 0.5) / chords as f64;
                 vertices.push(p);
@@ -232,12 +237,15 @@ fn chord_count(sweep: f64, radius: f64, tolerance: f64) -> usize {
 /// fillet between a part the cable runs on (Arc BC, Arc AB) and one it does not (Line DA,
 /// Arc CD) belongs to the cable's part, as the cable lies on it; otherwise the chord takes the
 /// part of the original edge, among the lines `from` ..= `to` (cyclic), whose normal is nearest.
-fn nearest_part(poly: &Polyline, lines: &[Line], from: usize, to: usize, angle: f64) -> Section {
+fn nearest_part(
+    poly: &Contour<Section>,
+    lines: &[Line],
+    from: usize,
+    to: usize,
+    angle: f64,
+) -> Section {
     let carries = |p: Section| matches!(p, Section::ArcBc | Section::ArcAb);
-    let (a, b) = (
-        poly.edge_parts[lines[from].edge],
-        poly.edge_parts[lines[to].edge],
-    );
+    let (a, b) = (poly.tags[lines[from].edge], poly.tags[lines[to].edge]);
     match (carries(a), carries(b)) {
         (true, false) => return a,
         (false, true) => return b,
@@ -256,7 +264,7 @@ fn nearest_part(poly: &Polyline, lines: &[Line], from: usize, to: usize, angle: 
         }
         k = (k + 1) % lines.len();
     }
-    poly.edge_parts[lines[best.1].edge]
+    poly.tags[lines[best.1].edge]
 }
 
 /// Drops vertices that repeat the one before (an edge of Q of zero length, an arc of no turn).
@@ -319,7 +327,7 @@ mod tests {
     use crate::profile::{self, outline};
 
     /// A square of side 20 about O, all edges Arc BC except one of each other part.
-    fn square() -> Polyline {
+    fn square() -> Contour<Section> {
         let v = [(10.0, -10.0), (10.0, 10.0), (-10.0, 10.0), (-10.0, -10.0)]
             .map(|(x, y)| Point2::new(x, y))
             .to_vec();
@@ -329,7 +337,7 @@ mod tests {
             Section::LineDa,
             Section::ArcCd,
         ];
-        Polyline::from_edges(v, parts).expect("a valid polygon")
+        Contour::from_edges(v, parts).expect("a valid polygon")
     }
 
     fn area(v: &[Point2]) -> f64 {
@@ -344,16 +352,16 @@ mod tests {
         let r = round(&square(), 2.0, 1e-4).expect("rounds");
         // Area of a 20 × 20 square with corners of radius 2: 400 − (4 − π)·4.
         let exact = 400.0 - (4.0 - std::f64::consts::PI) * 4.0;
-        assert_near!(area(&r.polyline.vertices), exact, 1e-3);
+        assert_near!(area(&r.polygon.points), exact, 1e-3);
         // Each corner moves in by r·(√2 − 1).
         for d in &r.departure {
             assert_near!(*d, 2.0 * (2f64.sqrt() - 1.0), 1e-9);
         }
         // Every vertex stays inside the square and no edge is longer than the straight part.
-        for p in &r.polyline.vertices {
+        for p in &r.polygon.points {
             assert!(p.x.abs() <= 10.0 + 1e-12 && p.y.abs() <= 10.0 + 1e-12);
         }
-        assert_eq!(r.polyline.start_of(Section::ArcBc), 0);
+        assert_eq!(r.polygon.start_of(Section::ArcBc), 0);
     }
 
     #[test]
@@ -366,7 +374,7 @@ mod tests {
             })
             .collect();
         let parts = vec![Section::ArcBc; n];
-        let poly = Polyline::from_edges(v, parts).expect("valid");
+        let poly = Contour::from_edges(v, parts).expect("valid");
         let r = round(&poly, 2.0, 1e-4).expect("rounds");
         let worst = r.departure.iter().fold(0.0f64, |a, &b| a.max(b));
         // A vertex of turn δ moves in by R·(sec(δ/2) − 1).
@@ -396,7 +404,7 @@ mod tests {
             Section::LineDa,
             Section::ArcCd,
         ];
-        let poly = Polyline::from_edges(dent, parts).expect("valid labels");
+        let poly = Contour::from_edges(dent, parts).expect("valid labels");
         assert_eq!(round(&poly, 1.0, 1e-3), Err(RoundingError::NotConvex(2)));
     }
 
@@ -424,7 +432,7 @@ mod tests {
         assert_eq!(at, b, "the largest move is at B");
         assert!(worst > 0.05, "B moves in by {worst} mm");
         // The parts stay in order and the rounded outline is convex.
-        assert!(check_convex(&r.polyline).is_ok());
-        assert!(r.polyline.start_of(Section::ArcAb) > 0);
+        assert!(check_convex(&r.polygon).is_ok());
+        assert!(r.polygon.start_of(Section::ArcAb) > 0);
     }
 }

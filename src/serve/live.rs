@@ -109,7 +109,7 @@ pub fn view(a: &Analysis) -> LiveView {
         .map(|i| design.turn() * i as f64 / (CABLE_ANGLES - 1) as f64)
         .collect();
     let cables = if a.profile.satisfied() {
-        crate::cable::cable_paths(&poly.vertices, design, &angles)
+        crate::cable::cable_paths(&poly.points, design, &angles)
     } else {
         Vec::new()
     };

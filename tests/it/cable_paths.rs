@@ -12,7 +12,7 @@ fn guide_arcs_meet_the_free_lines() {
     let p = profile::solve(&spec.design, &spec.solver);
     let poly = outline::close(&p).polyline(0.005);
     for angle in [0.0, 0.5, spec.design.range] {
-        let path = pulleygen::cable::cable_path(&poly.vertices, &spec.design, angle)
+        let path = pulleygen::cable::cable_path(&poly.points, &spec.design, angle)
             .expect("the cable wraps");
         let (fa, ea) = (path.f_arc.expect("guide F"), path.e_arc.expect("guide E"));
         assert_near!((fa.point(fa.end) - path.f_touch).norm(), 0.0, 1e-9);

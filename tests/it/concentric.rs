@@ -10,9 +10,9 @@
 
 use crate::common::*;
 use pulleygen::check::{self, Limits};
-use pulleygen::geom::{Point2, Vec2, cross, rot_ccw};
+use pulleygen::geom::{Contour, Point2, Vec2, cross, rot_ccw};
 use pulleygen::part;
-use pulleygen::profile::outline::{Polyline, Section, Shape};
+use pulleygen::profile::outline::{Section, Shape};
 use pulleygen::profile::{self, outline};
 
 /// A cable line: the pulley lies where `n·x ≤ p`.
@@ -68,7 +68,7 @@ fn lay(cable: &[Point2], f: Point2, e: Point2, theta: f64) -> (Line, Line, f64) 
     )
 }
 
-fn vertices_of(poly: &Polyline, parts: &[Section]) -> Vec<usize> {
+fn vertices_of(poly: &Contour<Section>, parts: &[Section]) -> Vec<usize> {
     let mut out: Vec<usize> = Vec::new();
     for &part in parts {
         for i in poly.indices_of(part) {
@@ -88,7 +88,7 @@ fn concentric_closure_is_convex_clear_of_the_cable_and_exact() {
     assert!(p.satisfied());
     let outline = outline::close(&p);
     let poly = outline.polyline(spec.part.chord_tolerance);
-    let v = &poly.vertices;
+    let v = &poly.points;
     let n = v.len();
 
     // Convex: every turn left, one full turn in all.

@@ -153,7 +153,7 @@ fn compare(text: &str) -> Option<f64> {
         return None;
     }
     let poly = a.outline.polyline(a.validation.limits.chord_tolerance);
-    let pts: Vec<(f64, f64)> = poly.vertices.iter().map(|p| (p.x, p.y)).collect();
+    let pts: Vec<(f64, f64)> = poly.points.iter().map(|p| (p.x, p.y)).collect();
     let post = |c: pulleygen::geom::Point2, g: Option<pulleygen::model::guide::Guide>| Post {
         centre: (c.x, c.y),
         rho: g.map_or(0.0, |g| g.wrap_radius),

@@ -8,7 +8,8 @@
 use crate::common::assert_near;
 use pulleygen::analysis::{self, Analysis};
 use pulleygen::check::{self, Limits};
-use pulleygen::profile::outline::{Outline, Polyline};
+use pulleygen::geom::Contour;
+use pulleygen::profile::outline::{Outline, Section};
 use std::path::Path;
 
 fn optimal() -> Analysis {
@@ -20,7 +21,7 @@ fn optimal() -> Analysis {
 
 /// The rotation check's error curve of `a`'s profile, with its pins moved by `dx`, `dy` (pin E)
 /// and the polygon replaced by `poly`.
-fn curve(a: &Analysis, poly: &Polyline, e_shift: (f64, f64)) -> Vec<f64> {
+fn curve(a: &Analysis, poly: &Contour<Section>, e_shift: (f64, f64)) -> Vec<f64> {
     let mut p = a.profile.clone();
     p.design.e.x += e_shift.0;
     p.design.e.y += e_shift.1;
@@ -42,8 +43,8 @@ fn half_gap(a: &[f64], b: &[f64]) -> f64 {
 /// Every vertex moved along its bisector so that both neighbouring edges move by `d` (the mitre
 /// offset; on the solver's fine polygon it departs from the exact parallel outline by
 /// d·(1/cos(turn/2) − 1), under 2e-3 mm at B's 20° corner).
-fn mitre(poly: &Polyline, d: f64) -> Polyline {
-    let v = &poly.vertices;
+fn mitre(poly: &Contour<Section>, d: f64) -> Contour<Section> {
+    let v = &poly.points;
     let n = v.len();
     let normal = |a: pulleygen::geom::Point2, b: pulleygen::geom::Point2| {
         let t = (b - a).normalize();
@@ -59,7 +60,7 @@ fn mitre(poly: &Polyline, d: f64) -> Polyline {
             v[i] + bis * (d / bis.dot(&a))
         })
         .collect();
-    Polyline::from_edges(moved, poly.edge_parts.clone()).expect("same parts")
+    Contour::from_edges(moved, poly.tags.clone()).expect("same parts")
 }
 
 #[test]

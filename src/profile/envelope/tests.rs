@@ -4,7 +4,7 @@
 use super::*;
 use crate::cable::cable_path;
 use crate::geom::tests::assert_near;
-use crate::geom::{Vec2, cross, signed_angle};
+use crate::geom::{Contour, Vec2, cross, signed_angle};
 use crate::model::{Method, PartParams};
 use crate::profile::outline;
 
@@ -25,7 +25,7 @@ fn diagnostics(p: &Profile) -> &Diagnostics {
 const CHECK_SUBSTEPS: usize = 10;
 
 /// The exported polygon (the default part's chord tolerance).
-fn polygon(p: &Profile) -> outline::Polyline {
+fn polygon(p: &Profile) -> Contour<outline::Section> {
     outline::close(p).polyline(PartParams::default().chord_tolerance)
 }
 
@@ -34,7 +34,7 @@ fn polygon(p: &Profile) -> outline::Polyline {
 /// θ = 0.
 fn checked_peak(p: &Profile) -> f64 {
     let sweep = crate::cable::sweep(
-        &polygon(p).vertices,
+        &polygon(p).points,
         &p.design,
         p.options.steps,
         CHECK_SUBSTEPS,
@@ -134,7 +134,7 @@ fn rate_law_holds_on_the_rotation_check() {
             }
             let poly = polygon(&p);
             let span = p.steps.len() as f64 * p.step_angle();
-            let path = |t: f64| cable_path(&poly.vertices, &design, t).expect("the cable wraps");
+            let path = |t: f64| cable_path(&poly.points, &design, t).expect("the cable wraps");
             for k in 1..8 {
                 let theta = span * (k as f64 + 0.37) / 8.5;
                 let length = |t: f64| path(t).length + design.r1 * t;
@@ -163,7 +163,7 @@ fn exported_profile_follows_the_law() {
     let poly = polygon(&p);
     for step in p.steps.iter().step_by(37) {
         let theta = step.n as f64 * p.step_angle();
-        let at = cable_path(&poly.vertices, &design, theta).expect("the cable wraps");
+        let at = cable_path(&poly.points, &design, theta).expect("the cable wraps");
         let (first, last) = (at.wrap[0], at.wrap[at.wrap.len() - 1]);
         let law_at = law.at(theta).expect("law");
         assert_near!(line_distance(last, design.e), law_at.e.p, 1e-9);
@@ -195,7 +195,7 @@ fn envelope_outlines_are_convex() {
             let p = solve(&design, &options(n));
             assert!(p.satisfied());
             assert!(diagnostics(&p).closure_convex);
-            let poly = polygon(&p).vertices;
+            let poly = polygon(&p).points;
             let what = format!("{design:?} N = {n}");
             assert_convex(&poly, &what);
             // No part of the pulley reaches as far from O as a pin.

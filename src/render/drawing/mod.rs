@@ -158,9 +158,9 @@ mod tests {
         let v = check::run(&p, &o, &Limits::default());
         let m = both_methods.then(|| crate::analysis::compare::compare(design, &options, 0.005));
         let poly = o.polyline(v.limits.chord_tolerance);
-        let cables = crate::cable::cable_paths(&poly.vertices, design, &routing_angles(design));
+        let cables = crate::cable::cable_paths(&poly.points, design, &routing_angles(design));
         let budget = budget.then(|| {
-            let model = RigModel::new(&poly.vertices, design, steps, 2, v.limits.chord_tolerance);
+            let model = RigModel::new(&poly.points, design, steps, 2, v.limits.chord_tolerance);
             let t = Tolerances {
                 samples: 200,
                 ..Tolerances::default()

@@ -12,10 +12,10 @@ use super::view::{
     Rect, SCALES, View, bounds, coord, dot, label_away, line, outline_paths, pad, part_class, path,
     scale_label, text,
 };
-use crate::geom::Point2;
 use crate::geom::eps;
 use crate::geom::format::fixed_text;
-use crate::profile::outline::{Polyline, Section};
+use crate::geom::{Contour, Point2};
+use crate::profile::outline::Section;
 use ::svg::Node;
 use ::svg::node::element::Group;
 
@@ -33,11 +33,11 @@ const MAIN: Rect = Rect {
 };
 
 /// The profile at θ = 0 with its labels, dimensions, pins, corners and legend.
-pub(super) fn main_view(drawing: &DrawingInput, poly: &Polyline) -> MainView {
+pub(super) fn main_view(drawing: &DrawingInput, poly: &Contour<Section>) -> MainView {
     let design = &drawing.profile.design;
     let (min, max) = pad(
         bounds(
-            poly.vertices
+            poly.points
                 .iter()
                 .copied()
                 .chain([design.f, design.e, Point2::origin()])
@@ -202,7 +202,7 @@ fn beside_run(
 }
 
 /// Part names at the middle of each part, outside the outline.
-fn part_labels(g: &mut Group, drawing: &DrawingInput, poly: &Polyline, view: &View) {
+fn part_labels(g: &mut Group, drawing: &DrawingInput, poly: &Contour<Section>, view: &View) {
     let o = view.map(Point2::origin());
     let l_oc = drawing.profile.design.l_oc;
     for part in Section::ALL {
@@ -214,12 +214,12 @@ fn part_labels(g: &mut Group, drawing: &DrawingInput, poly: &Polyline, view: &Vi
             // The line's midpoint, not a vertex.
             Section::LineDa => {
                 let (a, d) = (
-                    poly.vertices[indices[0]],
-                    poly.vertices[indices[indices.len() - 1]],
+                    poly.points[indices[0]],
+                    poly.points[indices[indices.len() - 1]],
                 );
                 Point2::from((a.coords + d.coords) * 0.5)
             }
-            _ => poly.vertices[mid],
+            _ => poly.points[mid],
         };
         let name = match part {
             Section::ArcBc => "Arc BC (predefined)".to_string(),
@@ -236,7 +236,7 @@ fn part_labels(g: &mut Group, drawing: &DrawingInput, poly: &Polyline, view: &Vi
             // the point two thirds of the way to A.
             Section::ArcAb if indices.len() < 3 => {}
             Section::ArcAb => {
-                let q = view.map(poly.vertices[indices[indices.len() * 2 / 3]]);
+                let q = view.map(poly.points[indices[indices.len() * 2 / 3]]);
                 g.append(text(q.0 + 2.5, q.1 - 2.0, "Arc AB").set("class", class.clone()));
                 let class = format!("t-{}", part_class(part));
                 g.append(text(q.0 + 2.5, q.1 + 1.8, "(synthesised)").set("class", class));

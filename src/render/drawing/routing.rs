@@ -15,8 +15,8 @@ use super::view::{
 use crate::cable::{CableAt, CablePath};
 use crate::geom::eps;
 use crate::geom::format::{fixed_text, signed};
-use crate::geom::{Point2, rotation_cw};
-use crate::profile::outline::{Polyline, Section};
+use crate::geom::{Contour, Point2, rotation_cw};
+use crate::profile::outline::Section;
 use ::svg::Node;
 use ::svg::node::element::Group;
 
@@ -38,7 +38,7 @@ pub fn routing_angles(design: &crate::model::Design) -> [f64; 3] {
 }
 
 /// One cell per given cable, side by side at one scale.
-pub(super) fn routing_views(drawing: &DrawingInput, poly: &Polyline) -> Group {
+pub(super) fn routing_views(drawing: &DrawingInput, poly: &Contour<Section>) -> Group {
     let design = &drawing.profile.design;
     // One box for all cells, so that they share a scale.
     let model = pad(
@@ -48,7 +48,7 @@ pub(super) fn routing_views(drawing: &DrawingInput, poly: &Polyline) -> Group {
                 .iter()
                 .flat_map(|c| {
                     let rot = rotation_cw(c.angle);
-                    poly.vertices.iter().map(move |&p| rot * p)
+                    poly.points.iter().map(move |&p| rot * p)
                 })
                 .chain([design.f, design.e])
                 .chain(extent(design)),
@@ -81,7 +81,7 @@ pub(super) fn routing_views(drawing: &DrawingInput, poly: &Polyline) -> Group {
 /// One routing view: the pulley turned by `angle`, the pins and the cable with its contacts.
 fn routing_cell(
     drawing: &DrawingInput,
-    poly: &Polyline,
+    poly: &Contour<Section>,
     cable: &CableAt,
     cell: Rect,
     (min, max): (Point2, Point2),
@@ -146,7 +146,7 @@ fn routing_cell(
 /// Where the cable touches at `angle` and the true length error there.
 fn cable_caption(
     drawing: &DrawingInput,
-    poly: &Polyline,
+    poly: &Contour<Section>,
     angle: f64,
     cable: Option<&CablePath>,
 ) -> String {
@@ -170,7 +170,7 @@ fn cable_caption(
 }
 
 /// A polygon vertex in the paper's names: the corners, R_j on Arc BC, P_n on Arc AB.
-fn vertex_name(poly: &Polyline, i: usize) -> String {
+fn vertex_name(poly: &Contour<Section>, i: usize) -> String {
     let (b, a, d) = (
         poly.start_of(Section::ArcAb),
         poly.start_of(Section::LineDa),
