@@ -31,7 +31,7 @@ fn main() -> std::io::Result<()> {
     let solved = started.elapsed();
     let v = check::run(&p, &o, &Limits::default());
     let validated = started.elapsed();
-    let poly = o.polyline(v.limits.chord_tolerance);
+    let poly = o.contour.flatten(v.limits.chord_tolerance);
     let cables = pulleygen::cable::cable_paths(&poly.points, &design, &routing_angles(&design));
     let input = DrawingInput {
         name: "optimal",

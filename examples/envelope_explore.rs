@@ -32,7 +32,8 @@ fn checked(design: &Design, steps: usize) -> (f64, f64, bool, f64) {
     let o = outline::close(&p);
     let v = check::run(&p, &o, &Limits::default());
     let radius = o
-        .polyline(0.005)
+        .contour
+        .flatten(0.005)
         .points
         .iter()
         .map(|v| v.coords.norm())

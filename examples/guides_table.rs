@@ -31,7 +31,7 @@ fn posts(diameter: f64, cable: f64) -> Guides {
 /// "p95 design / all" of `outline_of`'s closed outline built with `design`'s guides.
 fn as_built(spec: &Spec, outline_of: &Profile, design: &pulleygen::Design) -> String {
     let tolerance = Limits::from_part(&spec.part).chord_tolerance;
-    let poly = outline::close(outline_of).polyline(tolerance);
+    let poly = outline::close(outline_of).contour.flatten(tolerance);
     let model = RigModel::new(
         &poly.points,
         design,

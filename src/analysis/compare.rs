@@ -109,7 +109,7 @@ pub fn paper_can_run(design: &Design) -> bool {
 /// Solves `design` with both methods (the other options as given) and checks each outline.
 pub fn compare(design: &Design, options: &SolverOptions, chord_tolerance: f64) -> MethodComparison {
     let p = profile::solve(design, options);
-    let poly = outline::close(&p).polyline(chord_tolerance);
+    let poly = outline::close(&p).contour.flatten(chord_tolerance);
     let check = rotation::of(&poly, &p, SUBSTEPS);
     compare_with(&p, &poly, &check, chord_tolerance)
 }
@@ -132,7 +132,7 @@ pub fn compare_with(
         ..profile.options
     };
     let other = profile::solve(&profile.design, &options);
-    let other_poly = outline::close(&other).polyline(chord_tolerance);
+    let other_poly = outline::close(&other).contour.flatten(chord_tolerance);
     let other_curve = rotation::of(&other_poly, &other, SUBSTEPS).curve;
     let other_run = run_of(&other, &other_poly, &other_curve);
     let e1 = [profile, &other]

@@ -153,7 +153,7 @@ fn envelope(design: &Design, options: &SolverOptions, limits: &Limits) -> Evalua
 /// The envelope outline's shape checked at the step angles only.
 fn screen(design: &Design, options: &SolverOptions, limits: &Limits) -> Evaluation {
     let p = profile::envelope::solve_shape(design, options);
-    let poly = outline::close(&p).polyline(limits.chord_tolerance);
+    let poly = outline::close(&p).contour.flatten(limits.chord_tolerance);
     let check = rotation::of(&poly, &p, 1);
     Evaluation {
         errors: check.error_figures(),
@@ -180,7 +180,7 @@ pub fn e_peak_p95(
         return None;
     }
     let tolerance = limits.chord_tolerance;
-    let poly = outline::close(&p).polyline(tolerance);
+    let poly = outline::close(&p).contour.flatten(tolerance);
     let model = RigModel::new(
         &poly.points,
         design,

@@ -101,7 +101,7 @@ pub fn analyse(spec: Spec) -> Analysis {
     let profile = profile::solve(&spec.design, &spec.solver);
     let limits = Limits::from_part(&spec.part);
     let sharp = outline::close(&profile);
-    let sharp_poly = sharp.polyline(limits.chord_tolerance);
+    let sharp_poly = sharp.contour.flatten(limits.chord_tolerance);
     let rounding = check::round_to_bend(&sharp_poly, &limits);
     let sharp_validation = check::run_sharp(&profile, &sharp, &sharp_poly, &rounding, &limits);
     let methods = compare::paper_can_run(&spec.design).then(|| {
@@ -171,8 +171,11 @@ fn export_rounded(
             return (sharp, sharp_poly, sharp_validation);
         }
     };
-    let outline = Outline::from_polyline(&rounded.polygon, Some(rounded.radius));
-    let polygon = outline.polyline(limits.chord_tolerance);
+    let outline = Outline {
+        contour: rounded.polygon,
+        rounded_to: Some(rounded.radius),
+    };
+    let polygon = outline.contour.flatten(limits.chord_tolerance);
     let sharp_peak = sharp_validation.rotation.peak.error;
     let sharp_corners = std::mem::take(&mut sharp_validation.figures.corners);
     let mut validation = check::run_rounded(profile, &outline, &polygon, sharp_corners, limits);

@@ -1,6 +1,6 @@
 //! The cable laid on an outline at a few joint angles, for the drawing's routing views.
 //!
-//! Takes the exported polyline, the design (pins and guides) and the joint angles; gives one
+//! Takes the exported polygon, the design (pins and guides) and the joint angles; gives one
 //! `CableAt` per angle, each laid from scratch by `cable_path` with the rotation check's own
 //! cable rule (`lay`, point pins and round guides alike), so the drawing shows the route the
 //! check measured and the exporter only serialises it.

@@ -291,7 +291,7 @@ pub(crate) mod tests {
     /// with the contact check's tests.
     pub(crate) fn paper_n90() -> (Profile, Contour<Section>) {
         let p = profile::paper_optimum_at(90);
-        let poly = outline::close(&p).polyline(0.005);
+        let poly = outline::close(&p).contour.flatten(0.005);
         (p, poly)
     }
 

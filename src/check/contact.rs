@@ -221,7 +221,9 @@ mod tests {
             let a = deg.to_radians();
             Point2::new(30.0 * a.cos(), 30.0 * a.sin())
         };
-        let poly = hand_made(vec![on_circle(105.0), on_circle(120.0)]).polyline(0.005);
+        let poly = hand_made(vec![on_circle(105.0), on_circle(120.0)])
+            .contour
+            .flatten(0.005);
         let c = check(&poly, &sweep(&poly, &p, 10));
         assert!(c.violations > 0);
         let find = |text: &str| {
@@ -256,7 +258,9 @@ mod tests {
         let along = (b - e).normalize();
         let beyond = Vec2::new(along.y, -along.x);
         let grazed = b + along * 3.0 + beyond * out;
-        let poly = hand_made(vec![grazed, Point2::new(-27.0, 0.0)]).polyline(0.005);
+        let poly = hand_made(vec![grazed, Point2::new(-27.0, 0.0)])
+            .contour
+            .flatten(0.005);
         let vertex = poly
             .points
             .iter()

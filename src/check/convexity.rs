@@ -223,7 +223,7 @@ mod tests {
                     ..SolverOptions::default()
                 },
             );
-            let poly = outline::close(&p).polyline(0.005);
+            let poly = outline::close(&p).contour.flatten(0.005);
             let shape = check(&poly);
             assert!(shape.convex, "N = {steps}: {:#?}", shape.findings);
             assert!(shape.findings.is_empty());
@@ -240,7 +240,7 @@ mod tests {
             Point2::new(-20.0, 5.0),
             Point2::new(-20.0, 0.0),
         ];
-        let poly = hand_made(arc_ab).polyline(0.005);
+        let poly = hand_made(arc_ab).contour.flatten(0.005);
         let dent = poly.start_of(Section::ArcAb) + 2;
         assert_eq!(poly.points[dent], Point2::new(-10.0, 10.0));
         let shape = check(&poly);
@@ -261,7 +261,7 @@ mod tests {
             Point2::new(20.0, -10.0),
             Point2::new(-20.0, 0.0),
         ];
-        let poly = hand_made(arc_ab).polyline(0.005);
+        let poly = hand_made(arc_ab).contour.flatten(0.005);
         let shape = check(&poly);
         assert!(!shape.convex);
         assert!(

@@ -325,7 +325,7 @@ mod tests {
             ..SolverOptions::default()
         };
         let p = profile::solve(design, &options);
-        let poly = outline::close(&p).polyline(0.005);
+        let poly = outline::close(&p).contour.flatten(0.005);
         let sweep = rotation::sweep_of(&poly, &p, 10);
         let e_peak = rotation::check(&sweep, &p).peak.error;
         let limits = Limits::default();
@@ -429,7 +429,7 @@ mod tests {
             ..SolverOptions::default()
         };
         let p = profile::solve(&design, &options);
-        let poly = outline::close(&p).polyline(0.005);
+        let poly = outline::close(&p).contour.flatten(0.005);
         let rounded = rounding::round(&poly, 2.0, 0.005).expect("rounds");
         let again = rounding::round(&rounded.polygon, 2.0, 0.005).expect("rounds");
         let worst = again.departure.iter().fold(0.0f64, |a, &b| a.max(b));

@@ -238,7 +238,9 @@ mod tests {
     use crate::profile::{self, outline};
 
     fn paper(steps: usize) -> Contour<Section> {
-        outline::close(&profile::paper_optimum_at(steps)).polyline(0.005)
+        outline::close(&profile::paper_optimum_at(steps))
+            .contour
+            .flatten(0.005)
     }
 
     /// r(β) = l + k·β (k = dc per radian) has radius of curvature (r² + k²)^{3/2} / (r² + 2k²).
@@ -280,7 +282,7 @@ mod tests {
             .map(|k| Point2::new(-(k as f64), 30.0 - k as f64))
             .chain([Point2::new(-30.0, 0.0)])
             .collect();
-        let poly = hand_made(arc_ab).polyline(0.005);
+        let poly = hand_made(arc_ab).contour.flatten(0.005);
         let b = poly.start_of(Section::ArcAb);
         let limits = Limits {
             curvature_span: 4.0,

@@ -170,7 +170,7 @@ impl Validation {
 /// the corner check; the corners of a rounded one are not measured (they are those of the outline
 /// it was rounded from: `run_rounded`).
 pub fn run(profile: &Profile, outline: &Outline, limits: &Limits) -> Validation {
-    let poly = outline.polyline(limits.chord_tolerance);
+    let poly = outline.contour.flatten(limits.chord_tolerance);
     match outline.rounded_to {
         None => {
             let rounding = round_to_bend(&poly, limits);
@@ -322,7 +322,6 @@ mod tests {
     use super::*;
     use crate::geom::Arc;
     use crate::model::{Design, SolverOptions};
-    use crate::profile::outline::{Piece, Section, Shape};
     use crate::profile::{self, outline};
 
     /// A hand-made outline: quarter-circle Arc BC of radius 30, Arc AB given, Line DA, Arc CD.
@@ -343,25 +342,18 @@ mod tests {
         let (b, c) = (arc_bc[30], arc_bc[0]);
         let a = arc_ab[arc_ab.len() - 1];
         let d = Point2::new(0.0, -30.0);
+        let mut contour = Contour::default();
+        for &p in &arc_bc[..30] {
+            contour.push(p, 0.0, Section::ArcBc);
+        }
+        for &p in std::iter::once(&b).chain(&arc_ab[..arc_ab.len() - 1]) {
+            contour.push(p, 0.0, Section::ArcAb);
+        }
+        contour.push(a, 0.0, Section::LineDa);
+        let arc_cd = Arc::new(Point2::origin(), d, c, true);
+        contour.push(d, arc_cd.bulge(), Section::ArcCd);
         Outline {
-            pieces: [
-                Piece {
-                    part: Section::ArcBc,
-                    shape: Shape::Polyline(arc_bc),
-                },
-                Piece {
-                    part: Section::ArcAb,
-                    shape: Shape::Polyline(std::iter::once(b).chain(arc_ab).collect()),
-                },
-                Piece {
-                    part: Section::LineDa,
-                    shape: Shape::Line { start: a, end: d },
-                },
-                Piece {
-                    part: Section::ArcCd,
-                    shape: Shape::Arc(Arc::new(Point2::origin(), d, c, true)),
-                },
-            ],
+            contour,
             rounded_to: None,
         }
     }

@@ -296,7 +296,7 @@ mod tests {
     fn paper_optimum_agrees_with_the_running_error() {
         for steps in [90, 450] {
             let p = paper(steps);
-            let poly = outline::close(&p).polyline(0.005);
+            let poly = outline::close(&p).contour.flatten(0.005);
             let check = of(&poly, &p, 10);
             assert_eq!(check.curve.len(), steps * 10 + 1);
             assert!(
@@ -314,7 +314,7 @@ mod tests {
     #[test]
     fn cable_touches_b_and_c_at_rest() {
         let p = paper(90);
-        let poly = outline::close(&p).polyline(0.005);
+        let poly = outline::close(&p).contour.flatten(0.005);
         let path = cable_path(&poly.points, &p.design, 0.0).expect("wraps");
         assert_eq!(path.e_contact, 0);
         // B itself, or P_1 when it lies exactly on line F B (a collinear tie).

@@ -36,8 +36,8 @@ pub fn chord_count(sweep: f64, radius: f64, tolerance: f64) -> usize {
 /// A circular arc from `start` to `end` about `center`.
 ///
 /// `start_angle` is the polar angle of `start` about the centre (in (−π, π] from the
-/// constructors; an arc built by hand may measure it in another range, see
-/// `profile::outline`), `sweep` is signed (> 0 counter-clockwise) with |sweep| in (0, 2π].
+/// constructors; an arc built by hand may measure it in another range), `sweep` is signed
+/// (> 0 counter-clockwise) with |sweep| in (0, 2π].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Arc {
     /// Centre of the circle.

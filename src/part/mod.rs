@@ -33,7 +33,7 @@ pub use plates::{Cut, Engrave, Plate, Plates, plates};
 
 use crate::geom::{self, Contour, Point2};
 use crate::model::PartParams;
-use crate::profile::outline::{Outline, Shape};
+use crate::profile::outline::Outline;
 use thiserror::Error;
 
 /// Polar angle at which the set screw, the bore's D-flat and a hub land are centred (−y).
@@ -180,21 +180,10 @@ pub struct Part {
     pub partner: Option<pair::PartnerGroove>,
 }
 
-/// The outline as a contour: solver points as straight segments, Arc CD as a true arc.
+/// The outline as the part's contour: its segments untagged (solver points as straight
+/// segments, Arc CD as a true arc), normalised.
 pub fn pitch_contour(outline: &Outline) -> Contour {
-    let mut out = Contour::default();
-    for piece in &outline.pieces {
-        match &piece.shape {
-            Shape::Polyline(points) => {
-                for &p in &points[..points.len().saturating_sub(1)] {
-                    out.push(p, 0.0, ());
-                }
-            }
-            Shape::Line { start, .. } => out.push(*start, 0.0, ()),
-            Shape::Arc(arc) => out.push(arc.start, arc.bulge(), ()),
-        }
-    }
-    out.normalised()
+    outline.contour.untagged().normalised()
 }
 
 /// Builds the part of `outline` with `params`; `b_angle` is the polar angle of B (the Arc BC
@@ -409,16 +398,11 @@ pub(crate) mod tests {
     }
 
     #[test]
-    fn pitch_contour_is_the_exported_polyline() {
+    fn pitch_contour_is_the_exported_polygon() {
         let p = profile::solve(&Design::paper_optimum(), &SolverOptions::default());
         let outline = outline::close(&p);
-        let contour = pitch_contour(&outline);
-        let poly = outline.polyline(0.005);
-        let flat = contour.flatten(0.005).points;
-        assert_eq!(flat.len(), poly.len());
-        for (a, b) in flat.iter().zip(&poly.points) {
-            assert!((a - b).norm() < 1e-12);
-        }
+        let poly = outline.contour.flatten(0.005);
+        assert_eq!(pitch_contour(&outline).flatten(0.005).points, poly.points);
     }
 
     #[test]

@@ -1,8 +1,9 @@
 //! Closing a solved profile into the full outline of the pulley
 //! (docs/method.md#closing-the-outline).
 //!
-//! Takes a `Profile`; gives an `Outline`: counter-clockwise from C, Arc BC (C → B), Arc AB
-//! (B → A), Line DA (A → D) and Arc CD (D → C). Arc BC and Arc AB stay the polylines of the
+//! Takes a `Profile`; gives an `Outline`: a kernel `geom::Contour<Section>`, counter-clockwise
+//! from C, whose every segment is tagged with its section: Arc BC (C → B), Arc AB (B → A),
+//! Line DA (A → D) and Arc CD (D → C). Arc BC and Arc AB are the straight edges through the
 //! solver's points. The closure (Line DA and Arc CD) is the part no cable may touch:
 //!
 //! - the paper's method always gets the default closure: Line DA straight from A to
@@ -10,30 +11,29 @@
 //! - any other method gets the default closure too when it is convex and inside every cable line
 //!   of the range, and otherwise the cut closure of `profile::closure`: Line DA the straight
 //!   edges from A to D, the first point where the closure meets the circle about O of radius
-//!   l_OC, and Arc CD what follows, a true arc when it runs on that circle to C (else a polyline,
-//!   the arcs in it sampled to `ARC_SAMPLING`; and when no part of the circle survives, D is the
-//!   vertex before C and Arc CD the last straight edge).
+//!   l_OC, and Arc CD what follows, a true arc when it runs on that circle to C (else straight
+//!   edges, the arcs in it sampled to `ARC_SAMPLING`; and when no part of the circle survives, D
+//!   is the vertex before C and Arc CD the last straight edge).
 //!
-//! A true Arc CD stays an arc so that the DXF exporter can write it as a bulge.
-//! `Outline::polyline` gives the closed polygon *as exported* (the arc sampled to a chord
-//! tolerance), which is what the validator rotates and what the drawing shows: a kernel
-//! `geom::Contour<Section>` of straight edges, each tagged with its section. The queries by
-//! section (where one starts, the sections at a vertex, the junction names) are this module's
-//! `impl Contour<Section>`.
+//! A true Arc CD stays one arc segment (a bulge) so that the DXF exporter can write it as one.
+//! `Contour::flatten` of the outline's contour gives the closed polygon *as exported* (the arc
+//! as chords within a chord tolerance, each tagged Arc CD), which is what the validator rotates
+//! and what the drawing shows. The queries by section (where one starts, the sections at a
+//! vertex, the junction names) are this module's `impl Contour<Section>`.
 //!
-//! The four named stretches are `Section`s (the manufactured part is `part::Part`). Fields and
-//! methods that take a section say `part` (`Piece::part`, `parts_at`, `part_of_vertex`), the
-//! word the validator's findings and their JSON use. Arcs are the kernel's `geom::Arc`.
+//! The four named stretches are `Section`s (the manufactured part is `part::Part`). Methods
+//! that take a section say `part` (`start_of`, `parts_at`, `part_of_vertex`), the word the
+//! validator's findings and their JSON use. Arcs are the kernel's `geom::Arc`.
 
 use super::Profile;
 use super::closure::{self, Closure, ClosureKind};
-use crate::geom::{Arc, Contour, Point2, angle_of, wrap_tau};
+use crate::geom::{Arc, Contour, Point2, angle_of};
 use crate::model::Method;
 use serde::Serialize;
 use std::f64::consts::{FRAC_PI_2, TAU};
 
 /// Chord tolerance (mm) of the arcs of a cut closure that ends off the circle about O, where
-/// Arc CD is a polyline.
+/// Arc CD is straight edges.
 pub const ARC_SAMPLING: f64 = 0.001;
 
 /// The four sections of the outline, in counter-clockwise order from C.
@@ -71,66 +71,12 @@ impl Section {
     }
 }
 
-/// The geometry of one section.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Shape {
-    /// Straight segments through the points, first to last (at least one point).
-    Polyline(Vec<Point2>),
-    /// A straight segment.
-    Line {
-        /// Start point.
-        start: Point2,
-        /// End point.
-        end: Point2,
-    },
-    /// A circular arc.
-    Arc(Arc),
-}
-
-impl Shape {
-    /// Where the shape starts.
-    pub fn start(&self) -> Point2 {
-        match self {
-            Shape::Polyline(points) => points[0],
-            Shape::Line { start, .. } => *start,
-            Shape::Arc(arc) => arc.start,
-        }
-    }
-
-    /// Where the shape ends.
-    pub fn end(&self) -> Point2 {
-        match self {
-            Shape::Polyline(points) => points[points.len() - 1],
-            Shape::Line { end, .. } => *end,
-            Shape::Arc(arc) => arc.end,
-        }
-    }
-
-    /// Vertices from start to end inclusive, arcs sampled to `tolerance` (mm).
-    fn vertices(&self, tolerance: f64) -> Vec<Point2> {
-        match self {
-            Shape::Polyline(points) => points.clone(),
-            Shape::Line { start, end } => vec![*start, *end],
-            Shape::Arc(arc) => arc.sample(tolerance),
-        }
-    }
-}
-
-/// One section of the outline and its geometry.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Piece {
-    /// Which section it is.
-    pub part: Section,
-    /// Its geometry, in outline order.
-    pub shape: Shape,
-}
-
 /// The closed outline of the pulley, body frame (= fixed frame at θ = 0), counter-clockwise.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Outline {
-    /// Arc BC, Arc AB, Line DA, Arc CD; each piece ends where the next one starts and the last
-    /// ends at the start of the first.
-    pub pieces: [Piece; 4],
+    /// The outline from C, every segment tagged with its section, the sections in order (see
+    /// the module docs): straight edges, and Arc CD one arc when it is a true arc.
+    pub contour: Contour<Section>,
     /// The bend radius the outline was rounded to (`profile::rounding`), or `None` for the
     /// solver's own outline. A rounded outline is not the method's: its error figures are
     /// the rotation check's.
@@ -164,51 +110,31 @@ pub fn close(profile: &Profile) -> Outline {
     close_default(profile)
 }
 
-/// Arc BC and Arc AB of `profile` as pieces.
-fn cable_pieces(profile: &Profile) -> [Piece; 2] {
-    let mut arc_ab = Vec::with_capacity(profile.arc_ab.len() + 1);
-    arc_ab.push(profile.arc_bc.b());
-    arc_ab.extend_from_slice(&profile.arc_ab);
-    [
-        Piece {
-            part: Section::ArcBc,
-            shape: Shape::Polyline(profile.arc_bc.points.clone()),
-        },
-        Piece {
-            part: Section::ArcAb,
-            shape: Shape::Polyline(arc_ab),
-        },
-    ]
+/// Arc BC and Arc AB of `profile` (C … up to A, A excluded) and A.
+fn cable_sections(profile: &Profile) -> (Contour<Section>, Point2) {
+    let arc_bc = &profile.arc_bc.points;
+    let mut out = Contour::with_capacity(arc_bc.len() + profile.arc_ab.len() + 2);
+    for &p in &arc_bc[..arc_bc.len().saturating_sub(1)] {
+        out.push(p, 0.0, Section::ArcBc);
+    }
+    let b = profile.arc_bc.b();
+    let Some((&a, before_a)) = profile.arc_ab.split_last() else {
+        return (out, b);
+    };
+    for &p in std::iter::once(&b).chain(before_a) {
+        out.push(p, 0.0, Section::ArcAb);
+    }
+    (out, a)
 }
 
-/// The default closure: Line DA straight, Arc CD about O of radius l_OC.
+/// The default closure: Line DA straight, Arc CD about O of radius l_OC (a quarter turn).
 fn close_default(profile: &Profile) -> Outline {
-    let l_oc = profile.design.l_oc;
-    let c = profile.arc_bc.c();
-    let d = Point2::new(0.0, -l_oc);
-    let [arc_bc, arc_ab] = cable_pieces(profile);
-    let a = arc_ab.shape.end();
+    let d = Point2::new(0.0, -profile.design.l_oc);
+    let (mut contour, a) = cable_sections(profile);
+    contour.push(a, 0.0, Section::LineDa);
+    contour.push(d, (FRAC_PI_2 / 4.0).tan(), Section::ArcCd);
     Outline {
-        pieces: [
-            arc_bc,
-            arc_ab,
-            Piece {
-                part: Section::LineDa,
-                shape: Shape::Line { start: a, end: d },
-            },
-            Piece {
-                part: Section::ArcCd,
-                shape: Shape::Arc(Arc {
-                    center: Point2::origin(),
-                    radius: l_oc,
-                    start: d,
-                    end: c,
-                    // D on −y measured as a turn: Arc CD runs over polar angles [3π/2, 2π].
-                    start_angle: wrap_tau(angle_of(d.coords)),
-                    sweep: FRAC_PI_2,
-                }),
-            },
-        ],
+        contour,
         rounded_to: None,
     }
 }
@@ -222,44 +148,27 @@ fn close_with(profile: &Profile, cut: &Closure) -> Outline {
         .iter()
         .position(|n| n.arc)
         .unwrap_or(last.saturating_sub(1));
-    let line: Vec<Point2> = nodes[..=d].iter().map(|n| n.at).collect();
-    let line_da = match line.as_slice() {
-        [start, end] => Shape::Line {
-            start: *start,
-            end: *end,
-        },
-        _ => Shape::Polyline(line),
-    };
+    let (mut contour, _) = cable_sections(profile);
+    for node in &nodes[..d] {
+        contour.push(node.at, 0.0, Section::LineDa);
+    }
     let arc = |i: usize| circle_arc(nodes[i].at, nodes[i + 1].at, cut.radius);
-    let arc_cd = if d + 1 == last && nodes[d].arc {
-        Shape::Arc(arc(d))
+    if d + 1 == last && nodes[d].arc {
+        contour.push(nodes[d].at, arc(d).bulge(), Section::ArcCd);
     } else {
-        let mut points = Vec::new();
         for (i, node) in nodes.iter().enumerate().take(last).skip(d) {
             if node.arc {
                 let sampled = arc(i).sample(ARC_SAMPLING);
-                points.extend_from_slice(&sampled[..sampled.len() - 1]);
+                for &p in &sampled[..sampled.len() - 1] {
+                    contour.push(p, 0.0, Section::ArcCd);
+                }
             } else {
-                points.push(node.at);
+                contour.push(node.at, 0.0, Section::ArcCd);
             }
         }
-        points.push(nodes[last].at);
-        Shape::Polyline(points)
-    };
-    let [arc_bc, arc_ab] = cable_pieces(profile);
+    }
     Outline {
-        pieces: [
-            arc_bc,
-            arc_ab,
-            Piece {
-                part: Section::LineDa,
-                shape: line_da,
-            },
-            Piece {
-                part: Section::ArcCd,
-                shape: arc_cd,
-            },
-        ],
+        contour,
         rounded_to: None,
     }
 }
@@ -278,49 +187,16 @@ fn circle_arc(start: Point2, end: Point2, radius: f64) -> Arc {
 }
 
 impl Outline {
-    /// The piece of `part`.
-    pub fn piece(&self, part: Section) -> &Piece {
-        &self.pieces[part as usize]
-    }
-
-    /// The outline of a closed polygon whose edges know their parts (a rounded outline): every
-    /// piece becomes a polyline, true arcs included.
-    pub fn from_polyline(poly: &Contour<Section>, rounded_to: Option<f64>) -> Outline {
-        let piece = |part: Section| {
-            let points: Vec<Point2> = poly.indices_of(part).map(|i| poly.points[i]).collect();
-            Piece {
-                part,
-                shape: Shape::Polyline(points),
-            }
-        };
-        Outline {
-            pieces: Section::ALL.map(piece),
-            rounded_to,
-        }
-    }
-
     /// A, B, C and D.
     pub fn corners(&self) -> Corners {
+        let c = &self.contour;
+        let at = |part: Section| c.points[c.start_of(part) % c.len()];
         Corners {
-            c: self.piece(Section::ArcBc).shape.start(),
-            b: self.piece(Section::ArcAb).shape.start(),
-            a: self.piece(Section::LineDa).shape.start(),
-            d: self.piece(Section::ArcCd).shape.start(),
+            c: at(Section::ArcBc),
+            b: at(Section::ArcAb),
+            a: at(Section::LineDa),
+            d: at(Section::ArcCd),
         }
-    }
-
-    /// The closed polygon as exported: solver points as they are, true arcs sampled so that no
-    /// chord's sagitta exceeds `tolerance` (mm; callers use 0.005 by default).
-    pub fn polyline(&self, tolerance: f64) -> Contour<Section> {
-        let mut out = Contour::default();
-        for piece in &self.pieces {
-            let points = piece.shape.vertices(tolerance);
-            // The last point is the next piece's first.
-            for &p in &points[..points.len().saturating_sub(1)] {
-                out.push(p, 0.0, piece.part);
-            }
-        }
-        out
     }
 }
 
@@ -403,6 +279,7 @@ impl Contour<Section> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geom::Segment;
     use crate::geom::tests::assert_near;
     use crate::model::{Design, SolverOptions};
     use crate::profile;
@@ -410,14 +287,19 @@ mod tests {
     use crate::profile::paper_optimum_at as paper;
 
     #[test]
-    fn pieces_join_end_to_start() {
+    fn sections_in_order_and_corners() {
         let outline = close(&paper(90));
-        for k in 0..4 {
-            let here = &outline.pieces[k].shape;
-            let next = &outline.pieces[(k + 1) % 4].shape;
-            assert_eq!(here.end(), next.start(), "piece {k}");
-            assert_eq!(outline.pieces[k].part, Section::ALL[k]);
-        }
+        let c = &outline.contour;
+        assert!(c.tags.windows(2).all(|w| w[0] <= w[1]));
+        // 90 Arc BC edges, 90 Arc AB edges, one line, one arc.
+        assert_eq!(c.len(), 90 + 90 + 1 + 1);
+        assert!(c.bulges[..181].iter().all(|&b| b == 0.0));
+        let Segment::Arc(arc_cd) = c.segment(181) else {
+            panic!("Arc CD is an arc")
+        };
+        assert_near!(arc_cd.radius, 36.0, 1e-12);
+        assert_near!(arc_cd.center.coords.norm(), 0.0, 1e-12);
+        assert_near!(arc_cd.sweep, FRAC_PI_2, 1e-15);
         // C = (l_OC, 0), B = (0, r(90°)) = (0, 36 − 0.09·90), and A = P_N turned back by 90°,
         // (−y_N, 0) with y_N = 14.894764556 at N = 90 (docs/method.md#reference-figures).
         let c = outline.corners();
@@ -429,12 +311,11 @@ mod tests {
     }
 
     #[test]
-    fn polyline_counts_and_labels() {
+    fn polygon_counts_and_labels() {
         let outline = close(&paper(90));
-        let poly = outline.polyline(0.005);
-        let arc_cd = match &outline.piece(Section::ArcCd).shape {
-            Shape::Arc(arc) => *arc,
-            other => panic!("Arc CD is {other:?}"),
+        let poly = outline.contour.flatten(0.005);
+        let Segment::Arc(arc_cd) = outline.contour.segment(181) else {
+            panic!("Arc CD is an arc")
         };
         let chords = arc_cd.chord_count(0.005);
         // 90 Arc BC edges, 90 Arc AB edges, one line, the arc's chords.
@@ -448,12 +329,18 @@ mod tests {
         assert_eq!(poly.part_of_vertex(90), Section::ArcBc);
         assert_eq!(poly.part_of_vertex(180), Section::ArcAb);
         assert_eq!(poly.part_of_vertex(181), Section::ArcCd);
+        assert_eq!(poly.junction(181), Some("D"));
+        assert_eq!(poly.junction(182), None);
         assert_eq!(
             poly.indices_of(Section::LineDa).collect::<Vec<_>>(),
             [180, 181]
         );
         assert_eq!(poly.indices_of(Section::ArcCd).last(), Some(0));
         assert!(poly.vertex_in(0, Section::ArcCd) && poly.vertex_in(0, Section::ArcBc));
+        // The chords lie on the circle about O, C and D among them.
+        for i in poly.indices_of(Section::ArcCd) {
+            assert_near!(poly.points[i].coords.norm(), 36.0, 1e-12);
+        }
     }
 
     #[test]
@@ -467,11 +354,33 @@ mod tests {
         let outline = close(&p);
         let c = outline.corners();
         assert_eq!(c.a, c.b);
-        let poly = outline.polyline(0.005);
+        let poly = outline.contour.flatten(0.005);
         assert_eq!(
             poly.start_of(Section::ArcAb),
             poly.start_of(Section::LineDa)
         );
         assert_eq!(poly.points[poly.start_of(Section::LineDa)], c.b);
+    }
+
+    /// A polygon is turned so that Arc BC starts it; sections without edges start where the
+    /// next one does, at the end (the length) when no later section has an edge.
+    #[test]
+    fn from_edges_turns_to_c_and_finds_empty_sections() {
+        let square = [(1.0, -1.0), (1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0)]
+            .map(|(x, y)| Point2::new(x, y))
+            .to_vec();
+        use Section::*;
+        let c = Contour::from_edges(square.clone(), vec![LineDa, ArcCd, ArcBc, ArcAb])
+            .expect("in order");
+        assert_eq!(c.points[0], square[2]);
+        assert_eq!(c.tags, [ArcBc, ArcAb, LineDa, ArcCd]);
+        let cable_only =
+            Contour::from_edges(square.clone(), vec![ArcBc, ArcBc, ArcAb, ArcAb]).expect("valid");
+        assert_eq!(cable_only.start_of(ArcAb), 2);
+        assert_eq!(cable_only.start_of(LineDa), 4);
+        assert_eq!(cable_only.indices_of(ArcCd).collect::<Vec<_>>(), [0]);
+        assert_eq!(cable_only.junction(2), Some("B"));
+        assert!(Contour::from_edges(square.clone(), vec![ArcBc, LineDa, ArcAb, ArcCd]).is_none());
+        assert!(Contour::from_edges(square, vec![ArcAb; 4]).is_none());
     }
 }

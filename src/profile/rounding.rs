@@ -422,7 +422,7 @@ mod tests {
             ..SolverOptions::default()
         };
         let p = profile::solve(&design, &options);
-        let poly = outline::close(&p).polyline(0.005);
+        let poly = outline::close(&p).contour.flatten(0.005);
         let r = round(&poly, 2.0, 0.005).expect("rounds");
         let b = poly.start_of(Section::ArcAb);
         // On the cable's parts (D, between Line DA and Arc CD, is sharper still).

@@ -10,7 +10,7 @@ fn guide_arcs_meet_the_free_lines() {
     let spec = pulleygen::spec::load(&root().join("configs/posts-optimal.yaml"))
         .expect("the config loads");
     let p = profile::solve(&spec.design, &spec.solver);
-    let poly = outline::close(&p).polyline(0.005);
+    let poly = outline::close(&p).contour.flatten(0.005);
     for angle in [0.0, 0.5, spec.design.range] {
         let path = pulleygen::cable::cable_path(&poly.points, &spec.design, angle)
             .expect("the cable wraps");

@@ -10,9 +10,9 @@
 
 use crate::common::*;
 use pulleygen::check::{self, Limits};
-use pulleygen::geom::{Contour, Point2, Vec2, cross, rot_ccw};
+use pulleygen::geom::{Contour, Point2, Segment, Vec2, cross, rot_ccw};
 use pulleygen::part;
-use pulleygen::profile::outline::{Section, Shape};
+use pulleygen::profile::outline::Section;
 use pulleygen::profile::{self, outline};
 
 /// A cable line: the pulley lies where `n·x ≤ p`.
@@ -87,7 +87,7 @@ fn concentric_closure_is_convex_clear_of_the_cable_and_exact() {
     let p = profile::solve(&design, &spec.solver);
     assert!(p.satisfied());
     let outline = outline::close(&p);
-    let poly = outline.polyline(spec.part.chord_tolerance);
+    let poly = outline.contour.flatten(spec.part.chord_tolerance);
     let v = &poly.points;
     let n = v.len();
 
@@ -107,8 +107,10 @@ fn concentric_closure_is_convex_clear_of_the_cable_and_exact() {
 
     // Arc CD survives as a true arc of radius l_OC, from a D that is not the paper's.
     let corners = outline.corners();
-    match &outline.piece(Section::ArcCd).shape {
-        Shape::Arc(arc) => assert_near!(arc.radius, design.l_oc, 1e-12),
+    let arc_cd: Vec<usize> = outline.contour.indices_of(Section::ArcCd).collect();
+    assert_eq!(arc_cd.len(), 2, "Arc CD is one segment");
+    match outline.contour.segment(arc_cd[0]) {
+        Segment::Arc(arc) => assert_near!(arc.radius, design.l_oc, 1e-12),
         other => panic!("Arc CD is {other:?}"),
     }
     assert!(corners.d.x > 1.0, "D = {:?}", corners.d);

@@ -56,7 +56,7 @@ proptest! {
         prop_assert!(min_turn(&chain, false) >= -1e-12, "{:?}", chain);
         // With dc > 0 Arc BC leaves C turning right from Arc CD, whatever Arc AB is.
         if diag.closure_convex && d.dc <= 0.0 {
-            let poly = outline::close(&p).polyline(0.005).points;
+            let poly = outline::close(&p).contour.flatten(0.005).points;
             prop_assert!(min_turn(&poly, true) >= -1e-9);
         }
         prop_assert_eq!(profile::evaluate(&d, &options), p.summary);

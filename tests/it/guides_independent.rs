@@ -152,7 +152,10 @@ fn compare(text: &str) -> Option<f64> {
     if !a.profile.satisfied() {
         return None;
     }
-    let poly = a.outline.polyline(a.validation.limits.chord_tolerance);
+    let poly = a
+        .outline
+        .contour
+        .flatten(a.validation.limits.chord_tolerance);
     let pts: Vec<(f64, f64)> = poly.points.iter().map(|p| (p.x, p.y)).collect();
     let post = |c: pulleygen::geom::Point2, g: Option<pulleygen::model::guide::Guide>| Post {
         centre: (c.x, c.y),

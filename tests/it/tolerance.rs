@@ -25,7 +25,10 @@ fn curve(a: &Analysis, poly: &Contour<Section>, e_shift: (f64, f64)) -> Vec<f64>
     let mut p = a.profile.clone();
     p.design.e.x += e_shift.0;
     p.design.e.y += e_shift.1;
-    let outline = Outline::from_polyline(poly, None);
+    let outline = Outline {
+        contour: poly.clone(),
+        rounded_to: None,
+    };
     check::run(&p, &outline, &Limits::from_part(&a.spec.part))
         .rotation
         .curve
@@ -75,7 +78,10 @@ fn first_order_rows_match_the_geometry_moved_directly() {
             .expect("the source")
             .term_mm
     };
-    let poly = a.outline.polyline(a.validation.limits.chord_tolerance);
+    let poly = a
+        .outline
+        .contour
+        .flatten(a.validation.limits.chord_tolerance);
     let t = a.spec.tolerances;
     let pin = half_gap(
         &curve(&a, &poly, (t.pins, 0.0)),

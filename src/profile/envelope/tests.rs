@@ -26,7 +26,9 @@ const CHECK_SUBSTEPS: usize = 10;
 
 /// The exported polygon (the default part's chord tolerance).
 fn polygon(p: &Profile) -> Contour<outline::Section> {
-    outline::close(p).polyline(PartParams::default().chord_tolerance)
+    outline::close(p)
+        .contour
+        .flatten(PartParams::default().chord_tolerance)
 }
 
 /// The true length error of largest magnitude, signed: the cable laid on the exported polygon

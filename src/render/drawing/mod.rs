@@ -64,7 +64,7 @@ pub struct DrawingInput<'a> {
     pub errors: &'a ErrorFigures,
     /// The validation of `outline`: findings, rotation check and corner figures.
     pub validation: &'a Validation,
-    /// The cable on `outline`'s polyline at the validation's chord tolerance, at the angles of
+    /// The cable on `outline`'s polygon at the validation's chord tolerance, at the angles of
     /// `routing_angles` (θ = 0 first): the main view draws the one at θ = 0, the routing
     /// panel one cell per angle.
     pub cables: &'a [CableAt],
@@ -91,7 +91,8 @@ pub fn write(drawing: &DrawingInput, mut w: impl Write) -> io::Result<()> {
 pub fn render(drawing: &DrawingInput) -> String {
     let poly = drawing
         .outline
-        .polyline(drawing.validation.limits.chord_tolerance);
+        .contour
+        .flatten(drawing.validation.limits.chord_tolerance);
     let main = profile_view::main_view(drawing, &poly);
     let design = &drawing.profile.design;
     let methods = match drawing.pair {
@@ -157,7 +158,7 @@ mod tests {
         let o = outline::close(&p);
         let v = check::run(&p, &o, &Limits::default());
         let m = both_methods.then(|| crate::analysis::compare::compare(design, &options, 0.005));
-        let poly = o.polyline(v.limits.chord_tolerance);
+        let poly = o.contour.flatten(v.limits.chord_tolerance);
         let cables = crate::cable::cable_paths(&poly.points, design, &routing_angles(design));
         let budget = budget.then(|| {
             let model = RigModel::new(&poly.points, design, steps, 2, v.limits.chord_tolerance);

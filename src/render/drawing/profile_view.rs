@@ -1,6 +1,6 @@
 //! The main view of the drawing: the profile at θ = 0 in the body frame, at a standard scale.
 //!
-//! Takes the drawing input and the outline's polyline; gives one group with the centre lines,
+//! Takes the drawing input and the outline's polygon; gives one group with the centre lines,
 //! the cable at θ = 0 (as given), the four parts in their colours and their names, the radial
 //! dimensions, the sense of rotation, the corners A–D and O, the corners the cable bends
 //! around too tightly, the pins with their coordinates and the legend. Layout: `main_view`

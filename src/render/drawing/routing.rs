@@ -3,7 +3,7 @@
 //! validator lays it on the exported outline, its contacts and a caption naming the vertices it
 //! meets and the true length error there.
 //!
-//! Takes the drawing input (its `cables`, one cell each) and the outline's polyline; gives one
+//! Takes the drawing input (its `cables`, one cell each) and the outline's polygon; gives one
 //! group. Layout: `routing_angles` (which angles the pipeline lays the cable at), the panel,
 //! one cell, and the caption with the paper's vertex names.
 

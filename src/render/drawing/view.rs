@@ -7,8 +7,8 @@
 //! helpers (`label_away`, `wrap`).
 
 use crate::geom::format::{self, fixed_text};
-use crate::geom::{Point2, rotation_cw};
-use crate::profile::outline::{Outline, Section, Shape};
+use crate::geom::{Point2, Segment, rotation_cw};
+use crate::profile::outline::{Outline, Section};
 use ::svg::Node;
 use ::svg::node::element::{Circle, Group, Line, Path, Rectangle, Text};
 
@@ -139,32 +139,35 @@ pub(super) fn part_class(part: Section) -> &'static str {
     }
 }
 
-/// The outline's pieces turned clockwise by `angle`, one path per part, true arcs as SVG arcs.
+/// The outline turned clockwise by `angle`, one path per section, true arcs as SVG arcs.
 pub(super) fn outline_paths(outline: &Outline, view: &View, angle: f64) -> Group {
     let rot = rotation_cw(angle);
     let map = |p: Point2| view.map(rot * p);
+    let contour = &outline.contour;
     let mut g = Group::new();
-    for piece in &outline.pieces {
-        let d = match &piece.shape {
-            Shape::Polyline(points) => polyline_d(points.iter().map(|&p| map(p))),
-            Shape::Line { start, end } => polyline_d([map(*start), map(*end)]),
-            Shape::Arc(arc) => {
-                let (s, e) = (map(arc.start), map(arc.end));
-                // Counter-clockwise in the model is counter-clockwise on the sheet too (y is
-                // flipped), which is SVG's negative sweep direction: sweep-flag 0.
-                let large = u8::from(arc.sweep > std::f64::consts::PI);
-                format!(
-                    "M{} {} A{} {} 0 {large} 0 {} {}",
-                    coord(s.0),
-                    coord(s.1),
-                    coord(arc.radius * view.scale),
-                    coord(arc.radius * view.scale),
-                    coord(e.0),
-                    coord(e.1)
-                )
+    for part in Section::ALL {
+        let vertices: Vec<usize> = contour.indices_of(part).collect();
+        let mut d = String::new();
+        for (k, &i) in vertices.iter().enumerate() {
+            let (x, y) = map(contour.points[i]);
+            if k == 0 {
+                d.push_str(&format!("M{} {}", coord(x), coord(y)));
+                continue;
             }
-        };
-        g.append(path(d, part_class(piece.part)));
+            match contour.segment(vertices[k - 1]) {
+                Segment::Line { .. } => d.push_str(&format!(" L{} {}", coord(x), coord(y))),
+                Segment::Arc(arc) => {
+                    // Counter-clockwise in the model is counter-clockwise on the sheet too (y
+                    // is flipped), which is SVG's negative sweep direction: sweep-flag 0.
+                    let large = u8::from(arc.sweep.abs() > std::f64::consts::PI);
+                    let sweep = u8::from(!arc.ccw());
+                    let r = coord(arc.radius * view.scale);
+                    let (x, y) = (coord(x), coord(y));
+                    d.push_str(&format!(" A{r} {r} 0 {large} {sweep} {x} {y}"));
+                }
+            }
+        }
+        g.append(path(d, part_class(part)));
     }
     g
 }
