@@ -62,7 +62,7 @@ pub use support::Touch;
 
 use super::{ArcBc, ErrorFigures, ErrorTracker, Failure, FailureReason, Profile, RunSummary, Step};
 use crate::geom::eps;
-use crate::geom::{Point2, dist};
+use crate::geom::{Point2, Vec2, dist};
 use crate::model::{Design, SolverOptions};
 use chain::DesignLine;
 use law::{Law, LawPoint, bisect, gauss3};
@@ -455,9 +455,10 @@ struct ProfileLines {
 
 fn lines(law: &Law, samples: &Samples, n: usize, range: f64, margin: f64) -> ProfileLines {
     let b = law.arc.b();
+    // The line of body normal angle `normal` through B: n·x = n·B.
     let through_b = |normal: f64, source| DesignLine {
         normal,
-        p: normal.sin() * b.y,
+        p: Vec2::new(normal.cos(), normal.sin()).dot(&b.coords),
         source,
     };
     let psi_b = law.arc.psi_b();

@@ -242,3 +242,31 @@ fn evaluate_agrees_with_solve() {
         );
     }
 }
+
+/// Issue 23: for an Arc BC span other than 90° the lines "through B" (the tangent at B and the
+/// E-side limit) pass through B itself, so the first corner of Arc AB lies on the tangent of
+/// Arc BC at B, not on a parallel line through (0, B_y). The range-120 layout
+/// (configs/range-120.yaml) with spans of 120°, 100° and 105°.
+#[test]
+fn lines_through_b_pass_through_b_for_any_span() {
+    for (range, span) in [(120.0f64, 120.0f64), (100.0, 100.0), (120.0, 105.0)] {
+        let design = Design {
+            range: range.to_radians(),
+            span: span.to_radians(),
+            f: Point2::new(-30.0, -40.0),
+            e: Point2::new(36.0, -25.0),
+            l_oc: 36.0,
+            dc: 0.0,
+            ..Design::paper_optimum()
+        };
+        let p = solve(&design, &options(450));
+        let d = diagnostics(&p);
+        let at_b = d.corners[0];
+        assert_eq!(at_b.between.0, Source::TangentAtB, "span {span}°");
+        let b = p.arc_bc.b();
+        assert_near!(b.coords.norm(), 36.0, 1e-9);
+        let normal = Vec2::new(at_b.normals.0.cos(), at_b.normals.0.sin());
+        // The corner's offset from B across the tangent at B.
+        assert_near!(normal.dot(&(at_b.position - b)), 0.0, 1e-9);
+    }
+}
