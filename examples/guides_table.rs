@@ -37,7 +37,6 @@ fn as_built(spec: &Spec, outline_of: &Profile, design: &pulleygen::Design) -> St
         design,
         spec.solver.steps,
         BUDGET_ANGLES_PER_STEP,
-        tolerance,
     );
     match tolerance::budget(&model, &spec.tolerances, spec.upper_pulley_radius) {
         Ok(b) => format!(

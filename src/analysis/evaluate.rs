@@ -186,7 +186,6 @@ pub fn e_peak_p95(
         design,
         options.steps,
         BUDGET_ANGLES_PER_STEP,
-        tolerance,
     );
     tolerance::design_p95(&model, tolerances).ok()
 }

@@ -223,14 +223,12 @@ pub fn tolerance_budget(a: &Analysis) -> Option<Budget> {
     if !a.profile.satisfied() {
         return None;
     }
-    let tolerance = a.validation.limits.chord_tolerance;
     let poly = &a.polygon;
     let model = crate::tolerance::RigModel::new(
         &poly.vertices,
         &a.spec.design,
         a.spec.solver.steps,
         crate::tolerance::BUDGET_ANGLES_PER_STEP,
-        tolerance,
     );
     crate::tolerance::budget(&model, &a.spec.tolerances, a.spec.upper_pulley_radius).ok()
 }

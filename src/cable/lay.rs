@@ -56,13 +56,21 @@ pub(crate) struct Wrapped {
     pub length: f64,
 }
 
-/// Lays the cable from guide `f` over the hull to guide `e`, walking the hull tangent points
-/// on from `cursor` (hull indices of the F and E contacts, updated).
-pub(crate) fn lay(hull: &Hull, f: &GuideAt, e: &GuideAt, cursor: &mut (usize, usize)) -> Laid {
-    let Some((tf, span_f)) = walk(hull, cursor.0, |v| f.circle.leaving_to(v)) else {
+/// Lays the cable from guide `f` over the hull grown by `grow` (mm, ≥ 0; see `Grown`) to
+/// guide `e`, walking the hull tangent points on from `cursor` (hull indices of the F and E
+/// contacts, updated).
+pub(crate) fn lay(
+    hull: &Hull,
+    grow: Grown,
+    f: &GuideAt,
+    e: &GuideAt,
+    cursor: &mut (usize, usize),
+) -> Laid {
+    let (wf, we) = (grow.walked(&f.circle), grow.walked(&e.circle));
+    let Some((tf, span_f)) = walk(hull, cursor.0, |v| wf.leaving_to(v)) else {
         return Laid::Inside(Pin::F);
     };
-    let Some((te, span_e)) = walk(hull, cursor.1, |v| e.circle.arriving_from(v)) else {
+    let Some((te, span_e)) = walk(hull, cursor.1, |v| we.arriving_from(v)) else {
         return Laid::Inside(Pin::E);
     };
     let (psi_f, free_f) = (angle_of(span_f.dir), span_f.free);
@@ -81,8 +89,11 @@ pub(crate) fn lay(hull: &Hull, f: &GuideAt, e: &GuideAt, cursor: &mut (usize, us
     };
     let wrap_f = on_guide(f, f.travel, psi_f);
     let wrap_e = on_guide(e, psi_e, e.travel);
-    let length =
-        f.circle.radius * wrap_f + free_f + hull.chain(te, tf) + free_e + e.circle.radius * wrap_e;
+    let length = f.circle.radius * wrap_f
+        + free_f
+        + grow.on_pulley(hull.chain(te, tf), wrap_pulley)
+        + free_e
+        + e.circle.radius * wrap_e;
     Laid::Wrapped(Wrapped {
         f: tf,
         e: te,
@@ -93,6 +104,44 @@ pub(crate) fn lay(hull: &Hull, f: &GuideAt, e: &GuideAt, cursor: &mut (usize, us
         wrap_e,
         length,
     })
+}
+
+/// How far the hull is grown outwards: the pulley the cable lies on is the hull's Minkowski
+/// sum with a disc of radius δ (its exact parallel outline at δ, PHYSICS.md "Tolerance model"),
+/// every hull vertex a disc of radius δ and every edge moved out by δ.
+///
+/// The lay on it is exact without building it. A free line tangent to a guide (signed radius
+/// s·ρ) with the disc about vertex v on its right, moved right by δ, passes through v and is
+/// tangent to the same centre at signed radius s·ρ + δ, so the walk runs on the hull's own
+/// vertices with that circle. The moved free span has the same length and direction, so the
+/// guide wraps and the free spans are unchanged; on the pulley the cable runs the hull's chain
+/// plus, on the vertex discs, δ times its turn there.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct Grown(pub f64);
+
+impl Grown {
+    /// The circle the walk uses for `circle`: the same one when nothing is grown.
+    fn walked(self, circle: &Circle) -> Circle {
+        if self.0 == 0.0 {
+            return *circle;
+        }
+        let signed = circle.sign * circle.radius + self.0;
+        Circle {
+            centre: circle.centre,
+            radius: signed.abs(),
+            sign: if signed < 0.0 { -1.0 } else { 1.0 },
+        }
+    }
+
+    /// The length on the grown pulley of a cable that runs `chain` (mm) on the hull and turns
+    /// by `wrap` (radians) on it.
+    fn on_pulley(self, chain: f64, wrap: f64) -> f64 {
+        if self.0 == 0.0 {
+            chain
+        } else {
+            chain + self.0 * wrap
+        }
+    }
 }
 
 /// Walks from `start` to the hull vertex whose tangent line (`line(v)`: direction angle and
@@ -181,6 +230,17 @@ pub(crate) fn lay_all(
     e: &FixedPin,
     angles: impl IntoIterator<Item = f64>,
 ) -> Vec<(f64, Laid)> {
+    lay_all_grown(hull, Grown::default(), f, e, angles)
+}
+
+/// `lay_all` on the hull grown by `grow` (see `Grown`).
+pub(crate) fn lay_all_grown(
+    hull: &Hull,
+    grow: Grown,
+    f: &FixedPin,
+    e: &FixedPin,
+    angles: impl IntoIterator<Item = f64>,
+) -> Vec<(f64, Laid)> {
     let mut cursor = None;
     angles
         .into_iter()
@@ -192,7 +252,7 @@ pub(crate) fn lay_all(
                     nearest(hull, ea.circle.centre),
                 )
             });
-            (angle, lay(hull, &fa, &ea, c))
+            (angle, lay(hull, grow, &fa, &ea, c))
         })
         .collect()
 }
@@ -226,7 +286,7 @@ mod tests {
     fn contacts(f: Point2, e: Point2, start: (usize, usize)) -> Option<(usize, usize)> {
         let hull = square();
         let mut cursor = start;
-        match lay(&hull, &point(f), &point(e), &mut cursor) {
+        match lay(&hull, Grown::default(), &point(f), &point(e), &mut cursor) {
             Laid::Wrapped(w) => Some((hull.source[w.f], hull.source[w.e])),
             _ => None,
         }
@@ -267,10 +327,53 @@ mod tests {
         let mut cursor = (0, 0);
         let inside = lay(
             &hull,
+            Grown::default(),
             &point(Point2::new(1.0, 1.5)),
             &point(Point2::new(2.5, -3.0)),
             &mut cursor,
         );
         assert_eq!(inside, Laid::Inside(Pin::F));
+    }
+    /// The lay on the hull grown by δ is the lay on its exact parallel outline: the square's
+    /// Minkowski sum with a disc, built here as a polygon with its corner arcs sampled to
+    /// 40 000 chords each (inscribed, so its lengths are short by under 1e-9 mm), for point
+    /// pins and for a round guide F wrapped either way.
+    #[test]
+    fn the_grown_lay_is_the_lay_on_the_parallel_outline() {
+        let delta = 0.3;
+        let corners = [(2.0, 0.0), (2.0, 2.0), (0.0, 2.0), (0.0, 0.0)];
+        let mut outline = Vec::new();
+        for (k, &(x, y)) in corners.iter().enumerate() {
+            // The arc about this corner between its two edges' outward normals.
+            let start = -std::f64::consts::FRAC_PI_2 + k as f64 * std::f64::consts::FRAC_PI_2;
+            for j in 0..=40_000 {
+                let a = start + std::f64::consts::FRAC_PI_2 * j as f64 / 40_000.0;
+                outline.push(Point2::new(x + delta * a.cos(), y + delta * a.sin()));
+            }
+        }
+        let (fine, square) = (Hull::new(&outline), square());
+        let guide = |centre: Point2, radius: f64, sign: f64| GuideAt {
+            circle: Circle {
+                centre,
+                radius,
+                sign,
+            },
+            travel: 0.0,
+        };
+        let e = point(Point2::new(3.2, -4.0));
+        for f in [
+            point(Point2::new(-4.0, 3.5)),
+            guide(Point2::new(-4.0, 3.5), 0.8, 1.0),
+            guide(Point2::new(-4.0, 3.5), 0.8, -1.0),
+        ] {
+            let length = |hull: &Hull, grow: Grown| match lay(hull, grow, &f, &e, &mut (0, 0)) {
+                Laid::Wrapped(w) => w.length,
+                other => panic!("{other:?}"),
+            };
+            let exact = length(&square, Grown(delta));
+            crate::geom::tests::assert_near!(exact, length(&fine, Grown::default()), 1e-8);
+            // Not the bare square's: the corner discs add δ·turn and move the tangents.
+            assert!(exact - length(&square, Grown::default()) > 0.1);
+        }
     }
 }

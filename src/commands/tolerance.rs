@@ -2,6 +2,7 @@
 
 use super::Outcome;
 use pulleygen::analysis::{self, Analysis};
+use pulleygen::geom::format::with_interval;
 use pulleygen::spec;
 use pulleygen::tolerance::{Budget, SourceKind};
 use std::io::Write;
@@ -30,14 +31,18 @@ pub fn run(path: &Path, json: bool) -> anyhow::Result<Outcome> {
 
 /// The one-line summary `check` prints.
 pub fn line(b: &Budget) -> String {
+    let mc = &b.monte_carlo;
     format!(
-        "  as built        nominal {:.6} mm; p95 {:.4} mm (design sources), {:.4} mm (all), \
-         {:.4} mm after a rate trim; backlash loop {:.4} mm\n",
+        "  as built        nominal {:.6} mm; backlash loop {:.4} mm; p95 of {} samples:\n\
+         \x20                 design sources {}\n\
+         \x20                 all            {}\n\
+         \x20                 after a trim   {}\n",
         b.nominal_mm,
-        b.monte_carlo.design.p95,
-        b.monte_carlo.all.p95,
-        b.trim.p95_after_mm,
-        b.backlash.loop_mm
+        b.backlash.loop_mm,
+        mc.feasible,
+        with_interval(mc.design.p95, mc.design.p95_interval, "mm"),
+        with_interval(mc.all.p95, mc.all.p95_interval, "mm"),
+        with_interval(b.trim.p95_after_mm, b.trim.p95_after_interval, "mm"),
     )
 }
 
@@ -77,28 +82,35 @@ fn table(a: &Analysis, b: &Budget) -> String {
         mc.feasible, mc.samples
     );
     s += &format!(
-        "    design sources   p50 {:.6}  p95 {:.6}  max {:.6} mm (one-at-a-time model, what \
+        "    design sources   p50 {:.6}  max {:.6} mm  p95 {} (one-at-a-time model, what \
          rank: e_peak_p95 uses: p95 {:.6} mm)\n",
-        mc.design.p50, mc.design.p95, mc.design.max, mc.design_model_p95
+        mc.design.p50,
+        mc.design.max,
+        with_interval(mc.design.p95, mc.design.p95_interval, "mm"),
+        mc.design_model_p95
     );
     s += &format!(
-        "    all but backlash p50 {:.6}  p95 {:.6}  max {:.6} mm\n",
-        mc.all.p50, mc.all.p95, mc.all.max
+        "    all but backlash p50 {:.6}  max {:.6} mm  p95 {}\n",
+        mc.all.p50,
+        mc.all.max,
+        with_interval(mc.all.p95, mc.all.p95_interval, "mm"),
     );
     s += &format!(
-        "  backlash {:.2}°: hysteresis loop {:.6} mm wide (at least {:.6} mm where it lags fully)\n",
+        "  belt slack {:.4} mm (the pulley lags {:.2}°): hysteresis loop {:.6} mm wide (at least \
+         {:.6} mm where it lags fully)\n",
+        b.backlash.belt_slack_mm,
         b.backlash.backlash_deg.to_degrees(),
         b.backlash.loop_mm,
         b.backlash.loop_min_mm
     );
     s += &format!(
         "  rate trim: {:+.6} mm per joint degree ({:+.6}° of upper joint per degree) leaves {:.6} mm \
-         on the nominal part; each part trimmed on its own leaves p95 {:.6} mm (its slope within \
+         on the nominal part; each part trimmed on its own leaves p95 {} (its slope within \
          ±{:.6} mm/° of the nominal, p95)\n",
         b.trim.mm_per_deg,
         b.trim.upper_deg_per_deg,
         b.trim.nominal_after_mm,
-        b.trim.p95_after_mm,
+        with_interval(b.trim.p95_after_mm, b.trim.p95_after_interval, "mm"),
         b.trim.p95_slope_spread_mm_per_deg
     );
     s

@@ -2,7 +2,8 @@
 //!
 //! Takes `f64`s; gives `String`s (or appends to one, for the large CSV tables). Layout:
 //! `norm_zero` (the value), then the text forms built on one rule, `write_fixed` ("a figure
-//! that rounds to zero prints without a sign"): `fixed`, `fixed_text`, `signed`, `short`. (The
+//! that rounds to zero prints without a sign"): `fixed`, `fixed_text`, `signed`, `short`, and
+//! `with_interval` (an estimate to the digits its confidence interval supports). (The
 //! ticks of a plot axis and their labels are `render::chart`'s.)
 
 use std::fmt::Write as _;
@@ -54,6 +55,30 @@ pub fn short(v: f64, decimals: usize) -> String {
     s.trim_end_matches('0').trim_end_matches('.').to_string()
 }
 
+/// An estimate with its 95 % confidence interval, in `unit`, to the decimals the interval
+/// supports: the first decimal its half-width reaches (at most 6): "0.186 mm (95 % CI
+/// 0.182–0.190)". The interval's own ends are rounded the same way.
+pub fn with_interval(v: f64, interval: [f64; 2], unit: &str) -> String {
+    let decimals = interval_decimals(interval);
+    format!(
+        "{} {unit} (95 % CI {}–{})",
+        fixed(v, decimals),
+        fixed(interval[0], decimals),
+        fixed(interval[1], decimals)
+    )
+}
+
+/// The decimals a 95 % confidence interval supports: the first one its half-width reaches
+/// (6 for an empty or degenerate interval, at most 6).
+pub fn interval_decimals(interval: [f64; 2]) -> usize {
+    let half = (interval[1] - interval[0]) / 2.0;
+    if half.is_finite() && half > 0.0 {
+        (-half.log10()).ceil().clamp(0.0, 6.0) as usize
+    } else {
+        6
+    }
+}
+
 /// Serialises radians as degrees with −0 as 0 (the `_deg` fields of the JSON outputs).
 pub fn as_degrees<S: serde::Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
     s.serialize_f64(norm_zero(v.to_degrees()))
@@ -92,5 +117,26 @@ mod tests {
         assert_eq!(short(13.0, 6), "13");
         assert_eq!(short(-1e-9, 6), "0");
         assert_eq!(short(100.0, 6), "100");
+    }
+
+    #[test]
+    fn an_estimate_has_the_digits_of_its_interval() {
+        // Half-width 0.004 reaches the third decimal; 0.00004 the fifth; none prints 6.
+        assert_eq!(
+            with_interval(0.186364, [0.18213, 0.19011], "mm"),
+            "0.186 mm (95 % CI 0.182–0.190)"
+        );
+        assert_eq!(
+            with_interval(0.0025123, [0.00247, 0.00255], "mm"),
+            "0.00251 mm (95 % CI 0.00247–0.00255)"
+        );
+        assert_eq!(
+            with_interval(0.5, [0.5, 0.5], "mm"),
+            "0.500000 mm (95 % CI 0.500000–0.500000)"
+        );
+        assert_eq!(
+            with_interval(12.3, [2.0, 30.0], "mm"),
+            "12 mm (95 % CI 2–30)"
+        );
     }
 }

@@ -260,17 +260,10 @@ impl Rig {
         if !a.profile.satisfied() {
             return Err(RigError::Unsatisfied);
         }
-        let tolerance = a.validation.limits.chord_tolerance;
         let poly = &a.polygon;
         let design = &a.spec.design;
         Ok(Rig {
-            model: RigModel::new(
-                &poly.vertices,
-                design,
-                a.spec.solver.steps,
-                ANGLES_PER_STEP,
-                tolerance,
-            ),
+            model: RigModel::new(&poly.vertices, design, a.spec.solver.steps, ANGLES_PER_STEP),
             r1: design.r1,
             ratio: design.ratio,
             upper_radius: a.spec.upper_pulley_radius,

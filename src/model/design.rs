@@ -424,8 +424,11 @@ pub struct Tolerances {
     pub pulley_radius: f64,
     /// Phase between pulley and joint (belt), ± radians.
     pub phase: f64,
-    /// Backlash of the drive (radians).
+    /// Backlash of the drive: the pulley's lag after a reversal (radians), the belt's slack
+    /// over the hub's pitch radius (PHYSICS.md "Tolerance model").
     pub backlash: f64,
+    /// The belt's slack at the hub's pitch line (mm) that `backlash` comes from.
+    pub belt_slack: f64,
     /// Cable diameter, ± mm.
     pub cable_diameter: f64,
     /// Monte Carlo samples.
@@ -434,17 +437,23 @@ pub struct Tolerances {
     pub seed: u64,
 }
 
+/// The default belt slack at the hub's pitch line (mm): a lag of 0.5° on a 20-tooth GT2 hub
+/// (pitch radius 20·2/(2π) mm), the figure the paper-optimum reference budget uses.
+pub const DEFAULT_BELT_SLACK: f64 = 20.0 / 360.0;
+
 impl Default for Tolerances {
     /// ISO 9013 range 1 gives ±0.1 mm for thin laser-cut parts (pins placed in the same sheet or
     /// by a drilled jig, and the outline's kerf); r1 known to ±0.05 mm, the cable to ±0.05 mm;
-    /// a GT2 belt drive's phase error and backlash about 0.5°.
+    /// a GT2 belt drive's phase error about 0.5° and its slack `DEFAULT_BELT_SLACK` (0.5° on the
+    /// default 20-tooth hub).
     fn default() -> Self {
         Tolerances {
             pins: 0.1,
             outline: 0.1,
             pulley_radius: 0.05,
             phase: 0.5f64.to_radians(),
-            backlash: 0.5f64.to_radians(),
+            backlash: DEFAULT_BELT_SLACK / super::gt2::pitch_radius(20),
+            belt_slack: DEFAULT_BELT_SLACK,
             cable_diameter: 0.05,
             samples: 1000,
             seed: 1,

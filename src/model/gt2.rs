@@ -10,6 +10,12 @@ pub const PITCH_LINE_OFFSET: f64 = 0.254;
 /// Depth of a groove below the outside circle (mm).
 pub const GROOVE_DEPTH: f64 = 0.75;
 
+/// Pitch radius of a hub with `teeth` teeth: teeth·PITCH/(2π) (mm), where the belt's slack is
+/// measured.
+pub fn pitch_radius(teeth: u32) -> f64 {
+    teeth as f64 * PITCH / (2.0 * PI)
+}
+
 /// Root diameter of a hub with `teeth` teeth: pitch diameter teeth·PITCH/π, less twice the pitch
 /// line offset (the outside diameter), less twice the groove depth.
 pub fn root_diameter(teeth: u32) -> f64 {

@@ -115,7 +115,7 @@ pub(super) fn build(raw: &RawSpec, c: &mut Checker) -> Spec {
         solver,
         upper_pulley_radius: upper,
         part,
-        tolerances: super::tolerances::tolerances(raw.tolerances.as_ref(), c),
+        tolerances: super::tolerances::tolerances(raw.tolerances.as_ref(), part.hub_teeth, c),
         partner,
     }
 }

@@ -154,13 +154,13 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
     let t = &spec.tolerances;
     let _ = writeln!(
         s,
-        "tolerances: {{pins: {}, outline: {}, pulley_radius: {}, phase_deg: {}, backlash_deg: {}, \
+        "tolerances: {{pins: {}, outline: {}, pulley_radius: {}, phase_deg: {}, belt_slack: {}, \
          cable_diameter: {}, samples: {}, seed: {}}}",
         num(t.pins),
         num(t.outline),
         num(t.pulley_radius),
         num(t.phase.to_degrees()),
-        num(t.backlash.to_degrees()),
+        num(t.belt_slack),
         num(t.cable_diameter),
         t.samples,
         t.seed

@@ -106,6 +106,8 @@ pub struct RawTolerances {
     #[serde(default)]
     pub backlash_deg: Option<Num>,
     #[serde(default)]
+    pub belt_slack: Option<Num>,
+    #[serde(default)]
     pub cable_diameter: Option<Num>,
     #[serde(default)]
     pub samples: Option<Spanned<i64>>,

@@ -23,8 +23,14 @@ const DEG: Rule = Rule {
 };
 
 /// `tolerances:` with defaults for whatever is not given.
-pub(super) fn tolerances(raw: Option<&RawTolerances>, c: &mut Checker) -> Tolerances {
+pub(super) fn tolerances(
+    raw: Option<&RawTolerances>,
+    hub_teeth: u32,
+    c: &mut Checker,
+) -> Tolerances {
     let mut t = Tolerances::default();
+    let hub = crate::model::gt2::pitch_radius(hub_teeth);
+    t.backlash = t.belt_slack / hub;
     let Some(raw) = raw else { return t };
     let mm = [
         ("tolerances.pins", &raw.pins, &mut t.pins),
@@ -48,8 +54,22 @@ pub(super) fn tolerances(raw: Option<&RawTolerances>, c: &mut Checker) -> Tolera
     if let Some(v) = &raw.phase_deg {
         t.phase = c.num("tolerances.phase_deg", v, DEG).to_radians();
     }
-    if let Some(v) = &raw.backlash_deg {
-        t.backlash = c.num("tolerances.backlash_deg", v, DEG).to_radians();
+    match (&raw.belt_slack, &raw.backlash_deg) {
+        (Some(s), None) => {
+            t.belt_slack = c.num("tolerances.belt_slack", s, MM);
+            t.backlash = t.belt_slack / hub;
+        }
+        (None, Some(b)) => {
+            t.backlash = c.num("tolerances.backlash_deg", b, DEG).to_radians();
+            t.belt_slack = t.backlash * hub;
+        }
+        (Some(s), Some(_)) => c.report(
+            "tolerances.belt_slack",
+            &s.referenced,
+            s.value,
+            "belt_slack (mm at the hub's pitch line) or backlash_deg (the pulley's lag), not both",
+        ),
+        (None, None) => {}
     }
     if let Some(v) = &raw.samples {
         t.samples = c.integer_in("tolerances.samples", v, 1..=100_000, "a sample count");

@@ -20,7 +20,6 @@
 
 pub mod linear;
 pub mod model;
-pub mod offset;
 pub mod stats;
 
 pub use model::RigModel;
@@ -99,6 +98,10 @@ pub struct Spread {
     pub p50: f64,
     /// 95th percentile (mm).
     pub p95: f64,
+    /// Its 95 % confidence interval from the sample's order statistics (mm;
+    /// `stats::quantile_interval`): how far another seed's p95 may fall.
+    #[serde(rename = "p95_ci95")]
+    pub p95_interval: [f64; 2],
     /// Largest (mm).
     pub max: f64,
 }
@@ -138,8 +141,11 @@ pub struct BandPoint {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Backlash {
     #[serde(serialize_with = "crate::geom::format::as_degrees")]
-    /// Backlash b (radians; degrees in JSON).
+    /// Backlash b (radians; degrees in JSON): the pulley's lag, the belt's slack over the hub's
+    /// pitch radius.
     pub backlash_deg: f64,
+    /// The belt's slack at the hub's pitch line it comes from (mm).
+    pub belt_slack_mm: f64,
     /// Largest gap between the return branch and the forward branch (mm).
     pub loop_mm: f64,
     /// Smallest gap over the angles where the return branch still lags by the whole backlash.
@@ -163,6 +169,9 @@ pub struct Trim {
     pub nominal_after_mm: f64,
     /// p95 over the all-source samples of |e_peak| after each part's own best trim (mm).
     pub p95_after_mm: f64,
+    /// Its 95 % confidence interval (mm).
+    #[serde(rename = "p95_after_ci95_mm")]
+    pub p95_after_interval: [f64; 2],
     /// p95 of |each sampled part's slope − the nominal slope| (mm per degree): how far a
     /// calibration must reach.
     pub p95_slope_spread_mm_per_deg: f64,
@@ -323,7 +332,7 @@ pub fn budget(model: &dyn Model, t: &Tolerances, upper_radius: f64) -> Result<Bu
         first_order,
         band: band(model.angles(), &monte.all_curves),
         monte_carlo: monte.figures,
-        backlash: backlash(model, &nominal, t.backlash)?,
+        backlash: backlash(model, &nominal, t)?,
         trim,
     })
 }
@@ -452,6 +461,7 @@ fn monte_carlo(model: &dyn Model, t: &Tolerances) -> Sampled {
     let spread = |v: &[f64]| Spread {
         p50: stats::percentile(v, 0.5),
         p95: stats::percentile(v, 0.95),
+        p95_interval: stats::quantile_interval(v, 0.95),
         max: v.iter().fold(0.0f64, |m, x| m.max(*x)),
     };
     Sampled {
@@ -479,7 +489,9 @@ fn band(angles: &[f64], curves: &[Vec<f64>]) -> Vec<BandPoint> {
         .collect()
 }
 
-fn backlash(model: &dyn Model, forward: &[f64], b: f64) -> Result<Backlash, BudgetError> {
+/// The loop of the backlash `t.backlash` (from the belt slack `t.belt_slack`).
+fn backlash(model: &dyn Model, forward: &[f64], t: &Tolerances) -> Result<Backlash, BudgetError> {
+    let b = t.backlash;
     let angles = model.angles();
     let range = angles.last().copied().unwrap_or(0.0);
     let mut pulley: Vec<f64> = angles.iter().map(|t| (t + b).min(range)).collect();
@@ -506,6 +518,7 @@ fn backlash(model: &dyn Model, forward: &[f64], b: f64) -> Result<Backlash, Budg
         .fold(f64::INFINITY, |m, g| m.min(g.1));
     Ok(Backlash {
         backlash_deg: b,
+        belt_slack_mm: t.belt_slack,
         loop_mm,
         loop_min_mm: if loop_min_mm.is_finite() {
             loop_min_mm
@@ -533,6 +546,7 @@ fn trim(model: &dyn Model, nominal: &[f64], monte: &Sampled, upper_radius: f64) 
         upper_deg_per_deg: a / upper_radius,
         nominal_after_mm: nominal_after,
         p95_after_mm: stats::percentile(&after, 0.95),
+        p95_after_interval: stats::quantile_interval(&after, 0.95),
         p95_slope_spread_mm_per_deg: per_deg(stats::percentile(&spread, 0.95)),
     }
 }

@@ -2,12 +2,13 @@
 //! the pins with their guides and the joint pulley, each movable by a `Deviation`.
 //!
 //! Takes an `Analysis` (the outline as exported and the design); gives lengths through the
-//! rotation check's one lay (`cable::lay`): the deviated outline (exact parallel offset),
-//! the moved pin centres and the guides' wrap radii grown by half the cable's change.
+//! rotation check's one lay (`cable::lay`): the deviated outline (its exact parallel outline:
+//! grown, the lay's own `Grown` hull of vertex discs; shrunk, the intersection of the edges'
+//! half-planes moved in), the moved pin centres and the guides' wrap radii grown by half the
+//! cable's change.
 
-use super::offset::offset_convex;
 use super::{Deviation, Model};
-use crate::cable::lay::{self, FixedPin, Laid};
+use crate::cable::lay::{self, FixedPin, Grown, Laid};
 use crate::geom::Point2;
 use crate::geom::hull::Hull;
 use crate::model::Design;
@@ -19,20 +20,13 @@ pub struct RigModel {
     hull: Hull,
     design: Design,
     angles: Vec<f64>,
-    tolerance: f64,
 }
 
 impl RigModel {
     /// The model of `vertices` (the exported polygon, counter-clockwise) with `design`'s pins
     /// and joint, evaluated at `angles_per_step` angles per solver step over the pulley's turn
-    /// of `steps` steps; `tolerance` is the chord tolerance of offset arcs (mm).
-    pub fn new(
-        vertices: &[Point2],
-        design: &Design,
-        steps: usize,
-        angles_per_step: usize,
-        tolerance: f64,
-    ) -> Self {
+    /// of `steps` steps.
+    pub fn new(vertices: &[Point2], design: &Design, steps: usize, angles_per_step: usize) -> Self {
         let count = steps.max(1) * angles_per_step.max(1);
         let angles = (0..=count)
             .map(|i| design.turn() * i as f64 / count as f64)
@@ -42,7 +36,6 @@ impl RigModel {
             hull: Hull::new(vertices),
             design: *design,
             angles,
-            tolerance,
         }
     }
 
@@ -71,16 +64,17 @@ impl Model for RigModel {
 
     fn lengths(&self, d: &Deviation, pulley_angles: &[f64]) -> Option<Vec<f64>> {
         let grow = d.outline + d.cable_diameter / 2.0;
-        let offset;
-        let hull = if grow == 0.0 {
-            &self.hull
+        let shrunk;
+        let (hull, grown) = if grow >= 0.0 {
+            (&self.hull, Grown(grow))
         } else {
-            offset = Hull::new(&offset_convex(&self.vertices, grow, self.tolerance));
-            &offset
+            let inner = crate::profile::rounding::erode_convex(&self.vertices, -grow)?;
+            shrunk = Hull::new(&inner);
+            (&shrunk, Grown::default())
         };
         let f = self.pin(Pin::F, d.pin_f, d.cable_diameter);
         let e = self.pin(Pin::E, d.pin_e, d.cable_diameter);
-        lay::lay_all(hull, &f, &e, pulley_angles.iter().copied())
+        lay::lay_all_grown(hull, grown, &f, &e, pulley_angles.iter().copied())
             .into_iter()
             .map(|(_, lay)| match lay {
                 Laid::Wrapped(w) => Some(w.length),

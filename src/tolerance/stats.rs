@@ -17,6 +17,28 @@ pub fn percentile(values: &[f64], q: f64) -> f64 {
     sorted[rank.min(sorted.len()) - 1]
 }
 
+/// The distribution-free 95 % confidence interval of the `q`-quantile from a sample of
+/// `values`: the order statistics x₍l₎ and x₍u₎ whose ranks bracket n·q by 1.96 standard
+/// deviations of the binomial count of values below the true quantile (the normal approximation
+/// of the order-statistic interval; n·q·(1 − q) ≥ 10 for it to hold, 211 samples for the p95).
+/// Ranks are clamped to the sample, so a small sample gives a wide (conservative) interval.
+/// `[NaN, NaN]` for an empty sample.
+pub fn quantile_interval(values: &[f64], q: f64) -> [f64; 2] {
+    if values.is_empty() {
+        return [f64::NAN; 2];
+    }
+    let mut sorted = values.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    let n = sorted.len() as f64;
+    let half = 1.96 * (n * q * (1.0 - q)).sqrt();
+    // 1-based ranks: l = ⌊nq − half⌋, u = ⌈nq + half⌉ + 1.
+    let rank = |r: f64| (r.max(1.0).min(n) as usize) - 1;
+    [
+        sorted[rank((n * q - half).floor())],
+        sorted[rank((n * q + half).ceil() + 1.0)],
+    ]
+}
+
 /// Largest |value| (0 for an empty curve).
 pub fn peak_abs(curve: &[f64]) -> f64 {
     curve.iter().fold(0.0, |m, v| m.max(v.abs()))
@@ -102,5 +124,27 @@ mod tests {
         let expect = 2.0 * 2f64.sqrt() - 2.0;
         assert_near!(a, expect, 1e-6);
         assert_near!(left, 1.0 - expect, 1e-6);
+    }
+
+    /// The interval covers the true p95 of a uniform sample (0.95) in about 95 % of 2 000
+    /// seeded samples of 1 000 (binomial: 95 % ± 1 % at two standard deviations), and it is the
+    /// order statistics of ranks 936 and 965 (⌊950 − 13.51⌋, ⌈950 + 13.51⌉ + 1).
+    #[test]
+    fn the_p95_interval_covers_the_true_p95_about_95_percent_of_the_time() {
+        use rand::{Rng, SeedableRng};
+        let v: Vec<f64> = (1..=1000).map(f64::from).collect();
+        assert_eq!(quantile_interval(&v, 0.95), [936.0, 965.0]);
+        let covered = (0..2000u64)
+            .filter(|&seed| {
+                let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+                let sample: Vec<f64> = (0..1000).map(|_| rng.random::<f64>()).collect();
+                let [lo, hi] = quantile_interval(&sample, 0.95);
+                lo <= 0.95 && 0.95 < hi
+            })
+            .count();
+        let coverage = covered as f64 / 2000.0;
+        assert!((0.93..=0.97).contains(&coverage), "coverage {coverage}");
+        assert!(quantile_interval(&[], 0.95)[0].is_nan());
+        assert_eq!(quantile_interval(&[2.0, 1.0], 0.95), [1.0, 2.0]);
     }
 }

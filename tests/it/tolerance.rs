@@ -138,3 +138,39 @@ fn the_robust_optimum_does_not_care_about_the_design_tolerances() {
     // What is left is the rig's: within 5 % of r1's exact term δr1·Θ (the cable's adds to it).
     assert!(budget.monte_carlo.all.p95 >= 0.95 * 0.05 * a.spec.design.range);
 }
+
+/// configs/optimal.yaml on a hub of `teeth` teeth with `tolerances` (YAML flow map).
+fn optimal_on(
+    teeth: u32,
+    tolerances: &str,
+) -> Result<pulleygen::spec::Spec, pulleygen::spec::SpecError> {
+    let text = std::fs::read_to_string(crate::common::root().join("configs/optimal.yaml"))
+        .expect("config")
+        + &format!("part:\n  hub: {{teeth: {teeth}}}\ntolerances: {tolerances}\n");
+    pulleygen::spec::parse(&text, Path::new("slack.yaml"))
+}
+
+fn with_slack(teeth: u32, slack: f64) -> pulleygen::spec::Spec {
+    optimal_on(teeth, &format!("{{belt_slack: {slack}}}")).expect("parses")
+}
+
+/// PHYSICS.md "Tolerance model": a belt's backlash is a slack s at the hub's pitch line, so the
+/// hub of pitch radius r_h = teeth·2/(2π) mm lags b = s/r_h: 0.5° for 1/18 mm on 20 teeth, half
+/// that on 40. The loop is about r1·b (its closed form above), so it halves too.
+#[test]
+fn a_belt_slack_is_a_length_at_the_hub_pitch_line() {
+    let (twenty, forty) = (with_slack(20, 1.0 / 18.0), with_slack(40, 1.0 / 18.0));
+    assert_near!(twenty.tolerances.backlash.to_degrees(), 0.5, 1e-12);
+    assert_near!(forty.tolerances.backlash.to_degrees(), 0.25, 1e-12);
+    let a = analysis::analyse(with_slack(40, 0.1));
+    let budget = analysis::tolerance_budget(&a).expect("a budget");
+    let b = 0.1 / (40.0 * 2.0 / std::f64::consts::TAU);
+    assert_near!(budget.backlash.backlash_deg, b, 1e-12);
+    assert_near!(budget.backlash.belt_slack_mm, 0.1, 0.0);
+    let loop_expected = a.spec.design.r1 * b;
+    assert_near!(budget.backlash.loop_mm, loop_expected, 0.05 * loop_expected);
+    // Both, or neither, is refused by name.
+    let err = optimal_on(20, "{backlash_deg: 0.5, belt_slack: 0.05}").expect_err("refused");
+    assert!(err.to_string().contains("tolerances.belt_slack"), "{err}");
+    assert!(err.to_string().contains("not both"), "{err}");
+}

@@ -1,14 +1,15 @@
 //! The tolerance budget's panel of the drawing: one horizontal bar per source (its first-order
 //! term, mm), design sources in one colour and rig sources in another, each labelled with its
 //! value; below them the as-built figures (p95 of the design sources and of all, after a rate
-//! trim, and the backlash loop).
+//! trim, each with its 95 % confidence interval and to the digits it supports, and the
+//! backlash loop).
 //!
 //! Takes the budget (`tolerance::Budget`); gives one group, right of the findings (which wrap
 //! narrower to leave it room), its heading on the findings' first line. Layout: the panel's box, the source labels, then `panel` (the
 //! heading, the bars, their key and the figures line).
 
 use super::view::{Rect, line, rect, text};
-use crate::geom::format::fixed_text;
+use crate::geom::format::{fixed_text, interval_decimals};
 use crate::tolerance::{Budget, SourceKind, Term};
 use ::svg::Node;
 use ::svg::node::element::Group;
@@ -84,15 +85,34 @@ pub(super) fn panel(budget: &Budget) -> Group {
     let bottom = top + PITCH * budget.first_order.len() as f64;
     g.append(line((x0, top - 0.6), (x0, bottom - 0.6), "thin"));
     key(&mut g, bottom + 1.5);
-    let figures = format!(
-        "p95 design {}, all {}, trimmed {}; backlash loop {} mm",
-        fixed_text(budget.monte_carlo.design.p95, 4),
-        fixed_text(budget.monte_carlo.all.p95, 4),
-        fixed_text(budget.trim.p95_after_mm, 4),
-        fixed_text(budget.backlash.loop_mm, 4),
-    );
-    g.append(text(PANEL.x, bottom + 5.5, figures).set("class", "tiny"));
+    let (mc, trim) = (&budget.monte_carlo, &budget.trim);
+    let figures = [
+        format!(
+            "p95 (95 % CI), mm: design {}, all {}",
+            estimate(mc.design.p95, mc.design.p95_interval),
+            estimate(mc.all.p95, mc.all.p95_interval)
+        ),
+        format!(
+            "trimmed {}; backlash loop {} mm",
+            estimate(trim.p95_after_mm, trim.p95_after_interval),
+            fixed_text(budget.backlash.loop_mm, 4),
+        ),
+    ];
+    for (k, line) in figures.into_iter().enumerate() {
+        g.append(text(PANEL.x, bottom + 5.5 + 3.2 * k as f64, line).set("class", "tiny"));
+    }
     g
+}
+
+/// "0.186 (0.182–0.190)": a p95 to the digits its interval supports.
+fn estimate(v: f64, interval: [f64; 2]) -> String {
+    let d = interval_decimals(interval);
+    format!(
+        "{} ({}–{})",
+        fixed_text(v, d),
+        fixed_text(interval[0], d),
+        fixed_text(interval[1], d)
+    )
 }
 
 /// The key of the two colours, its swatches' tops at `y`.

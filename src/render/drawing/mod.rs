@@ -160,7 +160,7 @@ mod tests {
         let poly = o.polyline(v.limits.chord_tolerance);
         let cables = crate::cable::cable_paths(&poly.vertices, design, &routing_angles(design));
         let budget = budget.then(|| {
-            let model = RigModel::new(&poly.vertices, design, steps, 2, v.limits.chord_tolerance);
+            let model = RigModel::new(&poly.vertices, design, steps, 2);
             let t = Tolerances {
                 samples: 200,
                 ..Tolerances::default()
@@ -249,7 +249,7 @@ mod tests {
             "phase ±0.50°",
             "r1 ±0.05",
             "0.0785",
-            "p95 design ",
+            "p95 (95 % CI), mm: design ",
             "backlash loop ",
         ] {
             assert!(s.contains(label), "missing {label}");
