@@ -6,7 +6,7 @@ name: shoulder-wrist
 joint:
   range_deg: 90
   pulley_radius: 13
-  upper_pulley_radius: 15
+  upper_pulley_radius: 8
 pins:
   f: [-45, -16]
   e: {y: -40}             # x = arc_bc.l_oc

@@ -350,6 +350,7 @@ fn passings(
         let file = dir.join(&p.spec.value);
         let source = load_source(&file)?;
         check_joint(&source, &joints[joint], &at, &p.spec, c);
+        check_upper(&source, &joints[cables[cable]], &at, &p.spec, c);
         if let Some(z) = &p.z {
             if !(z.value.is_finite() && (0.0..=10_000.0).contains(&z.value)) {
                 c.report(
@@ -409,6 +410,31 @@ fn check_joint(
             joint.name,
             joint.pulley_radius,
             joint.range.to_degrees()
+        );
+        c.report(&format!("{at}.spec"), &spec.referenced, value, &expected);
+    }
+}
+
+/// The passing's spec must predict the coupling on the joint its cable drives: its
+/// `joint.upper_pulley_radius` is that joint's pulley radius (the coupling angle is e_peak over
+/// it, so another radius misstates every figure of the part).
+fn check_upper(
+    source: &PassingSource,
+    driven: &Joint,
+    at: &str,
+    spec: &Spanned<String>,
+    c: &mut Checker,
+) {
+    let upper = match source {
+        PassingSource::Design(s) => s.upper_pulley_radius,
+        PassingSource::Search(s) => s.base.upper_pulley_radius,
+    };
+    if (upper - driven.pulley_radius).abs() > eps::RELATIVE_TIE * driven.pulley_radius.max(1.0) {
+        let value = format!("{} (joint.upper_pulley_radius {upper})", spec.value);
+        let expected = format!(
+            "a spec whose joint.upper_pulley_radius is {}, the pulley radius of the joint {} its \
+             cable drives",
+            driven.pulley_radius, driven.name
         );
         c.report(&format!("{at}.spec"), &spec.referenced, value, &expected);
     }

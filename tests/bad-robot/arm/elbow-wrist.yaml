@@ -5,7 +5,7 @@ name: elbow-wrist
 joint:
   range_deg: 90
   pulley_radius: 10
-  upper_pulley_radius: 15
+  upper_pulley_radius: 8
 pins:
   f: [-35, -12]
   e: {y: -31}             # x = arc_bc.l_oc
