@@ -291,7 +291,12 @@ mod tests {
                 },
                 ..PartParams::default()
             },
-            tolerances: Default::default(),
+            // The default slack on this 24-tooth hub: the angle is the slack over its pitch
+            // radius.
+            tolerances: crate::model::Tolerances {
+                backlash: crate::model::DEFAULT_BELT_SLACK / crate::model::gt2::pitch_radius(24),
+                ..Default::default()
+            },
             partner: None,
         };
         round_trip(&spec);

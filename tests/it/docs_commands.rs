@@ -18,7 +18,8 @@
 //! no port, its first line is awaited and compared with the port number masked, then it is killed.
 //!
 //! Shell lines that are not run, and why (SKIPPED): `cargo test` (the suite itself), `cargo bench`
-//! (minutes of timing), `cargo run --release --example` (print-only examples, a separate build).
+//! (minutes of timing), `cargo run --release --example` (print-only examples, a separate build),
+//! `cargo install --path .` (a second release build, into the user's ~/.cargo/bin).
 //! Any other shell line fails the test, so the list cannot grow unnoticed.
 //!
 //! A second test checks that every relative link and `#anchor` between the pages resolves.
@@ -30,7 +31,12 @@ use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 /// Prefixes of shell lines that are not run (see the module doc for why).
-const SKIPPED: &[&str] = &["cargo test", "cargo bench", "cargo run --release --example"];
+const SKIPPED: &[&str] = &[
+    "cargo test",
+    "cargo bench",
+    "cargo run --release --example",
+    "cargo install --path .",
+];
 
 const SHELL_TAGS: &[&str] = &["sh", "bash", "console", "shell"];
 
