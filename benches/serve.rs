@@ -12,10 +12,7 @@ use std::path::{Path, PathBuf};
 fn start() -> String {
     let listener = serve::bind(SocketAddr::from(([127, 0, 0, 1], 0))).expect("bind");
     let url = format!("http://{}", listener.local_addr().expect("address"));
-    let config = Config {
-        initial: String::new(),
-        file: PathBuf::from("spec.yaml"),
-    };
+    let config = Config::new(String::new(), PathBuf::from("spec.yaml"));
     std::thread::spawn(move || serve::run(listener, config));
     url
 }

@@ -138,6 +138,11 @@ pub enum Command {
         /// Address to bind; anything but loopback is reachable from other machines.
         #[arg(long, default_value = "127.0.0.1")]
         host: String,
+        /// A host name (or address) the server answers to besides localhost, 127.0.0.1, [::1]
+        /// and --host; repeat for more. Requests naming any other Host get 421 (DNS
+        /// rebinding).
+        #[arg(long = "allow-host", value_name = "NAME")]
+        allow_host: Vec<String>,
         /// Open the page in the default browser (xdg-open).
         #[arg(long)]
         open: bool,

@@ -85,8 +85,9 @@ pub fn run(cli: Cli) -> anyhow::Result<Outcome> {
             spec,
             port,
             host,
+            allow_host,
             open,
-        } => serve::run(spec.as_deref(), &host, port, open),
+        } => serve::run(spec.as_deref(), &host, port, &allow_host, open),
         Command::Robot { spec, output } => robot::run(&spec, &output),
     }
 }

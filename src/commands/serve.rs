@@ -1,5 +1,5 @@
-//! `pulleygen serve [SPEC] [--port 8080] [--host 127.0.0.1] [--open]`: the designer in the
-//! browser. Reads SPEC once (the only file the server touches; without one the page opens on
+//! `pulleygen serve [SPEC] [--port 8080] [--host 127.0.0.1] [--allow-host NAME]… [--open]`: the
+//! designer in the browser. Reads SPEC once (the only file the server touches; without one the page opens on
 //! configs/optimal.yaml, compiled in), binds, prints the address and serves until Ctrl-C.
 
 use super::Outcome;
@@ -12,17 +12,22 @@ use std::path::{Path, PathBuf};
 /// The spec the page opens with when no SPEC is given.
 const STARTER: &str = include_str!("../../configs/optimal.yaml");
 
-pub fn run(spec: Option<&Path>, host: &str, port: u16, open: bool) -> anyhow::Result<Outcome> {
-    let config = match spec {
-        Some(path) => serve::Config {
-            initial: pulleygen::spec::read_text(path)?,
-            file: path.to_path_buf(),
-        },
-        None => serve::Config {
-            initial: STARTER.to_string(),
-            file: PathBuf::from("spec.yaml"),
-        },
+pub fn run(
+    spec: Option<&Path>,
+    host: &str,
+    port: u16,
+    allow_host: &[String],
+    open: bool,
+) -> anyhow::Result<Outcome> {
+    let mut config = match spec {
+        Some(path) => serve::Config::new(pulleygen::spec::read_text(path)?, path.to_path_buf()),
+        None => serve::Config::new(STARTER.to_string(), PathBuf::from("spec.yaml")),
     };
+    for name in allow_host {
+        let ok = !name.is_empty() && !name.contains(|c: char| c.is_whitespace() || c == '/');
+        anyhow::ensure!(ok, "--allow-host {name:?}: expected a host name or address");
+    }
+    config.allowed_hosts = allow_host.to_vec();
     let addr = address(host, port)?;
     if !serve::is_loopback(&addr) {
         eprintln!(

@@ -8,56 +8,83 @@
 //! - `POST /api/build?format=F[&allow_invalid=true]`: the file `build` writes in that format,
 //!   the same bytes; 409 when `build` would write no part files.
 //! - `POST /api/search` (body: spec YAML): 202 `{"id"}`; `GET /api/search/{id}`: its status;
-//!   `DELETE /api/search/{id}`: cancel. One running search per client (header
-//!   `x-pulleygen-client`, else the peer address): 409 for a second.
+//!   `DELETE /api/search/{id}`: cancel. One search per peer address (`searches`): 409 for a
+//!   second, 429 when the queue is full.
+//! - `GET /api/load`: the connections, workers and searches now (`Load`).
 //!
-//! Bodies over `BODY_LIMIT` get 413; every error answer is JSON `{"error": …}`.
+//! Every request passes `guard` first (421 for a foreign Host, 403 for a foreign Origin, 408 and
+//! 413 for a slow or large body). A spec over the server's caps gets 422 (`caps`). The work runs
+//! on two lanes of workers (`pool`): `analyze` (analyze, build) and `live` (live, the search's
+//! loading), so the page's live view never waits behind the full analyses; each request has
+//! `DEADLINE` from its arrival. Every error answer is JSON `{"error": …}`.
 
-use super::errors::{json_error, spec_error};
-use super::search::{self, SearchJob};
-use super::{Config, assets, live};
+use super::caps::{self, AnswerCap};
+use super::errors::{json_error, over_caps, spec_error};
+use super::net::{ConnectionFigures, Connections};
+use super::pool::{Lane, LaneFigures};
+use super::search::{self};
+use super::searches::{SearchFigures, Searches};
+use super::{Config, assets, guard, live};
 use crate::export::Format;
 use crate::jobs::{Job, NoPartFiles};
 use crate::spec::{self, Spec};
 use axum::body::Bytes;
 use axum::extract::rejection::{BytesRejection, QueryRejection};
 use axum::extract::{ConnectInfo, DefaultBodyLimit, Path, Query, State};
-use axum::http::{Extensions, HeaderMap, HeaderValue, StatusCode, header};
+use axum::http::{Extensions, HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
-use std::collections::BTreeMap;
+use serde::Serialize;
 use std::net::SocketAddr;
-use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
+use std::time::Duration;
 
-/// Largest request body (1 MiB).
-pub const BODY_LIMIT: usize = 1 << 20;
-/// Finished searches kept for polling.
-const KEPT_JOBS: usize = 16;
+/// Longest a request may wait for a worker and work, from its arrival.
+pub const DEADLINE: Duration = Duration::from_secs(60);
+/// Requests that may wait for the analyze workers.
+pub const ANALYZE_WAITING: usize = 32;
+/// Requests that may wait for the live workers.
+pub const LIVE_WAITING: usize = 16;
 
-struct AppState {
+/// What the routes share.
+pub struct AppState {
     config: Config,
-    jobs: Mutex<BTreeMap<u64, (String, Arc<SearchJob>)>>,
-    next_id: AtomicU64,
-    pool: rayon::ThreadPool,
+    analyze: Lane,
+    live: Lane,
+    /// The server's searches.
+    pub searches: Searches,
+    connections: Arc<Connections>,
 }
 
 type Shared = Arc<AppState>;
 
-/// The server's routes over `config`.
-pub fn router(config: Config) -> Router {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .thread_name(|_| "pulleygen-search".into())
-        .build()
-        .expect("invariant: a one-thread pool can be made");
-    let state = Arc::new(AppState {
-        config,
-        jobs: Mutex::new(BTreeMap::new()),
-        next_id: AtomicU64::new(1),
-        pool,
-    });
+/// The server's load now (`GET /api/load`).
+#[derive(Serialize)]
+struct Load {
+    connections: ConnectionFigures,
+    analyze: LaneFigures,
+    live: LaneFigures,
+    searches: SearchFigures,
+}
+
+impl AppState {
+    /// The state of a server over `config` whose connections are `connections`.
+    pub fn new(config: Config, connections: Arc<Connections>) -> AppState {
+        let cores = std::thread::available_parallelism().map_or(2, |n| n.get());
+        let searches = Searches::new(config.search_time_limit);
+        AppState {
+            config,
+            analyze: Lane::new("analyze", cores, ANALYZE_WAITING),
+            live: Lane::new("live", cores, LIVE_WAITING),
+            searches,
+            connections,
+        }
+    }
+}
+
+/// The server's routes over `state`, answering to `hosts`.
+pub fn router(state: Shared, hosts: guard::Hosts) -> Router {
     Router::new()
         .route(
             "/",
@@ -74,13 +101,19 @@ pub fn router(config: Config) -> Router {
         )
         .route("/style.css", get(|| asset(assets::STYLE_CSS, "text/css")))
         .route("/api/spec", get(initial))
+        .route("/api/load", get(load_now))
         .route("/api/analyze", post(analyze))
         .route("/api/live", post(live_view))
         .route("/api/build", post(build))
         .route("/api/search", post(search_start))
         .route("/api/search/{id}", get(search_status).delete(search_cancel))
         .fallback(|| async { json_error(StatusCode::NOT_FOUND, "no such route") })
-        .layer(DefaultBodyLimit::max(BODY_LIMIT))
+        .layer(DefaultBodyLimit::max(guard::BODY_LIMIT))
+        .layer(axum::middleware::from_fn(guard::read_body))
+        .layer(axum::middleware::from_fn_with_state(
+            Arc::new(hosts),
+            guard::check,
+        ))
         .with_state(state)
 }
 
@@ -107,20 +140,40 @@ fn body_text(body: Result<Bytes, BytesRejection>) -> Result<String, Response> {
     })
 }
 
-/// Loads the body as a spec named after the server's file.
-fn load(s: &AppState, body: Result<Bytes, BytesRejection>) -> Result<Spec, Response> {
+/// Loads the body as a spec named after the server's file (400), within the caps (422).
+fn load(s: &AppState, body: Result<Bytes, BytesRejection>) -> Result<(Spec, AnswerCap), Response> {
     let text = body_text(body)?;
-    spec::parse(&text, &s.config.file).map_err(|e| spec_error(&e))
+    let file = &s.config.file;
+    let raw: spec::raw::RawSpec = spec::parse_yaml(&text, file).map_err(|e| spec_error(&e))?;
+    let spec = spec::from_raw(&raw, file).map_err(|e| spec_error(&e))?;
+    caps::check(&raw, spec, file).map_err(|e| over_caps(&e))
 }
 
-/// Runs CPU work off the async workers.
-async fn blocking(work: impl FnOnce() -> Response + Send + 'static) -> Response {
-    tokio::task::spawn_blocking(work).await.unwrap_or_else(|e| {
-        json_error(
-            StatusCode::INTERNAL_SERVER_ERROR,
-            &format!("the analysis failed: {e}"),
-        )
+/// `answer` if its body is within the answer cap, else 422 located at the spec's steps.
+fn sized(
+    s: &AppState,
+    cap: &AnswerCap,
+    bytes: Vec<u8>,
+    answer: impl FnOnce(Vec<u8>) -> Response,
+) -> Response {
+    match caps::answer(cap, bytes.len(), &s.config.file) {
+        Ok(()) => answer(bytes),
+        Err(e) => over_caps(&e),
+    }
+}
+
+fn deadline() -> tokio::time::Instant {
+    tokio::time::Instant::now() + DEADLINE
+}
+
+async fn load_now(State(s): State<Shared>) -> Response {
+    Json(Load {
+        connections: s.connections.figures(),
+        analyze: s.analyze.figures(),
+        live: s.live.figures(),
+        searches: s.searches.figures(),
     })
+    .into_response()
 }
 
 fn json_bytes(bytes: Vec<u8>, passed: bool) -> Response {
@@ -141,33 +194,37 @@ fn internal(e: impl std::fmt::Display) -> Response {
 }
 
 async fn analyze(State(s): State<Shared>, body: Result<Bytes, BytesRejection>) -> Response {
-    blocking(move || {
-        let spec = match load(&s, body) {
-            Ok(spec) => spec,
-            Err(r) => return r,
-        };
-        let job = Job::analyse(spec);
-        match job.report() {
-            Ok(bytes) => json_bytes(bytes, job.passed()),
-            Err(e) => internal(e),
-        }
-    })
-    .await
+    let shared = s.clone();
+    s.analyze
+        .run(deadline(), move || {
+            let (spec, cap) = match load(&shared, body) {
+                Ok(loaded) => loaded,
+                Err(r) => return r,
+            };
+            let job = Job::analyse(spec);
+            match job.report() {
+                Ok(bytes) => sized(&shared, &cap, bytes, |b| json_bytes(b, job.passed())),
+                Err(e) => internal(e),
+            }
+        })
+        .await
 }
 
 async fn live_view(State(s): State<Shared>, body: Result<Bytes, BytesRejection>) -> Response {
-    blocking(move || {
-        let spec = match load(&s, body) {
-            Ok(spec) => spec,
-            Err(r) => return r,
-        };
-        let job = Job::analyse(spec);
-        match live::answer(&job) {
-            Ok(bytes) => json_bytes(bytes, job.passed()),
-            Err(e) => internal(e),
-        }
-    })
-    .await
+    let shared = s.clone();
+    s.live
+        .run(deadline(), move || {
+            let (spec, cap) = match load(&shared, body) {
+                Ok(loaded) => loaded,
+                Err(r) => return r,
+            };
+            let job = Job::analyse(spec);
+            match live::answer(&job) {
+                Ok(bytes) => sized(&shared, &cap, bytes, |b| json_bytes(b, job.passed())),
+                Err(e) => internal(e),
+            }
+        })
+        .await
 }
 
 #[derive(serde::Deserialize)]
@@ -195,18 +252,27 @@ async fn build(
         );
         return json_error(StatusCode::BAD_REQUEST, &why);
     };
-    blocking(move || {
-        let spec = match load(&s, body) {
-            Ok(spec) => spec,
-            Err(r) => return r,
-        };
-        build_file(&Job::analyse(spec), format, q.allow_invalid)
-    })
-    .await
+    let shared = s.clone();
+    s.analyze
+        .run(deadline(), move || {
+            let (spec, cap) = match load(&shared, body) {
+                Ok(loaded) => loaded,
+                Err(r) => return r,
+            };
+            let job = Job::analyse(spec);
+            build_file(&shared, &cap, &job, format, q.allow_invalid)
+        })
+        .await
 }
 
 /// The file `build` writes in `format`, with `build`'s rule for part files.
-fn build_file(job: &Job, format: Format, allow_invalid: bool) -> Response {
+fn build_file(
+    s: &AppState,
+    cap: &AnswerCap,
+    job: &Job,
+    format: Format,
+    allow_invalid: bool,
+) -> Response {
     let allowed = job.part_files(allow_invalid);
     if let (true, Err(no)) = (format != Format::Json, allowed) {
         let why = match no {
@@ -224,14 +290,16 @@ fn build_file(job: &Job, format: Format, allow_invalid: bool) -> Response {
         Err(e) => return internal(format!("{e:#}")),
     };
     let disposition = format!("attachment; filename=\"{}\"", file.file_name);
-    (
-        [
-            (header::CONTENT_TYPE, content_type(format).to_string()),
-            (header::CONTENT_DISPOSITION, disposition),
-        ],
-        file.bytes,
-    )
-        .into_response()
+    sized(s, cap, file.bytes, |bytes| {
+        (
+            [
+                (header::CONTENT_TYPE, content_type(format).to_string()),
+                (header::CONTENT_DISPOSITION, disposition),
+            ],
+            bytes,
+        )
+            .into_response()
+    })
 }
 
 fn content_type(f: Format) -> &'static str {
@@ -245,66 +313,45 @@ fn content_type(f: Format) -> &'static str {
     }
 }
 
-/// The client a search belongs to: the page's own id, else the peer address.
-fn client(headers: &HeaderMap, ext: &Extensions) -> String {
-    if let Some(id) = headers
-        .get("x-pulleygen-client")
-        .and_then(|v| v.to_str().ok())
-    {
-        return format!("id:{id}");
-    }
+/// The address a search is counted against: the connection's peer (never a header, which a
+/// client could change with every request).
+fn peer(ext: &Extensions) -> String {
     ext.get::<ConnectInfo<SocketAddr>>()
-        .map_or_else(|| "local".to_string(), |c| format!("ip:{}", c.0.ip()))
+        .map_or_else(|| "local".to_string(), |c| c.0.ip().to_string())
 }
 
 async fn search_start(
     State(s): State<Shared>,
-    headers: HeaderMap,
     ext: Extensions,
     body: Result<Bytes, BytesRejection>,
 ) -> Response {
-    let spec = match load(&s, body) {
-        Ok(spec) => spec,
-        Err(r) => return r,
-    };
-    let who = client(&headers, &ext);
-    let job = Arc::new(SearchJob::new());
-    let id = {
-        let mut jobs = s.jobs.lock().unwrap_or_else(|p| p.into_inner());
-        if let Some((id, _)) = jobs.iter().find(|(_, (c, j))| *c == who && j.running()) {
-            let why = format!("search {id} is still running for this client; cancel it first");
-            return json_error(StatusCode::CONFLICT, &why);
-        }
-        let id = s.next_id.fetch_add(1, Ordering::SeqCst);
-        jobs.insert(id, (who, job.clone()));
-        while jobs.len() > KEPT_JOBS {
-            let Some(old) = jobs
-                .iter()
-                .find(|(_, (_, j))| !j.running())
-                .map(|(k, _)| *k)
-            else {
-                break;
+    let shared = s.clone();
+    let who = peer(&ext);
+    s.live
+        .run(deadline(), move || {
+            let (spec, _) = match load(&shared, body) {
+                Ok(loaded) => loaded,
+                Err(r) => return r,
             };
-            jobs.remove(&old);
-        }
-        id
-    };
-    let plan = search::around(&spec);
-    s.pool.spawn(move || search::run(&plan, &job));
-    let url = format!("/api/search/{id}");
-    (
-        StatusCode::ACCEPTED,
-        Json(serde_json::json!({ "id": id, "status_url": url })),
-    )
-        .into_response()
+            let plan = search::around(&spec);
+            if let Err(why) = search::first_stage_sets(&plan) {
+                return json_error(StatusCode::UNPROCESSABLE_ENTITY, &why);
+            }
+            match shared.searches.start(who, plan) {
+                Ok(id) => {
+                    let url = format!("/api/search/{id}");
+                    let body = serde_json::json!({ "id": id, "status_url": url });
+                    (StatusCode::ACCEPTED, Json(body)).into_response()
+                }
+                Err((status, why)) => json_error(status, &why),
+            }
+        })
+        .await
 }
 
-fn find_job(s: &AppState, id: &str) -> Result<Arc<SearchJob>, Response> {
-    let jobs = s.jobs.lock().unwrap_or_else(|p| p.into_inner());
-    id.parse::<u64>()
-        .ok()
-        .and_then(|id| jobs.get(&id))
-        .map(|(_, j)| j.clone())
+fn find_job(s: &AppState, id: &str) -> Result<Arc<search::SearchJob>, Response> {
+    s.searches
+        .get(id)
         .ok_or_else(|| json_error(StatusCode::NOT_FOUND, &format!("no search {id}")))
 }
 

@@ -1,6 +1,7 @@
-//! JSON error bodies: `{"error": …}` for a bad request, and for a spec that does not load the
-//! CLI's own message (`error`, what `pulleygen` prints after `error: `) with each problem's key
-//! path, line and column (`problems`), which the page marks in the editor.
+//! JSON error bodies: `{"error": …}` for a bad request, and for a spec that does not load (or
+//! passes the server's caps) the CLI's own message (`error`, what `pulleygen` prints after
+//! `error: `) with each problem's key path, line and column (`problems`), which the page marks
+//! in the editor.
 
 use crate::spec::SpecError;
 use axum::http::StatusCode;
@@ -77,11 +78,20 @@ fn syntax_path(e: &SpecError) -> String {
 
 /// 400 with the spec's located problems and the CLI's message.
 pub fn spec_error(e: &SpecError) -> Response {
+    spec_error_with(StatusCode::BAD_REQUEST, e)
+}
+
+/// 422 with the located problems of a spec the loader takes but the server's caps do not.
+pub fn over_caps(e: &SpecError) -> Response {
+    spec_error_with(StatusCode::UNPROCESSABLE_ENTITY, e)
+}
+
+fn spec_error_with(status: StatusCode, e: &SpecError) -> Response {
     let problems = problems(e);
     let body = SpecErrorBody {
         error: format!("{e:#}"),
         file: e.file().display().to_string(),
         problems: &problems,
     };
-    (StatusCode::BAD_REQUEST, axum::Json(body)).into_response()
+    (status, axum::Json(body)).into_response()
 }

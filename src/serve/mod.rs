@@ -7,19 +7,34 @@
 //! the page's live view (`live`) and a small staged search around a spec (`search`). Nothing
 //! here prints or touches files; the command prints the address.
 //!
+//! Bounded for any client that reaches it (docs/serve.md says what is refused): `guard` lets
+//! only this server's own names and page drive it, `caps` refuses specs over the server's caps,
+//! `pool` runs the work on a few workers with a queue and deadlines, `net` limits the
+//! connections and their header time, `searches` keys the search limits on the peer address;
+//! Ctrl-C stops it within `net::SHUTDOWN_GRACE`.
+//!
 //! Layout: `Config`, `bind` and `run` here; `api` the routes and handlers, `errors` the JSON
-//! error bodies, `live` the page's view, `search` the search jobs, `assets` the page.
+//! error bodies, `live` the page's view, `search` a search job, `searches` the server's jobs,
+//! `assets` the page.
 
 mod api;
 mod assets;
+pub mod caps;
 mod errors;
+pub mod guard;
 pub mod live;
+pub mod net;
+pub mod pool;
 pub mod search;
+pub mod searches;
 
-pub use api::{BODY_LIMIT, router};
+pub use api::{DEADLINE, router};
+pub use guard::BODY_LIMIT;
 
 use std::net::{SocketAddr, TcpListener};
 use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Duration;
 
 /// What the server starts from.
 #[derive(Clone, Debug)]
@@ -28,6 +43,23 @@ pub struct Config {
     pub initial: String,
     /// The file name errors and downloads are named after (the SPEC path, or `spec.yaml`).
     pub file: PathBuf,
+    /// Host names the server answers to besides localhost, 127.0.0.1, [::1] and the bound
+    /// address (`--allow-host`).
+    pub allowed_hosts: Vec<String>,
+    /// Longest a search may run, from its start (`search::TIME_LIMIT`).
+    pub search_time_limit: Duration,
+}
+
+impl Config {
+    /// A server over `initial` (named `file`) with the default limits and no extra host names.
+    pub fn new(initial: String, file: PathBuf) -> Config {
+        Config {
+            initial,
+            file,
+            allowed_hosts: Vec::new(),
+            search_time_limit: search::TIME_LIMIT,
+        }
+    }
 }
 
 /// Binds `addr` (port 0: any free port).
@@ -44,20 +76,36 @@ pub fn is_loopback(addr: &SocketAddr) -> bool {
 
 /// Serves `config` on `listener` until the process is interrupted (Ctrl-C).
 pub fn run(listener: TcpListener, config: Config) -> std::io::Result<()> {
+    run_until(listener, config, async {
+        let _ = tokio::signal::ctrl_c().await;
+    })
+}
+
+/// Serves `config` on `listener` until `stop` completes: then the answers in flight get
+/// `net::SHUTDOWN_GRACE`, searches are cancelled, and it returns without waiting for work still
+/// running (a process that then ends takes it along).
+pub fn run_until(
+    listener: TcpListener,
+    config: Config,
+    stop: impl std::future::Future<Output = ()> + Send + 'static,
+) -> std::io::Result<()> {
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .worker_threads(2)
         .enable_all()
         .build()?;
-    runtime.block_on(async move {
-        let listener = tokio::net::TcpListener::from_std(listener)?;
-        let app = router(config);
-        axum::serve(
-            listener,
-            app.into_make_service_with_connect_info::<SocketAddr>(),
-        )
-        .with_graceful_shutdown(async {
-            let _ = tokio::signal::ctrl_c().await;
-        })
-        .await
-    })
+    let bound = listener.local_addr()?;
+    let hosts = guard::Hosts::new(bound, &config.allowed_hosts);
+    let connections = Arc::new(net::Connections::default());
+    let state = Arc::new(api::AppState::new(config, connections.clone()));
+    let served = runtime.block_on({
+        let state = state.clone();
+        async move {
+            let listener = tokio::net::TcpListener::from_std(listener)?;
+            net::serve(listener, router(state, hosts), connections, stop).await;
+            Ok(())
+        }
+    });
+    state.searches.cancel_all();
+    runtime.shutdown_background();
+    served
 }

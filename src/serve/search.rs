@@ -5,9 +5,11 @@
 //! total, and at the end the winner as a pulley spec (YAML, `spec::emit`). Two stages
 //! (`around`): the grid `AXES` about the spec's Fx, Fy, Ey, l_oc and dc at N = 90 keeping the
 //! `KEEP` best by |e_peak|, then the box of those at the spec's own N (at most `MAX_STEPS`) on
-//! the same grid. Bounded: at most `MAX_SETS` sets a stage (the grid has 3 125) and `TIME_LIMIT`
-//! in all; sets are evaluated in chunks of `CHUNK` on the job's own one-thread pool (one core
-//! stays free for the page's analyses), and cancel or the time limit stop it between chunks.
+//! the same grid. Bounded: at most `MAX_SETS` sets a stage (the grid has 3 125) and the job's
+//! time limit (`TIME_LIMIT` unless the server says otherwise), counted from the moment the job
+//! starts, not from when it was queued; sets are evaluated in chunks of `CHUNK` on the
+//! server's one search thread (one core stays free for the page's analyses), and cancel, the
+//! time limit or a client that stopped polling (`ABANDONED_AFTER`) stop it between chunks.
 
 use crate::check::Limits;
 use crate::model::SolverOptions;
@@ -34,8 +36,10 @@ pub const KEEP: usize = 8;
 pub const MAX_STEPS: usize = 450;
 /// Most sets of one stage.
 pub const MAX_SETS: usize = 5_000;
-/// Longest a search may run.
+/// Longest a search may run (from its start).
 pub const TIME_LIMIT: Duration = Duration::from_secs(60);
+/// A search nobody has asked about for this long is stopped: its page was closed.
+pub const ABANDONED_AFTER: Duration = Duration::from_secs(30);
 /// Sets evaluated between two looks at cancel and the clock.
 pub const CHUNK: usize = 64;
 
@@ -43,6 +47,8 @@ pub const CHUNK: usize = 64;
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum State {
+    /// Waiting for the search thread.
+    Queued,
     /// Still evaluating.
     Running,
     /// Finished (with or without a winner).
@@ -66,7 +72,7 @@ pub struct Status {
     pub done: usize,
     /// Sets in this stage.
     pub total: usize,
-    /// Time since the start, or from the start to the end (ms).
+    /// Time since the start, or from the start to the end (ms; 0 while queued).
     pub elapsed_ms: u128,
     /// Why it failed.
     pub message: Option<String>,
@@ -87,20 +93,24 @@ pub struct Best {
     pub yaml: String,
 }
 
-/// A running or finished search.
+/// A queued, running or finished search.
 #[derive(Debug)]
 pub struct SearchJob {
     status: Mutex<Status>,
     cancel: AtomicBool,
-    started: Instant,
+    time_limit: Duration,
+    /// When it started running (`None` while queued).
+    started: Mutex<Option<Instant>>,
+    /// When its status was last asked for (or it was made).
+    seen: Mutex<Instant>,
 }
 
 impl SearchJob {
-    /// A job about to start.
-    pub fn new() -> Self {
+    /// A queued job that may run for `time_limit` once it starts.
+    pub fn new(time_limit: Duration) -> Self {
         SearchJob {
             status: Mutex::new(Status {
-                state: State::Running,
+                state: State::Queued,
                 stage: 0,
                 stage_name: String::new(),
                 done: 0,
@@ -110,43 +120,73 @@ impl SearchJob {
                 best: None,
             }),
             cancel: AtomicBool::new(false),
-            started: Instant::now(),
+            time_limit,
+            started: Mutex::new(None),
+            seen: Mutex::new(Instant::now()),
         }
     }
 
-    /// Its status now.
+    /// Its status now (asking counts as the client still being there).
     pub fn status(&self) -> Status {
+        *lock(&self.seen) = Instant::now();
         let mut s = self.lock().clone();
         if matches!(s.state, State::Running) {
-            s.elapsed_ms = self.started.elapsed().as_millis();
+            s.elapsed_ms = self.elapsed().as_millis();
         }
         s
     }
 
-    /// Asks it to stop; a running job says so at once.
+    /// Asks it to stop; a queued or running job says so at once.
     pub fn cancel(&self) {
         self.cancel.store(true, Ordering::SeqCst);
-        let mut s = self.lock();
-        if matches!(s.state, State::Running) {
-            s.state = State::Cancelled;
-            s.elapsed_ms = self.started.elapsed().as_millis();
-        }
+        self.finish(State::Cancelled, None, None);
     }
 
-    /// Whether it is still running.
-    pub fn running(&self) -> bool {
-        matches!(self.lock().state, State::Running)
+    /// Whether it is queued or running.
+    pub fn active(&self) -> bool {
+        matches!(self.lock().state, State::Queued | State::Running)
+    }
+
+    /// Whether it is queued.
+    pub fn queued(&self) -> bool {
+        matches!(self.lock().state, State::Queued)
     }
 
     fn lock(&self) -> std::sync::MutexGuard<'_, Status> {
-        self.status.lock().unwrap_or_else(|p| p.into_inner())
+        lock(&self.status)
+    }
+
+    /// Time since it started running (0 while queued).
+    fn elapsed(&self) -> Duration {
+        lock(&self.started).map_or(Duration::ZERO, |t| t.elapsed())
+    }
+
+    /// Moves it from queued to running; false when it was cancelled (or abandoned) first.
+    fn start(&self) -> bool {
+        if let Some(why) = self.stopped() {
+            self.finish(State::Cancelled, Some(why), None);
+            return false;
+        }
+        let mut s = self.lock();
+        if !matches!(s.state, State::Queued) {
+            return false;
+        }
+        s.state = State::Running;
+        *lock(&self.started) = Some(Instant::now());
+        true
     }
 
     fn stopped(&self) -> Option<String> {
         if self.cancel.load(Ordering::SeqCst) {
             Some("cancelled".into())
-        } else if self.started.elapsed() > TIME_LIMIT {
-            Some(format!("over the time limit of {} s", TIME_LIMIT.as_secs()))
+        } else if self.elapsed() > self.time_limit {
+            let limit = self.time_limit.as_secs_f64();
+            Some(format!("over the time limit of {limit} s"))
+        } else if lock(&self.seen).elapsed() > ABANDONED_AFTER {
+            let after = ABANDONED_AFTER.as_secs();
+            Some(format!(
+                "abandoned: nobody asked for its status for {after} s"
+            ))
         } else {
             None
         }
@@ -154,19 +194,17 @@ impl SearchJob {
 
     fn finish(&self, state: State, message: Option<String>, best: Option<Best>) {
         let mut s = self.lock();
-        if matches!(s.state, State::Running) {
+        if matches!(s.state, State::Queued | State::Running) {
             s.state = state;
-            s.elapsed_ms = self.started.elapsed().as_millis();
-            s.message = message;
+            s.elapsed_ms = self.elapsed().as_millis();
+            s.message = message.or(s.message.take());
             s.best = best;
         }
     }
 }
 
-impl Default for SearchJob {
-    fn default() -> Self {
-        SearchJob::new()
-    }
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|p| p.into_inner())
 }
 
 /// The two stages about `base`'s parameters (pin E's x follows l_oc when the spec says so).
@@ -210,8 +248,25 @@ pub fn around(base: &Spec) -> SearchSpec {
     }
 }
 
-/// Runs `spec`'s stages on the calling thread, reporting into `job`.
+/// The sets of `spec`'s first stage, or why it cannot run (its grid over `MAX_SETS`). The
+/// second stage's box lies inside the first stage's grid, so it has at most as many.
+pub fn first_stage_sets(spec: &SearchSpec) -> Result<usize, String> {
+    let first = spec.stages.first().ok_or("the search has no stage")?;
+    let axes =
+        search::grid::resolve(0, &first.name, &first.axes, None).map_err(|e| e.to_string())?;
+    let n = search::grid::sets(&axes).len();
+    if n > MAX_SETS {
+        return Err(format!("stage 1 has {n} sets, more than {MAX_SETS}"));
+    }
+    Ok(n)
+}
+
+/// Runs `spec`'s stages on the calling thread, reporting into `job` (nothing when the job was
+/// cancelled or abandoned while it was queued).
 pub fn run(spec: &SearchSpec, job: &SearchJob) {
+    if !job.start() {
+        return;
+    }
     let mut previous = None;
     let mut last = None;
     for (i, stage_spec) in spec.stages.iter().enumerate() {

@@ -13,7 +13,7 @@ const LIVE_DELAY = 120, FULL_DELAY = 700, LINE = 18, PAD = 6;
 const state = {
   seq: 0, applied: 0, inflight: 0, timer: null, fullTimer: null,
   report: null, view: null, tolerance: null, deg: 0, drag: null, pins: null,
-  client: Math.random().toString(36).slice(2), job: null, winner: null, play: null,
+  job: null, winner: null, play: null,
 };
 
 const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" })[c]);
@@ -37,9 +37,10 @@ async function analyze() {
     const body = await r.json();
     if (my <= state.applied) return; // a newer answer is already shown
     state.applied = my;
-    if (r.status === 400) {
+    if (r.status === 400 || r.status === 422) {
+      // 422: the loader takes the spec, the server's caps do not (the same located problems).
       showErrors(body.problems || [{ message: body.error }]);
-      status("spec errors", "errors");
+      status(r.status === 400 ? "spec errors" : "over the server's caps", "errors");
       stale(true);
     } else if (r.ok) {
       showErrors([]);
@@ -359,7 +360,7 @@ async function download(format) {
 // ---- search --------------------------------------------------------------------------------
 
 async function searchStart() {
-  const r = await fetch("/api/search", { method: "POST", body: editor.value, headers: { "x-pulleygen-client": state.client } });
+  const r = await fetch("/api/search", { method: "POST", body: editor.value });
   const body = await r.json();
   if (r.status !== 202) { $("search-status").textContent = body.error || (body.problems || []).map((p) => p.message).join("\n"); return; }
   state.job = body.id;
@@ -376,8 +377,9 @@ async function poll(id) {
   const p = $("search-progress");
   p.max = Math.max(1, s.total);
   p.value = s.done;
-  let line = `stage ${s.stage}/2 ${s.stage_name}: ${s.done}/${s.total} sets, ${(s.elapsed_ms / 1000).toFixed(1)} s`;
-  if (s.state === "running") {
+  let line = s.state === "queued" ? "waiting for the searches before it"
+    : `stage ${s.stage}/2 ${s.stage_name}: ${s.done}/${s.total} sets, ${(s.elapsed_ms / 1000).toFixed(1)} s`;
+  if (s.state === "running" || s.state === "queued") {
     $("search-status").textContent = line;
     setTimeout(() => poll(id), 250);
     return;
