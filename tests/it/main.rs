@@ -38,6 +38,10 @@ mod search;
 mod search_cli;
 #[cfg(feature = "serve")]
 mod serve;
+#[cfg(feature = "serve")]
+mod serve_clock;
+#[cfg(feature = "serve")]
+mod serve_limits;
 mod solver_props;
 mod step;
 mod stl_print;

@@ -305,7 +305,7 @@ fn wait_for(server: &Server, id: u64) -> serde_json::Value {
     let start = Instant::now();
     loop {
         let s = server.get(&format!("/api/search/{id}")).json();
-        if s["state"] != "running" {
+        if s["state"] != "running" && s["state"] != "queued" {
             return s;
         }
         assert!(
@@ -317,18 +317,23 @@ fn wait_for(server: &Server, id: u64) -> serde_json::Value {
 }
 
 #[test]
-fn search_runs_one_at_a_time_per_client_and_its_winner_loads() {
+fn search_runs_one_at_a_time_per_address_and_its_winner_loads() {
     let server = Server::start(&root(), None);
     let a = server.post_as("/api/search", &optimal(), "t1");
     assert_eq!(a.status, 202);
     let id = a.json()["id"].as_u64().expect("id");
     let second = server.post_as("/api/search", &optimal(), "t1");
-    let other = server.post_as("/api/search", &optimal(), "t2");
-    assert_eq!(other.status, 202, "another client may search");
+    let other = server.raw_from(
+        std::net::IpAddr::from([127, 0, 0, 2]),
+        &format!("POST /api/search HTTP/1.1\r\nHost: {}", server.addr),
+        &optimal(),
+        Duration::from_secs(20),
+    );
+    assert_eq!(other.status, Some(202), "another address may search");
     let s = wait_for(&server, id);
     if second.status != 409 {
         panic!(
-            "a second search of one client was accepted: {}",
+            "a second search of one address was accepted: {}",
             second.json()
         );
     }
