@@ -41,14 +41,14 @@ use std::sync::Arc;
 use std::time::Duration;
 
 /// Longest a request may wait for a worker and work, from its arrival.
-pub const DEADLINE: Duration = Duration::from_secs(60);
+pub const DEADLINE: Duration = Duration::from_secs(120);
 /// Requests that may wait for the analyze workers.
 pub const ANALYZE_WAITING: usize = 32;
 /// Requests that may wait for the live workers.
 pub const LIVE_WAITING: usize = 16;
 
 /// What the routes share.
-pub struct AppState {
+pub(super) struct AppState {
     config: Config,
     analyze: Lane,
     live: Lane,
@@ -84,7 +84,7 @@ impl AppState {
 }
 
 /// The server's routes over `state`, answering to `hosts`.
-pub fn router(state: Shared, hosts: guard::Hosts) -> Router {
+pub(super) fn router(state: Shared, hosts: guard::Hosts) -> Router {
     Router::new()
         .route(
             "/",

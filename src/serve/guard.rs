@@ -58,7 +58,7 @@ impl Hosts {
     /// Whether a Host header's value (`name[:port]`) names this server.
     pub fn allows(&self, host: &str) -> bool {
         let name = normal(host_part(host));
-        self.names.iter().any(|n| *n == name)
+        self.names.contains(&name)
     }
 
     /// The names, for messages.

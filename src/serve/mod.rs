@@ -24,11 +24,11 @@ mod errors;
 pub mod guard;
 pub mod live;
 pub mod net;
-pub mod pool;
+mod pool;
 pub mod search;
 pub mod searches;
 
-pub use api::{DEADLINE, router};
+pub use api::DEADLINE;
 pub use guard::BODY_LIMIT;
 
 use std::net::{SocketAddr, TcpListener};
@@ -101,7 +101,7 @@ pub fn run_until(
         let state = state.clone();
         async move {
             let listener = tokio::net::TcpListener::from_std(listener)?;
-            net::serve(listener, router(state, hosts), connections, stop).await;
+            net::serve(listener, api::router(state, hosts), connections, stop).await;
             Ok(())
         }
     });
