@@ -67,14 +67,6 @@ pub enum RobotError {
         #[source]
         source: Box<SearchError>,
     },
-    /// A passing's name is too long for a part name.
-    #[error("{file}: the part name {name} is longer than 100 characters")]
-    NameTooLong {
-        /// The robot file.
-        file: String,
-        /// The name.
-        name: String,
-    },
     /// A passing's files could not be rendered.
     #[error(transparent)]
     Render(#[from] RenderError),
@@ -124,7 +116,7 @@ pub fn run(robot: &Robot) -> Result<RobotRun, RobotError> {
 /// One passing designed as a pair, with its files.
 fn passing(robot: &Robot, p: &Passing) -> Result<PassingRun, RobotError> {
     let name = robot.passing_name(p);
-    let Some(spec) = design_spec(robot, p, &name)? else {
+    let Some(spec) = design_spec(p, &name)? else {
         return Ok(PassingRun {
             name,
             analysis: None,
@@ -148,7 +140,7 @@ fn passing(robot: &Robot, p: &Passing) -> Result<PassingRun, RobotError> {
 
 /// The passing's pulley spec, named after it: the spec itself, or a search's best set
 /// (`None` when the search kept no set).
-fn design_spec(robot: &Robot, p: &Passing, name: &str) -> Result<Option<Spec>, RobotError> {
+fn design_spec(p: &Passing, name: &str) -> Result<Option<Spec>, RobotError> {
     let mut spec = match &p.source {
         PassingSource::Design(s) => (**s).clone(),
         PassingSource::Search(s) => {
@@ -167,12 +159,6 @@ fn design_spec(robot: &Robot, p: &Passing, name: &str) -> Result<Option<Spec>, R
             crate::search::spec_of(s, &best.set, steps, "")
         }
     };
-    if name.len() > 100 {
-        return Err(RobotError::NameTooLong {
-            file: robot.file.display().to_string(),
-            name: name.to_string(),
-        });
-    }
     spec.name = name.to_string();
     Ok(Some(spec))
 }

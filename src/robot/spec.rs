@@ -149,21 +149,7 @@ fn check(raw: &RawRobot, path: &Path, c: &mut Checker) -> Result<Robot, SpecErro
         );
     }
     let name = &raw.robot;
-    let ok = !name.value.is_empty()
-        && !name.value.starts_with('.')
-        && name
-            .value
-            .chars()
-            .all(|ch| ch.is_ascii_alphanumeric() || "._-".contains(ch));
-    if !ok {
-        let expected = "[A-Za-z0-9._-], not starting with '.' (it names the output folder)";
-        c.report(
-            "robot",
-            &name.referenced,
-            format!("{:?}", name.value),
-            expected,
-        );
-    }
+    c.path_name("robot", name, "it names the output folder");
     let joints = joints(raw, c);
     let cables = cables(raw, &joints, c);
     let passings = passings(raw, path, &joints, &cables, c)?;
@@ -195,6 +181,8 @@ fn joints(raw: &RawRobot, c: &mut Checker) -> Vec<Joint> {
     let mut out: Vec<Joint> = Vec::new();
     for (i, j) in raw.joints.iter().enumerate() {
         let at = format!("joints[{i}]");
+        let what_for = "it names the passing folders <joint>-<cable>/ and shafts/<joint>.stl";
+        c.path_name(&format!("{at}.name"), &j.name, what_for);
         if out.iter().any(|o| o.name == j.name.value) {
             let expected = "a name no other joint has";
             c.report(
@@ -346,6 +334,15 @@ fn passings(
                 expected,
             );
             continue;
+        }
+        let part = format!("{}-{}", p.joint.value, p.cable.value);
+        if part.len() > spec::MAX_NAME_LEN {
+            let expected = format!(
+                "a part name <joint>-<cable> of at most {} characters (it names the passing's \
+                 folder and files): shorten the joint names",
+                spec::MAX_NAME_LEN
+            );
+            c.report(&at, &p.joint.referenced, format!("{part:?}"), &expected);
         }
         let file = dir.join(&p.spec.value);
         let source = load_source(&file)?;

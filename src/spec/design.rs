@@ -12,7 +12,6 @@ use super::{FORMAT_VERSION, Spec};
 use crate::geom::Point2;
 use crate::model::guide::Guides;
 use crate::model::{Design, FrameProblem, Pin, SolverOptions};
-use serde_saphyr::Spanned;
 
 /// A radius in (0, 1000] mm (r1 and the upper joint's pulley).
 const RADIUS: Rule = Rule {
@@ -31,7 +30,7 @@ pub(super) fn build(raw: &RawSpec, c: &mut Checker) -> Spec {
             "1 (the only format version this build reads)",
         );
     }
-    check_name(&raw.name, c);
+    c.path_name("name", &raw.name, "it names the output folder");
     let range_deg = c.num(
         "joint.range_deg",
         &raw.joint.range_deg,
@@ -117,23 +116,6 @@ pub(super) fn build(raw: &RawSpec, c: &mut Checker) -> Spec {
         part,
         tolerances: super::tolerances::tolerances(raw.tolerances.as_ref(), c),
         partner,
-    }
-}
-
-fn check_name(name: &Spanned<String>, c: &mut Checker) {
-    let v = &name.value;
-    let ok = !v.is_empty()
-        && v.len() <= 100
-        && !v.starts_with('.')
-        && v.chars()
-            .all(|ch| ch.is_ascii_alphanumeric() || matches!(ch, '.' | '_' | '-'));
-    if !ok {
-        c.report(
-            "name",
-            &name.referenced,
-            format!("{v:?}"),
-            "1 to 100 of [A-Za-z0-9._-], not starting with '.' (it names the output folder)",
-        );
     }
 }
 

@@ -8,7 +8,7 @@
 //! How it is laid out: `yaml` reads the file and deserialises it strictly into the serde mirror
 //! of `raw` (every value keeps its location); `design` checks the design sections and builds
 //! the `Spec`, `part` the `part:` section, both through the `Checker` of `checker`, which
-//! gathers every problem before any is returned; `error` holds `SpecError` and how it prints;
+//! gathers every problem before any is returned; `error` holds `SpecError` and how it prints; `name` the one rule for names that become paths;
 //! `gt2` the GT2 belt dimensions the bore check and the hub share; `emit` writes a `Spec` back
 //! as YAML. The search spec (`search::spec`) reuses `yaml`, `raw` and the `Checker`.
 
@@ -18,6 +18,7 @@ mod design;
 pub mod emit;
 mod error;
 pub mod kind;
+mod name;
 
 mod part;
 mod partner;
@@ -28,6 +29,7 @@ mod yaml;
 
 pub(crate) use checker::Checker;
 pub use error::{SpecError, SpecLocation, SpecProblem};
+pub use name::{MAX_NAME_LEN, NAME_RULE, is_path_name};
 pub use part::MIN_HUB_WALL;
 pub use yaml::{parse_yaml, read_text};
 

@@ -28,6 +28,7 @@ mod margin;
 mod measured;
 mod measured_cli;
 mod method_identity;
+mod outputs;
 mod outputs_finite;
 mod pair;
 mod part_configs;
