@@ -5,7 +5,8 @@ use std::path::PathBuf;
 
 /// Noncircular pulleys for motion decoupling in cable-driven serial robots.
 ///
-/// Exit codes: 0 success, 1 the design failed (unsatisfied or invalid), 2 bad input or I/O.
+/// Exit codes: 0 success, 1 the design failed (unsatisfied or invalid), 2 bad input or I/O,
+/// 130 or 143 when SIGINT or SIGTERM stopped the write of the outputs.
 #[derive(Debug, Parser)]
 #[command(name = "pulleygen", version, about, long_about = None)]
 pub struct Cli {

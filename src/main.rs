@@ -1,4 +1,5 @@
-//! pulleygen binary: parse → run → exit code (0 ok, 1 design failed, 2 bad input or I/O).
+//! pulleygen binary: parse → run → exit code (0 ok, 1 design failed, 2 bad input or I/O, 130
+//! or 143 when SIGINT or SIGTERM stopped the write of the outputs).
 
 mod cli;
 mod commands;
@@ -12,7 +13,7 @@ fn main() -> ExitCode {
         Ok(outcome) => outcome.into(),
         Err(e) => {
             eprintln!("pulleygen: error: {e:#}");
-            ExitCode::from(2)
+            ExitCode::from(commands::output::exit_code(&e))
         }
     }
 }

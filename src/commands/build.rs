@@ -1,21 +1,24 @@
 //! `pulleygen build SPEC [-o DIR] [--format …] [--allow-invalid] [--no-budget]`: every output (the list is
-//! `export::outputs`) rendered in memory first, then each file written atomically into
-//! DIR/<name>/.
+//! `export::outputs`) rendered in memory first, then written as one set into DIR/<name>/
+//! (`output::write_set`: all or nothing; the previous build's files that this one does not
+//! make, such as the part files of a design that now fails, are removed and listed).
 
 use super::Outcome;
-use anyhow::Context;
-use pulleygen::export::{self, outputs::Format};
+use super::output;
+use pulleygen::export::outputs::Format;
+use pulleygen::export::write::OutputSet;
 use pulleygen::jobs::{Job, NoPartFiles};
 use pulleygen::spec;
 use std::path::Path;
 
 pub fn run(
     path: &Path,
-    output: &Path,
+    out: &Path,
     formats: &[Format],
     allow_invalid: bool,
     no_budget: bool,
 ) -> anyhow::Result<Outcome> {
+    output::install();
     let job = Job::analyse(spec::load(path)?);
     let needs_budget = formats
         .iter()
@@ -27,9 +30,6 @@ pub fn run(
     let allowed = job.part_files(allow_invalid);
     let part_files = allowed.is_ok();
     let files = job.render(formats, part_files)?;
-    let dir = output.join(&analysis.spec.name);
-    std::fs::create_dir_all(&dir)
-        .with_context(|| format!("cannot create the output folder {}", dir.display()))?;
     eprint!("{}", super::pair::summary(&job));
     if let Some(b) = job.exported().built {
         let s = &b.print;
@@ -51,11 +51,11 @@ pub fn run(
             d.overhang_deg, d.first_layer, d.rest
         );
     }
+    let name = &analysis.spec.name;
+    let owns = |path: &str| Format::owns(name, path);
+    let written = output::write_set(out, &OutputSet::of(name, &files, &owns))?;
     for f in &files {
-        let file = dir.join(&f.file_name);
-        export::write_atomic(&file, &f.bytes)
-            .with_context(|| format!("cannot write {}", file.display()))?;
-        eprintln!("wrote {}", file.display());
+        eprintln!("wrote {}", written.folder.join(&f.file_name).display());
     }
     if let Err(no) = allowed {
         let why = match no {
@@ -72,5 +72,6 @@ pub fn run(
         };
         eprintln!("no part files written: {why} (report.json has every finding)");
     }
+    output::report(&written);
     Ok(super::pair::outcome(&job))
 }

@@ -1,11 +1,13 @@
 //! `pulleygen measured SPEC RUN.csv… [-o DIR] [--fit …]`: bench runs against the spec's
 //! prediction, written as DIR/<name>/measured.svg and measured.json (both rendered in memory
-//! first, then each written atomically); `pulleygen simulate-run SPEC …`: a synthetic log.
+//! first, then written as one set: `output::write_set`); `pulleygen simulate-run SPEC …`: a
+//! synthetic log.
 
-use super::Outcome;
+use super::{Outcome, output};
 use anyhow::Context;
 use pulleygen::analysis::{self, Analysis};
-use pulleygen::export;
+use pulleygen::export::Rendered;
+use pulleygen::export::write::OutputSet;
 use pulleygen::measured::compare::{self, Comparison};
 use pulleygen::measured::simulate::{self, Simulation};
 use pulleygen::measured::{FitParam, Log, Rig, log};
@@ -37,12 +39,17 @@ fn fit_params(names: &[String]) -> anyhow::Result<Vec<FitParam>> {
     Ok(out)
 }
 
+/// The files `measured` writes into DIR/<name>/.
+const SVG: &str = "measured.svg";
+const JSON: &str = "measured.json";
+
 pub fn run(
     spec_path: &Path,
     runs: &[PathBuf],
-    output: &Path,
+    out: &Path,
     fit: Option<&[String]>,
 ) -> anyhow::Result<Outcome> {
+    output::install();
     let asked = fit.map(fit_params).transpose()?;
     let (analysis, rig) = rig(spec_path)?;
     let range = analysis.spec.design.range;
@@ -59,20 +66,16 @@ pub fn run(
         if c.log.runs.len() == 1 { "" } else { "s" }
     );
     let files = [
-        ("measured.svg", svg::to_string(&c, &title)),
-        ("measured.json", json::to_string(&c)),
+        Rendered::new(SVG, svg::to_string(&c, &title)),
+        Rendered::new(JSON, json::to_string(&c)),
     ];
-    let dir = output.join(&analysis.spec.name);
-    std::fs::create_dir_all(&dir)
-        .with_context(|| format!("cannot create the output folder {}", dir.display()))?;
-    let mut out = std::io::stdout().lock();
-    write!(out, "{}", summary(&analysis, &c))?;
-    for (name, text) in &files {
-        let file = dir.join(name);
-        export::write_atomic(&file, text.as_bytes())
-            .with_context(|| format!("cannot write {}", file.display()))?;
-        eprintln!("wrote {}", file.display());
+    let owns = |path: &str| path == SVG || path == JSON;
+    let written = output::write_set(out, &OutputSet::of(&analysis.spec.name, &files, &owns))?;
+    write!(std::io::stdout().lock(), "{}", summary(&analysis, &c))?;
+    for f in &files {
+        eprintln!("wrote {}", written.folder.join(&f.file_name).display());
     }
+    output::report(&written);
     Ok(Outcome::Success)
 }
 
@@ -159,8 +162,9 @@ pub struct SimulateArgs {
 pub fn simulate(
     spec_path: &Path,
     args: &SimulateArgs,
-    output: Option<&Path>,
+    out_file: Option<&Path>,
 ) -> anyhow::Result<Outcome> {
+    output::install();
     let truth = simulate::parse_perturb(&args.perturb)?;
     let (analysis, rig) = rig(spec_path)?;
     let sim = Simulation {
@@ -176,11 +180,11 @@ pub fn simulate(
         analysis.spec.name
     );
     let text = simulate::simulate(&rig, analysis.spec.design.range, &sim, &title)?;
-    match output {
+    match out_file {
         Some(file) => {
-            export::write_atomic(file, text.as_bytes())
-                .with_context(|| format!("cannot write {}", file.display()))?;
+            let written = output::write_file(file, text.as_bytes())?;
             eprintln!("wrote {}", file.display());
+            output::report(&written);
         }
         None => std::io::stdout().lock().write_all(text.as_bytes())?,
     }

@@ -6,6 +6,7 @@ mod check;
 mod diff;
 mod measured;
 mod optimize;
+pub mod output;
 mod pair;
 mod robot;
 #[cfg(feature = "serve")]

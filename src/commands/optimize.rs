@@ -1,20 +1,21 @@
 //! `pulleygen optimize SEARCH [-o DIR]`: the staged search; its tables, plots, summary and the
-//! best set as a pulley spec (the list is `export::outputs`), each written atomically into
-//! DIR/<name>/, and a summary with a progress bar on stderr.
+//! best set as a pulley spec (the list is `export::outputs`), written as one set into
+//! DIR/<name>/ (`output::write_set`), and a summary with a progress bar on stderr.
 
 use super::Outcome;
-use anyhow::Context;
+use super::output;
 use indicatif::{ProgressBar, ProgressStyle};
-use pulleygen::export;
+use pulleygen::export::write::OutputSet;
 use pulleygen::geom::format;
-use pulleygen::jobs::optimize::search_files;
+use pulleygen::jobs::optimize::{owns, search_files};
 use pulleygen::report::figures;
 use pulleygen::search::{self, Param, ParamSet, Progress, SearchResult, SearchSpec};
 use std::io::IsTerminal;
 use std::path::Path;
 use std::sync::Mutex;
 
-pub fn run(path: &Path, output: &Path) -> anyhow::Result<Outcome> {
+pub fn run(path: &Path, out: &Path) -> anyhow::Result<Outcome> {
+    output::install();
     let spec = search::spec::load(path)?;
     let bar = Bar {
         enabled: std::io::stderr().is_terminal(),
@@ -22,16 +23,14 @@ pub fn run(path: &Path, output: &Path) -> anyhow::Result<Outcome> {
     };
     let result = search::run(&spec, &bar)?;
     let files = search_files(&spec, &result)?;
-    let dir = output.join(&spec.base.name);
-    std::fs::create_dir_all(&dir)
-        .with_context(|| format!("cannot create the output folder {}", dir.display()))?;
-    for f in &files {
-        let file = dir.join(&f.file_name);
-        export::write_atomic(&file, &f.bytes)
-            .with_context(|| format!("cannot write {}", file.display()))?;
-    }
+    let written = output::write_set(out, &OutputSet::of(&spec.base.name, &files, &owns))?;
     eprint!("{}", summary(&spec, &result));
-    eprintln!("wrote {} files to {}", files.len(), dir.display());
+    eprintln!(
+        "wrote {} files to {}",
+        files.len(),
+        written.folder.display()
+    );
+    output::report(&written);
     Ok(if result.best.is_some() {
         Outcome::Success
     } else {

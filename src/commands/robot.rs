@@ -1,22 +1,28 @@
-//! `pulleygen robot ROBOT [-o DIR]`: the robot's files (`jobs::robot`), written into
-//! DIR/<robot>/: each passing's folder <joint>-<cable>/, shafts/<joint>.stl, robot.json and
-//! robot.svg, with what each step found printed as it is written.
+//! `pulleygen robot ROBOT [-o DIR]`: the robot's files (`jobs::robot`), written as one set into
+//! DIR/<robot>/ (`output::write_set`): each passing's folder <joint>-<cable>/,
+//! shafts/<joint>.stl, robot.json and robot.svg; then what each step found, in that order.
 
-use super::Outcome;
-use anyhow::Context;
+use super::{Outcome, output};
 use pulleygen::analysis::pair::PairAnalysis;
-use pulleygen::export;
+use pulleygen::export::write::OutputSet;
 use pulleygen::jobs::robot::{self as job, PassingRun};
 use pulleygen::robot;
 use std::path::Path;
 
-pub fn run(path: &Path, output: &Path) -> anyhow::Result<Outcome> {
+pub fn run(path: &Path, out: &Path) -> anyhow::Result<Outcome> {
+    output::install();
     let robot = robot::spec::load(path)?;
     let run = job::run(&robot)?;
-    let dir = output.join(&robot.name);
+    let set = OutputSet {
+        name: &robot.name,
+        files: run.files(),
+        owns: &job::owns,
+    };
+    let written = output::write_set(out, &set)?;
+    let dir = &written.folder;
     for (p, passing) in robot.passings.iter().zip(&run.passings) {
         match &passing.analysis {
-            Some(a) => write_passing(passing, a, &dir.join(&passing.name))?,
+            Some(a) => say_passing(passing, a, &dir.join(&passing.name)),
             None => eprintln!("{}: the search {} kept no set", passing.name, p.spec_file.0),
         }
     }
@@ -30,19 +36,18 @@ pub fn run(path: &Path, output: &Path) -> anyhow::Result<Outcome> {
             robot.file.display()
         );
     }
-    let folder = dir.join("shafts");
-    create(&folder)?;
     for f in &run.shafts {
-        write(&folder.join(&f.file_name), &f.bytes)?;
+        eprintln!("wrote {}", dir.join("shafts").join(&f.file_name).display());
     }
-    write(&dir.join("robot.json"), &run.json)?;
-    write(&dir.join("robot.svg"), run.svg.as_bytes())?;
+    eprintln!("wrote {}", dir.join("robot.json").display());
+    eprintln!("wrote {}", dir.join("robot.svg").display());
     for a in &run.angles {
         eprintln!(
             "{}: upper-joint coupling {:.3}° with circular pulleys, {:.5}° designed",
             a.joint, a.before_deg, a.after_deg
         );
     }
+    output::report(&written);
     Ok(if run.passed() {
         Outcome::Success
     } else {
@@ -50,11 +55,10 @@ pub fn run(path: &Path, output: &Path) -> anyhow::Result<Outcome> {
     })
 }
 
-/// Writes a passing's files into `dir` and says how its pair `a` went.
-fn write_passing(p: &PassingRun, a: &PairAnalysis, dir: &Path) -> anyhow::Result<()> {
-    create(dir)?;
+/// Says which files of a passing are in `dir` and how its pair `a` went.
+fn say_passing(p: &PassingRun, a: &PairAnalysis, dir: &Path) {
     for f in &p.files {
-        write(&dir.join(&f.file_name), &f.bytes)?;
+        eprintln!("wrote {}", dir.join(&f.file_name).display());
     }
     let status = if p.passed {
         "passed"
@@ -69,17 +73,4 @@ fn write_passing(p: &PassingRun, a: &PairAnalysis, dir: &Path) -> anyhow::Result
         p.files.len(),
         dir.display()
     );
-    Ok(())
-}
-
-fn create(dir: &Path) -> anyhow::Result<()> {
-    std::fs::create_dir_all(dir)
-        .with_context(|| format!("cannot create the output folder {}", dir.display()))
-}
-
-fn write(file: &Path, bytes: &[u8]) -> anyhow::Result<()> {
-    export::write_atomic(file, bytes)
-        .with_context(|| format!("cannot write {}", file.display()))?;
-    eprintln!("wrote {}", file.display());
-    Ok(())
 }

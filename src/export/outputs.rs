@@ -7,12 +7,15 @@
 //! drawing), `<name>.step` (`export::step`, the solid for CAD), `<name>.3mf` (`export::threemf`, the same solid for slicers) and `<name>-cut.svg`
 //! (`export::cut_svg`, the DXF's plates as a laser cut SVG); `jobs::render` turns an
 //! analysis into these.
-//! `optimize SEARCH` writes the files of `jobs::optimize`.
+//! `optimize SEARCH` writes the files of `jobs::optimize`. Each command writes its set through
+//! `export::write::write_set`, which swaps the whole folder in and removes the command's own
+//! earlier files the new set does not have (`Format::owns` for a build).
 
 /// One rendered output: file name (inside `DIR/<name>/`) and bytes.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Rendered {
-    /// The file's name inside the command's output folder.
+    /// The file's path inside the command's output folder ('/'-separated; each component obeys
+    /// `spec::is_path_name`).
     pub file_name: String,
     /// The whole file.
     pub bytes: Vec<u8>,
@@ -70,6 +73,12 @@ impl Format {
             Format::ThreeMf => "3mf",
             Format::CutSvg => "cut-svg",
         }
+    }
+
+    /// Whether `path` (inside a design's folder `DIR/<name>/`) is a file `build` writes there:
+    /// the others are the user's, and the output writer keeps them.
+    pub fn owns(name: &str, path: &str) -> bool {
+        Format::ALL.iter().any(|f| f.file_name(name) == path)
     }
 
     /// The file name this format gets for a design called `name`.

@@ -11,6 +11,25 @@ use crate::search::{self, Param, SearchResult, SearchSpec};
 use crate::spec::emit;
 use std::io;
 
+/// Whether `path` (inside the search's folder) is a file `optimize` writes: `stage-N.csv`,
+/// `stage-N-l_oc.svg`, `stage-N-dc.svg`, `summary.json`, `best.yaml`, `refined.yaml`,
+/// `pareto.csv`, `pareto-radius.svg`, `pareto-ey.svg`.
+pub fn owns(path: &str) -> bool {
+    const FIXED: [&str; 6] = [
+        "summary.json",
+        "best.yaml",
+        "refined.yaml",
+        "pareto.csv",
+        "pareto-radius.svg",
+        "pareto-ey.svg",
+    ];
+    let stage = |rest: &str| {
+        let digits = rest.len() - rest.trim_start_matches(|c: char| c.is_ascii_digit()).len();
+        digits > 0 && matches!(&rest[digits..], ".csv" | "-l_oc.svg" | "-dc.svg")
+    };
+    FIXED.contains(&path) || path.strip_prefix("stage-").is_some_and(stage)
+}
+
 /// Every file of a search, in the order listed above.
 pub fn search_files(spec: &SearchSpec, r: &SearchResult) -> io::Result<Vec<Rendered>> {
     let mut files = Vec::new();
@@ -68,4 +87,30 @@ pub fn search_files(spec: &SearchSpec, r: &SearchResult) -> io::Result<Vec<Rende
         ));
     }
     Ok(files)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_searchs_own_files() {
+        for own in [
+            "stage-1.csv",
+            "stage-12-l_oc.svg",
+            "stage-3-dc.svg",
+            "best.yaml",
+            "pareto-ey.svg",
+        ] {
+            assert!(super::owns(own), "{own}");
+        }
+        for other in [
+            "stage-.csv",
+            "stage-1.txt",
+            "stage-x-dc.svg",
+            "notes.md",
+            "report.json",
+            "a/best.yaml",
+        ] {
+            assert!(!super::owns(other), "{other}");
+        }
+    }
 }

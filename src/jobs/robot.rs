@@ -1,7 +1,8 @@
 //! The files of a robot (`pulleygen robot`): every passing designed (or its search's best set)
 //! as an antagonistic pair with its part files, the parts of each joint stacked on its shaft
 //! (one STL per shaft, one body per part), robot.json (the coupling matrices and angles) and
-//! robot.svg. Everything is rendered in memory; the caller writes it.
+//! robot.svg. Everything is rendered in memory (`RobotRun::files`); the caller writes it as one
+//! set.
 
 use crate::analysis::pair::{self, PairAnalysis};
 use crate::export::{self, Format, Rendered};
@@ -45,11 +46,41 @@ pub struct RobotRun {
 }
 
 impl RobotRun {
+    /// Every file of the robot's folder, as paths inside it, in writing order: each passing's
+    /// `<joint>-<cable>/…`, `shafts/<joint>.stl`, robot.json, robot.svg.
+    pub fn files(&self) -> Vec<(String, &[u8])> {
+        let mut out = Vec::new();
+        for p in &self.passings {
+            for f in &p.files {
+                out.push((format!("{}/{}", p.name, f.file_name), f.bytes.as_slice()));
+            }
+        }
+        for f in &self.shafts {
+            out.push((format!("shafts/{}", f.file_name), f.bytes.as_slice()));
+        }
+        out.push(("robot.json".to_string(), self.json.as_slice()));
+        out.push(("robot.svg".to_string(), self.svg.as_bytes()));
+        out
+    }
+
     /// Every passing designed and passed, no collision, one bore per shaft.
     pub fn passed(&self) -> bool {
         self.passings.iter().all(|p| p.passed)
             && self.collisions.is_empty()
             && self.bore_mismatches.is_empty()
+    }
+}
+
+/// Whether `path` (inside the robot's folder) is a file or folder `robot` writes: robot.json,
+/// robot.svg, `shafts/` and the STLs in it, and in a passing's folder `<p>/` the files a build
+/// of the design `<p>` writes (`Format::owns`).
+pub fn owns(path: &str) -> bool {
+    match path.split_once('/') {
+        None => matches!(path, "robot.json" | "robot.svg"),
+        Some(("shafts", rest)) => {
+            rest.is_empty() || (!rest.contains('/') && rest.ends_with(".stl"))
+        }
+        Some((passing, rest)) => Format::owns(passing, rest),
     }
 }
 
@@ -187,4 +218,31 @@ fn shaft_stls(
         files.push(Rendered::new(format!("{}.stl", s.joint), bytes));
     }
     Ok(files)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_robots_own_files() {
+        for own in [
+            "robot.json",
+            "robot.svg",
+            "shafts/",
+            "shafts/elbow.stl",
+            "a-b/report.json",
+            "a-b/a-b.stl",
+        ] {
+            assert!(super::owns(own), "{own}");
+        }
+        for other in [
+            "notes.md",
+            "shafts/x.txt",
+            "shafts/a/b.stl",
+            "a-b/c-d.stl",
+            "a-b/notes.md",
+            "a-b/",
+        ] {
+            assert!(!super::owns(other), "{other}");
+        }
+    }
 }
