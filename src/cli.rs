@@ -106,16 +106,17 @@ pub enum Command {
     SimulateRun {
         /// Pulley spec (YAML).
         spec: PathBuf,
-        /// Deviations, e.g. 'pin_f=+0.2,-0.1;phase=0.3;backlash=0.4' (mm, degrees).
+        /// Deviations, e.g. 'pin_f=+0.2,-0.1;phase=0.3;backlash=0.4' (mm, degrees; each within
+        /// ±100 mm, ±180°, ±1 mm/° for linear).
         #[arg(long, default_value = "", allow_hyphen_values = true)]
         perturb: String,
-        /// Noise σ of the readings (mm).
+        /// Noise σ of the readings (mm, at most 100).
         #[arg(long, default_value_t = 0.0)]
         noise: f64,
         /// RNG seed (the same seed gives the same file).
         #[arg(long, default_value_t = 1)]
         seed: u64,
-        /// Joint step between rows (degrees).
+        /// Joint step between rows (degrees; at most a million rows each way).
         #[arg(long, default_value_t = 1.0)]
         step_deg: f64,
         /// Only the forward run (no way back).

@@ -2,7 +2,7 @@
 //! centroid with their largest distance, and TEXT values per layer.
 
 use super::polyline::{PointContour, bulge_points, compare_sets};
-use super::{Diff, DiffError};
+use super::{Diff, DiffError, read};
 use dxf::entities::EntityType;
 use std::path::Path;
 
@@ -13,7 +13,8 @@ struct ParsedDxf {
 }
 
 fn parse(path: &Path) -> Result<ParsedDxf, DiffError> {
-    let drawing = dxf::Drawing::load_file(path)
+    let bytes = read(path)?;
+    let drawing = dxf::Drawing::load(&mut std::io::Cursor::new(bytes))
         .map_err(|e| DiffError::Parse(path.to_path_buf(), "DXF", e.to_string()))?;
     let mut contours = Vec::new();
     let mut texts = Vec::new();

@@ -113,6 +113,9 @@ fn beyond(d: f64, tol: f64) -> bool {
     d.is_nan() || d > tol
 }
 
+/// A regular file of at most `input::DIFF_LIMIT` bytes (every kind reads its files here).
 fn read(path: &Path) -> Result<Vec<u8>, DiffError> {
-    std::fs::read(path).map_err(|e| DiffError::Read(path.to_path_buf(), e))
+    use crate::spec::input::{DIFF_LIMIT, read_bounded};
+    read_bounded(path, DIFF_LIMIT, "an output file")
+        .map_err(|e| DiffError::Read(path.to_path_buf(), e))
 }

@@ -1,7 +1,7 @@
 //! STL (and the 3MF's mesh, `threemf`): triangle count, volume, surface area, bounding box and the largest distance of any
 //! vertex of one mesh from the surface of the other (parry3d-f64 point queries).
 
-use super::{Diff, DiffError};
+use super::{Diff, DiffError, read};
 use parry3d_f64::math::Vector;
 use parry3d_f64::query::PointQuery;
 use parry3d_f64::shape::TriMesh;
@@ -15,8 +15,8 @@ pub(super) struct StlMesh {
 }
 
 fn parse(path: &Path) -> Result<StlMesh, DiffError> {
-    let mut file = std::fs::File::open(path).map_err(|e| DiffError::Read(path.to_path_buf(), e))?;
-    let m = stl_io::read_stl(&mut file)
+    let mut bytes = std::io::Cursor::new(read(path)?);
+    let m = stl_io::read_stl(&mut bytes)
         .map_err(|e| DiffError::Parse(path.to_path_buf(), "STL", e.to_string()))?;
     let vertices = m
         .vertices

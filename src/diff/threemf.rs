@@ -1,13 +1,13 @@
 //! 3MF: the mesh of the package's model part, compared as the STL's (`stl::compare_meshes`).
 //!
-//! Reads the ZIP, the part `3D/3dmodel.model`, and from it every `<vertex x= y= z=>` and
+//! Reads the ZIP, the part `3D/3dmodel.model` (at most `input::DIFF_LIMIT` bytes inflated), and from it every `<vertex x= y= z=>` and
 //! `<triangle v1= v2= v3=>` in document order; the model's unit must be millimetres (the 3MF
 //! default when the attribute is absent).
 
 use super::stl::{StlMesh, compare_meshes};
 use super::{Diff, DiffError, read};
 use crate::export::threemf::MODEL_PATH;
-use std::io::Read;
+use crate::spec::input::{DIFF_LIMIT, read_capped, size_text};
 use std::path::Path;
 
 pub fn compare(pa: &Path, pb: &Path, tol: f64) -> Result<Diff, DiffError> {
@@ -19,11 +19,21 @@ fn parse(path: &Path) -> Result<StlMesh, DiffError> {
     let bytes = read(path)?;
     let mut zip =
         zip::ZipArchive::new(std::io::Cursor::new(bytes)).map_err(|e| bad(e.to_string()))?;
-    let mut xml = String::new();
-    zip.by_name(MODEL_PATH)
-        .map_err(|e| bad(format!("{MODEL_PATH}: {e}")))?
-        .read_to_string(&mut xml)
+    let entry = zip
+        .by_name(MODEL_PATH)
         .map_err(|e| bad(format!("{MODEL_PATH}: {e}")))?;
+    // A small package can inflate to gigabytes: the declared size is checked before anything is
+    // inflated, and the inflating stops at the limit whatever the header says.
+    if entry.size() > DIFF_LIMIT {
+        return Err(bad(format!(
+            "{MODEL_PATH} inflates to {}: expected at most {} (a model part pulleygen reads)",
+            size_text(entry.size()),
+            size_text(DIFF_LIMIT)
+        )));
+    }
+    let bytes = read_capped(entry, DIFF_LIMIT, "a model part pulleygen reads")
+        .map_err(|e| bad(format!("{MODEL_PATH}: {e}")))?;
+    let xml = String::from_utf8(bytes).map_err(|e| bad(format!("{MODEL_PATH}: {e}")))?;
     mesh_of(&xml).map_err(bad)
 }
 

@@ -5,7 +5,8 @@
 //! `joint_deg` (or `joint_rad`), one or both of `length_mm` (`length_um`, `length_m`) and
 //! `upper_joint_deg` (`upper_joint_rad`), optionally `direction` (+1 / −1; without it a run's
 //! direction is that of its angles). Lines whose first non-blank character is `#` are comments,
-//! blank lines are skipped, other columns (a time stamp) are read past. Within a stretch of one
+//! blank lines are skipped, other columns (a time stamp) are read past; a leading UTF-8 byte
+//! order mark (Excel's "CSV UTF-8") is skipped. Within a stretch of one
 //! direction the joint angle must move strictly that way; every angle must lie in [0, Θ].
 
 use super::{Direction, Run, Sample};
@@ -364,6 +365,8 @@ fn samples(rows: &[Row], joint_name: &str, problems: &mut Vec<LogProblem>) -> Ve
 
 /// Reads the log `text` of `file` for a joint range of `range` radians.
 pub fn parse(file: &Path, text: &str, range: f64) -> Result<Run, LogError> {
+    // Excel's "CSV UTF-8" starts with a byte order mark; it is no part of the first column.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut problems = Vec::new();
     let mut columns = None;
     let mut header_ok = false;
@@ -425,9 +428,20 @@ pub fn parse(file: &Path, text: &str, range: f64) -> Result<Run, LogError> {
 
 /// Reads the log at `path`.
 pub fn read(path: &Path, range: f64) -> Result<Run, LogError> {
-    let text = std::fs::read_to_string(path).map_err(|source| LogError::Read {
+    use crate::spec::input::{LOG_LIMIT, read_bounded};
+    let read = |source| LogError::Read {
         file: path.to_path_buf(),
         source,
+    };
+    let bytes = read_bounded(path, LOG_LIMIT, "a bench log (CSV)").map_err(read)?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        read(std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            format!(
+                "not UTF-8 text (invalid byte at offset {}): expected a CSV log",
+                e.utf8_error().valid_up_to()
+            ),
+        ))
     })?;
     parse(path, &text, range)
 }

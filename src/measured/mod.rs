@@ -111,6 +111,16 @@ impl FitParam {
         }
     }
 
+    /// The largest deviation `simulate-run --perturb` takes (in its unit): 100 mm, 180°, 1 mm
+    /// per degree; past these the rig is no longer the spec's.
+    pub fn perturb_limit(self) -> f64 {
+        match self {
+            FitParam::Phase | FitParam::Backlash => 180.0,
+            FitParam::Linear => 1.0,
+            _ => 100.0,
+        }
+    }
+
     /// The finite-difference step of its sensitivity (in its unit): small against the
     /// deviations of interest, large against the model's rounding (lengths to ~1e-12 mm).
     pub fn step(self) -> f64 {

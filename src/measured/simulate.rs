@@ -45,7 +45,10 @@ pub enum SimulateError {
         expected: String,
     },
     /// The deviated rig has no cable path.
-    #[error("the deviated rig has no cable path at some angle (a pin moved into the pulley?)")]
+    #[error(
+        "the deviated rig has no cable path (or no finite length) at some angle (a pin moved \
+         into the pulley?)"
+    )]
     NoPath,
     /// A bad step or noise.
     #[error("{0}")]
@@ -75,14 +78,16 @@ pub fn parse_perturb(text: &str) -> Result<Params, SimulateError> {
         let params = FitParam::parse_name(name.trim())
             .ok_or_else(|| bad(format!("a deviation name: {}", FitParam::names())))?;
         let values: Result<Vec<f64>, _> = values.split(',').map(|v| v.trim().parse()).collect();
+        let limit = params[0].perturb_limit();
         let values = values
             .ok()
-            .filter(|v| v.len() == params.len() && v.iter().all(|x: &f64| x.is_finite()))
+            .filter(|v| v.len() == params.len() && v.iter().all(|x: &f64| x.abs() <= limit))
             .ok_or_else(|| {
                 bad(format!(
-                    "{} finite number{} after `{}=`",
+                    "{} number{} within ±{limit} {} after `{}=`",
                     params.len(),
                     if params.len() > 1 { "s (dx,dy)" } else { "" },
+                    params[0].unit(),
                     name.trim()
                 ))
             })?;
@@ -92,6 +97,12 @@ pub fn parse_perturb(text: &str) -> Result<Params, SimulateError> {
     }
     Ok(p)
 }
+
+/// The most rows a simulated run has each way.
+pub const MAX_ROWS: f64 = 1e6;
+
+/// The largest noise σ (mm).
+pub const MAX_NOISE_MM: f64 = 100.0;
 
 /// A standard normal deviate (Box–Muller on two uniform draws in (0, 1]).
 fn normal(rng: &mut ChaCha8Rng) -> f64 {
@@ -141,9 +152,20 @@ pub fn simulate(
             sim.step_deg
         )));
     }
-    if !(sim.noise_mm >= 0.0 && sim.noise_mm.is_finite()) {
+    let rows_each_way = range.to_degrees() / sim.step_deg;
+    if rows_each_way > MAX_ROWS {
         return Err(SimulateError::Setting(format!(
-            "--noise {}: expected a σ ≥ 0 in mm",
+            "--step-deg {}: {} rows over the joint range of {}°: expected a step of at least {}° \
+             (at most {MAX_ROWS} rows each way)",
+            sim.step_deg,
+            rows_each_way.ceil(),
+            crate::geom::format::short(range.to_degrees(), 6),
+            crate::geom::format::short(range.to_degrees() / MAX_ROWS, 9)
+        )));
+    }
+    if !(sim.noise_mm >= 0.0 && sim.noise_mm <= MAX_NOISE_MM) {
+        return Err(SimulateError::Setting(format!(
+            "--noise {}: expected a σ in [0, {MAX_NOISE_MM}] mm",
             sim.noise_mm
         )));
     }
@@ -151,6 +173,7 @@ pub fn simulate(
     let reference = samples[0];
     let length = rig
         .predict(&samples, &reference, &sim.truth)
+        .filter(|l| l.iter().all(|v| v.is_finite()))
         .ok_or(SimulateError::NoPath)?;
     let offset = sim.truth.get(FitParam::LengthOffset);
     let mut rng = ChaCha8Rng::seed_from_u64(sim.seed);
@@ -216,6 +239,14 @@ mod tests {
         );
         assert!(parse_perturb("kerf=0.1").is_err());
         assert!(parse_perturb("phase=nan").is_err());
+        let e = parse_perturb("pin_f=1e308,0").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "--perturb at character 1: `pin_f=1e308,0`: expected 2 numbers (dx,dy) within ±100 mm \
+             after `pin_f=`"
+        );
+        assert!(parse_perturb("phase=180").is_ok());
+        assert!(parse_perturb("phase=180.5").is_err());
     }
 
     /// Box–Muller draws have mean 0 and variance 1 (10 000 draws: within 4 standard errors).

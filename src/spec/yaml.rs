@@ -9,9 +9,11 @@ use super::error::{SpecError, SpecLocation};
 use serde::de::DeserializeOwned;
 use std::path::Path;
 
-/// Reads a spec-like file as UTF-8 text, naming the file on failure.
+/// Reads a spec-like file (a regular file of at most `input::SPEC_LIMIT` bytes) as UTF-8 text,
+/// naming the file on failure.
 pub fn read_text(path: &Path) -> Result<String, SpecError> {
-    let bytes = std::fs::read(path).map_err(|source| SpecError::Read {
+    let bytes = super::input::read_bounded(path, super::input::SPEC_LIMIT, "a spec file");
+    let bytes = bytes.map_err(|source| SpecError::Read {
         file: path.to_path_buf(),
         source,
     })?;

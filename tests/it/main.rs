@@ -24,6 +24,7 @@ mod envelope_props;
 mod golden;
 mod guides_cli;
 mod guides_independent;
+mod inputs;
 mod margin;
 mod measured;
 mod measured_cli;
