@@ -138,7 +138,7 @@ pub fn report(w: &Written) {
     }
     if !w.kept.is_empty() {
         eprintln!(
-            "kept in {folder} the files pulleygen does not write: {}",
+            "kept in {folder} the files this run does not make: {}",
             w.kept.join(", ")
         );
     }

@@ -345,7 +345,7 @@ fn a_build_that_fails_removes_the_previous_part_files_and_keeps_the_users() {
         "{err}"
     );
     assert!(
-        err.contains("kept in out/optimal the files pulleygen does not write: notes.md"),
+        err.contains("kept in out/optimal the files this run does not make: notes.md"),
         "{err}"
     );
     assert_eq!(
