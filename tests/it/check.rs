@@ -316,24 +316,23 @@ fn binary_and_missing_files_are_refused() {
 }
 
 /// An unreadable input names the OS error once: the error chain (`{:#}`) prints each cause once,
-/// so no message repeats its source.
+/// so no message repeats its source. (A folder is refused before any read, without an OS error:
+/// tests/it/inputs.rs.)
 #[test]
 fn os_errors_are_printed_once() {
     let dir = tempfile::tempdir().expect("tmp");
-    std::fs::create_dir(dir.path().join("folder.yaml")).expect("mkdir");
-    std::fs::create_dir(dir.path().join("folder.json")).expect("mkdir");
     let cases: [(&[&str], &str); 3] = [
         (
-            &["check", "folder.yaml"],
-            "folder.yaml: cannot read the spec: ",
+            &["check", "missing.yaml"],
+            "missing.yaml: cannot read the spec: ",
         ),
         (
-            &["optimize", "folder.yaml", "-o", "out"],
-            "folder.yaml: cannot read the spec: ",
+            &["optimize", "missing.yaml", "-o", "out"],
+            "missing.yaml: cannot read the spec: ",
         ),
         (
-            &["diff", "folder.json", "folder.json"],
-            "folder.json: cannot read: ",
+            &["diff", "missing.json", "missing.json"],
+            "missing.json: cannot read: ",
         ),
     ];
     for (args, message) in cases {
