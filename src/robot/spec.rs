@@ -123,9 +123,14 @@ pub const SHAFT_CLEARANCE: f64 = 1.0;
 
 /// Reads and validates the robot at `path` and every passing's spec.
 pub fn load(path: &Path) -> Result<Robot, SpecError> {
-    let text = read_text(path)?;
-    crate::spec::kind::expect(&text, crate::spec::kind::FileKind::Robot, path)?;
-    let raw: RawRobot = parse_yaml(&text, path)?;
+    parse(&read_text(path)?, path)
+}
+
+/// Validates the robot text `text` of the file `path` (the passings' specs are read relative
+/// to its folder).
+pub fn parse(text: &str, path: &Path) -> Result<Robot, SpecError> {
+    crate::spec::kind::expect(text, crate::spec::kind::FileKind::Robot, path)?;
+    let raw: RawRobot = parse_yaml(text, path)?;
     let mut c = Checker::default();
     let robot = check(&raw, path, &mut c)?;
     if c.problems.is_empty() {
