@@ -5,7 +5,8 @@ use std::path::PathBuf;
 
 /// Noncircular pulleys for motion decoupling in cable-driven serial robots.
 ///
-/// Exit codes: 0 success, 1 the design failed (unsatisfied or invalid), 2 bad input or I/O.
+/// Exit codes: 0 success, 1 the design failed (unsatisfied or invalid), 2 bad input or I/O,
+/// 130 or 143 when SIGINT or SIGTERM stopped the write of the outputs.
 #[derive(Debug, Parser)]
 #[command(name = "pulleygen", version, about, long_about = None)]
 pub struct Cli {
@@ -105,16 +106,17 @@ pub enum Command {
     SimulateRun {
         /// Pulley spec (YAML).
         spec: PathBuf,
-        /// Deviations, e.g. 'pin_f=+0.2,-0.1;phase=0.3;backlash=0.4' (mm, degrees).
+        /// Deviations, e.g. 'pin_f=+0.2,-0.1;phase=0.3;backlash=0.4' (mm, degrees; each within
+        /// ±100 mm, ±180°, ±1 mm/° for linear).
         #[arg(long, default_value = "", allow_hyphen_values = true)]
         perturb: String,
-        /// Noise σ of the readings (mm).
+        /// Noise σ of the readings (mm, at most 100).
         #[arg(long, default_value_t = 0.0)]
         noise: f64,
         /// RNG seed (the same seed gives the same file).
         #[arg(long, default_value_t = 1)]
         seed: u64,
-        /// Joint step between rows (degrees).
+        /// Joint step between rows (degrees; at most a million rows each way).
         #[arg(long, default_value_t = 1.0)]
         step_deg: f64,
         /// Only the forward run (no way back).
@@ -138,6 +140,11 @@ pub enum Command {
         /// Address to bind; anything but loopback is reachable from other machines.
         #[arg(long, default_value = "127.0.0.1")]
         host: String,
+        /// A host name (or address) the server answers to besides localhost, 127.0.0.1, [::1]
+        /// and --host; repeat for more. Requests naming any other Host get 421 (DNS
+        /// rebinding).
+        #[arg(long = "allow-host", value_name = "NAME")]
+        allow_host: Vec<String>,
         /// Open the page in the default browser (xdg-open).
         #[arg(long)]
         open: bool,

@@ -111,6 +111,16 @@ impl FitParam {
         }
     }
 
+    /// The largest deviation `simulate-run --perturb` takes (in its unit): 100 mm, 180°, 1 mm
+    /// per degree; past these the rig is no longer the spec's.
+    pub fn perturb_limit(self) -> f64 {
+        match self {
+            FitParam::Phase | FitParam::Backlash => 180.0,
+            FitParam::Linear => 1.0,
+            _ => 100.0,
+        }
+    }
+
     /// The finite-difference step of its sensitivity (in its unit): small against the
     /// deviations of interest, large against the model's rounding (lengths to ~1e-12 mm).
     pub fn step(self) -> f64 {
@@ -260,17 +270,10 @@ impl Rig {
         if !a.profile.satisfied() {
             return Err(RigError::Unsatisfied);
         }
-        let tolerance = a.validation.limits.chord_tolerance;
         let poly = &a.polygon;
         let design = &a.spec.design;
         Ok(Rig {
-            model: RigModel::new(
-                &poly.points,
-                design,
-                a.spec.solver.steps,
-                ANGLES_PER_STEP,
-                tolerance,
-            ),
+            model: RigModel::new(&poly.points, design, a.spec.solver.steps, ANGLES_PER_STEP),
             r1: design.r1,
             ratio: design.ratio,
             upper_radius: a.spec.upper_pulley_radius,

@@ -123,9 +123,14 @@ pub const SHAFT_CLEARANCE: f64 = 1.0;
 
 /// Reads and validates the robot at `path` and every passing's spec.
 pub fn load(path: &Path) -> Result<Robot, SpecError> {
-    let text = read_text(path)?;
-    crate::spec::kind::expect(&text, crate::spec::kind::FileKind::Robot, path)?;
-    let raw: RawRobot = parse_yaml(&text, path)?;
+    parse(&read_text(path)?, path)
+}
+
+/// Validates the robot text `text` of the file `path` (the passings' specs are read relative
+/// to its folder).
+pub fn parse(text: &str, path: &Path) -> Result<Robot, SpecError> {
+    crate::spec::kind::expect(text, crate::spec::kind::FileKind::Robot, path)?;
+    let raw: RawRobot = parse_yaml(text, path)?;
     let mut c = Checker::default();
     let robot = check(&raw, path, &mut c)?;
     if c.problems.is_empty() {
@@ -149,21 +154,7 @@ fn check(raw: &RawRobot, path: &Path, c: &mut Checker) -> Result<Robot, SpecErro
         );
     }
     let name = &raw.robot;
-    let ok = !name.value.is_empty()
-        && !name.value.starts_with('.')
-        && name
-            .value
-            .chars()
-            .all(|ch| ch.is_ascii_alphanumeric() || "._-".contains(ch));
-    if !ok {
-        let expected = "[A-Za-z0-9._-], not starting with '.' (it names the output folder)";
-        c.report(
-            "robot",
-            &name.referenced,
-            format!("{:?}", name.value),
-            expected,
-        );
-    }
+    c.path_name("robot", name, "it names the output folder");
     let joints = joints(raw, c);
     let cables = cables(raw, &joints, c);
     let passings = passings(raw, path, &joints, &cables, c)?;
@@ -195,6 +186,8 @@ fn joints(raw: &RawRobot, c: &mut Checker) -> Vec<Joint> {
     let mut out: Vec<Joint> = Vec::new();
     for (i, j) in raw.joints.iter().enumerate() {
         let at = format!("joints[{i}]");
+        let what_for = "it names the passing folders <joint>-<cable>/ and shafts/<joint>.stl";
+        c.path_name(&format!("{at}.name"), &j.name, what_for);
         if out.iter().any(|o| o.name == j.name.value) {
             let expected = "a name no other joint has";
             c.report(
@@ -347,9 +340,19 @@ fn passings(
             );
             continue;
         }
+        let part = format!("{}-{}", p.joint.value, p.cable.value);
+        if part.len() > spec::MAX_NAME_LEN {
+            let expected = format!(
+                "a part name <joint>-<cable> of at most {} characters (it names the passing's \
+                 folder and files): shorten the joint names",
+                spec::MAX_NAME_LEN
+            );
+            c.report(&at, &p.joint.referenced, format!("{part:?}"), &expected);
+        }
         let file = dir.join(&p.spec.value);
         let source = load_source(&file)?;
         check_joint(&source, &joints[joint], &at, &p.spec, c);
+        check_upper(&source, &joints[cables[cable]], &at, &p.spec, c);
         if let Some(z) = &p.z {
             if !(z.value.is_finite() && (0.0..=10_000.0).contains(&z.value)) {
                 c.report(
@@ -409,6 +412,31 @@ fn check_joint(
             joint.name,
             joint.pulley_radius,
             joint.range.to_degrees()
+        );
+        c.report(&format!("{at}.spec"), &spec.referenced, value, &expected);
+    }
+}
+
+/// The passing's spec must predict the coupling on the joint its cable drives: its
+/// `joint.upper_pulley_radius` is that joint's pulley radius (the coupling angle is e_peak over
+/// it, so another radius misstates every figure of the part).
+fn check_upper(
+    source: &PassingSource,
+    driven: &Joint,
+    at: &str,
+    spec: &Spanned<String>,
+    c: &mut Checker,
+) {
+    let upper = match source {
+        PassingSource::Design(s) => s.upper_pulley_radius,
+        PassingSource::Search(s) => s.base.upper_pulley_radius,
+    };
+    if (upper - driven.pulley_radius).abs() > eps::RELATIVE_TIE * driven.pulley_radius.max(1.0) {
+        let value = format!("{} (joint.upper_pulley_radius {upper})", spec.value);
+        let expected = format!(
+            "a spec whose joint.upper_pulley_radius is {}, the pulley radius of the joint {} its \
+             cable drives",
+            driven.pulley_radius, driven.name
         );
         c.report(&format!("{at}.spec"), &spec.referenced, value, &expected);
     }

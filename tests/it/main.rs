@@ -24,10 +24,12 @@ mod envelope_props;
 mod golden;
 mod guides_cli;
 mod guides_independent;
+mod inputs;
 mod margin;
 mod measured;
 mod measured_cli;
 mod method_identity;
+mod outputs;
 mod outputs_finite;
 mod pair;
 mod part_configs;
@@ -38,6 +40,10 @@ mod search;
 mod search_cli;
 #[cfg(feature = "serve")]
 mod serve;
+#[cfg(feature = "serve")]
+mod serve_clock;
+#[cfg(feature = "serve")]
+mod serve_limits;
 mod solver_props;
 mod step;
 mod stl_print;
