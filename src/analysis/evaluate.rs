@@ -181,11 +181,6 @@ pub fn e_peak_p95(
     }
     let tolerance = limits.chord_tolerance;
     let poly = outline::close(&p).contour.flatten(tolerance);
-    let model = RigModel::new(
-        &poly.points,
-        design,
-        options.steps,
-        BUDGET_ANGLES_PER_STEP,
-    );
+    let model = RigModel::new(&poly.points, design, options.steps, BUDGET_ANGLES_PER_STEP);
     tolerance::design_p95(&model, tolerances).ok()
 }
