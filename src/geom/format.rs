@@ -59,18 +59,19 @@ pub fn short(v: f64, decimals: usize) -> String {
 /// supports: the first decimal its half-width reaches (at most 6): "0.186 mm (95 % CI
 /// 0.182–0.190)". The interval's own ends are rounded the same way.
 pub fn with_interval(v: f64, interval: [f64; 2], unit: &str) -> String {
+    let [v, lo, hi] = interval_figures(v, interval);
+    format!("{v} {unit} (95 % CI {lo}–{hi})")
+}
+
+/// The estimate and its interval's ends, `fixed` to the decimals the interval supports.
+pub fn interval_figures(v: f64, interval: [f64; 2]) -> [String; 3] {
     let decimals = interval_decimals(interval);
-    format!(
-        "{} {unit} (95 % CI {}–{})",
-        fixed(v, decimals),
-        fixed(interval[0], decimals),
-        fixed(interval[1], decimals)
-    )
+    [v, interval[0], interval[1]].map(|x| fixed(x, decimals))
 }
 
 /// The decimals a 95 % confidence interval supports: the first one its half-width reaches
 /// (6 for an empty or degenerate interval, at most 6).
-pub fn interval_decimals(interval: [f64; 2]) -> usize {
+fn interval_decimals(interval: [f64; 2]) -> usize {
     let half = (interval[1] - interval[0]) / 2.0;
     if half.is_finite() && half > 0.0 {
         (-half.log10()).ceil().clamp(0.0, 6.0) as usize

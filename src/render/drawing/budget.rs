@@ -9,7 +9,7 @@
 //! heading, the bars, their key and the figures line).
 
 use super::view::{Rect, line, rect, text};
-use crate::geom::format::{fixed_text, interval_decimals};
+use crate::geom::format::{fixed_text, interval_figures};
 use crate::tolerance::{Budget, SourceKind, Term};
 use ::svg::Node;
 use ::svg::node::element::Group;
@@ -106,13 +106,8 @@ pub(super) fn panel(budget: &Budget) -> Group {
 
 /// "0.186 (0.182–0.190)": a p95 to the digits its interval supports.
 fn estimate(v: f64, interval: [f64; 2]) -> String {
-    let d = interval_decimals(interval);
-    format!(
-        "{} ({}–{})",
-        fixed_text(v, d),
-        fixed_text(interval[0], d),
-        fixed_text(interval[1], d)
-    )
+    let [v, lo, hi] = interval_figures(v, interval).map(|s| s.replace('-', "\u{2212}"));
+    format!("{v} ({lo}–{hi})")
 }
 
 /// The key of the two colours, its swatches' tops at `y`.
