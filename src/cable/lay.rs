@@ -146,8 +146,9 @@ impl Grown {
 
 /// Walks from `start` to the hull vertex whose tangent line (`line(v)`: direction angle and
 /// free span) has every hull vertex on its right; among collinear vertices the one with the
-/// shorter free span. `None` when a vertex is not outside the guide circle or the walk does not
-/// settle (the guide overlaps the hull).
+/// shorter free span (also when the walk would turn back to the vertex it came from: a tie at
+/// the edge of the `TOUCH` band). `None` when a vertex is not outside the guide circle or the
+/// walk does not settle (the guide overlaps the hull).
 fn walk(hull: &Hull, start: usize, line: impl Fn(Point2) -> Option<Span>) -> Option<(usize, Span)> {
     let n = hull.len();
     if n == 0 {
@@ -155,6 +156,7 @@ fn walk(hull: &Hull, start: usize, line: impl Fn(Point2) -> Option<Span>) -> Opt
     }
     let mut t = start % n;
     let mut span = line(hull.points[t])?;
+    let mut came_from = None;
     for _ in 0..=2 * n {
         // Vertices within `eps::TOUCH` of the line count as on it (the line through one of them
         // is recomputed from the circle, so exact ties would flip with rounding); among those
@@ -173,8 +175,18 @@ fn walk(hull: &Hull, start: usize, line: impl Fn(Point2) -> Option<Span>) -> Opt
         } else {
             return Some((t, span));
         };
-        t = step;
-        span = line(hull.points[t])?;
+        let next_span = line(hull.points[step])?;
+        if came_from == Some(step) {
+            // Two vertices each within `TOUCH` of the other's line, where the band's edge falls
+            // between the two measures of their offset (each is measured from the other's
+            // line, at its own distance from the guide): the tie rule settles it.
+            return Some(if next_span.free < span.free {
+                (step, next_span)
+            } else {
+                (t, span)
+            });
+        }
+        (came_from, t, span) = (Some(t), step, next_span);
     }
     None
 }
@@ -309,6 +321,29 @@ mod tests {
             contacts(Point2::new(-3.0, 1.5), Point2::new(2.5, -3.0), (0, 0)),
             Some((5, 3))
         );
+    }
+
+    /// Pin F at O; vertices t (0, 47.06) and k (about 1e-9, 47.0) nearly on one line from it,
+    /// k's offset from the line O→t 0.99936e-9 (inside `TOUCH`: a tie, and k is nearer) and t's
+    /// from the line O→k 1.00064e-9 (outside it: t is better). The walk went t, k, t, … until it
+    /// gave up, and a million-row log found the pin "inside"; it now settles on k.
+    #[test]
+    fn a_tie_at_the_edge_of_the_touch_band_settles() {
+        let kx = 47.03e-9 / 47.06;
+        let t = Point2::new(0.0, 47.06);
+        let k = Point2::new(kx, 47.0);
+        let hull = Hull::new(&[Point2::new(10.0, 46.9), Point2::new(10.0, 47.2), t, k]);
+        let at = |p: Point2| {
+            (0..hull.len())
+                .find(|&i| hull.points[i] == p)
+                .expect("on hull")
+        };
+        let f = Circle::point(Point2::origin());
+        let span = |v: Point2| f.leaving_to(v);
+        let offset = |from: Point2, of: Point2| cross(span(from).unwrap().dir, of - from);
+        assert!(offset(t, k).abs() <= eps::TOUCH && offset(k, t) > eps::TOUCH);
+        let walked = walk(&hull, at(t), span).map(|(v, _)| v);
+        assert_eq!(walked, Some(at(k)));
     }
 
     #[test]

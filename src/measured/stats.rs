@@ -87,15 +87,20 @@ fn hysteresis(log: &Log, joints: &[f64], values: &[f64]) -> Option<f64> {
     gap
 }
 
-/// The forward stretch's value at `joint` (its angles increase), when it covers `joint`.
+/// The forward stretch's value at `joint`, when it covers `joint`: linear between the first two
+/// neighbouring rows that bracket it. A stretch's angles increase strictly (`log::parse` refuses
+/// a step against its row's direction), so the bracket is found by bisection: a million-row log
+/// takes milliseconds, where a scan per return row took hours.
 fn interpolate(idx: &[usize], joints: &[f64], values: &[f64], joint: f64) -> Option<f64> {
-    idx.windows(2).find_map(|w| {
-        let (a, b) = (w[0], w[1]);
-        (joints[a] <= joint && joint <= joints[b]).then(|| {
-            let t = (joint - joints[a]) / (joints[b] - joints[a]);
-            values[a] + t * (values[b] - values[a])
-        })
-    })
+    let above = idx.partition_point(|&i| joints[i] < joint);
+    let (a, b) = match above {
+        0 if idx.len() > 1 && joints[idx[0]] == joint => (idx[0], idx[1]),
+        0 => return None,
+        k if k == idx.len() => return None,
+        k => (idx[k - 1], idx[k]),
+    };
+    let t = (joint - joints[a]) / (joints[b] - joints[a]);
+    Some(values[a] + t * (values[b] - values[a]))
 }
 
 #[cfg(test)]
@@ -140,5 +145,31 @@ mod tests {
         assert_eq!(s.final_mm, 2.0);
         assert_eq!(s.hysteresis_mm, Some(1.5));
         assert_eq!(segments(&log).len(), 2);
+    }
+    /// The bisection finds the bracket a scan over every pair of neighbours finds, at the rows,
+    /// between them, at both ends and outside.
+    #[test]
+    fn interpolation_brackets_like_a_scan() {
+        let joints: Vec<f64> = (0..50).map(|i| (i as f64).powf(1.3)).collect();
+        let values: Vec<f64> = joints.iter().map(|j| (j * 0.7).sin()).collect();
+        let idx: Vec<usize> = (0..joints.len()).collect();
+        let scan = |joint: f64| {
+            idx.windows(2).find_map(|w| {
+                let (a, b) = (w[0], w[1]);
+                (joints[a] <= joint && joint <= joints[b]).then(|| {
+                    values[a]
+                        + (joint - joints[a]) / (joints[b] - joints[a]) * (values[b] - values[a])
+                })
+            })
+        };
+        let probes = joints.iter().copied().chain([-1.0, 0.5, 7.77, 100.0, 1e9]);
+        for joint in probes {
+            assert_eq!(
+                interpolate(&idx, &joints, &values, joint),
+                scan(joint),
+                "at {joint}"
+            );
+        }
+        assert_eq!(interpolate(&idx[..1], &joints, &values, 0.0), None);
     }
 }

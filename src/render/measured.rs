@@ -41,6 +41,15 @@ const X_RULE: TickRule = TickRule::fine(6.0);
 const Y_RULE: TickRule = TickRule::decade(5.0);
 const Y_MARGIN: f64 = 0.06;
 
+/// The page resolution of the lines (px): a line of more than four points per half-pixel column
+/// keeps each column's extremes (`Chart::thinned`); dots one per half-pixel cell (a dot is
+/// 4.4 px across).
+const THIN_COLUMN: f64 = 0.5;
+
+/// A long log's dots: one per 2.2 px cell, half a dot across, so the painted cloud's edge moves
+/// by at most a cell's diagonal (3.1 px) and a million rows stay a drawing a viewer opens.
+const LONG_LOG_CELL: f64 = 2.2;
+
 /// One series of a panel.
 struct PanelSeries {
     color: &'static str,
@@ -290,12 +299,33 @@ fn panel(p: &Panel, top: f64, x_max: f64) -> Group {
         .add(chart.x_title("joint angle (°)", 34.0, Along::Middle))
         .add(chart.y_title(&p.y_label, LEFT - 22.0));
     for s in &p.series {
-        g = g.add(chart.series(&series(s)));
+        let drawn = series(s);
+        let thin = chart.thinned(&s.points, THIN_COLUMN);
+        if thin.len() == s.points.len() {
+            g = g.add(chart.series(&drawn));
+        } else {
+            // A long log: the line through its thinned points, then every dot (merged by cell).
+            let line = Series {
+                points: &thin,
+                dots: None,
+                ..drawn.clone()
+            };
+            let dots = drawn.dots.clone().map(|d| Dots {
+                merge: LONG_LOG_CELL,
+                ..d
+            });
+            g = g.add(chart.series(&line)).add(chart.series(&Series {
+                line: None,
+                dots,
+                ..drawn
+            }));
+        }
     }
     g
 }
 
-/// A panel series as the chart draws it: a line, or dots (radius 2.2) on a faint line.
+/// A panel series as the chart draws it: a line, or dots (radius 2.2, one per `THIN_COLUMN`
+/// cell) on a faint line.
 fn series(s: &PanelSeries) -> Series<'_> {
     let line = Paint::of(&[("fill", "none")]).and("stroke", s.color);
     let faint = line
@@ -305,7 +335,7 @@ fn series(s: &PanelSeries) -> Series<'_> {
     let dots = |paint: Paint| Dots {
         radius: 2.2,
         paint,
-        merge: 0.0,
+        merge: THIN_COLUMN,
     };
     let (line, dots) = match s.mark {
         Mark::Line => (line.and("stroke-width", "1.6"), None),

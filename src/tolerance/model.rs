@@ -13,6 +13,11 @@ use crate::geom::Point2;
 use crate::geom::hull::Hull;
 use crate::model::Design;
 use crate::model::Pin;
+use rayon::prelude::*;
+
+/// Angles per parallel task when a call has more (a bench log's rows); calls with fewer (the
+/// Monte Carlo's, the sweep's) run on the calling thread, as they always did.
+const PARALLEL_CHUNK: usize = 1 << 16;
 
 /// One design as built.
 pub struct RigModel {
@@ -74,12 +79,24 @@ impl Model for RigModel {
         };
         let f = self.pin(Pin::F, d.pin_f, d.cable_diameter);
         let e = self.pin(Pin::E, d.pin_e, d.cable_diameter);
-        lay::lay_all_grown(hull, grown, &f, &e, pulley_angles.iter().copied())
-            .into_iter()
-            .map(|(_, lay)| match lay {
-                Laid::Wrapped(w) => Some(w.length),
-                _ => None,
-            })
-            .collect()
+        let chunk = |angles: &[f64]| -> Vec<Option<f64>> {
+            lay::lay_all_grown(hull, grown, &f, &e, angles.iter().copied())
+                .into_iter()
+                .map(|(_, lay)| match lay {
+                    Laid::Wrapped(w) => Some(w.length),
+                    _ => None,
+                })
+                .collect()
+        };
+        // A long log's angles in fixed chunks on the thread pool: the same chunks (and so the
+        // same bits) for any thread count.
+        let lengths: Vec<Option<f64>> = if pulley_angles.len() > PARALLEL_CHUNK {
+            (pulley_angles.par_chunks(PARALLEL_CHUNK))
+                .flat_map_iter(chunk)
+                .collect()
+        } else {
+            chunk(pulley_angles)
+        };
+        lengths.into_iter().collect()
     }
 }

@@ -242,3 +242,57 @@ fn a_log_with_wild_lengths_still_draws() {
         assert!(!svg.contains(bad), "{bad} in measured.svg");
     }
 }
+
+/// A million-row log (a run back and forth at 0.00018° steps, the case) is compared,
+/// fitted and drawn: the fit finds the simulated phase within four standard errors, and the
+/// drawing stays a drawing a viewer opens (rsvg refuses more than a million elements; it was
+/// 226 MB with three million, and the hysteresis scan took hours before that).
+#[test]
+fn a_million_row_log_is_fitted_and_drawn() {
+    let dir = temp("million");
+    let log = dir.join("run.csv");
+    let spec = root().join("configs/optimal.yaml");
+    let o = pulleygen(&[
+        "simulate-run".as_ref(),
+        spec.as_os_str(),
+        "--step-deg".as_ref(),
+        "0.00018".as_ref(),
+        "--noise".as_ref(),
+        "0.01".as_ref(),
+        "--perturb".as_ref(),
+        "phase=0.05".as_ref(),
+        "-o".as_ref(),
+        log.as_os_str(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let rows = std::fs::read_to_string(&log).expect("log").lines().count();
+    assert!(rows > 1_000_000, "{rows} lines");
+    let o = pulleygen(&[
+        "measured".as_ref(),
+        spec.as_os_str(),
+        log.as_os_str(),
+        "-o".as_ref(),
+        dir.as_os_str(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("optimal/measured.json")).unwrap())
+            .expect("measured.json");
+    let phase = &json["fit"]["phase_deg"];
+    let (value, se) = (
+        phase["value"].as_f64().unwrap(),
+        phase["std_error"].as_f64().unwrap(),
+    );
+    assert!(
+        (value - 0.05).abs() < 4.0 * se && se < 0.01,
+        "phase {value} ± {se}"
+    );
+    let svg = std::fs::read_to_string(dir.join("optimal/measured.svg")).expect("svg");
+    let elements = svg.matches('<').count();
+    assert!(
+        svg.len() < 16_000_000 && elements < 300_000,
+        "{} bytes, {elements} elements",
+        svg.len()
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

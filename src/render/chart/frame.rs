@@ -184,6 +184,31 @@ impl Chart {
         g
     }
 
+    /// `points` thinned for a line drawn at `column` page units of resolution: when there are
+    /// more than four points per column across the frame, each column's run of consecutive
+    /// points keeps its first, lowest, highest and last (M4 aggregation), so the drawn line
+    /// covers the same columns from the same lowest to the same highest value at a few thousand
+    /// points instead of a million. A point with no place is kept (it breaks the line). Fewer
+    /// points come back unchanged.
+    pub(crate) fn thinned(&self, points: &[(f64, f64)], column: f64) -> Vec<(f64, f64)> {
+        let columns = (self.frame.w / column).ceil().max(1.0);
+        if (points.len() as f64) <= 4.0 * columns {
+            return points.to_vec();
+        }
+        let cell = |p: (f64, f64)| self.map(p).map(|(x, _)| (x / column).floor() as i64);
+        let mut out = Vec::new();
+        let mut start = 0;
+        while start < points.len() {
+            let key = cell(points[start]);
+            let end = (start..points.len())
+                .find(|&i| cell(points[i]) != key || key.is_none() && i > start)
+                .unwrap_or(points.len());
+            out.extend(extremes(&points[start..end]));
+            start = end;
+        }
+        out
+    }
+
     /// The band between `(x, low, high)` rows, closed; `None` when no row has a place.
     pub(crate) fn band(&self, rows: &[(f64, f64, f64)], paint: &Paint) -> Option<Path> {
         let placed: Vec<((f64, f64), (f64, f64))> = (rows.iter())
@@ -197,6 +222,20 @@ impl Chart {
         let d = self.path_d(upper.chain(lower)) + " Z";
         Some(paint.on(Path::new().set("d", d)))
     }
+}
+
+/// The first, lowest, highest and last of `run` (by y), each once, in their order.
+fn extremes(run: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    let by_y = |a: &&(usize, &(f64, f64)), b: &&(usize, &(f64, f64))| a.1.1.total_cmp(&b.1.1);
+    let indexed: Vec<(usize, &(f64, f64))> = run.iter().enumerate().collect();
+    let low = indexed.iter().min_by(by_y).map_or(0, |p| p.0);
+    let high = indexed.iter().max_by(by_y).map_or(0, |p| p.0);
+    let mut keep = vec![0, low, high, run.len().saturating_sub(1)];
+    keep.sort_unstable();
+    keep.dedup();
+    keep.into_iter()
+        .filter_map(|i| run.get(i).copied())
+        .collect()
 }
 
 #[cfg(test)]
@@ -312,5 +351,38 @@ mod tests {
         assert!(chart(&[1.0, 2.0]).zero_line().is_none());
         let band = chart(&[0.0, 1.0]).band(&[(f64::NAN, 0.0, 1.0)], &Paint::class("b"));
         assert!(band.is_none());
+    }
+    /// A million noisy points thin to at most four per column, keeping each column's extremes
+    /// and the ends; a short series comes back as it was.
+    #[test]
+    fn a_long_line_keeps_each_columns_extremes() {
+        let c = chart(&[-1.0, 1.0]);
+        let n = 1_000_000;
+        let points: Vec<(f64, f64)> = (0..n)
+            .map(|i| {
+                let x = i as f64 / n as f64;
+                (x, ((i * 7919) % 1000) as f64 / 500.0 - 1.0)
+            })
+            .collect();
+        let thin = c.thinned(&points, 0.5);
+        let columns = (600.0f64 / 0.5) as usize;
+        assert!(thin.len() <= 4 * (columns + 1), "{}", thin.len());
+        assert_eq!(thin.first(), points.first());
+        assert_eq!(thin.last(), points.last());
+        // Every column's lowest and highest value survives.
+        let column = |p: &(f64, f64)| (c.map(*p).unwrap().0 / 0.5).floor() as i64;
+        let mut span = std::collections::BTreeMap::new();
+        for p in &points {
+            let e = span.entry(column(p)).or_insert((f64::MAX, f64::MIN));
+            *e = (e.0.min(p.1), e.1.max(p.1));
+        }
+        let mut kept = std::collections::BTreeMap::new();
+        for p in &thin {
+            let e = kept.entry(column(p)).or_insert((f64::MAX, f64::MIN));
+            *e = (e.0.min(p.1), e.1.max(p.1));
+        }
+        assert_eq!(span, kept);
+        let short = &points[..4000];
+        assert_eq!(c.thinned(short, 0.5), short.to_vec());
     }
 }
