@@ -19,16 +19,17 @@
 
 /// A length at or below this is zero up to the rounding of coordinates (mm): an edge or chord
 /// this short carries no direction and is skipped. 1e−12 is 100× a coordinate's rounding.
-/// Used by `profile::rounding` (edges skipped before filleting), `part::offset` (segments
-/// dropped before offsetting) and `diff::svg` (the floor of a number comparison's tolerance).
+/// Used by `geom::halfplane` (an edge of no length has no half-plane), `geom::offset` (segments
+/// dropped before offsetting), `profile::rounding` (edges skipped before filleting) and
+/// `diff::svg` (the floor of a number comparison's tolerance).
 pub const ZERO_LENGTH: f64 = 1e-12;
 
 /// Two points closer than this are one point (mm): repeated vertices are merged, an edge this
 /// short is degenerate, an arc of this radius is a point. 1e−9 is 10⁴ above the rounding of a
 /// solver's vertex and 10⁴ below the finest chord tolerance. Used by `profile::closure` and
 /// `profile::envelope` (merging vertices), `profile::rounding` (repeats after filleting),
-/// `check::convexity` (a zero-length edge), `part::contour` (zero-length segments),
-/// `part::offset` (an arc offset to no radius) and `render::drawing` (a point at O).
+/// `check::convexity` (a zero-length edge), `geom::contour` (zero-length segments),
+/// `geom::offset` (an arc offset to no radius) and `render::drawing` (a point at O).
 pub const SAME_POINT: f64 = 1e-9;
 
 /// A vertex this far on the wrong side of a line still touches it: on the line, not across it
@@ -115,12 +116,13 @@ pub const ANGLE_ROUNDING: f64 = 1e-9;
 
 /// Joins of offset pieces turning by less than this are tangent: both ends meet at their
 /// midpoint (rad). The gap this leaves is about distance × 1e−7: 1e−6 mm for an offset of
-/// 10 mm. Used by `part::offset`.
+/// 10 mm. Used by `geom::offset`.
 pub const TANGENT_JOIN: f64 = 1e-7;
 
 /// Unit normals closer than this (as an angle or the sine between them) are parallel (rad):
-/// the normals of one outline's edges are computed from the same rounded vertices, so equal
-/// directions agree to ~1e−15. Used by `profile::rounding` (the half-plane intersection).
+/// the normals of one polygon's edges are computed from the same rounded vertices, so equal
+/// directions agree to ~1e−15. Used by `geom::halfplane` (two boundary lines that do not meet,
+/// two normals that are one).
 pub const PARALLEL: f64 = 1e-13;
 
 /// How far short of a half turn the normals of Arc AB's lines stay (rad), so that their
@@ -146,11 +148,11 @@ pub const ROOT_ANGLE_BRACKET: f64 = 1e-13;
 /// A divisor this small is zero (mm, mm² or a sine, whatever it divides by): only exact
 /// degeneracy — parallel lines, concentric circles, a segment with no extent across — since
 /// anything larger divides fine in f64 and near-degenerate results are judged by their users.
-/// Used by `part::offset`, `part::plates` and `solid::screw`.
+/// Used by `geom::offset`, `geom::intersect`, `part::plates` and `solid::screw`.
 pub const DIVISOR: f64 = 1e-15;
 
 /// A line or circle that misses a circle of radius r by less than this × r² (in the squared
-/// quantities of the intersection formula) touches it. Used by `part::offset`.
+/// quantities of the intersection formula) touches it. Used by `geom::intersect`.
 pub const NEAR_MISS: f64 = 1e-12;
 
 /// Two parameters along one segment (0 at its start, 1 at its end) closer than this are one

@@ -13,6 +13,11 @@
 //! - `polygon`: signed area and orientation, clearance about O, bounds;
 //! - `contour`: the one closed curve, `Contour<T>` (lines and bulge arcs, a tag per segment),
 //!   its `Segment`s, area, flattening to a chord tolerance and the runs of a tag;
+//! - `offset`: the one offset engine, a `Contour<T>` moved by a signed distance (lines
+//!   shifted, arcs re-radiused, round joins, trims);
+//! - `halfplane`: the one `HalfPlane` and the one routine that intersects a set of them (a
+//!   convex polygon, or an open chain), the erosion of a convex polygon;
+//! - `intersect`: where a line or a circle meets a circle;
 //! - `eps`: every comparison tolerance of the library, named by what it means (`eps::TOUCH`).
 
 mod angle;
@@ -20,8 +25,11 @@ mod arc;
 mod contour;
 pub mod eps;
 pub mod format;
+pub mod halfplane;
 pub(crate) mod hull;
+mod intersect;
 mod line;
+mod offset;
 mod point;
 mod polygon;
 mod rotation;
@@ -29,7 +37,10 @@ mod rotation;
 pub use angle::{angle_of, signed_angle, wrap_pi, wrap_tau};
 pub use arc::{Arc, MAX_CHORDS, chord_count};
 pub use contour::{Contour, Segment};
+pub use halfplane::{HalfPlane, erode_convex};
+pub use intersect::{circle_circle, line_circle};
 pub use line::{ray_line_distance, y_intercept};
+pub use offset::{OffsetError, offset};
 pub use point::{Point2, Vec2, cross, dist, origin, perp};
 pub use polygon::{bounds, clearance, is_ccw, signed_area};
 pub use rotation::{Rotation, rot_ccw, rot_cw, rotation_ccw, rotation_cw};

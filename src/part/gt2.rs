@@ -21,7 +21,7 @@
 //! against the true outside circle, so every junction is tangent.
 
 use super::PartError;
-use super::offset::circle_circle;
+use crate::geom::circle_circle;
 use crate::geom::{Arc, Contour, Segment};
 use crate::geom::{Point2, Vec2};
 use crate::model::gt2::{GROOVE_DEPTH, PITCH, PITCH_LINE_OFFSET};

@@ -21,7 +21,6 @@
 pub(crate) mod bolts;
 pub(crate) mod bore;
 pub(crate) mod gt2;
-pub(crate) mod offset;
 pub mod pair;
 pub(crate) mod plates;
 
@@ -42,24 +41,9 @@ pub const SET_SCREW_ANGLE: f64 = -std::f64::consts::FRAC_PI_2;
 /// Why a part could not be made.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum PartError {
-    /// An inward offset leaves nothing.
-    #[error("offsetting a contour by {distance:.4} mm collapses it")]
-    OffsetCollapsed {
-        /// The offset (mm).
-        distance: f64,
-    },
-    /// Neighbouring offset segments do not meet.
-    #[error(
-        "offsetting a contour by {distance:.4} mm failed near ({:.4}, {:.4}): neighbouring segments do not meet",
-        at.x,
-        at.y
-    )]
-    OffsetFailed {
-        /// Near where.
-        at: Point2,
-        /// The offset (mm).
-        distance: f64,
-    },
+    /// An outline could not be offset.
+    #[error(transparent)]
+    Offset(#[from] geom::OffsetError),
     /// The hub grooves leave no land.
     #[error(
         "the GT2 hub's {teeth} grooves (tooth allowance {allowance:.3} mm) leave no land between them"
@@ -191,8 +175,8 @@ pub fn pitch_contour(outline: &Outline) -> Contour {
 pub fn build(outline: &Outline, params: &PartParams, b_angle: f64) -> Result<Part, PartError> {
     let tol = params.chord_tolerance;
     let pitch = pitch_contour(outline);
-    let core = offset::offset(&pitch, -params.cable_radius(), tol)?;
-    let flange = offset::offset(&pitch, params.flange_height, tol)?;
+    let core = geom::offset(&pitch, -params.cable_radius(), tol)?;
+    let flange = geom::offset(&pitch, params.flange_height, tol)?;
     let hub = Gt2 {
         teeth: params.hub_teeth,
         allowance: params.hub_tooth_allowance,

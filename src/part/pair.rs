@@ -50,7 +50,7 @@ pub fn with_partner(
     let mut all = first.flange.flatten(tol).points;
     all.extend(flange.flatten(tol).points);
     let hull = Contour::polygon(hull(&all));
-    let separator = super::offset::offset(&hull, SEPARATOR_MARGIN, tol)?;
+    let separator = crate::geom::offset(&hull, SEPARATOR_MARGIN, tol)?;
     Ok(Part {
         partner: Some(PartnerGroove {
             pitch,

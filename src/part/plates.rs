@@ -11,9 +11,9 @@
 //! it on the sheet.
 
 use super::bolts::{self, BoltPattern};
-use super::offset::offset;
 use super::{LayerKind, Part, PartError};
 use crate::geom::eps;
+use crate::geom::offset;
 use crate::geom::{Contour, Point2, Vec2};
 use crate::geom::{bounds, clearance, is_ccw};
 

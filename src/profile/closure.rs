@@ -5,8 +5,8 @@
 //! an arc of the circle about O of radius l_OC. Arc BC and Arc AB are never changed.
 //!
 //! **The cable lines.** The free F and E cable lines at the solver's N + 1 step angles, laid in
-//! the body frame on the hull of Arc BC and Arc AB by the rotation check's own cable rule
-//! (`check::wrap`, round guides included). Each holds the pulley in a half-plane.
+//! the body frame on the hull of Arc BC and Arc AB by the cable model's own rule (`cable::lay`,
+//! round guides included). Each holds the pulley in a half-plane (`geom::HalfPlane`).
 //!
 //! **The rule.** The default closure (Line DA from A to D = (0, −l_OC), then Arc CD about O
 //! from D to C) is kept, exactly, when it turns the outline left at A, D and C and lies inside
@@ -24,6 +24,7 @@
 
 use super::Profile;
 use crate::cable::lay::{FixedPin, Laid, lay_all};
+use crate::geom::HalfPlane;
 use crate::geom::eps;
 use crate::geom::hull::Hull;
 use crate::geom::{Point2, Vec2, angle_of, cross, dist};
@@ -33,34 +34,16 @@ use std::f64::consts::TAU;
 /// that touches A or C (mm).
 pub const GAP: f64 = 0.01;
 
-/// A free cable line in the body frame: the pulley lies in n·x ≤ p (|n| = 1).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct CableLine {
-    /// Outward unit normal (on the left of the cable's travel).
-    pub n: Vec2,
-    /// Distance from O along `n`.
-    pub p: f64,
-}
-
-impl CableLine {
-    /// The line through `at` with direction angle `psi`, the pulley on its right.
-    fn through(at: Point2, psi: f64) -> CableLine {
-        let n = Vec2::new(-psi.sin(), psi.cos());
-        CableLine {
-            n,
-            p: n.dot(&at.coords),
-        }
-    }
-
-    /// How far `x` is inside the line (mm; negative outside).
-    pub fn slack(&self, x: Point2) -> f64 {
-        self.p - self.n.dot(&x.coords)
-    }
+/// A free cable line in the body frame as the half-plane that holds the pulley: the line
+/// through `at` with direction angle `psi`, the pulley on its right (the normal on the left of
+/// the cable's travel).
+fn cable_line(at: Point2, psi: f64) -> HalfPlane {
+    HalfPlane::through(at, Vec2::new(-psi.sin(), psi.cos()))
 }
 
 /// The F and E cable lines at the solver's step angles, laid on the hull of Arc BC and Arc AB.
 /// Angles where the cable does not wrap give no line.
-pub fn cable_lines(profile: &Profile) -> Vec<CableLine> {
+pub fn cable_lines(profile: &Profile) -> Vec<HalfPlane> {
     let mut contact = profile.arc_bc.points.clone();
     contact.extend_from_slice(&profile.arc_ab);
     let hull = Hull::new(&contact);
@@ -71,8 +54,8 @@ pub fn cable_lines(profile: &Profile) -> Vec<CableLine> {
     let mut lines = Vec::with_capacity(2 * (n + 1));
     for (_, lay) in lay_all(&hull, &f, &e, (0..=n).map(|j| j as f64 * dtheta)) {
         if let Laid::Wrapped(w) = lay {
-            lines.push(CableLine::through(hull.points[w.f], w.psi_f));
-            lines.push(CableLine::through(hull.points[w.e], w.psi_e));
+            lines.push(cable_line(hull.points[w.f], w.psi_f));
+            lines.push(cable_line(hull.points[w.e], w.psi_e));
         }
     }
     lines
@@ -153,7 +136,7 @@ fn end_directions(profile: &Profile) -> (Vec2, Vec2) {
 }
 
 /// Cuts `default` by every line, makes it convex and moves the ends off the lines at A and C.
-fn cut_closure(default: Closure, lines: &[CableLine], ends: (Vec2, Vec2)) -> Option<Closure> {
+fn cut_closure(default: Closure, lines: &[HalfPlane], ends: (Vec2, Vec2)) -> Option<Closure> {
     let mut closure = default;
     for line in lines {
         if !closure.inside(line) {
@@ -222,15 +205,15 @@ impl Closure {
     /// Where on arc edge `i` (as a sweep from its start) the circle is outside `line`: up to two
     /// open intervals of the sweep, in order. Only where it is more than `eps::TOUCH` outside
     /// counts; the intervals' ends are where the circle crosses the line itself.
-    fn arc_outside(&self, i: usize, line: &CableLine) -> Vec<(f64, f64)> {
-        if line.p >= self.radius - eps::TOUCH {
+    fn arc_outside(&self, i: usize, line: &HalfPlane) -> Vec<(f64, f64)> {
+        if line.offset >= self.radius - eps::TOUCH {
             return Vec::new();
         }
         let (u, w) = (self.nodes[i].at, self.nodes[i + 1].at);
         let sweep = Self::sweep(u, w);
         let half = |p: f64| (p / self.radius).max(-1.0).acos();
-        let (beyond, exact) = (half(line.p + eps::TOUCH), half(line.p));
-        let centre = (angle_of(line.n) - angle_of(u.coords)).rem_euclid(TAU);
+        let (beyond, exact) = (half(line.offset + eps::TOUCH), half(line.offset));
+        let centre = (angle_of(line.normal) - angle_of(u.coords)).rem_euclid(TAU);
         let mut out: Vec<(f64, f64)> = [centre - TAU, centre, centre + TAU]
             .iter()
             .filter(|&&c| (c + beyond).min(sweep) > (c - beyond).max(0.0))
@@ -241,14 +224,14 @@ impl Closure {
     }
 
     /// Whether the whole closure lies inside `line`.
-    fn inside(&self, line: &CableLine) -> bool {
+    fn inside(&self, line: &HalfPlane) -> bool {
         self.nodes.iter().all(|n| line.slack(n.at) >= -eps::TOUCH)
             && (0..self.last()).all(|i| !self.nodes[i].arc || self.arc_outside(i, line).is_empty())
     }
 
     /// The closure with the parts outside `line` replaced by edges along it. `None` when A or C
     /// is outside.
-    fn clip(&self, line: &CableLine) -> Option<Closure> {
+    fn clip(&self, line: &HalfPlane) -> Option<Closure> {
         let last = self.last();
         if line.slack(self.nodes[0].at) < -eps::TOUCH
             || line.slack(self.nodes[last].at) < -eps::TOUCH
@@ -362,7 +345,7 @@ impl Closure {
     /// Moves the vertex after A (`at_a`) or before C until it is `GAP` inside every cable line
     /// through A (C): along the next (previous) edge, or dropping the vertex when the edge does
     /// not get that far.
-    fn clear_end(&mut self, lines: &[CableLine], at_a: bool) {
+    fn clear_end(&mut self, lines: &[HalfPlane], at_a: bool) {
         for _ in 0..4 * self.nodes.len() + 4 {
             let last = self.last();
             if last < 2 {
@@ -396,15 +379,15 @@ impl Closure {
 
     /// The point of edge `i` that is `GAP` inside `line`, nearest its start (`from_start`) or
     /// its end; `None` when the edge is nowhere that far inside.
-    fn gap_point(&self, i: usize, line: &CableLine, from_start: bool) -> Option<Point2> {
+    fn gap_point(&self, i: usize, line: &HalfPlane, from_start: bool) -> Option<Point2> {
         let (u, w) = (self.nodes[i].at, self.nodes[i + 1].at);
-        let target = line.p - GAP;
+        let target = line.offset - GAP;
         if self.nodes[i].arc {
             if target <= -self.radius || target >= self.radius {
                 return None;
             }
             let half = (target / self.radius).acos();
-            let normal = angle_of(line.n);
+            let normal = angle_of(line.normal);
             // Inside the line past the cut point: beyond φ_n + half going on from the start,
             // before φ_n − half coming back from the end.
             let phi = if from_start {
@@ -482,10 +465,10 @@ mod tests {
             ],
             radius: 1.0,
         };
-        // y ≥ −0.5: n = (0, −1), p = 0.5.
-        let line = CableLine {
-            n: Vec2::new(0.0, -1.0),
-            p: 0.5,
+        // y ≥ −0.5: normal (0, −1), offset 0.5.
+        let line = HalfPlane {
+            normal: Vec2::new(0.0, -1.0),
+            offset: 0.5,
         };
         let cut = closure.clip(&line).expect("A and C are inside");
         let at: Vec<(f64, f64, bool)> = cut.nodes.iter().map(|n| (n.at.x, n.at.y, n.arc)).collect();
@@ -499,9 +482,9 @@ mod tests {
         assert!(at[2].2);
         assert!(cut.inside(&line));
         // A line that cuts A off cannot be met by a closure.
-        let below = CableLine {
-            n: Vec2::new(-1.0, 0.0),
-            p: 1.0,
+        let below = HalfPlane {
+            normal: Vec2::new(-1.0, 0.0),
+            offset: 1.0,
         };
         assert_eq!(closure.clip(&below), None);
     }

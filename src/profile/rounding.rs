@@ -20,8 +20,8 @@
 
 use super::outline::Section;
 use crate::geom::eps;
+use crate::geom::halfplane::{self, HalfPlane, Labelled};
 use crate::geom::{self, Contour, Point2, Vec2, cross, dist};
-use std::collections::VecDeque;
 use std::f64::consts::TAU;
 
 /// A rounded outline.
@@ -46,14 +46,12 @@ pub enum RoundingError {
     TooThin(f64),
 }
 
-/// One edge line, moved inwards by R: {x : normal·x ≤ offset}.
+/// One edge's half-plane, moved inwards by R.
 #[derive(Clone, Copy, Debug)]
-struct Line {
-    /// Outward unit normal.
-    normal: Vec2,
-    offset: f64,
+struct MovedEdge {
     /// Index of the original edge.
     edge: usize,
+    plane: HalfPlane,
 }
 
 /// The opening of `poly` by a disc of `radius` (mm), arcs sampled to `tolerance` (mm).
@@ -95,105 +93,30 @@ fn check_convex(poly: &Contour<Section>) -> Result<(), RoundingError> {
     Ok(())
 }
 
-/// Every edge of non-zero length of the closed polygon `v` as a line moved inwards by `radius`.
-fn moved_lines(v: &[Point2], radius: f64) -> Vec<Line> {
-    let n = v.len();
-    (0..n)
-        .filter_map(|i| {
-            let t = v[(i + 1) % n] - v[i];
-            let length = t.norm();
-            (length >= eps::ZERO_LENGTH).then(|| {
-                let normal = Vec2::new(t.y, -t.x) / length;
-                Line {
-                    normal,
-                    offset: normal.dot(&v[i].coords) - radius,
-                    edge: i,
-                }
-            })
+/// Every edge of non-zero length of the closed polygon `v` as a half-plane moved inwards by
+/// `radius`.
+fn moved_lines(v: &[Point2], radius: f64) -> Vec<MovedEdge> {
+    halfplane::edge_planes(v)
+        .into_iter()
+        .map(|(edge, h)| MovedEdge {
+            edge,
+            plane: h.moved(-radius),
         })
         .collect()
 }
 
-/// The convex, counter-clockwise polygon `vertices` eroded by `radius` (mm): the intersection
-/// of its edges' half-planes moved inwards (step 1 of the opening, on its own). `None` when
-/// nothing is left.
-pub(crate) fn erode_convex(vertices: &[Point2], radius: f64) -> Option<Vec<Point2>> {
-    let eroded = erode(&moved_lines(vertices, radius))?;
-    Some(eroded.into_iter().map(|(p, _)| p).collect())
-}
-
-/// A vertex of the eroded polygon and the line (index into `lines`) its outgoing edge lies on.
-type Labelled = (Point2, usize);
-
-/// Step 1: the intersection of the moved half-planes, by the sorted-angle deque method
-/// (O(n log n); the lines of a convex outline are already nearly sorted). Lines parallel to a
-/// stricter one are dropped. `None` when the intersection is empty or degenerate.
-fn erode(lines: &[Line]) -> Option<Vec<Labelled>> {
-    let angle = |k: usize| lines[k].normal.y.atan2(lines[k].normal.x);
-    let mut order: Vec<usize> = (0..lines.len()).collect();
-    order.sort_by(|&a, &b| angle(a).total_cmp(&angle(b)).then(a.cmp(&b)));
-    // Of lines with the same normal only the strictest (smallest offset) bounds anything.
-    let mut sorted: Vec<usize> = Vec::with_capacity(order.len());
-    for k in order {
-        match sorted.last() {
-            Some(&last) if angle(k) - angle(last) < eps::PARALLEL => {
-                if lines[k].offset < lines[last].offset {
-                    *sorted.last_mut().expect("invariant: not empty") = k;
-                }
-            }
-            _ => sorted.push(k),
-        }
-    }
-    let outside = |p: Option<Point2>, k: usize| {
-        p.is_none_or(|p| lines[k].normal.dot(&p.coords) > lines[k].offset)
-    };
-    let meet = |a: usize, b: usize| intersection(&lines[a], &lines[b]);
-    let mut dq: VecDeque<usize> = VecDeque::with_capacity(sorted.len());
-    for &k in &sorted {
-        while dq.len() >= 2 && outside(meet(dq[dq.len() - 2], dq[dq.len() - 1]), k) {
-            dq.pop_back();
-        }
-        while dq.len() >= 2 && outside(meet(dq[0], dq[1]), k) {
-            dq.pop_front();
-        }
-        dq.push_back(k);
-    }
-    loop {
-        let n = dq.len();
-        if n >= 3 && outside(meet(dq[n - 2], dq[n - 1]), dq[0]) {
-            dq.pop_back();
-        } else if n >= 3 && outside(meet(dq[0], dq[1]), dq[n - 1]) {
-            dq.pop_front();
-        } else {
-            break;
-        }
-    }
-    if dq.len() < 3 {
-        return None;
-    }
-    let n = dq.len();
-    (0..n)
-        .map(|j| meet(dq[j], dq[(j + 1) % n]).map(|p| (p, dq[(j + 1) % n])))
-        .collect()
-}
-
-/// Where two lines meet; `None` when they are parallel.
-fn intersection(a: &Line, b: &Line) -> Option<Point2> {
-    let det = cross(a.normal, b.normal);
-    if det.abs() < eps::PARALLEL {
-        return None;
-    }
-    // Solve a.n·x = a.c, b.n·x = b.c (Cramer).
-    let x = (a.offset * b.normal.y - b.offset * a.normal.y) / det;
-    let y = (a.normal.x * b.offset - b.normal.x * a.offset) / det;
-    Some(Point2::new(x, y))
+/// Step 1: the intersection of the moved half-planes; each corner labelled with the index
+/// into `lines` of its outgoing edge's line. `None` when nothing is left.
+fn erode(lines: &[MovedEdge]) -> Option<Vec<Labelled>> {
+    let planes: Vec<HalfPlane> = lines.iter().map(|l| l.plane).collect();
+    halfplane::intersect(&planes)
 }
 
 /// Step 2: the eroded polygon grown by `radius`: each edge moved back out onto its original
 /// line, an arc about each vertex. Gives the vertices and the part of each edge.
 fn dilate(
     poly: &Contour<Section>,
-    lines: &[Line],
+    lines: &[MovedEdge],
     eroded: &[Labelled],
     radius: f64,
     tolerance: f64,
@@ -204,7 +127,7 @@ fn dilate(
     for j in 0..m {
         let (q, out_label) = eroded[j];
         let in_label = eroded[(j + m - 1) % m].1;
-        let (n_in, n_out) = (lines[in_label].normal, lines[out_label].normal);
+        let (n_in, n_out) = (lines[in_label].plane.normal, lines[out_label].plane.normal);
         let start = n_in.y.atan2(n_in.x);
         let sweep = (n_out.y.atan2(n_out.x) - start).rem_euclid(TAU);
         let chords = chord_count(sweep, radius, tolerance);
@@ -239,7 +162,7 @@ fn chord_count(sweep: f64, radius: f64, tolerance: f64) -> usize {
 /// part of the original edge, among the lines `from` ..= `to` (cyclic), whose normal is nearest.
 fn nearest_part(
     poly: &Contour<Section>,
-    lines: &[Line],
+    lines: &[MovedEdge],
     from: usize,
     to: usize,
     angle: f64,
@@ -254,7 +177,7 @@ fn nearest_part(
     let mut best = (f64::INFINITY, from);
     let mut k = from;
     loop {
-        let n = lines[k].normal;
+        let n = lines[k].plane.normal;
         let off = (n.y.atan2(n.x) - angle + TAU / 2.0).rem_euclid(TAU) - TAU / 2.0;
         if off.abs() < best.0 {
             best = (off.abs(), k);

@@ -68,7 +68,7 @@ impl Model for RigModel {
         let (hull, grown) = if grow >= 0.0 {
             (&self.hull, Grown(grow))
         } else {
-            let inner = crate::profile::rounding::erode_convex(&self.vertices, -grow)?;
+            let inner = crate::geom::erode_convex(&self.vertices, -grow)?;
             shrunk = Hull::new(&inner);
             (&shrunk, Grown::default())
         };

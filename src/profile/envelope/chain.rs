@@ -4,11 +4,12 @@
 //! Takes body-frame lines {x : n(ψ)·x = p} (the pulley on the side n·x ≤ p) sorted by strictly
 //! increasing normal angle, spanning less than π; gives the lines that bound the intersection and
 //! the vertices between consecutive ones. The region is unbounded, so the first and the last line
-//! always bound it. A line is dropped when the corner of its two neighbours already satisfies it
-//! to within `tolerance` (mm), which also merges lines through one point (the forced lines
-//! through B) into a single vertex.
+//! always bound it. A line is dropped when its corner with the line before it is cut off by the
+//! next one or lies within `tolerance` (mm) inside it, which also merges lines through one point
+//! (the forced lines through B) into a single vertex.
 
-use crate::geom::Point2;
+use crate::geom::halfplane::{self, HalfPlane};
+use crate::geom::{Point2, Vec2};
 
 /// A body-frame line n(normal)·x = p.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -49,43 +50,14 @@ impl Source {
 
 impl DesignLine {
     /// Unit direction along the line, counter-clockwise about the region.
-    pub fn direction(&self) -> crate::geom::Vec2 {
+    pub fn direction(&self) -> Vec2 {
         let (s, c) = self.normal.sin_cos();
-        crate::geom::Vec2::new(-s, c)
-    }
-}
-
-/// A line with the sine and cosine of its normal, computed once: `bound` meets each line with
-/// several others.
-#[derive(Clone, Copy)]
-struct Trig {
-    line: DesignLine,
-    s: f64,
-    c: f64,
-}
-
-impl Trig {
-    fn new(line: DesignLine) -> Self {
-        let (s, c) = line.normal.sin_cos();
-        Trig { line, s, c }
+        Vec2::new(-s, c)
     }
 
-    fn value(&self, x: Point2) -> f64 {
-        self.c * x.x + self.s * x.y - self.line.p
-    }
-
-    /// Intersection with `other`; `None` when they are parallel.
-    fn meet(&self, other: &Trig) -> Option<Point2> {
-        let (s1, c1, s2, c2) = (self.s, self.c, other.s, other.c);
-        let det = c1 * s2 - s1 * c2;
-        if det == 0.0 {
-            return None;
-        }
-        let (p1, p2) = (self.line.p, other.line.p);
-        Some(Point2::new(
-            (p1 * s2 - p2 * s1) / det,
-            (c1 * p2 - c2 * p1) / det,
-        ))
+    /// The half-plane n·x ≤ p the line bounds.
+    pub fn plane(&self) -> HalfPlane {
+        HalfPlane::at_angle(self.normal, self.p)
     }
 }
 
@@ -97,26 +69,14 @@ pub struct LineChain {
     pub vertices: Vec<Point2>,
 }
 
-/// The boundary of ⋂ {n·x ≤ p} over `lines` (sorted by strictly increasing normal).
+/// The boundary of ⋂ {n·x ≤ p} over `lines` (sorted by strictly increasing normal), by the
+/// kernel's half-plane intersection (`geom::halfplane::chain`).
 pub fn bound(lines: &[DesignLine], tolerance: f64) -> LineChain {
-    let mut kept: Vec<Trig> = Vec::with_capacity(lines.len());
-    for &line in lines {
-        let line = Trig::new(line);
-        while kept.len() >= 2 {
-            let (before, top) = (kept[kept.len() - 2], kept[kept.len() - 1]);
-            match before.meet(&line) {
-                Some(x) if top.value(x) <= tolerance => {
-                    kept.pop();
-                }
-                _ => break,
-            }
-        }
-        kept.push(line);
-    }
-    let vertices = kept.windows(2).filter_map(|w| w[0].meet(&w[1])).collect();
+    let planes: Vec<HalfPlane> = lines.iter().map(DesignLine::plane).collect();
+    let chain = halfplane::chain(&planes, tolerance);
     LineChain {
-        lines: kept.iter().map(|t| t.line).collect(),
-        vertices,
+        lines: chain.planes.iter().map(|&k| lines[k]).collect(),
+        vertices: chain.vertices,
     }
 }
 
@@ -131,18 +91,6 @@ mod tests {
             normal,
             p,
             source: Source::Design(j),
-        }
-    }
-
-    /// Tangents of a circle bound a circumscribed polygon: every line stays, every vertex is at
-    /// distance r / cos(δ/2).
-    #[test]
-    fn circle_tangents() {
-        let lines: Vec<DesignLine> = (0..10).map(|j| line(0.1 * j as f64, 5.0, j)).collect();
-        let chain = bound(&lines, 1e-12);
-        assert_eq!(chain.lines.len(), 10);
-        for v in &chain.vertices {
-            assert_near!(v.coords.norm(), 5.0 / 0.05f64.cos(), 1e-12);
         }
     }
 

@@ -1,6 +1,6 @@
-//! Offsetting a closed contour of lines and arcs by a signed distance.
+//! Offsetting a closed contour of lines and arcs by a signed distance: the one offset engine.
 //!
-//! Takes a `Contour` and a distance (> 0: to the right of the direction of travel, i.e. outward
+//! Takes a `Contour<T>` and a distance (> 0: to the right of the direction of travel, i.e. outward
 //! for a counter-clockwise contour; < 0: inward) and gives the offset `Contour`. Every segment
 //! is offset exactly (a line is shifted, an arc keeps its centre and changes its radius). Where
 //! two offset segments leave a gap (a corner on the side we offset towards) the gap is closed by
@@ -8,13 +8,42 @@
 //! whose turn is so small that the mitre point lies within `tolerance` of that arc, by the mitre
 //! point. Where they overlap, both are trimmed to their intersection; a segment that the trims
 //! turn inside out is dropped and its neighbours are trimmed against each other, which is how the
-//! inward offset of a convex contour loses edges shorter than the offset.
+//! inward offset of a convex contour loses edges shorter than the offset. Every offset segment
+//! keeps the tag of the segment it came from; a round join takes the tag of the segment before
+//! it.
 
-use super::PartError;
-use crate::geom::eps;
-use crate::geom::{Arc, Contour, Point2, Segment, Vec2, angle_of, cross, signed_angle, wrap_pi};
+use super::angle::{angle_of, signed_angle, wrap_pi};
+use super::arc::Arc;
+use super::contour::{Contour, Segment};
+use super::eps;
+use super::intersect::{circle_circle, line_circle};
+use super::point::{Point2, Vec2, cross};
 use std::collections::BTreeSet;
 use std::f64::consts::FRAC_PI_2;
+use thiserror::Error;
+
+/// Why a contour could not be offset.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum OffsetError {
+    /// An inward offset leaves nothing.
+    #[error("offsetting a contour by {distance:.4} mm collapses it")]
+    Collapsed {
+        /// The offset (mm).
+        distance: f64,
+    },
+    /// Neighbouring offset segments do not meet.
+    #[error(
+        "offsetting a contour by {distance:.4} mm failed near ({:.4}, {:.4}): neighbouring segments do not meet",
+        at.x,
+        at.y
+    )]
+    Failed {
+        /// Near where.
+        at: Point2,
+        /// The offset (mm).
+        distance: f64,
+    },
+}
 
 /// The full curve an offset segment lies on.
 #[derive(Clone, Copy, Debug)]
@@ -26,6 +55,8 @@ enum Carrier {
 /// An offset segment with its untrimmed ends.
 #[derive(Clone, Copy, Debug)]
 struct OffsetSegment {
+    /// Index of the segment it came from.
+    index: usize,
     source: Segment,
     carrier: Carrier,
     start: Point2,
@@ -64,18 +95,23 @@ impl Join {
 
 /// The contour offset by `distance` (mm, > 0 outward for a counter-clockwise contour); joins
 /// within `tolerance` (mm) of the exact offset.
-pub fn offset(contour: &Contour, distance: f64, tolerance: f64) -> Result<Contour, PartError> {
+pub fn offset<T: Clone>(
+    contour: &Contour<T>,
+    distance: f64,
+    tolerance: f64,
+) -> Result<Contour<T>, OffsetError> {
     if distance == 0.0 {
         return Ok(contour.clone());
     }
     let pieces = contour
         .segments()
-        .filter(|s| s.chord() > eps::ZERO_LENGTH)
-        .map(|s| offset_segment(s, distance))
+        .enumerate()
+        .filter(|(_, s)| s.chord() > eps::ZERO_LENGTH)
+        .map(|(i, s)| offset_segment(i, s, distance))
         .collect::<Result<Vec<_>, _>>()?;
     let n = pieces.len();
     if n < 2 {
-        return Err(PartError::OffsetCollapsed { distance });
+        return Err(OffsetError::Collapsed { distance });
     }
     let join_of = |a: usize, b: usize| {
         join(
@@ -102,7 +138,7 @@ pub fn offset(contour: &Contour, distance: f64, tolerance: f64) -> Result<Contou
     let mut alive = n;
     while let Some(k) = inverted.pop_first() {
         if alive <= 2 {
-            return Err(PartError::OffsetCollapsed { distance });
+            return Err(OffsetError::Collapsed { distance });
         }
         let (p, q) = (prev[k], next[k]);
         next[p] = q;
@@ -140,21 +176,27 @@ pub fn offset(contour: &Contour, distance: f64, tolerance: f64) -> Result<Contou
             )
         })
         .collect();
-    Ok(assemble(&pieces, &order, &ring_joins, &trimmed))
+    Ok(assemble(contour, &pieces, &order, &ring_joins, &trimmed))
 }
 
-fn assemble(
+fn assemble<T: Clone>(
+    contour: &Contour<T>,
     pieces: &[OffsetSegment],
     alive: &[usize],
     joins: &[Join],
     trimmed: &[(Point2, Point2)],
-) -> Contour {
+) -> Contour<T> {
     let mut out = Contour::with_capacity(alive.len() * 2);
     for (k, &i) in alive.iter().enumerate() {
         let (s, e) = trimmed[k];
-        out.push(s, trimmed_bulge(&pieces[i], s, e).unwrap_or(0.0), ());
+        let tag = &contour.tags[pieces[i].index];
+        out.push(
+            s,
+            trimmed_bulge(&pieces[i], s, e).unwrap_or(0.0),
+            tag.clone(),
+        );
         if let Join::Round { from, sweep, .. } = joins[k] {
-            out.push(from, (sweep / 4.0).tan(), ());
+            out.push(from, (sweep / 4.0).tan(), tag.clone());
         }
     }
     out.normalised()
@@ -165,12 +207,13 @@ fn right(dir: Vec2) -> Vec2 {
     Vec2::new(dir.y, -dir.x)
 }
 
-fn offset_segment(s: Segment, d: f64) -> Result<OffsetSegment, PartError> {
+fn offset_segment(index: usize, s: Segment, d: f64) -> Result<OffsetSegment, OffsetError> {
     match s {
         Segment::Line { start, end } => {
             let dir = (end - start).normalize();
             let shift = right(dir) * d;
             Ok(OffsetSegment {
+                index,
                 source: s,
                 carrier: Carrier::Line {
                     point: start + shift,
@@ -188,10 +231,11 @@ fn offset_segment(s: Segment, d: f64) -> Result<OffsetSegment, PartError> {
                 arc.radius - d
             };
             if radius <= eps::SAME_POINT {
-                return Err(PartError::OffsetCollapsed { distance: d });
+                return Err(OffsetError::Collapsed { distance: d });
             }
             let scale = radius / arc.radius;
             Ok(OffsetSegment {
+                index,
                 source: s,
                 carrier: Carrier::Circle {
                     center: arc.center,
@@ -210,7 +254,7 @@ fn join(
     adjacent: bool,
     d: f64,
     tol: f64,
-) -> Result<Join, PartError> {
+) -> Result<Join, OffsetError> {
     let turn = signed_angle(a.source.end_tangent(), b.source.start_tangent());
     if adjacent && turn.abs() < eps::TANGENT_JOIN {
         return Ok(Join::Point(a.end + (b.start - a.end) * 0.5));
@@ -236,7 +280,7 @@ fn join(
     let reference = a.end + (b.start - a.end) * 0.5;
     nearest_intersection(a.carrier, b.carrier, reference)
         .map(Join::Point)
-        .ok_or(PartError::OffsetFailed {
+        .ok_or(OffsetError::Failed {
             at: a.source.end(),
             distance: d,
         })
@@ -303,42 +347,11 @@ fn intersections(a: Carrier, b: Carrier) -> [Option<Point2>; 2] {
     }
 }
 
-/// Intersections of the line p + t·u (u unit) with a circle; a near miss counts as tangent.
-pub fn line_circle(p: Point2, u: Vec2, c: Point2, r: f64) -> [Option<Point2>; 2] {
-    let w = p - c;
-    let b = w.dot(&u);
-    let disc = b * b - (w.norm_squared() - r * r);
-    if disc < -eps::NEAR_MISS * r * r {
-        return [None, None];
-    }
-    let root = disc.max(0.0).sqrt();
-    [Some(p + u * (-b - root)), Some(p + u * (-b + root))]
-}
-
-/// Intersections of two circles; a near miss counts as tangent.
-pub fn circle_circle(c1: Point2, r1: f64, c2: Point2, r2: f64) -> [Option<Point2>; 2] {
-    let between = c2 - c1;
-    let dist = between.norm();
-    if dist < eps::DIVISOR {
-        return [None, None];
-    }
-    let along = (dist * dist + r1 * r1 - r2 * r2) / (2.0 * dist);
-    let h2 = r1 * r1 - along * along;
-    if h2 < -eps::NEAR_MISS * r1 * r1 {
-        return [None, None];
-    }
-    let h = h2.max(0.0).sqrt();
-    let ex = between / dist;
-    let base = c1 + ex * along;
-    let ey = Vec2::new(-ex.y, ex.x);
-    [Some(base + ey * h), Some(base - ey * h)]
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geom::signed_area;
     use crate::geom::tests::assert_near;
+    use crate::geom::{dist, signed_area};
     use std::f64::consts::PI;
 
     fn square(side: f64) -> Contour {
@@ -352,6 +365,56 @@ mod tests {
         // Minkowski sum with a disc: side² + 4·side·d + π d².
         assert_near!(out.area(), 100.0 + 80.0 + PI * 4.0, 1e-9);
         assert_eq!(out.len(), 8);
+    }
+
+    /// A 6 × 4 rectangle grown by d with round joins: the Minkowski sum with a disc, of area
+    /// A + P·d + π·d², four quarter circles of radius d at the corners; each segment keeps its
+    /// edge's tag, each join the tag of the edge before it.
+    #[test]
+    fn rectangle_outward_has_the_minkowski_area() {
+        let pts = [(0.0, 0.0), (6.0, 0.0), (6.0, 4.0), (0.0, 4.0)].map(|(x, y)| Point2::new(x, y));
+        let rect = Contour::straight(pts.to_vec(), vec!['a', 'b', 'c', 'd']);
+        let d = 1.5;
+        let out = offset(&rect, d, 1e-6).expect("offset");
+        assert_near!(out.area(), 24.0 + 20.0 * d + PI * d * d, 1e-12);
+        assert_eq!(out.tags, ['a', 'a', 'b', 'b', 'c', 'c', 'd', 'd']);
+        // Join k follows edge k / 2 round the corner that ends it.
+        for (k, corner) in [(1, 1), (3, 2), (5, 3), (7, 0)] {
+            let Segment::Arc(join) = out.segment(k) else {
+                panic!("segment {k} is a round join");
+            };
+            assert_near!(join.radius, d, 1e-12);
+            assert_near!(join.sweep, PI / 2.0, 1e-12);
+            assert_near!(dist(join.center, pts[corner]), 0.0, 1e-12);
+        }
+    }
+
+    /// A stadium (two half circles of radius r joined by lines of length L) offset by d is the
+    /// stadium of radius r + d: area π(r + d)² + 2(r + d)L, its arcs about the same centres.
+    #[test]
+    fn stadium_offsets_are_stadiums() {
+        let (r, l) = (2.0, 5.0);
+        let mut stadium = Contour::default();
+        stadium.push(Point2::new(0.0, -r), 0.0, ());
+        stadium.push(Point2::new(l, -r), 1.0, ());
+        stadium.push(Point2::new(l, r), 0.0, ());
+        stadium.push(Point2::new(0.0, r), 1.0, ());
+        assert_near!(stadium.area(), PI * r * r + 2.0 * r * l, 1e-12);
+        for d in [0.75, -1.25] {
+            let out = offset(&stadium, d, 1e-6).expect("offset");
+            assert_near!(
+                out.area(),
+                PI * (r + d) * (r + d) + 2.0 * (r + d) * l,
+                1e-12
+            );
+            assert_eq!(out.len(), 4);
+            let Segment::Arc(end) = out.segment(1) else {
+                panic!("segment 1 stays an arc");
+            };
+            assert_near!(end.radius, r + d, 1e-12);
+            assert_near!(dist(end.center, Point2::new(l, 0.0)), 0.0, 1e-12);
+        }
+        assert!(offset(&stadium, -r, 1e-6).is_err());
     }
 
     #[test]
