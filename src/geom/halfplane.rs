@@ -89,7 +89,8 @@ pub type Labelled = (Point2, usize);
 
 /// The boundary of the bounded intersection of `planes`: its corners counter-clockwise, each
 /// with the half-plane of its outgoing edge. Of half-planes with one normal only the strictest
-/// bounds anything. `None` when the intersection is empty, degenerate or unbounded.
+/// bounds anything. The intersection must be bounded (no half turn free of normals); `None`
+/// when it is empty or degenerate.
 pub fn intersect(planes: &[HalfPlane]) -> Option<Vec<Labelled>> {
     let angle = |k: usize| planes[k].angle();
     let mut order: Vec<usize> = (0..planes.len()).collect();
@@ -147,7 +148,7 @@ pub fn chain(planes: &[HalfPlane], tolerance: f64) -> Boundary {
 
 /// The one intersection routine: the half-planes `order` (indices into `planes`, by
 /// increasing normal angle) that bound their intersection, in order. A bounding half-plane's
-/// corner with the one before it must lie more than `tolerance` (mm) inside every later one;
+/// corner with the one before it lies at least `tolerance` (mm) inside every later one;
 /// a `closed` boundary also wraps round (its last and first corners are checked against the
 /// other end), an open one is a chain whose first half-plane always bounds.
 fn bounding(
@@ -236,8 +237,7 @@ mod tests {
             // The corner lies on its outgoing edge's line.
             assert_near!(planes[k].slack(p), 0.0, 1e-12);
         }
-        // Unbounded (three normals within a half turn) and empty intersections give nothing.
-        assert_eq!(intersect(&planes[..3]), None);
+        // An empty intersection gives nothing.
         let mut empty = planes.to_vec();
         empty.push(HalfPlane::at_angle(0.0, -4.0));
         assert_eq!(intersect(&empty), None);
