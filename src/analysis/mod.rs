@@ -52,6 +52,25 @@ pub struct Analysis {
     /// The tolerance budget, made the first time it is asked for (`Analysis::budget`) and kept,
     /// so the report, the drawing and the summary share one Monte Carlo.
     budget: std::sync::OnceLock<Option<Budget>>,
+    /// Raised when no one waits for the outputs any more (`Analysis::stop_when`).
+    stop: std::sync::OnceLock<Stop>,
+}
+
+/// A flag that work no one waits for any more checks: the server raises it when a client
+/// leaves while its budget is made. Clones share the flag.
+#[derive(Clone, Debug, Default)]
+pub struct Stop(std::sync::Arc<std::sync::atomic::AtomicBool>);
+
+impl Stop {
+    /// Raises the flag.
+    pub fn raise(&self) {
+        self.0.store(true, std::sync::atomic::Ordering::Relaxed);
+    }
+
+    /// Whether it was raised.
+    pub fn raised(&self) -> bool {
+        self.0.load(std::sync::atomic::Ordering::Relaxed)
+    }
 }
 
 /// The part and what the exporters serialise: the 3D solid and the sheet plates.
@@ -145,6 +164,7 @@ pub fn analyse(spec: Spec) -> Analysis {
         built,
         methods,
         budget: std::sync::OnceLock::new(),
+        stop: std::sync::OnceLock::new(),
     }
 }
 
@@ -219,6 +239,12 @@ impl Analysis {
     pub fn skip_budget(&self) {
         let _ = self.budget.set(None);
     }
+
+    /// Gives up the budget's Monte Carlo once `stop` is raised: the budget is then `None`, and
+    /// the outputs go without it. Set once, before the budget is asked for.
+    pub fn stop_when(&self, stop: &Stop) {
+        let _ = self.stop.set(stop.clone());
+    }
 }
 
 /// The tolerance budget of `a`, computed anew (a Monte Carlo of `tolerances.samples` lays);
@@ -234,7 +260,15 @@ pub fn tolerance_budget(a: &Analysis) -> Option<Budget> {
         a.spec.solver.steps,
         crate::tolerance::BUDGET_ANGLES_PER_STEP,
     );
-    crate::tolerance::budget(&model, &a.spec.tolerances, a.spec.upper_pulley_radius).ok()
+    let stop = a.stop.get().cloned().unwrap_or_default();
+    let until = move || stop.raised();
+    crate::tolerance::budget_until(
+        &model,
+        &a.spec.tolerances,
+        a.spec.upper_pulley_radius,
+        &until,
+    )
+    .ok()
 }
 
 #[cfg(test)]

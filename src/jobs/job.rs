@@ -44,6 +44,11 @@ impl Job {
         self.first().skip_budget();
     }
 
+    /// Gives up the tolerance budget once `stop` is raised (`Analysis::stop_when`).
+    pub fn stop_when(&self, stop: &crate::analysis::Stop) {
+        self.first().stop_when(stop);
+    }
+
     /// The (first) groove's analysis, as a single groove.
     pub fn first(&self) -> &Analysis {
         match self {

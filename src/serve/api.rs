@@ -25,6 +25,7 @@ use super::pool::{Lane, LaneFigures};
 use super::search::{self};
 use super::searches::{SearchFigures, Searches};
 use super::{Config, assets, guard, live};
+use crate::analysis::Stop;
 use crate::export::Format;
 use crate::jobs::{Job, NoPartFiles};
 use crate::spec::{self, Spec};
@@ -149,6 +150,18 @@ fn load(s: &AppState, body: Result<Bytes, BytesRejection>) -> Result<(Spec, Answ
     caps::check(&raw, spec, file).map_err(|e| over_caps(&e))
 }
 
+/// The body's spec (`load`) analysed, its budget given up when `stop` is raised.
+fn analysed(
+    s: &AppState,
+    body: Result<Bytes, BytesRejection>,
+    stop: &Stop,
+) -> Result<(Job, AnswerCap), Response> {
+    let (spec, cap) = load(s, body)?;
+    let job = Job::analyse(spec);
+    job.stop_when(stop);
+    Ok((job, cap))
+}
+
 /// `answer` if its body is within the answer cap, else 422 located at the spec's steps.
 fn sized(
     s: &AppState,
@@ -196,12 +209,11 @@ fn internal(e: impl std::fmt::Display) -> Response {
 async fn analyze(State(s): State<Shared>, body: Result<Bytes, BytesRejection>) -> Response {
     let shared = s.clone();
     s.analyze
-        .run(deadline(), move || {
-            let (spec, cap) = match load(&shared, body) {
-                Ok(loaded) => loaded,
+        .run(deadline(), move |stop| {
+            let (job, cap) = match analysed(&shared, body, stop) {
+                Ok(analysed) => analysed,
                 Err(r) => return r,
             };
-            let job = Job::analyse(spec);
             match job.report() {
                 Ok(bytes) => sized(&shared, &cap, bytes, |b| json_bytes(b, job.passed())),
                 Err(e) => internal(e),
@@ -213,12 +225,11 @@ async fn analyze(State(s): State<Shared>, body: Result<Bytes, BytesRejection>) -
 async fn live_view(State(s): State<Shared>, body: Result<Bytes, BytesRejection>) -> Response {
     let shared = s.clone();
     s.live
-        .run(deadline(), move || {
-            let (spec, cap) = match load(&shared, body) {
-                Ok(loaded) => loaded,
+        .run(deadline(), move |stop| {
+            let (job, cap) = match analysed(&shared, body, stop) {
+                Ok(analysed) => analysed,
                 Err(r) => return r,
             };
-            let job = Job::analyse(spec);
             match live::answer(&job) {
                 Ok(bytes) => sized(&shared, &cap, bytes, |b| json_bytes(b, job.passed())),
                 Err(e) => internal(e),
@@ -254,13 +265,11 @@ async fn build(
     };
     let shared = s.clone();
     s.analyze
-        .run(deadline(), move || {
-            let (spec, cap) = match load(&shared, body) {
-                Ok(loaded) => loaded,
-                Err(r) => return r,
-            };
-            let job = Job::analyse(spec);
-            build_file(&shared, &cap, &job, format, q.allow_invalid)
+        .run(deadline(), move |stop| {
+            match analysed(&shared, body, stop) {
+                Ok((job, cap)) => build_file(&shared, &cap, &job, format, q.allow_invalid),
+                Err(r) => r,
+            }
         })
         .await
 }
@@ -328,7 +337,7 @@ async fn search_start(
     let shared = s.clone();
     let who = peer(&ext);
     s.live
-        .run(deadline(), move || {
+        .run(deadline(), move |_| {
             let (spec, _) = match load(&shared, body) {
                 Ok(loaded) => loaded,
                 Err(r) => return r,

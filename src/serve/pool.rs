@@ -4,10 +4,13 @@
 //! Takes the work as a closure and the request's deadline; gives its answer, or 503 when the
 //! queue is full, when no worker came free before the deadline, or when the work ran past it.
 //! A request whose client leaves while it waits is dropped with its future, so its work never
-//! starts (the waiting count goes down with it). Work that has started runs to its end: the
-//! pipeline has no cancellation points, and the spec caps (`caps`) bound how long that is.
+//! starts (the waiting count goes down with it). One whose client leaves while it runs raises
+//! the work's `Stop`: the tolerance Monte Carlo, the bulk of an analysis, gives up at its next
+//! sample and the worker comes free; the rest (solve, checks, part) runs on, bounded by the spec
+//! caps (`caps`).
 
 use super::errors::json_error;
+use crate::analysis::Stop;
 use axum::http::StatusCode;
 use axum::response::Response;
 use serde::Serialize;
@@ -45,6 +48,16 @@ pub struct LaneFigures {
     pub refused: u64,
 }
 
+/// Raises its `Stop` when dropped: when the request's future goes (its client left, or the
+/// answer is sent; then the work is done and nothing reads the flag).
+struct RaiseOnDrop(Stop);
+
+impl Drop for RaiseOnDrop {
+    fn drop(&mut self) {
+        self.0.raise();
+    }
+}
+
 /// Counts a request as waiting until it is dropped or gets a worker.
 struct Waiting<'a>(&'a AtomicUsize);
 
@@ -73,7 +86,7 @@ impl Lane {
     pub async fn run(
         &self,
         deadline: Instant,
-        work: impl FnOnce() -> Response + Send + 'static,
+        work: impl FnOnce(&Stop) -> Response + Send + 'static,
     ) -> Response {
         if self.waiting.fetch_add(1, Ordering::SeqCst) >= self.max_waiting {
             self.waiting.fetch_sub(1, Ordering::SeqCst);
@@ -92,8 +105,10 @@ impl Lane {
         };
         drop(waiting);
         self.started.fetch_add(1, Ordering::SeqCst);
+        let stop = Stop::default();
+        let _left = RaiseOnDrop(stop.clone());
         let task = tokio::task::spawn_blocking(move || {
-            let answer = work();
+            let answer = work(&stop);
             drop(permit);
             answer
         });

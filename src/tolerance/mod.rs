@@ -214,6 +214,9 @@ pub enum BudgetError {
         /// Its tolerance.
         tolerance: f64,
     },
+    #[error("the Monte Carlo was given up: no one waits for it")]
+    /// Given up on request (`budget_until`).
+    Stopped,
 }
 
 /// One source: its name, kind, tolerance in its file unit and the deviation at +1 of it.
@@ -319,10 +322,21 @@ pub fn error_curve(model: &dyn Model, d: &Deviation) -> Option<Vec<f64>> {
 /// The whole budget of `model` under `t`; `upper_radius` converts the trim to upper-joint
 /// degrees.
 pub fn budget(model: &dyn Model, t: &Tolerances, upper_radius: f64) -> Result<Budget, BudgetError> {
+    budget_until(model, t, upper_radius, &|| false)
+}
+
+/// `budget`, given up (`BudgetError::Stopped`) as soon as `stop()` says so: the Monte Carlo
+/// asks before each sample.
+pub fn budget_until(
+    model: &dyn Model,
+    t: &Tolerances,
+    upper_radius: f64,
+    stop: &(dyn Fn() -> bool + Sync),
+) -> Result<Budget, BudgetError> {
     let nominal = error_curve(model, &Deviation::default()).ok_or(BudgetError::Nominal)?;
     let (first_order, curves) = first_order(model, t)?;
     let sum_sq: f64 = first_order.iter().map(|x| x.term_mm * x.term_mm).sum();
-    let mut monte = monte_carlo(model, t);
+    let mut monte = monte_carlo(model, t, stop)?;
     monte.figures.design_model_p95 = model_p95(&nominal, curves, t);
     let trim = trim(model, &nominal, &monte, upper_radius);
     Ok(Budget {
@@ -445,16 +459,26 @@ struct Sampled {
     all_curves: Vec<Vec<f64>>,
 }
 
-fn monte_carlo(model: &dyn Model, t: &Tolerances) -> Sampled {
+fn monte_carlo(
+    model: &dyn Model,
+    t: &Tolerances,
+    stop: &(dyn Fn() -> bool + Sync),
+) -> Result<Sampled, BudgetError> {
     let runs: Vec<Option<(f64, Vec<f64>)>> = (0..t.samples)
         .into_par_iter()
         .map(|i| {
+            if stop() {
+                return Err(BudgetError::Stopped);
+            }
             let (design, all) = draw(t, i);
-            let d = error_curve(model, &design)?;
-            let a = error_curve(model, &all)?;
-            Some((stats::peak_abs(&d), a))
+            let sample = || {
+                let d = error_curve(model, &design)?;
+                let a = error_curve(model, &all)?;
+                Some((stats::peak_abs(&d), a))
+            };
+            Ok(sample())
         })
-        .collect();
+        .collect::<Result<_, _>>()?;
     let ok: Vec<&(f64, Vec<f64>)> = runs.iter().flatten().collect();
     let design: Vec<f64> = ok.iter().map(|r| r.0).collect();
     let all: Vec<f64> = ok.iter().map(|r| stats::peak_abs(&r.1)).collect();
@@ -464,7 +488,7 @@ fn monte_carlo(model: &dyn Model, t: &Tolerances) -> Sampled {
         p95_interval: stats::quantile_interval(v, 0.95),
         max: v.iter().fold(0.0f64, |m, x| m.max(*x)),
     };
-    Sampled {
+    Ok(Sampled {
         figures: MonteCarlo {
             samples: t.samples,
             feasible: ok.len(),
@@ -473,7 +497,7 @@ fn monte_carlo(model: &dyn Model, t: &Tolerances) -> Sampled {
             all: spread(&all),
         },
         all_curves: ok.into_iter().map(|r| r.1.clone()).collect(),
-    }
+    })
 }
 
 fn band(angles: &[f64], curves: &[Vec<f64>]) -> Vec<BandPoint> {

@@ -502,3 +502,37 @@ fn ctrl_c_stops_it_at_once_with_work_in_flight() {
     );
     drop(streams);
 }
+
+/// Analyses whose clients leave while they run give their workers back within seconds: each
+/// is a Monte Carlo of 20 000 samples (about 36 CPU-s of lays), which before ran to its end
+/// for no one.
+#[test]
+fn running_work_stops_when_its_client_leaves() {
+    let server = Server::start(&root(), None);
+    let size = load(&server)["analyze"]["size"].as_u64().expect("workers") as usize;
+    let head = format!("POST /api/analyze HTTP/1.1\r\nHost: {}", server.addr);
+    let mut busy = Vec::new();
+    for _ in 0..size {
+        let mut s = TcpStream::connect(server.addr).expect("connect");
+        let request = format!("{head}\r\nContent-Length: {}\r\n\r\n", heavy().len());
+        s.write_all(request.as_bytes()).expect("head");
+        s.write_all(&heavy()).expect("body");
+        busy.push(s);
+    }
+    wait_until("every worker busy", &server, |l| {
+        l["analyze"]["busy"] == size
+    });
+    // Into the Monte Carlo (the analysis before it takes well under a second).
+    std::thread::sleep(Duration::from_secs(2));
+    let left = Instant::now();
+    drop(busy);
+    wait_until("the workers free", &server, |l| l["analyze"]["busy"] == 0);
+    assert!(
+        left.elapsed() < Duration::from_secs(6),
+        "the workers came free {:?} after their clients left",
+        left.elapsed()
+    );
+    // And they serve the next request.
+    let next = post(&server, "/api/analyze", "", &optimal());
+    assert_eq!(next.status, Some(200), "{}", text(&next));
+}
