@@ -12,6 +12,7 @@ comparison) and configs/pair.yaml (a pair) and checks their figures against `che
 `browser: N passed, M failed` and exits non-zero on any failure.
 """
 import json
+import math
 import os
 import re
 import subprocess
@@ -155,6 +156,13 @@ def test_other_designs(driver):
         cli = json.loads(subprocess.run([BINARY, "check", "--json", config], cwd=ROOT,
                                         capture_output=True, text=True).stdout)
         status = driver.find_element(By.ID, "status").text
+        mc = cli["tolerance"]["monte_carlo"]["all"]
+        half = (mc["p95_ci95"][1] - mc["p95_ci95"][0]) / 2
+        d = min(6, max(0, math.ceil(-math.log10(half))))
+        shown = "%.*f (95 %% CI %.*f–%.*f)" % (d, mc["p95"], d, mc["p95_ci95"][0], d, mc["p95_ci95"][1])
+        p95 = driver.find_element(By.ID, "fig-p95").text
+        check(config + ": the p95 is shown with its 95 % interval, to the digits it supports",
+              p95 == shown, "%r, expected %r" % (p95, shown))
         page = float(driver.find_element(By.ID, "fig-e_peak").get_attribute("data-value"))
         check(config + ": the page shows its figures", status in ("passed", "failed validation")
               and page == cli["e_peak"], "status %r, e_peak %r against %r" % (status, page, cli["e_peak"]))

@@ -19,6 +19,17 @@ const state = {
 const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" })[c]);
 const fmt = (v, d = 6, sign = true) => (v === null || v === undefined ? "—" : (sign && v >= 0 ? "+" : "") + Number(v).toFixed(d));
 
+// An estimate with its 95 % confidence interval, to the decimals the interval supports (the
+// first its half-width reaches, at most 6): check's and the drawing's rule
+// (geom::format::with_interval).
+function withInterval(v, ci) {
+  if (v === null || v === undefined) return "—";
+  if (!ci) return fmt(v, 4, false);
+  const half = (ci[1] - ci[0]) / 2;
+  const d = Number.isFinite(half) && half > 0 ? Math.min(6, Math.max(0, Math.ceil(-Math.log10(half)))) : 6;
+  return `${v.toFixed(d)} (95 % CI ${ci[0].toFixed(d)}–${ci[1].toFixed(d)})`;
+}
+
 // ---- analysis requests -------------------------------------------------------------------
 
 function schedule(delay = LIVE_DELAY) {
@@ -264,7 +275,8 @@ function figures() {
   // No methods section when the paper's method cannot take the design (an Arc BC span other
   // than 90°); a pair's report carries its partner groove.
   const m = r.methods || null, rot = r.validation.rotation, partner = r.partner || null;
-  const p95 = state.tolerance && state.tolerance.monte_carlo ? state.tolerance.monte_carlo.all.p95 : null;
+  const all = state.tolerance && state.tolerance.monte_carlo ? state.tolerance.monte_carlo.all : null;
+  const p95 = all ? all.p95 : null;
   const na = "—";
   const rows = [
     ["status", "status", r.status, r.status],
@@ -276,7 +288,7 @@ function figures() {
     ["rotation_peak", `rotation check peak (mm) at ${rot.peak.angle_deg.toFixed(1)}°`, fmt(rot.peak.error), rot.peak.error],
     ["paper", "paper method, same pins (mm)", m ? fmt(m.paper.e_peak) : na, m ? m.paper.e_peak : ""],
     ["envelope", "envelope method, same pins (mm)", m ? fmt(m.envelope.e_peak) : na, m ? m.envelope.e_peak : ""],
-    ["p95", "as built p95, all sources (mm)", state.tolerance === null ? "…" : fmt(p95, 4, false), p95],
+    ["p95", "as built p95, all sources (mm)", state.tolerance === null ? "…" : withInterval(p95, all && all.p95_ci95), p95],
   ];
   if (partner) {
     rows.push(["partner", `partner groove e_peak (mm) at ${partner.e_peak_at_deg.toFixed(1)}°`, fmt(partner.e_peak), partner.e_peak]);
