@@ -104,6 +104,7 @@ pub(super) fn build(raw: &RawSpec, c: &mut Checker) -> Spec {
         },
     };
     check_geometry(raw, &design, c);
+    super::units::check(raw, &design, c);
     let solver = solver_options(raw, c);
     check_levers(raw, &design, &solver, c);
     let partner = super::partner::partner(raw, &design, part.cable_diameter, c);

@@ -8,7 +8,7 @@
 //! How it is laid out: `yaml` reads the file and deserialises it strictly into the serde mirror
 //! of `raw` (every value keeps its location); `design` checks the design sections and builds
 //! the `Spec`, `part` the `part:` section, both through the `Checker` of `checker`, which
-//! gathers every problem before any is returned; `error` holds `SpecError` and how it prints; `name` the one rule for names that become paths; `input` reads any input file with bounds (regular files only, a size cap);
+//! gathers every problem before any is returned; `error` holds `SpecError` and how it prints; `name` the one rule for names that become paths; `units` the hint for lengths that look like metres; `input` reads any input file with bounds (regular files only, a size cap);
 //! `gt2` the GT2 belt dimensions the bore check and the hub share; `emit` writes a `Spec` back
 //! as YAML. The search spec (`search::spec`) reuses `yaml`, `raw` and the `Checker`.
 
@@ -26,6 +26,7 @@ mod partner;
 mod pin;
 pub(crate) mod raw;
 mod tolerances;
+mod units;
 mod yaml;
 
 pub(crate) use checker::Checker;
