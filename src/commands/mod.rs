@@ -8,6 +8,7 @@ mod measured;
 mod optimize;
 pub mod output;
 mod pair;
+mod progress;
 mod robot;
 #[cfg(feature = "serve")]
 mod serve;

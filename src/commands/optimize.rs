@@ -1,27 +1,24 @@
 //! `pulleygen optimize SEARCH [-o DIR]`: the staged search; its tables, plots, summary and the
 //! best set as a pulley spec (the list is `export::outputs`), written as one set into
-//! DIR/<name>/ (`output::write_set`), and a summary with a progress bar on stderr.
+//! DIR/<name>/ (`output::write_set`), and a summary on stderr, with its progress as
+//! `progress` shows it.
 
 use super::Outcome;
 use super::output;
-use indicatif::{ProgressBar, ProgressStyle};
 use pulleygen::export::write::OutputSet;
 use pulleygen::geom::format;
 use pulleygen::jobs::optimize::{owns, search_files};
 use pulleygen::report::figures;
-use pulleygen::search::{self, Param, ParamSet, Progress, SearchResult, SearchSpec};
-use std::io::IsTerminal;
+use anyhow::Context;
+use pulleygen::search::{self, Param, ParamSet, SearchResult, SearchSpec};
 use std::path::Path;
-use std::sync::Mutex;
 
 pub fn run(path: &Path, out: &Path) -> anyhow::Result<Outcome> {
     output::install();
     let spec = search::spec::load(path)?;
-    let bar = Bar {
-        enabled: std::io::stderr().is_terminal(),
-        current: Mutex::new(None),
-    };
-    let result = search::run(&spec, &bar)?;
+    let progress = super::progress::from_env();
+    let result =
+        search::run(&spec, progress.as_ref()).with_context(|| path.display().to_string())?;
     let files = search_files(&spec, &result)?;
     let written = output::write_set(out, &OutputSet::of(&spec.base.name, &files, &owns))?;
     eprint!("{}", summary(&spec, &result));
@@ -219,48 +216,4 @@ fn outcomes(st: &search::StageResult) -> String {
         .map(|(n, what)| format!("{n} {what}")),
     );
     parts.join(", ")
-}
-
-/// A progress bar on stderr, only when stderr is a terminal.
-struct Bar {
-    enabled: bool,
-    current: Mutex<Option<ProgressBar>>,
-}
-
-impl Bar {
-    fn with(&self, f: impl FnOnce(&mut Option<ProgressBar>)) {
-        if let Ok(mut guard) = self.current.lock() {
-            f(&mut guard);
-        }
-    }
-}
-
-impl Progress for Bar {
-    fn start(&self, task: &str, total: usize) {
-        if !self.enabled {
-            return;
-        }
-        let bar = ProgressBar::new(total as u64);
-        let style = ProgressStyle::with_template("{msg:32} [{bar:40}] {pos}/{len} {elapsed}")
-            .unwrap_or_else(|_| ProgressStyle::default_bar());
-        bar.set_style(style.progress_chars("=> "));
-        bar.set_message(task.to_string());
-        self.with(|c| *c = Some(bar));
-    }
-
-    fn advance(&self, done: usize) {
-        self.with(|c| {
-            if let Some(bar) = c {
-                bar.inc(done as u64);
-            }
-        });
-    }
-
-    fn finish(&self) {
-        self.with(|c| {
-            if let Some(bar) = c.take() {
-                bar.finish_and_clear();
-            }
-        });
-    }
 }

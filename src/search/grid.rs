@@ -5,7 +5,7 @@
 //! to 1e−9, so that float steps give exactly the inclusive counts of the paper (0.01 over
 //! −0.15 … −0.05 is 11 values, not 10 or 12) and print as written.
 
-use super::spec::{Axis, MAX_SETS};
+use super::spec::{Axis, StageSpec};
 use super::{PARAM_COUNT, Param, ParamSet, SearchError, clean_value};
 use crate::geom::eps;
 use serde::Serialize;
@@ -80,13 +80,16 @@ pub fn inclusive_values(min: f64, max: f64, step: f64) -> Vec<f64> {
         .collect()
 }
 
-/// Resolves the axes of stage `stage` (0-based); `previous` is what the stage before passes on.
+/// Resolves the axes of stage `stage` (0-based), `spec`; `previous` is what the stage before
+/// passes on. A grid of more than `max_sets` sets (`search.max_sets`) is refused before any of
+/// it is evaluated.
 pub fn resolve(
     stage: usize,
-    name: &str,
-    axes: &[Axis; PARAM_COUNT],
+    spec: &StageSpec,
     previous: Option<&[Interval; PARAM_COUNT]>,
+    max_sets: usize,
 ) -> Result<[ResolvedAxis; PARAM_COUNT], SearchError> {
+    let (name, axes) = (&spec.name, &spec.axes);
     let mut out: [ResolvedAxis; PARAM_COUNT] = std::array::from_fn(|_| ResolvedAxis::FollowsLOc);
     for p in Param::ALL {
         out[p.index()] = match axes[p.index()] {
@@ -115,12 +118,13 @@ pub fn resolve(
         };
     }
     let sets: u128 = out.iter().map(|a| a.len() as u128).product();
-    if sets > MAX_SETS as u128 {
+    if sets > max_sets as u128 {
         return Err(SearchError::TooManySets {
             stage: stage + 1,
             name: name.to_string(),
+            at: spec.grid_at,
             sets,
-            limit: MAX_SETS,
+            limit: max_sets,
         });
     }
     Ok(out)

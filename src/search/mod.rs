@@ -228,13 +228,21 @@ pub enum SearchError {
         /// filters): ": the N sets that passed its filters cannot be made; the best-ranked: …".
         why: String,
     },
-    /// A stage has more sets than `MAX_SETS`.
-    #[error("stage {stage} ({name}) has {sets} parameter sets, more than the limit of {limit}")]
+    /// A stage has more sets than `search.max_sets`.
+    #[error(
+        "{}search.stages[{}].grid: stage {stage} ({name}) has {sets} parameter sets, more than \
+         search.max_sets = {limit}; refused before evaluating any: coarser steps, narrower \
+         ranges or a larger search.max_sets",
+        at.map_or(String::new(), |l| format!("line {} column {}: ", l.line, l.column)),
+        stage - 1
+    )]
     TooManySets {
         /// The stage (1-based).
         stage: usize,
         /// Its name.
         name: String,
+        /// Where its grid is in the file.
+        at: Option<crate::spec::SpecLocation>,
         /// How many sets its grid has.
         sets: u128,
         /// The limit.

@@ -50,6 +50,9 @@ impl RawSearchSpec {
 #[serde(deny_unknown_fields)]
 pub struct RawSearch {
     pub stages: Vec<RawStage>,
+    /// Most sets one stage may evaluate (`search.max_sets`).
+    #[serde(default)]
+    pub max_sets: Option<Spanned<i64>>,
     #[serde(default)]
     pub refine: Option<RawRefine>,
     #[serde(default)]

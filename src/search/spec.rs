@@ -40,8 +40,12 @@ use std::path::Path;
 
 /// Most values one parameter's grid may have.
 pub const MAX_AXIS_VALUES: usize = 100_000;
-/// Most sets one stage may evaluate (memory: about 100 bytes a set).
+/// Most sets one stage may evaluate (memory: about 100 bytes a set): the largest
+/// `search.max_sets` allowed.
 pub const MAX_SETS: usize = 20_000_000;
+/// Most sets one stage evaluates unless `search.max_sets` says otherwise (a stage of this size
+/// takes minutes at N = 90 on two cores; past it a typo in a step is more likely than intent).
+pub const DEFAULT_MAX_SETS: usize = 200_000;
 
 /// A validated search spec.
 #[derive(Clone, Debug, PartialEq)]
@@ -54,6 +58,10 @@ pub struct SearchSpec {
     pub refine: Option<RefineSpec>,
     /// The Pareto front of one stage, if any.
     pub pareto: Option<ParetoSpec>,
+    /// Most sets one stage may evaluate (`search.max_sets`, default `DEFAULT_MAX_SETS`): a
+    /// literal grid past it is refused at load, a `range: previous` grid when its stage is
+    /// planned, before it evaluates anything.
+    pub max_sets: usize,
 }
 
 impl SearchSpec {
@@ -103,6 +111,8 @@ pub struct StageSpec {
     pub rank: Metric,
     /// How many ranked sets it keeps.
     pub keep: Keep,
+    /// Where its grid is in the file, for a stage refused by its size.
+    pub grid_at: Option<crate::spec::SpecLocation>,
 }
 
 impl StageSpec {
@@ -240,11 +250,15 @@ fn build(raw: &RawSearch, base: &Spec, c: &mut Checker) -> SearchSpec {
     if raw.stages.is_empty() {
         c.report_at("search.stages", None, "[]", "at least one stage");
     }
+    let max_sets = match &raw.max_sets {
+        Some(v) => c.integer_in("search.max_sets", v, 1..=MAX_SETS as i64, "a number of sets"),
+        None => DEFAULT_MAX_SETS,
+    };
     let stages: Vec<StageSpec> = raw
         .stages
         .iter()
         .enumerate()
-        .map(|(i, s)| stage(i, s, base, c))
+        .map(|(i, s)| stage(i, s, base, max_sets, c))
         .collect();
     let last_steps = stages.last().map_or(base.solver.steps, |s| s.steps);
     SearchSpec {
@@ -255,10 +269,11 @@ fn build(raw: &RawSearch, base: &Spec, c: &mut Checker) -> SearchSpec {
             .map(|p| pareto(p, stages.len(), last_steps, c)),
         base: base.clone(),
         stages,
+        max_sets,
     }
 }
 
-fn stage(i: usize, raw: &RawStage, base: &Spec, c: &mut Checker) -> StageSpec {
+fn stage(i: usize, raw: &RawStage, base: &Spec, max_sets: usize, c: &mut Checker) -> StageSpec {
     let at = format!("search.stages[{i}]");
     let name = match &raw.name {
         Some(n) => {
@@ -298,7 +313,7 @@ fn stage(i: usize, raw: &RawStage, base: &Spec, c: &mut Checker) -> StageSpec {
             Keep::Best(k.clamp(1, MAX_SETS as i64) as usize)
         }
     };
-    check_literal_size(&at, &axes, &raw.grid, c);
+    check_literal_size(&at, &axes, &raw.grid, max_sets, c);
     StageSpec {
         name,
         steps,
@@ -306,6 +321,7 @@ fn stage(i: usize, raw: &RawStage, base: &Spec, c: &mut Checker) -> StageSpec {
         filter,
         rank: raw.rank.value,
         keep,
+        grid_at: grid_location(&raw.grid).and_then(crate::spec::SpecLocation::of),
     }
 }
 
@@ -485,8 +501,23 @@ fn check_sign(
     }
 }
 
-/// Refuses a stage whose literal grid alone is already too large.
-fn check_literal_size(at: &str, axes: &[Axis; PARAM_COUNT], grid: &RawGrid, c: &mut Checker) {
+/// Where a stage's grid is: its first parameter's entry.
+fn grid_location(grid: &RawGrid) -> Option<&serde_saphyr::Location> {
+    Param::ALL
+        .iter()
+        .find_map(|&p| grid.get(p))
+        .map(|s| &s.referenced)
+}
+
+/// Refuses a stage whose literal grid alone has more than `max_sets` sets (a `range: previous`
+/// axis counts one value here; `grid::resolve` counts it when the stage is planned).
+fn check_literal_size(
+    at: &str,
+    axes: &[Axis; PARAM_COUNT],
+    grid: &RawGrid,
+    max_sets: usize,
+    c: &mut Checker,
+) {
     let mut sets: f64 = 1.0;
     for a in axes {
         if let Axis::Range { min, max, step } = *a {
@@ -495,16 +526,15 @@ fn check_literal_size(at: &str, axes: &[Axis; PARAM_COUNT], grid: &RawGrid, c: &
             }
         }
     }
-    if sets > MAX_SETS as f64 {
-        let loc = Param::ALL
-            .iter()
-            .find_map(|&p| grid.get(p))
-            .map(|s| &s.referenced);
+    if sets > max_sets as f64 {
         c.report_at(
             &format!("{at}.grid"),
-            loc,
+            grid_location(grid),
             format!("{sets:.0} sets"),
-            &format!("at most {MAX_SETS} sets per stage"),
+            &format!(
+                "at most {max_sets} sets per stage (search.max_sets): coarser steps or narrower \
+                 ranges, or a larger search.max_sets (up to {MAX_SETS})"
+            ),
         );
     }
 }

@@ -211,7 +211,7 @@ pub fn run_one(
     previous: Option<&[Interval; PARAM_COUNT]>,
     progress: &dyn Progress,
 ) -> Result<StageResult, SearchError> {
-    let axes = grid::resolve(index, &stage.name, &stage.axes, previous)?;
+    let axes = grid::resolve(index, stage, previous, spec.max_sets)?;
     let sets = grid::sets(&axes);
     let options = SolverOptions {
         steps: stage.steps,
@@ -407,6 +407,7 @@ mod tests {
             },
             rank: Metric::EPeak,
             keep,
+            grid_at: None,
         }
     }
 
@@ -465,6 +466,7 @@ mod tests {
             },
             rank: Metric::EPeak,
             keep,
+            grid_at: None,
         }
     }
 

@@ -236,6 +236,7 @@ pub fn around(base: &Spec) -> SearchSpec {
         },
         rank: Metric::EPeak,
         keep,
+        grid_at: None,
     };
     SearchSpec {
         base: base.clone(),
@@ -245,6 +246,7 @@ pub fn around(base: &Spec) -> SearchSpec {
         ],
         refine: None,
         pareto: None,
+        max_sets: search::spec::DEFAULT_MAX_SETS,
     }
 }
 
@@ -253,7 +255,7 @@ pub fn around(base: &Spec) -> SearchSpec {
 pub fn first_stage_sets(spec: &SearchSpec) -> Result<usize, String> {
     let first = spec.stages.first().ok_or("the search has no stage")?;
     let axes =
-        search::grid::resolve(0, &first.name, &first.axes, None).map_err(|e| e.to_string())?;
+        search::grid::resolve(0, first, None, spec.max_sets).map_err(|e| e.to_string())?;
     let n = search::grid::sets(&axes).len();
     if n > MAX_SETS {
         return Err(format!("stage 1 has {n} sets, more than {MAX_SETS}"));
@@ -294,7 +296,7 @@ fn run_stage(
     previous: Option<&[search::Interval; PARAM_COUNT]>,
     job: &SearchJob,
 ) -> Result<search::StageResult, String> {
-    let axes = search::grid::resolve(index, &stage_spec.name, &stage_spec.axes, previous)
+    let axes = search::grid::resolve(index, stage_spec, previous, spec.max_sets)
         .map_err(|e| e.to_string())?;
     let sets = search::grid::sets(&axes);
     if sets.len() > MAX_SETS {

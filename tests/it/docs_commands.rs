@@ -9,7 +9,8 @@
 //! `$ `, `pulleygen ` or `cargo run`): tag it `sh`.
 //!
 //! What is run: `pulleygen ARGS` and `cargo run --release -- ARGS`, as
-//! `env!("CARGO_BIN_EXE_pulleygen") ARGS`. Each page gets a fresh temporary folder holding a copy of
+//! `env!("CARGO_BIN_EXE_pulleygen") ARGS` with `PULLEYGEN_PROGRESS=off` (a search's progress
+//! lines depend on the machine's speed). Each page gets a fresh temporary folder holding a copy of
 //! configs/ and of each tests/<folder>/ its commands name, and runs its commands there in page
 //! order, so `out/` (the default output folder) and any `-o` path land in that folder, and a
 //! later command may read what an earlier one wrote (the measured page's run.csv). Absolute paths
@@ -325,7 +326,12 @@ fn run(dir: &Path, cmd: &Shown) -> Result<(i32, Vec<String>), String> {
         args.extend(["--port".to_string(), "0".to_string()]);
     }
     let mut command = Command::new(env!("CARGO_BIN_EXE_pulleygen"));
-    command.args(&args).current_dir(dir).stdin(Stdio::null());
+    // The pages show a search's summary, not its progress lines (docs/search.md#progress).
+    command
+        .args(&args)
+        .current_dir(dir)
+        .stdin(Stdio::null())
+        .env("PULLEYGEN_PROGRESS", "off");
     if serve {
         return run_serve(command);
     }
