@@ -6,7 +6,8 @@
 //! outline can afford), so that a concave but simple outline is told apart from a crossing one.
 //!
 //! Takes the exported polygon; gives `ShapeCheck`: convex or not, the smallest and largest turn
-//! and the findings (concave runs, crossing edges). Layout: `turns`, `check`, then the two
+//! and the findings (concave runs; the crossing edges, one finding for all, or else a loop
+//! that does not turn once). Layout: `turns`, `check`, then the two
 //! searches a failing outline gets (`concave_runs`, `crossings`).
 
 use super::{Check, Finding, Location, Severity};
@@ -14,9 +15,6 @@ use crate::geom::eps;
 use crate::geom::{Contour, Point2, cross};
 use crate::profile::outline::Section;
 use std::f64::consts::{PI, TAU};
-
-/// At most this many intersecting edge pairs are listed one by one.
-const MAX_LISTED_CROSSINGS: usize = 20;
 
 pub(crate) struct ShapeCheck {
     pub findings: Vec<Finding>,
@@ -71,7 +69,16 @@ pub(crate) fn check(poly: &Contour<Section>) -> ShapeCheck {
     let turns = turns(poly);
     convex &= concave_runs(poly, &turns, &mut findings);
     let total: f64 = turns.iter().sum();
-    if (total - TAU).abs() > eps::WINDING {
+    // A loop that crosses itself winds twice; the crossing is the one cause to tell.
+    let crossing = if convex && (total - TAU).abs() <= eps::WINDING {
+        None
+    } else {
+        crossings(poly)
+    };
+    if let Some(crossing) = crossing {
+        convex = false;
+        findings.push(crossing);
+    } else if (total - TAU).abs() > eps::WINDING {
         convex = false;
         findings.push(finding(
             Severity::Error,
@@ -82,9 +89,6 @@ pub(crate) fn check(poly: &Contour<Section>) -> ShapeCheck {
             ),
             Location::default(),
         ));
-    }
-    if !convex {
-        crossings(poly, &mut findings);
     }
     let min_turn = turns.iter().cloned().fold(f64::INFINITY, f64::min);
     let max_turn = turns.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
@@ -137,8 +141,10 @@ fn concave_runs(poly: &Contour<Section>, turns: &[f64], findings: &mut Vec<Findi
     ok
 }
 
-/// Reports every pair of non-adjacent edges that touch or cross.
-fn crossings(poly: &Contour<Section>, findings: &mut Vec<Finding>) {
+/// One finding for every pair of non-adjacent edges that touch or cross (one cause: the loop
+/// crosses itself), with how many pairs, the edges' span and the first pair; `None` when no
+/// edges meet.
+fn crossings(poly: &Contour<Section>) -> Option<Finding> {
     let n = poly.len();
     let v = &poly.points;
     let mut pairs = Vec::new();
@@ -153,27 +159,25 @@ fn crossings(poly: &Contour<Section>, findings: &mut Vec<Finding>) {
             }
         }
     }
-    for &(i, j) in pairs.iter().take(MAX_LISTED_CROSSINGS) {
-        findings.push(finding(
-            Severity::Error,
-            format!(
-                "the outline intersects itself: edge {i} ({}) meets edge {j} ({})",
-                poly.tags[i].name(),
-                poly.tags[j].name()
-            ),
-            vertex_location(poly, i),
-        ));
-    }
-    if pairs.len() > MAX_LISTED_CROSSINGS {
-        findings.push(finding(
-            Severity::Error,
-            format!(
-                "{} more intersecting edge pairs are not listed",
-                pairs.len() - MAX_LISTED_CROSSINGS
-            ),
-            Location::default(),
-        ));
-    }
+    let &(i, j) = pairs.first()?;
+    let last = pairs.iter().map(|p| p.0).max().unwrap_or(i);
+    let span = if pairs.len() == 1 {
+        String::from("edge")
+    } else {
+        format!(
+            "{} pairs of edges cross between edges {i} and {last}, the first: edge",
+            pairs.len()
+        )
+    };
+    Some(finding(
+        Severity::Error,
+        format!(
+            "the outline intersects itself: {span} {i} ({}) meets edge {j} ({})",
+            poly.tags[i].name(),
+            poly.tags[j].name()
+        ),
+        vertex_location(poly, i),
+    ))
 }
 
 /// Whether the closed segments [a, b] and [c, d] share a point.

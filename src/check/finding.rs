@@ -27,6 +27,8 @@ pub enum Severity {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Check {
+    /// The round guides are wrapped the way the cable runs (a guide wrapped on the wrong side).
+    Guides,
     /// The method found a contact point at every step.
     Solver,
     /// The exported polygon is simple and convex.
@@ -49,6 +51,7 @@ impl Check {
     /// The name used in messages and JSON.
     pub fn name(self) -> &'static str {
         match self {
+            Check::Guides => "guides",
             Check::Solver => "solver",
             Check::Convexity => "convexity",
             Check::Rotation => "rotation",

@@ -5,6 +5,8 @@
 //! outline without error findings is simple and convex, carries the cable only on Arc AB and
 //! Arc BC, clears the pins and bends the cable no tighter than allowed, so every exporter
 //! succeeds on it. The checks:
+//! - `guides`: the round guides are wrapped the way the cable turns (`rotation.rs` finds a
+//!   guide whose wrap would be negative at every angle: wrapped on the wrong side);
 //! - `solver`: the method found a contact point at every step;
 //! - `convexity` (`convexity.rs`): the closed polygon as exported is simple and convex;
 //! - `rotation` (`rotation.rs`, on the convex hull of `hull.rs`): the independent length check,
@@ -23,8 +25,10 @@
 //! outline whose rounding (`round_to_bend`) the caller made once, `run_rounded` for an outline
 //! rounded from a sharp one. `reported.rs` picks the error figures a design reports (the step
 //! record's or the rotation check's). Each check lives in its own file and gives its findings
-//! and figures; none edits another's.
+//! and figures; none edits another's. `causes.rs` groups the findings by cause for the printed
+//! text (repeats counted, findings that follow from an earlier error set aside).
 
+pub mod causes;
 mod clearance;
 mod contact;
 mod convexity;

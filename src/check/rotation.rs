@@ -6,10 +6,11 @@
 //! agreement with the running e_t, pin swing, and `error_figures`) and its findings.
 
 use super::{Check, Finding, Location, Severity};
-use crate::cable::{self, CurvePoint, Sweep, WrapSpan, Wraps};
+use crate::cable::{self, CurvePoint, LiftOff, Sweep, WrapSpan, Wraps};
 use crate::geom::Contour;
 use crate::geom::eps;
-use crate::model::guide::Guides;
+use crate::model::Pin;
+use crate::model::guide::{Guides, Sense};
 use crate::profile::Profile;
 use crate::profile::outline::Section;
 use serde::Serialize;
@@ -262,6 +263,10 @@ fn pin_swing_findings(check: &RotationCheck, guides: &Guides) -> Vec<Finding> {
         wraps.guide_e.as_ref().map_or("— (a point)".into(), span),
     ))];
     for lift in &wraps.lift_off {
+        if let Some(wrong) = wrong_side(lift, wraps, guides) {
+            out.push(wrong);
+            continue;
+        }
         out.push(Finding {
             check: Check::Rotation,
             severity: Severity::Error,
@@ -279,6 +284,45 @@ fn pin_swing_findings(check: &RotationCheck, guides: &Guides) -> Vec<Finding> {
         });
     }
     out
+}
+
+/// The finding for a guide wrapped on the wrong side: the cable would lift off it at every
+/// checked angle (its wrap in the spec's sense is negative over the whole range), so it turns
+/// the other way round it; `None` for a lift-off over part of the range (a guide to move).
+fn wrong_side(lift: &LiftOff, wraps: &Wraps, guides: &Guides) -> Option<Finding> {
+    let (span, guide) = match lift.pin {
+        Pin::F => (wraps.guide_f?, guides.f?),
+        Pin::E => (wraps.guide_e?, guides.e?),
+    };
+    if span.max >= -eps::ANGLE_ROUNDING {
+        return None;
+    }
+    let key = lift.pin.name().to_lowercase();
+    let (other, turns) = match guide.sense {
+        Sense::Cw => (Sense::Ccw, "counter-clockwise"),
+        Sense::Ccw => (Sense::Cw, "clockwise"),
+    };
+    let run = match lift.pin {
+        Pin::F => "arriving",
+        Pin::E => "leaving",
+    };
+    Some(Finding {
+        check: Check::Guides,
+        severity: Severity::Error,
+        message: format!(
+            "guide {pin} is wrapped on the wrong side (pins.{key}.wrap: {sense}): the cable, \
+             {run} travelling {travel:.3}° (pins.{key}.travel_deg), turns {turns} round it, so \
+             wrapped {sense} its wrap would be {lo:.3}° to {hi:.3}° (negative at every angle: it \
+             lifts off); write pins.{key}.wrap: {right}",
+            pin = lift.pin.name(),
+            sense = guide.sense.word(),
+            travel = guide.travel.to_degrees(),
+            lo = span.min.to_degrees(),
+            hi = span.max.to_degrees(),
+            right = other.word(),
+        ),
+        location: Location::at_angle(lift.from),
+    })
 }
 
 #[cfg(test)]

@@ -5,6 +5,7 @@
 
 use super::Outcome;
 use super::output;
+use pulleygen::check::{Check, Severity, causes};
 use pulleygen::export::outputs::Format;
 use pulleygen::export::write::OutputSet;
 use pulleygen::jobs::{Job, NoPartFiles};
@@ -29,7 +30,13 @@ pub fn run(
     let analysis = job.first();
     let allowed = job.part_files(allow_invalid);
     let part_files = allowed.is_ok();
-    let files = job.render(formats, part_files)?;
+    let mut files = job.render(formats, part_files)?;
+    // A satisfied design that fails validation or cannot be made is still drawn, with its
+    // failures marked, when --allow-invalid asks for its files.
+    let drawing_only = !part_files && allow_invalid && job.satisfied();
+    if drawing_only && formats.contains(&Format::Svg) {
+        files.splice(0..0, job.render(&[Format::Svg], true)?);
+    }
     eprint!("{}", super::pair::summary(&job));
     if let Some(b) = job.exported().built {
         let s = &b.print;
@@ -58,20 +65,50 @@ pub fn run(
         eprintln!("wrote {}", written.folder.join(&f.file_name).display());
     }
     if let Err(no) = allowed {
-        let why = match no {
-            NoPartFiles::Unsatisfied => "the design is unsatisfied".to_string(),
-            NoPartFiles::NoPart => job
-                .exported()
-                .validation
-                .at_least(pulleygen::check::Severity::Error)
-                .find(|f| f.check == pulleygen::check::Check::Part)
-                .map_or("the part cannot be made".to_string(), |f| f.message.clone()),
-            NoPartFiles::Invalid => {
-                "the design failed validation; --allow-invalid writes them anyway".to_string()
-            }
-        };
-        eprintln!("no part files written: {why} (report.json has every finding)");
+        let json = formats.contains(&Format::Json);
+        let drawn = drawing_only && formats.contains(&Format::Svg);
+        eprintln!("{}", no_part_files(&job, no, json, drawn));
     }
     output::report(&written);
     Ok(super::pair::outcome(&job))
+}
+
+/// Why the part files were not written, and where to read more: the part error, or the error it
+/// follows from (a part that cannot be triangulated because its outline crosses itself).
+fn no_part_files(job: &Job, no: NoPartFiles, json: bool, drawn: bool) -> String {
+    let v = job.exported().validation;
+    let why = match no {
+        NoPartFiles::Unsatisfied => "the design is unsatisfied".to_string(),
+        NoPartFiles::NoPart => {
+            let by_cause = causes::of(v.findings(), Severity::Error);
+            let part = v.at_least(Severity::Error).find(|f| f.check == Check::Part);
+            match (part, by_cause.root) {
+                (Some(p), Some(root)) if by_cause.following.iter().any(|f| std::ptr::eq(*f, p)) => {
+                    format!(
+                        "the part cannot be made from this outline (it follows from the {} error above)",
+                        root.check.name()
+                    )
+                }
+                (Some(p), _) => p.message.clone(),
+                (None, _) => "the part cannot be made".to_string(),
+            }
+        }
+        NoPartFiles::Invalid => {
+            "the design failed validation; --allow-invalid writes them anyway".to_string()
+        }
+    };
+    let drawing = match (no, drawn) {
+        (NoPartFiles::Unsatisfied, _) => "",
+        (_, true) => "; the drawing is written with the failures marked",
+        (NoPartFiles::NoPart, false) => {
+            "; --allow-invalid writes the drawing with the failures marked"
+        }
+        (NoPartFiles::Invalid, false) => "",
+    };
+    let more = if json {
+        " (report.json has every finding)"
+    } else {
+        " (`pulleygen check --json` lists every finding)"
+    };
+    format!("no part files written: {why}{drawing}{more}")
 }

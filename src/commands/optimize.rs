@@ -5,11 +5,11 @@
 
 use super::Outcome;
 use super::output;
+use anyhow::Context;
 use pulleygen::export::write::OutputSet;
 use pulleygen::geom::format;
 use pulleygen::jobs::optimize::{owns, search_files};
 use pulleygen::report::figures;
-use anyhow::Context;
 use pulleygen::search::{self, Param, ParamSet, SearchResult, SearchSpec};
 use std::path::Path;
 

@@ -111,7 +111,10 @@ impl Task {
         let secs = elapsed.as_secs_f64();
         let rate = self.done as f64 / secs.max(1e-9);
         let left = if self.done > 0 && self.total >= self.done {
-            format!(", about {:.0} s left", (self.total - self.done) as f64 / rate)
+            format!(
+                ", about {:.0} s left",
+                (self.total - self.done) as f64 / rate
+            )
         } else {
             String::new()
         };
@@ -203,7 +206,14 @@ mod tests {
         assert_eq!(t.due(t0 + Duration::from_secs(3)), None, "within 2 s");
         assert!(t.due(t0 + Duration::from_secs(4)).is_some(), "a tenth more");
         t.done = 720;
-        assert_eq!(t.due(t0 + Duration::from_secs(7)), None, "less than a tenth");
-        assert!(t.due(t0 + Duration::from_secs(14)).is_some(), "10 s since the last");
+        assert_eq!(
+            t.due(t0 + Duration::from_secs(7)),
+            None,
+            "less than a tenth"
+        );
+        assert!(
+            t.due(t0 + Duration::from_secs(14)).is_some(),
+            "10 s since the last"
+        );
     }
 }

@@ -2,7 +2,7 @@
 //! `pair::Job`) prints it before writing.
 
 use pulleygen::analysis::Analysis;
-use pulleygen::check::{Severity, Validation};
+use pulleygen::check::{Finding, Severity, Validation, causes};
 use pulleygen::report::{self, DerivedFigures};
 
 /// The human summary of a solved and validated spec.
@@ -171,6 +171,8 @@ fn methods(a: &Analysis) -> String {
     s
 }
 
+/// The verdict and one line per cause of the warnings and errors (`check::causes`): repeats
+/// counted on their first, the findings that follow from an earlier error counted under it.
 fn findings(v: &Validation) -> String {
     let mut s = format!(
         "  validation      {}: {} error(s), {} warning(s), {} note(s)\n",
@@ -179,7 +181,9 @@ fn findings(v: &Validation) -> String {
         v.count(Severity::Warning),
         v.count(Severity::Info)
     );
-    for f in v.at_least(Severity::Warning) {
+    let by_cause = causes::of(v.findings(), Severity::Warning);
+    for c in &by_cause.listed {
+        let f = c.first;
         let word = match f.severity {
             Severity::Error => "error",
             Severity::Warning => "warning",
@@ -191,7 +195,34 @@ fn findings(v: &Validation) -> String {
         } else {
             format!(" ({at})")
         };
-        s += &format!("    {word} [{}] {}{at}\n", f.check.name(), f.message);
+        let more = match (c.more, c.span.is_empty()) {
+            (0, _) => String::new(),
+            (n, true) => format!(" (and {n} more like it)"),
+            (n, false) => format!(" (and {n} more like it, at {})", c.span),
+        };
+        s += &format!("    {word} [{}] {}{at}{more}\n", f.check.name(), f.message);
+    }
+    if let (Some(root), false) = (by_cause.root, by_cause.following.is_empty()) {
+        s += &format!("    {}\n", following(root, &by_cause.following));
     }
     s
+}
+
+/// "and 3 findings that follow from the convexity error (contact, part): report.json lists them".
+pub fn following(root: &Finding, following: &[&Finding]) -> String {
+    let mut checks: Vec<&str> = Vec::new();
+    for f in following {
+        if !checks.contains(&f.check.name()) {
+            checks.push(f.check.name());
+        }
+    }
+    let n = following.len();
+    format!(
+        "and {n} finding{} that follow{} from the {} error ({}): report.json lists {}",
+        if n == 1 { "" } else { "s" },
+        if n == 1 { "s" } else { "" },
+        root.check.name(),
+        checks.join(", "),
+        if n == 1 { "it" } else { "them" }
+    )
 }

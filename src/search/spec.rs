@@ -251,7 +251,12 @@ fn build(raw: &RawSearch, base: &Spec, c: &mut Checker) -> SearchSpec {
         c.report_at("search.stages", None, "[]", "at least one stage");
     }
     let max_sets = match &raw.max_sets {
-        Some(v) => c.integer_in("search.max_sets", v, 1..=MAX_SETS as i64, "a number of sets"),
+        Some(v) => c.integer_in(
+            "search.max_sets",
+            v,
+            1..=MAX_SETS as i64,
+            "a number of sets",
+        ),
         None => DEFAULT_MAX_SETS,
     };
     let stages: Vec<StageSpec> = raw

@@ -254,8 +254,7 @@ pub fn around(base: &Spec) -> SearchSpec {
 /// second stage's box lies inside the first stage's grid, so it has at most as many.
 pub fn first_stage_sets(spec: &SearchSpec) -> Result<usize, String> {
     let first = spec.stages.first().ok_or("the search has no stage")?;
-    let axes =
-        search::grid::resolve(0, first, None, spec.max_sets).map_err(|e| e.to_string())?;
+    let axes = search::grid::resolve(0, first, None, spec.max_sets).map_err(|e| e.to_string())?;
     let n = search::grid::sets(&axes).len();
     if n > MAX_SETS {
         return Err(format!("stage 1 has {n} sets, more than {MAX_SETS}"));

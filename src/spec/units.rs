@@ -33,7 +33,12 @@ pub(super) fn check(raw: &RawSpec, d: &Design, c: &mut Checker) {
         );
         return;
     }
-    hint("joint.pulley_radius", &raw.joint.pulley_radius, SMALLEST_RADIUS, c);
+    hint(
+        "joint.pulley_radius",
+        &raw.joint.pulley_radius,
+        SMALLEST_RADIUS,
+        c,
+    );
     if let Some(upper) = &raw.joint.upper_pulley_radius {
         hint("joint.upper_pulley_radius", upper, SMALLEST_RADIUS, c);
     }

@@ -12,6 +12,7 @@ use super::view::{
     Rect, SCALES, View, bounds, coord, dot, label_away, line, outline_paths, pad, part_class, path,
     scale_label, text,
 };
+use crate::check::Severity;
 use crate::geom::eps;
 use crate::geom::format::fixed_text;
 use crate::geom::{Contour, Point2};
@@ -71,6 +72,7 @@ pub(super) fn main_view(drawing: &DrawingInput, poly: &Contour<Section>) -> Main
     rotation_arrow(&mut g, &view);
     corner_points(&mut g, drawing, &view);
     corner_flags(&mut g, drawing, &view);
+    failure_marks(&mut g, drawing, &view);
     if let Some(marks) = guide_marks(design, &view) {
         g.append(marks);
     }
@@ -118,6 +120,27 @@ fn corner_flags(g: &mut Group, drawing: &DrawingInput, view: &View) {
         // Up and to the left: the point's own name sits beside it, away from O.
         let t = text(s.0 - 3.0, s.1 - 3.0, label).set("class", "small t-warning");
         g.append(t.set("text-anchor", "end"));
+    }
+}
+
+/// The errors of a failed design, one per cause, marked where they are (a red ring and the
+/// cause's check and first words) when their location has a point; a passed design has none.
+fn failure_marks(g: &mut Group, drawing: &DrawingInput, view: &View) {
+    let by_cause = crate::check::causes::of(drawing.validation.findings(), Severity::Error);
+    for (k, cause) in by_cause.listed.iter().enumerate() {
+        let Some(p) = cause.first.location.point else {
+            continue;
+        };
+        let s = view.map(p);
+        let ring = dot(s, 3.0, "failure-mark")
+            .set("fill", "none")
+            .set("stroke", "#c8102e")
+            .set("stroke-width", 0.5);
+        g.append(ring);
+        let words = cause.first.message.split(": ").next().unwrap_or("");
+        let label = format!("error {}: {} — {words}", k + 1, cause.first.check.name());
+        let t = text(s.0 + 4.0, s.1 + 4.0 + 3.0 * k as f64, label).set("class", "small t-error");
+        g.append(t);
     }
 }
 

@@ -226,8 +226,41 @@ pub(super) fn findings_panel(v: &Validation, chars: usize) -> Group {
     let room = (FINDINGS.h / line_height).floor() as usize - 1;
     let mut used = 0;
     let mut shown = 0;
-    for finding in v.findings() {
-        let lines = finding_lines(finding, chars);
+    // A failed design's findings one per cause (`check::causes`), like `check` prints them.
+    let listed: Vec<(&Finding, String)> = if v.passed() {
+        v.findings().iter().map(|f| (f, String::new())).collect()
+    } else {
+        let by_cause = crate::check::causes::of(v.findings(), Severity::Info);
+        let mut out: Vec<(&Finding, String)> = by_cause
+            .listed
+            .iter()
+            .map(|c| {
+                let more = match c.more {
+                    0 => String::new(),
+                    n => format!(" (and {n} more like it)"),
+                };
+                (c.first, more)
+            })
+            .collect();
+        let n = by_cause.following.len();
+        if let Some(root) = by_cause.root.filter(|_| n > 0) {
+            for (f, more) in out.iter_mut() {
+                if std::ptr::eq(*f, root) {
+                    *more += &format!(" ({n} finding(s) that follow from it in report.json)");
+                }
+            }
+        }
+        out
+    };
+    let total = listed.len();
+    for (finding, more) in listed {
+        let mut lines = finding_lines(finding, chars);
+        if !more.is_empty() {
+            lines = wrap(
+                &format!("{}: {}{more}", finding.check.name(), finding.message),
+                chars,
+            );
+        }
         if used + lines.len() > room {
             break;
         }
@@ -236,8 +269,8 @@ pub(super) fn findings_panel(v: &Validation, chars: usize) -> Group {
         used += lines.len();
         shown += 1;
     }
-    if shown < v.findings().len() {
-        let more = format!("… {} more finding(s) not shown", v.findings().len() - shown);
+    if shown < total {
+        let more = format!("… {} more finding(s) not shown", total - shown);
         let y = FINDINGS.y + line_height * used as f64;
         g.append(text(FINDINGS.x + 12.0, y, more).set("class", "tiny"));
     }
