@@ -302,6 +302,10 @@ fn wrong_side(lift: &LiftOff, wraps: &Wraps, guides: &Guides) -> Option<Finding>
         Sense::Cw => (Sense::Ccw, "counter-clockwise"),
         Sense::Ccw => (Sense::Cw, "clockwise"),
     };
+    let sense_words = match guide.sense {
+        Sense::Cw => "clockwise",
+        Sense::Ccw => "counter-clockwise",
+    };
     let run = match lift.pin {
         Pin::F => "arriving",
         Pin::E => "leaving",
@@ -313,7 +317,8 @@ fn wrong_side(lift: &LiftOff, wraps: &Wraps, guides: &Guides) -> Option<Finding>
             "guide {pin} is wrapped on the wrong side (pins.{key}.wrap: {sense}): the cable, \
              {run} travelling {travel:.3}° (pins.{key}.travel_deg), turns {turns} round it, so \
              wrapped {sense} its wrap would be {lo:.3}° to {hi:.3}° (negative at every angle: it \
-             lifts off); write pins.{key}.wrap: {right}",
+             lifts off); write pins.{key}.wrap: {right}, or a pins.{key}.travel_deg the cable \
+             turns {sense_words} onto",
             pin = lift.pin.name(),
             sense = guide.sense.word(),
             travel = guide.travel.to_degrees(),

@@ -1,6 +1,7 @@
 //! How `optimize` shows its progress on stderr: a bar on a terminal, plain lines otherwise (a
 //! log, a CI job, `2>err.txt`), or nothing. `PULLEYGEN_PROGRESS` = `bar` | `lines` | `off`
-//! chooses; unset, a terminal gets the bar and anything else the lines (docs/search.md).
+//! chooses; unset, a terminal gets the bar and anything else the lines after a task's first
+//! 2 s (`lines` prints them from the start) (docs/search.md).
 //!
 //! A line names the task, the sets done of its total, the rate and the time left:
 //! `progress: stage 2 (narrow), N = 90: 12000/32175 sets (37 %), 410 sets/s, about 49 s left`.
@@ -24,10 +25,10 @@ pub fn from_env() -> Box<dyn Progress> {
     let terminal = std::io::stderr().is_terminal();
     match std::env::var("PULLEYGEN_PROGRESS").as_deref() {
         Ok("off") => Box::new(()),
-        Ok("lines") => Box::new(Lines::default()),
+        Ok("lines") => Box::new(Lines::after(Duration::ZERO)),
         Ok("bar") => Box::new(Bar::default()),
         _ if terminal => Box::new(Bar::default()),
-        _ => Box::new(Lines::default()),
+        _ => Box::new(Lines::after(QUIET)),
     }
 }
 
@@ -73,8 +74,9 @@ impl Progress for Bar {
 }
 
 /// Plain progress lines.
-#[derive(Default)]
 struct Lines {
+    /// No line before a task has run this long.
+    quiet: Duration,
     task: Mutex<Option<Task>>,
 }
 
@@ -84,6 +86,8 @@ struct Task {
     total: usize,
     done: usize,
     started: Instant,
+    /// No line before the task has run this long.
+    quiet: Duration,
     /// When the last line was printed and how much was done then (`None`: no line yet).
     last: Option<(Instant, usize)>,
 }
@@ -97,8 +101,8 @@ impl Task {
             None => (since_start, 0),
         };
         let tenth = self.total.div_ceil(10).max(1);
-        let due = since_start >= QUIET
-            && since_last >= QUIET
+        let due = since_start >= self.quiet
+            && (self.last.is_none() || since_last >= QUIET)
             && (self.done - done_then.min(self.done) >= tenth || since_last >= EVERY);
         if !due {
             return None;
@@ -129,6 +133,13 @@ impl Task {
 }
 
 impl Lines {
+    fn after(quiet: Duration) -> Lines {
+        Lines {
+            quiet,
+            task: Mutex::new(None),
+        }
+    }
+
     fn with(&self, f: impl FnOnce(&mut Option<Task>)) {
         if let Ok(mut guard) = self.task.lock() {
             f(&mut guard);
@@ -144,6 +155,7 @@ impl Progress for Lines {
                 total,
                 done: 0,
                 started: Instant::now(),
+                quiet: self.quiet,
                 last: None,
             })
         });
@@ -186,6 +198,7 @@ mod tests {
             total,
             done: 0,
             started,
+            quiet: QUIET,
             last: None,
         };
         (t, started)

@@ -208,7 +208,8 @@ fn findings(v: &Validation) -> String {
     s
 }
 
-/// "and 3 findings that follow from the convexity error (contact, part): report.json lists them".
+/// "and 3 findings that follow from the convexity error (contact, part): `pulleygen check --json`
+/// lists them".
 pub fn following(root: &Finding, following: &[&Finding]) -> String {
     let mut checks: Vec<&str> = Vec::new();
     for f in following {
@@ -218,7 +219,7 @@ pub fn following(root: &Finding, following: &[&Finding]) -> String {
     }
     let n = following.len();
     format!(
-        "and {n} finding{} that follow{} from the {} error ({}): report.json lists {}",
+        "and {n} finding{} that follow{} from the {} error ({}): `pulleygen check --json` lists {}",
         if n == 1 { "" } else { "s" },
         if n == 1 { "s" } else { "" },
         root.check.name(),

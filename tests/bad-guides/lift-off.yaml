@@ -1,7 +1,10 @@
 # Lift-off: the cable leaves E travelling down and to the right (−45°), but the free line from
 # the pulley already runs steeper than that, so turning clockwise onto the far run would take a
 # negative wrap: the cable lifts off post E.
-# expect: lifts off guide E
+# At every angle, so the guide is wrapped on the wrong side for that travel: one finding, at the
+# keys to change.
+# expect: error [guides] guide E is wrapped on the wrong side (pins.e.wrap: cw)
+# expect: write pins.e.wrap: ccw, or a pins.e.travel_deg the cable turns clockwise onto
 pulleygen: 1
 name: optimal
 joint:

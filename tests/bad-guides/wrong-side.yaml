@@ -1,7 +1,9 @@
 # Wrong side: the cable arrives at F travelling +x but is said to turn clockwise round the post,
 # i.e. to pass above it; to reach the pulley it would have to turn the other way.
-# expect: lifts off guide F
-# expect: pins.f.wrap
+# One finding says so, at the key to change and with the sense to write, not a lift-off to move.
+# expect: error [guides] guide F is wrapped on the wrong side (pins.f.wrap: cw)
+# expect: write pins.f.wrap: ccw, or a pins.f.travel_deg the cable turns clockwise onto
+# absent: lifts off guide F from
 pulleygen: 1
 name: optimal
 joint:

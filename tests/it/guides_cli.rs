@@ -1,6 +1,7 @@
 //! Round guides through the real binary: the guided configs build and pass, and the guided
 //! designs that cannot work (tests/bad-guides/: a cable that lifts off a post, a post wrapped on
-//! the wrong side, a roller that reaches into the pulley) exit 1 with the finding that says why.
+//! the wrong side, a roller that reaches into the pulley) exit 1 with the finding that says why
+//! (`# expect: …` lines) and without what follows from it (`# absent: …` lines).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -50,6 +51,19 @@ fn impossible_guides_exit_1_and_say_why() {
                 spec.display()
             );
         }
+        // `# absent: …`: what follows from the cause and must not be listed beside it.
+        for words in text.lines().filter_map(|l| l.strip_prefix("# absent: ")) {
+            assert!(
+                !out.contains(words),
+                "{}: {words:?} printed in:\n{out}",
+                spec.display()
+            );
+        }
+        assert!(
+            !out.contains("()"),
+            "{}: an empty () in:\n{out}",
+            spec.display()
+        );
     }
 }
 

@@ -12,6 +12,7 @@ mod serve_support;
 
 mod built_headline;
 mod cable_paths;
+mod causes;
 mod check;
 mod concentric;
 mod cut_files;

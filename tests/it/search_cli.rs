@@ -319,3 +319,50 @@ fn spec_errors_name_the_key_and_line() {
     );
     assert!(err.contains("search.stages[0].rank"), "{err}");
 }
+
+/// A search prints progress lines on stderr (stage, sets done, rate, time left) and a last line
+/// of its total: from the start with PULLEYGEN_PROGRESS=lines (unset and not on a terminal:
+/// after a stage's first 2 s), none with PULLEYGEN_PROGRESS=off (docs/search.md).
+#[test]
+fn progress_lines_on_stderr_when_it_is_not_a_terminal() {
+    let spec = "pulleygen: 1\nname: slow-search\njoint: {range_deg: 90, pulley_radius: 13}\n\
+                pins: {f: [-45, 2], e: {y: -20}}\narc_bc: {l_oc: 36, dc: -0.09}\n\
+                solver: {method: paper, steps: 450}\nsearch:\n  stages:\n    - name: slow\n      \
+                steps: 90\n      grid:\n        fx: {range: [-65, -45], step: 2.5}\n        \
+                l_oc: {range: [34, 38], step: 1}\n      rank: e_peak\n      keep: {best: 1}\n";
+    let dir = tempfile::tempdir().expect("tmp");
+    std::fs::write(dir.path().join("s.yaml"), spec).expect("write");
+    let run = |progress: &str| {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_pulleygen"))
+            .args(["optimize", "s.yaml", "-o", "out"])
+            .current_dir(dir.path())
+            .env("PULLEYGEN_PROGRESS", progress)
+            .output()
+            .expect("runs");
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        stderr(&o)
+    };
+    let err = run("lines");
+    let lines: Vec<&str> = err
+        .lines()
+        .filter(|l| l.starts_with("progress: "))
+        .collect();
+    let first = lines
+        .first()
+        .unwrap_or_else(|| panic!("no progress line: {err}"));
+    assert!(
+        first.starts_with("progress: stage 1 (slow), N = 90: "),
+        "{first}"
+    );
+    assert!(
+        first.contains("/45 sets (") && first.contains(" sets/s"),
+        "{first}"
+    );
+    assert!(
+        lines.last().is_some_and(|l| l.contains(": 45 sets in ")),
+        "{lines:?}"
+    );
+    assert!(lines.len() <= 12, "a modest rate: {lines:?}");
+    let err = run("off");
+    assert!(!err.contains("progress: "), "{err}");
+}
