@@ -16,7 +16,7 @@ use super::{Check, Finding, Severity};
 
 /// One cause: its first finding and how many more of its kind there are.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Cause<'a> {
+pub struct FindingCause<'a> {
     /// The first finding of the kind.
     pub first: &'a Finding,
     /// How many more findings of the same kind.
@@ -29,7 +29,7 @@ pub struct Cause<'a> {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Causes<'a> {
     /// The causes, in the findings' order.
-    pub listed: Vec<Cause<'a>>,
+    pub listed: Vec<FindingCause<'a>>,
     /// The error the others follow from, if any.
     pub root: Option<&'a Finding>,
     /// The findings that follow from `root`, not listed.
@@ -56,7 +56,7 @@ pub fn of(findings: &[Finding], severity: Severity) -> Causes<'_> {
     Causes {
         listed: groups
             .into_iter()
-            .map(|(_, members)| Cause {
+            .map(|(_, members)| FindingCause {
                 first: members[0],
                 more: members.len() - 1,
                 span: span(&members),
