@@ -149,3 +149,46 @@ fn envelope_beats_the_paper_method_on_a_coarse_grid() {
     );
     assert_near!(best, 0.012, 1e-3);
 }
+
+/// 3 mm posts wrapped by a 1 mm cable, F (−30, −40), E at y −35, l_OC 37, dc 0, with the Arc BC
+/// span equal to the range: the range frontier's 120° winner and the same pins at 100° and 110°.
+/// The envelope's lines "through B" passed through (0, B_y) instead (sin(normal)·B_y for n·B),
+/// which put a vertex at (0, B_y) where the outline turned right by 146.7° at 120°: each of the
+/// three failed validation with a convexity error. Now each validates, with no vertex of the
+/// outline near (0, B_y) unless B itself is there.
+#[test]
+fn posts_designs_with_spans_other_than_90_validate() {
+    let dir = std::env::temp_dir().join(format!("pulleygen-span-posts-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    for span in [100, 110, 120] {
+        let text = format!(
+            "pulleygen: 1\nname: posts-{span}\njoint: {{range_deg: {span}, pulley_radius: 13, \
+             upper_pulley_radius: 15}}\npins:\n  f: {{at: [-30, -40], diameter: 3, wrap: ccw, \
+             travel_deg: 0}}\n  e: {{y: -35, diameter: 3, wrap: cw, travel_deg: -90}}\n\
+             arc_bc: {{l_oc: 37, dc: 0, span_deg: {span}}}\nsolver: {{method: envelope, steps: 450}}\n\
+             part: {{cable: {{diameter: 1, min_bend_radius: 2}}}}\n"
+        );
+        let spec = dir.join(format!("posts-{span}.yaml"));
+        std::fs::write(&spec, text).expect("spec");
+        let o = run_in(
+            &root(),
+            &["check", "--json", "--no-budget", spec.to_str().unwrap()],
+        );
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+        let errors: Vec<&serde_json::Value> = (v["validation"]["findings"].as_array().unwrap())
+            .iter()
+            .filter(|f| f["severity"] == "error")
+            .collect();
+        assert!(
+            errors.is_empty() && o.status.success(),
+            "span {span}: {errors:?}"
+        );
+        // B is at l_OC from O at the span's end, counter-clockwise from C on the +x axis.
+        let b_y = 37.0 * (span as f64).to_radians().sin();
+        let spurious = (v["arc_ab"].as_array().into_iter().flatten())
+            .filter_map(|p| Some((p[0].as_f64()?, p[1].as_f64()?)))
+            .any(|(x, y)| x.abs() < 1e-6 && (y - b_y).abs() < 1e-6);
+        assert!(!spurious, "span {span}: a vertex at (0, {b_y:.3})");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
