@@ -1,6 +1,7 @@
 //! stage-N-<param>.svg and pareto-*.svg: scatter plots of the search, |error| against a
-//! parameter for a stage's satisfied sets (the paper's Figs. 11 and 12) and the Pareto front
-//! against size.
+//! parameter for a stage's satisfied sets (the paper's Figs. 11 and 12; a screened stage's
+//! screened sets faintly beneath, by their step-angle lower bound) and the Pareto front against
+//! size.
 //!
 //! Takes results; gives the SVG text (the command writes it), drawn with `render::chart` on a
 //! pixel page. Dots that would land on the same half pixel are drawn once, so tens of thousands
@@ -11,6 +12,7 @@
 use super::chart::{
     self, Along, Chart, Dots, Legend, PAGE, Paint, PlotAxis, Rect, Series, Swatch, TickRule,
 };
+use crate::analysis::evaluate::SetFailureReason;
 use crate::search::pareto::ParetoFront;
 use crate::search::stage::StageResult;
 use crate::search::{Metric, Param};
@@ -66,9 +68,41 @@ pub fn stage_error_against(
         .filter(|d| d.1.is_finite())
         .collect();
     let kept: Vec<(f64, f64)> = stage.kept.iter().map(|&i| dot(i)).collect();
+    // Screened sets (`search::screen`) by their step-angle figure, a lower bound of the full one:
+    // faint, under the rest, those within the satisfied sets' range (the others are screened
+    // because they are worse, and would only stretch the axis).
+    let top = satisfied
+        .iter()
+        .chain(&kept)
+        .map(|d| d.1)
+        .fold(f64::NAN, f64::max);
+    let is_screened = |i: &usize| {
+        let failure = stage.sets[*i].failure;
+        failure.is_some_and(|f| f.reason == SetFailureReason::Screened)
+    };
+    let all_screened = (0..stage.sets.len()).filter(is_screened).count();
+    let screened: Vec<(f64, f64)> = (0..stage.sets.len())
+        .filter(is_screened)
+        .map(dot)
+        .filter(|d| d.1 <= top)
+        .collect();
+    let screened_note = if all_screened == 0 {
+        String::new()
+    } else {
+        format!("; {all_screened} screened, faint where within that range")
+    };
+    let mut sets = Vec::new();
+    if !screened.is_empty() {
+        sets.push(DotSet {
+            label: "screened (lower bound)".into(),
+            color: "#d5dbe2",
+            radius: 1.2,
+            points: screened,
+        });
+    }
     let plot = Scatter {
         title: format!(
-            "Stage {number} ({}), N = {}: |{}| against {} — {} satisfied sets, {} kept",
+            "Stage {number} ({}), N = {}: |{}| against {} — {} satisfied sets, {} kept{screened_note}",
             stage.name,
             stage.steps,
             metric.name(),
@@ -94,7 +128,8 @@ pub fn stage_error_against(
             },
         ],
     };
-    render(&plot)
+    sets.extend(plot.sets);
+    render(&Scatter { sets, ..plot })
 }
 
 /// Which size the Pareto plot puts on x.
