@@ -67,9 +67,14 @@ pub struct Spec {
 
 /// Reads and validates the spec at `path`.
 pub fn load(path: &Path) -> Result<Spec, SpecError> {
-    let text = read_text(path)?;
-    kind::expect(&text, kind::FileKind::Pulley, path)?;
-    parse(&text, path)
+    load_text(&read_text(path)?, path)
+}
+
+/// Validates the text of a spec file named `file` as `load` does once it has read it: a
+/// search, robot or log file is refused with the subcommand that takes it.
+pub fn load_text(text: &str, file: &Path) -> Result<Spec, SpecError> {
+    kind::expect(text, kind::FileKind::Pulley, file)?;
+    parse(text, file)
 }
 
 /// Validates spec text; `file` only names it in errors.
