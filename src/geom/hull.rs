@@ -24,33 +24,10 @@ pub(crate) struct Hull {
 }
 
 impl Hull {
-    /// Andrew's monotone chain over `vertices`; the hull then starts at the vertex of smallest
-    /// source index, so that for a simple polygon the source indices increase along the hull.
+    /// The hull of `vertices` (by `monotone_chain`), started at the vertex of smallest source
+    /// index, so that for a simple polygon the source indices increase along the hull.
     pub(crate) fn new(vertices: &[Point2]) -> Hull {
-        let mut order: Vec<usize> = (0..vertices.len()).collect();
-        order.sort_by(|&i, &j| {
-            let (p, q) = (vertices[i], vertices[j]);
-            p.x.total_cmp(&q.x)
-                .then(p.y.total_cmp(&q.y))
-                .then(i.cmp(&j))
-        });
-        let turns_left = |a: usize, b: usize, c: usize| {
-            cross(vertices[b] - vertices[a], vertices[c] - vertices[a]) > 0.0
-        };
-        let mut hull: Vec<usize> = Vec::with_capacity(vertices.len() + 1);
-        for pass in [order.clone(), order.into_iter().rev().collect()] {
-            let floor = hull.len();
-            for i in pass {
-                while hull.len() >= floor + 2
-                    && !turns_left(hull[hull.len() - 2], hull[hull.len() - 1], i)
-                {
-                    hull.pop();
-                }
-                hull.push(i);
-            }
-            // The last point of each pass is the first of the other.
-            hull.pop();
-        }
+        let mut hull = monotone_chain(vertices);
         if let Some(first) = (0..hull.len()).min_by_key(|&k| hull[k]) {
             hull.rotate_left(first);
         }
@@ -95,6 +72,36 @@ impl Hull {
     }
 }
 
+/// Andrew's monotone chain: the indices into `vertices` of their convex hull, counter-clockwise
+/// from the lowest of the leftmost vertices, collinear and repeated points dropped.
+pub(crate) fn monotone_chain(vertices: &[Point2]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..vertices.len()).collect();
+    order.sort_by(|&i, &j| {
+        let (p, q) = (vertices[i], vertices[j]);
+        p.x.total_cmp(&q.x)
+            .then(p.y.total_cmp(&q.y))
+            .then(i.cmp(&j))
+    });
+    let turns_left = |a: usize, b: usize, c: usize| {
+        cross(vertices[b] - vertices[a], vertices[c] - vertices[a]) > 0.0
+    };
+    let mut hull: Vec<usize> = Vec::with_capacity(vertices.len() + 1);
+    for pass in [order.clone(), order.into_iter().rev().collect()] {
+        let floor = hull.len();
+        for i in pass {
+            while hull.len() >= floor + 2
+                && !turns_left(hull[hull.len() - 2], hull[hull.len() - 1], i)
+            {
+                hull.pop();
+            }
+            hull.push(i);
+        }
+        // The last point of each pass is the first of the other.
+        hull.pop();
+    }
+    hull
+}
+
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
@@ -121,5 +128,24 @@ pub(crate) mod tests {
         assert_near!(hull.chain(3, 1), 4.0, 1e-15);
         assert_near!(hull.chain(2, 2), 0.0, 0.0);
         assert_eq!(hull.walk(3, 1), [3, 0, 1]);
+    }
+
+    #[test]
+    fn hull_of_two_squares() {
+        let pts = [
+            (0.0, 0.0),
+            (2.0, 0.0),
+            (2.0, 2.0),
+            (0.0, 2.0),
+            (1.0, 1.0),
+            (3.0, 1.0),
+            (2.0, 0.0),
+        ]
+        .map(|(x, y)| Point2::new(x, y));
+        // From the lowest leftmost point; the interior point and the repeat dropped.
+        let h: Vec<Point2> = monotone_chain(&pts).into_iter().map(|i| pts[i]).collect();
+        let want = [(0.0, 0.0), (2.0, 0.0), (3.0, 1.0), (2.0, 2.0), (0.0, 2.0)];
+        assert_eq!(h, want.map(|(x, y)| Point2::new(x, y)));
+        assert_near!(crate::geom::signed_area(&h), 5.0, 1e-12);
     }
 }

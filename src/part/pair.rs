@@ -10,7 +10,8 @@
 
 use super::bolts::MIN_WALL;
 use super::{Part, PartError};
-use crate::geom::{Contour, Point2, clearance, cross};
+use crate::geom::hull::monotone_chain;
+use crate::geom::{Contour, Point2, clearance};
 
 /// How far the separator reaches beyond the hull of both flanges (mm), so that each flange lies
 /// strictly inside it and the step between them is a proper ring.
@@ -49,7 +50,8 @@ pub fn with_partner(
     }
     let mut all = first.flange.flatten(tol).points;
     all.extend(flange.flatten(tol).points);
-    let hull = Contour::polygon(hull(&all));
+    let hull: Vec<Point2> = monotone_chain(&all).into_iter().map(|i| all[i]).collect();
+    let hull = Contour::polygon(hull);
     let separator = crate::geom::offset(&hull, SEPARATOR_MARGIN, tol)?;
     Ok(Part {
         partner: Some(PartnerGroove {
@@ -81,49 +83,4 @@ pub fn check_bolts(part: &Part, pattern: Option<&super::BoltPattern>) -> Result<
         });
     }
     Ok(())
-}
-
-/// Convex hull, counter-clockwise, collinear points dropped (Andrew's monotone chain).
-fn hull(points: &[Point2]) -> Vec<Point2> {
-    let mut sorted = points.to_vec();
-    sorted.sort_by(|p, q| p.x.total_cmp(&q.x).then(p.y.total_cmp(&q.y)));
-    let mut out: Vec<Point2> = Vec::with_capacity(sorted.len() + 1);
-    for pass in [sorted.clone(), sorted.into_iter().rev().collect()] {
-        let floor = out.len();
-        for p in pass {
-            while out.len() >= floor + 2
-                && cross(
-                    out[out.len() - 1] - out[out.len() - 2],
-                    p - out[out.len() - 2],
-                ) <= 0.0
-            {
-                out.pop();
-            }
-            out.push(p);
-        }
-        out.pop();
-    }
-    out
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn hull_of_two_squares() {
-        let pts = [
-            (0.0, 0.0),
-            (2.0, 0.0),
-            (2.0, 2.0),
-            (0.0, 2.0),
-            (1.0, 1.0),
-            (3.0, 1.0),
-        ]
-        .map(|(x, y)| Point2::new(x, y));
-        let h = hull(&pts);
-        assert_eq!(h.len(), 5);
-        assert!(crate::geom::signed_area(&h) > 0.0);
-        crate::geom::tests::assert_near!(crate::geom::signed_area(&h), 5.0, 1e-12);
-    }
 }
