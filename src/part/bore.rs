@@ -66,25 +66,31 @@ impl Bore {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geom::eps;
     use crate::geom::tests::assert_near;
     use std::f64::consts::PI;
 
-    /// Largest turn (by a scan in 1e-5 rad steps) at which the centred D-shaft's outline stays
-    /// inside the bore: no point beyond the bore's flat or its circle.
+    /// The scan's angle step (rad) and the shaft's chord tolerance (mm): its resolution.
+    const SCAN_STEP: f64 = 1e-5;
+    const SCAN_CHORD: f64 = 1e-7;
+
+    /// Largest turn (by a scan in `SCAN_STEP` steps) at which the centred D-shaft's outline stays
+    /// inside the bore: no point beyond the bore's flat or its circle (up to rounding).
     fn scanned_play(bore: &Bore, r: f64) -> f64 {
         let shaft = Bore { radius: r, ..*bore };
-        let outline = shaft.contour().flatten(1e-7).points;
+        let outline = shaft.contour().flatten(SCAN_CHORD).points;
         let d = Vec2::new(bore.flat_angle.cos(), bore.flat_angle.sin());
         let inside = |phi: f64| {
             let (s, c) = phi.sin_cos();
             outline.iter().all(|p| {
                 let q = Vec2::new(c * p.x - s * p.y, s * p.x + c * p.y);
-                q.dot(&d) <= bore.flat_distance() + 1e-12 && q.norm() <= bore.radius + 1e-12
+                q.dot(&d) <= bore.flat_distance() + eps::ZERO_LENGTH
+                    && q.norm() <= bore.radius + eps::ZERO_LENGTH
             })
         };
         let mut phi = 0.0;
-        while inside(phi + 1e-5) {
-            phi += 1e-5;
+        while inside(phi + SCAN_STEP) {
+            phi += SCAN_STEP;
         }
         phi
     }

@@ -258,7 +258,8 @@ pub struct Extent {
 }
 
 /// Chord tolerance of the flattening the extent is measured on (mm): an arc's flattened
-/// vertices lie on it, so the radius is low by at most this.
+/// vertices lie on it, so the radius is low by at most this. A sampling resolution, not a
+/// comparison tolerance (those are `geom::eps`'s).
 const EXTENT_TOLERANCE: f64 = 1e-4;
 
 impl Part {

@@ -373,7 +373,7 @@ mod tests {
             };
             let (lo, hi) = bounds(&outside.flatten(0.005).points).expect("bounds");
             assert!(
-                lo.x >= right_edge + GAP - 1e-9,
+                lo.x >= right_edge + GAP - eps::TOUCH,
                 "{} overlaps its neighbour",
                 p.name
             );

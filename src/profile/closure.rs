@@ -557,7 +557,7 @@ mod tests {
         let lines = cable_lines(&p);
         let nearest = lines
             .iter()
-            .filter(|l| l.slack(a.at).abs() < 1e-7)
+            .filter(|l| l.slack(a.at).abs() < eps::PASSES_THROUGH)
             .map(|l| l.slack(d.at))
             .fold(f64::INFINITY, f64::min);
         assert_near!(nearest, GAP, 1e-9);

@@ -20,6 +20,13 @@ use crate::geom::eps;
 use crate::model::SolverOptions;
 use rayon::prelude::*;
 
+/// Each restart's simplex is this fraction of the one before.
+const SHRINK: f64 = 0.25;
+
+/// No restart after a simplex of this fraction of a grid step (five restarts at most). A method
+/// parameter, not a comparison tolerance (those are `geom::eps`'s).
+const LAST_SHRINK: f64 = 1e-3;
+
 /// What the refinement found.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Refinement {
@@ -246,10 +253,10 @@ impl Objective<'_> {
                 value = m.f;
                 best = self.evaluate(&self.set_at(&from.set, &u)).0;
             }
-            if gain.is_nan() || gain <= eps::REFINE_GAIN || shrink < 1e-3 {
+            if gain.is_nan() || gain <= eps::REFINE_GAIN || shrink < LAST_SHRINK {
                 break;
             }
-            shrink *= 0.25;
+            shrink *= SHRINK;
         }
         RefineStart {
             from: *from,

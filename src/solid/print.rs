@@ -37,6 +37,8 @@ use crate::part::{Layer, LayerKind, Part, PartError};
 use serde::Serialize;
 
 /// Relative height added to a flank so that f32 rounding in the STL never tips a facet past θ.
+/// A construction margin that moves geometry, not a comparison tolerance (those are
+/// `geom::eps`'s).
 pub const FLANK_MARGIN: f64 = 1e-4;
 
 /// How the body frame maps to the printed placement.

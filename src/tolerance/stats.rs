@@ -5,6 +5,11 @@
 
 use crate::geom::eps;
 
+/// Added to the rate trim's half bracket (mm/rad) so that a curve the least-squares slope fits
+/// exactly still gives a bracket to search. A method parameter, not a comparison tolerance
+/// (those are `geom::eps`'s).
+const BRACKET_FLOOR: f64 = 1e-12;
+
 /// The `q`-quantile (0 ≤ q ≤ 1) of `values` by the nearest-rank rule: the smallest value with at
 /// least q·n values at or below it. `NaN` for an empty sample.
 pub fn percentile(values: &[f64], q: f64) -> f64 {
@@ -64,7 +69,7 @@ pub fn rate_trim(angles: &[f64], curve: &[f64]) -> (f64, f64) {
     let a0 = sxy / sxx;
     // Any slope farther than this from a0 costs more than a0 itself.
     let theta_max = angles.iter().fold(0.0f64, |m, t| m.max(t.abs()));
-    let width = 2.0 * cost(a0) / theta_max.max(f64::MIN_POSITIVE) + 1e-12;
+    let width = 2.0 * cost(a0) / theta_max.max(f64::MIN_POSITIVE) + BRACKET_FLOOR;
     let (mut lo, mut hi) = (a0 - width, a0 + width);
     let g = (5f64.sqrt() - 1.0) / 2.0;
     let (mut x1, mut x2) = (hi - g * (hi - lo), lo + g * (hi - lo));

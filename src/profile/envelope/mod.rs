@@ -566,7 +566,8 @@ fn corners(chain: &chain::LineChain) -> Vec<Kink> {
         .collect()
 }
 
-/// Finite-difference step of the curvature (radians).
+/// Finite-difference step of the curvature (radians). A method parameter, not a comparison
+/// tolerance (those are `geom::eps`'s).
 const CURVATURE_STEP: f64 = 1e-3;
 
 /// ρ = p + d²p/dφ_b² of the law's envelope at the inner step angles where the law is free.
