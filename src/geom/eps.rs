@@ -20,8 +20,9 @@
 /// A length at or below this is zero up to the rounding of coordinates (mm): an edge or chord
 /// this short carries no direction and is skipped. 1e−12 is 100× a coordinate's rounding.
 /// Used by `geom::halfplane` (an edge of no length has no half-plane), `geom::offset` (segments
-/// dropped before offsetting), `profile::rounding` (edges skipped before filleting) and
-/// `diff::svg` (the floor of a number comparison's tolerance).
+/// dropped before offsetting), `profile::rounding` (edges skipped before filleting),
+/// `render::drawing` (the budget panel's bar scale when every term is zero) and `diff::svg` (the
+/// floor of a number comparison's tolerance).
 pub const ZERO_LENGTH: f64 = 1e-12;
 
 /// Two points closer than this are one point (mm): repeated vertices are merged, an edge this
@@ -29,7 +30,8 @@ pub const ZERO_LENGTH: f64 = 1e-12;
 /// solver's vertex and 10⁴ below the finest chord tolerance. Used by `profile::closure` and
 /// `profile::envelope` (merging vertices), `profile::rounding` (repeats after filleting),
 /// `check::convexity` (a zero-length edge), `geom::contour` (zero-length segments),
-/// `geom::offset` (an arc offset to no radius) and `render::drawing` (a point at O).
+/// `geom::offset` (an arc offset to no radius) and `render::drawing` (a point at O; a model box,
+/// a label's offset or a dimension's offset of no size, as the floor of a divisor).
 pub const SAME_POINT: f64 = 1e-9;
 
 /// A vertex this far on the wrong side of a line still touches it: on the line, not across it
@@ -148,7 +150,8 @@ pub const ROOT_ANGLE_BRACKET: f64 = 1e-13;
 /// A divisor this small is zero (mm, mm² or a sine, whatever it divides by): only exact
 /// degeneracy — parallel lines, concentric circles, a segment with no extent across — since
 /// anything larger divides fine in f64 and near-degenerate results are judged by their users.
-/// Used by `geom::offset`, `geom::intersect`, `part::plates` and `solid::screw`.
+/// Used by `geom::offset`, `geom::intersect`, `part::plates`, `solid::screw` and
+/// `render::drawing` (the angle between two key points of the outline, as seen from O).
 pub const DIVISOR: f64 = 1e-15;
 
 /// A line or circle that misses a circle of radius r by less than this × r² (in the squared
@@ -171,6 +174,12 @@ pub const FLAT_SLOPE: f64 = 1e-9;
 /// rounding of a few conversions is ~1e−15. Used by `robot::spec` (a passing's r1 and range
 /// against its joint's) and `solid::screw` (the set-screw window's limit, shrunk by it).
 pub const RELATIVE_TIE: f64 = 1e-9;
+
+/// A range of values narrower than this fraction of its largest magnitude holds one value
+/// (relative): the rounding of a few operations on the plotted figures is ~1e−15, and a chart
+/// cannot show a spread of 1e−12 of its values. Used by `render::chart::axis` (an empty range
+/// is widened about its value).
+pub const EMPTY_RANGE: f64 = 1e-12;
 
 /// A quotient of decimal inputs this close below a whole number counts as it when steps are
 /// counted (floor or ceil; relative to one step): 9.999999999999998 steps are 10. Used by

@@ -16,7 +16,8 @@ use crate::geom::format::{fixed, norm_zero};
 /// At most this many ticks on an axis, whatever its range.
 pub(crate) const MAX_TICKS: usize = 12;
 
-/// A range narrower than this (or than 1e−12 of its largest magnitude) is empty: one value.
+/// A range narrower than this (or than `eps::EMPTY_RANGE` of its largest magnitude) is empty:
+/// one value. The floor of f64's range (the relative test fails at 0), not a rounding level.
 const MIN_SPAN: f64 = 1e-300;
 
 /// The mantissas a tick step may have.
@@ -209,12 +210,12 @@ fn half_span(lo: f64, hi: f64) -> f64 {
     hi / 2.0 - lo / 2.0
 }
 
-/// `lo … hi` unless it is empty (narrower than `MIN_SPAN` or 1e−12 of its magnitude): then
+/// `lo … hi` unless it is empty (narrower than `MIN_SPAN` or `eps::EMPTY_RANGE` of its magnitude): then
 /// the value ± max(5 % of it, 0.5). No finite value gives −0.5 … 0.5.
 fn widened(range: Option<(f64, f64)>) -> (f64, f64) {
     let (lo, hi) = range.unwrap_or((0.0, 0.0));
     let half = half_span(lo, hi);
-    if half >= MIN_SPAN / 2.0 && half >= 0.5e-12 * lo.abs().max(hi.abs()) {
+    if half >= MIN_SPAN / 2.0 && half >= 0.5 * eps::EMPTY_RANGE * lo.abs().max(hi.abs()) {
         return (lo, hi);
     }
     let mid = lo / 2.0 + hi / 2.0;

@@ -9,6 +9,7 @@
 //! heading, the bars, their key and the figures line).
 
 use super::view::{Rect, line, rect, text};
+use crate::geom::eps;
 use crate::geom::format::{fixed_text, interval_figures};
 use crate::tolerance::{Budget, SourceKind, Term};
 use ::svg::Node;
@@ -64,7 +65,7 @@ pub(super) fn panel(budget: &Budget) -> Group {
     let largest = (budget.first_order.iter())
         .map(|t| t.term_mm)
         .fold(0.0f64, f64::max)
-        .max(1e-12);
+        .max(eps::ZERO_LENGTH);
     let x0 = PANEL.x + LABELS;
     let span = PANEL.w - LABELS - VALUE;
     let top = PANEL.y + 5.0;

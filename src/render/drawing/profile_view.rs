@@ -276,7 +276,7 @@ fn dimension(g: &mut Group, a: (f64, f64), b: (f64, f64), offset: (f64, f64), la
         (b.0 + offset.0, b.1 + offset.1),
     );
     // Extension lines from the points to just past the dimension line.
-    let len = offset.0.hypot(offset.1).max(1e-9);
+    let len = offset.0.hypot(offset.1).max(eps::SAME_POINT);
     let over = (offset.0 / len * 1.0, offset.1 / len * 1.0);
     for (p, q) in [(a, a2), (b, b2)] {
         if len > 0.5 {
@@ -340,7 +340,7 @@ fn dimensions(g: &mut Group, drawing: &DrawingInput, view: &View) {
         format!("r_B = {}", fixed_text(k.b.coords.norm(), 3)),
     );
     let apart = |p: Point2, q: Point2| {
-        let cos = p.coords.dot(&q.coords) / (p.coords.norm() * q.coords.norm()).max(1e-12);
+        let cos = p.coords.dot(&q.coords) / (p.coords.norm() * q.coords.norm()).max(eps::DIVISOR);
         cos < 20f64.to_radians().cos()
     };
     if apart(k.a, k.b) && apart(k.a, k.c) {

@@ -6,6 +6,7 @@
 //! builders (`text`, `line`, `path`, `dot`, `rect`), the outline's paths, and the text
 //! helpers (`label_away`, `wrap`).
 
+use crate::geom::eps;
 use crate::geom::format::{self, fixed_text};
 use crate::geom::{Point2, Segment, rotation_cw};
 use crate::profile::outline::{Outline, Section};
@@ -32,7 +33,10 @@ impl View {
 
     /// The largest scale of `scales` at which the model box fits the sheet box, centred.
     pub(super) fn fit(min: Point2, max: Point2, sheet: Rect, scales: &[f64]) -> View {
-        let (w, h) = ((max.x - min.x).max(1e-9), (max.y - min.y).max(1e-9));
+        let (w, h) = (
+            (max.x - min.x).max(eps::SAME_POINT),
+            (max.y - min.y).max(eps::SAME_POINT),
+        );
         let fits = |s: f64| s * w <= sheet.w && s * h <= sheet.h;
         let scale = scales
             .iter()
@@ -214,7 +218,7 @@ pub(super) fn label_away(
     class: &str,
 ) -> Text {
     let (dx, dy) = (p.0 - from.0, p.1 - from.1);
-    let n = dx.hypot(dy).max(1e-9);
+    let n = dx.hypot(dy).max(eps::SAME_POINT);
     let (ux, uy) = (dx / n, dy / n);
     let anchor = if ux > 0.35 {
         "start"
