@@ -10,6 +10,8 @@
 //!   and [0, 2π);
 //! - `line`: intercepts of a line through two points;
 //! - `arc`: the one `Arc` type and the one tolerance → chord-count rule;
+//! - `biarc`: a contour's sampled runs replaced by tangent-continuous arcs within a tolerance
+//!   (`fit_arcs`, segments tagged `Trace`), its deviation measured both ways;
 //! - `polygon`: signed area and orientation, clearance about O, bounds;
 //! - `contour`: the one closed curve, `Contour<T>` (lines and bulge arcs, a tag per segment),
 //!   its `Segment`s, area, flattening to a chord tolerance and the runs of a tag;
@@ -22,6 +24,7 @@
 
 mod angle;
 mod arc;
+mod biarc;
 mod contour;
 pub mod eps;
 pub mod format;
@@ -36,6 +39,7 @@ mod rotation;
 
 pub use angle::{angle_of, signed_angle, wrap_pi, wrap_tau};
 pub use arc::{Arc, MAX_CHORDS, chord_count};
+pub use biarc::{ARC_SAMPLES, ArcFit, Trace, fit_arcs};
 pub use contour::{Contour, Segment};
 pub use halfplane::{HalfPlane, erode_convex};
 pub use intersect::{circle_circle, line_circle};
