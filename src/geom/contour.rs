@@ -209,6 +209,15 @@ impl<T> Contour<T> {
         (&self.tags[self.prev(i)], &self.tags[i])
     }
 
+    /// The same contour with every segment tagged `tag`.
+    pub fn tagged<U: Clone>(&self, tag: U) -> Contour<U> {
+        Contour {
+            points: self.points.clone(),
+            bulges: self.bulges.clone(),
+            tags: vec![tag; self.len()],
+        }
+    }
+
     /// The same contour with its tags dropped.
     pub fn untagged(&self) -> Contour {
         Contour {

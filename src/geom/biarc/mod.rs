@@ -139,7 +139,7 @@ fn fit_points(points: &[Point2], closed: bool, tolerance: f64, fit: &mut ArcFit)
     }
     let tangents = tangents(points, closed);
     let mut pieces = Vec::new();
-    let span = Span {
+    let span = RunFit {
         points,
         tangents: &tangents,
         tolerance,
@@ -175,13 +175,13 @@ fn tangents(points: &[Point2], closed: bool) -> Vec<Vec2> {
 }
 
 /// The polyline and tangents a run is fitted over.
-struct Span<'a> {
+struct RunFit<'a> {
     points: &'a [Point2],
     tangents: &'a [Vec2],
     tolerance: f64,
 }
 
-impl Span<'_> {
+impl RunFit<'_> {
     /// Step 3 and 4 of the method: a biarc from p_i to p_j, or the two halves.
     fn fit(&self, i: usize, j: usize, out: &mut Vec<Piece>, fit: &mut ArcFit) {
         if let Some(pair) = biarc(
@@ -356,5 +356,4 @@ fn polyline_distance(p: Point2, points: &[Point2]) -> f64 {
 }
 
 #[cfg(test)]
-#[path = "biarc_tests.rs"]
 mod tests;
