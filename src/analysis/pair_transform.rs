@@ -29,10 +29,15 @@ pub fn polygon_to_partner(points: &[Point2], range: f64) -> Vec<Point2> {
 /// A counter-clockwise contour of the standard frame in the partner's frame, still
 /// counter-clockwise: reversing a segment negates its bulge and mirroring negates it again, so
 /// the segment from M(v₍ᵢ₊₁₎) to M(vᵢ) keeps vᵢ's bulge.
-pub fn contour_to_partner(c: &Contour, range: f64) -> Contour {
+/// Each segment keeps its tag.
+pub fn contour_to_partner<T: Clone>(c: &Contour<T>, range: f64) -> Contour<T> {
     let mut out = Contour::with_capacity(c.len());
     for i in (0..c.len()).rev() {
-        out.push(to_partner(c.points[c.next(i)], range), c.bulges[i], ());
+        out.push(
+            to_partner(c.points[c.next(i)], range),
+            c.bulges[i],
+            c.tags[i].clone(),
+        );
     }
     out
 }

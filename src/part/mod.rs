@@ -15,8 +15,11 @@
 //! middle of one hub land all face −y (towards D), away from the cable's working arcs.
 //!
 //! Curves that are true arcs (Arc CD and its offsets, round joins, the hub and the bore) stay
-//! arcs here; the solver's points (Arc BC, Arc AB) stay the polyline they are. Chord tolerance
-//! (`PartParams::chord_tolerance`) applies wherever an arc becomes chords.
+//! arcs here; the solver's points (Arc BC, Arc AB) stay the polyline they are. Every contour's
+//! segments are tagged `geom::Trace`: the chords of Arc BC and Arc AB (and what the offsets make
+//! of them) `Sampled`, true lines and arcs `Exact`, so that an exporter can replace the chords
+//! by fitted arcs and keep the rest. Chord tolerance (`PartParams::chord_tolerance`) applies
+//! wherever an arc becomes chords.
 
 pub(crate) mod bolts;
 pub(crate) mod bore;
@@ -30,9 +33,9 @@ pub use bore::Bore;
 pub use gt2::Gt2;
 pub use plates::{Cut, Engrave, Plate, Plates, plates};
 
-use crate::geom::{self, Contour, Point2};
+use crate::geom::{self, Contour, Point2, Trace};
 use crate::model::PartParams;
-use crate::profile::outline::Outline;
+use crate::profile::outline::{Outline, Section};
 use thiserror::Error;
 
 /// Polar angle at which the set screw, the bore's D-flat and a hub land are centred (−y).
@@ -144,15 +147,15 @@ pub struct Part {
     /// The part parameters of the spec.
     pub params: PartParams,
     /// The outline the cable's centre line runs on (as closed by `profile::outline`).
-    pub pitch: Contour,
+    pub pitch: Contour<Trace>,
     /// Groove bottom: `pitch` offset inward by the cable radius.
-    pub core: Contour,
+    pub core: Contour<Trace>,
     /// Flange outline: `pitch` offset outward by the flange height.
-    pub flange: Contour,
+    pub flange: Contour<Trace>,
     /// The GT2 hub.
     pub hub: Gt2,
     /// The hub's toothed outside contour.
-    pub hub_contour: Contour,
+    pub hub_contour: Contour<Trace>,
     /// The bore, with its flat if any.
     pub bore: Bore,
     /// The set-screw hole, when the spec asks for one.
@@ -164,10 +167,26 @@ pub struct Part {
     pub partner: Option<pair::PartnerGroove>,
 }
 
-/// The outline as the part's contour: its segments untagged (solver points as straight
-/// segments, Arc CD as a true arc), normalised.
-pub fn pitch_contour(outline: &Outline) -> Contour {
-    outline.contour.untagged().normalised()
+/// The outline as the part's contour, normalised: the solver's points as straight segments
+/// tagged `Sampled` (the chords of Arc BC and Arc AB), every other segment (Line DA, Arc CD,
+/// the rounded corners' arcs) `Exact`.
+pub fn pitch_contour(outline: &Outline) -> Contour<Trace> {
+    let c = &outline.contour;
+    let tags = c
+        .tags
+        .iter()
+        .zip(&c.bulges)
+        .map(|(section, &bulge)| match section {
+            Section::ArcBc | Section::ArcAb if bulge == 0.0 => Trace::Sampled,
+            _ => Trace::Exact,
+        })
+        .collect();
+    Contour {
+        points: c.points.clone(),
+        bulges: c.bulges.clone(),
+        tags,
+    }
+    .normalised()
 }
 
 /// Builds the part of `outline` with `params`; `b_angle` is the polar angle of B (the Arc BC
@@ -182,13 +201,13 @@ pub fn build(outline: &Outline, params: &PartParams, b_angle: f64) -> Result<Par
         allowance: params.hub_tooth_allowance,
         land_angle: SET_SCREW_ANGLE,
     };
-    let hub_contour = hub.contour()?;
+    let hub_contour = hub.contour()?.tagged(Trace::Exact);
     let bore = Bore {
         radius: 0.5 * (params.bore_diameter + params.bore_fit_clearance),
         flat_depth: params.bore_d_flat,
         flat_angle: SET_SCREW_ANGLE,
     };
-    let nearest = |c: &Contour| geom::clearance(&c.flatten(tol).points);
+    let nearest = |c: &Contour<Trace>| geom::clearance(&c.flatten(tol).points);
     let fits = |what, size: f64, inside, room: f64| {
         if size < room {
             Ok(())
@@ -332,7 +351,7 @@ impl Part {
     /// Where a groove flank between layers `a` and `b` ends when one of them is the separator
     /// of a pair part: the groove's own flange (the rest of the separator's face is a flat
     /// step). `None` for every other pair of layers.
-    pub fn foot(&self, a: LayerKind, b: LayerKind) -> Option<&Contour> {
+    pub fn foot(&self, a: LayerKind, b: LayerKind) -> Option<&Contour<Trace>> {
         let p = self.partner.as_ref()?;
         match (a, b) {
             (LayerKind::Core, LayerKind::Separator) => Some(&self.flange),
@@ -342,7 +361,7 @@ impl Part {
     }
 
     /// The outside contour of a layer.
-    pub fn contour(&self, kind: LayerKind) -> &Contour {
+    pub fn contour(&self, kind: LayerKind) -> &Contour<Trace> {
         match kind {
             LayerKind::Hub => &self.hub_contour,
             LayerKind::Flange => &self.flange,

@@ -10,7 +10,7 @@
 
 use super::bolts::MIN_WALL;
 use super::{Part, PartError};
-use crate::geom::{Contour, Point2, clearance, cross};
+use crate::geom::{Contour, Point2, Trace, clearance, cross};
 
 /// How far the separator reaches beyond the hull of both flanges (mm), so that each flange lies
 /// strictly inside it and the step between them is a proper ring.
@@ -20,22 +20,22 @@ pub const SEPARATOR_MARGIN: f64 = 0.2;
 #[derive(Clone, Debug, PartialEq)]
 pub struct PartnerGroove {
     /// The outline the partner cable's centre line runs on.
-    pub pitch: Contour,
+    pub pitch: Contour<Trace>,
     /// Its groove bottom.
-    pub core: Contour,
+    pub core: Contour<Trace>,
     /// The outer flange beyond it.
-    pub flange: Contour,
+    pub flange: Contour<Trace>,
     /// The flange between the two grooves: the convex hull of both flanges, `SEPARATOR_MARGIN`
-    /// beyond it.
-    pub separator: Contour,
+    /// beyond it; its edges are `Trace::Sampled` (the hull of the flanges' chord points).
+    pub separator: Contour<Trace>,
 }
 
 /// `first` with the partner's groove (`pitch`, `core`, `flange`, part frame) above it.
 pub fn with_partner(
     first: Part,
-    pitch: Contour,
-    core: Contour,
-    flange: Contour,
+    pitch: Contour<Trace>,
+    core: Contour<Trace>,
+    flange: Contour<Trace>,
 ) -> Result<Part, PartError> {
     let tol = first.params.chord_tolerance;
     let room = clearance(&core.flatten(tol).points);
@@ -49,7 +49,7 @@ pub fn with_partner(
     }
     let mut all = first.flange.flatten(tol).points;
     all.extend(flange.flatten(tol).points);
-    let hull = Contour::polygon(hull(&all));
+    let hull = Contour::polygon(hull(&all)).tagged(Trace::Sampled);
     let separator = crate::geom::offset(&hull, SEPARATOR_MARGIN, tol)?;
     Ok(Part {
         partner: Some(PartnerGroove {

@@ -14,8 +14,9 @@ use super::bolts::{self, BoltPattern};
 use super::{LayerKind, Part, PartError};
 use crate::geom::eps;
 use crate::geom::offset;
-use crate::geom::{Contour, Point2, Vec2};
+use crate::geom::{Contour, Point2, Trace, Vec2};
 use crate::geom::{bounds, clearance, is_ccw};
+use crate::model::Curves;
 
 /// Gap between neighbouring plates on the sheet (mm).
 pub const GAP: f64 = 5.0;
@@ -32,8 +33,9 @@ const CLEAR: f64 = 0.6;
 /// A closed cut.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Cut {
-    /// A contour of lines and arcs (written as one closed LWPOLYLINE).
-    Contour(Contour),
+    /// A contour of lines and arcs (written as one closed LWPOLYLINE); its `Sampled` segments
+    /// are the chords an exporter may replace by fitted arcs.
+    Contour(Contour<Trace>),
     /// A round hole (written as a CIRCLE).
     Circle {
         /// Centre.
@@ -90,6 +92,10 @@ pub struct Plates {
     pub plates: Vec<Plate>,
     /// The bolt holes' pattern about O, when there is one.
     pub bolts: Option<BoltPattern>,
+    /// The tolerance (mm) within which the exporters replace the contours' `Sampled` chords by
+    /// fitted arcs: the chord tolerance for `part.export.curves: arcs`; `None` (`polylines`):
+    /// they write the chords.
+    pub arc_fit: Option<f64>,
 }
 
 /// The plates of `part`, named after the design `name`.
@@ -102,7 +108,11 @@ pub fn plates(part: &Part, name: &str) -> Result<Plates, PartError> {
             radius: part.bore.radius - half_kerf,
         }
     } else {
-        Cut::Contour(offset(&part.bore.contour(), -half_kerf, tol)?)
+        Cut::Contour(offset(
+            &part.bore.contour().tagged(Trace::Exact),
+            -half_kerf,
+            tol,
+        )?)
     };
     let pattern = bolts::pattern(part, part.params.bolts)?;
     super::pair::check_bolts(part, pattern.as_ref())?;
@@ -162,6 +172,10 @@ pub fn plates(part: &Part, name: &str) -> Result<Plates, PartError> {
         name: name.to_string(),
         plates,
         bolts: pattern,
+        arc_fit: match part.params.curves {
+            Curves::Arcs => Some(tol),
+            Curves::Polylines => None,
+        },
     })
 }
 
@@ -174,7 +188,7 @@ struct Layout {
 fn layout(
     part: &Part,
     kind: LayerKind,
-    outside: &Contour,
+    outside: &Contour<Trace>,
     bore: &Cut,
     holes: &[Cut],
     label: &str,

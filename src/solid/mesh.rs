@@ -80,7 +80,7 @@ pub(super) struct Column {
 const MAX_RING_STEP: f64 = 1.0 * std::f64::consts::PI / 180.0;
 
 /// A ring: the flattened contour, with long steps split so that caps can be zipped.
-pub(crate) fn ring_points(contour: &Contour, tolerance: f64) -> Vec<Point2> {
+pub(crate) fn ring_points<T: Clone>(contour: &Contour<T>, tolerance: f64) -> Vec<Point2> {
     let flat = contour.flatten(tolerance).points;
     let n = flat.len();
     let mut out = Vec::with_capacity(n);

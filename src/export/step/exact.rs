@@ -41,10 +41,11 @@ pub fn shell(part: &Part, mesh: &Mesh) -> Result<Shell, String> {
     };
     let mut shell = Shell::with_vertices(brep.vertices.clone());
     let bore_contour = part.bore.contour();
+    let hub_contour = part.hub_contour.untagged();
     let hub = Wall::build(
         &mut shell,
         &WallSpec {
-            contour: &part.hub_contour,
+            contour: &hub_contour,
             z: (0.0, hub_top),
             outward: true,
             hole,
