@@ -318,6 +318,8 @@ pub struct PartParams {
     pub chord_tolerance: f64,
     /// Laser kerf (width of the cut); contours are offset by half of it. 0 = none.
     pub kerf: f64,
+    /// How the DXF and the cut SVG write the profile's sampled curves (`part.export.curves`).
+    pub curves: Curves,
     /// Export the outline rounded to the cable's minimum bend radius (the path a real cable
     /// follows) instead of the solver's sharp-cornered one.
     pub round_corners: bool,
@@ -325,6 +327,17 @@ pub struct PartParams {
     pub print: PrintParams,
     /// Bolt holes through the stacked plates (`part.plates.bolts`); `None` = no holes.
     pub bolts: Option<Bolts>,
+}
+
+/// How the DXF and the cut SVG write the profile's sampled curves (Arc BC, Arc AB and their
+/// offsets); true lines and arcs are written exactly either way.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Curves {
+    /// Tangent-continuous arcs fitted within the chord tolerance of the chords (`geom::fit_arcs`).
+    Arcs,
+    /// The chords themselves.
+    Polylines,
 }
 
 /// Placement of the STL solid.
@@ -399,6 +412,7 @@ impl Default for PartParams {
             set_screw_diameter: Some(3.0),
             chord_tolerance: 0.005,
             kerf: 0.0,
+            curves: Curves::Arcs,
             round_corners: false,
             print: PrintParams::default(),
             bolts: Some(Bolts::DEFAULT),

@@ -8,7 +8,7 @@ pub mod guide;
 pub mod partner;
 
 pub use design::{
-    Bolts, DEFAULT_BELT_SLACK, Design, FirstConvexityPoint, FrameProblem, Method, Orientation,
-    PartParams, Pin, PrintParams, SolverOptions, Tolerances, Unsolvable,
+    Bolts, Curves, DEFAULT_BELT_SLACK, Design, FirstConvexityPoint, FrameProblem, Method,
+    Orientation, PartParams, Pin, PrintParams, SolverOptions, Tolerances, Unsolvable,
 };
 pub use partner::Partner;

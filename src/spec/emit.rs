@@ -17,7 +17,7 @@
 
 use super::Spec;
 use crate::geom::format::norm_zero;
-use crate::model::{FirstConvexityPoint, Orientation, Unsolvable};
+use crate::model::{Curves, FirstConvexityPoint, Orientation, Unsolvable};
 use std::fmt::Write as _;
 
 /// `part.plates.bolts` as written, `None` for the default (left out, as in files without it).
@@ -134,9 +134,13 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
     );
     let _ = writeln!(
         s,
-        "  export: {{chord_tolerance: {}, kerf: {}}}",
+        "  export: {{chord_tolerance: {}, kerf: {}, curves: {}}}",
         num(p.chord_tolerance),
-        num(p.kerf)
+        num(p.kerf),
+        match p.curves {
+            Curves::Arcs => "arcs",
+            Curves::Polylines => "polylines",
+        }
     );
     let _ = writeln!(s, "  round_corners: {}", p.round_corners);
     let _ = writeln!(
@@ -283,6 +287,7 @@ mod tests {
                 set_screw_diameter: None,
                 hub_teeth: 24,
                 kerf: 0.15,
+                curves: Curves::Polylines,
                 round_corners: true,
                 cable_friction: 0.2,
                 print: crate::model::PrintParams {

@@ -132,6 +132,9 @@ pub(super) fn part_params(raw: Option<&RawPart>, c: &mut Checker) -> PartParams 
             *(n.field)(&mut p) = c.num(n.path, v, n.rule);
         }
     }
+    if let Some(v) = raw.export.as_ref().and_then(|e| e.curves.as_ref()) {
+        p.curves = v.value;
+    }
     if let Some(v) = &raw.round_corners {
         p.round_corners = c.flag("part.round_corners", v);
     }

@@ -293,6 +293,8 @@ pub struct RawExport {
     pub chord_tolerance: Option<Num>,
     #[serde(default)]
     pub kerf: Option<Num>,
+    #[serde(default)]
+    pub curves: Option<Spanned<crate::model::Curves>>,
 }
 
 /// `part.plates:`.
