@@ -1,6 +1,10 @@
 //! Closed 2D contours as point lists, and the distances the DXF and SVG diffs need.
 
-use crate::geom::eps;
+use crate::geom::{chord_count, eps};
+
+/// Largest sagitta of the chords a bulge arc is read as (mm): far below any tolerance a diff
+/// is run with, so that an arc-form contour and its chord form compare by their geometry.
+pub const BULGE_SAGITTA: f64 = 1e-5;
 
 /// A closed contour: vertices in order, the last joined to the first.
 #[derive(Clone, Debug, PartialEq)]
@@ -22,7 +26,8 @@ impl PointContour {
 }
 
 /// Points along a bulge arc from `a` to `b` (DXF convention: bulge = tan(sweep/4), > 0 is
-/// counter-clockwise), excluding `b`, at most 1° apart.
+/// counter-clockwise), excluding `b`, at most 1° apart and with sagitta at most `BULGE_SAGITTA`
+/// (an arc of a large radius and a small sweep is not its chord).
 pub fn bulge_points(a: [f64; 2], b: [f64; 2], bulge: f64) -> Vec<[f64; 2]> {
     if bulge.abs() < eps::ANGLE_TIE {
         return vec![a];
@@ -40,8 +45,10 @@ pub fn bulge_points(a: [f64; 2], b: [f64; 2], bulge: f64) -> Vec<[f64; 2]> {
     let (nx, ny) = (-dy / chord, dx / chord);
     let c = [mx + nx * h, my + ny * h];
     let start = (a[1] - c[1]).atan2(a[0] - c[0]);
-    let count = (sweep.abs().to_degrees().ceil() as usize).max(1);
     let r = radius.abs();
+    let count = (sweep.abs().to_degrees().ceil() as usize)
+        .max(chord_count(sweep, r, BULGE_SAGITTA))
+        .max(1);
     (0..count)
         .map(|i| {
             let t = start + sweep * i as f64 / count as f64;
@@ -146,9 +153,37 @@ mod tests {
     fn half_circle_bulge() {
         // bulge 1 = 180° counter-clockwise from (1,0) to (-1,0) about O: passes (0, 1).
         let pts = bulge_points([1.0, 0.0], [-1.0, 0.0], 1.0);
-        assert_eq!(pts.len(), 180);
+        assert_eq!(
+            pts.len(),
+            chord_count(std::f64::consts::PI, 1.0, BULGE_SAGITTA)
+        );
+        assert!(pts.len() >= 180);
         assert!(pts.iter().all(|p| (p[0].hypot(p[1]) - 1.0).abs() < 1e-12));
         assert!((pts[90][1] - 1.0).abs() < 1e-12);
+    }
+
+    /// An arc of radius 1 m over half a degree (sagitta 9.5 µm) is read as its points, not as
+    /// its chord: every point lies on the circle and the middle one is the sagitta off the chord.
+    #[test]
+    fn flat_bulges_are_not_their_chords() {
+        let (r, sweep) = (1000.0f64, 0.5f64.to_radians());
+        let (a, b) = ([r, 0.0], [r * sweep.cos(), r * sweep.sin()]);
+        let pts = bulge_points(a, b, (sweep / 4.0).tan());
+        assert!(pts.len() > 1);
+        assert!(pts.iter().all(|p| (p[0].hypot(p[1]) - r).abs() < 1e-9));
+        let chord = max_distance(&[a, b], &[a, b]);
+        assert_eq!(chord, 0.0);
+        let mut with_end = pts.clone();
+        with_end.push(b);
+        let sagitta = r * (1.0 - (sweep / 2.0).cos());
+        let off_chord = with_end
+            .iter()
+            .map(|&p| segment_distance(p, a, b))
+            .fold(0.0, f64::max);
+        assert!(
+            (off_chord - sagitta).abs() < BULGE_SAGITTA,
+            "{off_chord} vs {sagitta}"
+        );
     }
 
     #[test]

@@ -6,19 +6,22 @@
 //! y is mirrored about the sheet's bounds, and a `margin` of `MARGIN` mm surrounds them.
 //!
 //! One operation per colour, no fill anywhere: every cut contour is one closed path (`M … Z`)
-//! in red `#FF0000` with true arcs as SVG arc commands (a round hole is two half-circle arcs);
+//! in red `#FF0000` with true arcs as SVG arc commands (a round hole is two half-circle arcs)
+//! and the profile's chords as fitted arcs or as chords (`export::arcs`; a `desc` element
+//! states which, and the fit's measured deviation);
 //! the engravings (centre crosses, index marks, names) are blue `#0000FF` paths and texts.
 //! Strokes are `STROKE_WIDTH` (0.01 mm) wide: below the 0.001 in (0.0254 mm) that print-driver
 //! lasers (Epilog, Universal) take as a vector cut; LightBurn ignores the width and assigns
 //! layers by colour; Inkscape draws it as a thin line (its own hairline style is the
 //! `-inkscape-stroke:hairline` property). Numbers have 6 decimals, −0 printed as 0.
 
+use super::arcs;
 use crate::geom::format::fixed;
 use crate::geom::{Contour, Point2, Vec2};
 use crate::part::{Cut, Engrave, Plates};
 use std::io::{self, Write};
 use svg::Document;
-use svg::node::element::{Group, Path, Text};
+use svg::node::element::{Description, Group, Path, Text};
 
 /// Colour of the cut layer.
 pub const CUT_COLOUR: &str = "#FF0000";
@@ -67,7 +70,8 @@ pub fn render(plates: &Plates) -> String {
     let mut engrave = layer("ENGRAVE", ENGRAVE_COLOUR);
     for plate in &plates.plates {
         for c in &plate.cut {
-            cut = cut.add(stroked(Path::new().set("d", cut_d(c, &frame)), CUT_COLOUR));
+            let d = cut_d(c, plates.arc_fit, &frame);
+            cut = cut.add(stroked(Path::new().set("d", d), CUT_COLOUR));
         }
         for e in &plate.engrave {
             engrave = match e {
@@ -92,6 +96,7 @@ pub fn render(plates: &Plates) -> String {
             "{}: laser cut plates, 1 unit = 1 mm; red CUT, blue ENGRAVE",
             plates.name
         )))
+        .add(Description::new().add(svg::node::Text::new(arcs::note(plates))))
         .add(cut)
         .add(engrave);
     format!("{doc}\n")
@@ -125,9 +130,9 @@ fn label(frame: &SheetFrame, at: Point2, height: f64, text: &str) -> Text {
 }
 
 /// Path data of one closed cut.
-fn cut_d(cut: &Cut, frame: &SheetFrame) -> String {
+fn cut_d(cut: &Cut, arc_fit: Option<f64>, frame: &SheetFrame) -> String {
     match cut {
-        Cut::Contour(c) => contour_d(c, frame),
+        Cut::Contour(c) => contour_d(&arcs::written(c, arc_fit), frame),
         Cut::Circle { center, radius } => contour_d(&Contour::circle(*center, *radius), frame),
     }
 }
@@ -191,6 +196,7 @@ fn sheet_bounds(plates: &Plates) -> (Point2, Point2) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geom::Trace;
     use crate::part::{LayerKind, Plate};
 
     fn sheet(cuts: Vec<Cut>) -> Plates {
@@ -205,6 +211,7 @@ mod tests {
                 engrave: vec![],
             }],
             bolts: None,
+            arc_fit: None,
         }
     }
 
@@ -239,10 +246,10 @@ mod tests {
             }
             c
         };
-        let ccw = contour([(0.0, 0.0, 0.0), (2.0, 0.0, b), (0.0, 2.0, 0.0)]);
+        let ccw = contour([(0.0, 0.0, 0.0), (2.0, 0.0, b), (0.0, 2.0, 0.0)]).tagged(Trace::Exact);
         let svg = render(&sheet(vec![Cut::Contour(ccw)]));
         assert!(svg.contains(" A2.000000 2.000000 0 0 0 "), "{svg}");
-        let cw = contour([(0.0, 0.0, 0.0), (0.0, 2.0, -b), (2.0, 0.0, 0.0)]);
+        let cw = contour([(0.0, 0.0, 0.0), (0.0, 2.0, -b), (2.0, 0.0, 0.0)]).tagged(Trace::Exact);
         let svg = render(&sheet(vec![Cut::Contour(cw)]));
         assert!(svg.contains(" A2.000000 2.000000 0 0 1 "), "{svg}");
         assert_eq!(svg.matches(" L").count(), 2);

@@ -1,13 +1,17 @@
 //! DXF of the plates for laser cutting (R2000, millimetres).
 //!
 //! Takes `part::Plates` and a writer. Layers: CUT (red) holds every closed contour — one closed
-//! LWPOLYLINE per contour, true arcs as bulges — and round holes as CIRCLEs; ENGRAVE (blue)
+//! LWPOLYLINE per contour, true arcs as bulges, the profile's chords as fitted arcs (bulges)
+//! or as chords (`export::arcs`) — and round holes as CIRCLEs; ENGRAVE (blue)
 //! holds the centre crosses, index marks and names as LINEs and TEXT. The version is set to
 //! R2000 explicitly: the `dxf` crate defaults to R12, which has no LWPOLYLINE and no
 //! `$INSUNITS`. Creation dates and GUIDs are fixed so that equal plates give equal files.
 //! The crate writes the TABLE heads without handles, which R2000 readers repair (ezdxf's audit
-//! lists one fix per table); `add_table_handles` gives each head a fresh handle instead.
+//! lists one fix per table); `add_table_handles` gives each head a fresh handle instead. The
+//! file opens with a comment (group 999) stating how the profile's curves are written and the
+//! fit's measured deviation (`arcs::note`).
 
+use super::arcs;
 use crate::geom::Contour;
 use crate::geom::format::norm_zero;
 use crate::part::{Cut, Engrave, Plates};
@@ -71,7 +75,7 @@ pub fn write(plates: &Plates, mut w: impl Write) -> Result<(), DxfError> {
     }
     for plate in &plates.plates {
         for cut in &plate.cut {
-            drawing.add_entity(on_layer(CUT, cut_entity(cut)));
+            drawing.add_entity(on_layer(CUT, cut_entity(cut, plates.arc_fit)));
         }
         for e in &plate.engrave {
             drawing.add_entity(on_layer(ENGRAVE, engrave_entity(e)));
@@ -81,6 +85,8 @@ pub fn write(plates: &Plates, mut w: impl Write) -> Result<(), DxfError> {
     drawing.save(&mut bytes)?;
     let text = String::from_utf8(bytes).map_err(|e| DxfError::Dxf(e.to_string()))?;
     let text = add_table_handles(&text)?;
+    let eol = if text.contains("\r\n") { "\r\n" } else { "\n" };
+    let text = format!("999{eol}{}{eol}{text}", arcs::note(plates));
     w.write_all(text.as_bytes())
         .and_then(|()| w.flush())
         .map_err(|e| DxfError::Dxf(e.to_string()))
@@ -135,9 +141,9 @@ fn point(x: f64, y: f64) -> Point {
     Point::new(norm_zero(x), norm_zero(y), 0.0)
 }
 
-fn cut_entity(cut: &Cut) -> EntityType {
+fn cut_entity(cut: &Cut, arc_fit: Option<f64>) -> EntityType {
     match cut {
-        Cut::Contour(c) => EntityType::LwPolyline(polyline(c)),
+        Cut::Contour(c) => EntityType::LwPolyline(polyline(&arcs::written(c, arc_fit))),
         Cut::Circle { center, radius } => {
             EntityType::Circle(Circle::new(point(center.x, center.y), *radius))
         }

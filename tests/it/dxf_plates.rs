@@ -6,7 +6,7 @@ use crate::part_support::*;
 use dxf::Drawing;
 use dxf::entities::EntityType;
 use dxf::enums::{AcadVersion, Units};
-use pulleygen::geom::{Contour, Point2, Segment};
+use pulleygen::geom::{Contour, Point2, Segment, Trace};
 use pulleygen::model::PartParams;
 use pulleygen::part::{self, Arc, Cut, Engrave, Plates};
 
@@ -71,14 +71,15 @@ fn r2000_millimetres_layers_and_closed_contours() {
         "LWPOLYLINE" | "CIRCLE" => layer == "CUT",
         _ => layer == "ENGRAVE",
     }));
-    // Every contour as written is the plate's, vertex for vertex, with no zero-length segment.
+    // Every contour as written is the plate's with its chords fitted, vertex for vertex, with
+    // no zero-length segment.
     let written = polylines(&d);
-    let expected: Vec<&Contour> = plates
+    let expected: Vec<Contour> = plates
         .plates
         .iter()
         .flat_map(|p| p.cut.iter())
         .filter_map(|c| match c {
-            Cut::Contour(c) => Some(c),
+            Cut::Contour(c) => Some(pulleygen::export::arcs::written(c, plates.arc_fit)),
             Cut::Circle { .. } => None,
         })
         .collect();
@@ -109,7 +110,7 @@ fn true_arcs_are_bulges_and_chords_stay_within_tolerance() {
         Cut::Contour(c) => c.clone(),
         Cut::Circle { .. } => panic!("outside is a contour"),
     };
-    let arcs = |c: &Contour| c.bulges.iter().filter(|&&b| b != 0.0).count();
+    let arcs = |c: &Contour<Trace>| c.bulges.iter().filter(|&&b| b != 0.0).count();
     assert_eq!(arcs(&outside(0)), outside(0).len());
     assert_eq!(arcs(&outside(1)), 4, "flange arcs");
     assert!(arcs(&outside(2)) >= 1);
@@ -268,4 +269,89 @@ fn same_plates_same_bytes() {
         text.contains("$TDCREATE\r\n 40\r\n2451545.0000"),
         "fixed creation date"
     );
+}
+
+/// The written contours of a DXF that are not the hub's or a bore's: the profile plates'
+/// outsides (flange, core, flange).
+fn profile_outsides(d: &Drawing) -> Vec<Contour> {
+    let all = polylines(d);
+    // Each plate writes its outside then its D-bore; the hub plate comes first.
+    all.into_iter()
+        .map(|(_, c)| c)
+        .enumerate()
+        .filter(|(i, _)| i % 2 == 0 && *i > 0)
+        .map(|(_, c)| c)
+        .collect()
+}
+
+fn flat_distance(a: &Contour, b: &Contour) -> f64 {
+    let (pa, pb) = (a.flatten(1e-6).points, b.flatten(1e-6).points);
+    let one = |x: &[Point2], y: &[Point2]| {
+        let n = x.len();
+        (0..n)
+            .flat_map(|i| [x[i], x[i] + (x[(i + 1) % n] - x[i]) * 0.5])
+            .map(|q| distance_to(q, y))
+            .fold(0.0, f64::max)
+    };
+    one(&pa, &pb).max(one(&pb, &pa))
+}
+
+/// configs/optimal.yaml's plates: with `curves: arcs` (the default) the profile contours are a
+/// few dozen arcs instead of ~900 chords each, within the chord tolerance of the chord form by
+/// an independent measure (both flattened to 1e-6 mm), and the file's header comment states a
+/// deviation that agrees with it; `curves: polylines` writes the plates' chords as they are.
+#[test]
+fn profile_contours_are_arcs_within_the_tolerance_of_the_chords() {
+    let arcs_params = PartParams::default();
+    let chord_params = PartParams {
+        curves: pulleygen::model::Curves::Polylines,
+        ..PartParams::default()
+    };
+    let (_, _, arc_bytes) = sheet(&arcs_params);
+    let (_, chord_plates, chord_bytes) = sheet(&chord_params);
+    let (arcs, chords) = (load(&arc_bytes), load(&chord_bytes));
+    let (fitted, exact) = (profile_outsides(&arcs), profile_outsides(&chords));
+    assert_eq!(fitted.len(), 3);
+    let vertices = |cs: &[Contour]| cs.iter().map(Contour::len).sum::<usize>();
+    let (before, after) = (vertices(&exact), vertices(&fitted));
+    assert!(before > 2500 && after < 150, "{before} → {after} vertices");
+    let tol = arcs_params.chord_tolerance;
+    let measured = fitted
+        .iter()
+        .zip(&exact)
+        .map(|(a, b)| flat_distance(a, b))
+        .fold(0.0, f64::max);
+    assert!(measured <= tol, "{measured} mm from the chords");
+    let text = String::from_utf8(arc_bytes).expect("ascii");
+    let stated: f64 = text
+        .split("largest deviation from the chords ")
+        .nth(1)
+        .and_then(|t| t.split(' ').next())
+        .and_then(|t| t.parse().ok())
+        .expect("the header comment states the deviation");
+    assert!(stated <= tol, "stated {stated}");
+    assert!(
+        (stated - measured).abs() <= 2e-5,
+        "stated {stated}, measured {measured}"
+    );
+    assert!(
+        text.starts_with("999\r\nprofile curves as arcs: "),
+        "{}",
+        &text[..80]
+    );
+    // The hub and the bores are the same entities either way.
+    let (all_arcs, all_chords) = (polylines(&arcs), polylines(&chords));
+    for i in [0, 1, 3, 5, 7] {
+        assert_eq!(all_arcs[i], all_chords[i], "contour {i}");
+    }
+    // The chord form is the plates' contours as they are.
+    let plate_outside = |k: usize| match &chord_plates.plates[k].cut[0] {
+        Cut::Contour(c) => c.untagged(),
+        Cut::Circle { .. } => panic!("outside is a contour"),
+    };
+    for (k, c) in exact.iter().enumerate() {
+        assert_eq!(c.len(), plate_outside(k + 1).len());
+    }
+    let chord_text = String::from_utf8(chord_bytes).expect("ascii");
+    assert!(chord_text.starts_with("999\r\nprofile curves as chords"));
 }
