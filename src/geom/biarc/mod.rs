@@ -13,7 +13,7 @@
 //!    (exact for points on a circle, second order on a smooth curve). At an open run's ends the
 //!    tangent is that circle's at the end point: t_0 is t_1 reflected about the chord p_0p_1.
 //! 3. `fit(i, j)` joins p_i and p_j by the biarc with end tangents t_i, t_j and equal tangent
-//!    lengths d (Bolton's construction): with v = p_j − p_i and t = t_i + t_j,
+//!    lengths d (the equal-tangent-length biarc): with v = p_j − p_i and t = t_i + t_j,
 //!    d = (−v·t + √((v·t)² + 2(1 − t_i·t_j)|v|²)) / (2(1 − t_i·t_j)), or |v|² / (4 v·t_j) when
 //!    the tangents are parallel; the joint is the midpoint of p_i + d·t_i and p_j − d·t_j. Each arc
 //!    is written as a bulge: tan(φ/2) with φ the angle from its start tangent to its chord.
