@@ -159,7 +159,7 @@ mod tests {
         );
         assert!(pts.len() >= 180);
         assert!(pts.iter().all(|p| (p[0].hypot(p[1]) - 1.0).abs() < 1e-12));
-        assert!((pts[90][1] - 1.0).abs() < 1e-12);
+        assert!((pts[pts.len() / 2][1] - 1.0).abs() < 1e-12);
     }
 
     /// An arc of radius 1 m over half a degree (sagitta 9.5 µm) is read as its points, not as
@@ -198,7 +198,8 @@ mod tests {
     fn clockwise_bulge_passes_below() {
         // bulge −1 = 180° clockwise from (1,0) to (-1,0) about O: passes (0, −1).
         let pts = bulge_points([1.0, 0.0], [-1.0, 0.0], -1.0);
-        assert!((pts[90][1] + 1.0).abs() < 1e-12, "{:?}", pts[90]);
+        let mid = pts[pts.len() / 2];
+        assert!((mid[1] + 1.0).abs() < 1e-12, "{mid:?}");
     }
 
     /// Every vertex of the square lies on the spiked square, but the spike's tip is 1 from the
