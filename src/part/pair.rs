@@ -11,7 +11,7 @@
 use super::bolts::MIN_WALL;
 use super::{Part, PartError};
 use crate::geom::hull::monotone_chain;
-use crate::geom::{Contour, Point2, clearance};
+use crate::geom::{Contour, Point2, Trace, clearance};
 
 /// How far the separator reaches beyond the hull of both flanges (mm), so that each flange lies
 /// strictly inside it and the step between them is a proper ring.
@@ -21,22 +21,22 @@ pub const SEPARATOR_MARGIN: f64 = 0.2;
 #[derive(Clone, Debug, PartialEq)]
 pub struct PartnerGroove {
     /// The outline the partner cable's centre line runs on.
-    pub pitch: Contour,
+    pub pitch: Contour<Trace>,
     /// Its groove bottom.
-    pub core: Contour,
+    pub core: Contour<Trace>,
     /// The outer flange beyond it.
-    pub flange: Contour,
+    pub flange: Contour<Trace>,
     /// The flange between the two grooves: the convex hull of both flanges, `SEPARATOR_MARGIN`
-    /// beyond it.
-    pub separator: Contour,
+    /// beyond it; its edges are `Trace::Sampled` (the hull of the flanges' chord points).
+    pub separator: Contour<Trace>,
 }
 
 /// `first` with the partner's groove (`pitch`, `core`, `flange`, part frame) above it.
 pub fn with_partner(
     first: Part,
-    pitch: Contour,
-    core: Contour,
-    flange: Contour,
+    pitch: Contour<Trace>,
+    core: Contour<Trace>,
+    flange: Contour<Trace>,
 ) -> Result<Part, PartError> {
     let tol = first.params.chord_tolerance;
     let room = clearance(&core.flatten(tol).points);
@@ -51,7 +51,7 @@ pub fn with_partner(
     let mut all = first.flange.flatten(tol).points;
     all.extend(flange.flatten(tol).points);
     let hull: Vec<Point2> = monotone_chain(&all).into_iter().map(|i| all[i]).collect();
-    let hull = Contour::polygon(hull);
+    let hull = Contour::polygon(hull).tagged(Trace::Sampled);
     let separator = crate::geom::offset(&hull, SEPARATOR_MARGIN, tol)?;
     Ok(Part {
         partner: Some(PartnerGroove {
