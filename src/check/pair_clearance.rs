@@ -10,7 +10,7 @@
 
 use crate::cable::CablePath;
 use crate::check::{Check, Finding, Location, Severity};
-use crate::geom::{Contour, Point2};
+use crate::geom::{Contour, Point2, polyline_distance};
 use crate::model::partner::mirror;
 use crate::model::{Design, PartParams};
 use crate::profile::outline::Section;
@@ -37,24 +37,6 @@ fn route(path: &CablePath, f: Point2, e: Point2) -> Vec<Point2> {
     out.extend(path.wrap.iter().copied());
     out.extend([path.e_touch, e]);
     out
-}
-
-fn segment_distance(q: Point2, a: Point2, b: Point2) -> f64 {
-    let ab = b - a;
-    let len2 = ab.norm_squared();
-    let t = if len2 > 0.0 {
-        ((q - a).dot(&ab) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (q - (a + ab * t)).norm()
-}
-
-fn distance_to(q: Point2, route: &[Point2]) -> f64 {
-    route
-        .windows(2)
-        .map(|w| segment_distance(q, w[0], w[1]))
-        .fold(f64::INFINITY, f64::min)
 }
 
 /// Every pin's least distance to the other cable over the range.
@@ -96,7 +78,7 @@ pub fn pins_to_cables(
         for (slot, &(_, at, _, partner_pin)) in out.iter_mut().zip(&pins) {
             let other = if partner_pin { &one } else { &two };
             if let Some(r) = other {
-                let d = distance_to(at, r);
+                let d = polyline_distance(at, r);
                 if d < slot.least {
                     slot.least = d;
                     slot.at_deg = theta.to_degrees();

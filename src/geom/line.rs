@@ -1,4 +1,5 @@
-//! Straight lines through two points: where they cross the y axis and a ray from O.
+//! Straight lines through two points: where they cross the y axis and a ray from O, and how far
+//! a point is from a segment or an open polyline.
 
 use super::point::{Point2, Vec2, cross};
 
@@ -22,6 +23,26 @@ pub fn ray_line_distance(phi: f64, a: Point2, b: Point2) -> Option<f64> {
     }
     let t = cross(a.coords, along) / den;
     (t > 0.0).then_some(t)
+}
+
+/// Distance from `p` to the segment `a`–`b` (to `a` when the segment has no length).
+pub fn segment_distance(p: Point2, a: Point2, b: Point2) -> f64 {
+    let u = b - a;
+    let len2 = u.dot(&u);
+    let t = if len2 > 0.0 {
+        ((p - a).dot(&u) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (p - (a + u * t)).norm()
+}
+
+/// Distance from `p` to the open polyline `points` (∞ with fewer than two points).
+pub fn polyline_distance(p: Point2, points: &[Point2]) -> f64 {
+    points
+        .windows(2)
+        .map(|w| segment_distance(p, w[0], w[1]))
+        .fold(f64::INFINITY, f64::min)
 }
 
 #[cfg(test)]

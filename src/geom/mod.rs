@@ -43,7 +43,7 @@ pub use biarc::{ARC_SAMPLES, ArcFit, Trace, fit_arcs};
 pub use contour::{Contour, Segment};
 pub use halfplane::{HalfPlane, erode_convex};
 pub use intersect::{circle_circle, line_circle};
-pub use line::{ray_line_distance, y_intercept};
+pub use line::{polyline_distance, ray_line_distance, segment_distance, y_intercept};
 pub use offset::{OffsetError, offset};
 pub use point::{Point2, Vec2, cross, dist, origin, perp};
 pub use polygon::{bounds, clearance, is_ccw, signed_area};

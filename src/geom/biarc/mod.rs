@@ -34,6 +34,7 @@ use super::angle::{angle_of, signed_angle, wrap_tau};
 use super::arc::{Arc, chord_count};
 use super::contour::{Contour, Segment};
 use super::eps;
+use super::line;
 use super::point::{Point2, Vec2};
 use std::f64::consts::{FRAC_PI_2, TAU};
 
@@ -236,7 +237,7 @@ impl RunFit<'_> {
         let polyline = &self.points[i..=j];
         for s in &segments {
             for p in segment_samples(s, self.tolerance) {
-                worst = worst.max(polyline_distance(p, polyline));
+                worst = worst.max(line::polyline_distance(p, polyline));
                 if worst > self.tolerance {
                     return None;
                 }
@@ -322,7 +323,7 @@ fn segment_samples(s: &Segment, tolerance: f64) -> Vec<Point2> {
 /// Distance from `p` to the segment `s` (a line or an arc).
 pub(crate) fn segment_distance(p: Point2, s: &Segment) -> f64 {
     match s {
-        Segment::Line { start, end } => line_distance(p, *start, *end),
+        Segment::Line { start, end } => line::segment_distance(p, *start, *end),
         Segment::Arc(a) => {
             // Within the arc's angular span: the radial distance; outside it: the nearer end.
             let from_start = wrap_tau((angle_of(p - a.center) - a.start_angle) * a.sweep.signum());
@@ -333,26 +334,6 @@ pub(crate) fn segment_distance(p: Point2, s: &Segment) -> f64 {
             }
         }
     }
-}
-
-/// Distance from `p` to the segment `a`–`b`.
-fn line_distance(p: Point2, a: Point2, b: Point2) -> f64 {
-    let u = b - a;
-    let len2 = u.dot(&u);
-    let t = if len2 > 0.0 {
-        ((p - a).dot(&u) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (p - (a + u * t)).norm()
-}
-
-/// Distance from `p` to the open polyline `points`.
-fn polyline_distance(p: Point2, points: &[Point2]) -> f64 {
-    points
-        .windows(2)
-        .map(|w| line_distance(p, w[0], w[1]))
-        .fold(f64::INFINITY, f64::min)
 }
 
 #[cfg(test)]
