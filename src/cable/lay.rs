@@ -11,10 +11,10 @@
 //! The tangent points on the hull are walked on from the previous angle, as for point pins, so
 //! a sweep costs O(angles + vertices).
 
-use crate::geom::angle_of;
 use crate::geom::eps;
 use crate::geom::hull::Hull;
 use crate::geom::{Point2, cross, dist};
+use crate::geom::{Vec2, angle_of, signed_angle};
 use crate::model::guide::{Circle, Span, turn};
 use crate::model::{Design, Pin};
 
@@ -44,9 +44,10 @@ pub(crate) struct Wrapped {
     /// Hull vertices where the cable meets and leaves the pulley.
     pub f: usize,
     pub e: usize,
-    /// Direction angles of the free lines (F guide → pulley, pulley → E guide), body frame.
-    pub psi_f: f64,
-    pub psi_e: f64,
+    /// Unit directions of the free lines (F guide → pulley, pulley → E guide), body frame
+    /// (their angles: `psi_f`, `psi_e`).
+    pub dir_f: Vec2,
+    pub dir_e: Vec2,
     /// Turns of the cable on guide F, on the pulley (clockwise) and on guide E (radians; a
     /// negative guide turn is a lift-off; 0 for a point pin).
     pub wrap_f: f64,
@@ -73,22 +74,26 @@ pub(crate) fn lay(
     let Some((te, span_e)) = walk(hull, cursor.1, |v| we.arriving_from(v)) else {
         return Laid::Inside(Pin::E);
     };
-    let (psi_f, free_f) = (angle_of(span_f.dir), span_f.free);
-    let (psi_e, free_e) = (angle_of(span_e.dir), span_e.free);
+    let (dir_f, free_f) = (span_f.dir, span_f.free);
+    let (dir_e, free_e) = (span_e.dir, span_e.free);
     *cursor = (tf, te);
-    let wrap_pulley = turn(psi_f, psi_e, -1.0);
+    // The clockwise turn from the F line to the E line, from the two directions at once (one
+    // arctangent: the Monte Carlo lays a million of these).
+    let wrap_pulley = turn(0.0, signed_angle(dir_f, dir_e), -1.0);
     if wrap_pulley < 0.0 {
         return Laid::Straight;
     }
-    let on_guide = |g: &GuideAt, from: f64, to: f64| {
-        if g.circle.radius > 0.0 {
-            turn(from, to, g.circle.sign)
-        } else {
-            0.0
-        }
+    // A point pin (ρ = 0) has no wrap, and its line's angle is not needed here.
+    let wrap_f = if f.circle.radius > 0.0 {
+        turn(f.travel, angle_of(dir_f), f.circle.sign)
+    } else {
+        0.0
     };
-    let wrap_f = on_guide(f, f.travel, psi_f);
-    let wrap_e = on_guide(e, psi_e, e.travel);
+    let wrap_e = if e.circle.radius > 0.0 {
+        turn(angle_of(dir_e), e.travel, e.circle.sign)
+    } else {
+        0.0
+    };
     let length = f.circle.radius * wrap_f
         + free_f
         + grow.on_pulley(hull.chain(te, tf), wrap_pulley)
@@ -97,13 +102,25 @@ pub(crate) fn lay(
     Laid::Wrapped(Wrapped {
         f: tf,
         e: te,
-        psi_f,
-        psi_e,
+        dir_f,
+        dir_e,
         wrap_f,
         wrap_pulley,
         wrap_e,
         length,
     })
+}
+
+impl Wrapped {
+    /// Direction angle of the free line F guide → pulley, body frame (radians).
+    pub fn psi_f(&self) -> f64 {
+        angle_of(self.dir_f)
+    }
+
+    /// Direction angle of the free line pulley → E guide, body frame (radians).
+    pub fn psi_e(&self) -> f64 {
+        angle_of(self.dir_e)
+    }
 }
 
 /// How far the hull is grown outwards: the pulley the cable lies on is the hull's Minkowski
@@ -216,7 +233,12 @@ impl FixedPin {
     /// The pin in the body frame with the pulley turned clockwise by `angle`: centre and
     /// far-side direction turned counter-clockwise by it.
     pub fn at(&self, angle: f64) -> GuideAt {
-        let centre = crate::geom::rotation_ccw(angle) * self.centre;
+        self.turned(&crate::geom::rotation_ccw(angle), angle)
+    }
+
+    /// `at(angle)` with its rotation `ccw` (= `rotation_ccw(angle)`) made once for both pins.
+    fn turned(&self, ccw: &crate::geom::Rotation, angle: f64) -> GuideAt {
+        let centre = ccw * self.centre;
         match self.guide {
             None => GuideAt {
                 circle: Circle::point(centre),
@@ -257,7 +279,8 @@ pub(crate) fn lay_all_grown(
     angles
         .into_iter()
         .map(|angle| {
-            let (fa, ea) = (f.at(angle), e.at(angle));
+            let ccw = crate::geom::rotation_ccw(angle);
+            let (fa, ea) = (f.turned(&ccw, angle), e.turned(&ccw, angle));
             let c = cursor.get_or_insert_with(|| {
                 (
                     nearest(hull, fa.circle.centre),

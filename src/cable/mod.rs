@@ -124,7 +124,7 @@ fn sample(
                 e: hull.source[w.e],
             },
             length: w.length,
-            directions: (w.psi_f - angle, w.psi_e - angle),
+            directions: (w.psi_f() - angle, w.psi_e() - angle),
             wraps: guided.then_some([w.wrap_f, w.wrap_pulley, w.wrap_e]),
         },
         Laid::Straight => unwrapped(Lay::Straight),

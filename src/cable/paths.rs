@@ -97,7 +97,7 @@ pub fn cable_path(poly: &[Point2], design: &Design, angle: f64) -> Option<CableP
         return None;
     };
     // The free lines' directions in the world frame.
-    let (psi_f, psi_e) = (w.psi_f - angle, w.psi_e - angle);
+    let (psi_f, psi_e) = (w.psi_f() - angle, w.psi_e() - angle);
     let (f_arc, e_arc) = arcs(&f, &e, &w, psi_e);
     let touch = |pin: &FixedPin, psi: f64| match pin.guide {
         None => pin.centre,

@@ -54,8 +54,8 @@ pub fn cable_lines(profile: &Profile) -> Vec<HalfPlane> {
     let mut lines = Vec::with_capacity(2 * (n + 1));
     for (_, lay) in lay_all(&hull, &f, &e, (0..=n).map(|j| j as f64 * dtheta)) {
         if let Laid::Wrapped(w) = lay {
-            lines.push(cable_line(hull.points[w.f], w.psi_f));
-            lines.push(cable_line(hull.points[w.e], w.psi_e));
+            lines.push(cable_line(hull.points[w.f], w.psi_f()));
+            lines.push(cable_line(hull.points[w.e], w.psi_e()));
         }
     }
     lines

@@ -16,10 +16,11 @@ pub fn percentile(values: &[f64], q: f64) -> f64 {
     if values.is_empty() {
         return f64::NAN;
     }
-    let mut sorted = values.to_vec();
-    sorted.sort_by(f64::total_cmp);
-    let rank = (q * sorted.len() as f64).ceil().max(1.0) as usize;
-    sorted[rank.min(sorted.len()) - 1]
+    let mut v = values.to_vec();
+    let rank = (q * v.len() as f64).ceil().max(1.0) as usize;
+    let k = rank.min(v.len()) - 1;
+    // The k-th smallest without sorting the rest (the drawing's band asks for two per angle).
+    *v.select_nth_unstable_by(k, f64::total_cmp).1
 }
 
 /// The distribution-free 95 % confidence interval of the `q`-quantile from a sample of
