@@ -20,6 +20,7 @@ pub mod diff;
 pub mod export;
 pub mod geom;
 pub mod jobs;
+pub mod law;
 pub mod measured;
 pub mod model;
 pub mod part;

@@ -166,7 +166,11 @@ impl Grown {
 /// shorter free span (also when the walk would turn back to the vertex it came from: a tie at
 /// the edge of the `TOUCH` band). `None` when a vertex is not outside the guide circle or the
 /// walk does not settle (the guide overlaps the hull).
-fn walk(hull: &Hull, start: usize, line: impl Fn(Point2) -> Option<Span>) -> Option<(usize, Span)> {
+pub(crate) fn walk(
+    hull: &Hull,
+    start: usize,
+    line: impl Fn(Point2) -> Option<Span>,
+) -> Option<(usize, Span)> {
     let n = hull.len();
     if n == 0 {
         return None;
@@ -294,7 +298,7 @@ pub(crate) fn lay_all_grown(
 
 /// The hull vertex nearest `x`: where the tangent walks of the first angle start (any start
 /// gives the same tangent).
-fn nearest(hull: &Hull, x: Point2) -> usize {
+pub(crate) fn nearest(hull: &Hull, x: Point2) -> usize {
     (0..hull.len())
         .min_by(|&a, &b| dist(hull.points[a], x).total_cmp(&dist(hull.points[b], x)))
         .unwrap_or(0)

@@ -15,6 +15,7 @@
 
 pub(crate) mod lay;
 pub mod paths;
+pub(crate) mod spool;
 pub mod wraps;
 
 pub use paths::{CableAt, CablePath, GuideArc, cable_path, cable_paths};

@@ -20,6 +20,7 @@
 //! - `halfplane`: the one `HalfPlane` and the one routine that intersects a set of them (a
 //!   convex polygon, or an open chain), the erosion of a convex polygon;
 //! - `intersect`: where a line or a circle meets a circle;
+//! - `pchip`: the monotone cubic through a table (`Pchip`), and its exact integral;
 //! - `eps`: every comparison tolerance of the library, named by what it means (`eps::TOUCH`).
 
 mod angle;
@@ -33,6 +34,7 @@ pub(crate) mod hull;
 mod intersect;
 mod line;
 mod offset;
+mod pchip;
 mod point;
 mod polygon;
 mod rotation;
@@ -45,6 +47,7 @@ pub use halfplane::{HalfPlane, erode_convex};
 pub use intersect::{circle_circle, line_circle};
 pub use line::{polyline_distance, ray_line_distance, segment_distance, y_intercept};
 pub use offset::{OffsetError, offset};
+pub use pchip::{Pchip, PchipError};
 pub use point::{Point2, Vec2, cross, dist, origin, perp};
 pub use polygon::{bounds, clearance, is_ccw, signed_area};
 pub use rotation::{Rotation, rot_ccw, rot_cw, rotation_ccw, rotation_cw};
