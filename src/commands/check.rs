@@ -1,14 +1,20 @@
-//! `pulleygen check SPEC [--json] [--no-budget]`.
+//! `pulleygen check SPEC [--json] [--no-budget]`: a pulley spec, or a spool spec (`law:`).
 
 use super::Outcome;
 
 use pulleygen::jobs::Job;
-use pulleygen::spec;
+use pulleygen::law::{self, SpoolAnalysis, SpoolError};
+use pulleygen::spec::{self, SpoolSpec, kind::FileKind};
+use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
 
 pub fn run(path: &Path, json: bool, no_budget: bool) -> anyhow::Result<Outcome> {
-    let job = Job::analyse(spec::load(path)?);
+    let text = spec::read_text(path)?;
+    if spec::kind::sniff(&text).0 == FileKind::Spool {
+        return spool(&spec::parse_spool(&text, path)?, json);
+    }
+    let job = Job::analyse(spec::load_text(&text, path)?);
     if no_budget {
         job.skip_budget();
     }
@@ -19,4 +25,82 @@ pub fn run(path: &Path, json: bool, no_budget: bool) -> anyhow::Result<Outcome> 
         write!(out, "{}", super::pair::summary(&job))?;
     }
     Ok(super::pair::outcome(&job))
+}
+
+/// A spool pulley: its outline synthesised from the law and checked as exported.
+fn spool(spec: &SpoolSpec, json: bool) -> anyhow::Result<Outcome> {
+    let result = law::analyse(spec.law.clone(), law::CHORD_TOLERANCE);
+    let mut out = std::io::stdout().lock();
+    if json {
+        out.write_all(&pulleygen::report::law::spool_report(spec, &result))?;
+    } else {
+        write!(out, "{}", spool_summary(spec, &result))?;
+    }
+    let passed = result.as_ref().is_ok_and(|a| a.check.problems().is_empty());
+    Ok(if passed {
+        Outcome::Success
+    } else {
+        Outcome::Failure
+    })
+}
+
+fn spool_summary(spec: &SpoolSpec, result: &Result<SpoolAnalysis, SpoolError>) -> String {
+    let law = &spec.law;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "{}: spool pulley, {:.1}° turn, spring {} N/mm with {} N preload",
+        spec.name,
+        law.range.to_degrees(),
+        law.spring.stiffness,
+        law.spring.preload
+    );
+    let a = match result {
+        Ok(a) => a,
+        Err(e) => {
+            let _ = writeln!(s, "  no outline: {e}");
+            let _ = writeln!(s, "  validation: FAILED");
+            return s;
+        }
+    };
+    let c = &a.check;
+    let (first, last) = (&c.samples[0], &c.samples[c.samples.len() - 1]);
+    let _ = writeln!(
+        s,
+        "  outline: overall radius {:.3} mm, {} vertices, anchor at ({:.3}, {:.3}) mm",
+        a.overall_radius(),
+        a.spool.polygon.len(),
+        a.spool.polygon[a.spool.anchor].x,
+        a.spool.polygon[a.spool.anchor].y
+    );
+    let _ = writeln!(
+        s,
+        "  spring: tension {:.3} → {:.3} N, cable wound {:.3} mm",
+        first.tension, last.tension, last.length
+    );
+    let _ = writeln!(
+        s,
+        "  torque error (rotation check of the outline as exported): {:.6} N·mm at θ = {:.2}°, {:.4} % of the target's peak {:.3} N·mm",
+        c.torque_error.0,
+        c.torque_error.1.to_degrees(),
+        c.torque_error_percent(),
+        c.target_peak
+    );
+    let _ = writeln!(
+        s,
+        "  length error: {:.6} mm at θ = {:.2}°",
+        c.length_error.0,
+        c.length_error.1.to_degrees()
+    );
+    let problems = c.problems();
+    for p in &problems {
+        let _ = writeln!(s, "  error: {p}");
+    }
+    let verdict = if problems.is_empty() {
+        "passed"
+    } else {
+        "FAILED"
+    };
+    let _ = writeln!(s, "  validation: {verdict}");
+    s
 }

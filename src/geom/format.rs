@@ -80,6 +80,18 @@ fn interval_decimals(interval: [f64; 2]) -> usize {
     }
 }
 
+/// Degrees of `radians`, rounded to 1e−9 if that converts back to the same radians: 120°
+/// given in a file reads back as 120, not 119.99999999999999.
+pub fn degrees(radians: f64) -> f64 {
+    let deg = radians.to_degrees();
+    let rounded = (deg * 1e9).round() / 1e9;
+    if rounded.to_radians() == radians {
+        norm_zero(rounded)
+    } else {
+        norm_zero(deg)
+    }
+}
+
 /// Serialises radians as degrees with −0 as 0 (the `_deg` fields of the JSON outputs).
 pub fn as_degrees<S: serde::Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
     s.serialize_f64(norm_zero(v.to_degrees()))

@@ -48,6 +48,11 @@ impl Pchip {
         Ok(Pchip { x, y, m })
     }
 
+    /// The table it interpolates: knots and values.
+    pub fn rows(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
+        self.x.iter().copied().zip(self.y.iter().copied())
+    }
+
     /// The first and last knot.
     pub fn domain(&self) -> (f64, f64) {
         (self.x[0], self.x[self.x.len() - 1])

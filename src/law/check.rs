@@ -56,7 +56,31 @@ impl SpoolCheck {
     pub fn torque_error_percent(&self) -> f64 {
         100.0 * self.torque_error.0 / self.target_peak
     }
+
+    /// What the check finds wrong with the part, in words: the cable leaving from the closure
+    /// instead of the wound part, or lifting off a round S. Empty when it passes.
+    pub fn problems(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        if self.past_wound_end > PAST_END_TOLERANCE {
+            out.push(format!(
+                "the cable leaves the outline {:.6} mm past the wound part's end: it bears on the closure",
+                self.past_wound_end
+            ));
+        }
+        if let Some(s) = self.samples.iter().find(|s| s.wrap_s < 0.0) {
+            out.push(format!(
+                "the cable lifts off guide S at θ = {:.3}° (its turn there is {:.3}°): turn S's far run (travel_deg) or its wrap sense",
+                s.theta.to_degrees(),
+                s.wrap_s.to_degrees()
+            ));
+        }
+        out
+    }
 }
+
+/// How far past the wound part's end the contact may sit (mm): the end point itself, to
+/// rounding.
+const PAST_END_TOLERANCE: f64 = 1e-6;
 
 /// Lays the cable on `polygon` (anchored at vertex `anchor`) at `per_step` angles per step of
 /// `law` and compares it with the law. `wound_end` is the wound part's last point.

@@ -17,6 +17,9 @@ pub use synthesis::{FreeLine, Spool};
 use crate::model::law::SpoolLaw;
 use thiserror::Error;
 
+/// Chord tolerance of the core disc's arc in the closed outline (mm): the part's default.
+pub const CHORD_TOLERANCE: f64 = 0.005;
+
 /// Check angles per solver step (Δθ/4: between the steps the polygon's vertices carry the
 /// cable, and that is where the torque departs from the law).
 pub const CHECK_ANGLES_PER_STEP: usize = 4;
@@ -125,6 +128,13 @@ pub struct SpoolAnalysis {
     pub spool: Spool,
     /// The rotation check of the outline as exported.
     pub check: SpoolCheck,
+}
+
+impl SpoolAnalysis {
+    /// The outline's largest distance from O (mm).
+    pub fn overall_radius(&self) -> f64 {
+        (self.spool.polygon.iter()).fold(0.0, |m, p| m.max(p.coords.norm()))
+    }
 }
 
 /// Synthesises `law`'s outline (core disc and closure at `chord_tolerance`, mm) and checks it.

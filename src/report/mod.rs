@@ -3,6 +3,7 @@
 //! Takes a `Spec` and its `Profile`; gives JSON (lengths in mm, angles in degrees). Keys are
 //! stable; numbers are printed by serde_json (shortest round-trip form) with −0 normalised.
 
+pub mod law;
 pub mod measured;
 pub mod robot;
 pub(crate) mod search;

@@ -46,7 +46,11 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
     let _ = writeln!(s, "pulleygen: {}", super::FORMAT_VERSION);
     let _ = writeln!(s, "name: \"{}\"", escape(&spec.name));
     s.push_str("joint:\n");
-    let _ = writeln!(s, "  range_deg: {}", num(range_deg(d.range)));
+    let _ = writeln!(
+        s,
+        "  range_deg: {}",
+        num(crate::geom::format::degrees(d.range))
+    );
     let _ = writeln!(s, "  pulley_radius: {}", num(d.r1));
     let _ = writeln!(
         s,
@@ -54,7 +58,11 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
         num(spec.upper_pulley_radius)
     );
     if d.home != 0.0 {
-        let _ = writeln!(s, "  home_deg: {}", num(range_deg(d.home)));
+        let _ = writeln!(
+            s,
+            "  home_deg: {}",
+            num(crate::geom::format::degrees(d.home))
+        );
     }
     if d.ratio != 1.0 {
         let teeth = (d.ratio * p.hub_teeth as f64).round();
@@ -82,7 +90,11 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
     let _ = writeln!(s, "  l_oc: {}", num(d.l_oc));
     let _ = writeln!(s, "  dc: {}", num(d.dc));
     if d.span != std::f64::consts::FRAC_PI_2 {
-        let _ = writeln!(s, "  span_deg: {}", num(range_deg(d.span)));
+        let _ = writeln!(
+            s,
+            "  span_deg: {}",
+            num(crate::geom::format::degrees(d.span))
+        );
     }
     s.push_str("solver:\n");
     let _ = writeln!(s, "  method: {}", spec.solver.method.name());
@@ -219,17 +231,6 @@ fn optional(v: Option<f64>) -> String {
     v.map_or_else(|| "0".to_string(), num)
 }
 
-/// Degrees of `range`, rounded to 1e−9 if that converts back to the same radians.
-fn range_deg(range: f64) -> f64 {
-    let deg = range.to_degrees();
-    let rounded = (deg * 1e9).round() / 1e9;
-    if rounded.to_radians() == range {
-        rounded
-    } else {
-        deg
-    }
-}
-
 fn escape(s: &str) -> String {
     s.replace('\\', "\\\\").replace('"', "\\\"")
 }
@@ -355,7 +356,10 @@ mod tests {
 
     #[test]
     fn range_degrees_print_cleanly() {
-        assert_eq!(range_deg(120f64.to_radians()), 120.0);
-        assert_eq!(range_deg(std::f64::consts::FRAC_PI_2), 90.0);
+        assert_eq!(crate::geom::format::degrees(120f64.to_radians()), 120.0);
+        assert_eq!(
+            crate::geom::format::degrees(std::f64::consts::FRAC_PI_2),
+            90.0
+        );
     }
 }

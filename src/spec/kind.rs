@@ -3,7 +3,7 @@
 //!
 //! Takes the file's text; gives its `FileKind` and, for a loader that expects another kind, the
 //! error that names the right subcommand. The rules are the top-level keys only one kind has
-//! (`search:` for a search spec, `robot:` or `joints:` for a robot) and, for a run log, a first
+//! (`search:` for a search spec, `law:` for a spool spec, `robot:` or `joints:` for a robot) and, for a run log, a first
 //! line of comma-separated names with no `:`.
 
 use super::error::{SpecError, SpecLocation};
@@ -16,6 +16,8 @@ pub enum FileKind {
     Pulley,
     /// A search spec: a pulley spec with `search:` (`optimize`).
     Search,
+    /// A spool spec: the pulley's law (`law:`) instead of its pins (`check`).
+    Spool,
     /// A robot spec (`robot`).
     Robot,
     /// A bench run log, CSV (`measured`).
@@ -28,6 +30,7 @@ impl FileKind {
         match self {
             FileKind::Pulley => ("a pulley spec", "pulleygen build"),
             FileKind::Search => ("a search spec", "pulleygen optimize"),
+            FileKind::Spool => ("a spool spec", "pulleygen check"),
             FileKind::Robot => ("a robot spec", "pulleygen robot"),
             FileKind::RunLog => ("a run log (CSV)", "pulleygen measured SPEC"),
         }
@@ -52,6 +55,7 @@ pub fn sniff(text: &str) -> (FileKind, u64) {
             match key {
                 "search" => return (FileKind::Search, at),
                 "robot" | "joints" => return (FileKind::Robot, at),
+                "law" => return (FileKind::Spool, at),
                 _ => {}
             }
         }

@@ -19,6 +19,7 @@ pub mod emit;
 mod error;
 pub mod input;
 pub mod kind;
+mod law;
 mod name;
 
 mod part;
@@ -31,6 +32,7 @@ mod yaml;
 
 pub(crate) use checker::Checker;
 pub use error::{SpecError, SpecLocation, SpecProblem};
+pub use law::{MAX_SPOOL_RANGE_DEG, SpoolSpec, parse_spool};
 pub use name::{MAX_NAME_LEN, NAME_RULE, is_path_name};
 pub use part::MIN_HUB_WALL;
 pub use yaml::{parse_yaml, read_text};
@@ -75,6 +77,13 @@ pub fn load(path: &Path) -> Result<Spec, SpecError> {
 pub fn load_text(text: &str, file: &Path) -> Result<Spec, SpecError> {
     kind::expect(text, kind::FileKind::Pulley, file)?;
     parse(text, file)
+}
+
+/// Reads and validates the spool spec (a file with `law:`) at `path`.
+pub fn load_spool(path: &Path) -> Result<SpoolSpec, SpecError> {
+    let text = read_text(path)?;
+    kind::expect(&text, kind::FileKind::Spool, path)?;
+    law::parse_spool(&text, path)
 }
 
 /// Validates spec text; `file` only names it in errors.
