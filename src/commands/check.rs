@@ -36,7 +36,9 @@ fn spool(spec: &SpoolSpec, json: bool) -> anyhow::Result<Outcome> {
     } else {
         write!(out, "{}", spool_summary(spec, &result))?;
     }
-    let passed = result.as_ref().is_ok_and(|a| a.check.problems().is_empty());
+    let passed = result
+        .as_ref()
+        .is_ok_and(|a| a.check.problems(spec.max_torque_error_percent).is_empty());
     Ok(if passed {
         Outcome::Success
     } else {
@@ -92,7 +94,7 @@ fn spool_summary(spec: &SpoolSpec, result: &Result<SpoolAnalysis, SpoolError>) -
         c.length_error.0,
         c.length_error.1.to_degrees()
     );
-    let problems = c.problems();
+    let problems = c.problems(spec.max_torque_error_percent);
     for p in &problems {
         let _ = writeln!(s, "  error: {p}");
     }

@@ -57,10 +57,18 @@ impl SpoolCheck {
         100.0 * self.torque_error.0 / self.target_peak
     }
 
-    /// What the check finds wrong with the part, in words: the cable leaving from the closure
-    /// instead of the wound part, or lifting off a round S. Empty when it passes.
-    pub fn problems(&self) -> Vec<String> {
+    /// What the check finds wrong with the part, in words: a torque error above
+    /// `max_percent` of the target's peak, the cable leaving from the closure instead of the
+    /// wound part, or lifting off a round S. Empty when it passes.
+    pub fn problems(&self, max_percent: f64) -> Vec<String> {
         let mut out = Vec::new();
+        if !(self.torque_error_percent() <= max_percent) {
+            out.push(format!(
+                "the torque error {:.4} % of the target's peak (at θ = {:.3}°) is above law.max_torque_error_percent {max_percent}",
+                self.torque_error_percent(),
+                self.torque_error.1.to_degrees()
+            ));
+        }
         if self.past_wound_end > PAST_END_TOLERANCE {
             out.push(format!(
                 "the cable leaves the outline {:.6} mm past the wound part's end: it bears on the closure",
@@ -83,17 +91,17 @@ impl SpoolCheck {
 const PAST_END_TOLERANCE: f64 = 1e-6;
 
 /// Lays the cable on `polygon` (anchored at vertex `anchor`) at `per_step` angles per step of
-/// `law` and compares it with the law. `wound_end` is the wound part's last point.
+/// `law` and compares it with the law. `wound_length` is the wound part's length (mm): the
+/// cable must not wind farther.
 pub fn check(
     polygon: &[Point2],
     anchor: usize,
-    wound_end: Point2,
+    wound_length: f64,
     law: &SpoolLaw,
     per_step: usize,
 ) -> Result<SpoolCheck, SpoolError> {
     let hull = Hull::new(polygon);
     let hull_anchor = hull_index(&hull, polygon[anchor]).ok_or(SpoolError::AnchorLost)?;
-    let hull_end = hull_index(&hull, wound_end).ok_or(SpoolError::AnchorLost)?;
     let s = FixedPin {
         centre: law.guide.at,
         guide: law.guide.guide,
@@ -107,8 +115,7 @@ pub fn check(
     for (theta, w) in angles.iter().zip(laid) {
         wound.push(w.ok_or(SpoolError::NoTangent { theta: *theta })?);
     }
-    let end_chain = hull.chain(hull_anchor, hull_end);
-    Ok(compare(law, &angles, &wound, end_chain))
+    Ok(compare(law, &angles, &wound, wound_length))
 }
 
 fn hull_index(hull: &Hull, p: Point2) -> Option<usize> {

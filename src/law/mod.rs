@@ -105,7 +105,20 @@ pub enum SpoolError {
         /// The core's radius (mm).
         core_radius: f64,
     },
-    /// The anchor (or the wound part's end) fell off the hull: an invariant of the synthesis.
+    /// Part of the outline lies across a free line.
+    #[error(
+        "the outline reaches {by:.3} mm across the free line at θ = {:.3}° (at ({:.3}, {:.3}) mm): the cable would bear there instead of on its wound part; a wound part that turns this far must not spiral so steeply (a stiffer spring or more preload keeps the moment arm steadier)",
+        .theta.to_degrees(), .at[0], .at[1]
+    )]
+    Crossed {
+        /// The free line's θ.
+        theta: f64,
+        /// How far across (mm).
+        by: f64,
+        /// The vertex farthest across (mm).
+        at: [f64; 2],
+    },
+    /// The anchor fell off the hull: an invariant of the synthesis.
     #[error("the anchor is not a vertex of the outline's hull")]
     AnchorLost,
     /// The check finds no free line.
@@ -140,11 +153,10 @@ impl SpoolAnalysis {
 /// Synthesises `law`'s outline (core disc and closure at `chord_tolerance`, mm) and checks it.
 pub fn analyse(law: SpoolLaw, chord_tolerance: f64) -> Result<SpoolAnalysis, SpoolError> {
     let spool = synthesis::synthesise(&law, chord_tolerance)?;
-    let end = *spool.wound.last().ok_or(SpoolError::AnchorLost)?;
     let check = check::check(
         &spool.polygon,
         spool.anchor,
-        end,
+        spool.wound_length(),
         &law,
         CHECK_ANGLES_PER_STEP,
     )?;

@@ -17,6 +17,7 @@
 //! `core_radius`, which lies inside every line when the radius is below every pⱼ.
 
 use super::SpoolError;
+use crate::geom::eps;
 use crate::geom::halfplane::HalfPlane;
 use crate::geom::hull::monotone_chain;
 use crate::geom::{Point2, Vec2, angle_of, chord_count, perp, rotation_ccw, wrap_pi};
@@ -26,6 +27,10 @@ use std::f64::consts::TAU;
 /// Smallest share of a full turn the wound part leaves free, so that the cable never meets
 /// its own wraps (300° of range leaves more).
 const TURN_MARGIN: f64 = 0.02 * TAU;
+
+/// How far past a free line (in units of `eps::TOUCH` per mm of moment arm) a vertex may lie
+/// and still count as on it: the chain's own vertices sit on two lines each, to rounding.
+const SUPPORT_SLACK: f64 = 1e3;
 
 /// Step for the law's derivative at the chain's two ends (radians).
 const DERIVATIVE_STEP: f64 = 1e-5;
@@ -41,6 +46,13 @@ pub struct Spool {
     pub wound: Vec<Point2>,
     /// The law's free lines, one per step.
     pub lines: Vec<FreeLine>,
+}
+
+impl Spool {
+    /// The wound part's length from the anchor to its end (mm).
+    pub fn wound_length(&self) -> f64 {
+        self.wound.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
+    }
 }
 
 /// One step's free line.
@@ -76,6 +88,7 @@ pub fn synthesise(law: &SpoolLaw, chord_tolerance: f64) -> Result<Spool, SpoolEr
         });
     }
     let (polygon, anchor) = close(&wound, law.core_radius, chord_tolerance)?;
+    supports(&polygon, &lines)?;
     Ok(Spool {
         polygon,
         anchor,
@@ -186,6 +199,29 @@ fn tangent_point(law: &SpoolLaw, line: &FreeLine, inward: f64) -> Result<Point2,
     let dphi = d(line.normal, l1.normal, l2.normal);
     let nu = Vec2::new(line.normal.cos(), line.normal.sin());
     Ok(Point2::origin() + nu * line.moment_arm + perp(nu) * (dp / dphi))
+}
+
+/// Every free line must support the closed outline (ν·x ≤ p at every vertex): a chain that
+/// turns by more than a half turn can reach back across a later line (a spiral's wide start
+/// across its narrow end), and the cable would then bear on that part instead.
+fn supports(polygon: &[Point2], lines: &[FreeLine]) -> Result<(), SpoolError> {
+    for l in lines {
+        let nu = Vec2::new(l.normal.cos(), l.normal.sin());
+        let (by, at) = polygon
+            .iter()
+            .map(|v| (nu.dot(&v.coords) - l.moment_arm, *v))
+            .fold((f64::NEG_INFINITY, Point2::origin()), |m, x| {
+                if x.0 > m.0 { x } else { m }
+            });
+        if by > eps::TOUCH * l.moment_arm.max(1.0) * SUPPORT_SLACK {
+            return Err(SpoolError::Crossed {
+                theta: l.theta,
+                by,
+                at: [at.x, at.y],
+            });
+        }
+    }
+    Ok(())
 }
 
 /// The convex hull of the wound chain and the core disc, and the anchor's index in it.

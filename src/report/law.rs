@@ -111,10 +111,13 @@ pub fn spool_report(spec: &SpoolSpec, result: &Result<SpoolAnalysis, SpoolError>
     let report = Report {
         name: &spec.name,
         kind: "spool",
-        passed: result.as_ref().is_ok_and(|a| a.check.problems().is_empty()),
-        problems: result
+        passed: result
             .as_ref()
-            .map_or_else(|_| Vec::new(), |a| a.check.problems()),
+            .is_ok_and(|a| a.check.problems(spec.max_torque_error_percent).is_empty()),
+        problems: result.as_ref().map_or_else(
+            |_| Vec::new(),
+            |a| a.check.problems(spec.max_torque_error_percent),
+        ),
         law: law_section(law, result.as_ref().ok()),
         outline: result.as_ref().ok().map(|a| OutlineSection {
             vertices: a.spool.polygon.len(),

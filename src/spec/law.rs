@@ -32,6 +32,8 @@ pub struct SpoolSpec {
     pub law: SpoolLaw,
     /// The cable's diameter (mm): a round S's wrap radius is (diameter + cable) / 2.
     pub cable_diameter: f64,
+    /// Largest torque error the check passes, % of the target's peak.
+    pub max_torque_error_percent: f64,
 }
 
 /// The whole file.
@@ -56,6 +58,8 @@ struct RawLaw {
     steps: Option<Spanned<i64>>,
     #[serde(default)]
     cable_diameter: Option<Num>,
+    #[serde(default)]
+    max_torque_error_percent: Option<Num>,
 }
 
 /// Exactly one of the three.
@@ -166,6 +170,17 @@ fn build(raw: &RawSpoolSpec, c: &mut Checker) -> SpoolSpec {
             steps,
         },
         cable_diameter,
+        max_torque_error_percent: law.max_torque_error_percent.as_ref().map_or(1.0, |v| {
+            c.num(
+                "law.max_torque_error_percent",
+                v,
+                rule(
+                    "a share",
+                    Allowed::PositiveUpTo(100.0),
+                    "% of the target's peak",
+                ),
+            )
+        }),
     }
 }
 

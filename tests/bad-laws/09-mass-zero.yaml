@@ -1,0 +1,12 @@
+# expect: law.target.gravity.mass_kg
+# expect: a mass in (0, 1000] kg
+pulleygen: 1
+name: bad
+law:
+  topology: spool
+  range_deg: 120
+  target:
+    gravity: {mass_kg: 0, arm_mm: 150, at_deg: 30}
+  spring: {stiffness_n_per_mm: 0.5, preload_n: 10}
+  guide: {at: [0, 50]}
+  core_radius: 8
