@@ -1,11 +1,12 @@
 //! The native half of the `pulleygen` Python package: the library's one pipeline
-//! (`jobs::Job`), called in-process with the GIL released.
+//! (`jobs::Checkable`: a pulley spec's `Job` or a spool spec's `SpoolJob`), called in-process
+//! with the GIL released.
 //!
 //! Takes spec text (or a path) from Python; gives `check --json`'s report as JSON text, which
 //! `pulleygen/__init__.py` turns into a dict, or raises `pulleygen.SpecError` with the CLI's
 //! located message (file, line, column, field, value, what was expected).
 
-use pulleygen::jobs::Job;
+use pulleygen::jobs::Checkable;
 use pulleygen::spec;
 use pyo3::create_exception;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
@@ -26,12 +27,12 @@ enum Answer {
     Failed(String),
 }
 
-fn report(loaded: Result<spec::Spec, spec::SpecError>, budget: bool) -> Answer {
-    let spec = match loaded {
-        Ok(spec) => spec,
+fn report(loaded: Result<Checkable, spec::SpecError>, budget: bool) -> Answer {
+    let job = match loaded {
+        Ok(Checkable::Pulley(job)) => job,
+        Ok(Checkable::Spool(spool)) => return Answer::Report(spool.report()),
         Err(e) => return Answer::Refused(e.to_string()),
     };
-    let job = Job::analyse(spec);
     if !budget {
         job.skip_budget();
     }
@@ -56,7 +57,7 @@ fn into_py(answer: Answer) -> PyResult<String> {
 #[pyo3(signature = (text, file = "spec.yaml", budget = true))]
 fn check_json(py: Python<'_>, text: &str, file: &str, budget: bool) -> PyResult<String> {
     let (text, file) = (text.to_owned(), file.to_owned());
-    into_py(py.detach(move || report(spec::load_text(&text, Path::new(&file)), budget)))
+    into_py(py.detach(move || report(Checkable::load_text(&text, Path::new(&file)), budget)))
 }
 
 /// `check --json PATH`, as JSON text.
@@ -64,7 +65,7 @@ fn check_json(py: Python<'_>, text: &str, file: &str, budget: bool) -> PyResult<
 #[pyo3(signature = (path, budget = true))]
 fn check_file_json(py: Python<'_>, path: &str, budget: bool) -> PyResult<String> {
     let path = path.to_owned();
-    into_py(py.detach(move || report(spec::load(Path::new(&path)), budget)))
+    into_py(py.detach(move || report(Checkable::load(Path::new(&path)), budget)))
 }
 
 #[pymodule]

@@ -24,9 +24,11 @@ def cli(*args):
 
 
 def pulley_configs():
-    """configs/*.yaml that `check` takes (it exits 0 or 1; a search or robot file exits 2)."""
+    """configs/*.yaml and the spool specs of configs/laws/: what `check` takes (it exits 0 or 1;
+    a search or robot file exits 2)."""
     out = []
-    for path in sorted((ROOT / "configs").glob("*.yaml")):
+    paths = sorted((ROOT / "configs").glob("*.yaml")) + sorted((ROOT / "configs" / "laws").glob("*.yaml"))
+    for path in paths:
         text = path.read_text()
         if "\nsearch:" in text or "\nrobot:" in text or text.startswith(("search:", "robot:")):
             continue
@@ -52,7 +54,11 @@ def test_check_is_check_json(config):
 
 
 def bad_specs():
-    return sorted(p.relative_to(ROOT).as_posix() for p in (ROOT / "tests" / "bad").glob("*.yaml"))
+    return sorted(
+        p.relative_to(ROOT).as_posix()
+        for folder in ("bad", "bad-laws")
+        for p in (ROOT / "tests" / folder).glob("*.yaml")
+    )
 
 
 @pytest.mark.parametrize("spec", bad_specs())

@@ -2,19 +2,16 @@
 
 use super::Outcome;
 
-use pulleygen::jobs::Job;
-use pulleygen::law::{self, SpoolAnalysis, SpoolError};
-use pulleygen::spec::{self, SpoolSpec, kind::FileKind};
+use pulleygen::jobs::{Checkable, SpoolJob};
 use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
 
 pub fn run(path: &Path, json: bool, no_budget: bool) -> anyhow::Result<Outcome> {
-    let text = spec::read_text(path)?;
-    if spec::kind::sniff(&text).0 == FileKind::Spool {
-        return spool(&spec::parse_spool(&text, path)?, json);
-    }
-    let job = Job::analyse(spec::load_text(&text, path)?);
+    let job = match Checkable::load(path)? {
+        Checkable::Pulley(job) => job,
+        Checkable::Spool(spool) => return spool_check(&spool, json),
+    };
     if no_budget {
         job.skip_budget();
     }
@@ -28,26 +25,22 @@ pub fn run(path: &Path, json: bool, no_budget: bool) -> anyhow::Result<Outcome> 
 }
 
 /// A spool pulley: its outline synthesised from the law and checked as exported.
-fn spool(spec: &SpoolSpec, json: bool) -> anyhow::Result<Outcome> {
-    let result = law::analyse(spec.law.clone(), law::CHORD_TOLERANCE);
+fn spool_check(job: &SpoolJob, json: bool) -> anyhow::Result<Outcome> {
     let mut out = std::io::stdout().lock();
     if json {
-        out.write_all(&pulleygen::report::law::spool_report(spec, &result))?;
+        out.write_all(&job.report())?;
     } else {
-        write!(out, "{}", spool_summary(spec, &result))?;
+        write!(out, "{}", spool_summary(job))?;
     }
-    let passed = result
-        .as_ref()
-        .is_ok_and(|a| a.check.problems(spec.max_torque_error_percent).is_empty());
-    Ok(if passed {
+    Ok(if job.passed() {
         Outcome::Success
     } else {
         Outcome::Failure
     })
 }
 
-fn spool_summary(spec: &SpoolSpec, result: &Result<SpoolAnalysis, SpoolError>) -> String {
-    let law = &spec.law;
+fn spool_summary(job: &SpoolJob) -> String {
+    let (spec, law) = (&job.spec, &job.spec.law);
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -57,7 +50,7 @@ fn spool_summary(spec: &SpoolSpec, result: &Result<SpoolAnalysis, SpoolError>) -
         law.spring.stiffness,
         law.spring.preload
     );
-    let a = match result {
+    let a = match &job.result {
         Ok(a) => a,
         Err(e) => {
             let _ = writeln!(s, "  no outline: {e}");
@@ -67,13 +60,14 @@ fn spool_summary(spec: &SpoolSpec, result: &Result<SpoolAnalysis, SpoolError>) -
     };
     let c = &a.check;
     let (first, last) = (&c.samples[0], &c.samples[c.samples.len() - 1]);
+    let anchor = a.spool.polygon[a.spool.anchor];
     let _ = writeln!(
         s,
         "  outline: overall radius {:.3} mm, {} vertices, anchor at ({:.3}, {:.3}) mm",
         a.overall_radius(),
         a.spool.polygon.len(),
-        a.spool.polygon[a.spool.anchor].x,
-        a.spool.polygon[a.spool.anchor].y
+        anchor.x,
+        anchor.y
     );
     let _ = writeln!(
         s,
@@ -94,15 +88,11 @@ fn spool_summary(spec: &SpoolSpec, result: &Result<SpoolAnalysis, SpoolError>) -
         c.length_error.0,
         c.length_error.1.to_degrees()
     );
-    let problems = c.problems(spec.max_torque_error_percent);
+    let problems = job.problems();
     for p in &problems {
         let _ = writeln!(s, "  error: {p}");
     }
-    let verdict = if problems.is_empty() {
-        "passed"
-    } else {
-        "FAILED"
-    };
+    let verdict = if problems.is_empty() { "passed" } else { "FAILED" };
     let _ = writeln!(s, "  validation: {verdict}");
     s
 }

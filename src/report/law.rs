@@ -108,16 +108,13 @@ struct CheckSection {
 /// report.json of `spec`, analysed (`Ok`) or refused by its law (`Err`).
 pub fn spool_report(spec: &SpoolSpec, result: &Result<SpoolAnalysis, SpoolError>) -> Vec<u8> {
     let law = &spec.law;
+    let problems = (result.as_ref())
+        .map_or_else(|_| Vec::new(), |a| a.check.problems(spec.max_torque_error_percent));
     let report = Report {
         name: &spec.name,
         kind: "spool",
-        passed: result
-            .as_ref()
-            .is_ok_and(|a| a.check.problems(spec.max_torque_error_percent).is_empty()),
-        problems: result.as_ref().map_or_else(
-            |_| Vec::new(),
-            |a| a.check.problems(spec.max_torque_error_percent),
-        ),
+        passed: result.is_ok() && problems.is_empty(),
+        problems,
         law: law_section(law, result.as_ref().ok()),
         outline: result.as_ref().ok().map(|a| OutlineSection {
             vertices: a.spool.polygon.len(),
