@@ -92,7 +92,11 @@ fn spool_summary(job: &SpoolJob) -> String {
     for p in &problems {
         let _ = writeln!(s, "  error: {p}");
     }
-    let verdict = if problems.is_empty() { "passed" } else { "FAILED" };
+    let verdict = if problems.is_empty() {
+        "passed"
+    } else {
+        "FAILED"
+    };
     let _ = writeln!(s, "  validation: {verdict}");
     s
 }

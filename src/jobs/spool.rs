@@ -60,9 +60,7 @@ impl Checkable {
     /// Reads spec `text` named `file` as the kind its keys say, and analyses it.
     pub fn load_text(text: &str, file: &Path) -> Result<Checkable, SpecError> {
         Ok(if spec::kind::sniff(text).0 == FileKind::Spool {
-            Checkable::Spool(Box::new(SpoolJob::analyse(spec::parse_spool(
-                text, file,
-            )?)))
+            Checkable::Spool(Box::new(SpoolJob::analyse(spec::parse_spool(text, file)?)))
         } else {
             Checkable::Pulley(Job::analyse(spec::load_text(text, file)?))
         })

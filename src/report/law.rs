@@ -108,8 +108,10 @@ struct CheckSection {
 /// report.json of `spec`, analysed (`Ok`) or refused by its law (`Err`).
 pub fn spool_report(spec: &SpoolSpec, result: &Result<SpoolAnalysis, SpoolError>) -> Vec<u8> {
     let law = &spec.law;
-    let problems = (result.as_ref())
-        .map_or_else(|_| Vec::new(), |a| a.check.problems(spec.max_torque_error_percent));
+    let problems = (result.as_ref()).map_or_else(
+        |_| Vec::new(),
+        |a| a.check.problems(spec.max_torque_error_percent),
+    );
     let report = Report {
         name: &spec.name,
         kind: "spool",
