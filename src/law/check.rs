@@ -62,7 +62,9 @@ impl SpoolCheck {
     /// wound part, or lifting off a round S. Empty when it passes.
     pub fn problems(&self, max_percent: f64) -> Vec<String> {
         let mut out = Vec::new();
-        if !(self.torque_error_percent() <= max_percent) {
+        let share = self.torque_error_percent();
+        // A NaN share (no target) fails too.
+        if share.is_nan() || share > max_percent {
             out.push(format!(
                 "the torque error {:.4} % of the target's peak (at θ = {:.3}°) is above law.max_torque_error_percent {max_percent}",
                 self.torque_error_percent(),

@@ -73,30 +73,53 @@ pub struct RawStage {
     pub keep: Spanned<RawKeep>,
 }
 
-/// One entry per parameter; a missing one keeps the base design's value.
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RawGrid {
+/// One entry per parameter; a missing one keeps the base design's value. A stage's `grid`
+/// (`RawGrid`: axes) and a filter's `bounds` (`RawParamBounds`) share it.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, bound(deserialize = "T: Deserialize<'de>"))]
+pub struct RawParams<T> {
     #[serde(default)]
-    pub fx: Option<Spanned<RawAxis>>,
+    pub fx: Option<Spanned<T>>,
     #[serde(default)]
-    pub fy: Option<Spanned<RawAxis>>,
+    pub fy: Option<Spanned<T>>,
     #[serde(default)]
-    pub ex: Option<Spanned<RawAxis>>,
+    pub ex: Option<Spanned<T>>,
     #[serde(default)]
-    pub ey: Option<Spanned<RawAxis>>,
+    pub ey: Option<Spanned<T>>,
     #[serde(default)]
-    pub l_oc: Option<Spanned<RawAxis>>,
+    pub l_oc: Option<Spanned<T>>,
     #[serde(default)]
-    pub dc: Option<Spanned<RawAxis>>,
+    pub dc: Option<Spanned<T>>,
     #[serde(default)]
-    pub r1: Option<Spanned<RawAxis>>,
+    pub r1: Option<Spanned<T>>,
     #[serde(default)]
-    pub span_deg: Option<Spanned<RawAxis>>,
+    pub span_deg: Option<Spanned<T>>,
 }
 
-impl RawGrid {
-    pub fn get(&self, p: Param) -> Option<&Spanned<RawAxis>> {
+/// A stage's grid: an axis per parameter.
+pub type RawGrid = RawParams<RawAxis>;
+
+/// A filter's `bounds:`: a range per parameter.
+pub type RawParamBounds = RawParams<RawBounds>;
+
+impl<T> Default for RawParams<T> {
+    fn default() -> Self {
+        RawParams {
+            fx: None,
+            fy: None,
+            ex: None,
+            ey: None,
+            l_oc: None,
+            dc: None,
+            r1: None,
+            span_deg: None,
+        }
+    }
+}
+
+impl<T> RawParams<T> {
+    /// The entry of `p`, if given.
+    pub fn get(&self, p: Param) -> Option<&Spanned<T>> {
         match p {
             Param::Fx => self.fx.as_ref(),
             Param::Fy => self.fy.as_ref(),
@@ -168,42 +191,6 @@ pub struct RawAbsBelow {
     pub e_peak: Option<Num>,
     #[serde(default)]
     pub e_peak_p95: Option<Num>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RawParamBounds {
-    #[serde(default)]
-    pub fx: Option<Spanned<RawBounds>>,
-    #[serde(default)]
-    pub fy: Option<Spanned<RawBounds>>,
-    #[serde(default)]
-    pub ex: Option<Spanned<RawBounds>>,
-    #[serde(default)]
-    pub ey: Option<Spanned<RawBounds>>,
-    #[serde(default)]
-    pub l_oc: Option<Spanned<RawBounds>>,
-    #[serde(default)]
-    pub dc: Option<Spanned<RawBounds>>,
-    #[serde(default)]
-    pub r1: Option<Spanned<RawBounds>>,
-    #[serde(default)]
-    pub span_deg: Option<Spanned<RawBounds>>,
-}
-
-impl RawParamBounds {
-    pub fn get(&self, p: Param) -> Option<&Spanned<RawBounds>> {
-        match p {
-            Param::Fx => self.fx.as_ref(),
-            Param::Fy => self.fy.as_ref(),
-            Param::Ex => self.ex.as_ref(),
-            Param::Ey => self.ey.as_ref(),
-            Param::LOc => self.l_oc.as_ref(),
-            Param::Dc => self.dc.as_ref(),
-            Param::R1 => self.r1.as_ref(),
-            Param::Span => self.span_deg.as_ref(),
-        }
-    }
 }
 
 #[derive(Debug, Deserialize)]

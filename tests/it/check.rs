@@ -202,28 +202,11 @@ fn build_replaces_only_its_own_files_and_is_byte_identical() {
     assert!(first.len() >= 2, "{first:?}");
 }
 
-/// Expectations of a corpus file: its `# expect: …` lines, or those of `NAME.expect`.
-fn expectations(path: &std::path::Path) -> Vec<String> {
-    let sidecar = path.with_extension("expect");
-    let text = std::fs::read_to_string(if sidecar.exists() { &sidecar } else { path })
-        .expect("readable corpus file");
-    text.lines()
-        .filter_map(|l| l.strip_prefix("# expect: "))
-        .map(str::to_string)
-        .collect()
-}
-
 /// Every spec under tests/bad/ exits 2 for `check` and `build`, naming the file, the key path
 /// and location where it has them, and `build` writes nothing.
 #[test]
 fn bad_spec_corpus_exits_2_naming_file_key_and_location_and_writes_nothing() {
-    let corpus = root().join("tests/bad");
-    let mut specs: Vec<_> = std::fs::read_dir(&corpus)
-        .expect("tests/bad")
-        .map(|e| e.expect("entry").path())
-        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
-        .collect();
-    specs.sort();
+    let specs = corpus("tests/bad", "yaml");
     assert!(specs.len() >= 40, "only {} bad specs", specs.len());
     let dir = tempfile::tempdir().expect("tmp");
     for spec in specs {
@@ -268,11 +251,7 @@ fn bad_spec_corpus_exits_2_naming_file_key_and_location_and_writes_nothing() {
 /// key, and writes nothing.
 #[test]
 fn bad_search_corpus_exits_2_and_writes_nothing() {
-    let mut specs: Vec<_> = std::fs::read_dir(root().join("tests/bad-search"))
-        .expect("tests/bad-search")
-        .map(|e| e.expect("entry").path())
-        .collect();
-    specs.sort();
+    let specs = corpus("tests/bad-search", "yaml");
     assert!(specs.len() >= 10, "only {} bad search specs", specs.len());
     let dir = tempfile::tempdir().expect("tmp");
     for spec in specs {

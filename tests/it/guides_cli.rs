@@ -3,12 +3,9 @@
 //! the wrong side, a roller that reaches into the pulley) exit 1 with the finding that says why
 //! (`# expect: …` lines) and without what follows from it (`# absent: …` lines).
 
-use std::path::{Path, PathBuf};
+use crate::common::{corpus, expectations, root};
+use std::path::Path;
 use std::process::Command;
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
 
 fn check(spec: &Path) -> (i32, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_pulleygen"))
@@ -24,19 +21,11 @@ fn check(spec: &Path) -> (i32, String) {
 
 #[test]
 fn impossible_guides_exit_1_and_say_why() {
-    let mut specs: Vec<PathBuf> = std::fs::read_dir(root().join("tests/bad-guides"))
-        .expect("tests/bad-guides")
-        .map(|e| e.expect("entry").path())
-        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
-        .collect();
-    specs.sort();
+    let specs = corpus("tests/bad-guides", "yaml");
     assert!(specs.len() >= 3, "{specs:?}");
     for spec in specs {
         let text = std::fs::read_to_string(&spec).expect("reads");
-        let expected: Vec<&str> = text
-            .lines()
-            .filter_map(|l| l.strip_prefix("# expect: "))
-            .collect();
+        let expected = expectations(&spec);
         assert!(
             !expected.is_empty(),
             "{} states no expectation",
@@ -44,9 +33,9 @@ fn impossible_guides_exit_1_and_say_why() {
         );
         let (code, out) = check(&spec);
         assert_eq!(code, 1, "{}: {out}", spec.display());
-        for words in expected {
+        for words in &expected {
             assert!(
-                out.contains(words),
+                out.contains(words.as_str()),
                 "{}: {words:?} missing in:\n{out}",
                 spec.display()
             );

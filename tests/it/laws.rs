@@ -5,18 +5,7 @@
 
 use crate::common::*;
 use serde_json::Value;
-use std::path::{Path, PathBuf};
-
-fn law_configs() -> Vec<PathBuf> {
-    let mut paths: Vec<PathBuf> = std::fs::read_dir(root().join("configs/laws"))
-        .expect("configs/laws")
-        .flatten()
-        .map(|e| e.path())
-        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
-        .collect();
-    paths.sort();
-    paths
-}
+use std::path::Path;
 
 fn report(path: &Path) -> Value {
     let dir = tempfile::tempdir().expect("tmp");
@@ -75,7 +64,7 @@ fn turned(s: [f64; 2], theta_deg: f64) -> [f64; 2] {
 
 #[test]
 fn every_law_config_agrees_with_its_outline_and_its_spring() {
-    let configs = law_configs();
+    let configs = corpus("configs/laws", "yaml");
     assert!(configs.len() >= 3, "{configs:?}");
     for path in configs {
         let r = report(&path);
@@ -188,19 +177,11 @@ fn an_infeasible_law_names_its_step() {
 /// `# expect:` lines.
 #[test]
 fn bad_spool_specs_name_their_key() {
-    let mut specs: Vec<_> = std::fs::read_dir(root().join("tests/bad-laws"))
-        .expect("tests/bad-laws")
-        .map(|e| e.expect("entry").path())
-        .collect();
-    specs.sort();
+    let specs = corpus("tests/bad-laws", "yaml");
     assert!(specs.len() >= 8, "only {}", specs.len());
     let dir = tempfile::tempdir().expect("tmp");
     for spec in specs {
-        let text = std::fs::read_to_string(&spec).expect("read");
-        let needles: Vec<&str> = text
-            .lines()
-            .filter_map(|l| l.strip_prefix("# expect: "))
-            .collect();
+        let needles = expectations(&spec);
         assert!(!needles.is_empty(), "{}", spec.display());
         let o = run_in(dir.path(), &["check", spec.to_str().unwrap()]);
         let err = stderr(&o);
@@ -208,7 +189,7 @@ fn bad_spool_specs_name_their_key() {
         let name = spec.file_name().unwrap().to_string_lossy().into_owned();
         assert!(err.contains(&name), "{name}: {err}");
         for n in needles {
-            assert!(err.contains(n), "{name}: {n:?} missing in {err}");
+            assert!(err.contains(&n), "{name}: {n:?} missing in {err}");
         }
     }
 }

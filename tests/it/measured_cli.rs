@@ -3,12 +3,9 @@
 //! measured.svg and measured.json with the keys the conventions fix; the simulator's bytes
 //! depend only on the seed.
 
+use crate::common::{corpus, expectations, root};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
 
 fn pulleygen(args: &[&std::ffi::OsStr]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_pulleygen"))
@@ -32,20 +29,11 @@ fn temp(name: &str) -> PathBuf {
 #[test]
 fn bad_runs_are_refused_with_file_line_and_column() {
     let spec = root().join("configs/optimal.yaml");
-    let mut logs: Vec<PathBuf> = std::fs::read_dir(root().join("tests/bad-runs"))
-        .expect("tests/bad-runs")
-        .map(|e| e.expect("entry").path())
-        .filter(|p| p.extension().is_some_and(|x| x == "csv"))
-        .collect();
-    logs.sort();
+    let logs = corpus("tests/bad-runs", "csv");
     assert!(logs.len() >= 12, "{logs:?}");
     let out_dir = temp("bad");
     for log in logs {
-        let body = std::fs::read_to_string(&log).expect("reads");
-        let expected: Vec<&str> = body
-            .lines()
-            .filter_map(|l| l.strip_prefix("# expect: "))
-            .collect();
+        let expected = expectations(&log);
         assert!(
             !expected.is_empty(),
             "{} states no expectation",
@@ -65,9 +53,9 @@ fn bad_runs_are_refused_with_file_line_and_column() {
             "{}: no file name in {said}",
             log.display()
         );
-        for words in expected {
+        for words in &expected {
             assert!(
-                said.contains(words),
+                said.contains(words.as_str()),
                 "{}: {words:?} missing in:\n{said}",
                 log.display()
             );

@@ -6,11 +6,11 @@
 //! exits 130 or 143; the next run removes what a killed one left; the previous run's own files
 //! that the new one does not make are removed and named, the user's files kept.
 
-use crate::common::{files_under, optimal_with, root, run_in, stderr};
+use crate::common::{files_under, optimal_with, root, run_in, small_search, stderr};
 use std::collections::BTreeMap;
 use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::{Child, ChildStderr, Command, Stdio};
 
 /// A robot of two joints whose one passing is configs/arm3/shoulder-elbow.yaml, its first
 /// joint called `joint`; written into `dir` with the passing's spec beside it.
@@ -95,9 +95,13 @@ fn restore(dir: &Path, set: &BTreeMap<PathBuf, Vec<u8>>) {
     }
 }
 
-/// Runs `args` in `cwd` paused before write step `k` and kills it there with SIGKILL; `None`
-/// then, and the run's stderr when it ended before reaching step `k` (it has fewer steps).
-fn kill_at(cwd: &Path, args: &[&str], k: usize) -> Option<String> {
+/// Starts `pulleygen args` in `cwd`, to pause before write step `k`; gives the child and its
+/// stderr's lines.
+fn paused_at(
+    cwd: &Path,
+    args: &[&str],
+    k: usize,
+) -> (Child, std::io::Lines<BufReader<ChildStderr>>) {
     let mut child = Command::new(env!("CARGO_BIN_EXE_pulleygen"))
         .args(args)
         .current_dir(cwd)
@@ -106,9 +110,16 @@ fn kill_at(cwd: &Path, args: &[&str], k: usize) -> Option<String> {
         .stderr(Stdio::piped())
         .spawn()
         .expect("spawn");
-    let stderr = BufReader::new(child.stderr.take().expect("stderr"));
+    let lines = BufReader::new(child.stderr.take().expect("stderr")).lines();
+    (child, lines)
+}
+
+/// Runs `args` in `cwd` paused before write step `k` and kills it there with SIGKILL; `None`
+/// then, and the run's stderr when it ended before reaching step `k` (it has fewer steps).
+fn kill_at(cwd: &Path, args: &[&str], k: usize) -> Option<String> {
+    let (mut child, lines) = paused_at(cwd, args, k);
     let mut err = String::new();
-    for line in stderr.lines() {
+    for line in lines {
         let line = line.expect("line");
         if line.starts_with("pulleygen: paused before write step") {
             child.kill().expect("SIGKILL");
@@ -208,27 +219,6 @@ fn a_robot_killed_anywhere_in_its_write_leaves_the_old_set_or_the_new() {
     );
 }
 
-/// configs/paper-search.yaml's base with one small stage (12 sets) over `l_oc`.
-fn small_search(l_oc: &str) -> String {
-    let text = std::fs::read_to_string(root().join("configs/paper-search.yaml")).expect("cfg");
-    let start = text.find("\nsearch:").expect("search section") + 1;
-    format!(
-        "{}search:
-  stages:
-    - steps: 450
-      grid:
-        fx: {{range: [-50, -45], step: 5}}
-        fy: {{range: [1, 3], step: 1}}
-        ey: -20
-        l_oc: {l_oc}
-        dc: {{range: [-0.1, -0.09], step: 0.01}}
-      rank: e_peak
-      keep: all
-",
-        &text[..start]
-    )
-}
-
 #[test]
 fn a_search_killed_anywhere_in_its_write_leaves_the_old_set_or_the_new() {
     let dir = tempfile::tempdir().expect("tmp");
@@ -248,15 +238,7 @@ fn a_search_killed_anywhere_in_its_write_leaves_the_old_set_or_the_new() {
 /// Runs `args` paused before write step `k`, then sends it `signal` (`kill -s`); gives the exit
 /// code and stderr.
 fn signalled_at(cwd: &Path, args: &[&str], k: usize, signal: &str) -> (Option<i32>, String) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_pulleygen"))
-        .args(args)
-        .current_dir(cwd)
-        .env("PULLEYGEN_TEST_PAUSE_AT", k.to_string())
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("spawn");
-    let mut lines = BufReader::new(child.stderr.take().expect("stderr")).lines();
+    let (mut child, mut lines) = paused_at(cwd, args, k);
     let mut err = String::new();
     for line in lines.by_ref() {
         let line = line.expect("line");

@@ -8,24 +8,9 @@ use crate::common::{self, root, run_in, stderr, stdout};
 use serde_json::Value;
 use std::path::Path;
 
-fn expectations(path: &Path) -> Vec<String> {
-    std::fs::read_to_string(path)
-        .expect("corpus file")
-        .lines()
-        .filter_map(|l| l.strip_prefix("# expect: "))
-        .map(str::to_string)
-        .collect()
-}
-
 #[test]
 fn bad_robots_exit_with_what_and_where() {
-    let corpus = root().join("tests/bad-robot");
-    let mut specs: Vec<_> = std::fs::read_dir(&corpus)
-        .expect("tests/bad-robot")
-        .map(|e| e.expect("entry").path())
-        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
-        .collect();
-    specs.sort();
+    let specs = common::corpus("tests/bad-robot", "yaml");
     assert!(specs.len() >= 8, "{specs:?}");
     for spec in specs {
         let name = spec
@@ -46,7 +31,7 @@ fn bad_robots_exit_with_what_and_where() {
         };
         assert_eq!(o.status.code(), Some(code), "{name}: {err}");
         assert!(err.contains(&name), "{name} is not named: {err}");
-        let needles = expectations(&spec);
+        let needles = common::expectations(&spec);
         assert!(!needles.is_empty(), "{name} has no # expect: line");
         for n in needles {
             assert!(err.contains(&n), "{name}: {n:?} missing in: {err}");

@@ -224,24 +224,8 @@ fn csv_bytes(dir: &Path, name: &str) -> Vec<u8> {
 fn best_yaml_builds() {
     let dir = tempfile::tempdir().expect("tmp");
     let spec = dir.path().join("s.yaml");
-    let text = std::fs::read_to_string(root().join("configs/paper-search.yaml")).expect("cfg");
     // The paper's stage 3 alone, over a small grid around the optimum.
-    let start = text.find("\nsearch:").expect("search section") + 1;
-    let small = format!(
-        "{}search:
-  stages:
-    - steps: 450
-      grid:
-        fx: {{range: [-50, -45], step: 5}}
-        fy: {{range: [1, 3], step: 1}}
-        ey: -20
-        l_oc: 36
-        dc: {{range: [-0.1, -0.09], step: 0.01}}
-      rank: e_peak
-      keep: all
-",
-        &text[..start]
-    );
+    let small = small_search("36");
     std::fs::write(&spec, small).expect("write");
     let o = optimize(dir.path(), &spec);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));

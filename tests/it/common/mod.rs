@@ -44,6 +44,50 @@ pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// The files of the corpus folder `dir` (relative to the repository) whose extension is `ext`,
+/// sorted.
+pub fn corpus(dir: &str, ext: &str) -> Vec<PathBuf> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(root().join(dir))
+        .unwrap_or_else(|e| panic!("{dir}: {e}"))
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|x| x == ext))
+        .collect();
+    files.sort();
+    files
+}
+
+/// What a corpus file expects: its `# expect: …` lines, or those of `NAME.expect` beside it.
+pub fn expectations(path: &Path) -> Vec<String> {
+    let sidecar = path.with_extension("expect");
+    let text = std::fs::read_to_string(if sidecar.exists() { &sidecar } else { path })
+        .expect("readable corpus file");
+    text.lines()
+        .filter_map(|l| l.strip_prefix("# expect: "))
+        .map(str::to_string)
+        .collect()
+}
+
+/// configs/paper-search.yaml's base with one small stage (12 sets) over `l_oc`.
+pub fn small_search(l_oc: &str) -> String {
+    let text = std::fs::read_to_string(root().join("configs/paper-search.yaml")).expect("cfg");
+    let start = text.find("\nsearch:").expect("search section") + 1;
+    format!(
+        "{}search:
+  stages:
+    - steps: 450
+      grid:
+        fx: {{range: [-50, -45], step: 5}}
+        fy: {{range: [1, 3], step: 1}}
+        ey: -20
+        l_oc: {l_oc}
+        dc: {{range: [-0.1, -0.09], step: 0.01}}
+      rank: e_peak
+      keep: all
+",
+        &text[..start]
+    )
+}
+
 /// The paper's optimum spec text with `from` replaced by `to`.
 pub fn optimal_with(from: &str, to: &str) -> String {
     let text = std::fs::read_to_string(root().join("configs/optimal.yaml")).expect("config");
