@@ -6,7 +6,7 @@
 //! allowed. `Allowed` is the range of a number as the messages show it.
 
 use super::MAX_STEPS;
-use super::error::{SpecLocation, SpecProblem};
+use super::error::{SpecError, SpecLocation, SpecProblem};
 use super::raw::{Num, RawBool};
 use crate::geom::Point2;
 use serde_saphyr::Spanned;
@@ -135,6 +135,31 @@ impl Checker {
                 self.report(path, &v.referenced, text, "true or false");
                 false
             }
+        }
+    }
+
+    /// The file's `pulleygen:` format version and its `name:` (which names the output folder).
+    pub(crate) fn header(&mut self, version: &Spanned<i64>, name: &Spanned<String>) {
+        if version.value != super::FORMAT_VERSION {
+            self.report(
+                "pulleygen",
+                &version.referenced,
+                version.value,
+                "1 (the only format version this build reads)",
+            );
+        }
+        self.path_name("name", name, "it names the output folder");
+    }
+
+    /// `value` when no problem was gathered, else every problem, naming `file`.
+    pub(crate) fn finish<T>(self, value: T, file: &std::path::Path) -> Result<T, SpecError> {
+        if self.problems.is_empty() {
+            Ok(value)
+        } else {
+            Err(SpecError::Invalid {
+                file: file.to_path_buf(),
+                problems: self.problems,
+            })
         }
     }
 

@@ -5,10 +5,10 @@
 //! located problem for every value out of range and every frame rule of the method the design
 //! breaks (`Design::frame_problems`), at the key the value comes from.
 
+use super::Spec;
 use super::checker::{Allowed, Checker, Rule};
 use super::pin::pin;
 use super::raw::RawSpec;
-use super::{FORMAT_VERSION, Spec};
 use crate::geom::Point2;
 use crate::model::guide::Guides;
 use crate::model::{Design, FrameProblem, Pin, SolverOptions};
@@ -22,15 +22,7 @@ const RADIUS: Rule = Rule {
 
 /// The `Spec` of `raw`; its values are only meaningful if `c` gathered no problem.
 pub(super) fn build(raw: &RawSpec, c: &mut Checker) -> Spec {
-    if raw.pulleygen.value != FORMAT_VERSION {
-        c.report(
-            "pulleygen",
-            &raw.pulleygen.referenced,
-            raw.pulleygen.value,
-            "1 (the only format version this build reads)",
-        );
-    }
-    c.path_name("name", &raw.name, "it names the output folder");
+    c.header(&raw.pulleygen, &raw.name);
     let range_deg = c.num(
         "joint.range_deg",
         &raw.joint.range_deg,

@@ -109,26 +109,11 @@ pub fn parse_spool(text: &str, file: &Path) -> Result<SpoolSpec, SpecError> {
     let raw: RawSpoolSpec = parse_yaml(text, file)?;
     let mut c = Checker::default();
     let spec = build(&raw, &mut c);
-    if c.problems.is_empty() {
-        Ok(spec)
-    } else {
-        Err(SpecError::Invalid {
-            file: file.to_path_buf(),
-            problems: c.problems,
-        })
-    }
+    c.finish(spec, file)
 }
 
 fn build(raw: &RawSpoolSpec, c: &mut Checker) -> SpoolSpec {
-    if raw.pulleygen.value != super::FORMAT_VERSION {
-        c.report(
-            "pulleygen",
-            &raw.pulleygen.referenced,
-            raw.pulleygen.value,
-            "1 (the only format version this build reads)",
-        );
-    }
-    c.path_name("name", &raw.name, "it names the output folder");
+    c.header(&raw.pulleygen, &raw.name);
     let law = &raw.law;
     topology(&law.topology, c);
     let range_deg = c.num(

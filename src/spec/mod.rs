@@ -96,12 +96,5 @@ pub fn parse(text: &str, file: &Path) -> Result<Spec, SpecError> {
 pub fn from_raw(raw: &RawSpec, file: &Path) -> Result<Spec, SpecError> {
     let mut c = Checker::default();
     let spec = design::build(raw, &mut c);
-    if c.problems.is_empty() {
-        Ok(spec)
-    } else {
-        Err(SpecError::Invalid {
-            file: file.to_path_buf(),
-            problems: c.problems,
-        })
-    }
+    c.finish(spec, file)
 }
