@@ -42,7 +42,7 @@ pub enum Command {
         #[arg(
             long,
             value_delimiter = ',',
-            default_value = "dxf,stl,svg,json,step,3mf,cut-svg"
+            default_value = "dxf,stl,svg,json,step,3mf,cut-svg,shop"
         )]
         format: Vec<FormatArg>,
         /// Write the part files even when validation found errors (never for unsatisfied sets).
@@ -172,6 +172,7 @@ pub enum FormatArg {
     #[value(name = "3mf")]
     ThreeMf,
     CutSvg,
+    Shop,
 }
 
 impl From<FormatArg> for pulleygen::export::Format {
@@ -185,6 +186,7 @@ impl From<FormatArg> for pulleygen::export::Format {
             FormatArg::Step => Format::Step,
             FormatArg::ThreeMf => Format::ThreeMf,
             FormatArg::CutSvg => Format::CutSvg,
+            FormatArg::Shop => Format::Shop,
         }
     }
 }

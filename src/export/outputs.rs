@@ -5,8 +5,8 @@
 //! and when the part could be made and passed validation `<name>.dxf` (`export::dxf`, the
 //! plates), `<name>.stl` (`export::stl`, the solid), `<name>.svg` (`render::drawing`, the
 //! drawing), `<name>.step` (`export::step`, the solid for CAD), `<name>.3mf` (`export::threemf`, the same solid for slicers) and `<name>-cut.svg`
-//! (`export::cut_svg`, the DXF's plates as a laser cut SVG); `jobs::render` turns an
-//! analysis into these.
+//! (`export::cut_svg`, the DXF's plates as a laser cut SVG) and `<name>-shop.svg`
+//! (`render::drawing::shop`, the shop drawing); `jobs::render` turns an analysis into these.
 //! `optimize SEARCH` writes the files of `jobs::optimize`. Each command writes its set through
 //! `export::write::write_set`, which swaps the whole folder in and removes the command's own
 //! earlier files the new set does not have (`Format::owns` for a build).
@@ -48,11 +48,13 @@ pub enum Format {
     ThreeMf,
     /// `<name>-cut.svg`: the plates as a 1:1 laser cut SVG.
     CutSvg,
+    /// `<name>-shop.svg`: the shop drawing, the part's sizes for making and inspecting it.
+    Shop,
 }
 
 impl Format {
     /// Every format, in the order `build` renders them.
-    pub const ALL: [Format; 7] = [
+    pub const ALL: [Format; 8] = [
         Format::Dxf,
         Format::Stl,
         Format::Svg,
@@ -60,6 +62,7 @@ impl Format {
         Format::Step,
         Format::ThreeMf,
         Format::CutSvg,
+        Format::Shop,
     ];
 
     /// The format's name on the command line and in messages.
@@ -72,6 +75,7 @@ impl Format {
             Format::Step => "step",
             Format::ThreeMf => "3mf",
             Format::CutSvg => "cut-svg",
+            Format::Shop => "shop",
         }
     }
 
@@ -86,6 +90,7 @@ impl Format {
         match self {
             Format::Json => "report.json".into(),
             Format::CutSvg => format!("{name}-cut.svg"),
+            Format::Shop => format!("{name}-shop.svg"),
             other => format!("{name}.{}", other.name()),
         }
     }

@@ -46,7 +46,7 @@ pub use intersect::{circle_circle, line_circle};
 pub use line::{polyline_distance, ray_line_distance, segment_distance, y_intercept};
 pub use offset::{OffsetError, offset};
 pub use point::{Point2, Vec2, cross, dist, origin, perp};
-pub use polygon::{bounds, clearance, is_ccw, signed_area};
+pub use polygon::{bounds, clearance, contains, is_ccw, signed_area};
 pub use rotation::{Rotation, rot_ccw, rot_cw, rotation_ccw, rotation_cw};
 
 #[cfg(test)]

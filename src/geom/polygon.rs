@@ -1,5 +1,5 @@
 //! Closed polygons given as their vertices (the last joins the first): area, orientation,
-//! clearance about O and bounds.
+//! clearance about O, whether a point lies inside, and bounds.
 
 use super::point::{Point2, cross};
 
@@ -39,6 +39,20 @@ pub fn clearance(points: &[Point2]) -> f64 {
     if inside { nearest } else { -nearest }
 }
 
+/// Whether `p` lies inside a closed polygon (even-odd rule: a ray towards +x crosses its
+/// edges an odd number of times).
+pub fn contains(points: &[Point2], p: Point2) -> bool {
+    let n = points.len();
+    (0..n)
+        .filter(|&i| {
+            let (a, b) = (points[i], points[(i + 1) % n]);
+            (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)
+        })
+        .count()
+        % 2
+        == 1
+}
+
 /// Axis-aligned bounds (min, max) of a set of points; `None` when empty.
 pub fn bounds(points: &[Point2]) -> Option<(Point2, Point2)> {
     let first = *points.first()?;
@@ -67,6 +81,25 @@ mod tests {
             v.reverse();
         }
         v
+    }
+
+    #[test]
+    fn contains_by_crossings() {
+        let sq = square(2.0, true);
+        assert!(contains(&sq, Point2::new(0.2, -0.9)));
+        assert!(!contains(&sq, Point2::new(1.2, 0.0)));
+        // An L: the notch's corner region is outside.
+        let l = [
+            (0.0, 0.0),
+            (2.0, 0.0),
+            (2.0, 1.0),
+            (1.0, 1.0),
+            (1.0, 2.0),
+            (0.0, 2.0),
+        ]
+        .map(|(x, y)| Point2::new(x, y));
+        assert!(contains(&l, Point2::new(0.5, 1.5)));
+        assert!(!contains(&l, Point2::new(1.5, 1.5)));
     }
 
     #[test]

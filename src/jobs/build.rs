@@ -1,5 +1,5 @@
 //! The files of one design: report.json always, and the part files (DXF, STL, SVG drawing, STEP,
-//! 3MF, cut SVG) when asked, each rendered in memory from an `Analysis` (a pair adds its panel
+//! 3MF, cut SVG, shop drawing) when asked, each rendered in memory from an `Analysis` (a pair adds its panel
 //! and its report section), in the order of `Format::ALL`.
 
 use crate::analysis::{Analysis, BuiltPart};
@@ -88,6 +88,7 @@ pub fn render_with(
             Format::Step => render_step(exported)?,
             Format::ThreeMf => render_3mf(exported)?,
             Format::CutSvg => render_cut_svg(exported)?,
+            Format::Shop => render_shop(exported)?,
         };
         out.push(Rendered {
             file_name: format.file_name(&analysis.spec.name),
@@ -169,6 +170,35 @@ fn render_cut_svg(g: Exported) -> Result<Vec<u8>, RenderError> {
     export::cut_svg::write(&built(g, "cut-svg")?.plates, &mut bytes)
         .map_err(|e| RenderError::Io("cut-svg", e))?;
     Ok(bytes)
+}
+
+fn render_shop(g: Exported) -> Result<Vec<u8>, RenderError> {
+    let b = built(g, "shop")?;
+    let status = status_word(g.validation);
+    let input = crate::render::drawing::shop::ShopInput {
+        name: &g.analysis.spec.name,
+        part: &b.part,
+        plates: &b.plates,
+        print: &b.print,
+        extent: b.extent,
+        status: &status,
+    };
+    let mut bytes = Vec::new();
+    crate::render::drawing::shop::write(&input, &mut bytes)
+        .map_err(|e| RenderError::Io("shop", e))?;
+    Ok(bytes)
+}
+
+/// The validation verdict as the title blocks write it.
+fn status_word(v: &Validation) -> String {
+    if v.passed() {
+        "PASSED".to_string()
+    } else {
+        format!(
+            "FAILED: {} error(s)",
+            v.count(crate::check::Severity::Error)
+        )
+    }
 }
 
 fn render_svg(

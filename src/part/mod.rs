@@ -31,7 +31,7 @@ pub use crate::geom::Arc;
 pub use bolts::{BoltPattern, MIN_WALL as MIN_BOLT_WALL, NUT_DIAMETER_RATIO};
 pub use bore::Bore;
 pub use gt2::Gt2;
-pub use plates::{Cut, Engrave, Plate, Plates, plates};
+pub use plates::{Cut, Engrave, Plate, Plates, plates, ray_radius};
 
 use crate::geom::{self, Contour, Point2, Trace};
 use crate::model::PartParams;

@@ -7,21 +7,25 @@
 //! outward by kerf/2, holes inward by kerf/2). Engravings: a centre cross (four ticks on the x and y axes just outside the bore —
 //! the centre itself is cut away), index marks with the letters C and B on the profile plates
 //! (radial ticks inside the edge on +x and +y, to line the plates up when stacking), and the
-//! plate's name and thickness, inside the plate where it fits clear of the bolt holes, else below
-//! it on the sheet.
+//! plate's name and thickness inside the plate, clear of every cut and mark: the first of the
+//! design's name + plate name + thickness, plate name + thickness, plate name that fits at one
+//! of the heights `LABEL_HEIGHTS`, as near as it fits below the centre cross. A plate too small
+//! for any of them (a small GT2 hub) carries no name; nothing is engraved on the scrap.
 
 use super::bolts::{self, BoltPattern};
 use super::{LayerKind, Part, PartError};
 use crate::geom::eps;
 use crate::geom::offset;
 use crate::geom::{Contour, Point2, Trace, Vec2};
-use crate::geom::{bounds, clearance, is_ccw};
+use crate::geom::{bounds, clearance, contains};
 use crate::model::Curves;
 
 /// Gap between neighbouring plates on the sheet (mm).
 pub const GAP: f64 = 5.0;
-/// Height of the plate names (mm).
-const LABEL_HEIGHT: f64 = 2.5;
+/// Heights the plate names are tried at, largest first (mm).
+const LABEL_HEIGHTS: [f64; 3] = [2.5, 1.8, 1.2];
+/// Step of the grid of places a name is tried at (mm).
+const LABEL_STEP: f64 = 0.25;
 /// Height of the index letters (mm).
 const LETTER_HEIGHT: f64 = 1.5;
 /// Width of a character relative to its height, used to keep text clear of the cuts (an
@@ -133,7 +137,11 @@ pub fn plates(part: &Part, name: &str) -> Result<Plates, PartError> {
         };
         let outside = offset(part.contour(layer.kind), half_kerf, tol)?;
         let thickness = layer.top - layer.bottom;
-        let label = format!("{name} {name_of} t{thickness:.2}");
+        let labels = [
+            format!("{name} {name_of} t{thickness:.2}"),
+            format!("{name_of} t{thickness:.2}"),
+            name_of.clone(),
+        ];
         let holes: Vec<Cut> = pattern
             .as_ref()
             .filter(|p| p.through_hub || layer.kind != LayerKind::Hub)
@@ -147,7 +155,7 @@ pub fn plates(part: &Part, name: &str) -> Result<Plates, PartError> {
                     .collect()
             })
             .unwrap_or_default();
-        let plate = layout(part, layer.kind, &outside, &bore_cut, &holes, &label, tol);
+        let plate = layout(part, layer.kind, &outside, &bore_cut, &holes, &labels, tol);
         let (lo, hi) = plate.bounds;
         let shift = Vec2::new(cursor - lo.x, 0.0);
         cursor += hi.x - lo.x + GAP;
@@ -191,11 +199,11 @@ fn layout(
     outside: &Contour<Trace>,
     bore: &Cut,
     holes: &[Cut],
-    label: &str,
+    labels: &[String],
     tol: f64,
 ) -> Layout {
     let poly = outside.flatten(tol).points;
-    let (mut lo, mut hi) = bounds(&poly).unwrap_or((Point2::origin(), Point2::origin()));
+    let bounds = bounds(&poly).unwrap_or((Point2::origin(), Point2::origin()));
     let bore_radius = match bore {
         Cut::Circle { radius, .. } => *radius,
         Cut::Contour(_) => part.bore.radius,
@@ -234,26 +242,122 @@ fn layout(
             });
         }
     }
-    let width = CHAR_WIDTH * LABEL_HEIGHT * label.chars().count() as f64;
-    let at = label_spot(&poly, bore_radius, width, &circles).unwrap_or_else(|| {
-        let at = Point2::new(0.5 * (lo.x + hi.x), lo.y - CLEAR - LABEL_HEIGHT);
-        lo = Point2::new(lo.x.min(at.x - 0.5 * width), at.y - 0.5 * LABEL_HEIGHT);
-        hi = Point2::new(hi.x.max(at.x + 0.5 * width), hi.y);
-        at
+    let room = Room {
+        poly: &poly,
+        bore_radius,
+        holes: &circles,
+        marks: &engrave,
+    };
+    let name = labels.iter().find_map(|label| {
+        LABEL_HEIGHTS.iter().find_map(|&height| {
+            let width = CHAR_WIDTH * height * label.chars().count() as f64;
+            let at = room.spot(width, height, -(bore_radius + 2.0 + CLEAR + 0.5 * height))?;
+            Some(Engrave::Text {
+                at,
+                height,
+                text: label.clone(),
+            })
+        })
     });
-    engrave.push(Engrave::Text {
-        at,
-        height: LABEL_HEIGHT,
-        text: label.to_string(),
-    });
-    Layout {
-        engrave,
-        bounds: (lo, hi),
+    engrave.extend(name);
+    Layout { engrave, bounds }
+}
+
+/// A text box: centre, width and height (mm).
+fn text_corners(at: Point2, width: f64, height: f64) -> (Point2, Point2) {
+    let (w, h) = (0.5 * width, 0.5 * height);
+    (
+        Point2::new(at.x - w, at.y - h),
+        Point2::new(at.x + w, at.y + h),
+    )
+}
+
+/// What a plate's name must keep `CLEAR` of: the outside contour (flattened), the bore, the
+/// bolt holes and the marks already engraved.
+struct Room<'a> {
+    poly: &'a [Point2],
+    bore_radius: f64,
+    holes: &'a [(Point2, f64)],
+    marks: &'a [Engrave],
+}
+
+impl Room<'_> {
+    /// The nearest centre to (0, `y`) on a grid of `LABEL_STEP` where a box of `width` ×
+    /// `height` fits; `None` when it fits nowhere.
+    fn spot(&self, width: f64, height: f64, y: f64) -> Option<Point2> {
+        let (lo, hi) = bounds(self.poly)?;
+        let steps =
+            |a: f64, b: f64| (a / LABEL_STEP).ceil() as i64..=(b / LABEL_STEP).floor() as i64;
+        let mut grid: Vec<Point2> = steps(lo.y, hi.y)
+            .flat_map(|j| {
+                steps(lo.x, hi.x)
+                    .map(move |i| Point2::new(i as f64 * LABEL_STEP, j as f64 * LABEL_STEP))
+            })
+            .collect();
+        let preferred = Point2::new(0.0, y);
+        grid.sort_by(|a, b| (a - preferred).norm().total_cmp(&(b - preferred).norm()));
+        grid.into_iter()
+            .find(|&at| self.fits(text_corners(at, width, height)))
+    }
+
+    /// Whether the box `lo..hi`, grown by `CLEAR`, lies inside the outline and meets nothing.
+    fn fits(&self, (lo, hi): (Point2, Point2)) -> bool {
+        let (lo, hi) = (
+            Point2::new(lo.x - CLEAR, lo.y - CLEAR),
+            Point2::new(hi.x + CLEAR, hi.y + CLEAR),
+        );
+        let nearest_o = Point2::new(0.0f64.clamp(lo.x, hi.x), 0.0f64.clamp(lo.y, hi.y));
+        let corners = [lo, Point2::new(hi.x, lo.y), hi, Point2::new(lo.x, hi.y)];
+        nearest_o.coords.norm() > self.bore_radius
+            && !box_meets_holes(lo, hi, self.holes)
+            && corners.iter().all(|&c| contains(self.poly, c))
+            && (0..self.poly.len()).all(|i| {
+                let j = (i + 1) % self.poly.len();
+                !segment_meets_box(self.poly[i], self.poly[j], lo, hi)
+            })
+            && self.marks.iter().all(|m| match m {
+                Engrave::Line { start, end } => !segment_meets_box(*start, *end, lo, hi),
+                Engrave::Text { at, height, text } => {
+                    let w = CHAR_WIDTH * height * text.chars().count() as f64;
+                    let (a, b) = text_corners(*at, w, *height);
+                    a.x > hi.x || b.x < lo.x || a.y > hi.y || b.y < lo.y
+                }
+            })
     }
 }
 
-/// Distance from O to the polygon along direction `u` (the farthest crossing).
-fn ray_radius(poly: &[Point2], u: Vec2) -> f64 {
+/// Whether the segment a–b meets the box `lo..hi` (Liang–Barsky clipping).
+fn segment_meets_box(a: Point2, b: Point2, lo: Point2, hi: Point2) -> bool {
+    let d = b - a;
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (p, q) in [
+        (-d.x, a.x - lo.x),
+        (d.x, hi.x - a.x),
+        (-d.y, a.y - lo.y),
+        (d.y, hi.y - a.y),
+    ] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return false;
+            }
+            continue;
+        }
+        let t = q / p;
+        if p < 0.0 {
+            t0 = t0.max(t);
+        } else {
+            t1 = t1.min(t);
+        }
+        if t0 > t1 {
+            return false;
+        }
+    }
+    true
+}
+
+/// Distance from O to the polygon along direction `u` (the farthest crossing); 0 when the ray
+/// crosses none of its edges.
+pub fn ray_radius(poly: &[Point2], u: Vec2) -> f64 {
     let n = poly.len();
     let mut best: f64 = 0.0;
     for i in 0..n {
@@ -272,20 +376,6 @@ fn ray_radius(poly: &[Point2], u: Vec2) -> f64 {
     best
 }
 
-/// x range of the polygon along the horizontal line at `y` (min and max crossing).
-fn span_at(poly: &[Point2], y: f64) -> Option<(f64, f64)> {
-    let n = poly.len();
-    let xs: Vec<f64> = (0..n)
-        .filter_map(|i| {
-            let (a, b) = (poly[i], poly[(i + 1) % n]);
-            ((a.y > y) != (b.y > y)).then(|| a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y))
-        })
-        .collect();
-    let lo = xs.iter().copied().fold(f64::INFINITY, f64::min);
-    let hi = xs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    (xs.len() == 2 && lo < hi).then_some((lo, hi))
-}
-
 /// Centres and radii of the round holes among `cuts`.
 fn circles_of(cuts: &[Cut]) -> Vec<(Point2, f64)> {
     cuts.iter()
@@ -302,42 +392,6 @@ fn box_meets_holes(lo: Point2, hi: Point2, holes: &[(Point2, f64)]) -> bool {
         let nearest = Point2::new(c.x.clamp(lo.x, hi.x), c.y.clamp(lo.y, hi.y));
         (nearest - c).norm() < r + CLEAR
     })
-}
-
-/// A centre for a label of `width` inside the (convex) plate below the bore, clear of the cuts,
-/// the bolt `holes` and the index marks; `None` when it does not fit.
-fn label_spot(
-    poly: &[Point2],
-    bore_radius: f64,
-    width: f64,
-    holes: &[(Point2, f64)],
-) -> Option<Point2> {
-    if !is_ccw(poly) {
-        return None;
-    }
-    let (lo, _) = bounds(poly)?;
-    let half = 0.5 * LABEL_HEIGHT + CLEAR;
-    let mut y = -(bore_radius + 2.0 + CLEAR + half);
-    while y - half > lo.y {
-        let a = span_at(poly, y - half);
-        let b = span_at(poly, y + half);
-        if let (Some((a0, a1)), Some((b0, b1))) = (a, b) {
-            let (x0, x1) = (a0.max(b0) + CLEAR, a1.min(b1) - CLEAR);
-            if x1 - x0 >= width {
-                let x = (0.0f64).clamp(x0 + 0.5 * width, x1 - 0.5 * width);
-                let h = 0.5 * LABEL_HEIGHT;
-                let (lo, hi) = (
-                    Point2::new(x - 0.5 * width, y - h),
-                    Point2::new(x + 0.5 * width, y + h),
-                );
-                if !box_meets_holes(lo, hi, holes) {
-                    return Some(Point2::new(x, y));
-                }
-            }
-        }
-        y -= 0.5 * LABEL_HEIGHT;
-    }
-    None
 }
 
 fn translate_cut(c: &Cut, by: Vec2) -> Cut {

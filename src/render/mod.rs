@@ -7,6 +7,7 @@
 
 pub(crate) mod chart;
 pub mod drawing;
+pub(crate) mod label;
 pub mod measured;
 pub mod robot;
 pub(crate) mod search;

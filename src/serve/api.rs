@@ -315,7 +315,7 @@ fn content_type(f: Format) -> &'static str {
     match f {
         Format::Dxf => "image/vnd.dxf",
         Format::Stl => "model/stl",
-        Format::Svg | Format::CutSvg => "image/svg+xml",
+        Format::Svg | Format::CutSvg | Format::Shop => "image/svg+xml",
         Format::Json => "application/json",
         Format::Step => "model/step",
         Format::ThreeMf => "model/3mf",

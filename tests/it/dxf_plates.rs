@@ -224,22 +224,19 @@ fn plates_are_apart_and_engravings_clear_the_cuts() {
                     }
                 }
                 Engrave::Text { at, height, text } => {
-                    let inner = inside(*at, &poly);
-                    // Labels inside the plate stay clear of its edges; others lie off the part.
+                    // Every text lies inside its plate, clear of the bore.
                     let half_width = 0.4 * height * text.chars().count() as f64;
                     let corners =
                         [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)].map(|(sx, sy)| {
                             Point2::new(at.x + sx * half_width, at.y + sy * 0.5 * height)
                         });
-                    if inner {
-                        assert!(
-                            corners
-                                .iter()
-                                .all(|c| inside(*c, &poly) && !inside(*c, &bore))
-                        );
-                    } else {
-                        assert!(corners.iter().all(|c| !inside(*c, &poly)), "{text}");
-                    }
+                    assert!(
+                        corners
+                            .iter()
+                            .all(|c| inside(*c, &poly) && !inside(*c, &bore)),
+                        "{}: {text}",
+                        p.name
+                    );
                 }
             }
         }

@@ -26,6 +26,7 @@ mod golden;
 mod guides_cli;
 mod guides_independent;
 mod inputs;
+mod labels;
 mod margin;
 mod measured;
 mod measured_cli;

@@ -161,7 +161,9 @@ fn oversized_and_malformed_bodies_get_json_errors() {
 fn build_gives_builds_files_byte_for_byte() {
     let out = tempfile::tempdir().expect("tmp");
     let server = Server::start(&root(), None);
-    let formats = ["dxf", "stl", "svg", "json", "step", "3mf", "cut-svg"];
+    let formats = [
+        "dxf", "stl", "svg", "json", "step", "3mf", "cut-svg", "shop",
+    ];
     std::thread::scope(|scope| {
         for config in pulley_configs() {
             let (server, out) = (&server, out.path());
@@ -183,6 +185,7 @@ fn build_gives_builds_files_byte_for_byte() {
                     let file = match format {
                         "json" => "report.json".to_string(),
                         "cut-svg" => format!("{stem}-cut.svg"),
+                        "shop" => format!("{stem}-shop.svg"),
                         ext => format!("{stem}.{ext}"),
                     };
                     let a = server.post(&format!("/api/build?format={format}"), &text);

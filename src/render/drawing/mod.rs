@@ -26,16 +26,20 @@
 //! panel uses; `guides` draws the cable's path and the round guides for both views; then one
 //! file per panel: `profile_view` (the main view), `routing` (the three routing cells), `plot`
 //! (the error plot and its axes), `table` (parameter table, wrap table and findings),
-//! `compare` (both methods) and `budget` (the tolerance budget's bars).
+//! `compare` (both methods) and `budget` (the tolerance budget's bars); `dim` the linear
+//! dimensions both sheets draw. `shop` is the second sheet, the shop drawing of the built part,
+//! on the same template and with the same builders.
 
 mod budget;
 mod compare;
+mod dim;
 mod guides;
 mod pair;
 mod plot;
 mod profile_view;
 mod routing;
 mod sheet;
+pub mod shop;
 mod table;
 mod view;
 

@@ -11,15 +11,24 @@ const TEMPLATE: &str = include_str!("../../../templates/sheet.svg");
 /// The document: the template's title block for the design `name` at `scale` with its
 /// validation `status`, and `content` (markup) on the sheet.
 pub(super) fn page(name: &str, scale: &str, status: &str, content: &str) -> String {
+    let subtitle = "noncircular pulley for motion decoupling, profile and check";
+    page_of(name, subtitle, scale, status, content)
+}
+
+/// `page` with the title block's `subtitle`.
+pub(super) fn page_of(
+    name: &str,
+    subtitle: &str,
+    scale: &str,
+    status: &str,
+    content: &str,
+) -> String {
     fill(
         TEMPLATE,
         &[
             ("TITLE", &format!("{name}: noncircular pulley")),
             ("NAME", name),
-            (
-                "SUBTITLE",
-                "noncircular pulley for motion decoupling, profile and check",
-            ),
+            ("SUBTITLE", subtitle),
             ("SCALE", scale),
             ("STATUS", status),
             ("VERSION", env!("CARGO_PKG_VERSION")),

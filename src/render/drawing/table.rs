@@ -81,7 +81,7 @@ fn lever_rows(d: &crate::model::Design) -> Vec<TableRow> {
         let turn = fixed_text(d.turn().to_degrees(), 3);
         let rate = fixed_text(d.rate(), 3);
         let text = format!(
-            "k = {}: pulley turns {turn}°, takes up r1/k = {rate} mm/rad",
+            "k = {}: pulley turns {turn}°, r1/k = {rate} mm/rad",
             fixed_text(d.ratio, 4)
         );
         rows.push(("belt ratio", text));
