@@ -247,12 +247,23 @@ pub(crate) struct Placer {
     boxes: Vec<Quad>,
     circles: Vec<((f64, f64), f64)>,
     lines: Vec<[(f64, f64); 2]>,
+    /// The area labels must stay in, (x0, y0, x1, y1); anywhere when `None`.
+    frame: Option<(f64, f64, f64, f64)>,
 }
 
 impl Placer {
     /// An empty sheet.
     pub(crate) fn new() -> Placer {
         Placer::default()
+    }
+
+    /// An empty sheet whose labels must stay inside the box (x0, y0)–(x1, y1), as hard as a
+    /// text.
+    pub(crate) fn within(x0: f64, y0: f64, x1: f64, y1: f64) -> Placer {
+        Placer {
+            frame: Some((x0, y0, x1, y1)),
+            ..Placer::default()
+        }
     }
 
     /// A text or any other area nothing may cover.
@@ -277,7 +288,8 @@ impl Placer {
         }
     }
 
-    /// What a label in `q` would meet: `HARD` per text or marker, 1 per line.
+    /// What a label in `q` would meet: `HARD` per text or marker and for leaving the frame, 1
+    /// per line.
     fn cost(&self, q: &Quad) -> usize {
         let grown = q.grown(PAD);
         let texts = self.boxes.iter().filter(|b| grown.meets(&b.0)).count();
@@ -285,7 +297,10 @@ impl Placer {
             .filter(|(c, r)| grown.meets_circle(*c, *r))
             .count();
         let lines = self.lines.iter().filter(|l| q.meets(&l[..])).count();
-        HARD * (texts + markers) + lines
+        let out = self.frame.is_some_and(|(x0, y0, x1, y1)| {
+            (q.0.iter()).any(|&(x, y)| x < x0 || x > x1 || y < y0 || y > y1)
+        });
+        HARD * (texts + markers + usize::from(out)) + lines
     }
 
     /// Places `s` in `style` at the first of `spots` that meets nothing, else at the one that

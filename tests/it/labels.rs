@@ -104,7 +104,11 @@ fn labels_and_markers(path: &Path) -> (Vec<Label>, Vec<((f64, f64), f64)>) {
         if !n.has_tag_name("text") {
             continue;
         }
-        let content: String = n.descendants().filter_map(|d| d.text()).collect();
+        let content: String = n
+            .descendants()
+            .filter(|d| d.is_text())
+            .filter_map(|d| d.text())
+            .collect();
         let content = content.trim().to_string();
         if content.is_empty() {
             continue;
@@ -380,7 +384,11 @@ fn cut_svg_plates(path: &Path) -> (Vec<Vec<Point2>>, Vec<(Point2, f64, String)>)
             cuts.push(path_polygon(n.attribute("d").expect("d")));
         }
         if n.has_tag_name("text") {
-            let content: String = n.descendants().filter_map(|d| d.text()).collect();
+            let content: String = n
+                .descendants()
+                .filter(|d| d.is_text())
+                .filter_map(|d| d.text())
+                .collect();
             let at = Point2::new(num(&n, "x").expect("x"), num(&n, "y").expect("y"));
             let size = num(&n, "font-size").expect("font-size");
             texts.push((at, size, content.trim().to_string()));
@@ -393,17 +401,20 @@ fn cut_svg_plates(path: &Path) -> (Vec<Vec<Point2>>, Vec<(Point2, f64, String)>)
 /// c turns 2·asin(c / 2r) (the rest of the circle with the large-arc flag); y points down, so
 /// sweep flag 1 (clockwise on the page) is a positive bulge in these coordinates.
 fn path_polygon(d: &str) -> Vec<Point2> {
-    let tokens: Vec<String> = d
-        .replace(['M', 'L', 'A', 'Z'], " $& ")
-        .split_whitespace()
-        .map(str::to_string)
+    let spaced: String = d
+        .chars()
+        .flat_map(|c| match c {
+            'M' | 'L' | 'A' | 'Z' => vec![' ', c, ' '],
+            _ => vec![c],
+        })
         .collect();
+    let tokens: Vec<&str> = spaced.split_whitespace().collect();
     let mut c = Contour::default();
     let mut k = 0;
     let f = |i: usize| tokens[i].parse::<f64>().expect("number");
     let mut current: Option<Point2> = None;
     while k < tokens.len() {
-        match tokens[k].as_str() {
+        match tokens[k] {
             "M" | "L" => {
                 let p = Point2::new(f(k + 1), f(k + 2));
                 c.push(p, 0.0, ());

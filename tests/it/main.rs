@@ -46,6 +46,7 @@ mod serve;
 mod serve_clock;
 #[cfg(feature = "serve")]
 mod serve_limits;
+mod shop;
 mod solver_props;
 mod step;
 mod stl_print;

@@ -340,7 +340,8 @@ fn a_build_that_fails_removes_the_previous_part_files_and_keeps_the_users() {
     assert!(
         err.contains(
             "removed from out/optimal the files of an earlier run that this run does not make: \
-             optimal-cut.svg, optimal.3mf, optimal.dxf, optimal.step, optimal.stl, optimal.svg"
+             optimal-cut.svg, optimal-shop.svg, optimal.3mf, optimal.dxf, optimal.step, optimal.stl, \
+             optimal.svg"
         ),
         "{err}"
     );

@@ -203,7 +203,7 @@ const FINDINGS: Rect = Rect {
 /// tolerance budget's bars stand beside it (`budget::PANEL`).
 pub(super) const FINDING_CHARS: usize = 150;
 /// Characters per line of a finding beside the budget's bars.
-pub(super) const FINDING_CHARS_BESIDE_BUDGET: usize = 96;
+pub(super) const FINDING_CHARS_BESIDE_BUDGET: usize = 90;
 
 /// The validation verdict and as many findings as fit, errors first, with a count of the rest;
 /// each finding wrapped at `chars` characters.

@@ -7,7 +7,7 @@
 
 const $ = (id) => document.getElementById(id);
 const editor = $("editor");
-const FORMATS = [["dxf", "DXF"], ["stl", "STL"], ["svg", "SVG"], ["json", "report"], ["step", "STEP"], ["3mf", "3MF"], ["cut-svg", "cut SVG"]];
+const FORMATS = [["dxf", "DXF"], ["stl", "STL"], ["svg", "SVG"], ["json", "report"], ["step", "STEP"], ["3mf", "3MF"], ["cut-svg", "cut SVG"], ["shop", "shop drawing"]];
 const LIVE_DELAY = 120, FULL_DELAY = 700, LINE = 18, PAD = 6;
 
 const state = {

@@ -30,7 +30,7 @@ mod section;
 use super::sheet;
 use super::view::scale_label;
 use crate::part::{Extent, Part, Plates};
-use crate::render::label::Placer;
+use crate::render::label::{Placer, Quad};
 use crate::solid::print::PrintSummary;
 use ::svg::node::element::Group;
 use std::io::{self, Write};
@@ -59,7 +59,9 @@ pub fn write(input: &ShopInput, mut w: impl Write) -> io::Result<()> {
 
 /// The shop drawing as an SVG document.
 pub fn render(input: &ShopInput) -> String {
-    let mut placer = Placer::new();
+    // Inside the frame, clear of the title block (templates/sheet.svg).
+    let mut placer = Placer::within(11.0, 11.0, 409.0, 286.0);
+    placer.block(Quad::rect(290.0, 257.0, 410.0, 287.0));
     let plan = plan::view(input, &mut placer);
     let section = section::view(input, &mut placer);
     let groups: Vec<Group> = vec![plan.group, section.group, notes::panel(input, &mut placer)];

@@ -191,7 +191,7 @@ fn features(g: &mut Group, placer: &mut Placer, input: &ShopInput, view: &View) 
     let at = |r: f64, a: f64| view.map(Point2::new(r * a.cos(), r * a.sin()));
     let shaft = part.params.bore_diameter;
     let note = format!(
-        "bore ⌀{} (shaft ⌀{} + fit {})",
+        "bore ⌀{} (shaft {} + fit {})",
         mm(2.0 * bore.radius),
         mm(shaft),
         mm(part.params.bore_fit_clearance)
@@ -214,7 +214,7 @@ fn features(g: &mut Group, placer: &mut Placer, input: &ShopInput, view: &View) 
     }
     let hub = &part.hub;
     let note = format!(
-        "GT2 hub {} T, ⌀{} outside, ⌀{} root (hidden, under the stack)",
+        "GT2 hub {} T, ⌀{} OD, ⌀{} root",
         hub.teeth,
         mm(hub.outside_diameter()),
         mm(hub.root_diameter())
@@ -229,7 +229,7 @@ fn features(g: &mut Group, placer: &mut Placer, input: &ShopInput, view: &View) 
     if let Some(p) = &input.plates.bolts {
         if let Some(&c) = p.centers.first() {
             let note = format!(
-                "{} × ⌀{} through, on ⌀{} bolt circle",
+                "{} × ⌀{} thru on ⌀{} circle",
                 p.centers.len(),
                 mm(p.diameter),
                 mm(2.0 * p.circle)
@@ -243,7 +243,7 @@ fn features(g: &mut Group, placer: &mut Placer, input: &ShopInput, view: &View) 
         let (a, b) = (at(bore.flat_distance(), s.angle), at(r_out + 2.0, s.angle));
         g.append(line(a, b, "centre"));
         let note = format!(
-            "set screw hole ⌀{}, radial at {}° in the hub, z = {}",
+            "set screw ⌀{} radial at {}°, z {}",
             mm(s.diameter),
             fixed_text(s.angle.to_degrees(), 1),
             mm(s.z)

@@ -190,7 +190,7 @@ fn groove(g: &mut Group, placer: &mut Placer, part: &Part, faces: &[Face], view:
     g.append(line(a, b, "dim"));
     placer.block_line(a, b);
     let note = format!(
-        "groove depth {} (flange edge − groove bottom at +x); cable ⌀{}",
+        "groove depth {} at +x; cable ⌀{}",
         fixed_text(flange.outer - core.outer, 3),
         fixed_text(part.params.cable_diameter, 3)
     );
