@@ -30,7 +30,7 @@ const SECTION: Rect = Rect {
 const CUT_TOLERANCE: f64 = 1e-3;
 
 /// One layer as cut: its kind, z range and radial extent at +x.
-struct Face {
+struct CutFace {
     layer: Layer,
     name: String,
     inner: f64,
@@ -38,13 +38,13 @@ struct Face {
 }
 
 /// The layers' names as the plates give them (hub, flange 1, core, …), bottom to top.
-fn faces(input: &ShopInput) -> Vec<Face> {
+fn faces(input: &ShopInput) -> Vec<CutFace> {
     let part = input.part;
     let x = Vec2::new(1.0, 0.0);
     part.layers()
         .into_iter()
         .zip(&input.plates.plates)
-        .map(|(layer, plate)| Face {
+        .map(|(layer, plate)| CutFace {
             layer,
             name: plate.name.clone(),
             inner: part.bore.radius,
@@ -112,7 +112,7 @@ pub(super) fn view(input: &ShopInput, placer: &mut Placer) -> Scaled {
 }
 
 /// The height z of every face, left of the axis, with a tick from the axis.
-fn heights(g: &mut Group, placer: &mut Placer, faces: &[Face], view: &View) {
+fn heights(g: &mut Group, placer: &mut Placer, faces: &[CutFace], view: &View) {
     let mut zs: Vec<f64> = faces.iter().map(|f| f.layer.bottom).collect();
     zs.extend(faces.last().map(|f| f.layer.top));
     for z in zs {
@@ -146,7 +146,7 @@ fn heights(g: &mut Group, placer: &mut Placer, faces: &[Face], view: &View) {
 
 /// Each layer's thickness: a chain of dimension lines right of the stack, each labelled
 /// beside it with the plate's name.
-fn thicknesses(g: &mut Group, placer: &mut Placer, faces: &[Face], view: &View, r_max: f64) {
+fn thicknesses(g: &mut Group, placer: &mut Placer, faces: &[CutFace], view: &View, r_max: f64) {
     let x = view.map(Point2::new(r_max, 0.0)).0 + 6.0;
     for f in faces {
         let (top, bottom) = (
@@ -176,7 +176,7 @@ fn thicknesses(g: &mut Group, placer: &mut Placer, faces: &[Face], view: &View, 
 
 /// The groove's depth at +x: from the groove bottom (the core's edge) to the flange's edge,
 /// drawn across the groove with a callout.
-fn groove(g: &mut Group, placer: &mut Placer, part: &Part, faces: &[Face], view: &View) {
+fn groove(g: &mut Group, placer: &mut Placer, part: &Part, faces: &[CutFace], view: &View) {
     let core = faces.iter().find(|f| f.layer.kind == LayerKind::Core);
     let flange = faces.iter().find(|f| f.layer.kind == LayerKind::Flange);
     let (Some(core), Some(flange)) = (core, flange) else {
