@@ -381,10 +381,13 @@ mod tests {
         // first is kept.
         let first = placer.place("A", PLAIN, &spots);
         assert_eq!(first, spots[0]);
-        // A second "A" beside the first moves on to the next free spot.
+        // A second "A" 2 mm out: the first's box spans y −1.3 … 1.3 (baseline 0.65, ascent
+        // 1.95, descent 0.65) and x 0.5 … 2.35. To the right (x 2 …) and at ±45° (the box's
+        // near edge 1.41 mm off the axis, 1.11 with the 0.3 mm pad) it meets that box; straight
+        // down (y 2.0 … 4.6, x ±0.925) it is clear of it and of the marker.
         let spots = around((0.0, 0.0), 0.0, 2.0, PLAIN);
         let second = placer.place("A", PLAIN, &spots);
-        assert_ne!(second, spots[0]);
-        assert_eq!(second, spots[1]);
+        assert_eq!(second, spots[3]);
+        assert_eq!(second.anchor, Anchor::Middle);
     }
 }
