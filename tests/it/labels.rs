@@ -53,6 +53,13 @@ fn advance(c: char) -> f64 {
         .map_or(0.70, |&(_, em)| em)
 }
 
+/// A point marker: centre and radius (sheet mm).
+type MarkerCircle = ((f64, f64), f64);
+/// An engraved text: centre, height and string.
+type EngravedText = (Point2, f64, String);
+/// A cut file read back: its cut contours as polygons and its engraved texts.
+type CutSheet = (Vec<Vec<Point2>>, Vec<EngravedText>);
+
 /// A text's box: corners on the sheet.
 #[derive(Debug)]
 struct Label {
@@ -88,7 +95,7 @@ fn class_styles(doc: &roxmltree::Document) -> Vec<(String, Option<f64>, bool)> {
 }
 
 /// The boxes of every text and the point markers (centre, radius) of an SVG.
-fn labels_and_markers(path: &Path) -> (Vec<Label>, Vec<((f64, f64), f64)>) {
+fn labels_and_markers(path: &Path) -> (Vec<Label>, Vec<MarkerCircle>) {
     let text = std::fs::read_to_string(path).expect("svg");
     let doc = roxmltree::Document::parse(&text).expect("well-formed SVG");
     let styles = class_styles(&doc);
@@ -333,7 +340,7 @@ fn the_overlap_estimate_rejects_overlaps() {
 }
 
 /// The closed LWPOLYLINEs on CUT (flattened) and the TEXTs on ENGRAVE of a DXF.
-fn dxf_plates(path: &Path) -> (Vec<Vec<Point2>>, Vec<(Point2, f64, String)>) {
+fn dxf_plates(path: &Path) -> CutSheet {
     let d = dxf::Drawing::load_file(path).expect("readable DXF");
     let mut cuts = Vec::new();
     let mut texts = Vec::new();
@@ -373,7 +380,7 @@ fn inside_a_plate(outlines: &[Vec<Point2>], at: Point2, height: f64, text: &str)
 }
 
 /// The cut SVG's red paths as polygons (arcs flattened) and its texts (centre, size, text).
-fn cut_svg_plates(path: &Path) -> (Vec<Vec<Point2>>, Vec<(Point2, f64, String)>) {
+fn cut_svg_plates(path: &Path) -> CutSheet {
     let text = std::fs::read_to_string(path).expect("svg");
     let doc = roxmltree::Document::parse(&text).expect("well-formed SVG");
     let num = |n: &roxmltree::Node, a: &str| n.attribute(a).and_then(|v| v.parse::<f64>().ok());
