@@ -49,7 +49,7 @@ pub use line::{polyline_distance, ray_line_distance, segment_distance, y_interce
 pub use offset::{OffsetError, offset};
 pub use pchip::{Pchip, PchipError};
 pub use point::{Point2, Vec2, cross, dist, origin, perp};
-pub use polygon::{bounds, clearance, is_ccw, signed_area};
+pub use polygon::{bounds, clearance, contains, is_ccw, signed_area};
 pub use rotation::{Rotation, rot_ccw, rot_cw, rotation_ccw, rotation_cw};
 
 #[cfg(test)]

@@ -26,6 +26,7 @@ mod golden;
 mod guides_cli;
 mod guides_independent;
 mod inputs;
+mod labels;
 mod laws;
 mod margin;
 mod measured;
@@ -46,6 +47,7 @@ mod serve;
 mod serve_clock;
 #[cfg(feature = "serve")]
 mod serve_limits;
+mod shop;
 mod solver_props;
 mod step;
 mod stl_print;

@@ -81,7 +81,7 @@ fn lever_rows(d: &crate::model::Design) -> Vec<TableRow> {
         let turn = fixed_text(d.turn().to_degrees(), 3);
         let rate = fixed_text(d.rate(), 3);
         let text = format!(
-            "k = {}: pulley turns {turn}°, takes up r1/k = {rate} mm/rad",
+            "k = {}: pulley turns {turn}°, r1/k = {rate} mm/rad",
             fixed_text(d.ratio, 4)
         );
         rows.push(("belt ratio", text));
@@ -203,7 +203,7 @@ const FINDINGS: Rect = Rect {
 /// tolerance budget's bars stand beside it (`budget::PANEL`).
 pub(super) const FINDING_CHARS: usize = 150;
 /// Characters per line of a finding beside the budget's bars.
-pub(super) const FINDING_CHARS_BESIDE_BUDGET: usize = 96;
+pub(super) const FINDING_CHARS_BESIDE_BUDGET: usize = 90;
 
 /// The validation verdict and as many findings as fit, errors first, with a count of the rest;
 /// each finding wrapped at `chars` characters.
