@@ -8,6 +8,7 @@
 //! `mesh` holds the mesh and the pieces it is stitched from.
 
 mod body;
+pub mod brep;
 pub(crate) mod mesh;
 pub mod overhang;
 pub mod print;

@@ -47,6 +47,8 @@ mod serve_clock;
 mod serve_limits;
 mod solver_props;
 mod step;
+mod step_bspline;
+mod step_figures;
 mod stl_print;
 mod stl_solid;
 mod tolerance;
