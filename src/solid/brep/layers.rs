@@ -2,10 +2,10 @@
 //! neighbouring layers, from the hub's top up to the top cap.
 //!
 //! Takes the part, its `Stack` layers and the hub's top edges; gives the faces above the hub
-//! in the `Shell` and the top layer's top edges (for the top cap). A `Level` is a ring at one
+//! in the `Shell` and the top layer's top edges (for the top cap). A `RingLevel` is a ring at one
 //! height: a vertex where each piece starts, a row and an edge per piece.
 
-use super::ring::{Across, Groove, Ring};
+use super::ring::{Across, GrooveRings, Ring};
 use super::shell::{Curve, Shell, SplineRow, Surface, Use, reversed};
 use super::wall::Frame;
 use crate::geom::{Contour, Point2, Trace};
@@ -14,9 +14,9 @@ use crate::part::{Layer, LayerKind, Part};
 /// The rings of the part's profile layers.
 pub struct Rings {
     /// The first groove (flange and bottom).
-    groove: Groove,
+    groove: GrooveRings,
     /// A pair's partner groove.
-    partner: Option<Groove>,
+    partner: Option<GrooveRings>,
     /// A pair's separator.
     separator: Option<Ring>,
 }
@@ -26,10 +26,10 @@ impl Rings {
     pub fn of(part: &Part) -> Result<Rings, String> {
         let p = &part.params;
         let dims = (p.cable_radius(), p.flange_height, p.chord_tolerance);
-        let groove = Groove::of(&part.pitch, (&part.core, &part.flange), dims)?;
+        let groove = GrooveRings::of(&part.pitch, (&part.core, &part.flange), dims)?;
         let (partner, separator) = match &part.partner {
             Some(q) => (
-                Some(Groove::of(&q.pitch, (&q.core, &q.flange), dims)?),
+                Some(GrooveRings::of(&q.pitch, (&q.core, &q.flange), dims)?),
                 Some(Ring::of(&q.separator, p.chord_tolerance)),
             ),
             None => (None, None),
@@ -41,7 +41,7 @@ impl Rings {
         })
     }
 
-    fn groove(&self, kind: LayerKind) -> &Groove {
+    fn groove(&self, kind: LayerKind) -> &GrooveRings {
         match kind {
             LayerKind::PartnerCore | LayerKind::PartnerFlange => self
                 .partner
@@ -81,7 +81,7 @@ impl Rings {
 }
 
 /// A ring at one height.
-struct Level {
+struct RingLevel {
     /// Vertex where piece i starts.
     vertices: Vec<u32>,
     /// Row of piece i.
@@ -113,7 +113,7 @@ pub struct Builder<'a> {
 
 impl Builder<'_> {
     /// The ring of `kind` at height `z`.
-    fn level(&mut self, ring: &Ring, contour: &Contour<Trace>, z: f64) -> Level {
+    fn level(&mut self, ring: &Ring, contour: &Contour<Trace>, z: f64) -> RingLevel {
         let vertices: Vec<u32> = ring
             .pieces
             .iter()
@@ -137,7 +137,7 @@ impl Builder<'_> {
                     .edge(vertices[i], vertices[(i + 1) % n], Curve::Spline(row)),
             );
         }
-        Level {
+        RingLevel {
             vertices,
             rows,
             edges,
@@ -151,7 +151,7 @@ impl Builder<'_> {
     pub fn stack(&mut self, layers: &[Layer], hub_top: &[Use]) -> Result<Vec<Use>, String> {
         let rings = self.rings;
         let part = self.part;
-        let mut below: Option<(LayerKind, Level)> = None;
+        let mut below: Option<(LayerKind, RingLevel)> = None;
         for layer in &layers[1..] {
             let ring = rings.ring(layer.kind);
             let contour = part.contour(layer.kind);
@@ -177,7 +177,7 @@ impl Builder<'_> {
     }
 
     /// The wall of a layer between its two levels.
-    fn wall(&mut self, bottom: &Level, top: &Level) {
+    fn wall(&mut self, bottom: &RingLevel, top: &RingLevel) {
         let n = bottom.vertices.len();
         let up: Vec<Use> = (0..n)
             .map(|i| self.shell.line(bottom.vertices[i], top.vertices[i]))
@@ -196,7 +196,7 @@ impl Builder<'_> {
     }
 
     /// The plane between two levels at one height, `lower` the top of the layer below.
-    fn step(&mut self, lower: &Level, upper: &Level) {
+    fn step(&mut self, lower: &RingLevel, upper: &RingLevel) {
         let up = lower.area > upper.area;
         let loops = if up {
             vec![lower.edges.clone(), reversed(&upper.edges)]
@@ -212,8 +212,8 @@ impl Builder<'_> {
     /// flange at the separator's face and a step joins that to the separator.
     fn flank(
         &mut self,
-        (a, top_a): (LayerKind, &Level),
-        (b, bottom_b): (LayerKind, &Level),
+        (a, top_a): (LayerKind, &RingLevel),
+        (b, bottom_b): (LayerKind, &RingLevel),
     ) -> Result<(), String> {
         let rings = self.rings;
         let part = self.part;
@@ -248,7 +248,13 @@ impl Builder<'_> {
 
     /// The flank faces between `core` and `flange` (levels of `groove`'s rings); the groove
     /// bottom is the lower one when `core_below`.
-    fn ruled_flank(&mut self, groove: &Groove, core: &Level, flange: &Level, core_below: bool) {
+    fn ruled_flank(
+        &mut self,
+        groove: &GrooveRings,
+        core: &RingLevel,
+        flange: &RingLevel,
+        core_below: bool,
+    ) {
         let n = flange.vertices.len();
         let m = core.vertices.len();
         // The groove-bottom vertex a flange vertex is ruled to: where its piece's partner

@@ -25,7 +25,7 @@ pub mod shell;
 mod wall;
 
 pub use ring::{
-    ARC_FIT, Across, CORNER_TURN, FIT_GOAL, Groove, LENGTH_RATIO, Ring, SPAN_SAMPLES,
+    ARC_FIT, Across, CORNER_TURN, FIT_GOAL, GrooveRings, LENGTH_RATIO, Ring, SPAN_SAMPLES,
     piece_deviation,
 };
 pub use shell::{Curve, Shell, ShellEdge, ShellFace, SplineRow, Surface, Use};

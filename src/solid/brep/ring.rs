@@ -63,7 +63,7 @@ pub enum Across {
 
 /// A groove's flange and bottom and what faces what.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Groove {
+pub struct GrooveRings {
     /// The flange (the pitch offset by +h).
     pub flange: Ring,
     /// The groove bottom (the pitch offset by −r).
@@ -91,21 +91,21 @@ fn mitre(a: Vec2, b: Vec2) -> Vec2 {
 
 /// One point of a run: its arc-length parameter, position and offset direction.
 #[derive(Clone, Copy, Debug)]
-struct Sample {
+struct RunSample {
     u: f64,
     p: Point2,
     m: Vec2,
 }
 
 /// A smooth stretch of a contour between two cuts.
-struct Run {
+struct SmoothRun {
     segments: Vec<Segment>,
     /// Every natural sample (vertices and arc points), the ends with the segments' own normals.
-    samples: Vec<Sample>,
+    samples: Vec<RunSample>,
 }
 
-impl Run {
-    fn new(segments: Vec<Segment>) -> Run {
+impl SmoothRun {
+    fn new(segments: Vec<Segment>) -> SmoothRun {
         let mut samples = Vec::new();
         let mut u = 0.0;
         for (k, s) in segments.iter().enumerate() {
@@ -114,13 +114,13 @@ impl Run {
                 0 => n_in,
                 _ => mitre(right(segments[k - 1].end_tangent()), n_in),
             };
-            samples.push(Sample { u, p: s.start(), m });
+            samples.push(RunSample { u, p: s.start(), m });
             if let Segment::Arc(a) = s {
                 let pieces = (a.sweep.abs() / arc_step(a.radius)).ceil().max(1.0) as usize;
                 for j in 1..pieces {
                     let t = j as f64 / pieces as f64;
                     let p = a.point_at(t);
-                    samples.push(Sample {
+                    samples.push(RunSample {
                         u: u + t * a.length(),
                         p,
                         m: right(a.tangent_at(p)),
@@ -130,12 +130,12 @@ impl Run {
             u += length(s);
         }
         let last = segments[segments.len() - 1];
-        samples.push(Sample {
+        samples.push(RunSample {
             u,
             p: last.end(),
             m: right(last.end_tangent()),
         });
-        Run { segments, samples }
+        SmoothRun { segments, samples }
     }
 
     fn length(&self) -> f64 {
@@ -205,9 +205,9 @@ impl Run {
     /// The samples from `u0` (offset direction `m0`) to `u1` (`m1`), those strictly between
     /// from the run's own; a stretch with none inside gets `SHORT_SAMPLES` evenly spaced (a
     /// short stretch of an arc is not its chord).
-    fn between(&self, (u0, m0): (f64, Vec2), (u1, m1): (f64, Vec2)) -> Vec<Sample> {
+    fn between(&self, (u0, m0): (f64, Vec2), (u1, m1): (f64, Vec2)) -> Vec<RunSample> {
         let margin = MIN_SPACING;
-        let mut out = vec![Sample {
+        let mut out = vec![RunSample {
             u: u0,
             p: self.at(u0),
             m: m0,
@@ -221,14 +221,14 @@ impl Run {
         if out.len() == 1 {
             out.extend((1..=SHORT_SAMPLES).map(|k| {
                 let u = u0 + (u1 - u0) * k as f64 / (SHORT_SAMPLES + 1) as f64;
-                Sample {
+                RunSample {
                     u,
                     p: self.at(u),
                     m: self.normal_at(u),
                 }
             }));
         }
-        out.push(Sample {
+        out.push(RunSample {
             u: u1,
             p: self.at(u1),
             m: m1,
@@ -276,14 +276,14 @@ fn cuts(c: &Contour<Trace>, tolerance: f64) -> Vec<usize> {
 }
 
 /// The runs between consecutive cuts.
-fn runs(c: &Contour<Trace>, tolerance: f64) -> Vec<Run> {
+fn runs(c: &Contour<Trace>, tolerance: f64) -> Vec<SmoothRun> {
     let at = cuts(c, tolerance);
     let n = c.len();
     (0..at.len())
         .map(|k| {
             let (from, to) = (at[k], at[(k + 1) % at.len()]);
             let count = (to + n - from - 1) % n + 1;
-            Run::new((0..count).map(|j| c.segment((from + j) % n)).collect())
+            SmoothRun::new((0..count).map(|j| c.segment((from + j) % n)).collect())
         })
         .collect()
 }
@@ -409,26 +409,26 @@ fn nearest_segment(segments: &[Segment], p: Point2, hint: Option<usize>) -> (usi
 
 /// How a groove's pitch turns at a cut.
 #[derive(Clone, Copy, Debug)]
-enum Corner {
+enum PitchTurn {
     /// Both offsets meet at p ± d·m (tangent or mitred): no trim, no fan.
     Point(Vec2),
     /// The flange turns by a round join; the groove bottom's corner is `c`.
     Round(Point2),
 }
 
-impl Groove {
+impl GrooveRings {
     /// The groove whose cable's centre runs on `pitch`, its bottom `core` (pitch offset by
     /// −`r`) and its flange `flange` (+`h`, joins within `tolerance`).
     pub fn of(
         pitch: &Contour<Trace>,
         (core, flange): (&Contour<Trace>, &Contour<Trace>),
         (r, h, tolerance): (f64, f64, f64),
-    ) -> Result<Groove, String> {
+    ) -> Result<GrooveRings, String> {
         let core_segments: Vec<Segment> = core.segments().collect();
         let flange_segments: Vec<Segment> = flange.segments().collect();
         let runs = runs(pitch, tolerance);
         let k = runs.len();
-        let corners: Vec<Corner> = (0..k)
+        let corners: Vec<PitchTurn> = (0..k)
             .map(|j| corner((&runs[(j + k - 1) % k], &runs[j]), core, (r, h, tolerance)))
             .collect::<Result<_, _>>()?;
         // Trimmed ends of each run: (parameter, offset direction).
@@ -436,17 +436,17 @@ impl Groove {
             .map(|j| {
                 let run = &runs[j];
                 let start = match corners[j] {
-                    Corner::Point(m) => (0.0, m),
-                    Corner::Round(c) => run.nearest(c),
+                    PitchTurn::Point(m) => (0.0, m),
+                    PitchTurn::Round(c) => run.nearest(c),
                 };
                 let end = match corners[(j + 1) % k] {
-                    Corner::Point(m) => (run.length(), m),
-                    Corner::Round(c) => run.nearest(c),
+                    PitchTurn::Point(m) => (run.length(), m),
+                    PitchTurn::Round(c) => run.nearest(c),
                 };
                 (start, end)
             })
             .collect();
-        let mut groove = Groove {
+        let mut groove = GrooveRings {
             flange: Ring { pieces: Vec::new() },
             core: Ring { pieces: Vec::new() },
             across: Vec::new(),
@@ -458,9 +458,9 @@ impl Groove {
             }
             let samples = runs[j].between(start, end);
             let last = samples.len() - 1;
-            let core_at = |i: usize, s: &Sample| match (i, corners[j], corners[(j + 1) % k]) {
-                (0, Corner::Round(c), _) => c,
-                (i, _, Corner::Round(c)) if i == last => c,
+            let core_at = |i: usize, s: &RunSample| match (i, corners[j], corners[(j + 1) % k]) {
+                (0, PitchTurn::Round(c), _) => c,
+                (i, _, PitchTurn::Round(c)) if i == last => c,
                 _ => s.p - s.m * r,
             };
             let pairs: Vec<(f64, Point2, Point2)> = samples
@@ -480,7 +480,7 @@ impl Groove {
             groove.core.pieces.push(fits[1].clone());
             groove.across.push(Across::Piece(j));
             let next = (j + 1) % k;
-            if let Corner::Round(_) = corners[next] {
+            if let PitchTurn::Round(_) = corners[next] {
                 groove.fan(&runs[j], &runs[next], (end, ends[next].0), h, next);
             }
         }
@@ -492,15 +492,15 @@ impl Groove {
     /// each facing the groove bottom's corner where core piece `apex` starts.
     fn fan(
         &mut self,
-        a: &Run,
-        b: &Run,
+        a: &SmoothRun,
+        b: &SmoothRun,
         (a_end, b_start): ((f64, Vec2), (f64, Vec2)),
         h: f64,
         apex: usize,
     ) {
         let a_last = a.samples[a.samples.len() - 1];
         let b_first = b.samples[0];
-        let mut add = |samples: Vec<Sample>| {
+        let mut add = |samples: Vec<RunSample>| {
             let points: Vec<(f64, Point2)> = samples.iter().map(|s| (s.u, s.p + s.m * h)).collect();
             self.flange.pieces.push(fit(&points));
             self.across.push(Across::Apex(apex));
@@ -516,7 +516,7 @@ impl Groove {
             .map(|i| {
                 let t = i as f64 / count as f64;
                 let angle = base + sweep * t;
-                Sample {
+                RunSample {
                     u: h * sweep.abs() * t,
                     p: b_first.p,
                     m: Vec2::new(angle.cos(), angle.sin()),
@@ -532,22 +532,22 @@ impl Groove {
 /// How the pitch turns from run `a` into run `b`: a point join or a round one, by the offset
 /// engine's rule (a mitre between two lines within `tolerance` of the round join).
 fn corner(
-    (a, b): (&Run, &Run),
+    (a, b): (&SmoothRun, &SmoothRun),
     core: &Contour<Trace>,
     (r, h, tolerance): (f64, f64, f64),
-) -> Result<Corner, String> {
+) -> Result<PitchTurn, String> {
     let (sa, sb) = (a.segments[a.segments.len() - 1], b.segments[0]);
     let turn = signed_angle(sa.end_tangent(), sb.start_tangent());
     let (na, nb) = (right(sa.end_tangent()), right(sb.start_tangent()));
     if turn.abs() < eps::TANGENT_JOIN {
-        return Ok(Corner::Point(na));
+        return Ok(PitchTurn::Point(na));
     }
     if turn < 0.0 {
         return Err("a groove's profile turns clockwise at a corner (not convex)".into());
     }
     let lines = matches!((sa, sb), (Segment::Line { .. }, Segment::Line { .. }));
     if lines && turn < FRAC_PI_2 && h * (1.0 / (0.5 * turn).cos() - 1.0) <= tolerance {
-        return Ok(Corner::Point(mitre(na, nb)));
+        return Ok(PitchTurn::Point(mitre(na, nb)));
     }
     // The groove bottom's corner: its vertex nearest to the inward mitre point.
     let guess = sb.start() - mitre(na, nb) * r;
@@ -557,5 +557,5 @@ fn corner(
         .copied()
         .min_by(|p, q| (p - guess).norm().total_cmp(&(q - guess).norm()))
         .ok_or("a groove bottom without vertices")?;
-    Ok(Corner::Round(c))
+    Ok(PitchTurn::Round(c))
 }
