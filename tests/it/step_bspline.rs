@@ -73,9 +73,7 @@ impl Spline {
                 } else {
                     (u - self.knots[i]) / den
                 };
-                for c in 0..3 {
-                    d[j][c] = (1.0 - a) * d[j - 1][c] + a * d[j][c];
-                }
+                d[j] = lerp(d[j - 1], d[j], a);
             }
         }
         d[p]

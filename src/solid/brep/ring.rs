@@ -7,9 +7,10 @@
 //! where the next starts, and for a groove the `Across` list that pairs every flange piece with
 //! the groove-bottom piece or corner it faces.
 //!
-//! A contour is cut into runs at every vertex where it stops being one smooth curve: both ends
-//! of an arc and of an exact line, and between sampled chords where the turn exceeds
-//! `CORNER_TURN` or one chord is more than `LENGTH_RATIO` times the other. A run's samples are
+//! A contour is cut into runs at every vertex where it stops being one smooth curve: between
+//! two arcs whose radii differ by more than `LENGTH_RATIO`, and
+//! wherever the turn exceeds `CORNER_TURN` or one chord is more than `LENGTH_RATIO` times the
+//! other. A run's samples are
 //! its vertices, and points along its arcs close enough (`arc_step`) that the interpolation adds
 //! at most `ARC_FIT` there. A groove's pieces come from its pitch's runs: at every sample p with
 //! outward offset direction m (the normal; at a vertex between chords the mitre vector
@@ -253,9 +254,11 @@ fn length(s: &Segment) -> f64 {
 /// a straight stretch of the contour, not a sample of a curve.
 fn cut_at(c: &Contour<Trace>, i: usize, tolerance: f64) -> bool {
     let (a, b) = (c.segment(c.prev(i)), c.segment(i));
-    let exact_line = |k: usize| c.bulges[k] == 0.0 && c.tags[k] == Trace::Exact;
-    if c.bulges[c.prev(i)] != 0.0 || c.bulges[i] != 0.0 || exact_line(i) || exact_line(c.prev(i)) {
-        return true;
+    if let (Segment::Arc(p), Segment::Arc(q)) = (a, b) {
+        // Between two arcs tangent to one another, where the curvature jumps.
+        if p.radius.max(q.radius) > LENGTH_RATIO * p.radius.min(q.radius) {
+            return true;
+        }
     }
     let turn = signed_angle(a.end_tangent(), b.start_tangent()).abs();
     let (short, long) = (a.chord().min(b.chord()), a.chord().max(b.chord()));
