@@ -108,7 +108,7 @@ fn the_torques_work_is_the_springs_energy() {
     );
 }
 
-/// The target's work over the range is m·g·a·(cos 30° − cos 150°) = 735.499875 N·mm · √3; the
+/// The target's work over the range is m·g·a·(cos 30° − cos 150°) = 735.49875 N·mm · √3; the
 /// outline as exported gives the torque within 0.1 % of the target's peak m·g·a.
 #[test]
 fn the_gravity_arm_meets_its_target() {
