@@ -27,6 +27,8 @@ from OCP.TopExp import TopExp_Explorer
 from OCP.TopLoc import TopLoc_Location
 from OCP.TopoDS import TopoDS
 
+import mesh_view
+
 COLOURS = {"plane": (0.78, 0.78, 0.80), "cylinder": (0.95, 0.55, 0.15), "other": (0.25, 0.45, 0.85)}
 
 
@@ -67,27 +69,15 @@ def faces_by_type(path):
 
 
 def draw(ax, tris, kinds, elev, azim, box):
-    normals = np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0])
-    normals /= np.linalg.norm(normals, axis=1, keepdims=True) + 1e-12
-    e, a = np.radians(elev), np.radians(azim)
-    eye = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
+    normals = mesh_view.unit_normals(tris)
     lo, hi = box
     inside = np.all((tris.min(axis=1) >= lo - 1e-9) & (tris.max(axis=1) <= hi + 1e-9), axis=1)
-    keep = (normals @ eye > 0) & inside  # back faces culled: matplotlib has no depth buffer
-    light = np.array([0.3, -0.5, 0.8])
-    light /= np.linalg.norm(light)
-    shade = 0.45 + 0.55 * np.clip(normals[keep] @ light, 0, 1)
+    keep = mesh_view.facing(normals, elev, azim) & inside
+    shade = 0.45 + 0.55 * np.clip(normals[keep] @ mesh_view.LIGHT, 0, 1)
     base = np.array([COLOURS[k] for k, kept in zip(kinds, keep) if kept])
     colours = np.column_stack([base * shade[:, None], np.ones(len(shade))])
     ax.add_collection3d(Poly3DCollection(tris[keep], facecolors=colours, edgecolors=colours, linewidths=0.2))
-    centre, half = (lo + hi) / 2, (hi - lo).max() / 2
-    for set_lim, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
-        set_lim(c - half, c + half)
-    ax.set_box_aspect((1, 1, 1))
-    ax.view_init(elev=elev, azim=azim)
-    ax.set_xlabel("x (mm)")
-    ax.set_ylabel("y (mm)")
-    ax.set_zlabel("z (mm)")
+    mesh_view.frame(ax, lo, hi, elev, azim)
 
 
 def main():

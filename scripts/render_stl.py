@@ -13,34 +13,24 @@ import numpy as np
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 from stl import mesh
 
+import mesh_view
+
 
 def main():
     src, out = sys.argv[1], sys.argv[2]
     elev, azim = (float(sys.argv[3]), float(sys.argv[4])) if len(sys.argv) > 4 else (28.0, -60.0)
     m = mesh.Mesh.from_file(src)
     tris = m.vectors
-    normals = np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0])
-    normals /= np.linalg.norm(normals, axis=1, keepdims=True) + 1e-12
-    light = np.array([0.3, -0.5, 0.8])
-    light /= np.linalg.norm(light)
-    e, a = np.radians(elev), np.radians(azim)
-    eye = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
-    front = normals @ eye > 0  # back faces culled: matplotlib sorts faces, it has no depth buffer
+    normals = mesh_view.unit_normals(tris)
+    front = mesh_view.facing(normals, elev, azim)
     tris, normals = tris[front], normals[front]
-    shade = 0.35 + 0.65 * np.clip(normals @ light, 0, 1)
+    shade = 0.35 + 0.65 * np.clip(normals @ mesh_view.LIGHT, 0, 1)
     colours = np.column_stack([0.85 * shade, 0.45 * shade, 0.15 * shade, np.ones_like(shade)])
     fig = plt.figure(figsize=(8, 6), dpi=120)
     ax = fig.add_subplot(projection="3d")
     ax.add_collection3d(Poly3DCollection(tris, facecolors=colours, edgecolors=colours, linewidths=0.3))
     lo, hi = m.vectors.reshape(-1, 3).min(axis=0), m.vectors.reshape(-1, 3).max(axis=0)
-    centre, half = (lo + hi) / 2, (hi - lo).max() / 2
-    for set_lim, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
-        set_lim(c - half, c + half)
-    ax.set_box_aspect((1, 1, 1))
-    ax.view_init(elev=elev, azim=azim)
-    ax.set_xlabel("x (mm)")
-    ax.set_ylabel("y (mm)")
-    ax.set_zlabel("z (mm), bed at 0")
+    mesh_view.frame(ax, lo, hi, elev, azim, "z (mm), bed at 0")
     fig.tight_layout()
     fig.savefig(out)
 

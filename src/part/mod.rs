@@ -329,10 +329,20 @@ impl Part {
 
     /// The stack, bottom to top, layers touching (flat flanges).
     pub fn layers(&self) -> Vec<Layer> {
+        self.stacked(|_, _| 0.0)
+    }
+
+    /// The stack, bottom to top, with `gap(below, kind)` of height left open under each layer
+    /// but the first (the printed part's groove flanks).
+    pub fn stacked(&self, gap: impl Fn(LayerKind, LayerKind) -> f64) -> Vec<Layer> {
         let mut z = 0.0;
+        let mut below = None;
         self.kinds()
             .into_iter()
             .map(|kind| {
+                if let Some(under) = below.replace(kind) {
+                    z += gap(under, kind);
+                }
                 let bottom = z;
                 z += self.thickness(kind);
                 Layer {

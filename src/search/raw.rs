@@ -5,44 +5,23 @@
 //! `SearchSpec`.
 
 use super::{Metric, Param};
-use crate::spec::raw::{Num, RawArcBc, RawJoint, RawPart, RawPins, RawSolver, RawSpec};
+use crate::spec::raw::{Num, RawSpec};
 use serde::Deserialize;
 use serde_saphyr::Spanned;
 
-/// The whole file: the pulley spec's keys plus `search`.
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RawSearchSpec {
-    pub pulleygen: Spanned<i64>,
-    pub name: Spanned<String>,
-    pub joint: RawJoint,
-    pub pins: RawPins,
-    pub arc_bc: RawArcBc,
-    pub solver: RawSolver,
-    #[serde(default)]
-    pub part: Option<RawPart>,
-    #[serde(default)]
-    pub tolerances: Option<super::super::spec::raw::RawTolerances>,
-    pub search: RawSearch,
+crate::spec::raw::spec_file! {
+    /// The whole file: the pulley spec's keys plus `search` (no `partner`: a search designs one
+    /// groove).
+    pub struct RawSearchSpec {
+        pub search: RawSearch,
+    }
 }
 
 impl RawSearchSpec {
     /// The base pulley spec and the search section.
     pub fn split(self) -> (RawSpec, RawSearch) {
-        (
-            RawSpec {
-                pulleygen: self.pulleygen,
-                name: self.name,
-                joint: self.joint,
-                pins: self.pins,
-                arc_bc: self.arc_bc,
-                solver: self.solver,
-                part: self.part,
-                tolerances: self.tolerances,
-                partner: None,
-            },
-            self.search,
-        )
+        let (spec, (search,)) = self.into_spec(None);
+        (spec, search)
     }
 }
 

@@ -111,27 +111,14 @@ impl Stack {
             None => LayerKind::Flange,
             Some(_) => LayerKind::Separator,
         });
-        let mut z = 0.0;
-        let mut below_core = false;
-        let layers: Vec<Layer> = part
-            .kinds()
-            .into_iter()
-            .enumerate()
-            .map(|(k, kind)| {
-                if k > 0 && (kind.is_core() || below_core) {
-                    z += flank;
-                }
-                below_core = kind.is_core();
-                let bottom = z;
-                z += part.thickness(kind);
-                Layer {
-                    kind,
-                    bottom,
-                    top: z,
-                }
-            })
-            .collect();
-        let height = z;
+        let layers = part.stacked(|below, kind| {
+            if kind.is_core() || below.is_core() {
+                flank
+            } else {
+                0.0
+            }
+        });
+        let height = layers.last().map_or(0.0, |l| l.top);
         let (lo, hi) = flange.iter().fold(
             (
                 Point2::new(f64::MAX, f64::MAX),

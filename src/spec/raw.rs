@@ -65,21 +65,61 @@ impl serde::de::Visitor<'_> for RawBoolVisitor {
     }
 }
 
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RawSpec {
-    pub pulleygen: Spanned<i64>,
-    pub name: Spanned<String>,
-    pub joint: RawJoint,
-    pub pins: RawPins,
-    pub arc_bc: RawArcBc,
-    pub solver: RawSolver,
-    #[serde(default)]
-    pub part: Option<RawPart>,
-    #[serde(default)]
-    pub tolerances: Option<RawTolerances>,
-    #[serde(default)]
-    pub partner: Option<Spanned<RawPartner>>,
+/// Declares the serde mirror of a file that holds a pulley spec's keys (`pulleygen`, `name`,
+/// `joint`, `pins`, `arc_bc`, `solver`, `part`, `tolerances`) and the fields given after them.
+///
+/// A macro, not a struct flattened into another: serde's `flatten` buffers the values, which
+/// loses their YAML locations, and cannot refuse unknown keys.
+macro_rules! spec_file {
+    ($(#[$doc:meta])* pub struct $name:ident { $($(#[$fm:meta])* pub $field:ident: $ty:ty,)* }) => {
+        $(#[$doc])*
+        #[derive(Debug, serde::Deserialize)]
+        #[serde(deny_unknown_fields)]
+        pub struct $name {
+            pub pulleygen: serde_saphyr::Spanned<i64>,
+            pub name: serde_saphyr::Spanned<String>,
+            pub joint: $crate::spec::raw::RawJoint,
+            pub pins: $crate::spec::raw::RawPins,
+            pub arc_bc: $crate::spec::raw::RawArcBc,
+            pub solver: $crate::spec::raw::RawSolver,
+            #[serde(default)]
+            pub part: Option<$crate::spec::raw::RawPart>,
+            #[serde(default)]
+            pub tolerances: Option<$crate::spec::raw::RawTolerances>,
+            $($(#[$fm])* pub $field: $ty,)*
+        }
+
+        impl $name {
+            /// The pulley spec's keys, with `partner`, and the fields after them.
+            #[allow(dead_code)]
+            pub fn into_spec(
+                self,
+                partner: Option<serde_saphyr::Spanned<$crate::spec::raw::RawPartner>>,
+            ) -> ($crate::spec::raw::RawSpec, ($($ty,)*)) {
+                let spec = $crate::spec::raw::RawSpec {
+                    pulleygen: self.pulleygen,
+                    name: self.name,
+                    joint: self.joint,
+                    pins: self.pins,
+                    arc_bc: self.arc_bc,
+                    solver: self.solver,
+                    part: self.part,
+                    tolerances: self.tolerances,
+                    partner,
+                };
+                (spec, ($(self.$field,)*))
+            }
+        }
+    };
+}
+pub(crate) use spec_file;
+
+spec_file! {
+    /// A pulley spec file.
+    pub struct RawSpec {
+        #[serde(default)]
+        pub partner: Option<Spanned<RawPartner>>,
+    }
 }
 
 /// `partner:` — the second cable of an antagonistic pair; `{}` takes the mirror image of the

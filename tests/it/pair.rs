@@ -85,6 +85,38 @@ fn peak(route: impl Fn(f64) -> f64, r1: f64, range: f64, sign: f64, samples: usi
         .fold(0.0f64, |m, e| if e.abs() > m.abs() { e } else { m })
 }
 
+/// What the tests read from a pair's report: r1, Θ, the check's sampling (10 angles per solver
+/// step) and the partner groove's outline and pins.
+struct Partner {
+    r1: f64,
+    range: f64,
+    samples: usize,
+    outline: Vec<P>,
+    f: P,
+    e: P,
+}
+
+impl Partner {
+    fn of(r: &Value) -> Partner {
+        let partner = &r["partner"];
+        Partner {
+            r1: r["spec"]["pulley_radius"].as_f64().expect("r1"),
+            range: r["spec"]["range_deg"].as_f64().expect("range").to_radians(),
+            samples: 10 * r["spec"]["steps"].as_u64().expect("N") as usize,
+            outline: points(&partner["outline"]),
+            f: pin(&partner["pins"]["f"]),
+            e: pin(&partner["pins"]["e"]),
+        }
+    }
+
+    /// The error peak of `outline` on the partner's cable (which the joint pulley shortens),
+    /// over `samples` + 1 angles.
+    fn peak_of(&self, outline: &[P], samples: usize) -> f64 {
+        let route = |t| chain(&turned_cw(outline, t), self.f, self.e);
+        peak(route, self.r1, self.range, -1.0, samples)
+    }
+}
+
 fn report() -> Value {
     report_of(&root().join("configs/pair.yaml"))
 }
@@ -115,23 +147,13 @@ fn a_partner_with_its_own_pins_is_its_own_standard_problem() {
     let cfg = dir.path().join("own.yaml");
     std::fs::write(&cfg, text).expect("write");
     let r = report_of(&cfg);
-    let r1 = r["spec"]["pulley_radius"].as_f64().expect("r1");
-    let range = r["spec"]["range_deg"].as_f64().expect("range").to_radians();
     let partner = &r["partner"];
     assert_eq!(
         partner["standard_pins"]["f"],
         serde_json::json!([-50.0, -12.0])
     );
-    let two = points(&partner["outline"]);
-    let (pf, pe) = (pin(&partner["pins"]["f"]), pin(&partner["pins"]["e"]));
-    let samples = 10 * r["spec"]["steps"].as_u64().expect("N") as usize;
-    let second = peak(
-        |t| chain(&turned_cw(&two, t), pf, pe),
-        r1,
-        range,
-        -1.0,
-        samples,
-    );
+    let p = Partner::of(&r);
+    let second = p.peak_of(&p.outline, p.samples);
     eprintln!("own partner pins: e_peak {second:+.6} mm");
     assert_near!(
         second,
@@ -145,29 +167,19 @@ fn a_partner_with_its_own_pins_is_its_own_standard_problem() {
 #[test]
 fn both_grooves_of_the_pair_turn_within_a_hundredth_of_a_millimetre() {
     let r = report();
-    let r1 = r["spec"]["pulley_radius"].as_f64().expect("r1");
-    let range = r["spec"]["range_deg"].as_f64().expect("range").to_radians();
+    let p = Partner::of(&r);
+    let (r1, range) = (p.r1, p.range);
     let one = points(&r["outline"]);
     let (f, e) = (pin(&r["spec"]["f"]), pin(&r["spec"]["e"]));
-    let partner = &r["partner"];
-    let two = points(&partner["outline"]);
-    let (pf, pe) = (pin(&partner["pins"]["f"]), pin(&partner["pins"]["e"]));
-    // The check's sampling: 10 angles per solver step.
-    let samples = 10 * r["spec"]["steps"].as_u64().expect("N") as usize;
     let first = peak(
         |t| chain(&turned_cw(&one, t), e, f),
         r1,
         range,
         1.0,
-        samples,
+        p.samples,
     );
-    let second = peak(
-        |t| chain(&turned_cw(&two, t), pf, pe),
-        r1,
-        range,
-        -1.0,
-        samples,
-    );
+    let second = p.peak_of(&p.outline, p.samples);
+    let partner = &r["partner"];
     assert!(first.abs() <= 0.01, "first cable e_peak {first}");
     assert!(second.abs() <= 0.01, "partner e_peak {second}");
     // The program's figures are the same curves.
@@ -187,21 +199,8 @@ fn both_grooves_of_the_pair_turn_within_a_hundredth_of_a_millimetre() {
     // the first outline turned the other way.
     let mirror = |b: Vec<P>| -> Vec<P> { b.into_iter().map(|(x, y)| (-x, y)).collect() };
     let plain_outline = mirror(one.clone());
-    let plain = peak(
-        |t| chain(&turned_cw(&plain_outline, t), pf, pe),
-        r1,
-        range,
-        -1.0,
-        90,
-    );
-    let ccw_outline = mirror(turned_cw(&one, -range));
-    let ccw = peak(
-        |t| chain(&turned_cw(&ccw_outline, t), pf, pe),
-        r1,
-        range,
-        -1.0,
-        90,
-    );
+    let plain = p.peak_of(&plain_outline, 90);
+    let ccw = p.peak_of(&mirror(turned_cw(&one, -range)), 90);
     eprintln!(
         "e_peak: first {first:+.6}, partner {second:+.6}, plain mirror {plain:+.3}, turned ccw {ccw:+.3} mm"
     );

@@ -1,19 +1,26 @@
 //! The shop drawing's small builders: a part contour as an SVG path with its true arcs, a
 //! contour's polygon on the sheet (for the placer), and a callout (a leader from a feature to
-//! its note, the note placed by `render::label`).
+//! its note, the note placed by `render::label`), a view's heading.
 //!
 //! Takes model contours (mm, y up) through a `View`, or sheet points (mm, y down); gives SVG
 //! elements.
 
-use super::super::view::{View, coord, path, text};
+use super::super::view::{Rect, View, coord, path, text};
 use crate::geom::{Contour, Segment};
-use crate::render::label::{Anchor, Placer, SMALL, Spot, around, width};
+use crate::render::label::{Anchor, Placer, Quad, SMALL, Spot, around, width};
 use ::svg::Node;
 use ::svg::node::element::{Group, Path};
 
 /// Chord tolerance of the polygons blocked for the placer (mm of model): a sampling of the
 /// drawn curve for label placement only.
 const BLOCK_TOLERANCE: f64 = 0.05;
+
+/// A view's heading on the baseline 3 mm above `view`, its line up to x = `right` kept clear of
+/// labels.
+pub(super) fn heading(g: &mut Group, placer: &mut Placer, view: Rect, right: f64, words: &str) {
+    g.append(text(view.x, view.y - 3.0, words).set("class", "h2"));
+    placer.block(Quad::rect(view.x, view.y - 6.0, right, view.y - 1.5));
+}
 
 /// `contour` as one closed path of `class`, its arcs as SVG arcs.
 pub(super) fn contour_path<T: Clone>(contour: &Contour<T>, view: &View, class: &str) -> Path {

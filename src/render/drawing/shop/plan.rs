@@ -9,13 +9,13 @@
 //! `Extent::overall_radius`) and the callouts. Layout: `view`, then one function per piece.
 
 use super::super::dim::Dim;
-use super::super::view::{Rect, SCALES, View, bounds, dot, line, pad, text};
-use super::marks::{callout, contour_path, sheet_polygon};
+use super::super::view::{Rect, SCALES, View, bounds, dot, line, pad};
+use super::marks::{callout, contour_path, heading, sheet_polygon};
 use super::{Scaled, ShopInput};
 use crate::geom::format::fixed_text;
 use crate::geom::{Contour, Point2, Trace};
 use crate::part::LayerKind;
-use crate::render::label::{Placer, Quad};
+use crate::render::label::Placer;
 use ::svg::Node;
 use ::svg::node::element::Group;
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
@@ -45,14 +45,8 @@ pub(super) fn view(input: &ShopInput, placer: &mut Placer) -> Scaled {
     };
     let view = View::fit(min, max, inner, &SCALES);
     let mut g = Group::new().set("id", "plan-view");
-    let heading = "Plan: along the axis, from the top of the stack (body frame)";
-    g.append(text(PLAN.x, PLAN.y - 3.0, heading).set("class", "h2"));
-    placer.block(Quad::rect(
-        PLAN.x,
-        PLAN.y - 6.0,
-        PLAN.x + 120.0,
-        PLAN.y - 1.5,
-    ));
+    let words = "Plan: along the axis, from the top of the stack (body frame)";
+    heading(&mut g, placer, PLAN, PLAN.x + 120.0, words);
     let o = view.map(Point2::origin());
     let (lo, hi) = (view.map(min), view.map(max));
     g.append(line((lo.0, o.1), (hi.0, o.1), "centre"));

@@ -9,12 +9,12 @@
 //! bore and hub callouts. Layout: `view`, the layers' faces (`faces`), then the dimensions.
 
 use super::super::view::{Rect, SCALES, View, line, rect, text};
-use super::marks::callout;
+use super::marks::{callout, heading};
 use super::{Scaled, ShopInput};
 use crate::geom::format::fixed_text;
 use crate::geom::{Point2, Vec2};
 use crate::part::{Layer, LayerKind, Part, ray_radius};
-use crate::render::label::{Anchor, Placer, Quad, SMALL, Spot, text_box};
+use crate::render::label::{Anchor, Placer, SMALL, Spot, text_box};
 use ::svg::Node;
 use ::svg::node::element::Group;
 use std::f64::consts::FRAC_PI_4;
@@ -68,14 +68,8 @@ pub(super) fn view(input: &ShopInput, placer: &mut Placer) -> Scaled {
     };
     let view = View::fit(Point2::origin(), Point2::new(r_max, height), inner, &SCALES);
     let mut g = Group::new().set("id", "section-view");
-    let heading = "Section A–A: the plane y = 0 through the axis, +x half (r across, z up)";
-    g.append(text(SECTION.x, SECTION.y - 3.0, heading).set("class", "h2"));
-    placer.block(Quad::rect(
-        SECTION.x,
-        SECTION.y - 6.0,
-        SECTION.right(),
-        SECTION.y - 1.5,
-    ));
+    let words = "Section A–A: the plane y = 0 through the axis, +x half (r across, z up)";
+    heading(&mut g, placer, SECTION, SECTION.right(), words);
     let axis_top = view.map(Point2::new(0.0, height + 2.0));
     let axis_bottom = view.map(Point2::new(0.0, -2.0));
     g.append(line(axis_top, axis_bottom, "centre"));
