@@ -13,8 +13,9 @@
 #   3MF: the package's model in millimetres with a named object (python zipfile), prusa-slicer
 #        --info (manifold = yes, one part, no repairs) and a slice to G-code.
 #   STEP: OpenCascade (cadquery-ocp, check_step.py): STEPControl_Reader reads one solid,
-#        BRepCheck_Analyzer valid, shell closed with no free edges, volume within 0.5 % of the
-#        STL's beside it (trimesh).
+#        BRepCheck_Analyzer valid, shell closed with no free edges, volume within 0.01 % of the
+#        STL's beside it (trimesh), profile walls within 0.005 mm of their offsets of the
+#        report.json outline beside it (points projected on the B-spline faces).
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 

@@ -89,6 +89,40 @@ impl Segment {
     pub fn chord(&self) -> f64 {
         (self.end() - self.start()).norm()
     }
+
+    /// The point of the segment nearest to `p`.
+    pub fn closest(&self, p: Point2) -> Point2 {
+        match self {
+            Segment::Line { start, end } => {
+                let u = end - start;
+                let len2 = u.dot(&u);
+                let t = if len2 > 0.0 {
+                    ((p - start).dot(&u) / len2).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                start + u * t
+            }
+            Segment::Arc(a) => {
+                let radial = p - a.center;
+                let along = super::angle::wrap_tau(
+                    (radial.y.atan2(radial.x) - a.start_angle) * a.sweep.signum(),
+                );
+                if along <= a.sweep.abs() && radial.norm() > 0.0 {
+                    a.center + radial * (a.radius / radial.norm())
+                } else if (p - a.start).norm() <= (p - a.end).norm() {
+                    a.start
+                } else {
+                    a.end
+                }
+            }
+        }
+    }
+
+    /// Distance from `p` to the segment.
+    pub fn distance(&self, p: Point2) -> f64 {
+        (p - self.closest(p)).norm()
+    }
 }
 
 impl<T> Default for Contour<T> {
@@ -302,6 +336,29 @@ mod tests {
     use super::*;
     use crate::geom::tests::assert_near;
     use std::f64::consts::PI;
+
+    #[test]
+    fn closest_points_on_a_line_and_an_arc() {
+        let line = Segment::Line {
+            start: Point2::new(0.0, 0.0),
+            end: Point2::new(2.0, 0.0),
+        };
+        assert_near!(line.distance(Point2::new(1.0, 3.0)), 3.0, 1e-15);
+        assert_near!(line.distance(Point2::new(5.0, 4.0)), 5.0, 1e-15);
+        // The quarter circle of radius 2 from (2, 0) to (0, 2), counter-clockwise.
+        let arc = Segment::Arc(Arc::from_bulge(
+            Point2::new(2.0, 0.0),
+            Point2::new(0.0, 2.0),
+            (PI / 8.0).tan(),
+        ));
+        assert_near!(
+            arc.distance(Point2::new(3.0, 3.0)),
+            18f64.sqrt() - 2.0,
+            1e-12
+        );
+        // (3, −1) lies at −18°, outside the sweep: the nearer end, (2, 0), is √2 away.
+        assert_near!(arc.distance(Point2::new(3.0, -1.0)), 2f64.sqrt(), 1e-12);
+    }
 
     #[test]
     fn circle_area_and_flattening() {

@@ -12,6 +12,8 @@
 //! - `arc`: the one `Arc` type and the one tolerance → chord-count rule;
 //! - `biarc`: a contour's sampled runs replaced by tangent-continuous arcs within a tolerance
 //!   (`fit_arcs`, segments tagged `Trace`), its deviation measured both ways;
+//! - `bspline`: the clamped cubic `BSpline` through sampled points (interpolation with Bessel's
+//!   end derivatives; curves on one parameter list share their knots), its evaluation;
 //! - `polygon`: signed area and orientation, clearance about O, bounds;
 //! - `contour`: the one closed curve, `Contour<T>` (lines and bulge arcs, a tag per segment),
 //!   its `Segment`s, area, flattening to a chord tolerance and the runs of a tag;
@@ -26,6 +28,7 @@
 mod angle;
 mod arc;
 mod biarc;
+pub mod bspline;
 mod contour;
 pub mod eps;
 pub mod format;

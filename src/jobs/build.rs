@@ -153,7 +153,10 @@ fn render_stl(g: Exported) -> Result<Vec<u8>, RenderError> {
 fn render_step(g: Exported) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
     let b = built(g, "step")?;
-    export::step::write(&b.part, &b.mesh, &g.analysis.spec.name, &mut bytes)
+    let invalid = |e: String| std::io::Error::new(std::io::ErrorKind::InvalidData, e);
+    let brep =
+        crate::solid::brep::build(&b.part).map_err(|e| RenderError::Io("step", invalid(e)))?;
+    export::step::write(&brep, &g.analysis.spec.name, &mut bytes)
         .map_err(|e| RenderError::Io("step", e))?;
     Ok(bytes)
 }

@@ -3,11 +3,14 @@
 //! a slicer would support.
 //!
 //! Takes a `Part` (its 2-D contours and layer heights); gives the `Mesh`, the print `Stack` and
-//! its `PrintSummary`. Layout: `body` stitches the solid from the stack (`print`), `screw` cuts
-//! the set-screw hole, `triangulate` fills the caps, `overhang` measures what needs support,
-//! `mesh` holds the mesh and the pieces it is stitched from.
+//! its `PrintSummary`, and the solid's boundary representation (`brep::Brep`, what the STEP
+//! writes). Layout: `body` stitches the solid from the stack (`print`), `screw` cuts the
+//! set-screw hole, `triangulate` fills the caps, `overhang` measures what needs support, `mesh`
+//! holds the mesh and the pieces it is stitched from; `brep` builds the B-rep from the same stack
+//! (hub and bore exact, the profile layers as ruled cubic B-splines).
 
 mod body;
+pub mod brep;
 pub(crate) mod mesh;
 pub mod overhang;
 pub mod print;

@@ -50,6 +50,8 @@ mod serve_limits;
 mod shop;
 mod solver_props;
 mod step;
+mod step_bspline;
+mod step_figures;
 mod stl_print;
 mod stl_solid;
 mod tolerance;

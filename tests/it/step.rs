@@ -1,18 +1,19 @@
 //! The STEP file `build` writes, read back by a small Part 21 reader written here: every
 //! reference resolves, the product and solid structure is there, every face loop is closed,
-//! every edge lies on the surfaces of its faces (its points within 1e-7 mm, a line's or a
-//! polyline's chords within the 0.005 mm chord tolerance), every edge is used by exactly two
+//! every edge lies on the surfaces of its faces (on a plane or a cylinder its points within 1e-7
+//! mm, a line's or a polyline's chords within the 0.005 mm chord tolerance; on a ruled B-spline
+//! face it is one of the face's two rows or its rulings), every edge is used by exactly two
 //! faces in opposite directions, the Euler characteristic is the STL's, the bore, the hub's arcs
-//! and the set-screw hole are cylinders of the spec's radii, and the volume from the faces (planes
-//! and cylinders, by the divergence theorem) equals the STL mesh's (read from the STL written
-//! beside it) to 0.1 %. The bytes are the same on a second build,
+//! and the set-screw hole are cylinders of the spec's radii, and the volume from the faces
+//! (planes, cylinders and ruled B-splines, by the divergence theorem; tests/it/step_bspline.rs
+//! integrates the B-splines) equals the STL mesh's (read from the STL written beside it) to
+//! 0.01 %. The bytes are the same on a second build,
 //! with the fixed time stamp. OpenCascade reads the same files in scripts/check_step.py.
 
 use crate::common::*;
+use crate::step_bspline::{Spline, V3, knot_vector, lists, ruled_volume};
 use std::collections::HashMap;
 use std::path::Path;
-
-type V3 = [f64; 3];
 
 /// One entity: its type name (empty for a complex entity) and its parameter text.
 struct Entity {
@@ -129,6 +130,11 @@ enum Surf {
         x: V3,
         radius: f64,
     },
+    /// A B-spline surface of degree 3 × 1 between two rows.
+    Ruled {
+        a: Spline,
+        b: Spline,
+    },
 }
 
 impl Surf {
@@ -145,7 +151,83 @@ impl Surf {
                 let v = sub(p, origin);
                 (norm(sub(v, scale(axis, dot(v, axis)))) - radius).abs()
             }
+            Surf::Ruled { .. } => unreachable!("a ruled face's edges are checked by `on_ruled`"),
         }
+    }
+}
+
+/// The curve of a B_SPLINE_CURVE_WITH_KNOTS or its rows' of a B_SPLINE_SURFACE_WITH_KNOTS.
+fn spline_of(e: &HashMap<usize, Entity>, id: usize) -> Spline {
+    let args = &e[&id].args;
+    let degree: usize = args
+        .split(',')
+        .nth(1)
+        .expect("degree")
+        .trim()
+        .parse()
+        .expect("degree");
+    let l = lists(args);
+    let points = refs(&l[0]).iter().map(|&q| triple(&e[&q].args)).collect();
+    Spline {
+        degree,
+        knots: knot_vector(&l[1], &l[2]),
+        points,
+    }
+}
+
+/// The two rows of a B_SPLINE_SURFACE_WITH_KNOTS of degree 3 × 1.
+fn ruled_of(e: &HashMap<usize, Entity>, id: usize) -> Surf {
+    let args = &e[&id].args;
+    assert!(args.starts_with("('',3,1,"), "#{id}: degree 3 × 1 expected");
+    let l = lists(args);
+    let ids = refs(&l[0]);
+    let knots = knot_vector(&l[1], &l[3]);
+    let row = |k: usize| Spline {
+        degree: 3,
+        knots: knots.clone(),
+        points: ids
+            .iter()
+            .skip(k)
+            .step_by(2)
+            .map(|&q| triple(&e[&q].args))
+            .collect(),
+    };
+    assert_eq!(
+        knot_vector(&l[2], &l[4]),
+        [0.0, 0.0, 1.0, 1.0],
+        "#{id}: v knots"
+    );
+    Surf::Ruled {
+        a: row(0),
+        b: row(1),
+    }
+}
+
+/// Whether `edge` bounds the ruled surface: a B-spline edge is one of its rows (the same
+/// control points, within 1e-9 mm), a line one of its rulings at u's ends.
+fn on_ruled(e: &HashMap<usize, Entity>, edge: usize, (a, b): (&Spline, &Spline)) -> bool {
+    let r = refs(&e[&edge].args);
+    let near = |p: V3, q: V3| norm(sub(p, q)) < 1e-9;
+    let c = &e[&r[2]];
+    match c.kind.as_str() {
+        "B_SPLINE_CURVE_WITH_KNOTS" => {
+            let s = spline_of(e, r[2]);
+            [a, b].iter().any(|row| {
+                row.points.len() == s.points.len()
+                    && row.points.iter().zip(&s.points).all(|(p, q)| near(*p, *q))
+            })
+        }
+        "LINE" => {
+            let vertex = |v: usize| triple(&e[&refs(&e[&v].args)[0]].args);
+            let ends = [vertex(r[0]), vertex(r[1])];
+            let (n, m) = (a.points.len() - 1, b.points.len() - 1);
+            [(a.points[0], b.points[0]), (a.points[n], b.points[m])]
+                .iter()
+                .any(|&(p, q)| {
+                    (near(ends[0], p) && near(ends[1], q)) || (near(ends[0], q) && near(ends[1], p))
+                })
+        }
+        _ => false,
     }
 }
 
@@ -156,6 +238,8 @@ struct Solid {
     faces: usize,
     /// Radius and axis of every cylindrical face.
     cylinders: Vec<(f64, V3)>,
+    /// B-spline faces.
+    splines: usize,
 }
 
 /// Points along an edge's curve from its start to its end, and whether its chords are the curve
@@ -205,14 +289,17 @@ fn edge_points(
             (pts, false)
         }
         "B_SPLINE_CURVE_WITH_KNOTS" => {
-            assert!(c.args.starts_with("('',1,"), "#{curve}: degree 1 expected");
-            let pts: Vec<V3> = refs(&c.args).iter().map(|&q| triple(&e[&q].args)).collect();
-            let ends = [pts[0], pts[pts.len() - 1]];
+            let s = spline_of(e, curve);
+            let ends = [s.points[0], s.points[s.points.len() - 1]];
             assert!(
                 norm(sub(ends[0], a)) < 1e-9 && norm(sub(ends[1], b)) < 1e-9,
                 "#{curve}: ends"
             );
-            (pts, true)
+            match s.degree {
+                1 => (s.points, true),
+                3 => (s.samples(64), false),
+                d => panic!("#{curve}: degree {d}"),
+            }
         }
         other => panic!("edge #{edge}: unexpected curve {other}"),
     }
@@ -288,6 +375,10 @@ fn volume_share(surface: &Surf, sense: bool, loops: &[Vec<V3>]) -> f64 {
             }
             radius * sum / 3.0
         }
+        Surf::Ruled { ref a, ref b } => {
+            let v = ruled_volume(a, b);
+            if sense { v } else { -v }
+        }
     }
 }
 
@@ -337,16 +428,27 @@ fn check_brep(text: &str) -> Solid {
     let mut vertices: HashMap<usize, ()> = HashMap::new();
     let (mut volume, mut loops) = (0.0, 0i64);
     let mut cylinders = Vec::new();
+    let mut splines = 0;
     for &f in &faces {
         let face = &e[&f];
         assert_eq!(face.kind, "ADVANCED_FACE");
         let r = refs(&face.args);
         let (bounds, surface) = (&r[..r.len() - 1], r[r.len() - 1]);
-        let at = refs(&e[&refs(&e[&surface].args)[0]].args);
-        let (origin, normal) = (triple(&e[&at[0]].args), triple(&e[&at[1]].args));
+        let axes = || {
+            let at = refs(&e[&refs(&e[&surface].args)[0]].args);
+            (triple(&e[&at[0]].args), triple(&e[&at[1]].args), at)
+        };
         let surf = match e[&surface].kind.as_str() {
-            "PLANE" => Surf::Plane { origin, normal },
+            "PLANE" => {
+                let (origin, normal, _) = axes();
+                Surf::Plane { origin, normal }
+            }
+            "B_SPLINE_SURFACE_WITH_KNOTS" => {
+                splines += 1;
+                ruled_of(&e, surface)
+            }
             "CYLINDRICAL_SURFACE" => {
+                let (origin, normal, at) = axes();
                 let radius = last_real(&e[&surface].args);
                 cylinders.push((radius, normal));
                 Surf::Cylinder {
@@ -382,11 +484,18 @@ fn check_brep(text: &str) -> Solid {
                 uses.entry(edge).or_default().push(forward == bound_sense);
                 vertices.insert(s, ());
                 let (mut pts, chords) = edge_points(&e, edge, &point);
-                for p in &pts {
-                    let off = surf.off(*p);
-                    assert!(off < 1e-7, "face #{f}: edge #{edge} lies {off:e} mm off it");
+                if let Surf::Ruled { a, b } = &surf {
+                    assert!(
+                        on_ruled(&e, edge, (a, b)),
+                        "face #{f}: edge #{edge} is not its row or ruling"
+                    );
+                } else {
+                    for p in &pts {
+                        let off = surf.off(*p);
+                        assert!(off < 1e-7, "face #{f}: edge #{edge} lies {off:e} mm off it");
+                    }
                 }
-                if chords {
+                if chords && !matches!(surf, Surf::Ruled { .. }) {
                     // Between its points a straight chord stays within the chord tolerance.
                     for w in pts.windows(2) {
                         let off = surf.off(scale(add(w[0], w[1]), 0.5));
@@ -423,7 +532,19 @@ fn check_brep(text: &str) -> Solid {
         euler: v - ed + 2 * f - loops,
         faces: faces.len(),
         cylinders,
+        splines,
     }
+}
+
+/// The volume of the solid in a STEP text, from its faces (`check_brep`, every check made).
+pub fn check_brep_volume(text: &str) -> f64 {
+    check_brep(text).volume
+}
+
+/// The CARTESIAN_POINTs a reference list `(#a,#b,…)` names in a STEP text.
+pub fn points_of(text: &str, list: &str) -> Vec<V3> {
+    let e = parse(text);
+    refs(list).iter().map(|&q| triple(&e[&q].args)).collect()
 }
 
 /// Volume and Euler characteristic of a binary STL (vertices merged by their f32 bits).
@@ -489,7 +610,8 @@ fn check_config(spec: &Path, name: &str, euler: i64, exact: Exact) {
     let solid = check_brep(&step);
     let (stl_volume, stl_euler) = stl_figures(&stl);
     assert!(stl_volume > 0.0);
-    assert_near!(solid.volume, stl_volume, 1e-3 * stl_volume);
+    assert_near!(solid.volume, stl_volume, 1e-4 * stl_volume);
+    assert!(solid.splines > 0, "the profile walls are B-spline faces");
     assert_eq!(stl_euler, euler, "STL Euler characteristic");
     assert_eq!(solid.euler, euler, "STEP Euler characteristic");
     // Coplanar triangles were merged: fewer than half as many faces as triangles.

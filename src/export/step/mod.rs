@@ -1,41 +1,28 @@
 //! STEP (ISO 10303-21, AP214 "automotive design") of a part's solid, for CAD assemblies.
 //!
-//! Takes a `Part` and the `crate::solid::Mesh` of its solid (the solid the STL writes: closed, outward
-//! counter-clockwise triangles, in mm, in the print placement) and the design's name; gives one
-//! MANIFOLD_SOLID_BREP in an ADVANCED_BREP_SHAPE_REPRESENTATION, in millimetres, under one
-//! PRODUCT named after the design.
-//!
-//! What is exact and what is faceted (`exact`): the hub and the bore are built from the part's
-//! contours (`wall`): every arc of the GT2 hub and of the bore is a CYLINDRICAL_SURFACE, a D-flat
-//! a PLANE, their rims CIRCLE arcs; the set-screw hole is a cylinder, cut along its exact
-//! intersection with the bore and the hub (a CIRCLE on a D-flat, elsewhere a polyline through
-//! points of the intersection, written as a degree-1 B_SPLINE_CURVE_WITH_KNOTS, its chords within
-//! a tenth of the chord tolerance of both surfaces). The rest is the mesh's, coplanar triangles
-//! merged into planar faces (`brep`): the planar faces are exact and whole (each cap and step
-//! ring, each straight piece of an extruded wall), and the walls along the profile's arcs and
-//! curves and the groove flanks are planar facets within the chord tolerance, as in the STL. So
-//! the volume is the STL's but for the chords of the hub and the bore (−0.004 % on
-//! configs/optimal.yaml). Coordinates are written with 9 decimals (1e-9 mm), directions with 12.
+//! Takes the solid's boundary (`crate::solid::brep::Brep`: a closed shell in mm, in the print
+//! placement) and the design's name; gives one MANIFOLD_SOLID_BREP in an
+//! ADVANCED_BREP_SHAPE_REPRESENTATION, in millimetres, under one PRODUCT named after the
+//! design. A serialiser only: the faces are the B-rep's. Its surfaces are written as PLANE,
+//! CYLINDRICAL_SURFACE (the hub's arcs, the bore, the set-screw hole) and
+//! B_SPLINE_SURFACE_WITH_KNOTS of degree 3 × 1 (the profile layers' walls and flanks, ruled
+//! between two rows of control points); curves as LINE, CIRCLE, B_SPLINE_CURVE_WITH_KNOTS of
+//! degree 3 (the profile contours at each height, their control points shared with the surfaces
+//! they bound) and of degree 1 (the set-screw hole's intersection polylines). The header's
+//! description states the largest deviation of the B-splines from the part's contours.
+//! Coordinates are written with 9 decimals (1e-9 mm), directions with 12.
 //!
 //! Written here rather than through truck-stepio: that crate writes shapes built with
 //! truck-modeling (not those made by its set operations) and brings ~120k lines of
 //! dependencies, while these faces need only the entities below.
 //!
-//! The bytes depend on the part, the mesh and the name alone: the header's time stamp is fixed at
+//! The bytes depend on the B-rep and the name alone: the header's time stamp is fixed at
 //! 1970-01-01T00:00:00, entities are numbered in the order written (context, vertices, then per
-//! face its edges as first used, its loops and its surface; the shell, the solid).
-
-mod brep;
-mod exact;
-mod shell;
-mod wall;
-
-pub use brep::{Brep, Face, newell};
-pub use shell::{Curve, Shell, ShellEdge, ShellFace, Surface};
+//! face its edges as first used, its loops and its surface, a row's points where first used;
+//! the shell, the solid).
 
 use crate::geom::format::write_fixed;
-use crate::part::Part;
-use crate::solid::Mesh;
+use crate::solid::brep::{Brep, Curve, Shell, SplineRow, Surface};
 use crate::solid::mesh::Point3;
 use nalgebra::Vector3;
 use std::collections::HashMap;
@@ -52,33 +39,38 @@ const DIRECTION_DECIMALS: usize = 12;
 /// The fixed header time stamp.
 pub const TIME_STAMP: &str = "1970-01-01T00:00:00";
 
-/// Writes the solid of `part` (its mesh `mesh`) as a STEP file whose product is called `name`
-/// to `w`. Fails (invalid data) when the exact boundary cannot be made or a face has no
-/// direction (a degenerate face).
-pub fn write(part: &Part, mesh: &Mesh, name: &str, mut w: impl Write) -> io::Result<()> {
+/// Writes the solid `brep` as a STEP file whose product is called `name` to `w`. Fails
+/// (invalid data) when a face has no direction (a degenerate face).
+pub fn write(brep: &Brep, name: &str, mut w: impl Write) -> io::Result<()> {
     let invalid = |e: String| io::Error::new(io::ErrorKind::InvalidData, e);
-    let shell = exact::shell(part, mesh).map_err(invalid)?;
-    let degenerate = shell.faces.iter().any(|f| match &f.surface {
+    let degenerate = brep.shell.faces.iter().any(|f| match &f.surface {
         Surface::Plane { normal, .. } => !normal.iter().all(|c| c.is_finite()),
         Surface::Cylinder { radius, .. } => !(radius.is_finite() && *radius > 0.0),
+        Surface::Ruled { rows } => rows.iter().any(|&r| {
+            !brep.shell.rows[r]
+                .points
+                .iter()
+                .all(|p| p.coords.iter().all(|c| c.is_finite()))
+        }),
     });
     if degenerate {
         return Err(invalid(
             "a face of the solid is degenerate (no normal)".into(),
         ));
     }
-    w.write_all(text(&shell, name).as_bytes())?;
+    w.write_all(text(&brep.shell, name, brep.deviation).as_bytes())?;
     w.flush()
 }
 
 /// The whole STEP file of `shell`.
-pub fn text(shell: &Shell, name: &str) -> String {
+pub fn text(shell: &Shell, name: &str, deviation: f64) -> String {
     let name = escape(name);
     let mut out = Entities::default();
     out.s.push_str("ISO-10303-21;\nHEADER;\n");
+    let fit = real(deviation, POINT_DECIMALS);
     let _ = writeln!(
         out.s,
-        "FILE_DESCRIPTION(('pulleygen part: one closed solid, mm'),'2;1');\n\
+        "FILE_DESCRIPTION(('pulleygen part: one closed solid, mm','profile curves: cubic B-splines within {fit} mm of the contours'),'2;1');\n\
          FILE_NAME('{name}.step','{TIME_STAMP}',(''),(''),'pulleygen','pulleygen','');\n\
          FILE_SCHEMA(('AUTOMOTIVE_DESIGN {{ 1 0 10303 214 1 1 1 1 }}'));\nENDSEC;\nDATA;"
     );
@@ -93,11 +85,13 @@ pub fn text(shell: &Shell, name: &str) -> String {
     out.s
 }
 
-/// The DATA section being written: its text and the next entity number.
+/// The DATA section being written: its text, the next entity number and the points of the
+/// rows written so far.
 #[derive(Default)]
 struct Entities {
     s: String,
     count: usize,
+    rows: HashMap<usize, Vec<usize>>,
 }
 
 impl Entities {
@@ -214,7 +208,7 @@ impl Entities {
                 };
                 bounds.push(self.add(format!("{kind}('',#{lp},.T.)")));
             }
-            let surface = self.surface(&face.surface);
+            let surface = self.surface(shell, &face.surface);
             let sense = if face.sense { ".T." } else { ".F." };
             faces.push(self.add(format!(
                 "ADVANCED_FACE('',({}),#{surface},{sense})",
@@ -225,8 +219,36 @@ impl Entities {
         self.add(format!("MANIFOLD_SOLID_BREP('{name}',#{shell})"))
     }
 
-    fn surface(&mut self, surface: &Surface) -> usize {
+    /// The CARTESIAN_POINTs of row `r`, written on first use.
+    fn row_points(&mut self, shell: &Shell, r: usize) -> Vec<usize> {
+        if let Some(ids) = self.rows.get(&r) {
+            return ids.clone();
+        }
+        let ids: Vec<usize> = shell.rows[r]
+            .points
+            .iter()
+            .map(|&p| self.point(p))
+            .collect();
+        self.rows.insert(r, ids.clone());
+        ids
+    }
+
+    fn surface(&mut self, shell: &Shell, surface: &Surface) -> usize {
         match surface {
+            Surface::Ruled { rows } => {
+                let a = self.row_points(shell, rows[0]);
+                let b = self.row_points(shell, rows[1]);
+                let grid: Vec<String> = a
+                    .iter()
+                    .zip(&b)
+                    .map(|(p, q)| format!("(#{p},#{q})"))
+                    .collect();
+                let (mults, knots) = knot_lists(&shell.rows[rows[0]]);
+                self.add(format!(
+                    "B_SPLINE_SURFACE_WITH_KNOTS('',3,1,({}),.UNSPECIFIED.,.F.,.F.,.F.,({mults}),(2,2),({knots}),(0.,1.),.UNSPECIFIED.)",
+                    grid.join(",")
+                ))
+            }
             Surface::Plane {
                 origin,
                 normal,
@@ -258,6 +280,14 @@ impl Entities {
             shell.vertices[edge.end as usize],
         );
         let curve = match &edge.curve {
+            Curve::Spline(r) => {
+                let ps = self.row_points(shell, *r);
+                let (mults, knots) = knot_lists(&shell.rows[*r]);
+                self.add(format!(
+                    "B_SPLINE_CURVE_WITH_KNOTS('',3,({}),.UNSPECIFIED.,.F.,.F.,({mults}),({knots}),.UNSPECIFIED.)",
+                    refs(&ps)
+                ))
+            }
             Curve::Line => {
                 let d = b - a;
                 let p = ids[&edge.start].0;
@@ -308,6 +338,17 @@ impl Entities {
             ids[&edge.start].1, ids[&edge.end].1
         ))
     }
+}
+
+/// A row's multiplicities and knots as STEP lists (`4,1,…,4` and the knot values).
+fn knot_lists(row: &SplineRow) -> (String, String) {
+    let mults: Vec<String> = row.knots.iter().map(|k| k.1.to_string()).collect();
+    let knots: Vec<String> = row
+        .knots
+        .iter()
+        .map(|k| real(k.0, POINT_DECIMALS))
+        .collect();
+    (mults.join(","), knots.join(","))
 }
 
 /// A unit direction normal to `axis` (the world axis least along it, crossed with it).

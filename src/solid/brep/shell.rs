@@ -1,11 +1,13 @@
-//! The boundary the STEP file is written from: vertices, edges carrying their curve, faces
-//! carrying their surface.
+//! The boundary of the solid: vertices, edges carrying their curve, faces carrying their
+//! surface, and the rows of B-spline control points curves and surfaces share.
 //!
-//! Takes faces one by one (`Shell::add_face`) with loops of oriented edges; gives what the
+//! Takes faces one by one (`Shell::add_face`) with loops of oriented edges; gives what the STEP
 //! writer walks. A loop runs counter-clockwise about the solid's outward normal when it is a
 //! face's first (outer) loop and clockwise when it is a hole; `sense` says whether the
 //! surface's own normal is the outward one. A straight edge between two vertex ids is made once
-//! and shared (`line`), so the mesh's planar faces (`brep`) join up by their vertex ids.
+//! and shared (`line`). A `SplineRow` is a cubic B-spline's knots and control points in space:
+//! an edge along it (`Curve::Spline`) and the ruled surfaces between two rows with the same
+//! knots (`Surface::Ruled`) refer to it, so its points are written once.
 
 use crate::solid::mesh::Point3;
 use nalgebra::Vector3;
@@ -29,6 +31,17 @@ pub enum Curve {
     /// The polyline through these points (first and last at the vertices), written as a
     /// degree-1 B-spline.
     Polyline(Vec<Point3>),
+    /// The cubic B-spline of row `Shell::rows[i]`, from its first point to its last.
+    Spline(usize),
+}
+
+/// A clamped cubic B-spline in space: distinct knots with multiplicities, control points.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SplineRow {
+    /// Distinct knots and their multiplicities (4 at both ends, 1 inside).
+    pub knots: Vec<(f64, usize)>,
+    /// Control points (mm); the first and last are the curve's ends.
+    pub points: Vec<Point3>,
 }
 
 /// The surface a face lies on.
@@ -54,6 +67,12 @@ pub enum Surface {
         reference: Vector3<f64>,
         /// Radius (mm).
         radius: f64,
+    },
+    /// The B-spline surface of degree 3 along the rows and 1 across, from row `rows[0]` (v = 0)
+    /// to `rows[1]` (v = 1), both with the same knots; its normal is ∂u × ∂v.
+    Ruled {
+        /// The two rows (ids into `Shell::rows`).
+        rows: [usize; 2],
     },
 }
 
@@ -91,6 +110,8 @@ pub struct Shell {
     pub edges: Vec<ShellEdge>,
     /// The faces.
     pub faces: Vec<ShellFace>,
+    /// The B-spline rows of curves and surfaces.
+    pub rows: Vec<SplineRow>,
     /// Straight edges by their (smaller, larger) vertex ids.
     lines: HashMap<(u32, u32), usize>,
 }
@@ -123,6 +144,12 @@ impl Shell {
         (id, forward)
     }
 
+    /// A new row.
+    pub fn row(&mut self, row: SplineRow) -> usize {
+        self.rows.push(row);
+        self.rows.len() - 1
+    }
+
     /// Adds a face.
     pub fn add_face(&mut self, surface: Surface, sense: bool, loops: Vec<Vec<Use>>) {
         self.faces.push(ShellFace {
@@ -130,34 +157,6 @@ impl Shell {
             sense,
             loops,
         });
-    }
-
-    /// The loop of straight edges through the vertex ids of `ring`.
-    pub fn ring(&mut self, ring: &[u32]) -> Vec<Use> {
-        (0..ring.len())
-            .map(|k| self.line(ring[k], ring[(k + 1) % ring.len()]))
-            .collect()
-    }
-
-    /// A shell with `vertices` and nothing else yet.
-    pub fn with_vertices(vertices: Vec<Point3>) -> Shell {
-        Shell {
-            vertices,
-            ..Shell::default()
-        }
-    }
-}
-
-/// The plane through the first vertex of `ring` with `normal`, its reference along the first
-/// edge.
-pub fn plane_of(vertices: &[Point3], ring: &[u32], normal: Vector3<f64>) -> Surface {
-    let at = vertices[ring[0] as usize];
-    let first = vertices[ring[1] as usize] - at;
-    let x = first - normal * first.dot(&normal);
-    Surface::Plane {
-        origin: at,
-        normal,
-        reference: x / x.norm(),
     }
 }
 
