@@ -8,9 +8,9 @@
 //! the groove-bottom piece or corner it faces.
 //!
 //! A contour is cut into runs at every vertex where it stops being one smooth curve: between
-//! two arcs whose radii differ by more than `LENGTH_RATIO`, and
-//! wherever the turn exceeds `CORNER_TURN` or one chord is more than `LENGTH_RATIO` times the
-//! other. A run's samples are
+//! two arcs whose radii differ by more than `LENGTH_RATIO`, wherever the turn exceeds
+//! `CORNER_TURN`, and at a straight bridge (a chord more than `LENGTH_RATIO` times its
+//! neighbour and the contour's median chord). A run's samples are
 //! its vertices, and points along its arcs close enough (`arc_step`) that the interpolation adds
 //! at most `ARC_FIT` there. A groove's pieces come from its pitch's runs: at every sample p with
 //! outward offset direction m (the normal; at a vertex between chords the mitre vector
@@ -34,8 +34,9 @@ pub const ARC_FIT: f64 = 1e-7;
 /// not a sample of one smooth curve (the solver's steps turn by a fraction of that).
 pub const CORNER_TURN: f64 = 0.017_453_292_519_943_295;
 
-/// Ratio of neighbouring chord lengths above which a sampled curve is cut between them (a long
-/// straight bridge, such as a convex hull's, beside short chords).
+/// Ratio of neighbouring chord lengths, and of the longer to the median chord, above which a
+/// sampled curve is cut between them (a long straight bridge, such as a convex hull's, beside
+/// short chords).
 pub const LENGTH_RATIO: f64 = 4.0;
 
 /// Closest spacing (mm of the parameter) of two samples of a piece, and the shortest tail or
@@ -251,8 +252,11 @@ fn length(s: &Segment) -> f64 {
 /// Whether the contour is cut at vertex i (between segments i − 1 and i): besides the rules
 /// above, where the smooth curve through it would bow away from the longer chord by more than
 /// `tolerance` (its radius from the turn, (a + b) / (2·turn); the bow ℓ²/(8R)): such a chord is
-/// a straight stretch of the contour, not a sample of a curve.
-fn cut_at(c: &Contour<Trace>, i: usize, tolerance: f64) -> bool {
+/// a straight stretch of the contour, not a sample of a curve. A length ratio cuts only where
+/// the longer chord is also a bridge (`LENGTH_RATIO` times the contour's median chord,
+/// `typical`): a curve sampled unevenly, such as a kerf offset's alternating chords and round
+/// joins, stays one piece.
+fn cut_at(c: &Contour<Trace>, i: usize, tolerance: f64, typical: f64) -> bool {
     let (a, b) = (c.segment(c.prev(i)), c.segment(i));
     if let (Segment::Arc(p), Segment::Arc(q)) = (a, b) {
         // Between two arcs tangent to one another, where the curvature jumps.
@@ -263,12 +267,23 @@ fn cut_at(c: &Contour<Trace>, i: usize, tolerance: f64) -> bool {
     let turn = signed_angle(a.end_tangent(), b.start_tangent()).abs();
     let (short, long) = (a.chord().min(b.chord()), a.chord().max(b.chord()));
     let bow = long * long * turn / (4.0 * (short + long));
-    turn > CORNER_TURN || long / short > LENGTH_RATIO || bow > tolerance
+    let bridge = long / short > LENGTH_RATIO && long > LENGTH_RATIO * typical;
+    turn > CORNER_TURN || bridge || bow > tolerance
+}
+
+/// The contour's median chord (mm).
+fn median_chord(c: &Contour<Trace>) -> f64 {
+    let mut chords: Vec<f64> = c.segments().map(|s| s.chord()).collect();
+    let mid = chords.len() / 2;
+    *chords.select_nth_unstable_by(mid, f64::total_cmp).1
 }
 
 /// The vertices the contour is cut at, at least `MIN_PIECES` of them.
 fn cuts(c: &Contour<Trace>, tolerance: f64) -> Vec<usize> {
-    let mut at: Vec<usize> = (0..c.len()).filter(|&i| cut_at(c, i, tolerance)).collect();
+    let typical = median_chord(c);
+    let mut at: Vec<usize> = (0..c.len())
+        .filter(|&i| cut_at(c, i, tolerance, typical))
+        .collect();
     if at.len() < MIN_PIECES {
         let n = c.len();
         at.extend((0..MIN_PIECES).map(|k| k * n / MIN_PIECES));
