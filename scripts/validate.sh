@@ -41,7 +41,7 @@ failed=()
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-fail() { echo "  FAIL: $*"; failed+=("$current: $*"); }
+fail() { echo "  FAIL: $*"; }
 
 check_stl() {
   local f=$1 out
@@ -151,7 +151,9 @@ check_step() {
   ((PIPESTATUS[0] == 0)) || fail "OpenCascade checks"
 }
 
-for current in "${files[@]}"; do
+# One file's checks; `fail` lines go to its log like the rest (run in a subshell of its own).
+check_one() {
+  current=$1
   echo "=== $current"
   case "$current" in
     *.stl) check_stl "$current" ;;
@@ -161,6 +163,22 @@ for current in "${files[@]}"; do
     *.3mf) check_3mf "$current" ;;
     *.step) check_step "$current" ;;
   esac
+}
+
+# The files are checked VALIDATE_JOBS at a time (default: one per core), each in a scratch
+# folder of its own; their reports are printed in the files' order.
+top=$work
+jobs_max=${VALIDATE_JOBS:-$(nproc)}
+for i in "${!files[@]}"; do
+  while (($(jobs -rp | wc -l) >= jobs_max)); do wait -n; done
+  (work="$top/$i" && mkdir -p "$work" && check_one "${files[$i]}") >"$top/$i.log" 2>&1 &
+done
+wait
+for i in "${!files[@]}"; do
+  cat "$top/$i.log"
+  while IFS= read -r line; do
+    failed+=("${files[$i]}: ${line#  FAIL: }")
+  done < <(grep '^  FAIL: ' "$top/$i.log")
 done
 
 echo "=== ${#files[@]} files checked"
