@@ -11,7 +11,7 @@
 //! with the fixed time stamp. OpenCascade reads the same files in scripts/check_step.py.
 
 use crate::common::*;
-use crate::step_bspline::{Spline, V3, knot_vector, lists, ruled_volume};
+use crate::step_bspline::{Spline, V3, cross, dot, knot_vector, lists, ruled_volume};
 use std::collections::HashMap;
 use std::path::Path;
 
@@ -86,18 +86,6 @@ fn flag(s: &str) -> bool {
 
 fn sub(a: V3, b: V3) -> V3 {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn dot(a: V3, b: V3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: V3, b: V3) -> V3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 fn norm(a: V3) -> f64 {
