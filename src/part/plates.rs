@@ -295,7 +295,9 @@ impl Room<'_> {
             })
             .collect();
         let preferred = Point2::new(0.0, y);
-        grid.sort_by(|a, b| (a - preferred).norm().total_cmp(&(b - preferred).norm()));
+        // Each distance once, not twice per comparison; stable, so ties keep the grid's order.
+        // Distances are ≥ 0, whose bit patterns sort as the numbers do.
+        grid.sort_by_cached_key(|p| (p - preferred).norm().to_bits());
         grid.into_iter()
             .find(|&at| self.fits(text_corners(at, width, height)))
     }
