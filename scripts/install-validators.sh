@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Installs the external validators scripts/validate.sh runs: admesh, prusa-slicer, xmllint and
-# rsvg-convert (Debian packages) and ezdxf, matplotlib, trimesh (with scipy and networkx, which
-# its topology checks import), numpy-stl and cadquery-ocp (OpenCascade's Python bindings, module
-# OCP) (PyPI). Installs only what is missing.
+# Installs the external validators scripts/validate.sh runs: admesh, prusa-slicer, xmllint,
+# rsvg-convert and FreeCAD's freecadcmd (Debian packages) and ezdxf, matplotlib, trimesh (with
+# scipy and networkx, which its topology checks import), numpy-stl and cadquery-ocp (OpenCascade's
+# Python bindings, module OCP) (PyPI). Installs only what is missing.
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 
@@ -18,6 +18,14 @@ if ((${#missing_apt[@]})); then
   $sudo apt-get install -y -qq "${missing_apt[@]}" >/dev/null
 fi
 
+# FreeCAD without its GUI or recommends: freecadcmd and the Part module (about a minute here).
+if ! command -v freecadcmd >/dev/null; then
+  sudo=""
+  [[ $(id -u) -eq 0 ]] || sudo="sudo"
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends freecad-python3 >/dev/null
+fi
+
 missing_pip=()
 for pair in ezdxf:ezdxf matplotlib:matplotlib trimesh:trimesh scipy:scipy networkx:networkx stl:numpy-stl OCP:cadquery-ocp; do
   python3 -c "import ${pair%%:*}" 2>/dev/null || missing_pip+=("${pair##*:}")
@@ -25,4 +33,4 @@ done
 if ((${#missing_pip[@]})); then
   python3 -m pip install -q "${missing_pip[@]}"
 fi
-echo "validators: admesh $(admesh --version 2>&1 | head -1 | awk '{print $NF}'), $(prusa-slicer --help 2>/dev/null | grep -m1 -o "PrusaSlicer-[0-9.a-z+-]*"), ezdxf $(python3 -c 'import ezdxf; print(ezdxf.__version__)'), trimesh $(python3 -c 'import trimesh; print(trimesh.__version__)'), OCP $(python3 -c 'import OCP; print(OCP.__version__)')"
+echo "validators: FreeCAD $(dpkg-query -W -f='${Version}' freecad-python3 2>/dev/null), admesh $(admesh --version 2>&1 | head -1 | awk '{print $NF}'), $(prusa-slicer --help 2>/dev/null | grep -m1 -o "PrusaSlicer-[0-9.a-z+-]*"), ezdxf $(python3 -c 'import ezdxf; print(ezdxf.__version__)'), trimesh $(python3 -c 'import trimesh; print(trimesh.__version__)'), OCP $(python3 -c 'import OCP; print(OCP.__version__)')"

@@ -19,7 +19,7 @@
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 
-for tool in admesh prusa-slicer python3 xmllint rsvg-convert; do
+for tool in admesh prusa-slicer python3 xmllint rsvg-convert freecadcmd; do
   command -v "$tool" >/dev/null || { echo "validate: $tool not found: run scripts/install-validators.sh" >&2; exit 2; }
 done
 python3 -c "import ezdxf, trimesh, scipy, stl, OCP" 2>/dev/null ||
@@ -150,6 +150,10 @@ check_step() {
   [[ -f $stl ]] || { fail "no STL beside it ($stl) to compare the volume with"; return; }
   python3 "$here/check_step.py" "$f" "$stl" | sed 's/^/  /'
   ((PIPESTATUS[0] == 0)) || fail "OpenCascade checks"
+  local out
+  out=$(STEP_FILES="$f" freecadcmd "$here/check_step_freecad.py" 2>&1)
+  grep '^FreeCAD: ' <<<"$out" | sed 's/^/  /'
+  grep -q '^freecad: PASS$' <<<"$out" || fail "FreeCAD reads no valid closed solid ($(tail -1 <<<"$out"))"
 }
 
 # One file's checks; `fail` lines go to its log like the rest (run in a subshell of its own).
