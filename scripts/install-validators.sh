@@ -5,6 +5,8 @@
 # Python bindings, module OCP) (PyPI). Installs only what is missing.
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
+sudo=""
+[[ $(id -u) -eq 0 ]] || sudo="sudo"
 
 missing_apt=()
 command -v admesh >/dev/null || missing_apt+=(admesh)
@@ -12,16 +14,12 @@ command -v prusa-slicer >/dev/null || missing_apt+=(prusa-slicer)
 command -v xmllint >/dev/null || missing_apt+=(libxml2-utils)
 command -v rsvg-convert >/dev/null || missing_apt+=(librsvg2-bin)
 if ((${#missing_apt[@]})); then
-  sudo=""
-  [[ $(id -u) -eq 0 ]] || sudo="sudo"
   $sudo apt-get update -qq
   $sudo apt-get install -y -qq "${missing_apt[@]}" >/dev/null
 fi
 
 # FreeCAD without its GUI or recommends: freecadcmd and the Part module (about a minute here).
 if ! command -v freecadcmd >/dev/null; then
-  sudo=""
-  [[ $(id -u) -eq 0 ]] || sudo="sudo"
   $sudo apt-get update -qq
   $sudo apt-get install -y -qq --no-install-recommends freecad-python3 >/dev/null
 fi

@@ -20,8 +20,18 @@ crate::spec::raw::spec_file! {
 impl RawSearchSpec {
     /// The base pulley spec and the search section.
     pub fn split(self) -> (RawSpec, RawSearch) {
-        let (spec, (search,)) = self.into_spec(None);
-        (spec, search)
+        let spec = RawSpec {
+            pulleygen: self.pulleygen,
+            name: self.name,
+            joint: self.joint,
+            pins: self.pins,
+            arc_bc: self.arc_bc,
+            solver: self.solver,
+            part: self.part,
+            tolerances: self.tolerances,
+            partner: None,
+        };
+        (spec, self.search)
     }
 }
 

@@ -88,28 +88,6 @@ macro_rules! spec_file {
             pub tolerances: Option<$crate::spec::raw::RawTolerances>,
             $($(#[$fm])* pub $field: $ty,)*
         }
-
-        impl $name {
-            /// The pulley spec's keys, with `partner`, and the fields after them.
-            #[allow(dead_code)]
-            pub fn into_spec(
-                self,
-                partner: Option<serde_saphyr::Spanned<$crate::spec::raw::RawPartner>>,
-            ) -> ($crate::spec::raw::RawSpec, ($($ty,)*)) {
-                let spec = $crate::spec::raw::RawSpec {
-                    pulleygen: self.pulleygen,
-                    name: self.name,
-                    joint: self.joint,
-                    pins: self.pins,
-                    arc_bc: self.arc_bc,
-                    solver: self.solver,
-                    part: self.part,
-                    tolerances: self.tolerances,
-                    partner,
-                };
-                (spec, ($(self.$field,)*))
-            }
-        }
     };
 }
 pub(crate) use spec_file;
