@@ -23,7 +23,7 @@ use crate::part::{self, Part, Plates};
 use crate::profile::outline::{self, Outline, Section};
 use crate::profile::rounding::{Rounded, RoundingError};
 use crate::profile::{self, Profile};
-use crate::solid::{Mesh, PrintSummary};
+use crate::solid::{PrintSummary, Solid};
 use crate::spec::Spec;
 use crate::tolerance::Budget;
 use compare::MethodComparison;
@@ -78,8 +78,8 @@ impl Stop {
 pub struct BuiltPart {
     /// The part: contours of every layer, hub and bore.
     pub part: Part,
-    /// The 3D solid (for STL).
-    pub mesh: Mesh,
+    /// The 3D solid: its boundary (STEP) and that boundary's mesh (STL, 3MF).
+    pub solid: Solid,
     /// The sheet plates (for DXF).
     pub plates: Plates,
     /// The solid as printed: its stack, placement and down-facing area (made once, for the
@@ -92,13 +92,13 @@ pub struct BuiltPart {
 impl BuiltPart {
     /// `part` with its solid, its plates (engraved with `name`), its print summary and extent.
     pub fn of(part: Part, name: &str) -> Result<BuiltPart, part::PartError> {
-        let mesh = crate::solid::solid(&part)?;
+        let solid = crate::solid::solid(&part)?;
         let plates = part::plates(&part, name)?;
-        let print = crate::solid::print::summary(&part, &mesh)?;
+        let print = crate::solid::print::summary(&part, &solid.brep.stack, &solid.mesh);
         let extent = part.extent();
         Ok(BuiltPart {
             part,
-            mesh,
+            solid,
             plates,
             print,
             extent,

@@ -2,7 +2,8 @@
 //! its unit normal and three vertices (little-endian f32, mm).
 //!
 //! Takes a `crate::solid::Mesh` (shared vertices, outward counter-clockwise triangles) and a writer.
-//! Normals are computed from the f64 vertices; a degenerate triangle gets a zero normal. The
+//! Normals are computed from the vertices as stored (f32), so that a reader that recomputes them
+//! finds the same; a degenerate triangle gets a zero normal. The
 //! header never starts with "solid", so readers do not take the file for ASCII STL.
 //!
 //! Written here rather than by `stl_io::write_stl`: that writer's output differs from ours in
@@ -28,7 +29,8 @@ pub fn write(mesh: &Mesh, w: impl Write) -> io::Result<()> {
     w.write_all(&header)?;
     w.write_all(&count.to_le_bytes())?;
     for t in &mesh.triangles {
-        let [a, b, c] = t.map(|i| mesh.vertices[i as usize]);
+        // The corners as the file stores them, and the normal of that triangle.
+        let [a, b, c] = t.map(|i| mesh.vertices[i as usize].map(|v| norm_zero(v) as f32 as f64));
         let n = (b - a).cross(&(c - a));
         let len = n.norm();
         let n = if len > 0.0 { n / len } else { n * 0.0 };
@@ -37,7 +39,7 @@ pub fn write(mesh: &Mesh, w: impl Write) -> io::Result<()> {
         }
         for p in [a, b, c] {
             for v in [p.x, p.y, p.z] {
-                w.write_all(&(norm_zero(v) as f32).to_le_bytes())?;
+                w.write_all(&(v as f32).to_le_bytes())?;
             }
         }
         w.write_all(&[0, 0])?;

@@ -145,7 +145,7 @@ fn render_dxf(g: Exported) -> Result<Vec<u8>, RenderError> {
 
 fn render_stl(g: Exported) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
-    export::stl::write(&built(g, "stl")?.mesh, &mut bytes)
+    export::stl::write(&built(g, "stl")?.solid.mesh, &mut bytes)
         .map_err(|e| RenderError::Io("stl", e))?;
     Ok(bytes)
 }
@@ -153,18 +153,19 @@ fn render_stl(g: Exported) -> Result<Vec<u8>, RenderError> {
 fn render_step(g: Exported) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
     let b = built(g, "step")?;
-    let invalid = |e: String| std::io::Error::new(std::io::ErrorKind::InvalidData, e);
-    let brep =
-        crate::solid::brep::build(&b.part).map_err(|e| RenderError::Io("step", invalid(e)))?;
-    export::step::write(&brep, &g.analysis.spec.name, &mut bytes)
+    export::step::write(&b.solid.brep, &g.analysis.spec.name, &mut bytes)
         .map_err(|e| RenderError::Io("step", e))?;
     Ok(bytes)
 }
 
 fn render_3mf(g: Exported) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
-    export::threemf::write(&built(g, "3mf")?.mesh, &g.analysis.spec.name, &mut bytes)
-        .map_err(|e| RenderError::Io("3mf", e))?;
+    export::threemf::write(
+        &built(g, "3mf")?.solid.mesh,
+        &g.analysis.spec.name,
+        &mut bytes,
+    )
+    .map_err(|e| RenderError::Io("3mf", e))?;
     Ok(bytes)
 }
 

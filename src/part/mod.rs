@@ -87,11 +87,11 @@ pub enum PartError {
         /// What does not fit, and the room there is.
         reason: String,
     },
-    /// Triangulating a face failed.
-    #[error("triangulating the {what} failed")]
-    Triangulation {
-        /// Which face.
-        what: &'static str,
+    /// The solid's boundary, or its mesh, cannot be built.
+    #[error("the solid cannot be built: {reason}")]
+    Solid {
+        /// Which step failed, and why.
+        reason: String,
     },
 }
 

@@ -148,7 +148,7 @@ pub fn bore_mismatches(
 pub fn body_frame_solid(part: &Part) -> Result<Mesh, PartError> {
     let mut body = part.clone();
     body.params.print.orientation = crate::model::Orientation::Design;
-    crate::solid::solid(&body)
+    Ok(crate::solid::solid(&body)?.mesh)
 }
 
 /// The shaft's mesh: each `(solid, bottom)` moved up by `bottom`, one body each.

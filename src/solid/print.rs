@@ -1,16 +1,17 @@
 //! The solid as it is printed: its axial stack with V-flanks in the groove, and its placement.
 //!
 //! Takes a `Part` (its `params.print`: orientation and groove flank angle θ from the axis);
-//! gives the `Stack` the solid is built on and a `PrintSummary` of a built mesh.
+//! gives the `Stack` the solid is built on (from the flanks' run, which `solid::brep` measures)
+//! and a `PrintSummary` of a built mesh.
 //!
 //! Stack (body frame, z from the hub): hub (hub width) | flange rim (flange thickness) | flank
 //! (height a) | groove bottom (groove width) | flank (a) | flange rim (flange thickness). A flank
 //! is the ruled surface from the flange contour at one z to the groove-bottom contour at the
-//! other, both convex, joined by corresponding points along the outward normal
-//! (`triangulate::hull_zip`, the side of their convex hull). Its height a is the largest
-//! horizontal run of one of its facets divided by tan θ, plus `FLANK_MARGIN`: no facet lies
-//! flatter than θ from the axis (along straight pieces of the profile the run is the cable
-//! radius + the flange height). θ = 90° is the flat flange: a = 0, the stack of `Part::layers`.
+//! other, each flange point joined to the groove-bottom point along its normal (`solid::brep`).
+//! Its height a is the longest horizontal run of a ruling divided by tan θ, plus `FLANK_MARGIN`:
+//! no facet of its mesh, which runs no further than its rulings, lies flatter than θ from the
+//! axis (the run is the cable radius + the flange height, up to the fit of the rulings' ends).
+//! θ = 90° is the flat flange: a = 0, the stack of `Part::layers`.
 //!
 //! The groove bottom keeps the profile (its contour is the pitch offset inward by the cable
 //! radius) and its width is `groove_width`, which the spec holds ≥ cable diameter + clearance;
@@ -25,10 +26,8 @@
 //! horizontal: its top is a bridge the slicer spans (`overhang`). Placement `design`: the body
 //! frame unchanged.
 
-use super::mesh::ring_points;
 use super::mesh::{Mesh, Point3};
 use super::overhang::{self, DownFacing, HoleRegion};
-use super::triangulate::hull_zip;
 use crate::geom::Point2;
 use crate::geom::eps;
 use crate::geom::format::norm_zero;
@@ -86,31 +85,17 @@ pub struct Stack {
 }
 
 impl Stack {
-    /// The stack of `part`: flank height from its contours at the chord tolerance (the
-    /// larger of its two grooves' for a pair part).
-    pub fn of(part: &Part) -> Result<Stack, PartError> {
-        let tol = part.params.chord_tolerance;
-        let ring = |kind| ring_points(part.contour(kind), tol);
-        let pairs: &[(LayerKind, LayerKind)] = match part.partner {
-            None => &[(LayerKind::Flange, LayerKind::Core)],
-            // The flanks beside the separator end on the groove's own flange (`Part::foot`).
-            Some(_) => &[
-                (LayerKind::Flange, LayerKind::Core),
-                (LayerKind::PartnerFlange, LayerKind::PartnerCore),
-            ],
-        };
-        let mut flank: f64 = 0.0;
-        for &(outer, inner) in pairs {
-            let h = flank_height(&ring(outer), &ring(inner), part.params.print.groove_flank)
-                .ok_or(PartError::Triangulation {
-                    what: "groove flank",
-                })?;
-            flank = flank.max(h);
-        }
-        let flange = ring(match part.partner {
-            None => LayerKind::Flange,
-            Some(_) => LayerKind::Separator,
-        });
+    /// The stack of `part` whose groove flanks run at most `run` (mm) across, in the plane
+    /// (`brep::Rings::flank_run`): each flank is `flank_height(run, θ)` high.
+    pub fn of(part: &Part, run: f64) -> Result<Stack, PartError> {
+        let flank = flank_height(run, part.params.print.groove_flank);
+        let flange = part
+            .contour(match part.partner {
+                None => LayerKind::Flange,
+                Some(_) => LayerKind::Separator,
+            })
+            .flatten(part.params.chord_tolerance)
+            .points;
         let layers = part.stacked(|below, kind| {
             if kind.is_core() || below.is_core() {
                 flank
@@ -139,31 +124,13 @@ impl Stack {
     }
 }
 
-/// Height of a flank between `outer` and `inner` (convex, counter-clockwise) so that no facet
-/// of their hull zip lies flatter than `angle` from the axis; 0 at 90° (a flat step). `None`
-/// when the contours cannot be zipped (not convex).
-pub fn flank_height(outer: &[Point2], inner: &[Point2], angle: f64) -> Option<f64> {
+/// Height of a flank that runs `run` (mm) across in the plane so that it lies no flatter than
+/// `angle` from the axis (with `FLANK_MARGIN`); 0 at 90° (a flat step).
+pub fn flank_height(run: f64, angle: f64) -> f64 {
     if angle >= std::f64::consts::FRAC_PI_2 - eps::ANGLE_TIE {
-        return Some(0.0);
+        return 0.0;
     }
-    let tris = hull_zip(outer, inner)?;
-    let n = outer.len();
-    let at = |k: usize| if k < n { outer[k] } else { inner[k - n] };
-    // Each facet has two corners on one contour and one on the other; its run is the distance
-    // of that one from the line through the two.
-    let run = tris
-        .iter()
-        .map(|t| {
-            let on_outer = t.iter().filter(|&&k| k < n).count();
-            let lone = t
-                .iter()
-                .position(|&k| (k < n) == (on_outer == 1))
-                .expect("invariant: a facet has corners on both contours");
-            let (p, a, b) = (at(t[lone]), at(t[(lone + 1) % 3]), at(t[(lone + 2) % 3]));
-            crate::geom::cross(b - a, p - a).abs() / (b - a).norm()
-        })
-        .fold(0.0, f64::max);
-    Some(run / angle.tan() * (1.0 + FLANK_MARGIN))
+    run / angle.tan() * (1.0 + FLANK_MARGIN)
 }
 
 /// What `build` reports of the printed solid.
@@ -185,9 +152,8 @@ pub struct PrintSummary {
     pub down_facing: DownFacing,
 }
 
-/// The summary of `mesh`, the solid of `part`.
-pub fn summary(part: &Part, mesh: &Mesh) -> Result<PrintSummary, PartError> {
-    let stack = Stack::of(part)?;
+/// The summary of `mesh`, the solid of `part` built on `stack`.
+pub fn summary(part: &Part, stack: &Stack, mesh: &Mesh) -> PrintSummary {
     let place = &stack.placement;
     let hole = part.set_screw.map(|s| {
         let d = nalgebra::Vector3::new(s.angle.cos(), s.angle.sin(), 0.0);
@@ -203,7 +169,7 @@ pub fn summary(part: &Part, mesh: &Mesh) -> Result<PrintSummary, PartError> {
         }
     });
     let axis = place.apply(Point3::origin());
-    Ok(PrintSummary {
+    PrintSummary {
         orientation: place.orientation,
         groove_flank_deg: norm_zero(part.params.print.groove_flank.to_degrees()),
         flank_height: stack.flank,
@@ -211,5 +177,5 @@ pub fn summary(part: &Part, mesh: &Mesh) -> Result<PrintSummary, PartError> {
         height: place.height,
         axis_at: [norm_zero(axis.x), norm_zero(axis.y)],
         down_facing: overhang::down_facing(mesh, hole.as_ref()),
-    })
+    }
 }

@@ -24,11 +24,12 @@ fn every_config_makes_a_closed_solid_and_plates() {
     for path in paths {
         let spec = pulleygen::spec::load(&path).expect("spec");
         let part = spec_part(&spec);
-        let mesh =
-            pulleygen::solid::solid(&part).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let mesh = pulleygen::solid::solid(&part)
+            .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+            .mesh;
         let expected = independent_volume(&part);
         assert!(
-            (mesh.volume() - expected).abs() < 2e-3,
+            (mesh.volume() - expected).abs() < 1e-4 * expected,
             "{}: volume {} vs {expected}",
             path.display(),
             mesh.volume()

@@ -8,14 +8,15 @@
 //!   less the set-screw hole, ∫ 2√(ρ² − w²)·(s_hub(w) − s_bore(w)) dw across it (s the reach of
 //!   the hub's and the bore's contours along its axis at offset w), by the midpoint rule.
 //!   Contours flattened at 1e-5 mm. Within 0.01 %.
+//! - the mesh (STL, 3MF) against the STEP's volume: within 0.01 %;
 //! - the profile walls' B-spline curves against the part's contours (the solver's outline offset
 //!   by −r and +h): every degree-3 curve of the file sampled 16 times per knot span lies within
 //!   1 µm of the nearer contour.
 
 use crate::step_bspline::{Spline, knot_vector, lists};
-use pulleygen::geom::{Point2, Segment, Vec2, signed_area};
+use pulleygen::geom::{Point2, Segment};
 use pulleygen::model::{Design, Orientation, PartParams, PrintParams, SolverOptions};
-use pulleygen::part::{self, LayerKind, Part};
+use pulleygen::part::{self, Part};
 use pulleygen::profile::{self, outline};
 
 fn part() -> Part {
@@ -37,74 +38,29 @@ fn step_text(part: &Part) -> String {
     String::from_utf8(bytes).expect("utf8")
 }
 
-fn support(poly: &[Point2], n: Vec2) -> f64 {
-    poly.iter()
-        .map(|p| p.coords.dot(&n))
-        .fold(f64::MIN, f64::max)
-}
-
-/// ½ Σ h_K(n_e)·|e| over the edges of L.
-fn mixed_area(k: &[Point2], l: &[Point2]) -> f64 {
-    let m = l.len();
-    (0..m)
-        .map(|i| {
-            let e = l[(i + 1) % m] - l[i];
-            0.5 * support(k, Vec2::new(e.y, -e.x) / e.norm()) * e.norm()
-        })
-        .sum()
-}
-
-/// The largest s along `d` where the line s·d + w·t crosses `poly`.
-fn reach(poly: &[Point2], (d, t): (Vec2, Vec2), w: f64) -> f64 {
-    let n = poly.len();
-    (0..n)
-        .filter_map(|i| {
-            let (a, b) = (poly[i], poly[(i + 1) % n]);
-            let (wa, wb) = (a.coords.dot(&t) - w, b.coords.dot(&t) - w);
-            ((wa < 0.0) != (wb < 0.0)).then(|| (a + (b - a) * (wa / (wa - wb))).coords.dot(&d))
-        })
-        .fold(f64::MIN, f64::max)
-}
-
-fn independent_volume(part: &Part) -> f64 {
-    let stack = pulleygen::solid::Stack::of(part).expect("stack");
-    let flat = |kind| part.contour(kind).flatten(1e-5).points;
-    let bore = part.bore.contour().flatten(1e-5).points;
-    let bore_area = signed_area(&bore);
-    let layers: f64 = stack
-        .layers
-        .iter()
-        .map(|l| (signed_area(&flat(l.kind)) - bore_area) * (l.top - l.bottom))
-        .sum();
-    let (f, c) = (flat(LayerKind::Flange), flat(LayerKind::Core));
-    let a = stack.flank;
-    let flank = a * (signed_area(&f) + mixed_area(&f, &c) + signed_area(&c)) / 3.0 - bore_area * a;
-    let s = part.set_screw.expect("set screw");
-    let d = Vec2::new(s.angle.cos(), s.angle.sin());
-    let axes = (d, Vec2::new(-d.y, d.x));
-    let rho = 0.5 * s.diameter;
-    let hub = part.hub_contour.flatten(1e-5).points;
-    let n = 20_000;
-    let step = 2.0 * rho / n as f64;
-    let hole: f64 = (0..n)
-        .map(|k| {
-            let w = -rho + (k as f64 + 0.5) * step;
-            2.0 * (rho * rho - w * w).sqrt() * (reach(&hub, axes, w) - reach(&bore, axes, w)) * step
-        })
-        .sum();
-    layers + 2.0 * flank - hole
-}
-
 #[test]
 fn step_volume_is_the_layer_stack_areas_times_thicknesses() {
     let part = part();
     let text = step_text(&part);
     let solid = crate::step::check_brep_volume(&text);
-    let want = independent_volume(&part);
+    let want = crate::part_support::independent_volume(&part);
     assert!(
         (solid - want).abs() <= 1e-4 * want,
         "STEP {solid} mm³, layers {want} mm³ ({:+.2e})",
         (solid - want) / want
+    );
+}
+
+#[test]
+fn the_mesh_has_the_step_solids_volume() {
+    // The STL and 3MF are the mesh of the STEP's boundary: within 0.01 % of its volume.
+    let part = part();
+    let step = crate::step::check_brep_volume(&step_text(&part));
+    let mesh = pulleygen::solid::solid(&part).expect("solid").mesh.volume();
+    assert!(
+        (step - mesh).abs() <= 1e-4 * step,
+        "mesh {mesh} mm³, STEP {step} mm³ ({:+.2e})",
+        (mesh - step) / step
     );
 }
 

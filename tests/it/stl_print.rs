@@ -108,8 +108,9 @@ fn every_config_prints_without_supports() {
         let hi = all.fold([f64::MIN; 3], |m, p| [0, 1, 2].map(|i| m[i].max(p[i])));
         assert_eq!(lo[2], 0.0, "{what}: not on the bed");
         assert!(
-            (lo[0] + hi[0]).abs() < 1e-4 && (lo[1] + hi[1]).abs() < 1e-4,
-            "{what}: not centred"
+            (lo[0] + hi[0]).abs() < part.params.chord_tolerance
+                && (lo[1] + hi[1]).abs() < part.params.chord_tolerance,
+            "{what}: not centred (within the chord tolerance)"
         );
         let p = &part.params;
         let flank = 0.5 * (hi[2] - p.hub_width - 2.0 * p.flange_thickness - p.groove_width);

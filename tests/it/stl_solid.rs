@@ -20,11 +20,12 @@ fn flat(params: PartParams) -> PartParams {
 
 /// Checks one part's solid end to end and returns (vertices, triangles).
 fn check_solid(part: &Part, euler: i64) -> (usize, usize) {
-    let mesh = pulleygen::solid::solid(part).expect("solid");
-    // f64 mesh against the independent layer computation.
+    let mesh = pulleygen::solid::solid(part).expect("solid").mesh;
+    // f64 mesh against the independent layer computation: the mesh is inscribed in the solid
+    // (chords of a quarter of the chord tolerance), within 0.01 % of its volume.
     let expected = independent_volume(part);
     let volume = mesh.volume();
-    assert_near!(volume, expected, 2e-3);
+    assert_near!(volume, expected, 1e-4 * expected);
     // Through the file: stl_io merges equal vertices; none may collapse in f32.
     let (_, read) = stl_round_trip(&mesh);
     read.validate().expect("stl_io: closed mesh");
@@ -40,7 +41,7 @@ fn check_solid(part: &Part, euler: i64) -> (usize, usize) {
     assert_eq!(topo.half_edges, 3 * tris.len());
     let signed = signed_volume(&read);
     assert!(signed > 0.0, "normals point inward");
-    assert_near!(topo.volume, expected, 1e-5 * expected);
+    assert_near!(topo.volume, volume, 1e-6 * expected);
     assert_near!(signed, topo.volume, 1e-6 * expected);
     let (v, f) = (verts.len() as i64, tris.len() as i64);
     assert_eq!(v - 3 * f / 2 + f, euler, "Euler characteristic");
@@ -51,19 +52,26 @@ fn check_solid(part: &Part, euler: i64) -> (usize, usize) {
 fn paper_optimum_solid_is_watertight_with_the_layer_volume() {
     let part = paper_part(450, &flat(PartParams::default()));
     assert_eq!(
-        pulleygen::solid::Stack::of(&part).expect("stack").flank,
+        pulleygen::solid::brep::build(&part)
+            .expect("brep")
+            .stack
+            .flank,
         0.0
     );
     // Genus 2 (bore and set-screw hole): χ = −2.
     let (v, f) = check_solid(&part, -2);
     assert!(v > 1000 && f > 2000, "{v} vertices, {f} triangles");
-    let mesh = pulleygen::solid::solid(&part).expect("solid");
+    let mesh = pulleygen::solid::solid(&part).expect("solid").mesh;
     let (lo, hi) = mesh.bounds().expect("bounds");
-    assert_eq!((lo.z, hi.z), (0.0, 12.5));
+    assert_eq!(lo.z, 0.0);
+    assert_near!(hi.z, 12.5, 1e-12);
     let flange = part.flange.flatten(part.params.chord_tolerance).points;
     let max_x = flange.iter().map(|p| p.x).fold(f64::MIN, f64::max);
     let min_y = flange.iter().map(|p| p.y).fold(f64::MAX, f64::min);
-    assert_eq!((hi.x, lo.y), (max_x, min_y));
+    // The mesh's vertices lie on the boundary's curves, within their fit of the contours.
+    let tol = part.params.chord_tolerance;
+    assert_near!(hi.x, max_x, tol);
+    assert_near!(lo.y, min_y, tol);
 }
 
 #[test]
@@ -71,10 +79,13 @@ fn printed_solid_stands_on_its_flange_centred_with_flanks() {
     let part = paper_part(450, &PartParams::default());
     let (v, f) = check_solid(&part, -2);
     assert!(v > 1000 && f > 2000, "{v} vertices, {f} triangles");
-    let mesh = pulleygen::solid::solid(&part).expect("solid");
+    let mesh = pulleygen::solid::solid(&part).expect("solid").mesh;
     let (lo, hi) = mesh.bounds().expect("bounds");
     // The flank rises at least the groove's radial depth (45°): cable radius + flange height.
-    let a = pulleygen::solid::Stack::of(&part).expect("stack").flank;
+    let a = pulleygen::solid::brep::build(&part)
+        .expect("brep")
+        .stack
+        .flank;
     assert!(a >= 3.5, "flank {a}");
     assert_eq!(lo.z, 0.0);
     assert_near!(hi.z, 12.5 + 2.0 * a, 1e-12);
@@ -88,14 +99,13 @@ fn printed_solid_stands_on_its_flange_centred_with_flanks() {
         );
         b - a
     };
-    assert_near!(hi.x, 0.5 * extent(|p| p.x), 1e-9);
-    assert_near!(lo.x, -0.5 * extent(|p| p.x), 1e-9);
-    assert_near!(hi.y, 0.5 * extent(|p| p.y), 1e-9);
-    assert_near!(lo.y, -0.5 * extent(|p| p.y), 1e-9);
+    assert_near!(hi.x, 0.5 * extent(|p| p.x), part.params.chord_tolerance);
+    assert_near!(lo.x, -0.5 * extent(|p| p.x), part.params.chord_tolerance);
+    assert_near!(hi.y, 0.5 * extent(|p| p.y), part.params.chord_tolerance);
+    assert_near!(lo.y, -0.5 * extent(|p| p.y), part.params.chord_tolerance);
     // The hub points up: the vertices at the top all lie within the hub's radius of the axis.
-    let axis = pulleygen::solid::print::summary(&part, &mesh)
-        .expect("summary")
-        .axis_at;
+    let solid = pulleygen::solid::solid(&part).expect("solid");
+    let axis = pulleygen::solid::print::summary(&part, &solid.brep.stack, &solid.mesh).axis_at;
     let hub_r = 0.5 * part.hub.outside_diameter();
     for p in mesh.vertices.iter().filter(|p| p.z == hi.z) {
         assert!(((p.x - axis[0]).hypot(p.y - axis[1])) <= hub_r + 1e-9);
@@ -114,7 +124,10 @@ fn flank_angle_sets_the_flank_height() {
     };
     let part = paper_part(90, &params);
     check_solid(&part, -2);
-    let a = pulleygen::solid::Stack::of(&part).expect("stack").flank;
+    let a = pulleygen::solid::brep::build(&part)
+        .expect("brep")
+        .stack
+        .flank;
     assert!(a >= 3.5 / 30f64.to_radians().tan(), "flank {a}");
     // Designed placement with flanks: the hub at z = 0 and the axis at O.
     let designed = PartParams {
@@ -126,8 +139,8 @@ fn flank_angle_sets_the_flank_height() {
     };
     let part = paper_part(90, &designed);
     check_solid(&part, -2);
-    let mesh = pulleygen::solid::solid(&part).expect("solid");
-    let summary = pulleygen::solid::print::summary(&part, &mesh).expect("summary");
+    let solid = pulleygen::solid::solid(&part).expect("solid");
+    let summary = pulleygen::solid::print::summary(&part, &solid.brep.stack, &solid.mesh);
     assert_eq!(summary.axis_at, [0.0, 0.0]);
     // Upside down, the flank under the top flange faces down at 45°: it is not counted, but the
     // flange/hub step (z = hub width) faces down flat and is.
@@ -209,9 +222,9 @@ fn unmeshable_set_screw_is_refused_not_broken() {
 #[test]
 fn stl_file_is_binary_deterministic_with_unit_normals() {
     let part = paper_part(90, &PartParams::default());
-    let mesh = pulleygen::solid::solid(&part).expect("solid");
+    let mesh = pulleygen::solid::solid(&part).expect("solid").mesh;
     let (bytes, _) = stl_round_trip(&mesh);
-    let (again, _) = stl_round_trip(&pulleygen::solid::solid(&part).expect("solid"));
+    let (again, _) = stl_round_trip(&pulleygen::solid::solid(&part).expect("solid").mesh);
     assert_eq!(bytes, again, "same part, same bytes");
     assert!(!bytes.starts_with(b"solid"), "would read as ASCII STL");
     let count = u32::from_le_bytes(bytes[80..84].try_into().expect("4 bytes")) as usize;

@@ -8,6 +8,7 @@
 use super::ring::{Across, GrooveRings, Ring};
 use super::shell::{Curve, Shell, SplineRow, Surface, Use, reversed};
 use super::wall::Frame;
+use crate::geom::bspline::BSpline;
 use crate::geom::{Contour, Point2, Trace};
 use crate::part::{Layer, LayerKind, Part};
 
@@ -61,6 +62,17 @@ impl Rings {
             LayerKind::Core | LayerKind::PartnerCore => &self.groove(kind).core,
             _ => &self.groove(kind).flange,
         }
+    }
+
+    /// Longest horizontal run (mm) of a groove flank: the largest distance between the flange and
+    /// the groove bottom along a ruling (the flange piece and the piece or corner it faces, at
+    /// one parameter), sampled `RUN_SAMPLES` times per knot span. A facet of the flank's mesh
+    /// runs no further than its rulings, so this over the flank's height is its slope.
+    pub fn flank_run(&self) -> f64 {
+        std::iter::once(&self.groove)
+            .chain(self.partner.as_ref())
+            .map(GrooveRings::run)
+            .fold(0.0, f64::max)
     }
 
     /// Largest distance of a ring from the part's contour it stands for.
@@ -310,4 +322,44 @@ impl Builder<'_> {
 
 fn flip((e, f): Use) -> Use {
     (e, !f)
+}
+
+/// Samples per knot span where a flank's run is measured.
+const RUN_SAMPLES: usize = 32;
+
+/// The parameters of `piece` at which its run is measured: `RUN_SAMPLES` per knot span.
+fn run_parameters(piece: &BSpline) -> Vec<f64> {
+    let knots = piece.distinct_knots();
+    let mut out = vec![knots[0].0];
+    for w in knots.windows(2) {
+        let (a, b) = (w[0].0, w[1].0);
+        out.extend((1..=RUN_SAMPLES).map(|k| a + (b - a) * k as f64 / RUN_SAMPLES as f64));
+    }
+    out
+}
+
+impl GrooveRings {
+    /// The longest ruling of this groove's flank, in the plane (mm).
+    fn run(&self) -> f64 {
+        self.flange
+            .pieces
+            .iter()
+            .zip(&self.across)
+            .map(|(f, across)| {
+                run_parameters(f)
+                    .into_iter()
+                    .map(|u| {
+                        let to = match *across {
+                            Across::Piece(i) => self.core.pieces[i].point_at(u),
+                            Across::Apex(i) => {
+                                let c = &self.core.pieces[i];
+                                c.point_at(c.start())
+                            }
+                        };
+                        (f.point_at(u) - to).norm()
+                    })
+                    .fold(0.0, f64::max)
+            })
+            .fold(0.0, f64::max)
+    }
 }

@@ -31,7 +31,7 @@ pub use ring::{
 pub use shell::{Curve, Shell, ShellEdge, ShellFace, SplineRow, Surface, Use};
 
 use super::print::Stack;
-use crate::part::Part;
+use crate::part::{Part, PartError};
 use shell::reversed;
 use wall::{Frame, Hole, Wall, WallSpec, hole_faces};
 
@@ -43,16 +43,27 @@ pub struct Brep {
     /// Largest distance (mm) of a fitted B-spline piece from the contour it stands for
     /// (`Ring::deviation`).
     pub deviation: f64,
+    /// The axial stack and placement the shell was built on.
+    pub stack: Stack,
 }
 
 /// The boundary of `part`'s solid.
-pub fn build(part: &Part) -> Result<Brep, String> {
-    let stack = Stack::of(part).map_err(|e| e.to_string())?;
+pub fn build(part: &Part) -> Result<Brep, PartError> {
+    let solid = |reason: String| PartError::Solid { reason };
+    let rings = layers::Rings::of(part).map_err(solid)?;
+    let stack = Stack::of(part, rings.flank_run())?;
     let frame = Frame(stack.placement);
     let height = stack.layers.last().map_or(0.0, |l| l.top);
     let hub_top = stack.layers[0].top;
     let tolerance = part.params.chord_tolerance;
     let hole = part.set_screw.as_ref().map(Hole::of);
+    let screw = |reason: String| match &part.set_screw {
+        Some(s) => PartError::SetScrew {
+            diameter: s.diameter,
+            reason,
+        },
+        None => PartError::Solid { reason },
+    };
     let mut shell = Shell::default();
     let hub_contour = part.hub_contour.untagged();
     let bore_contour = part.bore.contour();
@@ -66,7 +77,8 @@ pub fn build(part: &Part) -> Result<Brep, String> {
             tolerance,
         },
         frame,
-    )?;
+    )
+    .map_err(|r| screw(format!("hub wall: {r}")))?;
     let bore = Wall::build(
         &mut shell,
         &WallSpec {
@@ -77,16 +89,16 @@ pub fn build(part: &Part) -> Result<Brep, String> {
             tolerance,
         },
         frame,
-    )?;
+    )
+    .map_err(|r| screw(format!("bore: {r}")))?;
     if let Some(h) = &hole {
-        hole_faces(&mut shell, h, &bore, &hub, frame)?;
+        hole_faces(&mut shell, h, &bore, &hub, frame).map_err(screw)?;
     }
     shell.add_face(
         layers::cap(frame, 0.0, false),
         true,
         vec![reversed(&hub.bottom), bore.bottom.clone()],
     );
-    let rings = layers::Rings::of(part)?;
     let deviation = rings.deviation(part);
     let top = layers::Builder {
         shell: &mut shell,
@@ -94,13 +106,18 @@ pub fn build(part: &Part) -> Result<Brep, String> {
         part,
         rings: &rings,
     }
-    .stack(&stack.layers, &hub.top)?;
+    .stack(&stack.layers, &hub.top)
+    .map_err(solid)?;
     shell.add_face(
         layers::cap(frame, height, true),
         true,
         vec![top, reversed(&bore.top)],
     );
-    Ok(Brep { shell, deviation })
+    Ok(Brep {
+        shell,
+        deviation,
+        stack,
+    })
 }
 
 #[cfg(test)]

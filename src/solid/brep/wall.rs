@@ -12,8 +12,8 @@
 //! intersection z = z0 ∓ √(ρ² − w²). That curve is a CIRCLE where the piece is a line normal to
 //! d (the D-flat the screw bears on); elsewhere it is the polyline through points of the curve
 //! itself, spaced so that its chords stay within `CURVE_TOLERANCE` of the hole's circle. The
-//! pieces of a wall in the window must follow one another with w increasing (the mesh's set-screw
-//! check refuses a part where they do not).
+//! pieces of a wall in the window must follow one another with w increasing, a part where they
+//! do not is refused.
 
 use super::shell::{Curve, Shell, Surface, Use, reversed};
 use crate::geom::eps;
@@ -445,8 +445,8 @@ impl Wall {
                 shell.add_face(surface.clone(), sense, vec![ring]);
             }
         }
-        if spec.hole.is_some() {
-            wall.window(&pieces, &junctions, window)?;
+        if let Some(hole) = spec.hole {
+            wall.window(hole, &pieces, &junctions, window)?;
         }
         Ok(wall)
     }
@@ -454,6 +454,7 @@ impl Wall {
     /// Orders the window's edges from w = −ρ to +ρ and records its pinch vertices.
     fn window(
         &mut self,
+        hole: Hole,
         pieces: &[WallPiece],
         junctions: &[Junction],
         window: Vec<(usize, Use, Use)>,
@@ -478,6 +479,20 @@ impl Wall {
             .any(|(k, &(j, _, _))| rank(j) != k)
         {
             return Err("the set-screw hole's window on a wall is not one run".into());
+        }
+        // Each line along d meets the wall once in the window: w rises piece by piece.
+        let rising = ordered.iter().all(|&(j, _, _)| {
+            let s = &pieces[j].segment;
+            (0..=CROSSING_SAMPLES).all(|k| {
+                let (a, b) = (
+                    k as f64 / CROSSING_SAMPLES as f64,
+                    (k + 1) as f64 / CROSSING_SAMPLES as f64,
+                );
+                k == CROSSING_SAMPLES || hole.w(at(s, b)) > hole.w(at(s, a))
+            })
+        });
+        if !rising {
+            return Err("the wall turns back within the set-screw hole's width".into());
         }
         self.lower = ordered.iter().map(|x| x.1).collect();
         self.upper = ordered.iter().map(|x| x.2).collect();

@@ -6,7 +6,7 @@ use parry3d_f64::math::Vector;
 use parry3d_f64::shape::{TriMesh, TriMeshFlags};
 use pulleygen::geom::{Point2, Vec2};
 use pulleygen::model::{Design, PartParams, SolverOptions};
-use pulleygen::part::{self, Arc, Part};
+use pulleygen::part::{self, LayerKind, Part};
 use pulleygen::profile::{self, outline};
 
 /// The part of the paper's optimum with N steps.
@@ -56,89 +56,59 @@ pub fn mixed_area(k: &[Point2], l: &[Point2]) -> f64 {
         .sum()
 }
 
-/// Volume of the stack from its layer areas (shoelace on the flattened contours) times their
-/// thickness, plus the two groove flanks of height a (`pulleygen::solid::Stack`) — each the hull of the
-/// flange and groove-bottom contours, whose sections have the area of the mixed-area
-/// quadratic, so a·(A_flange + V + A_core)/3 minus the bore —, minus the set-screw hole
-/// integrated across its cross-section.
+/// The largest s along `d` where the line s·d + w·t crosses `poly`.
+fn reach(poly: &[Point2], (d, t): (Vec2, Vec2), w: f64) -> f64 {
+    let n = poly.len();
+    (0..n)
+        .filter_map(|i| {
+            let (a, b) = (poly[i], poly[(i + 1) % n]);
+            let (wa, wb) = (a.coords.dot(&t) - w, b.coords.dot(&t) - w);
+            ((wa < 0.0) != (wb < 0.0)).then(|| (a + (b - a) * (wa / (wa - wb))).coords.dot(&d))
+        })
+        .fold(f64::MIN, f64::max)
+}
+
+/// Contour flattening of the independent volume (mm): fine enough that its polygons stand for
+/// the exact contours well under 0.01 % of the volume.
+const FINE: f64 = 1e-5;
+
+/// Volume of the solid from its layer stack alone: each layer's contour area (shoelace, the
+/// contours flattened at `FINE`) less the bore's, times its thickness; each V-flank of height a
+/// (`pulleygen::solid::brep::build(part).stack`) between a flange F and a groove bottom C (points
+/// of equal outward normal joined) is the Minkowski mix (1 − t)F + tC, of area
+/// (1 − t)²A_F + 2t(1 − t)M + t²A_C with M the mixed area, so its volume is a(A_F + M + A_C)/3
+/// less the bore; less the set-screw hole, ∫ 2√(ρ² − w²)·(s_hub(w) − s_bore(w)) dw across it
+/// (s the reach of the hub's and the bore's contours along its axis at offset w), by the
+/// midpoint rule. A part with one groove.
 pub fn independent_volume(part: &Part) -> f64 {
-    let tol = part.params.chord_tolerance;
-    let bore = part.bore.contour().flatten(tol).points;
+    let stack = pulleygen::solid::brep::build(part).expect("brep").stack;
+    let flat = |kind| part.contour(kind).flatten(FINE).points;
+    let bore = part.bore.contour().flatten(FINE).points;
     let bore_area = shoelace(&bore);
-    let layers: f64 = part
-        .layers()
+    let layers: f64 = stack
+        .layers
         .iter()
-        .map(|l| {
-            (shoelace(&part.contour(l.kind).flatten(tol).points) - bore_area) * (l.top - l.bottom)
+        .map(|l| (shoelace(&flat(l.kind)) - bore_area) * (l.top - l.bottom))
+        .sum();
+    let (f, c) = (flat(LayerKind::Flange), flat(LayerKind::Core));
+    let a = stack.flank;
+    let flank = a * (shoelace(&f) + mixed_area(&f, &c) + shoelace(&c)) / 3.0 - bore_area * a;
+    let Some(s) = part.set_screw else {
+        return layers + 2.0 * flank;
+    };
+    let d = Vec2::new(s.angle.cos(), s.angle.sin());
+    let axes = (d, Vec2::new(-d.y, d.x));
+    let rho = 0.5 * s.diameter;
+    let hub = part.hub_contour.flatten(FINE).points;
+    let n = 20_000;
+    let step = 2.0 * rho / n as f64;
+    let hole: f64 = (0..n)
+        .map(|k| {
+            let w = -rho + (k as f64 + 0.5) * step;
+            2.0 * (rho * rho - w * w).sqrt() * (reach(&hub, axes, w) - reach(&bore, axes, w)) * step
         })
         .sum();
-    let a = pulleygen::solid::Stack::of(part).expect("stack").flank;
-    let (flange, core) = (
-        part.flange.flatten(tol).points,
-        part.core.flatten(tol).points,
-    );
-    let hull = (shoelace(&flange) + mixed_area(&flange, &core) + shoelace(&core)) / 3.0;
-    let layers = layers + 2.0 * a * (hull - bore_area);
-    let Some(screw) = part.set_screw else {
-        return layers;
-    };
-    // The hole: the M-gon inscribed in the screw circle (M the chord count at the tolerance,
-    // rounded up to a multiple of 4, at least 8), along d; at offset w its height is that of
-    // the M-gon and its length runs from the bore's wall to the hub's.
-    let rho = 0.5 * screw.diameter;
-    let full = Arc::new(
-        Point2::origin(),
-        Point2::new(rho, 0.0),
-        Point2::new(rho, 0.0),
-        true,
-    );
-    let m = full.chord_count(tol).max(8).div_ceil(4) * 4;
-    let chain: Vec<(f64, f64)> = (0..=m / 2)
-        .rev()
-        .map(|k| {
-            let phi = k as f64 * std::f64::consts::TAU / m as f64;
-            (rho * phi.cos(), rho * phi.sin())
-        })
-        .collect();
-    let half_height = |w: f64| {
-        let k = chain
-            .partition_point(|c| c.0 <= w)
-            .clamp(1, chain.len() - 1);
-        let (a, b) = (chain[k - 1], chain[k]);
-        a.1 + (b.1 - a.1) * (w - a.0) / (b.0 - a.0)
-    };
-    let d = Vec2::new(screw.angle.cos(), screw.angle.sin());
-    let t = Vec2::new(-d.y, d.x);
-    let hub = part.hub_contour.flatten(tol).points;
-    // Edges of a polygon on the hole's side that reach into the window |w| ≤ ρ, in (s, w);
-    // the wall along d at offset w is the farthest crossing.
-    let window_edges = |poly: &[Point2]| -> Vec<[(f64, f64); 2]> {
-        let n = poly.len();
-        let sw = |p: Point2| (p.coords.dot(&d), p.coords.dot(&t));
-        (0..n)
-            .map(|i| [sw(poly[i]), sw(poly[(i + 1) % n])])
-            .filter(|[a, b]| {
-                (a.0 > 0.0 || b.0 > 0.0) && a.1.min(b.1) <= rho && a.1.max(b.1) >= -rho
-            })
-            .collect()
-    };
-    let (hub_edges, bore_edges) = (window_edges(&hub), window_edges(&bore));
-    let reach = |edges: &[[(f64, f64); 2]], w: f64| {
-        edges
-            .iter()
-            .filter(|[(_, wa), (_, wb)]| (wa - w) * (wb - w) <= 0.0 && wa != wb)
-            .map(|[(sa, wa), (sb, wb)]| sa + (sb - sa) * ((w - wa) / (wb - wa)))
-            .fold(0.0, f64::max)
-    };
-    let samples = 40_000;
-    let dw = 2.0 * rho / samples as f64;
-    let hole: f64 = (0..samples)
-        .map(|k| {
-            let w = -rho + (k as f64 + 0.5) * dw;
-            2.0 * half_height(w) * (reach(&hub_edges, w) - reach(&bore_edges, w)) * dw
-        })
-        .sum();
-    layers - hole
+    layers + 2.0 * flank - hole
 }
 
 /// Writes the mesh as STL and reads it back with stl_io (which merges equal vertices).
