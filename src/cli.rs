@@ -149,7 +149,7 @@ pub enum Command {
         #[arg(long)]
         open: bool,
     },
-    /// Compare two files of one kind (.json report, .stl, .dxf, .svg, .3mf) by geometry.
+    /// Compare two files of one kind (.json report, .stl, .dxf, .svg, .3mf, .step) by geometry.
     ///
     /// Exit 0 when they agree within the tolerance, 1 with what differs.
     Diff {

@@ -1,4 +1,4 @@
-//! Geometry diff of two output files of one kind (report JSON, STL, DXF, SVG, 3MF).
+//! Geometry diff of two output files of one kind (report JSON, STL, DXF, SVG, 3MF, STEP).
 //!
 //! Takes two paths and a tolerance (mm); gives a `Diff`: the largest geometric distance found
 //! and every difference beyond the tolerance, in words. Files are parsed and compared as
@@ -7,6 +7,7 @@
 mod dxf;
 mod json;
 mod polyline;
+mod step;
 mod stl;
 mod svg;
 mod threemf;
@@ -26,6 +27,8 @@ pub enum Kind {
     Svg,
     /// A 3MF package's mesh (`.3mf`).
     ThreeMf,
+    /// A STEP file's solid (`.step`, `.stp`).
+    Step,
 }
 
 impl Kind {
@@ -37,6 +40,7 @@ impl Kind {
             "dxf" => Some(Kind::Dxf),
             "svg" => Some(Kind::Svg),
             "3mf" => Some(Kind::ThreeMf),
+            "step" | "stp" => Some(Kind::Step),
             _ => None,
         }
     }
@@ -78,7 +82,7 @@ pub enum DiffError {
     #[error("{0}: not a valid {1} file: {2}")]
     Parse(PathBuf, &'static str, String),
     /// The two files are not of one known kind.
-    #[error("{a} and {b} are not files of one known kind (.json, .stl, .dxf, .svg, .3mf)")]
+    #[error("{a} and {b} are not files of one known kind (.json, .stl, .dxf, .svg, .3mf, .step)")]
     Kinds {
         /// The first file.
         a: PathBuf,
@@ -105,6 +109,7 @@ pub fn compare(a: &Path, b: &Path, tol: f64) -> Result<Diff, DiffError> {
         Kind::Dxf => dxf::compare(a, b, tol),
         Kind::Svg => svg::compare(a, b, tol),
         Kind::ThreeMf => threemf::compare(a, b, tol),
+        Kind::Step => step::compare(a, b, tol),
     }
 }
 

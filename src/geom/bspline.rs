@@ -1,4 +1,5 @@
-//! Cubic B-spline curves in the plane: interpolation through sampled points, evaluation.
+//! Cubic B-spline curves in the plane: interpolation through sampled points, evaluation (its
+//! weights, `weights`, also for curves in space).
 //!
 //! Takes points q_0 … q_n with increasing parameters u_0 … u_n; gives the clamped cubic
 //! B-spline through them (`interpolate`): knots u_0 (four times), u_1 … u_{n−1}, u_n (four
@@ -40,11 +41,10 @@ impl BSpline {
     /// The point at parameter `u` (clamped to the curve's range).
     pub fn point_at(&self, u: f64) -> Point2 {
         let u = u.clamp(self.start(), self.end());
-        let span = span(&self.knots, self.points.len(), u);
-        let n = basis(&self.knots, span, u);
+        let (first, n) = weights(&self.knots, self.points.len(), u);
         let mut p = Vec2::zeros();
         for (k, w) in n.iter().enumerate() {
-            p += self.points[span - DEGREE + k].coords * *w;
+            p += self.points[first + k].coords * *w;
         }
         Point2::from(p)
     }
@@ -69,6 +69,14 @@ impl BSpline {
             points: self.points.iter().map(|&p| f(p)).collect(),
         }
     }
+}
+
+/// The control points that weigh at `u` (within the curve's range) of a cubic B-spline with
+/// the knot vector `knots` and `count` control points: the index of the first of them and the
+/// four weights. For curves in the plane (`BSpline::point_at`) and in space (`diff::step`).
+pub fn weights(knots: &[f64], count: usize, u: f64) -> (usize, [f64; DEGREE + 1]) {
+    let s = span(knots, count, u);
+    (s - DEGREE, basis(knots, s, u))
 }
 
 /// Index s of the knot span [U_s, U_{s+1}) holding `u`, the last non-empty one at the end.

@@ -95,3 +95,58 @@ fn unreadable_and_mismatched_files_exit_2() {
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("--tol -1"), "{err}");
 }
+
+/// The STEP of `config` built into `dir/out` (`out/<name>/<name>.step`).
+fn built_step(dir: &Path, config: &str, out: &str) -> String {
+    let cfg = root().join(config);
+    let o = run_in(
+        dir,
+        &[
+            "build",
+            &cfg.to_string_lossy(),
+            "-o",
+            out,
+            "--format",
+            "step",
+        ],
+    );
+    assert!(o.status.success(), "{config}: {}", stderr(&o));
+    let name = Path::new(config)
+        .file_stem()
+        .expect("a config file")
+        .to_string_lossy()
+        .into_owned();
+    format!("{out}/{name}/{name}.step")
+}
+
+/// Two builds of configs/optimal.yaml give the same solid (largest difference 0, also under
+/// the `.STP` name); against configs/range-120.yaml the faces and the box are named; a
+/// truncated file is a located error.
+#[test]
+fn step_files_compare_by_geometry() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let a = built_step(dir.path(), "configs/optimal.yaml", "a");
+    let b = built_step(dir.path(), "configs/optimal.yaml", "b");
+    let wide = built_step(dir.path(), "configs/range-120.yaml", "c");
+    let (code, out, err) = diff(dir.path(), &[&a, &b]);
+    assert_eq!(code, Some(0), "{out}{err}");
+    assert!(
+        out.starts_with("same within 0.000001 (largest difference 0.000e0)"),
+        "{out}"
+    );
+    std::fs::copy(dir.path().join(&a), dir.path().join("COPY.STP")).expect("copy");
+    let (code, out, err) = diff(dir.path(), &[&a, "COPY.STP"]);
+    assert_eq!(code, Some(0), "{out}{err}");
+    let (code, out, err) = diff(dir.path(), &[&a, &wide]);
+    assert_eq!(code, Some(1), "{out}{err}");
+    assert!(out.contains("differ beyond 0.000001:"), "{out}");
+    assert!(out.contains("B-spline faces"), "{out}");
+    assert!(out.contains("  bounding boxes differ by "), "{out}");
+    assert!(out.contains("  largest edge distance "), "{out}");
+    let text = std::fs::read_to_string(dir.path().join(&a)).expect("step");
+    std::fs::write(dir.path().join("cut.step"), &text[..text.len() / 3]).expect("write");
+    let (code, _, err) = diff(dir.path(), &[&a, "cut.step"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("cut.step: not a valid STEP file: #"), "{err}");
+    assert!(err.contains("truncated?"), "{err}");
+}
