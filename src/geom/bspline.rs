@@ -80,7 +80,7 @@ pub fn weights(knots: &[f64], count: usize, u: f64) -> (usize, [f64; DEGREE + 1]
 }
 
 /// Index s of the knot span [U_s, U_{s+1}) holding `u`, the last non-empty one at the end.
-pub fn span(knots: &[f64], count: usize, u: f64) -> usize {
+fn span(knots: &[f64], count: usize, u: f64) -> usize {
     if u >= knots[count] {
         return count - 1;
     }
@@ -98,7 +98,7 @@ pub fn span(knots: &[f64], count: usize, u: f64) -> usize {
 
 /// The four non-zero basis functions N_{s−3} … N_s at `u` in span `s` (Cox–de Boor, The NURBS
 /// Book A2.2).
-pub fn basis(knots: &[f64], s: usize, u: f64) -> [f64; DEGREE + 1] {
+fn basis(knots: &[f64], s: usize, u: f64) -> [f64; DEGREE + 1] {
     let mut n = [0.0; DEGREE + 1];
     let mut left = [0.0; DEGREE + 1];
     let mut right = [0.0; DEGREE + 1];

@@ -25,6 +25,17 @@ impl Mesh {
             .sum()
     }
 
+    /// Surface area (mm²).
+    pub fn area(&self) -> f64 {
+        self.triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| self.vertices[i as usize]);
+                0.5 * (b - a).cross(&(c - a)).norm()
+            })
+            .sum()
+    }
+
     /// Axis-aligned bounds (min, max); `None` for an empty mesh.
     pub fn bounds(&self) -> Option<(Point3, Point3)> {
         let first = *self.vertices.first()?;

@@ -1,16 +1,18 @@
-//! STEP (the solid `export::step` writes): faces by surface type, the solid's bounding box and
-//! the largest distance between the two files' edges.
+//! STEP (the solid `export::step` writes): faces by surface type, the solid's bounding box, its
+//! volume and the largest distance between the two files' edges.
 //!
 //! Takes two STEP files of pulleygen's (each read back into a `solid::brep::Shell` by `read`,
 //! over the Part 21 syntax of `part21`); gives a `Diff`:
 //! - the numbers of plane, cylinder and B-spline faces: a count that differs is a difference;
 //! - the solid's bounding box, the box of its sampled edges (`sample`: faces are bounded by
 //!   their edges), compared corner by corner;
+//! - the solid's volume, from its mesh (`solid::tessellate`, the STL's mesher), compared within
+//!   the tolerance × the surface area;
 //! - the Hausdorff distance of the two edge networks: every sampled edge point of one file from
 //!   the nearest segment of the other's sampled edges, and back (parry3d-f64 polyline queries),
 //!   as `Diff::largest`.
 //!
-//! The box and the distance are differences beyond the tolerance. Identical files give 0;
+//! The box, the volume and the distance are differences beyond the tolerance. Identical files give 0;
 //! where two files' edges are parametrised alike (the same design rebuilt), sampling adds
 //! nothing, and otherwise at most the chords' sagitta (`sample::ARC_SAGITTA`, and a B-spline's
 //! between its `sample::SPAN_SAMPLES` points).
@@ -53,8 +55,30 @@ fn compare_shells(a: &Shell, b: &Shell, tol: f64) -> Diff {
     face_counts(a, b, &mut diff);
     let (sa, sb) = (EdgeSamples::of(a), EdgeSamples::of(b));
     bounding_boxes(&sa, &sb, tol, &mut diff);
+    volumes(a, b, tol, &mut diff);
     edge_distance(&sa, &sb, tol, &mut diff);
     diff
+}
+
+/// Chord tolerance (mm) of the meshes the volumes are measured on (`solid::tessellate`, a
+/// quarter of the default 5 µm, as the STL's): their volumes lie within 0.01 % of the solids'.
+const VOLUME_CHORDS: f64 = 1.25e-3;
+
+/// The solids' volumes, from their meshes: a difference beyond `tol` × the surface area (what a
+/// uniform shift of the surface by `tol` changes it by) is one.
+fn volumes(a: &Shell, b: &Shell, tol: f64, diff: &mut Diff) {
+    let mesh = |s: &Shell| crate::solid::tessellate::mesh(s, VOLUME_CHORDS);
+    let (ma, mb) = match (mesh(a), mesh(b)) {
+        (Ok(ma), Ok(mb)) => (ma, mb),
+        (Err(e), _) | (_, Err(e)) => {
+            diff.note(format!("a solid cannot be meshed for its volume: {e}"));
+            return;
+        }
+    };
+    let (va, vb) = (ma.volume(), mb.volume());
+    if beyond((va - vb).abs(), tol * ma.area().max(1.0)) {
+        diff.note(format!("volume {va:.3} vs {vb:.3} mm³"));
+    }
 }
 
 /// The surface types faces are counted by, in words.

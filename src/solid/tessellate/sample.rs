@@ -9,7 +9,7 @@
 //! Rows that a ruled face joins (the wall's bottom and top, a flank's two contours) are sampled
 //! at the same parameters, so that the face is a strip of quads between them.
 
-use crate::geom::bspline::{DEGREE, basis, span};
+use crate::geom::bspline::weights;
 use crate::solid::brep::{Curve, Shell, SplineRow, Surface};
 use crate::solid::mesh::Point3;
 use nalgebra::Vector3;
@@ -45,11 +45,10 @@ impl RowCurve<'_> {
     }
 
     fn at(&self, u: f64) -> Point3 {
-        let s = span(&self.knots, self.points.len(), u);
-        let n = basis(&self.knots, s, u);
+        let (first, w) = weights(&self.knots, self.points.len(), u);
         let mut p = Vector3::zeros();
-        for (k, w) in n.iter().enumerate() {
-            p += self.points[s - DEGREE + k].coords * *w;
+        for (k, w) in w.iter().enumerate() {
+            p += self.points[first + k].coords * *w;
         }
         Point3::from(p)
     }
