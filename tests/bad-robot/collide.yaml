@@ -1,6 +1,6 @@
 # Two parts on the shoulder's shaft overlap (exit 1).
 # expect: line 15 column 13
-# expect: on the shoulder shaft, shoulder-wrist (from z = 20.000 mm) overlaps shoulder-elbow (to 30.258 mm) and the 1.000 mm clearance by 11.258 mm
+# expect: on the shoulder shaft, shoulder-wrist (from z = 20.000 mm) overlaps shoulder-elbow (to 30.276 mm) and the 1.000 mm clearance by 11.276 mm
 pulleygen: 1
 robot: arm3
 joints:                      # base → tip

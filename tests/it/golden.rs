@@ -1,5 +1,6 @@
 //! Golden files: every case under tests/golden/<case>/ is configs/<case>.yaml built afresh and
-//! compared with the committed files by geometry (`pulleygen::diff`), with tolerances.
+//! compared with the committed files by geometry (`pulleygen::diff`; the STEP as a B-rep: faces by
+//! type, box, volume, edges), with tolerances.
 //! `PULLEYGEN_BLESS=1 cargo test --release --test it golden::` rewrites them; a missing golden file
 //! fails instead of being created silently.
 
@@ -13,14 +14,6 @@ fn tolerance(file: &Path) -> f64 {
         Some("svg") => 1e-3,
         _ => 1e-6,
     }
-}
-
-/// Whether an output has a golden file. The STEP has none: it is the STL's mesh written as
-/// faces, with the hub and the bore from the part's contours (the STL and 3MF goldens pin that
-/// geometry, tests/it/step.rs checks each STEP against the STL built beside it and the spec's
-/// radii), and its golden would add 2–12 MB per case at every bless.
-fn has_golden(file: &Path) -> bool {
-    file.extension().is_none_or(|e| e != "step")
 }
 
 fn bless() -> bool {
@@ -41,10 +34,7 @@ fn check_case(case: &str) -> Vec<String> {
         stderr(&o)
     );
     let built_dir = tmp.path().join(case);
-    let built: Vec<_> = files_under(&built_dir)
-        .into_iter()
-        .filter(|f| has_golden(f))
-        .collect();
+    let built = files_under(&built_dir);
     let mut problems = Vec::new();
     if bless() {
         std::fs::create_dir_all(&golden).expect("golden dir");
