@@ -64,20 +64,10 @@ pub const SAME_LENGTH: f64 = 1e-9;
 /// `check::rotation`.
 pub const METHOD_AGREEMENT: f64 = 1e-6;
 
-/// Largest distance of a triangle's corner from a face's plane for it to join the face (mm):
-/// the mesh is computed in f64, so its coplanar corners agree to ~1e−13 mm. Used by
-/// `export::step::brep`.
-pub const COPLANAR: f64 = 1e-8;
-
-/// Two STL vertices closer than this cannot be told apart after f32 rounding (mm): f32 has 24
-/// bits, 1e−5 mm at 100 mm, and 1e−4 leaves a factor 10. Ring vertices this close to a
-/// generator of the set-screw hole are moved onto it. Used by `solid::screw`.
-pub const STL_SAME_POINT: f64 = 1e-4;
-
-/// A mesh vertex this close to the hub's footprint or the bore lies on it (mm): far above the
-/// set-screw window's snapping (`STL_SAME_POINT`), far below any gap between the hub and the
-/// flange. Used by `export::step::exact`.
-pub const ON_FEATURE: f64 = 1e-3;
+/// A mesh triangle lower than this over its longest side is a sliver (mm): far below any feature
+/// of the part, a few f32 steps at its size, where an STL's normal of it would be noise. Used by
+/// `solid::tessellate` (which flips such triangles away where it can).
+pub const SLIVER: f64 = 1e-4;
 
 /// Slack around the set-screw hole's radius when telling its facets by their centroids (mm):
 /// the centroids of the hole's wall lie on or inside its radius; 0.01 mm admits them up to the
@@ -99,16 +89,8 @@ pub const ANGLE_TIE: f64 = 1e-12;
 /// where the code compares sines): the solver's convexity bound makes three Arc AB points
 /// collinear up to rounding of ~1e−13, and splitting a segment leaves its pieces collinear up
 /// to the same. Used by `check::convexity`, `profile::rounding` (the convexity it needs),
-/// `solid::triangulate` (a polygon still convex for the hull zip) and `export::step::brep`
-/// (boundary vertices dropped between collinear edges).
+/// and `geom::biarc`.
 pub const STRAIGHT_TURN: f64 = 1e-9;
-
-/// A left turn must exceed this (the sine of the turn, from the cross product over both edge
-/// lengths) for a vertex to count as convex in the triangulation: collinear points that
-/// rounding makes look convex would give slivers that collapse in an f32 STL. Its own value,
-/// not `STRAIGHT_TURN`'s: it decides which triangles the STL has. Used by
-/// `solid::triangulate`.
-pub const SLIVER_TURN: f64 = 1e-10;
 
 /// What an angle computed through a few operations (atan2, sums, degrees → radians) is exact
 /// to (rad): a wrap angle above −this is rounding, not a lift-off; a bound on such an angle is

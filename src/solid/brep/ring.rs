@@ -17,8 +17,7 @@
 //! (n₋ + n₊)/(1 + n₋·n₊), as the offset engine's mitre), the flange point is p + h·m and the
 //! groove-bottom point p − r·m, on the same parameter (the pitch's arc length), so each flange
 //! piece and its groove-bottom piece share their knots and the flank between them is the ruled
-//! surface joining points of equal outward normal (the side of the convex hull, as the mesh's
-//! hull zip). Where the flange turns the pitch's corner by a round join, the groove bottom has a
+//! surface joining points of equal outward normal (the side of their convex hull). Where the flange turns the pitch's corner by a round join, the groove bottom has a
 //! sharp corner c: both neighbouring runs are trimmed to the pitch points nearest c (where their
 //! inward offset reaches it), and the flange from there round the join (its tail, the join arc,
 //! its head) faces c alone (`Across::Apex`).

@@ -7,6 +7,7 @@
 //! are the loops' points, shared with the neighbouring faces. A sliver the triangulation keeps
 //! (an ear of nearly collinear loop points, flat beyond an f32's reach) is flipped away.
 
+use crate::geom::eps::SLIVER;
 use spade::handles::FixedFaceHandle;
 use spade::{ConstrainedDelaunayTriangulation, Point2, Triangulation};
 use std::collections::{HashMap, HashSet};
@@ -66,10 +67,6 @@ pub fn triangles_stretched(
     unsliver(points, &mut tris, &walls);
     Ok(tris)
 }
-
-/// Height (mm) under which a triangle is a sliver: far below any feature of the part, and a
-/// few f32 steps at the part's size, where an STL's normal of it would be noise.
-const SLIVER: f64 = 1e-4;
 
 /// The loops' edges, each as (smaller, larger) index.
 fn edges_of(loops: &[Vec<usize>]) -> impl Iterator<Item = (usize, usize)> + '_ {
