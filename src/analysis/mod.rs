@@ -16,6 +16,7 @@ pub mod compare;
 pub mod evaluate;
 pub mod pair;
 pub mod pair_transform;
+pub mod spool;
 
 use crate::check::{self, Check, Finding, Limits, Location, Reported, Severity, Validation};
 use crate::geom::Contour;

@@ -8,8 +8,8 @@ use super::output;
 use pulleygen::check::{Check, Severity, causes};
 use pulleygen::export::outputs::Format;
 use pulleygen::export::write::OutputSet;
-use pulleygen::jobs::{Job, NoPartFiles};
-use pulleygen::spec;
+use pulleygen::analysis::BuiltPart;
+use pulleygen::jobs::{Checkable, Job, NoPartFiles, SpoolJob};
 use std::path::Path;
 
 pub fn run(
@@ -20,7 +20,10 @@ pub fn run(
     no_budget: bool,
 ) -> anyhow::Result<Outcome> {
     output::install();
-    let job = Job::analyse(spec::load(path)?);
+    let job = match Checkable::load(path)? {
+        Checkable::Pulley(job) => job,
+        Checkable::Spool(spool) => return spool_build(&spool, out, formats, allow_invalid),
+    };
     let needs_budget = formats
         .iter()
         .any(|f| matches!(f, Format::Json | Format::Svg));
@@ -39,24 +42,7 @@ pub fn run(
     }
     eprint!("{}", super::pair::summary(&job));
     if let Some(b) = job.exported().built {
-        let s = &b.print;
-        let d = &s.down_facing;
-        let bridge = match d.set_screw_bridge_bound {
-            Some(bound) => format!(
-                "set-screw bridge {:.3} mm² (bound {bound:.3} mm²)",
-                d.set_screw_bridge
-            ),
-            None => "no set-screw hole".to_string(),
-        };
-        let placed = match s.orientation {
-            pulleygen::model::Orientation::Print => "placed for printing",
-            pulleygen::model::Orientation::Design => "in the body frame",
-        };
-        eprintln!(
-            "STL {placed}: down-facing area steeper than {}° above z = {} mm: {:.3} mm² to \
-             support, {bridge}",
-            d.overhang_deg, d.first_layer, d.rest
-        );
+        eprintln!("{}", print_line(b));
     }
     let name = &analysis.spec.name;
     let owns = |path: &str| Format::owns(name, path);
@@ -71,6 +57,70 @@ pub fn run(
     }
     output::report(&written);
     Ok(super::pair::outcome(&job))
+}
+
+/// A spool spec: its check's summary, its files written as a decoupling build's are.
+fn spool_build(
+    job: &SpoolJob,
+    out: &Path,
+    formats: &[Format],
+    allow_invalid: bool,
+) -> anyhow::Result<Outcome> {
+    let allowed = job.part_files(allow_invalid);
+    let files = job.render(formats, allowed.is_ok())?;
+    eprint!("{}", super::check::spool_summary(job));
+    if let Some(b) = job.part() {
+        eprintln!("{}", print_line(b));
+    }
+    let name = &job.spec.name;
+    let owns = |path: &str| Format::owns(name, path);
+    let written = output::write_set(out, &OutputSet::of(name, &files, &owns))?;
+    for f in &files {
+        eprintln!("wrote {}", written.folder.join(&f.file_name).display());
+    }
+    if let Err(no) = allowed {
+        let why = match no {
+            NoPartFiles::Unsatisfied => "the law gives no outline".to_string(),
+            NoPartFiles::NoPart => match &job.built {
+                Some(Err(e)) => format!("the part cannot be made: {e}"),
+                _ => "the part cannot be made".to_string(),
+            },
+            NoPartFiles::Invalid => {
+                "the design failed its check; --allow-invalid writes them anyway".to_string()
+            }
+        };
+        eprintln!("no part files written: {why} (report.json has every problem)");
+    }
+    output::report(&written);
+    Ok(if job.passed() {
+        Outcome::Success
+    } else {
+        Outcome::Failure
+    })
+}
+
+/// What the print summary of the built part says: the placement and the area to support.
+fn print_line(b: &BuiltPart) -> String {
+    {
+        let s = &b.print;
+        let d = &s.down_facing;
+        let bridge = match d.set_screw_bridge_bound {
+            Some(bound) => format!(
+                "set-screw bridge {:.3} mm² (bound {bound:.3} mm²)",
+                d.set_screw_bridge
+            ),
+            None => "no set-screw hole".to_string(),
+        };
+        let placed = match s.orientation {
+            pulleygen::model::Orientation::Print => "placed for printing",
+            pulleygen::model::Orientation::Design => "in the body frame",
+        };
+        format!(
+            "STL {placed}: down-facing area steeper than {}° above z = {} mm: {:.3} mm² to \
+             support, {bridge}",
+            d.overhang_deg, d.first_layer, d.rest
+        )
+    }
 }
 
 /// Why the part files were not written, and where to read more: the part error, or the error it

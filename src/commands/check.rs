@@ -39,7 +39,7 @@ fn spool_check(job: &SpoolJob, json: bool) -> anyhow::Result<Outcome> {
     })
 }
 
-fn spool_summary(job: &SpoolJob) -> String {
+pub(super) fn spool_summary(job: &SpoolJob) -> String {
     let (spec, law) = (&job.spec, &job.spec.law);
     let mut s = String::new();
     let _ = writeln!(

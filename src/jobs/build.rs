@@ -72,26 +72,81 @@ pub fn render_with(
     part_files: bool,
     pair: Option<PairOutputs>,
 ) -> Result<Vec<Rendered>, RenderError> {
+    let part = PartFiles {
+        name: &exported.analysis.spec.name,
+        built: exported.built,
+        status: status_word(
+            exported.validation.passed(),
+            exported.validation.count(crate::check::Severity::Error),
+        ),
+    };
+    render_set(&part, formats, part_files, &PulleyFiles { exported, pair })
+}
+
+/// What the part files are made of, whichever kind of design gave the part.
+#[derive(Clone, Debug)]
+pub struct PartFiles<'a> {
+    /// The design's name (the files' names, the STEP's product).
+    pub name: &'a str,
+    /// The part, when one was made.
+    pub built: Option<&'a BuiltPart>,
+    /// The verdict the shop drawing's title block writes.
+    pub status: String,
+}
+
+/// The files a kind of design renders itself: report.json and the drawing.
+pub trait DesignFiles {
+    /// report.json.
+    fn report(&self) -> std::io::Result<Vec<u8>>;
+    /// The SVG drawing.
+    fn drawing(&self) -> std::io::Result<Vec<u8>>;
+}
+
+/// A decoupling pulley's (or pair's) report and drawing.
+struct PulleyFiles<'a> {
+    exported: Exported<'a>,
+    pair: Option<PairOutputs<'a>>,
+}
+
+impl DesignFiles for PulleyFiles<'_> {
+    fn report(&self) -> std::io::Result<Vec<u8>> {
+        let budget = self.exported.analysis.budget();
+        report(self.exported, budget, self.pair.map(|p| p.report))
+    }
+
+    fn drawing(&self) -> std::io::Result<Vec<u8>> {
+        let budget = self.exported.analysis.budget();
+        render_svg(self.exported, budget, self.pair.map(|p| p.drawing))
+    }
+}
+
+/// The one renderer of a design's files: report.json (always) and, when `part_files` is set,
+/// the drawing of `design` and the part files of `part` among `formats`, in the order of
+/// `Format::ALL`.
+pub fn render_set(
+    part: &PartFiles,
+    formats: &[Format],
+    part_files: bool,
+    design: &dyn DesignFiles,
+) -> Result<Vec<Rendered>, RenderError> {
     let mut out = Vec::new();
-    let analysis = exported.analysis;
-    let budget = || analysis.budget();
     for format in Format::ALL.into_iter().filter(|f| formats.contains(f)) {
         if format != Format::Json && !part_files {
             continue;
         }
         let io = |e| RenderError::Io(format.name(), e);
         let bytes = match format {
-            Format::Json => report(exported, budget(), pair.map(|p| p.report)).map_err(io)?,
-            Format::Svg => render_svg(exported, budget(), pair.map(|p| p.drawing)).map_err(io)?,
-            Format::Dxf => render_dxf(exported)?,
-            Format::Stl => render_stl(exported)?,
-            Format::Step => render_step(exported)?,
-            Format::ThreeMf => render_3mf(exported)?,
-            Format::CutSvg => render_cut_svg(exported)?,
-            Format::Shop => render_shop(exported)?,
+            Format::Json => design.report().map_err(io)?,
+            Format::Svg => design.drawing().map_err(io)?,
+            Format::Dxf => render_dxf(part)?,
+            Format::Stl => render_stl(part)?,
+            Format::Step => render_step(part)?,
+            Format::ThreeMf => render_3mf(part)?,
+            Format::CutSvg => render_cut_svg(part)?,
+            Format::Shop => render_shop(part)?,
         };
         out.push(Rendered {
-            file_name: format.file_name(&analysis.spec.name),
+            file_name: format.file_name(part.name),
             bytes,
         });
     }
@@ -133,59 +188,54 @@ pub fn report(
     Ok(bytes)
 }
 
-fn built<'a>(g: Exported<'a>, what: &'static str) -> Result<&'a BuiltPart, RenderError> {
+fn built<'a>(g: &PartFiles<'a>, what: &'static str) -> Result<&'a BuiltPart, RenderError> {
     g.built.ok_or(RenderError::NoPart(what))
 }
 
-fn render_dxf(g: Exported) -> Result<Vec<u8>, RenderError> {
+fn render_dxf(g: &PartFiles) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
     export::dxf::write(&built(g, "dxf")?.plates, &mut bytes)?;
     Ok(bytes)
 }
 
-fn render_stl(g: Exported) -> Result<Vec<u8>, RenderError> {
+fn render_stl(g: &PartFiles) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
     export::stl::write(&built(g, "stl")?.solid.mesh, &mut bytes)
         .map_err(|e| RenderError::Io("stl", e))?;
     Ok(bytes)
 }
 
-fn render_step(g: Exported) -> Result<Vec<u8>, RenderError> {
+fn render_step(g: &PartFiles) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
     let b = built(g, "step")?;
-    export::step::write(&b.solid.brep, &g.analysis.spec.name, &mut bytes)
+    export::step::write(&b.solid.brep, g.name, &mut bytes)
         .map_err(|e| RenderError::Io("step", e))?;
     Ok(bytes)
 }
 
-fn render_3mf(g: Exported) -> Result<Vec<u8>, RenderError> {
+fn render_3mf(g: &PartFiles) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
-    export::threemf::write(
-        &built(g, "3mf")?.solid.mesh,
-        &g.analysis.spec.name,
-        &mut bytes,
-    )
-    .map_err(|e| RenderError::Io("3mf", e))?;
+    export::threemf::write(&built(g, "3mf")?.solid.mesh, g.name, &mut bytes)
+        .map_err(|e| RenderError::Io("3mf", e))?;
     Ok(bytes)
 }
 
-fn render_cut_svg(g: Exported) -> Result<Vec<u8>, RenderError> {
+fn render_cut_svg(g: &PartFiles) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
     export::cut_svg::write(&built(g, "cut-svg")?.plates, &mut bytes)
         .map_err(|e| RenderError::Io("cut-svg", e))?;
     Ok(bytes)
 }
 
-fn render_shop(g: Exported) -> Result<Vec<u8>, RenderError> {
+fn render_shop(g: &PartFiles) -> Result<Vec<u8>, RenderError> {
     let b = built(g, "shop")?;
-    let status = status_word(g.validation);
     let input = crate::render::drawing::shop::ShopInput {
-        name: &g.analysis.spec.name,
+        name: g.name,
         part: &b.part,
         plates: &b.plates,
         print: &b.print,
         extent: b.extent,
-        status: &status,
+        status: &g.status,
     };
     let mut bytes = Vec::new();
     crate::render::drawing::shop::write(&input, &mut bytes)
@@ -193,15 +243,12 @@ fn render_shop(g: Exported) -> Result<Vec<u8>, RenderError> {
     Ok(bytes)
 }
 
-/// The validation verdict as the title blocks write it.
-fn status_word(v: &Validation) -> String {
-    if v.passed() {
+/// The verdict as the title blocks write it: passed, or the number of errors.
+pub fn status_word(passed: bool, errors: usize) -> String {
+    if passed {
         "PASSED".to_string()
     } else {
-        format!(
-            "FAILED: {} error(s)",
-            v.count(crate::check::Severity::Error)
-        )
+        format!("FAILED: {errors} error(s)")
     }
 }
 

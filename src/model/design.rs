@@ -308,6 +308,11 @@ pub struct PartParams {
     pub bore_d_flat: Option<f64>,
     /// GT2 (2 mm pitch) timing hub: number of teeth.
     pub hub_teeth: u32,
+    /// Outside diameter of a plain hub (`part.hub: {kind: plain, outside_diameter}`): a
+    /// cylinder without teeth, for a pulley on its joint's shaft; `None`: the GT2 hub of
+    /// `hub_teeth`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub hub_plain: Option<f64>,
     /// Hub width (axial).
     pub hub_width: f64,
     /// Added to the belt tooth width when cutting the hub's grooves.
@@ -407,6 +412,7 @@ impl Default for PartParams {
             bore_fit_clearance: 0.1,
             bore_d_flat: Some(0.5),
             hub_teeth: 20,
+            hub_plain: None,
             hub_width: 7.0,
             hub_tooth_allowance: 0.2,
             set_screw_diameter: Some(3.0),

@@ -154,6 +154,26 @@ fn ranges(part: &Part, b: &Bolts) -> (Range, Range) {
     (inside, outside)
 }
 
+/// The bolt holes of `pattern` must keep `MIN_WALL` from a spool's anchor hole.
+pub fn clear_of_anchor(part: &Part, pattern: Option<&BoltPattern>) -> Result<(), PartError> {
+    let (Some(p), Some(h)) = (pattern, &part.anchor_hole) else {
+        return Ok(());
+    };
+    let nearest = (p.centers.iter())
+        .map(|c| (c - h.center).norm() - 0.5 * p.diameter - h.radius())
+        .fold(f64::INFINITY, f64::min);
+    if nearest < MIN_WALL {
+        return Err(PartError::Bolts {
+            field: "part.plates.bolts",
+            reason: format!(
+                "a bolt hole comes {nearest:.3} mm from the anchor hole (at least {MIN_WALL} mm): \
+                 another circle or count, or `bolts: none`"
+            ),
+        });
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -21,16 +21,20 @@
 //! by fitted arcs and keep the rest. Chord tolerance (`PartParams::chord_tolerance`) applies
 //! wherever an arc becomes chords.
 
+pub mod anchor;
 pub(crate) mod bolts;
 pub(crate) mod bore;
 pub(crate) mod gt2;
+pub(crate) mod hub;
 pub mod pair;
 pub(crate) mod plates;
 
 pub use crate::geom::Arc;
+pub use anchor::AnchorHole;
 pub use bolts::{BoltPattern, MIN_WALL as MIN_BOLT_WALL, NUT_DIAMETER_RATIO};
 pub use bore::Bore;
 pub use gt2::Gt2;
+pub use hub::Hub;
 pub use plates::{Cut, Engrave, Plate, Plates, plates, ray_radius};
 
 use crate::geom::{self, Contour, Point2, Trace};
@@ -85,6 +89,16 @@ pub enum PartError {
         /// The spec field at fault.
         field: &'static str,
         /// What does not fit, and the room there is.
+        reason: String,
+    },
+    /// The anchor hole does not fit.
+    #[error("{key} {diameter:.3} mm: the anchor hole {reason}")]
+    Anchor {
+        /// The spec key of its diameter.
+        key: &'static str,
+        /// Its diameter (mm).
+        diameter: f64,
+        /// Where it does not fit, and what to change.
         reason: String,
     },
     /// The solid's boundary, or its mesh, cannot be built.
@@ -152,17 +166,21 @@ pub struct Part {
     pub core: Contour<Trace>,
     /// Flange outline: `pitch` offset outward by the flange height.
     pub flange: Contour<Trace>,
-    /// The GT2 hub.
-    pub hub: Gt2,
-    /// The hub's toothed outside contour.
+    /// The hub: GT2 or plain.
+    pub hub: Hub,
+    /// The hub's outside contour.
     pub hub_contour: Contour<Trace>,
     /// The bore, with its flat if any.
     pub bore: Bore,
     /// The set-screw hole, when the spec asks for one.
     pub set_screw: Option<SetScrew>,
-    /// Polar angle of B, where the plates mark it (radians): the design's Arc BC span, π/2 as
-    /// `build` makes it (the caller sets the design's).
-    pub b_angle: f64,
+    /// The index marks the profile plates carry to line them up when stacking: a letter and
+    /// its polar angle (radians). A decoupling pulley's are C (+x) and B (the design's Arc BC
+    /// span); a spool's keep clear of its anchor hole (`anchor::SPOOL_MARKS`).
+    pub index_marks: [(&'static str, f64); 2],
+    /// The cable-end hole of a spool pulley (`anchor`), axial through every layer that holds
+    /// it.
+    pub anchor_hole: Option<AnchorHole>,
     /// The second groove of a pair part (`pair::with_partner`), above the first.
     pub partner: Option<pair::PartnerGroove>,
 }
@@ -192,15 +210,24 @@ pub fn pitch_contour(outline: &Outline) -> Contour<Trace> {
 /// Builds the part of `outline` with `params`; `b_angle` is the polar angle of B (the Arc BC
 /// span), where the plates' "B" mark is engraved.
 pub fn build(outline: &Outline, params: &PartParams, b_angle: f64) -> Result<Part, PartError> {
+    on_pitch(
+        pitch_contour(outline),
+        params,
+        [("C", 0.0), ("B", b_angle)],
+    )
+}
+
+/// Builds the part whose cable's centre line runs on `pitch` (closed, counter-clockwise), its
+/// plates marked with `index_marks`: the groove bottom, flanges, hub, bore and set screw.
+pub fn on_pitch(
+    pitch: Contour<Trace>,
+    params: &PartParams,
+    index_marks: [(&'static str, f64); 2],
+) -> Result<Part, PartError> {
     let tol = params.chord_tolerance;
-    let pitch = pitch_contour(outline);
     let core = geom::offset(&pitch, -params.cable_radius(), tol)?;
     let flange = geom::offset(&pitch, params.flange_height, tol)?;
-    let hub = Gt2 {
-        teeth: params.hub_teeth,
-        allowance: params.hub_tooth_allowance,
-        land_angle: SET_SCREW_ANGLE,
-    };
+    let hub = Hub::of(params);
     let hub_contour = hub.contour()?.tagged(Trace::Exact);
     let bore = Bore {
         radius: 0.5 * (params.bore_diameter + params.bore_fit_clearance),
@@ -224,11 +251,11 @@ pub fn build(outline: &Outline, params: &PartParams, b_angle: f64) -> Result<Par
     fits(
         "the bore radius",
         bore.radius,
-        "the hub's root radius",
+        hub.root_word(),
         0.5 * hub.root_diameter(),
     )?;
     fits(
-        "the hub's outside radius",
+        hub.radius_word(),
         hub_radius,
         "the flange's nearest radius",
         nearest(&flange),
@@ -261,7 +288,8 @@ pub fn build(outline: &Outline, params: &PartParams, b_angle: f64) -> Result<Par
         hub_contour,
         bore,
         set_screw,
-        b_angle,
+        index_marks,
+        anchor_hole: None,
         partner: None,
     })
 }

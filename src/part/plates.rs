@@ -120,6 +120,7 @@ pub fn plates(part: &Part, name: &str) -> Result<Plates, PartError> {
     };
     let pattern = bolts::pattern(part, part.params.bolts)?;
     super::pair::check_bolts(part, pattern.as_ref())?;
+    bolts::clear_of_anchor(part, pattern.as_ref())?;
     let mut plates = Vec::with_capacity(4);
     let mut cursor = 0.0;
     let mut flange_count = 0;
@@ -142,7 +143,7 @@ pub fn plates(part: &Part, name: &str) -> Result<Plates, PartError> {
             format!("{name_of} t{thickness:.2}"),
             name_of.clone(),
         ];
-        let holes: Vec<Cut> = pattern
+        let mut holes: Vec<Cut> = pattern
             .as_ref()
             .filter(|p| p.through_hub || layer.kind != LayerKind::Hub)
             .map(|p| {
@@ -155,6 +156,14 @@ pub fn plates(part: &Part, name: &str) -> Result<Plates, PartError> {
                     .collect()
             })
             .unwrap_or_default();
+        holes.extend(
+            (part.anchor_hole.as_ref())
+                .filter(|h| h.through_hub || layer.kind != LayerKind::Hub)
+                .map(|h| Cut::Circle {
+                    center: h.center,
+                    radius: h.radius() - half_kerf,
+                }),
+        );
         let plate = layout(part, layer.kind, &outside, &bore_cut, &holes, &labels, tol);
         let (lo, hi) = plate.bounds;
         let shift = Vec2::new(cursor - lo.x, 0.0);
@@ -228,7 +237,7 @@ fn layout(
         }
     }
     if kind != LayerKind::Hub {
-        for (letter, a) in [("C", 0.0), ("B", part.b_angle)] {
+        for (letter, a) in part.index_marks {
             let u = Vec2::new(f64::cos(a), f64::sin(a));
             let edge = ray_radius(&poly, u);
             engrave.push(Engrave::Line {

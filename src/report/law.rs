@@ -6,7 +6,9 @@
 //! are the check's at each solver step (every `CHECK_ANGLES_PER_STEP`-th angle).
 
 use crate::geom::format::{degrees, norm_zero};
+use crate::analysis::BuiltPart;
 use crate::law::{CHECK_ANGLES_PER_STEP, SpoolAnalysis, SpoolError};
+use crate::part::{Hub, PartError};
 use crate::model::law::{SpoolLaw, Target};
 use crate::spec::SpoolSpec;
 use serde::Serialize;
@@ -24,6 +26,38 @@ struct Report<'a> {
     check: Option<CheckSection>,
     #[serde(skip_serializing_if = "Option::is_none")]
     failure: Option<String>,
+    /// The built part, when one was made.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    part: Option<SpoolPartSection<'a>>,
+}
+
+/// A spool's part: what a decoupling report's `part` holds, its hub and its anchor hole.
+#[derive(Serialize)]
+struct SpoolPartSection<'a> {
+    #[serde(flatten)]
+    common: super::PartOut<'a>,
+    hub: HubSection,
+    anchor_hole: AnchorHoleSection,
+}
+
+#[derive(Serialize)]
+struct HubSection {
+    /// `gt2` or `plain`.
+    kind: &'static str,
+    outside_diameter: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    teeth: Option<u32>,
+}
+
+#[derive(Serialize)]
+struct AnchorHoleSection {
+    /// Centre, body frame (mm).
+    at: [f64; 2],
+    diameter: f64,
+    /// Its wall to the groove bottom (mm).
+    wall_mm: f64,
+    /// Whether it runs through the hub too (else through the flanges and core).
+    through_hub: bool,
 }
 
 #[derive(Serialize)]
@@ -105,18 +139,27 @@ struct CheckSection {
     tension_n: [f64; 2],
 }
 
-/// report.json of `spec`, analysed (`Ok`) or refused by its law (`Err`).
-pub fn spool_report(spec: &SpoolSpec, result: &Result<SpoolAnalysis, SpoolError>) -> Vec<u8> {
+/// report.json of `spec`, analysed (`Ok`) or refused by its law (`Err`), with its part (made,
+/// or why not) when the law gave an outline.
+pub fn spool_report(
+    spec: &SpoolSpec,
+    result: &Result<SpoolAnalysis, SpoolError>,
+    part: Option<Result<&BuiltPart, &PartError>>,
+) -> Vec<u8> {
     let law = &spec.law;
-    let problems = (result.as_ref()).map_or_else(
+    let mut problems = (result.as_ref()).map_or_else(
         |_| Vec::new(),
         |a| a.check.problems(spec.max_torque_error_percent),
     );
+    if let Some(Err(e)) = part {
+        problems.push(format!("the part cannot be made: {e}"));
+    }
     let report = Report {
         name: &spec.name,
         kind: "spool",
         passed: result.is_ok() && problems.is_empty(),
         problems,
+        part: part.and_then(|p| p.ok()).map(part_section),
         law: law_section(law, result.as_ref().ok()),
         outline: result.as_ref().ok().map(|a| OutlineSection {
             vertices: a.spool.polygon.len(),
@@ -132,6 +175,35 @@ pub fn spool_report(spec: &SpoolSpec, result: &Result<SpoolAnalysis, SpoolError>
     let mut bytes = serde_json::to_vec_pretty(&report).expect("invariant: plain data serialises");
     bytes.push(b'\n');
     bytes
+}
+
+fn part_section(b: &BuiltPart) -> SpoolPartSection<'_> {
+    let hub = match b.part.hub {
+        Hub::Gt2(g) => HubSection {
+            kind: "gt2",
+            outside_diameter: g.outside_diameter(),
+            teeth: Some(g.teeth),
+        },
+        Hub::Plain { diameter } => HubSection {
+            kind: "plain",
+            outside_diameter: diameter,
+            teeth: None,
+        },
+    };
+    let h = b
+        .part
+        .anchor_hole
+        .expect("invariant: a spool's part has its anchor hole");
+    SpoolPartSection {
+        common: super::PartOut::of(&b.print, b.extent),
+        hub,
+        anchor_hole: AnchorHoleSection {
+            at: [norm_zero(h.center.x), norm_zero(h.center.y)],
+            diameter: h.diameter,
+            wall_mm: h.wall,
+            through_hub: h.through_hub,
+        },
+    }
 }
 
 fn law_section(law: &SpoolLaw, a: Option<&SpoolAnalysis>) -> LawSection {

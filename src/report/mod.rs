@@ -157,13 +157,25 @@ struct ReportOut<'a, V: Serialize> {
     partner: Option<&'a serde_json::Value>,
 }
 
+/// The built part's section: its size and its print summary.
 #[derive(Serialize)]
-struct PartOut<'a> {
+pub(crate) struct PartOut<'a> {
     /// The largest distance of the part from its axis (mm).
     overall_radius: f64,
     /// Its bounding box in the body frame, `[x_min, y_min, x_max, y_max]` (mm).
     bounds: [f64; 4],
     print: &'a crate::solid::PrintSummary,
+}
+
+impl PartOut<'_> {
+    /// The section of a part of `extent` printed as `print` says.
+    pub(crate) fn of(print: &crate::solid::PrintSummary, extent: crate::part::Extent) -> PartOut<'_> {
+        PartOut {
+            overall_radius: extent.overall_radius,
+            bounds: extent.bounds.map(norm_zero),
+            print,
+        }
+    }
 }
 
 /// One pin as built: a point the cable passes through, or a round guide it wraps.
@@ -334,11 +346,7 @@ pub fn write<V: Serialize>(
             PinOut::of("e", &d.e, d.guides.e),
         ],
         tolerance: sections.tolerance,
-        part: sections.print.map(|(print, extent)| PartOut {
-            overall_radius: extent.overall_radius,
-            bounds: extent.bounds.map(norm_zero),
-            print,
-        }),
+        part: sections.print.map(|(print, extent)| PartOut::of(print, extent)),
         partner: sections.partner,
         wraps: sections.wraps.map(|wraps| {
             let (start, end) = wraps.capstan(spec.part.cable_friction);

@@ -11,7 +11,7 @@ use super::pin::pin;
 use super::raw::RawSpec;
 use crate::geom::Point2;
 use crate::model::guide::Guides;
-use crate::model::{Design, FrameProblem, Pin, SolverOptions};
+use crate::model::{Design, FrameProblem, PartParams, Pin, SolverOptions};
 
 /// A radius in (0, 1000] mm (r1 and the upper joint's pulley).
 const RADIUS: Rule = Rule {
@@ -83,7 +83,7 @@ pub(super) fn build(raw: &RawSpec, c: &mut Checker) -> Spec {
     let design = Design {
         range: range_deg.to_radians(),
         r1,
-        ratio: belt_ratio(raw, part.hub_teeth, c),
+        ratio: belt_ratio(raw, &part, c),
         home: home_deg.to_radians(),
         span: degrees_to_radians(span_deg),
         f: pin_f.at,
@@ -161,10 +161,20 @@ fn check_geometry(raw: &RawSpec, d: &Design, c: &mut Checker) {
 }
 
 /// `joint.belt.joint_teeth` / `part.hub.teeth`: the belt ratio k (1 without a belt).
-fn belt_ratio(raw: &RawSpec, hub_teeth: u32, c: &mut Checker) -> f64 {
+fn belt_ratio(raw: &RawSpec, part: &PartParams, c: &mut Checker) -> f64 {
     let Some(belt) = &raw.joint.belt else {
         return 1.0;
     };
+    if part.hub_plain.is_some() {
+        c.report(
+            "joint.belt",
+            &belt.referenced,
+            "a belt",
+            "no belt with a plain hub (part.hub.kind: plain has no teeth): a GT2 hub, or no joint.belt",
+        );
+        return 1.0;
+    }
+    let hub_teeth = part.hub_teeth;
     let teeth = c.integer_in(
         "joint.belt.joint_teeth",
         &belt.value.joint_teeth,

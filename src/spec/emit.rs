@@ -136,14 +136,23 @@ pub fn to_yaml(spec: &Spec, comment: &str) -> String {
         num(p.bore_fit_clearance),
         optional(p.bore_d_flat)
     );
-    let _ = writeln!(
-        s,
-        "  hub: {{teeth: {}, width: {}, tooth_allowance: {}, set_screw: {}}}",
-        p.hub_teeth,
-        num(p.hub_width),
-        num(p.hub_tooth_allowance),
-        optional(p.set_screw_diameter)
-    );
+    let _ = match p.hub_plain {
+        None => writeln!(
+            s,
+            "  hub: {{teeth: {}, width: {}, tooth_allowance: {}, set_screw: {}}}",
+            p.hub_teeth,
+            num(p.hub_width),
+            num(p.hub_tooth_allowance),
+            optional(p.set_screw_diameter)
+        ),
+        Some(d) => writeln!(
+            s,
+            "  hub: {{kind: plain, outside_diameter: {}, width: {}, set_screw: {}}}",
+            num(d),
+            num(p.hub_width),
+            optional(p.set_screw_diameter)
+        ),
+    };
     let _ = writeln!(
         s,
         "  export: {{chord_tolerance: {}, kerf: {}, curves: {}}}",

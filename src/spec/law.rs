@@ -8,9 +8,10 @@
 use super::checker::{Allowed, Checker, Rule};
 use super::error::SpecError;
 use super::pin;
-use super::raw::{Num, RawPin};
+use super::raw::{Num, RawPart, RawPin};
 use super::yaml::parse_yaml;
 use crate::geom::Pchip;
+use crate::model::PartParams;
 use crate::model::law::{GuideS, SpoolLaw, Spring, Target};
 use serde::Deserialize;
 use serde_saphyr::Spanned;
@@ -19,6 +20,10 @@ use std::path::Path;
 /// Most turn a spool takes: one layer of wraps, with room to spare before the cable meets its
 /// own wraps.
 pub const MAX_SPOOL_RANGE_DEG: f64 = 300.0;
+
+/// The anchor hole's diameter when `law.anchor.hole_diameter` is not given, in cable
+/// diameters: room for a crimped stop on the cable's end.
+pub const ANCHOR_HOLE_PER_CABLE: f64 = 2.5;
 
 /// Steps when `law.steps` is not given.
 const DEFAULT_STEPS: i64 = 360;
@@ -34,6 +39,10 @@ pub struct SpoolSpec {
     pub cable_diameter: f64,
     /// Largest torque error the check passes, % of the target's peak.
     pub max_torque_error_percent: f64,
+    /// The part (`part:`, the pulley spec's keys; its cable is `law.cable_diameter`).
+    pub part: PartParams,
+    /// Diameter of the cable-end hole at the anchor (`law.anchor.hole_diameter`, mm).
+    pub anchor_hole_diameter: f64,
 }
 
 /// The whole file.
@@ -43,6 +52,8 @@ pub struct RawSpoolSpec {
     pulleygen: Spanned<i64>,
     name: Spanned<String>,
     law: RawLaw,
+    #[serde(default)]
+    part: Option<RawPart>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -60,6 +71,16 @@ struct RawLaw {
     cable_diameter: Option<Num>,
     #[serde(default)]
     max_torque_error_percent: Option<Num>,
+    #[serde(default)]
+    anchor: Option<RawAnchor>,
+}
+
+/// `law.anchor`: the cable-end hole.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawAnchor {
+    #[serde(default)]
+    hole_diameter: Option<Num>,
 }
 
 /// Exactly one of the three.
@@ -155,6 +176,16 @@ fn build(raw: &RawSpoolSpec, c: &mut Checker) -> SpoolSpec {
             steps,
         },
         cable_diameter,
+        part: part(raw.part.as_ref(), cable_diameter, c),
+        anchor_hole_diameter: (law.anchor.as_ref())
+            .and_then(|a| a.hole_diameter.as_ref())
+            .map_or(ANCHOR_HOLE_PER_CABLE * cable_diameter, |v| {
+                c.num(
+                    "law.anchor.hole_diameter",
+                    v,
+                    rule("a diameter", Allowed::PositiveUpTo(50.0), "mm"),
+                )
+            }),
         max_torque_error_percent: law.max_torque_error_percent.as_ref().map_or(1.0, |v| {
             c.num(
                 "law.max_torque_error_percent",
@@ -166,6 +197,39 @@ fn build(raw: &RawSpoolSpec, c: &mut Checker) -> SpoolSpec {
                 ),
             )
         }),
+    }
+}
+
+/// `part:` over the law's cable: the cable's diameter is given once, as `law.cable_diameter`;
+/// the outline is the synthesis's, so it is not rounded.
+fn part(raw: Option<&RawPart>, cable_diameter: f64, c: &mut Checker) -> PartParams {
+    let base = PartParams {
+        cable_diameter,
+        ..PartParams::default()
+    };
+    let empty = RawPart::default();
+    let raw = raw.unwrap_or(&empty);
+    if let Some(d) = raw.cable.as_ref().and_then(|k| k.diameter.as_ref()) {
+        c.report(
+            "part.cable.diameter",
+            &d.referenced,
+            d.value,
+            "nothing in a spool spec: the cable's diameter is law.cable_diameter",
+        );
+    }
+    if let Some(v) = &raw.round_corners {
+        c.report(
+            "part.round_corners",
+            &v.referenced,
+            "a rounding",
+            "nothing in a spool spec: its outline is the law's synthesis, exported as made",
+        );
+    }
+    let p = super::part::part_params_on(base, raw, c);
+    PartParams {
+        cable_diameter,
+        round_corners: false,
+        ..p
     }
 }
 

@@ -6,7 +6,7 @@
 //! D-flat against the bore, set screw against the hub width).
 
 use super::checker::{Allowed, Checker, Rule};
-use super::raw::{Num, RawPart, RawPrint};
+use super::raw::{Num, RawHub, RawPart, RawPrint};
 use crate::model::gt2;
 use crate::model::{PartParams, PrintParams};
 use serde_saphyr::Spanned;
@@ -125,8 +125,16 @@ pub(super) const HUB_TEETH: std::ops::RangeInclusive<i64> = 10..=200;
 
 /// `part:` with defaults for whatever is not given.
 pub(super) fn part_params(raw: Option<&RawPart>, c: &mut Checker) -> PartParams {
-    let mut p = PartParams::default();
-    let Some(raw) = raw else { return p };
+    match raw {
+        Some(raw) => part_params_on(PartParams::default(), raw, c),
+        None => PartParams::default(),
+    }
+}
+
+/// `part:` over `base` (the values a spec kind sets before its `part:` section, e.g. a spool's
+/// cable diameter), with every rule between values checked.
+pub(super) fn part_params_on(base: PartParams, raw: &RawPart, c: &mut Checker) -> PartParams {
+    let mut p = base;
     for n in &PART_NUMBERS {
         if let Some(v) = (n.raw)(raw) {
             *(n.field)(&mut p) = c.num(n.path, v, n.rule);
@@ -158,6 +166,9 @@ pub(super) fn part_params(raw: Option<&RawPart>, c: &mut Checker) -> PartParams 
     if let Some(t) = hub.and_then(|x| x.teeth.as_ref()) {
         p.hub_teeth = c.integer_in("part.hub.teeth", t, HUB_TEETH, "a GT2 tooth count") as u32;
     }
+    if let Some(h) = hub {
+        p.hub_plain = hub_kind(h, c);
+    }
     if let Some(print) = &raw.print {
         p.print = print_params(print, c);
     }
@@ -166,6 +177,66 @@ pub(super) fn part_params(raw: Option<&RawPart>, c: &mut Checker) -> PartParams 
     }
     check_consistency(raw, &p, c);
     p
+}
+
+/// `part.hub.kind` and what goes with it: a plain hub's outside diameter (`Some`), or `None`
+/// for the GT2 hub; the keys of the other kind are refused.
+fn hub_kind(h: &RawHub, c: &mut Checker) -> Option<f64> {
+    let plain = match h.kind.as_ref().map(|k| (k.value.as_str(), k)) {
+        None | Some(("gt2", _)) => false,
+        Some(("plain", _)) => true,
+        Some((other, k)) => {
+            c.report(
+                "part.hub.kind",
+                &k.referenced,
+                format!("{other:?}"),
+                "gt2 (a GT2 timing hub, the default) or plain (a cylinder without teeth)",
+            );
+            return None;
+        }
+    };
+    if !plain {
+        if let Some(d) = &h.outside_diameter {
+            c.report(
+                "part.hub.outside_diameter",
+                &d.referenced,
+                d.value,
+                "nothing for a GT2 hub (its teeth set its size): add `kind: plain` for a plain hub",
+            );
+        }
+        return None;
+    }
+    let gt2_only = [
+        ("part.hub.teeth", h.teeth.as_ref().map(|t| (&t.referenced, t.value as f64))),
+        (
+            "part.hub.tooth_allowance",
+            h.tooth_allowance.as_ref().map(|t| (&t.referenced, t.value)),
+        ),
+    ];
+    for (path, given) in gt2_only {
+        if let Some((at, value)) = given {
+            c.report(
+                path,
+                at,
+                value,
+                "nothing for a plain hub (teeth and their allowance are a GT2 hub's)",
+            );
+        }
+    }
+    let Some(d) = &h.outside_diameter else {
+        c.report_at(
+            "part.hub.outside_diameter",
+            h.kind.as_ref().map(|k| &k.referenced),
+            "nothing",
+            "the plain hub's diameter (mm), e.g. `outside_diameter: 16`",
+        );
+        return Some(1.0);
+    };
+    Some(c.num(
+        "part.hub.outside_diameter",
+        d,
+        mm("a diameter", PositiveUpTo(500.0)),
+    ))
 }
 
 /// `part.print`, with defaults for what is not given. The flank angle is from the axis: 90° is
@@ -218,7 +289,7 @@ fn check_consistency(raw: &RawPart, p: &PartParams, c: &mut Checker) {
             ),
         );
     }
-    let root = gt2::root_diameter(p.hub_teeth);
+    let root = p.hub_plain.unwrap_or(gt2::root_diameter(p.hub_teeth));
     let bore = p.bore_diameter + p.bore_fit_clearance;
     let teeth_given_ok = raw
         .hub
@@ -232,8 +303,10 @@ fn check_consistency(raw: &RawPart, p: &PartParams, c: &mut Checker) {
             bore_loc.map(|v| &v.referenced),
             p.bore_diameter,
             &format!(
-                "a bore (with fit clearance) at most the GT2 hub's root diameter {root:.3} mm minus 2 x {MIN_HUB_WALL} mm wall, i.e. ≤ {:.3} mm (or more hub teeth)",
-                root - 2.0 * MIN_HUB_WALL - p.bore_fit_clearance
+                "a bore (with fit clearance) at most the {} {root:.3} mm minus 2 x {MIN_HUB_WALL} mm wall, i.e. ≤ {:.3} mm ({})",
+                if p.hub_plain.is_some() { "plain hub's diameter" } else { "GT2 hub's root diameter" },
+                root - 2.0 * MIN_HUB_WALL - p.bore_fit_clearance,
+                if p.hub_plain.is_some() { "or a larger part.hub.outside_diameter" } else { "or more hub teeth" },
             ),
         );
     }

@@ -293,6 +293,12 @@ pub struct RawBore {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawHub {
+    /// `gt2` (the default) or `plain`.
+    #[serde(default)]
+    pub kind: Option<Spanned<String>>,
+    /// A plain hub's diameter (mm).
+    #[serde(default)]
+    pub outside_diameter: Option<Num>,
     #[serde(default)]
     pub teeth: Option<Spanned<i64>>,
     #[serde(default)]

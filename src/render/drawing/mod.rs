@@ -40,6 +40,7 @@ mod profile_view;
 mod routing;
 mod sheet;
 pub mod shop;
+pub mod spool;
 mod table;
 mod view;
 

@@ -66,7 +66,7 @@ impl ErrorCurves {
 
 /// The drawing's chart look: the classes of the sheet's stylesheet, coordinates as `coord`
 /// writes them, tick labels with a true minus; the main plot's labels in `small`.
-const MAIN: Look = Look {
+pub(super) const MAIN: Look = Look {
     decimals: 3,
     trim: false,
     true_minus: true,

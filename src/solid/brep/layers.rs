@@ -121,6 +121,9 @@ pub struct Builder<'a> {
     pub frame: Frame,
     pub part: &'a Part,
     pub rings: &'a Rings,
+    /// Loops of holes through the step over the hub (a spool's anchor hole), forward as a
+    /// hole's wall gives them.
+    pub over_hub: Vec<Vec<Use>>,
 }
 
 impl Builder<'_> {
@@ -173,11 +176,10 @@ impl Builder<'_> {
             match &below {
                 None => {
                     // The flange over the hub: a step facing down round the hub's top.
-                    self.shell.add_face(
-                        cap(self.frame, layer.bottom, false),
-                        true,
-                        vec![reversed(&bottom.edges), hub_top.to_vec()],
-                    );
+                    let mut loops = vec![reversed(&bottom.edges), hub_top.to_vec()];
+                    loops.extend(self.over_hub.iter().cloned());
+                    self.shell
+                        .add_face(cap(self.frame, layer.bottom, false), true, loops);
                 }
                 Some((_, lower)) if lower.z == bottom.z => self.step(lower, &bottom),
                 Some((kind, lower)) => self.flank((*kind, lower), (layer.kind, &bottom))?,

@@ -94,30 +94,66 @@ pub fn build(part: &Part) -> Result<Brep, PartError> {
     if let Some(h) = &hole {
         hole_faces(&mut shell, h, &bore, &hub, frame).map_err(screw)?;
     }
-    shell.add_face(
-        layers::cap(frame, 0.0, false),
-        true,
-        vec![reversed(&hub.bottom), bore.bottom.clone()],
-    );
+    let anchor = anchor_wall(&mut shell, part, (hub_top, height), frame)?;
+    let mut bottom_loops = vec![reversed(&hub.bottom), bore.bottom.clone()];
+    let mut over_hub = Vec::new();
+    if let Some((wall, through_hub)) = &anchor {
+        if *through_hub {
+            bottom_loops.push(wall.bottom.clone());
+        } else {
+            over_hub.push(wall.bottom.clone());
+        }
+    }
+    shell.add_face(layers::cap(frame, 0.0, false), true, bottom_loops);
     let deviation = rings.deviation(part);
     let top = layers::Builder {
         shell: &mut shell,
         frame,
         part,
         rings: &rings,
+        over_hub,
     }
     .stack(&stack.layers, &hub.top)
     .map_err(solid)?;
-    shell.add_face(
-        layers::cap(frame, height, true),
-        true,
-        vec![top, reversed(&bore.top)],
-    );
+    let mut top_loops = vec![top, reversed(&bore.top)];
+    top_loops.extend(anchor.map(|(wall, _)| reversed(&wall.top)));
+    shell.add_face(layers::cap(frame, height, true), true, top_loops);
     Ok(Brep {
         shell,
         deviation,
         stack,
     })
+}
+
+/// The wall of a spool's anchor hole (a cylinder, exact): from the bottom cap when it runs
+/// through the hub, else from the step over the hub (`z`: the hub's top and the stack's), to the
+/// top cap; and whether it runs through the hub.
+fn anchor_wall(
+    shell: &mut Shell,
+    part: &Part,
+    (hub_top, height): (f64, f64),
+    frame: Frame,
+) -> Result<Option<(Wall, bool)>, PartError> {
+    let Some(h) = &part.anchor_hole else {
+        return Ok(None);
+    };
+    let contour = crate::geom::Contour::circle(h.center, h.radius());
+    let bottom = if h.through_hub { 0.0 } else { hub_top };
+    let wall = Wall::build(
+        shell,
+        &WallSpec {
+            contour: &contour,
+            z: (bottom, height),
+            outward: false,
+            hole: None,
+            tolerance: part.params.chord_tolerance,
+        },
+        frame,
+    )
+    .map_err(|reason| PartError::Solid {
+        reason: format!("anchor hole: {reason}"),
+    })?;
+    Ok(Some((wall, h.through_hub)))
 }
 
 #[cfg(test)]

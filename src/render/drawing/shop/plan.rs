@@ -207,12 +207,7 @@ fn features(g: &mut Group, placer: &mut Placer, input: &ShopInput, view: &View) 
         callout(g, placer, foot, 3.0 * FRAC_PI_4, &note);
     }
     let hub = &part.hub;
-    let note = format!(
-        "GT2 hub {} T, ⌀{} OD, ⌀{} root",
-        hub.teeth,
-        mm(hub.outside_diameter()),
-        mm(hub.root_diameter())
-    );
+    let note = hub.describe(mm);
     callout(
         g,
         placer,
