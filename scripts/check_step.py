@@ -143,10 +143,12 @@ def wall_deviations(shape, report):
         r = json.load(f)
     place = r["part"]["print"]
     ax, ay = place["axis_at"]
+    # A pulley report's outline is its points; a spool report's, an object holding them.
+    outline = r["outline"]["points"] if isinstance(r["outline"], dict) else r["outline"]
     if place["orientation"] == "print":
-        points = [(x + ax, ay - y) for x, y in r["outline"]]
+        points = [(x + ax, ay - y) for x, y in outline]
     else:
-        points = [(x, y) for x, y in r["outline"]]
+        points = [(x, y) for x, y in outline]
     walls = {}
     for face in each(shape, TopAbs_FACE):
         face = TopoDS.Face(face)

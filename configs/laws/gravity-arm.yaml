@@ -12,3 +12,7 @@ law:
   guide: {at: [0, 50]}      # S, an eyelet: the cable's centre line passes through it
   core_radius: 8            # the outline keeps this disc round the shaft (mm)
   steps: 360
+  anchor: {hole_diameter: 2.5}   # the cable-end hole for a crimped stop (default 2.5 × cable)
+part:                       # the pulley spec's part keys; the hub is plain: it sits on the joint's shaft
+  bore: {diameter: 6, d_flat: 0.5}
+  hub: {kind: plain, outside_diameter: 16, width: 8, set_screw: 3}

@@ -20,3 +20,5 @@ law:
   guide: {at: [0, 60]}
   core_radius: 4
   steps: 360
+part:                       # a plain hub on the joint's 5 mm D-shaft, small enough to clear the anchor hole
+  hub: {kind: plain, outside_diameter: 9, width: 6, set_screw: 3}

@@ -88,6 +88,24 @@ pub(super) fn spool_summary(job: &SpoolJob) -> String {
         c.length_error.0,
         c.length_error.1.to_degrees()
     );
+    if let Some(b) = job.part() {
+        let part = &b.part;
+        let hub = part.hub.describe(|v| format!("{v:.3}"));
+        let _ = write!(
+            s,
+            "  part: overall radius {:.3} mm, {hub}, bore ⌀{:.3}",
+            b.extent.overall_radius,
+            2.0 * part.bore.radius
+        );
+        if let Some(h) = part.anchor_hole {
+            let _ = write!(
+                s,
+                ", cable-end hole ⌀{:.3} at ({:.3}, {:.3}) mm, wall {:.3} mm",
+                h.diameter, h.center.x, h.center.y, h.wall
+            );
+        }
+        s.push('\n');
+    }
     let problems = job.problems();
     for p in &problems {
         let _ = writeln!(s, "  error: {p}");

@@ -133,10 +133,12 @@ fn part_view(d: &SpoolDrawing, a: &SpoolAnalysis) -> (Group, String) {
     let view = View::fit(model.0, model.1, VIEW, &SCALES);
     let mut g = Group::new().set("id", "spool-view");
     let title = format!(
-        "Spool pulley at θ = 0, body frame (the pulley turns clockwise by θ; S turns counter-clockwise in this frame), scale {}",
+        "Spool pulley at θ = 0, body frame, scale {}",
         scale_label(view.scale)
     );
-    g.append(text(VIEW.x, VIEW.y - 6.0, title).set("class", "small"));
+    g.append(text(VIEW.x, VIEW.y - 6.0, title).set("class", "h2"));
+    let frame_note = "the pulley turns clockwise by θ, so in its own frame S turns counter-clockwise";
+    g.append(text(VIEW.x, VIEW.y - 2.0, frame_note).set("class", "small"));
     let o = view.map(Point2::origin());
     g.append(line((o.0 - 4.0, o.1), (o.0 + 4.0, o.1), "centre"));
     g.append(line((o.0, o.1 - 4.0), (o.0, o.1 + 4.0), "centre"));
@@ -159,15 +161,9 @@ fn part_view(d: &SpoolDrawing, a: &SpoolAnalysis) -> (Group, String) {
     if let Some(h) = d.built.and_then(|b| b.part.anchor_hole) {
         let c = view.map(h.center);
         g.append(dot(c, h.radius() * view.scale, "edge"));
-        let note = format!(
-            "cable-end hole ⌀{} at ({}, {}), wall {} to the groove bottom{}",
-            fixed_text(h.diameter, 2),
-            fixed_text(h.center.x, 2),
-            fixed_text(h.center.y, 2),
-            fixed_text(h.wall, 2),
-            if h.through_hub { ", through the hub" } else { "" }
-        );
-        g.append(label_away(c, o, 9.0, &note, "tiny"));
+        let note = format!("cable-end hole ⌀{}", fixed_text(h.diameter, 2));
+        let below = (c.0, c.1 + h.radius() * view.scale + 3.0);
+        g.append(text(below.0, below.1, note).set("class", "small").set("text-anchor", "middle"));
     }
     g.append(dot(pa, 0.7, "contact"));
     let a_note = format!(
@@ -281,7 +277,11 @@ fn torque_plot(a: &SpoolAnalysis) -> Group {
             format!("τ = T·p on the exported outline, {} angles", a.check.samples.len()),
         ),
     ];
-    g.append(legend(TORQUE, 82.0).draw(&MAIN, &rows));
+    // Bottom right: every target here ends away from 0 (a cable only pulls), so the corner
+    // below its right end is free.
+    let width = 86.0;
+    let at = (TORQUE.right() - width - 1.0, TORQUE.bottom() - 8.5);
+    g.append(legend(at, width).draw(&MAIN, &rows));
     g
 }
 
@@ -302,13 +302,15 @@ fn error_plot(a: &SpoolAnalysis) -> Group {
     draw_axes(&mut g, &chart);
     g.append(chart.x_title("pulley turn θ (°)", 8.0, Along::Middle));
     g.append(chart.y_title("N·mm", 11.0));
-    g.append(curve(&chart, &error, "curve-check"));
+    g.append(curve(&chart, &error, "curve-en"));
+    let note = "between the solver's steps the cable leaves from a vertex of the polygon, so the error swings within each step";
+    g.append(text(ERROR.x, ERROR.bottom() + 12.0, note).set("class", "tiny"));
     g
 }
 
-fn legend(frame: Rect, width: f64) -> Legend {
+fn legend(at: (f64, f64), width: f64) -> Legend {
     Legend {
-        at: (frame.x + 3.0, frame.y + 4.0),
+        at,
         pitch: (0.0, 3.2),
         swatch: 7.0,
         mid: 0.8,
@@ -388,6 +390,41 @@ fn figures(d: &SpoolDrawing) -> Group {
             ));
         }
         Err(e) => lines.push(("small", format!("no outline: {e}"))),
+    }
+    if let Ok(a) = d.analysis {
+        let at = a.spool.polygon[a.spool.anchor];
+        let s0 = law.guide.at;
+        lines.push((
+            "small",
+            format!(
+                "anchor A ({}, {}) on the outline; guide S ({}, {}), {}",
+                fixed_text(at.x, 3),
+                fixed_text(at.y, 3),
+                fixed_text(s0.x, 2),
+                fixed_text(s0.y, 2),
+                law.guide.guide.map_or("an eyelet".to_string(), |g| format!(
+                    "a post ⌀{}",
+                    fixed_text(g.diameter, 2)
+                ))
+            ),
+        ));
+    }
+    if let Some(h) = d.built.and_then(|b| b.part.anchor_hole) {
+        lines.push((
+            "small",
+            format!(
+                "cable-end hole ⌀{} at ({}, {}), wall {} mm to the groove bottom, through {}",
+                fixed_text(h.diameter, 2),
+                fixed_text(h.center.x, 3),
+                fixed_text(h.center.y, 3),
+                fixed_text(h.wall, 2),
+                if h.through_hub {
+                    "every layer"
+                } else {
+                    "the flanges and the core"
+                }
+            ),
+        ));
     }
     if let Some(b) = d.built {
         let p = &b.part;
