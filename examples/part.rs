@@ -25,7 +25,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let start = Instant::now();
     let part = part::build(&outline, &params, std::f64::consts::FRAC_PI_2)?;
     let built = start.elapsed();
-    let mesh = pulleygen::solid::solid(&part)?;
+    let mesh = pulleygen::solid::solid(&part)?.mesh;
     let meshed = start.elapsed();
     let plates = part::plates(&part, "optimal")?;
     let mut dxf_bytes = Vec::new();
