@@ -5,10 +5,10 @@
 
 use super::Outcome;
 use super::output;
+use pulleygen::analysis::BuiltPart;
 use pulleygen::check::{Check, Severity, causes};
 use pulleygen::export::outputs::Format;
 use pulleygen::export::write::OutputSet;
-use pulleygen::analysis::BuiltPart;
 use pulleygen::jobs::{Checkable, Job, NoPartFiles, SpoolJob};
 use std::path::Path;
 

@@ -19,8 +19,8 @@ pub const SPOOL_MARKS: [(&str, f64); 2] = [
     ("2", -2.0 * std::f64::consts::FRAC_PI_3),
 ];
 
-/// Iterations that move the hole inward until its wall to the groove bottom is `MIN_WALL`
-/// (the groove bottom is convex, so the shortfall shrinks each time).
+/// Doublings of the search for a depth whose wall to the groove bottom is `MIN_WALL`, and half
+/// the bisection steps that then find the least such depth.
 const PLACE_ITERATIONS: usize = 32;
 
 /// The spec key the hole's diameter is given by, named in its errors.
@@ -79,18 +79,32 @@ pub fn place(part: &Part, anchor: Point2, diameter: f64) -> Result<AnchorHole, P
     let core = part.core.flatten(tol).points;
     let r = 0.5 * diameter;
     let inward = -outward_normal(&pitch, anchor);
-    let mut depth = part.params.cable_radius() + MIN_WALL + r;
-    let mut center = anchor + inward * depth;
+    let wall_at = |depth: f64| clearance_from(&core, anchor + inward * depth) - r;
+    let least = part.params.cable_radius() + MIN_WALL + r;
+    // The least depth whose wall is MIN_WALL: doubled steps until one holds, then bisection.
+    let (mut lo, mut hi) = (least, least);
+    let mut step = least;
     for _ in 0..PLACE_ITERATIONS {
-        let short = MIN_WALL - (clearance_from(&core, center) - r);
-        if short <= 1e-9 {
+        if wall_at(hi) >= MIN_WALL {
             break;
         }
-        depth += short;
-        center = anchor + inward * depth;
+        lo = hi;
+        hi += step;
+        step *= 2.0;
     }
-    let wall = clearance_from(&core, center) - r;
-    if !contains(&core, center) || wall < MIN_WALL - 1e-6 {
+    if wall_at(least) < MIN_WALL {
+        for _ in 0..PLACE_ITERATIONS * 2 {
+            let mid = 0.5 * (lo + hi);
+            if wall_at(mid) >= MIN_WALL {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+    }
+    let center = anchor + inward * hi;
+    let wall = wall_at(hi);
+    if !contains(&core, center) || wall < MIN_WALL {
         return Err(refuse(format!(
             "does not fit inside the groove bottom at the anchor with a {MIN_WALL} mm wall; a smaller hole"
         )));

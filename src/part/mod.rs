@@ -210,11 +210,7 @@ pub fn pitch_contour(outline: &Outline) -> Contour<Trace> {
 /// Builds the part of `outline` with `params`; `b_angle` is the polar angle of B (the Arc BC
 /// span), where the plates' "B" mark is engraved.
 pub fn build(outline: &Outline, params: &PartParams, b_angle: f64) -> Result<Part, PartError> {
-    on_pitch(
-        pitch_contour(outline),
-        params,
-        [("C", 0.0), ("B", b_angle)],
-    )
+    on_pitch(pitch_contour(outline), params, [("C", 0.0), ("B", b_angle)])
 }
 
 /// Builds the part whose cable's centre line runs on `pitch` (closed, counter-clockwise), its

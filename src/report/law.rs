@@ -5,11 +5,11 @@
 //! degrees; numbers in serde_json's shortest round-trip form, −0 normalised). The `curve` rows
 //! are the check's at each solver step (every `CHECK_ANGLES_PER_STEP`-th angle).
 
-use crate::geom::format::{degrees, norm_zero};
 use crate::analysis::BuiltPart;
+use crate::geom::format::{degrees, norm_zero};
 use crate::law::{CHECK_ANGLES_PER_STEP, SpoolAnalysis, SpoolError};
-use crate::part::{Hub, PartError};
 use crate::model::law::{SpoolLaw, Target};
+use crate::part::{Hub, PartError};
 use crate::spec::SpoolSpec;
 use serde::Serialize;
 

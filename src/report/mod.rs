@@ -169,7 +169,10 @@ pub(crate) struct PartOut<'a> {
 
 impl PartOut<'_> {
     /// The section of a part of `extent` printed as `print` says.
-    pub(crate) fn of(print: &crate::solid::PrintSummary, extent: crate::part::Extent) -> PartOut<'_> {
+    pub(crate) fn of(
+        print: &crate::solid::PrintSummary,
+        extent: crate::part::Extent,
+    ) -> PartOut<'_> {
         PartOut {
             overall_radius: extent.overall_radius,
             bounds: extent.bounds.map(norm_zero),
@@ -346,7 +349,9 @@ pub fn write<V: Serialize>(
             PinOut::of("e", &d.e, d.guides.e),
         ],
         tolerance: sections.tolerance,
-        part: sections.print.map(|(print, extent)| PartOut::of(print, extent)),
+        part: sections
+            .print
+            .map(|(print, extent)| PartOut::of(print, extent)),
         partner: sections.partner,
         wraps: sections.wraps.map(|wraps| {
             let (start, end) = wraps.capstan(spec.part.cable_friction);

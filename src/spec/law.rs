@@ -225,7 +225,7 @@ fn part(raw: Option<&RawPart>, cable_diameter: f64, c: &mut Checker) -> PartPara
             "nothing in a spool spec: its outline is the law's synthesis, exported as made",
         );
     }
-    let p = super::part::part_params_on(base, raw, c);
+    let p = super::part::part_params_on(base, raw, &["part.cable.diameter"], c);
     PartParams {
         cable_diameter,
         round_corners: false,

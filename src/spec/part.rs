@@ -126,16 +126,22 @@ pub(super) const HUB_TEETH: std::ops::RangeInclusive<i64> = 10..=200;
 /// `part:` with defaults for whatever is not given.
 pub(super) fn part_params(raw: Option<&RawPart>, c: &mut Checker) -> PartParams {
     match raw {
-        Some(raw) => part_params_on(PartParams::default(), raw, c),
+        Some(raw) => part_params_on(PartParams::default(), raw, &[], c),
         None => PartParams::default(),
     }
 }
 
 /// `part:` over `base` (the values a spec kind sets before its `part:` section, e.g. a spool's
-/// cable diameter), with every rule between values checked.
-pub(super) fn part_params_on(base: PartParams, raw: &RawPart, c: &mut Checker) -> PartParams {
+/// cable diameter), with every rule between values checked; the plain numbers whose paths are
+/// in `owned` are the caller's (it refuses them itself), so they keep `base`'s values.
+pub(super) fn part_params_on(
+    base: PartParams,
+    raw: &RawPart,
+    owned: &[&str],
+    c: &mut Checker,
+) -> PartParams {
     let mut p = base;
-    for n in &PART_NUMBERS {
+    for n in PART_NUMBERS.iter().filter(|n| !owned.contains(&n.path)) {
         if let Some(v) = (n.raw)(raw) {
             *(n.field)(&mut p) = c.num(n.path, v, n.rule);
         }
@@ -207,7 +213,10 @@ fn hub_kind(h: &RawHub, c: &mut Checker) -> Option<f64> {
         return None;
     }
     let gt2_only = [
-        ("part.hub.teeth", h.teeth.as_ref().map(|t| (&t.referenced, t.value as f64))),
+        (
+            "part.hub.teeth",
+            h.teeth.as_ref().map(|t| (&t.referenced, t.value as f64)),
+        ),
         (
             "part.hub.tooth_allowance",
             h.tooth_allowance.as_ref().map(|t| (&t.referenced, t.value)),
@@ -230,13 +239,12 @@ fn hub_kind(h: &RawHub, c: &mut Checker) -> Option<f64> {
             "nothing",
             "the plain hub's diameter (mm), e.g. `outside_diameter: 16`",
         );
-        return Some(1.0);
+        return None;
     };
-    Some(c.num(
-        "part.hub.outside_diameter",
-        d,
-        mm("a diameter", PositiveUpTo(500.0)),
-    ))
+    let rule = mm("a diameter", PositiveUpTo(500.0));
+    let diameter = c.num("part.hub.outside_diameter", d, rule);
+    // An invalid diameter is reported once: the rules between values go on with the GT2 hub's.
+    (diameter > 0.0 && diameter <= 500.0).then_some(diameter)
 }
 
 /// `part.print`, with defaults for what is not given. The flank angle is from the axis: 90° is

@@ -139,20 +139,6 @@ fn the_gravity_arm_reports_its_target() {
     assert!((row["target_nmm"].as_f64().unwrap() - peak).abs() < 1e-9);
 }
 
-#[test]
-fn a_spool_spec_given_to_build_names_check() {
-    let dir = tempfile::tempdir().expect("tmp");
-    let spec = root().join("configs/laws/gravity-arm.yaml");
-    let o = run_in(dir.path(), &["build", spec.to_str().unwrap(), "-o", "out"]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(
-        stderr(&o).contains("this is a spool spec, not a pulley spec: run `pulleygen check"),
-        "{}",
-        stderr(&o)
-    );
-    assert!(!dir.path().join("out").exists());
-}
-
 /// A law no convex outline can give exits 1 and names the step and the constraint.
 #[test]
 fn an_infeasible_law_names_its_step() {

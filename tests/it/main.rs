@@ -49,6 +49,7 @@ mod serve_clock;
 mod serve_limits;
 mod shop;
 mod solver_props;
+mod spool_build;
 mod step;
 mod step_bspline;
 mod step_figures;

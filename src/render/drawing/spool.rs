@@ -137,7 +137,8 @@ fn part_view(d: &SpoolDrawing, a: &SpoolAnalysis) -> (Group, String) {
         scale_label(view.scale)
     );
     g.append(text(VIEW.x, VIEW.y - 6.0, title).set("class", "h2"));
-    let frame_note = "the pulley turns clockwise by θ, so in its own frame S turns counter-clockwise";
+    let frame_note =
+        "the pulley turns clockwise by θ, so in its own frame S turns counter-clockwise";
     g.append(text(VIEW.x, VIEW.y - 2.0, frame_note).set("class", "small"));
     let o = view.map(Point2::origin());
     g.append(line((o.0 - 4.0, o.1), (o.0 + 4.0, o.1), "centre"));
@@ -163,7 +164,11 @@ fn part_view(d: &SpoolDrawing, a: &SpoolAnalysis) -> (Group, String) {
         g.append(dot(c, h.radius() * view.scale, "edge"));
         let note = format!("cable-end hole ⌀{}", fixed_text(h.diameter, 2));
         let below = (c.0, c.1 + h.radius() * view.scale + 3.0);
-        g.append(text(below.0, below.1, note).set("class", "small").set("text-anchor", "middle"));
+        g.append(
+            text(below.0, below.1, note)
+                .set("class", "small")
+                .set("text-anchor", "middle"),
+        );
     }
     g.append(dot(pa, 0.7, "contact"));
     let a_note = format!(
@@ -195,11 +200,20 @@ fn part_view(d: &SpoolDrawing, a: &SpoolAnalysis) -> (Group, String) {
 fn view_key(_view: &View) -> Group {
     let line_row = |class| Swatch::Line(Paint::class(class));
     let rows = vec![
-        (line_row("arc-bc"), "outline: the cable's centre line".to_string()),
-        (line_row("hidden"), "groove bottom, hub (hidden)".to_string()),
+        (
+            line_row("arc-bc"),
+            "outline: the cable's centre line".to_string(),
+        ),
+        (
+            line_row("hidden"),
+            "groove bottom, hub (hidden)".to_string(),
+        ),
         (line_row("thin"), "flange, bore".to_string()),
         (line_row("cable"), "cable at θ = 0: A to S".to_string()),
-        (line_row("curve-check"), "cable at θ = Θ: wound from A, free to S".to_string()),
+        (
+            line_row("curve-check"),
+            "cable at θ = Θ: wound from A, free to S".to_string(),
+        ),
     ];
     let key = Legend {
         at: (VIEW.x + 3.0, VIEW.y + VIEW.h - 17.0),
@@ -232,7 +246,10 @@ fn turn_chart(a: &SpoolAnalysis, frame: Rect, values: &[(f64, f64)], y_count: f6
     Chart {
         frame,
         x: PlotAxis::exact(0.0, a.law.range.to_degrees(), TickRule::fine(6.0)),
-        y: PlotAxis::nice(values.iter().map(|p| p.1).chain([0.0]), TickRule::fine(y_count)),
+        y: PlotAxis::nice(
+            values.iter().map(|p| p.1).chain([0.0]),
+            TickRule::fine(y_count),
+        ),
         look: &MAIN,
     }
 }
@@ -260,7 +277,8 @@ fn torque_plot(a: &SpoolAnalysis) -> Group {
     let both: Vec<(f64, f64)> = torque.iter().chain(&target).copied().collect();
     let chart = turn_chart(a, TORQUE, &both, 5.0);
     let mut g = Group::new().set("id", "torque-plot");
-    let title = "Torque on the pulley τ = T·p (rotation check of the outline as exported) and target τ*";
+    let title =
+        "Torque on the pulley τ = T·p (rotation check of the outline as exported) and target τ*";
     g.append(text(TORQUE.x - 14.0, TORQUE.y - 8.0, title).set("class", "h2"));
     draw_axes(&mut g, &chart);
     g.append(chart.x_title("pulley turn θ (°)", 8.0, Along::Middle));
@@ -274,7 +292,10 @@ fn torque_plot(a: &SpoolAnalysis) -> Group {
         ),
         (
             Swatch::Line(Paint::class("curve-check")),
-            format!("τ = T·p on the exported outline, {} angles", a.check.samples.len()),
+            format!(
+                "τ = T·p on the exported outline, {} angles",
+                a.check.samples.len()
+            ),
         ),
     ];
     // Bottom right: every target here ends away from 0 (a cable only pulls), so the corner
