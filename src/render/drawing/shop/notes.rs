@@ -101,8 +101,10 @@ fn notes(input: &ShopInput) -> Vec<String> {
             mm(p.flange_height)
         ),
         format!(
-            "Laser cut: {name}.dxf or {name}-cut.svg, one plate per layer, sheet thickness = layer thickness; kerf {} compensated (outsides out, holes in by half); line the plates up by the engraved C and B marks.",
-            mm(p.kerf)
+            "Laser cut: {name}.dxf or {name}-cut.svg, one plate per layer, sheet thickness = layer thickness; kerf {} compensated (outsides out, holes in by half); line the plates up by the engraved {} and {} marks.",
+            mm(p.kerf),
+            part.index_marks[0].0,
+            part.index_marks[1].0
         ),
         format!(
             "3D print: {name}.stl or {name}.3mf in one piece, placed {placed}; groove flanks {}° from the axis ({} high), groove bottom {} wide; height {}.",

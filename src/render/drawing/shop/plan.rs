@@ -91,6 +91,11 @@ fn contours(g: &mut Group, placer: &mut Placer, input: &ShopInput, view: &View) 
             placer.block_polyline(&sheet_polygon(&hole, view));
         }
     }
+    if let Some(h) = &part.anchor_hole {
+        let hole = Contour::circle(h.center, h.radius());
+        g.append(contour_path(&hole, view, "edge"));
+        placer.block_polyline(&sheet_polygon(&hole, view));
+    }
 }
 
 /// The flange's outside size: across x under the view, across y right of it.
@@ -226,6 +231,17 @@ fn features(g: &mut Group, placer: &mut Placer, input: &ShopInput, view: &View) 
             let edge = c + (c - Point2::origin()).normalize() * (0.5 * p.diameter);
             callout(g, placer, view.map(edge), -FRAC_PI_4, &note);
         }
+    }
+    if let Some(h) = &part.anchor_hole {
+        let note = format!(
+            "cable-end hole ⌀{} thru at ({}, {}), wall {} to the groove bottom",
+            mm(h.diameter),
+            mm(h.center.x),
+            mm(h.center.y),
+            mm(h.wall)
+        );
+        let towards_o = -h.center.coords.normalize() * h.radius();
+        callout(g, placer, view.map(h.center + towards_o), FRAC_PI_4, &note);
     }
     if let Some(s) = part.set_screw {
         let r_out = 0.5 * hub.outside_diameter();
