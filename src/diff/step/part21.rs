@@ -20,7 +20,7 @@ const MAX_DEPTH: usize = 16;
 
 /// One parameter value.
 #[derive(Clone, Debug, PartialEq)]
-pub enum Value {
+pub enum Parameter {
     /// `$`: not given.
     Null,
     /// `*`: derived by the schema.
@@ -36,9 +36,9 @@ pub enum Value {
     /// An enumeration's name, without its dots.
     Enum(String),
     /// `( … )`.
-    List(Vec<Value>),
+    List(Vec<Parameter>),
     /// `NAME(value)`.
-    Typed(String, Box<Value>),
+    Typed(String, Box<Parameter>),
 }
 
 /// One simple entity: its name and parameters.
@@ -47,7 +47,7 @@ pub struct Simple {
     /// The entity's name as written (upper case in files).
     pub name: String,
     /// Its parameters.
-    pub args: Vec<Value>,
+    pub args: Vec<Parameter>,
 }
 
 /// A record's entity: simple, or complex (several simple entities in one record).
@@ -335,7 +335,7 @@ impl<'a> Cursor<'a> {
     }
 
     /// The values of a list up to its `)` (the `(` already read).
-    fn params(&mut self, depth: usize) -> Result<Vec<Value>, String> {
+    fn params(&mut self, depth: usize) -> Result<Vec<Parameter>, String> {
         let mut out = Vec::new();
         if self.peek()? == Some(b')') {
             self.at += 1;
@@ -356,7 +356,7 @@ impl<'a> Cursor<'a> {
         }
     }
 
-    fn value(&mut self, depth: usize) -> Result<Value, String> {
+    fn value(&mut self, depth: usize) -> Result<Parameter, String> {
         if depth > MAX_DEPTH {
             return Err(self.error(&format!("values nested deeper than {MAX_DEPTH}")));
         }
@@ -367,20 +367,20 @@ impl<'a> Cursor<'a> {
             b'$' | b'*' => {
                 self.at += 1;
                 Ok(if b == b'$' {
-                    Value::Null
+                    Parameter::Null
                 } else {
-                    Value::Derived
+                    Parameter::Derived
                 })
             }
             b'#' => {
                 self.at += 1;
-                Ok(Value::Ref(self.number_after_hash()?))
+                Ok(Parameter::Ref(self.number_after_hash()?))
             }
             b'\'' => self.string(),
             b'.' => self.enumeration(),
             b'(' => {
                 self.at += 1;
-                Ok(Value::List(self.params(depth + 1)?))
+                Ok(Parameter::List(self.params(depth + 1)?))
             }
             b'"' => Err(self.error("a binary literal (pulleygen writes none)")),
             b'+' | b'-' | b'0'..=b'9' => self.number(),
@@ -389,13 +389,13 @@ impl<'a> Cursor<'a> {
                 self.expect(b'(')?;
                 let inner = self.value(depth + 1)?;
                 self.expect(b')')?;
-                Ok(Value::Typed(name, Box::new(inner)))
+                Ok(Parameter::Typed(name, Box::new(inner)))
             }
             _ => Err(self.error(&format!("expected a value, found {}", self.found()))),
         }
     }
 
-    fn string(&mut self) -> Result<Value, String> {
+    fn string(&mut self) -> Result<Parameter, String> {
         let start = self.at;
         let mut s = String::new();
         let mut rest = &self.text[start + 1..];
@@ -411,12 +411,12 @@ impl<'a> Cursor<'a> {
                 rest = tail;
             } else {
                 self.at = self.text.len() - rest.len();
-                return Ok(Value::Str(s));
+                return Ok(Parameter::Str(s));
             }
         }
     }
 
-    fn enumeration(&mut self) -> Result<Value, String> {
+    fn enumeration(&mut self) -> Result<Parameter, String> {
         let start = self.at + 1;
         let b = self.bytes();
         let len = b[start..]
@@ -427,10 +427,10 @@ impl<'a> Cursor<'a> {
             return Err(self.error("expected an enumeration .NAME."));
         }
         self.at = start + len + 1;
-        Ok(Value::Enum(self.text[start..start + len].to_string()))
+        Ok(Parameter::Enum(self.text[start..start + len].to_string()))
     }
 
-    fn number(&mut self) -> Result<Value, String> {
+    fn number(&mut self) -> Result<Parameter, String> {
         let start = self.at;
         let b = self.bytes();
         let mut end = start + usize::from(matches!(b[start], b'+' | b'-'));
@@ -461,9 +461,9 @@ impl<'a> Cursor<'a> {
             if !v.is_finite() {
                 return Err(bad(self));
             }
-            Ok(Value::Real(v))
+            Ok(Parameter::Real(v))
         } else {
-            text.parse().map(Value::Int).map_err(|_| bad(self))
+            text.parse().map(Parameter::Int).map_err(|_| bad(self))
         }
     }
 }
@@ -490,30 +490,30 @@ mod tests {
             panic!("#1")
         };
         assert_eq!(p.name, "CARTESIAN_POINT");
-        assert_eq!(p.args[0], Value::Str("it's".into()));
+        assert_eq!(p.args[0], Parameter::Str("it's".into()));
         assert_eq!(
             p.args[1],
-            Value::List(vec![
-                Value::Real(-1.25),
-                Value::Real(2.0),
-                Value::Real(1e-7)
+            Parameter::List(vec![
+                Parameter::Real(-1.25),
+                Parameter::Real(2.0),
+                Parameter::Real(1e-7)
             ])
         );
         let Some(Ok(Entity::Simple(e))) = x.entity(2) else {
             panic!("#2")
         };
-        assert_eq!(e.args[1], Value::Derived);
-        assert_eq!(e.args[3], Value::Ref(1));
-        assert_eq!(e.args[4], Value::Enum("T".into()));
+        assert_eq!(e.args[1], Parameter::Derived);
+        assert_eq!(e.args[3], Parameter::Ref(1));
+        assert_eq!(e.args[4], Parameter::Enum("T".into()));
         let Some(Ok(Entity::Simple(t))) = x.entity(3) else {
             panic!("#3")
         };
-        assert_eq!(t.args[0], Value::Null);
-        assert_eq!(t.args[1], Value::List(vec![Value::List(vec![])]));
-        assert_eq!(t.args[2], Value::Int(7));
+        assert_eq!(t.args[0], Parameter::Null);
+        assert_eq!(t.args[1], Parameter::List(vec![Parameter::List(vec![])]));
+        assert_eq!(t.args[2], Parameter::Int(7));
         assert_eq!(
             t.args[3],
-            Value::Typed("LENGTH_MEASURE".into(), Box::new(Value::Real(1.5)))
+            Parameter::Typed("LENGTH_MEASURE".into(), Box::new(Parameter::Real(1.5)))
         );
         assert!(matches!(x.entity(4), Some(Ok(Entity::Complex(p))) if p.len() == 2));
         assert!(x.entity(5).is_none());

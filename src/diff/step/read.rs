@@ -12,7 +12,7 @@
 //! Any other entity on that path, a parameter of another type, a dangling reference or an
 //! inconsistent B-spline is an error naming the record.
 
-use super::part21::{Entity, Exchange, Simple, Value};
+use super::part21::{Entity, Exchange, Parameter, Simple};
 use crate::solid::brep::shell::reversed;
 use crate::solid::brep::{Curve, Shell, ShellEdge, ShellFace, SplineRow, Surface, Use};
 use crate::solid::mesh::Point3;
@@ -65,7 +65,7 @@ impl Instance {
         format!("#{} {}: {message}", self.id, self.entity.name)
     }
 
-    fn arg(&self, k: usize, what: &str) -> Result<&Value, String> {
+    fn arg(&self, k: usize, what: &str) -> Result<&Parameter, String> {
         self.entity.args.get(k).ok_or_else(|| {
             self.error(&format!(
                 "has {} parameters, expected {what} as parameter {}",
@@ -76,7 +76,7 @@ impl Instance {
     }
 
     /// `message` about parameter k (`what`).
-    fn wrong(&self, k: usize, what: &str, expected: &str, found: &Value) -> String {
+    fn wrong(&self, k: usize, what: &str, expected: &str, found: &Parameter) -> String {
         self.error(&format!(
             "parameter {} ({what}): expected {expected}, found {}",
             k + 1,
@@ -86,14 +86,14 @@ impl Instance {
 
     fn reference(&self, k: usize, what: &str) -> Result<u64, String> {
         match self.arg(k, what)? {
-            Value::Ref(id) => Ok(*id),
+            Parameter::Ref(id) => Ok(*id),
             v => Err(self.wrong(k, what, "a reference #n", v)),
         }
     }
 
-    fn list(&self, k: usize, what: &str) -> Result<&[Value], String> {
+    fn list(&self, k: usize, what: &str) -> Result<&[Parameter], String> {
         match self.arg(k, what)? {
-            Value::List(items) => Ok(items),
+            Parameter::List(items) => Ok(items),
             v => Err(self.wrong(k, what, "a list", v)),
         }
     }
@@ -103,7 +103,7 @@ impl Instance {
         self.list(k, what)?
             .iter()
             .map(|v| match v {
-                Value::Ref(id) => Ok(*id),
+                Parameter::Ref(id) => Ok(*id),
                 v => Err(self.wrong(k, what, "a list of references #n", v)),
             })
             .collect()
@@ -111,7 +111,7 @@ impl Instance {
 
     fn int(&self, k: usize, what: &str) -> Result<i64, String> {
         match self.arg(k, what)? {
-            Value::Int(i) => Ok(*i),
+            Parameter::Int(i) => Ok(*i),
             v => Err(self.wrong(k, what, "an integer", v)),
         }
     }
@@ -127,14 +127,14 @@ impl Instance {
         let values: Option<Vec<f64>> = items.iter().map(number).collect();
         match values {
             Some(v) if count.is_none_or(|n| v.len() == n) => Ok(v),
-            _ => Err(self.wrong(k, what, &numbers(count), &Value::List(items.to_vec()))),
+            _ => Err(self.wrong(k, what, &numbers(count), &Parameter::List(items.to_vec()))),
         }
     }
 
     fn boolean(&self, k: usize, what: &str) -> Result<bool, String> {
         match self.arg(k, what)? {
-            Value::Enum(e) if e == "T" => Ok(true),
-            Value::Enum(e) if e == "F" => Ok(false),
+            Parameter::Enum(e) if e == "T" => Ok(true),
+            Parameter::Enum(e) if e == "F" => Ok(false),
             v => Err(self.wrong(k, what, ".T. or .F.", v)),
         }
     }
@@ -148,26 +148,26 @@ fn numbers(count: Option<usize>) -> String {
 }
 
 /// A real, or an integer where a real is expected.
-fn number(v: &Value) -> Option<f64> {
+fn number(v: &Parameter) -> Option<f64> {
     match v {
-        Value::Real(x) => Some(*x),
-        Value::Int(i) => Some(*i as f64),
+        Parameter::Real(x) => Some(*x),
+        Parameter::Int(i) => Some(*i as f64),
         _ => None,
     }
 }
 
 /// A value in words, for messages.
-fn describe(v: &Value) -> String {
+fn describe(v: &Parameter) -> String {
     match v {
-        Value::Null => "$".into(),
-        Value::Derived => "*".into(),
-        Value::Ref(id) => format!("#{id}"),
-        Value::Int(i) => i.to_string(),
-        Value::Real(x) => x.to_string(),
-        Value::Str(s) => format!("'{s}'"),
-        Value::Enum(e) => format!(".{e}."),
-        Value::List(items) => format!("a list of {}", items.len()),
-        Value::Typed(name, _) => format!("{name}(…)"),
+        Parameter::Null => "$".into(),
+        Parameter::Derived => "*".into(),
+        Parameter::Ref(id) => format!("#{id}"),
+        Parameter::Int(i) => i.to_string(),
+        Parameter::Real(x) => x.to_string(),
+        Parameter::Str(s) => format!("'{s}'"),
+        Parameter::Enum(e) => format!(".{e}."),
+        Parameter::List(items) => format!("a list of {}", items.len()),
+        Parameter::Typed(name, _) => format!("{name}(…)"),
     }
 }
 
@@ -398,12 +398,12 @@ impl Reader<'_> {
         let mut columns = [Vec::new(), Vec::new()];
         for pair in grid {
             let refs = match pair {
-                Value::List(p) if p.len() == 2 => p,
+                Parameter::List(p) if p.len() == 2 => p,
                 v => return Err(s.wrong(3, "the control points", "pairs (#p,#q)", v)),
             };
             for (column, v) in columns.iter_mut().zip(refs) {
                 match v {
-                    Value::Ref(id) => column.push(*id),
+                    Parameter::Ref(id) => column.push(*id),
                     v => return Err(s.wrong(3, "the control points", "references #n", v)),
                 }
             }
@@ -426,10 +426,10 @@ fn knots(
     count: usize,
 ) -> Result<Vec<(f64, usize)>, String> {
     let m: Vec<usize> = match r.arg(mults, "the multiplicities")? {
-        Value::List(items) => items
+        Parameter::List(items) => items
             .iter()
             .map(|v| match v {
-                Value::Int(i) if (1..=4).contains(i) => Ok(*i as usize),
+                Parameter::Int(i) if (1..=4).contains(i) => Ok(*i as usize),
                 v => Err(r.wrong(mults, "the multiplicities", "integers 1 to 4", v)),
             })
             .collect::<Result<_, _>>()?,
