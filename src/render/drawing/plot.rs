@@ -109,7 +109,8 @@ fn error_chart(
 
 /// The grid, the zero line and the frame of `chart`, with `lines` (value, class) across it
 /// between them.
-fn axes(g: &mut Group, chart: &Chart, lines: &[(f64, &'static str)]) {
+/// The chart's grid, its zero line, a line across at each `(y, class)` and its frame.
+pub(super) fn axes(g: &mut Group, chart: &Chart, lines: &[(f64, &'static str)]) {
     g.append(chart.grid());
     if let Some(zero) = chart.zero_line() {
         g.append(zero);
@@ -122,7 +123,8 @@ fn axes(g: &mut Group, chart: &Chart, lines: &[(f64, &'static str)]) {
     g.append(chart.frame_rect());
 }
 
-fn curve(chart: &Chart, points: &[(f64, f64)], class: &'static str) -> Group {
+/// `points` as a line of `class`.
+pub(super) fn curve(chart: &Chart, points: &[(f64, f64)], class: &'static str) -> Group {
     chart.series(&Series {
         points,
         line: Some(Paint::class(class)),

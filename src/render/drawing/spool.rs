@@ -15,7 +15,7 @@
 //!
 //! Serialiser only; every number has fixed decimals, nothing depends on time or environment.
 
-use super::plot::MAIN;
+use super::plot::{MAIN, axes, curve};
 use super::sheet;
 use super::view::{Rect, SCALES, View, bounds, dot, label_away, line, pad, path, polyline_d};
 use super::view::{scale_label, text};
@@ -24,9 +24,7 @@ use crate::geom::format::{fixed_text, signed};
 use crate::geom::{Contour, Point2, rotation_ccw};
 use crate::law::{SpoolAnalysis, SpoolError};
 use crate::model::law::Target;
-use crate::render::chart::{
-    Along, Chart, KeyBox, Legend, Paint, PlotAxis, Series, Swatch, TickRule,
-};
+use crate::render::chart::{Along, Chart, KeyBox, Legend, Paint, PlotAxis, Swatch, TickRule};
 use crate::spec::SpoolSpec;
 use ::svg::Node;
 use ::svg::node::element::Group;
@@ -254,22 +252,6 @@ fn turn_chart(a: &SpoolAnalysis, frame: Rect, values: &[(f64, f64)], y_count: f6
     }
 }
 
-fn draw_axes(g: &mut Group, chart: &Chart) {
-    g.append(chart.grid());
-    if let Some(z) = chart.zero_line() {
-        g.append(z);
-    }
-    g.append(chart.frame_rect());
-}
-
-fn curve(chart: &Chart, points: &[(f64, f64)], class: &'static str) -> Group {
-    chart.series(&Series {
-        points,
-        line: Some(Paint::class(class)),
-        dots: None,
-    })
-}
-
 /// Torque and target against the turn.
 fn torque_plot(a: &SpoolAnalysis) -> Group {
     let torque = series(a, |s| s.torque);
@@ -280,7 +262,7 @@ fn torque_plot(a: &SpoolAnalysis) -> Group {
     let title =
         "Torque on the pulley τ = T·p (rotation check of the outline as exported) and target τ*";
     g.append(text(TORQUE.x - 14.0, TORQUE.y - 8.0, title).set("class", "h2"));
-    draw_axes(&mut g, &chart);
+    axes(&mut g, &chart, &[]);
     g.append(chart.x_title("pulley turn θ (°)", 8.0, Along::Middle));
     g.append(chart.y_title("torque (N·mm)", 11.0));
     g.append(curve(&chart, &target, "curve-et"));
@@ -320,7 +302,7 @@ fn error_plot(a: &SpoolAnalysis) -> Group {
         fixed_text(a.check.torque_error.1.to_degrees(), 2)
     );
     g.append(text(ERROR.x - 14.0, ERROR.y - 5.0, title).set("class", "small"));
-    draw_axes(&mut g, &chart);
+    axes(&mut g, &chart, &[]);
     g.append(chart.x_title("pulley turn θ (°)", 8.0, Along::Middle));
     g.append(chart.y_title("N·mm", 11.0));
     g.append(curve(&chart, &error, "curve-en"));
